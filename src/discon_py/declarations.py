@@ -154,7 +154,8 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("actuators", "cable_first_azimuth", "float", "rad",
        "azimuth of cable 1, 0 = downwind, counter-clockwise seen from above", 0.0, minimum=-PI, maximum=PI),
     _pos("actuators", "cable_moment_per_length", "N m/m",
-         "platform pitch moment per metre of shortening of a cable at azimuth 0", 1.0e8),
+         "platform pitch moment per metre of length change DeltaL of a cable at azimuth 0; a cable at "
+         "azimuth a contributes cos(a) times this", 1.0e8),
     _p("actuators", "cable_length_min", "float", "m", "smallest cable length change DeltaL", -1.0,
        minimum=-100.0, maximum=0.0),
     _p("actuators", "cable_length_max", "float", "m", "largest cable length change DeltaL", 1.0,
@@ -189,7 +190,9 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("controller.platform_rate", "highpass_frequency", "rad/s",
             "high-pass corner removing drift (0 = off)", 0.0, name_="platform_rate_hpf_frequency"),
     _nonneg("controller.platform_rate", "lowpass_frequency", "rad/s",
-            "low-pass corner (0 = off)", 0.0, name_="platform_rate_lpf_frequency"),
+            "second-order low-pass natural frequency (0 = off)", 0.0, name_="platform_rate_lpf_frequency"),
+    _pos("controller.platform_rate", "lowpass_damping", "-", "second-order low-pass damping ratio", 1.0,
+         maximum=5.0, name_="platform_rate_lpf_damping"),
     # --------------------------------------------------------- gain schedule
     _p("controller.schedule", "pitch", "array", "rad",
        "steady blade pitch of each operating point: the schedule's breakpoints",

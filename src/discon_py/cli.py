@@ -1,0 +1,152 @@
+"""The ``discon-py`` command.
+
+Each subcommand is a small function here that parses its arguments and calls
+the module that owns the capability; modules are imported lazily so that
+``discon-py check`` does not pay for Numba.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .errors import ParameterError, TuningError
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from . import parameter_file
+    from .declarations import PARAMETERS
+
+    ps = parameter_file.load(args.params)
+    v = ps.values
+    on = [p.field for p in PARAMETERS if p.section == "controller.features" and v[p.name]]
+    table = ps.rotor_performance()
+    print(f"{args.params}: OK")
+    print(f"  turbine            {v['name']}")
+    print(f"  rated              {v['rated_power'] / 1e6:g} MW at {v['rated_wind_speed']:g} m/s, "
+          f"{v['rated_rotor_speed']:g} rad/s rotor, {v['rated_generator_torque']:g} N m generator")
+    print(f"  platform           J_t {v['pitch_inertia']:.3g} kg m^2, k_t {v['pitch_stiffness']:.3g} N m/rad, "
+          f"h_t {v['thrust_lever']:g} m, period "
+          f"{2 * 3.141592653589793 / (v['pitch_stiffness'] / v['pitch_inertia']) ** 0.5:.1f} s")
+    print(f"  schedule           {len(v['schedule_pitch'])} operating points, pitch "
+          f"{v['schedule_pitch'][0]:.4f} to {v['schedule_pitch'][-1]:.4f} rad")
+    print(f"  features on        {', '.join(on) if on else 'none (PI pitch and k-omega^2 torque only)'}")
+    print(f"  performance table  {ps.performance_table_path} ({table.tsr.size} TSR x {table.pitch.size} pitch)")
+    return 0
+
+
+def _cmd_docs(args: argparse.Namespace) -> int:
+    from .parameter_docs import write_reference
+    path = write_reference(Path(args.output))
+    print(f"wrote {path}")
+    return 0
+
+
+def _cmd_libpath(args: argparse.Namespace) -> int:
+    from .library_build import library_path
+    path = library_path()
+    if not path.exists():
+        print(f"discon-py: the library is not built yet ({path}); run `discon-py build`", file=sys.stderr)
+        return 1
+    print(path)
+    return 0
+
+
+def _cmd_build(args: argparse.Namespace) -> int:
+    from .library_build import build_library
+    path = build_library(verbose=args.verbose)
+    print(path)
+    return 0
+
+
+def _cmd_tune(args: argparse.Namespace) -> int:
+    from .tuning import cli_tune
+    return cli_tune(args)
+
+
+def _cmd_sim(args: argparse.Namespace) -> int:
+    from .simulator import cli_sim
+    return cli_sim(args)
+
+
+def _cmd_study(args: argparse.Namespace) -> int:
+    from .study import cli_study
+    return cli_study(args)
+
+
+def _cmd_convert(args: argparse.Namespace) -> int:
+    from .rosco_input import cli_convert
+    return cli_convert(args)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="discon-py", description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("check", help="validate a parameter file and print a summary")
+    p.add_argument("params")
+    p.set_defaults(func=_cmd_check)
+
+    p = sub.add_parser("docs", help="write the parameter reference (Markdown)")
+    p.add_argument("-o", "--output", default="docs/parameters.md")
+    p.set_defaults(func=_cmd_docs)
+
+    p = sub.add_parser("libpath", help="print the absolute path of the built DISCON library")
+    p.set_defaults(func=_cmd_libpath)
+
+    p = sub.add_parser("build", help="(re)build the DISCON shared library")
+    p.add_argument("-v", "--verbose", action="store_true")
+    p.set_defaults(func=_cmd_build)
+
+    p = sub.add_parser("tune", help="tune gain schedules from the linear model; write a parameter file")
+    p.add_argument("params")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--plots", default=None, help="folder for PNG figures of the schedules")
+    p.add_argument("--report", default=None, help="Markdown tuning report (default: next to the output)")
+    p.add_argument("--pi-mode", default=None, choices=("baseline", "detuned", "scheduled"))
+    p.add_argument("--compensation", default=None, choices=("none", "pitch", "torque", "dual"))
+    p.set_defaults(func=_cmd_tune)
+
+    p = sub.add_parser("sim", help="simulate one case on the built-in floating-turbine model")
+    p.add_argument("params")
+    p.add_argument("--wind", type=float, default=16.0, help="mean wind speed (m/s)")
+    p.add_argument("--wind-file", default=None, help="hub-height wind series (.csv, .wnd or .hh)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--duration", type=float, default=800.0)
+    p.add_argument("--controller", default="baseline")
+    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--library", action="store_true", help="step the built DISCON library instead of the Numba law")
+    p.add_argument("-o", "--output", required=True)
+    p.set_defaults(func=_cmd_sim)
+
+    p = sub.add_parser("study", help="run the paper's controller study and write a report")
+    p.add_argument("params")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--speeds", default=None, help="comma list of mean wind speeds (default 12..24)")
+    p.add_argument("--seeds", type=int, default=6)
+    p.add_argument("--duration", type=float, default=800.0)
+    p.add_argument("--transient", type=float, default=200.0)
+    p.add_argument("--controllers", default=None, help="comma list of controller names (default all)")
+    p.add_argument("--engine", default="process", choices=("process", "serial", "dask", "mpi"))
+    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a local cluster)")
+    p.set_defaults(func=_cmd_study)
+
+    p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
+    p.add_argument("discon_in")
+    p.add_argument("-o", "--output", required=True)
+    p.set_defaults(func=_cmd_convert)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except (ParameterError, TuningError) as e:
+        print(f"discon-py: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
