@@ -128,7 +128,7 @@ class ParameterSet:
     @property
     def performance_table_path(self) -> Path:
         p = Path(self.values["performance_table"])
-        return p if p.is_absolute() else (self.base_dir / p)
+        return p if p.is_absolute() else (self.base_dir / p).resolve()
 
     def rotor_performance(self):
         from .rotor_performance import read_performance_table

@@ -1,0 +1,233 @@
+"""The whole per-step law: limits hold for any finite input, bad inputs give
+the documented fallback and fault, results are deterministic."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from discon_py import law
+from discon_py.controller import Controller
+from discon_py.faults import Fault
+from discon_py.record import P
+from discon_py.signals import I, INPUTS, N_INPUTS, N_OUTPUTS, O
+from discon_py.state import S, new_state
+
+DT = 0.02
+
+
+@pytest.fixture(scope="module")
+def full(usflowt):
+    """USFLOWT with every feature on and strong gains, so limits are exercised."""
+    n = 3
+    return usflowt.replace(
+        pitch_compensation=True, torque_compensation=True, ballast_control=True, cable_control=True,
+        notch_enabled=True, platform_rate_hpf_frequency=0.01, platform_rate_lpf_frequency=1.0,
+        schedule_filter_frequency=1.0,
+        schedule_pitch=[0.0, 0.1, 0.3], kp=[-0.02, -0.01, -0.005], ki=[-0.002, -0.001, -0.0005],
+        kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 1e6],
+        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8)
+
+
+def run(record, seq):
+    state, out = new_state(), np.zeros(N_OUTPUTS)
+    outs, faults = [], []
+    for row in seq:
+        faults.append(law.step(record, state, row, out))
+        outs.append(out.copy())
+    return np.array(outs), np.array(faults), state
+
+
+def sequence(n, rated, seed=0, dt=DT):
+    rng = np.random.default_rng(seed)
+    seq = np.zeros((n, N_INPUTS))
+    t = np.arange(n) * dt
+    seq[:, I.time] = t
+    seq[:, I.dt] = dt
+    seq[:, I.generator_speed] = rated * (1 + 0.1 * np.sin(0.2 * t) + 0.02 * rng.standard_normal(n))
+    seq[:, I.blade_pitch] = 0.1 + 0.05 * np.sin(0.2 * t)
+    seq[:, I.platform_pitch] = 0.05 * np.sin(0.23 * t)
+    seq[:, I.platform_pitch_rate] = 0.0115 * np.cos(0.23 * t)
+    return seq
+
+
+def assert_within_limits(rec, outs, dt):
+    assert np.all(np.isfinite(outs))
+    pitch, torque = outs[:, O.pitch_command], outs[:, O.torque_command]
+    assert np.all(pitch >= rec[P.pitch_min]) and np.all(pitch <= rec[P.pitch_max])
+    assert np.all(np.abs(np.diff(pitch)) <= rec[P.pitch_rate_max] * dt * (1 + 1e-9))
+    assert np.all(torque >= rec[P.torque_min]) and np.all(torque <= rec[P.torque_max] * (1 + 1e-12))
+    assert np.all(np.abs(np.diff(torque)) <= rec[P.torque_rate_max] * dt * (1 + 1e-9))
+    assert np.all(np.abs(outs[:, O.ballast_moment]) <= rec[P.ballast_moment_max])
+    lengths = outs[:, O.cable_delta_length_1:O.cable_delta_length_1 + 8]
+    rates = outs[:, O.cable_delta_length_rate_1:O.cable_delta_length_rate_1 + 8]
+    assert np.all(lengths >= rec[P.cable_length_min]) and np.all(lengths <= rec[P.cable_length_max])
+    assert np.all(np.abs(rates) <= rec[P.cable_length_rate_max] * (1 + 1e-9))
+    np.testing.assert_allclose(rates[1:], np.diff(lengths, axis=0) / dt, rtol=1e-9, atol=1e-12)
+
+
+def test_nominal_run_within_limits_and_deterministic(full):
+    rec = full.record()
+    seq = sequence(5000, rec[P.rated_generator_speed])
+    a, fa, sa = run(rec, seq)
+    b, fb, sb = run(rec, seq)
+    assert np.array_equal(a, b) and np.array_equal(sa, sb)        # bit-identical
+    assert set(fa) == {0}
+    assert_within_limits(rec, a, DT)
+    assert np.any(a[:, O.pitch_compensation] != 0) and np.any(a[:, O.torque_compensation] != 0)
+    assert np.any(a[:, O.cable_moment] != 0) and np.any(a[:, O.ballast_moment] != 0)
+
+
+finite_row = st.fixed_dictionaries({
+    "generator_speed": st.floats(-200.0, 250.0),
+    "blade_pitch": st.floats(-3.0, 3.0),
+    "platform_pitch": st.floats(-0.9, 0.9),
+    "platform_pitch_rate": st.floats(-1.9, 1.9),
+})
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(rows=st.lists(finite_row, min_size=1, max_size=80), dt=st.sampled_from([0.005, 0.01, 0.0125, 0.05]))
+def test_any_finite_inputs_give_limited_commands(full, rows, dt):
+    rec = full.record()
+    seq = np.zeros((len(rows), N_INPUTS))
+    for k, r in enumerate(rows):
+        seq[k, I.time] = k * dt
+        seq[k, I.dt] = dt
+        for name, v in r.items():
+            seq[k, I[name]] = v
+    outs, faults, _ = run(rec, seq)
+    assert set(faults) <= {0, int(Fault.OVERSPEED)}
+    assert_within_limits(rec, outs, dt)
+
+
+BAD_VALUES = [(math.nan, Fault.NONFINITE_INPUT), (math.inf, Fault.NONFINITE_INPUT),
+              (-math.inf, Fault.NONFINITE_INPUT), (1e30, Fault.IMPLAUSIBLE_INPUT)]
+
+
+@pytest.mark.parametrize("signal", ["generator_speed", "blade_pitch", "platform_pitch", "platform_pitch_rate",
+                                    "dt", "time"])
+@pytest.mark.parametrize("bad,fault", BAD_VALUES)
+def test_bad_input_holds_last_commands_and_names_the_signal(full, signal, bad, fault):
+    rec = full.record()
+    seq = sequence(300, rec[P.rated_generator_speed])
+    outs, _, state = run(rec, seq)
+    out = np.zeros(N_OUTPUTS)
+    row = seq[-1].copy()
+    row[I.time] += DT
+    row[I[signal]] = bad
+    before = state.copy()
+    f = law.step(rec, state, row, out)
+    assert f == fault
+    assert out[O.fault] == fault and out[O.fault_input] == I[signal]
+    assert np.all(np.isfinite(out))
+    assert out[O.pitch_command] == outs[-1, O.pitch_command]
+    assert out[O.torque_command] == outs[-1, O.torque_command]
+    np.testing.assert_array_equal(out[O.cable_delta_length_rate_1:O.cable_delta_length_rate_1 + 8], 0.0)
+    changed = np.nonzero(before != state)[0]
+    assert set(changed) <= {S.fault_detail}          # no filter or integrator was touched
+    # recovery: the next healthy sample continues from the held state
+    row[I[signal]] = seq[-1][I[signal]]
+    row[I.time] += DT
+    assert law.step(rec, state, row, out) == 0
+
+
+def test_bad_first_call_gives_safe_outputs(full):
+    rec = full.record()
+    out = np.zeros(N_OUTPUTS)
+    state = new_state()
+    row = np.zeros(N_INPUTS)
+    row[I.dt] = DT
+    row[I.generator_speed] = math.nan
+    row[I.blade_pitch] = 0.2
+    assert law.step(rec, state, row, out) == Fault.NONFINITE_INPUT
+    assert out[O.pitch_command] == 0.2 and out[O.torque_command] == 0.0 and state[S.initialised] == 0
+    row[I.blade_pitch] = math.nan
+    assert law.step(rec, state, row, out) == Fault.NONFINITE_INPUT
+    assert out[O.pitch_command] == rec[P.pitch_max]                    # nothing known: feather
+
+
+def test_time_step_errors(full):
+    c = Controller(full)
+    assert c.step(dt=0.0, generator_speed=50.0)["fault"] == Fault.BAD_TIME_STEP
+    assert c.step(dt=-0.01, generator_speed=50.0)["fault"] == Fault.BAD_TIME_STEP
+    assert c.step(dt=0.01, generator_speed=50.0)["fault"] == Fault.OK
+    out = c.step(dt=0.02)
+    assert out["fault"] == Fault.TIME_STEP_CHANGED and out["fault_input"] == "dt"
+    assert c.step(dt=0.01)["fault"] == Fault.OK
+
+
+def test_overspeed_latches_a_feathering_shutdown(full):
+    rec = full.record()
+    c = Controller(full)
+    rated = rec[P.rated_generator_speed]
+    c.step(dt=DT, generator_speed=rated, blade_pitch=0.1)
+    pitches = []
+    for k in range(400):
+        out = c.step(time=k * DT, generator_speed=1.8 * rated if k < 150 else 0.9 * rated)
+        pitches.append(out["pitch_command"])
+    assert out["fault"] == Fault.OVERSPEED            # latched, even after the speed fell
+    steps = np.diff(pitches[150:])
+    assert np.all(steps >= 0)                          # heading for feather ...
+    assert max(steps) == pytest.approx(rec[P.pitch_rate_max] * DT)   # ... at the rate limit
+    assert out["torque_command"] == pytest.approx(rec[P.rated_generator_torque])
+
+
+def test_overspeed_protection_can_be_switched_off(full):
+    c = Controller(full.replace(overspeed_protection=False))
+    rated = c.record[P.rated_generator_speed]
+    for k in range(200):
+        out = c.step(time=k * DT, dt=DT, generator_speed=1.6 * rated, blade_pitch=0.1)
+    assert out["fault"] == Fault.OK
+
+
+def test_region3_holds_rated_torque_and_pitch_regulates(usflowt):
+    """Above rated: torque at rated, the PI raises pitch when the speed is high."""
+    c = Controller(usflowt.replace(schedule_pitch=[0.0, 0.3], kp=[-0.02, -0.01], ki=[-0.002, -0.001],
+                                   kc_pitch=[0.0], kc_torque=[0.0]))
+    rated = c.record[P.rated_generator_speed]
+    out = c.step(dt=DT, generator_speed=rated, blade_pitch=0.2)
+    assert out["region"] == 3 and out["torque_command"] == pytest.approx(usflowt["rated_generator_torque"])
+    p0 = out["pitch_command"]
+    for k in range(100):
+        out = c.step(time=k * DT, generator_speed=1.05 * rated)
+    assert out["pitch_command"] > p0 + 0.01
+    assert out["kp"] == pytest.approx(np.interp(out["pitch_command"], [0.0, 0.3], [-0.02, -0.01]), rel=0.05)
+
+
+def test_platform_rate_sources_agree_on_a_rigid_motion(usflowt):
+    """phi = A sin(w t): the three sources give the same filtered rate once the
+    high-pass transient has died away."""
+    base = usflowt.replace(pitch_compensation=True, kc_pitch=[1.0], platform_rate_hpf_frequency=0.005,
+                           platform_rate_lpf_frequency=0.0)
+    A, w, h = 0.02, 0.25, usflowt["thrust_lever"]
+    rates = {}
+    for source in ("platform_motion", "nacelle_acceleration", "tower_top_acceleration"):
+        c = Controller(base.replace(platform_rate_source=source))
+        r = []
+        for k in range(int(2000 / DT)):
+            t = k * DT
+            out = c.step(time=t, dt=DT, generator_speed=50.25, blade_pitch=0.1,
+                         platform_pitch_rate=A * w * math.cos(w * t),
+                         nacelle_pitch_acceleration=-A * w * w * math.sin(w * t),
+                         tower_top_acceleration=-h * A * w * w * math.sin(w * t))
+            r.append(out["platform_pitch_rate_filtered"])
+        rates[source] = np.array(r[-int(100 / DT):])
+    ref = rates["platform_motion"]
+    for source in ("nacelle_acceleration", "tower_top_acceleration"):
+        # integrated sources start from zero velocity: a DC offset A w decays with the high-pass
+        assert np.max(np.abs(rates[source] - ref)) < 0.01 * A * w * 5
+
+
+def test_controller_api_names(usflowt):
+    c = Controller(usflowt)
+    out = c.step(dt=DT, generator_speed=40.0, blade_pitch=0.0)
+    assert {s.name for s in INPUTS} >= {"generator_speed", "platform_pitch_rate"}
+    assert out["fault"] is Fault.OK and out["fault_input"] is None
+    assert out["region"] == 2 and out["torque_command"] == pytest.approx(usflowt["k_omega2"] * 1600, rel=1e-6)
+    with pytest.raises(TypeError, match="unknown input signal 'gen_speed'"):
+        c.step(gen_speed=1.0)
+    c.reset()
+    assert c.state[S.initialised] == 0

@@ -1,0 +1,223 @@
+"""Parameter files: the shipped ones load; every class of bad input is rejected
+with a message naming the file, the key and what was expected."""
+from __future__ import annotations
+
+import copy
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from discon_py import parameter_file
+from discon_py.declarations import PARAMETERS
+from discon_py.errors import ParameterError
+from discon_py.parameter_docs import reference_markdown
+from discon_py.record import P, RECORD_SIZE, pack, unpack
+from discon_py.rotor_performance import read_performance_table
+
+from conftest import PARAMS, ROOT, SHIPPED
+
+
+def raw(name="usflowt"):
+    return yaml.load((PARAMS / f"{name}.yaml").read_text(), Loader=parameter_file._Loader)
+
+
+def write(tmp_path, data, name="bad.yaml"):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def table_path():
+    return str(ROOT / "src" / "discon_py" / "data" / "Cp_Ct_Cq.DTU10MW.txt")
+
+
+def bad(tmp_path, mutate):
+    data = raw()
+    data["turbine"]["performance_table"] = table_path()
+    mutate(data)
+    path = write(tmp_path, data)
+    with pytest.raises(ParameterError) as e:
+        parameter_file.load(path)
+    assert str(path) in str(e.value)
+    return e.value
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_files_load_and_pack(name):
+    ps = parameter_file.load(PARAMS / f"{name}.yaml")
+    rec = ps.record()
+    assert rec.shape == (RECORD_SIZE,)
+    assert rec[P.rated_generator_speed] == pytest.approx(ps["rated_rotor_speed"] * ps["gearbox_ratio"])
+    assert rec[P.torque_max] == pytest.approx(1.2 * ps["rated_generator_torque"])
+    back = unpack(rec)
+    for p in PARAMETERS:
+        if p.packed:
+            assert back[p.name] == pytest.approx(ps[p.name]) if p.kind != "enum" else back[p.name] == ps[p.name]
+    # rated torque and power agree within 1 % (rated power is electrical)
+    mech = ps["rated_generator_torque"] * ps["rated_rotor_speed"] * ps["gearbox_ratio"]
+    assert mech * ps["generator_efficiency"] == pytest.approx(ps["rated_power"], rel=0.01)
+
+
+def test_unknown_key(tmp_path):
+    e = bad(tmp_path, lambda d: d["turbine"].update(rotor_radiu=89.0))
+    assert e.key == "turbine.rotor_radiu" and "unknown key" in str(e) and "rotor_radius" in str(e)
+
+
+def test_unknown_section(tmp_path):
+    e = bad(tmp_path, lambda d: d.update(turbin={}))
+    assert e.key == "turbin"
+
+
+def test_wrong_type(tmp_path):
+    e = bad(tmp_path, lambda d: d["turbine"].update(hub_height="tall"))
+    assert e.key == "turbine.hub_height" and "expected a finite number" in str(e) and "'tall'" in str(e)
+
+
+def test_wrong_type_bool(tmp_path):
+    e = bad(tmp_path, lambda d: d["controller"]["features"].update(cable_control="yes"))
+    assert e.key == "controller.features.cable_control" and "true or false" in str(e)
+
+
+def test_wrong_enum(tmp_path):
+    e = bad(tmp_path, lambda d: d["controller"]["platform_rate"].update(source="gps"))
+    assert "platform_motion" in str(e) and e.key == "controller.platform_rate.source"
+
+
+def test_missing_key(tmp_path):
+    e = bad(tmp_path, lambda d: d["turbine"].pop("gearbox_ratio"))
+    assert e.key == "turbine.gearbox_ratio" and "missing key" in str(e)
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), -float("inf")])
+def test_non_finite(tmp_path, value):
+    e = bad(tmp_path, lambda d: d["platform"].update(pitch_inertia=value))
+    assert e.key == "platform.pitch_inertia" and "finite" in str(e)
+
+
+def test_out_of_range(tmp_path):
+    e = bad(tmp_path, lambda d: d["actuators"].update(torque_max_ratio=0.5))
+    assert e.key == "actuators.torque_max_ratio" and "[1, 3]" in str(e) and "0.5" in str(e)
+
+
+def test_exclusive_minimum(tmp_path):
+    e = bad(tmp_path, lambda d: d["turbine"].update(rotor_radius=0.0))
+    assert e.key == "turbine.rotor_radius" and "(0, 300]" in str(e)
+
+
+def test_schedule_not_increasing(tmp_path):
+    def m(d):
+        s = d["controller"]["schedule"]
+        s.update(pitch=[0.0, 0.1, 0.1], kp=[-1, -1, -1], ki=[-1, -1, -1], kc_pitch=[0] * 3, kc_torque=[0] * 3)
+    e = bad(tmp_path, m)
+    assert e.key == "controller.schedule.pitch[2]" and "strictly increasing" in str(e)
+
+
+def test_schedule_length_mismatch(tmp_path):
+    def m(d):
+        d["controller"]["schedule"].update(pitch=[0.0, 0.1, 0.2], kp=[-1, -1], ki=[-1, -1, -1])
+    e = bad(tmp_path, m)
+    assert e.key == "controller.schedule.kp" and "3 values" in str(e) and "2 values" in str(e)
+
+
+def test_schedule_element_type(tmp_path):
+    e = bad(tmp_path, lambda d: d["controller"]["schedule"].update(ki=["x"]))
+    assert e.key == "controller.schedule.ki[0]"
+
+
+def test_schedule_too_long(tmp_path):
+    n = 200
+    def m(d):
+        d["controller"]["schedule"].update(pitch=[i * 0.001 for i in range(n)], kp=[-1.0] * n, ki=[-1.0] * n,
+                                           kc_pitch=[0.0], kc_torque=[0.0])
+    e = bad(tmp_path, m)
+    assert e.key == "controller.schedule.pitch" and "at most 128" in str(e)
+
+
+def test_relation_pitch_limits(tmp_path):
+    e = bad(tmp_path, lambda d: d["actuators"].update(pitch_min=0.5, pitch_max=0.4))
+    assert e.key == "actuators.pitch_max"
+
+
+def test_missing_performance_table(tmp_path):
+    e = bad(tmp_path, lambda d: d["turbine"].update(performance_table="nowhere.txt"))
+    assert e.key == "turbine.performance_table" and "nowhere.txt" in str(e)
+
+
+def test_malformed_performance_table(tmp_path):
+    text = Path(table_path()).read_text().splitlines()
+    # drop one value from the first Cp row
+    for i, line in enumerate(text):
+        if "Power coefficient" in line:
+            text[i + 2] = " ".join(text[i + 2].split()[:-1])
+            break
+    tab = tmp_path / "Cp_bad.txt"
+    tab.write_text("\n".join(text))
+    e = bad(tmp_path, lambda d: d["turbine"].update(performance_table=str(tab)))
+    assert e.key == "turbine.performance_table" and "cp" in str(e) and "Cp_bad.txt" in str(e)
+    with pytest.raises(ParameterError, match="cp: expected 48 rows"):
+        read_performance_table(tab)
+
+
+def test_performance_table_non_numeric(tmp_path):
+    tab = tmp_path / "t.txt"
+    tab.write_text("# Pitch angle vector\n0 1 x\n")
+    with pytest.raises(ParameterError, match="pitch .line 2.: expected numbers"):
+        read_performance_table(tab)
+
+
+def test_performance_table_reader_values():
+    t = read_performance_table(table_path())
+    assert t.cp.shape == (t.tsr.size, t.pitch.size) == (48, 104)
+    k = t.cp.argmax()
+    i, j = divmod(k, t.pitch.size)
+    assert t.cp.max() == pytest.approx(0.470, abs=0.002)
+    assert t.tsr[i] == pytest.approx(8.0) and math.degrees(t.pitch[j]) == pytest.approx(0.75)
+
+
+def test_yaml_syntax_error(tmp_path):
+    p = tmp_path / "x.yaml"
+    p.write_text("turbine: [1, 2\n")
+    with pytest.raises(ParameterError, match="x.yaml: <file>: expected valid YAML, found a syntax error at line"):
+        parameter_file.load(p)
+
+
+def test_yaml_12_floats_are_numbers():
+    assert parameter_file.load(PARAMS / "usflowt.yaml")["rotor_inertia"] == 1.5635e8
+
+
+def test_write_round_trip(tmp_path, usflowt):
+    out = tmp_path / "sub" / "copy.yaml"
+    out.parent.mkdir()
+    usflowt.write(out, header="copy")
+    again = parameter_file.load(out)
+    assert again.values == usflowt.values | {"performance_table": again["performance_table"]}
+    assert again.performance_table_path == usflowt.performance_table_path
+
+
+def test_replace_validates(usflowt):
+    assert usflowt.replace(cable_kp=5.0)["cable_kp"] == 5.0
+    with pytest.raises(ParameterError, match="controller.cable.kp"):
+        usflowt.replace(cable_kp=-1.0)
+
+
+def test_parameter_reference_is_current():
+    """docs/parameters.md is generated from the declarations (`make docs`)."""
+    assert (ROOT / "docs" / "parameters.md").read_text() == reference_markdown()
+    for p in PARAMETERS:
+        assert p.description and p.unit
+
+
+def test_check_command_ok_and_error(tmp_path):
+    exe = [sys.executable, "-m", "discon_py.cli", "check"]
+    ok = subprocess.run(exe + [str(PARAMS / "usflowt.yaml")], capture_output=True, text=True)
+    assert ok.returncode == 0 and "OK" in ok.stdout and "period 27.0 s" in ok.stdout
+    data = raw()
+    data["turbine"]["performance_table"] = table_path()
+    data["turbine"]["rated_power"] = -1
+    path = write(tmp_path, data)
+    err = subprocess.run(exe + [str(path)], capture_output=True, text=True)
+    assert err.returncode == 2 and "turbine.rated_power" in err.stderr and str(path) in err.stderr
