@@ -54,7 +54,7 @@ def _cmd_libpath(args: argparse.Namespace) -> int:
 
 def _cmd_build(args: argparse.Namespace) -> int:
     from .library_build import build_library
-    path = build_library(verbose=args.verbose)
+    path = build_library(verbose=args.verbose, force=args.force)
     print(path)
     return 0
 
@@ -94,13 +94,18 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("libpath", help="print the absolute path of the built DISCON library")
     p.set_defaults(func=_cmd_libpath)
 
-    p = sub.add_parser("build", help="(re)build the DISCON shared library")
+    p = sub.add_parser("build", help="(re)build the DISCON shared library (skipped when up to date)")
     p.add_argument("-v", "--verbose", action="store_true")
+    p.add_argument("-f", "--force", action="store_true", help="rebuild even if the library is up to date")
     p.set_defaults(func=_cmd_build)
 
     p = sub.add_parser("tune", help="tune gain schedules from the linear model; write a parameter file")
     p.add_argument("params")
-    p.add_argument("-o", "--output", required=True)
+    p.add_argument("-o", "--output", default=None, help="complete tuned parameter file to write")
+    p.add_argument("--update-schedule", action="store_true",
+                   help="rewrite the controller.schedule arrays of PARAMS in place (comments kept)")
+    p.add_argument("--speed-filter", action="store_true",
+                   help="also set the speed low-pass corner to tuning.speed_filter_frequency_ratio x omega_pi")
     p.add_argument("--plots", default=None, help="folder for PNG figures of the schedules")
     p.add_argument("--report", default=None, help="Markdown tuning report (default: next to the output)")
     p.add_argument("--pi-mode", default=None, choices=("baseline", "detuned", "scheduled"))
@@ -113,9 +118,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--wind-file", default=None, help="hub-height wind series (.csv, .wnd or .hh)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--duration", type=float, default=800.0)
-    p.add_argument("--controller", default="baseline")
+    p.add_argument("--controller", default="baseline",
+                   help="controller variant (discon_py.controller_variants: as-is, baseline, detuned, ...)")
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--library", action="store_true", help="step the built DISCON library instead of the Numba law")
+    p.add_argument("--steady", action="store_true", help="constant wind at --wind instead of turbulence")
+    p.add_argument("--dt", type=float, default=0.01, help="plant (RK4) time step (s)")
+    p.add_argument("--dt-controller", type=float, default=None,
+                   help="controller time step, a multiple of --dt (default: --dt)")
+    p.add_argument("--output-every", type=int, default=1, help="write every n-th plant step")
     p.add_argument("-o", "--output", required=True)
     p.set_defaults(func=_cmd_sim)
 
@@ -135,6 +146,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
     p.add_argument("discon_in")
     p.add_argument("-o", "--output", required=True)
+    p.add_argument("--companion", default=None,
+                   help="partial discon_py YAML with what DISCON.IN lacks (default: <DISCON.IN>.discon_py.yaml "
+                        "if it exists)")
     p.set_defaults(func=_cmd_convert)
     return ap
 

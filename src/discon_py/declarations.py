@@ -193,6 +193,10 @@ PARAMETERS: tuple[Parameter, ...] = (
             "second-order low-pass natural frequency (0 = off)", 0.0, name_="platform_rate_lpf_frequency"),
     _pos("controller.platform_rate", "lowpass_damping", "-", "second-order low-pass damping ratio", 1.0,
          maximum=5.0, name_="platform_rate_lpf_damping"),
+    _p("controller.platform_rate", "integration", "enum", "-",
+       "integration of an acceleration source: trapezoidal, or backward Euler without integrating the "
+       "first sample (as ROSCO's Fl_Mode integrator, whose first input is zero)",
+       "trapezoidal", choices=("trapezoidal", "backward_euler"), name_="platform_rate_integration"),
     # --------------------------------------------------------- gain schedule
     _p("controller.schedule", "pitch", "array", "rad",
        "steady blade pitch of each operating point: the schedule's breakpoints",
@@ -212,6 +216,11 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("controller.schedule", "input_filter_frequency", "rad/s",
             "low-pass on the previous pitch command that indexes the schedule (0 = off)", 0.0,
             name_="schedule_filter_frequency"),
+    _p("controller.schedule", "input_filter_order", "int", "-",
+       "order of the schedule's input low-pass (ROSCO: 2, at F_LPFCornerFreq / 4, damping 0.7)", 1,
+       minimum=1, maximum=2, name_="schedule_filter_order"),
+    _pos("controller.schedule", "input_filter_damping", "-", "damping ratio of the second-order schedule input "
+         "low-pass", 0.7, maximum=5.0, name_="schedule_filter_damping"),
     # ---------------------------------------------------------------- torque
     _pos("controller.torque", "k_omega2", "N m s^2/rad^2",
          "region-2 gain k in tau_g = k omega_g^2 (high-speed shaft)"),
@@ -222,6 +231,42 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("controller.torque", "region3_hysteresis", "rad",
             "region 3 is left when the pitch command falls this far below the entry threshold",
             0.0087266, maximum=0.5),
+    _p("controller.torque", "law", "enum", "-",
+       "below-rated torque law: k omega^2 with the pitch-hysteresis region switch; k omega^2 with "
+       "ROSCO's region 1.5 / 2.5 PI transitions and state machine (VS_ControlMode 1); or none "
+       "(torque_min, VS_ControlMode 0)",
+       "k_omega2", choices=("k_omega2", "k_omega2_pi_transitions", "none"), name_="torque_law"),
+    _p("controller.torque", "transition_kp", "float", "N m s/rad",
+       "proportional gain of the region 1.5 / 2.5 torque PI on e = omega_ref - omega_f (negative; ROSCO VS_KP)",
+       0.0, name_="torque_transition_kp"),
+    _p("controller.torque", "transition_ki", "float", "N m/rad",
+       "integral gain of the region 1.5 / 2.5 torque PI (negative; ROSCO VS_KI)", 0.0,
+       name_="torque_transition_ki"),
+    _p("controller.torque", "transition_torque_max_ratio", "float", "-",
+       "upper limit of the region 2.5 torque PI as a multiple of tau_g,rated (ROSCO VS_ArSatTq / VS_RtTq)",
+       1.0, minimum=0.1, maximum=3.0),
+    # ------------------------------------------------------ setpoint smoother
+    _p("controller.setpoint_smoother", "enabled", "bool", "-",
+       "shift the pitch and torque speed references apart near rated (ROSCO SS_Mode 1)", False,
+       name_="setpoint_smoother"),
+    _nonneg("controller.setpoint_smoother", "torque_gain", "-",
+            "weight of the pitch above fine pitch (per 0.524 rad) in the reference shift (ROSCO SS_VSGain)", 1.0,
+            name_="setpoint_smoother_torque_gain"),
+    _nonneg("controller.setpoint_smoother", "pitch_gain", "-",
+            "weight of the power deficit (per rated power) in the reference shift (ROSCO SS_PCGain)", 0.001,
+            name_="setpoint_smoother_pitch_gain"),
+    _pos("controller.setpoint_smoother", "frequency", "rad/s",
+         "corner of the first-order low-pass on the reference shift (ROSCO F_SSCornerFreq)", 0.6283,
+         name_="setpoint_smoother_frequency"),
+    _p("controller.setpoint_smoother", "first_call_power", "enum", "-",
+       "generator power assumed before the first call: the measured power, or as ROSCO 2.10 (zero on the "
+       "first call, then the initial torque x speed x efficiency)",
+       "measured", choices=("measured", "rosco"), name_="setpoint_smoother_first_call_power"),
+    # -------------------------------------------------------- initialisation
+    _p("controller.initialisation", "first_call", "enum", "-",
+       "first call: initialise to steady state and run a full step, or hold: return the measured blade pitch "
+       "and the region's torque without advancing integrators or rate limits (as ROSCO)",
+       "step", choices=("step", "hold")),
     # -------------------------------------------------------------- ballast
     _pos("controller.ballast", "average_time_constant", "s",
          "time constant of the exponential moving average of the heel angle", 120.0,
@@ -271,7 +316,7 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("tuning", "cable_bandwidth", "rad/s", "requested closed-loop bandwidth of the cable PID", 1.0,
          packed=False),
     _pos("tuning", "cable_damping", "-", "requested closed-loop damping of the cable loop", 0.7, packed=False),
-    _pos("tuning", "ballast_settling_time", "s", "requested 2 % settling time of the ballast loop", 600.0,
+    _pos("tuning", "ballast_settling_time", "s", "requested 2 % settling time of the ballast loop", 720.0,
          packed=False),
     _pos("tuning", "speed_filter_frequency_ratio", "-",
          "speed low-pass corner as a multiple of the fastest omega_pi (used when tuning)", 10.0,

@@ -21,6 +21,12 @@ class Fault(IntEnum):
     BAD_TIME_STEP = -3
     #: dt differs from the first call's dt
     TIME_STEP_CHANGED = -4
+    #: (DISCON record map) a record the enabled features read or write lies
+    #: beyond the array size in avrSWAP record 129; nothing stepped or written
+    RECORD_UNAVAILABLE = -10
+    #: (DISCON record map) the law produced a non-finite command; the records
+    #: keep their previous values
+    NONFINITE_COMMAND = -11
 
 
 DESCRIPTIONS = {
@@ -30,4 +36,7 @@ DESCRIPTIONS = {
     Fault.IMPLAUSIBLE_INPUT: "input outside its plausible range; last valid commands held",
     Fault.BAD_TIME_STEP: "time step must be > 0",
     Fault.TIME_STEP_CHANGED: "time step differs from the first call's",
+    Fault.RECORD_UNAVAILABLE: "the record lies beyond the avrSWAP size given in record 129, "
+                              "but the enabled features need it",
+    Fault.NONFINITE_COMMAND: "the law produced a non-finite command; previous commands kept",
 }

@@ -16,6 +16,8 @@ from .signals import I
 #: plausible magnitude of each input; generator speed is checked against a
 #: multiple of rated speed instead
 SPEED_LIMIT_RATIO = 5.0
+#: generator power (read by the setpoint smoother only) is checked against this multiple of rated power
+POWER_LIMIT_RATIO = 5.0
 LIMITS = {
     "time": 1e9, "dt": 10.0, "blade_pitch": 3.2, "platform_pitch": 1.0, "platform_pitch_rate": 2.0,
     "nacelle_pitch_acceleration": 100.0, "tower_top_acceleration": 100.0,
@@ -31,6 +33,7 @@ _BAD_DT = int(Fault.BAD_TIME_STEP)
 _IN_BLADE_PITCH = int(I.blade_pitch)
 _IN_DT = int(I.dt)
 _IN_GENERATOR_SPEED = int(I.generator_speed)
+_IN_GENERATOR_POWER = int(I.generator_power)
 _IN_NACELLE_PITCH_ACCELERATION = int(I.nacelle_pitch_acceleration)
 _IN_PLATFORM_PITCH = int(I.platform_pitch)
 _IN_PLATFORM_PITCH_RATE = int(I.platform_pitch_rate)
@@ -85,4 +88,13 @@ def check_inputs(params, inputs, needs_pitch, rate_source):
         f = _bad(inputs[I.tower_top_acceleration], _ACC)
         if f != 0:
             return f, _IN_TOWER_TOP_ACCELERATION
+    return 0, -1
+
+
+@njit(cache=True)
+def check_generator_power(params, inputs):
+    """(fault, input index) for the measured generator power, read only by the setpoint smoother."""
+    f = _bad(inputs[I.generator_power], POWER_LIMIT_RATIO * params[P.rated_power])
+    if f != 0:
+        return f, _IN_GENERATOR_POWER
     return 0, -1

@@ -29,19 +29,29 @@ Per step (the paper's Fig. 2 block diagram):
    shutdown latches: pitch runs to pitch_max at the rate limit, torque holds
    rated torque (through its rate limit), compensation stops; the law returns
    ``Fault.OVERSPEED`` (a warning) on every later call.
+
+Options that reproduce NREL ROSCO 2.10 (set by :mod:`discon_py.rosco_input`;
+all off by default): the setpoint smoother shifts the pitch and torque speed
+references (:mod:`discon_py.setpoint_smoother`); ``torque_law`` selects
+k omega^2 with region 1.5 / 2.5 PI transitions, decided before the pitch
+update from the previous pitch command (:mod:`discon_py.torque_transitions`)
+or no torque control; ``first_call = hold`` returns the measured pitch and
+the region's torque on the first call without advancing integrators or rate
+limits; the schedule's input filter may be second order and the platform
+rate integrator backward Euler (:mod:`discon_py.platform_rate`).
 """
 from __future__ import annotations
 
 from numba import njit
 
-from . import ballast, cable, filters, platform_rate
+from . import ballast, cable, filters, platform_rate, setpoint_smoother, torque_transitions
 from .faults import Fault
 from .gain_schedule import bracket, value
-from .input_checks import check_inputs
+from .input_checks import check_generator_power, check_inputs
 from .limits import rate_limit, saturate
 from .parallel_compensation import pitch_compensation, torque_compensation
 from .pi_control import pi_step
-from .record import P
+from .record import P, enum_index
 from .signals import I, N_OUTPUTS, O
 from .state import S
 from .torque_control import base_torque, update_region
@@ -50,6 +60,9 @@ _OVERSPEED = int(Fault.OVERSPEED)
 _DT_CHANGED = int(Fault.TIME_STEP_CHANGED)
 _N_ACT = 8
 _IN_DT = int(I.dt)
+_TORQUE_K_OMEGA2 = enum_index("torque_law", "k_omega2")
+_TORQUE_TRANSITIONS = enum_index("torque_law", "k_omega2_pi_transitions")
+_FIRST_CALL_HOLD = enum_index("first_call", "hold")
 
 
 @njit(cache=True)
@@ -79,7 +92,11 @@ def initialise(params, state, inputs):
     speed = filters.reset(state, S.speed_notch, filters.reset(state, S.speed_lpf, inputs[I.generator_speed]))
     platform_rate.initialise(params, state, dt, inputs)
     pitch = saturate(inputs[I.blade_pitch], params[P.pitch_min], params[P.pitch_max])
-    filters.set_lowpass1(state, S.schedule_lpf, params[P.schedule_filter_frequency], dt)
+    if int(params[P.schedule_filter_order]) == 2:
+        filters.set_lowpass2(state, S.schedule_lpf, params[P.schedule_filter_frequency],
+                             params[P.schedule_filter_damping], dt)
+    else:
+        filters.set_lowpass1(state, S.schedule_lpf, params[P.schedule_filter_frequency], dt)
     filters.reset(state, S.schedule_lpf, pitch)
     state[S.schedule_index] = 0.0
     state[S.pi_integral] = pitch
@@ -89,6 +106,9 @@ def initialise(params, state, inputs):
     state[S.region3] = region
     state[S.torque_command] = saturate(base_torque(params, region, speed), params[P.torque_min],
                                        params[P.torque_max])
+    torque_transitions.initialise(params, state)
+    if params[P.setpoint_smoother] != 0.0:
+        setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
     _, _, use_ballast, use_cable = _features(params)
     heel = inputs[I.platform_pitch] if (use_ballast or use_cable) else 0.0
     ballast.initialise(params, state, dt, heel)
@@ -124,14 +144,19 @@ def step(params, state, inputs, outputs):
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = check_inputs(params, inputs, use_ballast or use_cable, rate_source)
+    use_smoother = params[P.setpoint_smoother] != 0.0
+    if fault == 0 and use_smoother:
+        fault, which = check_generator_power(params, inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault != 0:
         _hold(params, state, inputs, outputs, fault, which)
         return fault
-    if state[S.initialised] == 0.0:
+    first_call = state[S.initialised] == 0.0
+    if first_call:
         initialise(params, state, inputs)
     dt = state[S.dt]
+    torque_law = int(params[P.torque_law])
 
     # measurements
     speed = filters.step(state, S.speed_notch, filters.step(state, S.speed_lpf, inputs[I.generator_speed]))
@@ -150,19 +175,48 @@ def step(params, state, inputs, outputs):
     if params[P.overspeed_protection] != 0.0 and speed > params[P.overspeed_ratio] * rated_speed:
         state[S.fault_latched] = _OVERSPEED
     shutdown = state[S.fault_latched] == _OVERSPEED
+    hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
+
+    # speed references (setpoint smoother) and the torque transitions, which
+    # read the previous pitch command (ROSCO's order of operations)
+    pitch_reference = rated_speed
+    if use_smoother:
+        pitch_reference = setpoint_smoother.pitch_reference(params, state)
+    transition_torque = 0.0
+    transition_region = 0.0
+    if torque_law == _TORQUE_TRANSITIONS:
+        reference = setpoint_smoother.torque_reference(params, state) if use_smoother else rated_speed
+        transition_torque, transition_region = torque_transitions.step(
+            params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], first_call)
+    if use_smoother:
+        initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed])
+        setpoint_smoother.update(params, state, state[S.pitch_command], inputs[I.generator_power], first_call,
+                                 initial_power)
 
     # blade pitch
-    pitch_pi = pi_step(state, S.pi_integral, rated_speed - speed, kp, ki, dt, pitch_min, pitch_max)
     beta_c = 0.0
-    if pitch_comp and not shutdown:
-        beta_c = pitch_compensation(value(params, P.kc_pitch, k, w), rate)
-    target = pitch_max if shutdown else saturate(pitch_pi + beta_c, pitch_min, pitch_max)
-    state[S.pitch_unlimited] = target
-    pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
+    if hold:
+        pitch_pi = state[S.pitch_command]
+        pitch = pitch_pi
+        state[S.pitch_unlimited] = pitch
+    else:
+        pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
+        if pitch_comp and not shutdown:
+            beta_c = pitch_compensation(value(params, P.kc_pitch, k, w), rate)
+        target = pitch_max if shutdown else saturate(pitch_pi + beta_c, pitch_min, pitch_max)
+        state[S.pitch_unlimited] = target
+        pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
     state[S.pitch_command] = pitch
 
     # generator torque
-    region = update_region(params, state[S.region3], pitch)
+    if torque_law == _TORQUE_TRANSITIONS:
+        region_code = transition_region
+        region = 1.0 if transition_region == torque_transitions.REGION_3 else 0.0
+        torque_base = transition_torque
+    else:
+        region = update_region(params, state[S.region3], pitch)
+        region_code = 3.0 if region > 0.5 else 2.0
+        torque_base = base_torque(params, region, speed) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
     state[S.region3] = region
     tau_c = 0.0
     if shutdown:
@@ -170,9 +224,12 @@ def step(params, state, inputs, outputs):
     else:
         if torque_comp:
             tau_c = torque_compensation(value(params, P.kc_torque, k, w), rate)
-        torque_target = base_torque(params, region, speed) + tau_c
+        torque_target = torque_base + tau_c
     torque_target = saturate(torque_target, params[P.torque_min], params[P.torque_max])
-    torque = rate_limit(torque_target, state[S.torque_command], params[P.torque_rate_max], dt)
+    if hold:
+        torque = torque_target
+    else:
+        torque = rate_limit(torque_target, state[S.torque_command], params[P.torque_rate_max], dt)
     state[S.torque_command] = torque
 
     # platform actuators
@@ -198,7 +255,7 @@ def step(params, state, inputs, outputs):
     outputs[O.torque_compensation] = tau_c
     outputs[O.generator_speed_filtered] = speed
     outputs[O.platform_pitch_rate_filtered] = rate
-    outputs[O.region] = 3.0 if region > 0.5 else 2.0
+    outputs[O.region] = region_code
     outputs[O.kp] = kp
     outputs[O.ki] = ki
     outputs[O.ballast_moment] = moment_b

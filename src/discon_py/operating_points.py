@@ -114,11 +114,12 @@ def wind_speed_grid(values: Mapping[str, Any]) -> np.ndarray:
     return np.linspace(v_min, v_max, n)
 
 
-def steady_pitch(aero: RotorAerodynamics, rotor_speed: float, wind_speed, torque: float,
+def steady_pitch(aero: RotorAerodynamics, rotor_speed: float, wind_speed, torque,
                  pitch_min: float, pitch_max: float, tol: float = 1e-14) -> np.ndarray:
     """Blade pitch at which ``tau_a(rotor_speed, v, beta) = torque`` for every ``v`` (eq:rotor).
 
-    ``torque`` is on the low-speed shaft (``N_g tau_g,rated``).  Vectorised
+    ``torque`` is on the low-speed shaft (``N_g tau_g,rated``; a scalar or one
+    value per wind speed).  Vectorised
     over the wind speeds: the Cp slice of each TSR is sampled at the table's
     pitch nodes, the crossing cell is bracketed on the feathering branch, and
     safeguarded Newton steps on the cell's cubic refine the root to ``tol`` rad.
@@ -131,8 +132,9 @@ def steady_pitch(aero: RotorAerodynamics, rotor_speed: float, wind_speed, torque
     omega = float(rotor_speed)
     if not (math.isfinite(omega) and omega > 0.0):
         raise TuningError(f"rated rotor speed omega must be finite and > 0, found {rotor_speed!r}")
-    if not (math.isfinite(torque) and torque > 0.0):
-        raise TuningError(f"rated torque must be finite and > 0, found {torque!r}")
+    torque = np.broadcast_to(np.asarray(torque, dtype=float), v.shape)
+    if not np.all(np.isfinite(torque) & (torque > 0.0)):
+        raise TuningError(f"rated torque must be finite and > 0, found {torque.min()!r}")
     lam = aero.tip_speed_ratio(omega, v)
     lo_t, hi_t = surfaces.tsr_range
     off = (lam < lo_t) | (lam > hi_t)
@@ -196,12 +198,16 @@ def steady_pitch(aero: RotorAerodynamics, rotor_speed: float, wind_speed, torque
         with np.errstate(divide="ignore", invalid="ignore"):
             newton = beta - g / fb
         ok = (fb < 0.0) & (newton > lo) & (newton < hi)
-        nxt = np.where(ok, newton, 0.5 * (lo + hi))
+        nxt = np.where(g == 0.0, beta, np.where(ok, newton, 0.5 * (lo + hi)))
         step = np.abs(nxt - beta)
         beta = nxt
-        if np.all((step <= tol) | (g == 0.0)):
+        if np.all(step <= tol):
             break
     f, _, fb = surfaces.cp.partials(lam, beta)
+    off = np.abs(f - cp_target) > 1e-10 * np.abs(cp_target)
+    if np.any(off):
+        k = int(np.flatnonzero(off)[0])
+        raise TuningError(f"steady pitch at {v[k]:g} m/s did not converge (Cp {f[k]:.12g}, needs {cp_target[k]:.12g})")
     flat = ~(fb < 0.0)
     if np.any(flat):
         k = int(np.flatnonzero(flat)[0])

@@ -35,8 +35,9 @@ def reference_markdown() -> str:
         for p in PARAMETERS:
             if p.section != section:
                 continue
-            lines.append(f"| `{p.field}` | {p.kind} | {p.unit} | {p.range_text()} | {_default_text(p)} | "
-                         f"{'yes' if p.packed else ''} | {p.description} |")
+            cells = [f"`{p.field}`", p.kind, p.unit, p.range_text(), _default_text(p), "yes" if p.packed else "",
+                     p.description]
+            lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
         lines.append("")
     return "\n".join(lines)
 

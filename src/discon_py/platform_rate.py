@@ -9,6 +9,11 @@ Sources (controller.platform_rate.source):
   rotating about the pitch centre).
 Integrated signals drift, so a first-order high-pass follows (its corner is
 controller.platform_rate.highpass_frequency), then a second-order low-pass.
+The integration is trapezoidal, or (``platform_rate_integration =
+backward_euler``) v[k] = v[k-1] + dt a[k] with the first call's sample not
+integrated: the chain is linear and time-invariant, so integrating first and
+filtering after equals ROSCO's Fl_Mode order (low-pass, high-pass, then the
+same integrator, whose first input ROSCO forces to zero) up to rounding.
 The paper feeds back tower-top pitch rate, equal to platform pitch rate for a
 rigid tower.
 """
@@ -22,6 +27,7 @@ from .state import S
 PLATFORM_MOTION = enum_index("platform_rate_source", "platform_motion")
 NACELLE_ACCELERATION = enum_index("platform_rate_source", "nacelle_acceleration")
 TOWER_TOP_ACCELERATION = enum_index("platform_rate_source", "tower_top_acceleration")
+BACKWARD_EULER = enum_index("platform_rate_integration", "backward_euler")
 
 
 @njit(cache=True)
@@ -54,7 +60,10 @@ def step(params, state, dt, inputs):
         raw = inputs[I.platform_pitch_rate]
     else:
         a = _raw_acceleration(params, inputs, source)
-        raw = state[S.rate_integrator] + 0.5 * dt * (a + state[S.rate_acc_prev])
+        if int(params[P.platform_rate_integration]) == BACKWARD_EULER:
+            raw = state[S.rate_integrator] + dt * a if state[S.steps] > 0.0 else 0.0
+        else:
+            raw = state[S.rate_integrator] + 0.5 * dt * (a + state[S.rate_acc_prev])
         state[S.rate_integrator] = raw
         state[S.rate_acc_prev] = a
     return filters.step(state, S.rate_lpf, filters.step(state, S.rate_hpf, raw))

@@ -34,6 +34,7 @@ INPUTS: tuple[Signal, ...] = (
     Signal("platform_pitch_rate", "rad/s", "platform pitch rate phi_dot", 1011),
     Signal("nacelle_pitch_acceleration", "rad/s^2", "nacelle nodding angular acceleration", 83),
     Signal("tower_top_acceleration", "m/s^2", "tower-top fore-aft acceleration", 53),
+    Signal("generator_power", "W", "measured electrical generator power (read by the setpoint smoother)", 15),
 )
 
 _N = ACTUATOR_CAPACITY
@@ -48,7 +49,8 @@ def _outputs() -> tuple[Signal, ...]:
         Signal("torque_compensation", "N m", "generator torque compensation tau_g,c"),
         Signal("generator_speed_filtered", "rad/s", "filtered generator speed"),
         Signal("platform_pitch_rate_filtered", "rad/s", "filtered platform pitch rate"),
-        Signal("region", "-", "torque region: 2 below rated, 3 above"),
+        Signal("region", "-", "torque region: 2 below rated, 3 above (with the PI transitions also 1.5 "
+                              "and 2.5, and 0 while the torque is held)"),
         Signal("kp", "s", "scheduled proportional gain in use"),
         Signal("ki", "-", "scheduled integral gain in use"),
         Signal("ballast_moment", "N m", "ballast restoring moment command"),

@@ -51,6 +51,14 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("inputs", N_INPUTS, "scratch copy of the inputs (used by the DISCON record map)"),
     ("outputs", N_OUTPUTS, "outputs of the last call"),
     ("last_good_outputs", N_OUTPUTS, "outputs of the last healthy call (fallback)"),
+    ("torque_pi_above", 1, "region 2.5 torque PI integral term (N m)"),
+    ("torque_pi_below", 1, "region 1.5 torque PI integral term (N m)"),
+    ("torque_pi_above_output", 1, "region 2.5 torque PI output of the last call (N m)"),
+    ("torque_pi_below_output", 1, "region 1.5 torque PI output of the last call (N m)"),
+    ("torque_region", 1, "torque region of the last call: 1.5, 2, 2.5, 3, or 0 while holding"),
+    ("smoother_lpf", BIQUAD_SIZE, "setpoint smoother: low-pass of the reference shift"),
+    ("smoother_shift", 1, "setpoint smoother: filtered reference shift of the last call (rad/s)"),
+    ("smoother_last_power", 1, "setpoint smoother: generator power of the last call (W)"),
 )
 
 

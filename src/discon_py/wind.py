@@ -33,7 +33,8 @@ the density (the disc's "chord-length" / disc line picking law)::
       p(r) = (4 r / (pi R^2)) [acos(r / 2R) - (r / 2R) sqrt(1 - (r / 2R)^2)],  0 <= r <= 2R,
 
 so ``chi(f) = int_0^2R Coh(r, f) p(r) dr``, a one-dimensional integral
-evaluated with 64-point Gauss-Legendre quadrature (:func:`rotor_averaging_filter`).
+evaluated by composite Gauss-Legendre quadrature refined towards r = 0
+(:func:`rotor_averaging_filter`).
 The variance ratio ``(sigma_rotor / sigma_1)^2 = int S_1 chi df / sigma_1^2``
 (:func:`rotor_averaging_factor`).  Writing ``n = f L_1 / V`` shows that
 both ``S_1 df / sigma_1^2`` and ``Coh`` depend on ``n`` and ``r / L_1`` only,
@@ -104,7 +105,6 @@ from .errors import ParameterError
 #: IEC 61400-1 reference turbulence intensity I_ref per turbulence class
 REFERENCE_INTENSITY = {"A+": 0.18, "A": 0.16, "B": 0.14, "C": 0.12}
 
-_QUAD_NODES = 64
 
 
 # ----------------------------------------------------------------- the model
@@ -152,10 +152,19 @@ def disc_distance_density(r, rotor_radius: float):
 
 @functools.lru_cache(maxsize=8)
 def _distance_quadrature(rotor_radius: float) -> tuple[np.ndarray, np.ndarray]:
-    """Nodes r_j and weights w_j p(r_j) with sum_j w_j g(r_j) ~ E[g(r)]."""
-    x, w = np.polynomial.legendre.leggauss(_QUAD_NODES)
-    r = rotor_radius * (x + 1.0)
-    weights = rotor_radius * w * disc_distance_density(r, rotor_radius)
+    """Nodes r_j and weights w_j p(r_j) with sum_j w_j g(r_j) ~ E[g(r)].
+
+    Composite Gauss-Legendre (16 nodes per piece) on pieces that shrink
+    geometrically towards r = 0, where the coherence of the small eddies
+    lives at high frequency."""
+    x, w = np.polynomial.legendre.leggauss(16)
+    edges = rotor_radius * np.array([0.0, 1e-4, 1e-3, 0.01, 0.03, 0.1, 0.3, 1.0, 2.0])
+    nodes, weights = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        nodes.append(0.5 * (b - a) * (x + 1.0) + a)
+        weights.append(0.5 * (b - a) * w)
+    r = np.concatenate(nodes)
+    weights = np.concatenate(weights) * disc_distance_density(r, rotor_radius)
     weights /= weights.sum()  # exact normalisation (the density integrates to 1)
     return r, weights
 
@@ -304,7 +313,6 @@ def generate(mean_speed: float, seed: int, duration: float, dt: float = 0.05, tu
     k_max = (n - 1) // 2
     df = 1.0 / period
     f = df * np.arange(1, k_max + 1)
-    length = kaimal_length_scale(hub_height)
     sigma_1 = ntm_sigma(mean_speed, turbulence_class)
     factor = rotor_averaging_factor(rotor_radius, hub_height)
     sigma = sigma_1 * factor
@@ -368,7 +376,7 @@ def _series_from_rows(rows, source, columns, first_line):
     for i in range(1, t.size):
         if not t[i] > t[i - 1]:
             raise ParameterError(source, f"line {first_line[i]}, column {columns[0]}",
-                                 f"strictly increasing time (> {t[i - 1]!r})", float(t[i]))
+                                 f"strictly increasing time (> {float(t[i - 1])!r})", float(t[i]))
     for i in range(v.size):
         if v[i] < 0.0:
             raise ParameterError(source, f"line {first_line[i]}, column {columns[1]}",

@@ -1,0 +1,149 @@
+"""Benchmark: one 800 s closed-loop case of the built-in simulator at dt = 0.01 s.
+
+    .venv/bin/python bench/bench_simulator.py [--duration 800] [--dt 0.01] [--repeats 7] [--no-pin]
+
+Case: params/usflowt.yaml resolved to the ``detune_comp_ptfm`` controller
+(scheduled detuning, pitch and torque compensation, ballast and cable) with
+the remaining optional blocks switched on as well (speed notch, schedule input
+low-pass, platform-rate high- and low-pass), IEC NTM class B rotor-effective
+wind at 16 m/s, seed 1, with the gains ``discon_py.tuning`` produces.  The process is pinned to one core (``sched_setaffinity``)
+unless ``--no-pin``, and BLAS runs one thread.
+
+Reported, all in the same run:
+
+* compiled loop (``simulate`` with a prebuilt plant and record; the Numba law
+  called from the Numba loop): best and median of ``--repeats``;
+* the whole ``simulate`` call including the plant's spline surfaces, the
+  steady initial state and the parameter record, plus the wind synthesis;
+* the callback path with the compiled law called from a Python loop
+  (``simulator.law_step_fn``), the way the DISCON library is put in the loop;
+* the pure-Python-per-step path: ``Controller.step(**named_inputs) -> dict``
+  (``simulator.controller_step_fn``);
+* the built DISCON library in the loop (``simulator.library_step_fn``), when built;
+and the ratios against the compiled loop.
+"""
+from __future__ import annotations
+
+import os
+
+# one core: no BLAS thread pool competing with the pinned process (set before numpy loads)
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import platform  # noqa: E402
+import statistics  # noqa: E402
+import subprocess  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from discon_py import controller_variants, simulator, wind  # noqa: E402
+from discon_py.controller import Controller  # noqa: E402
+from discon_py.parameter_file import load  # noqa: E402
+from discon_py.plant import Plant  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def full_law_parameters():
+    ps = load(ROOT / "params" / "usflowt.yaml")
+    p = controller_variants.resolve(ps, "detune_comp_ptfm")
+    return p.replace(notch_enabled=True, schedule_filter_frequency=0.5,
+                     platform_rate_hpf_frequency=max(p["platform_rate_hpf_frequency"], 0.01),
+                     platform_rate_lpf_frequency=max(p["platform_rate_lpf_frequency"], 1.0))
+
+
+def timed(fn, repeats):
+    times = []
+    result = None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        result = fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), statistics.median(times), result
+
+
+def cpu_model() -> str:
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True, check=True).stdout
+        for line in out.splitlines():
+            if line.startswith("Model name"):
+                return line.split(":", 1)[1].strip()
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    return platform.processor() or platform.machine()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--duration", type=float, default=800.0)
+    ap.add_argument("--dt", type=float, default=0.01)
+    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--no-pin", action="store_true")
+    args = ap.parse_args()
+    if not args.no_pin and hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    n_steps = int(round(args.duration / args.dt))
+
+    p = full_law_parameters()
+    w = wind.for_turbine(p, 16.0, 1, args.duration)
+    plant = Plant.from_parameters(p)
+    record = p.record()
+    t0 = time.perf_counter()
+    first = simulator.simulate(p, w, args.duration, args.dt, plant=plant, record=record)
+    warm = time.perf_counter() - t0
+
+    best, median, ts = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant, record=record),
+                             args.repeats)
+    assert np.array_equal(ts.data, first.data, equal_nan=True)  # deterministic
+    whole = timed(lambda: (wind.for_turbine(p, 16.0, 1, args.duration),
+                           simulator.simulate(p, w, args.duration, args.dt)), max(3, args.repeats // 2))
+    wind_only = timed(lambda: wind.for_turbine(p, 16.0, 1, args.duration), args.repeats)
+    cb = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant,
+                                          step_fn=simulator.law_step_fn(p)), 2)
+    named = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant,
+                                             step_fn=simulator.controller_step_fn(Controller(p))), 1)
+    assert np.array_equal(cb[2].data, ts.data, equal_nan=True)
+    assert np.array_equal(named[2].data, ts.data, equal_nan=True)
+    library = None
+    from discon_py.library_build import library_path
+    if library_path().exists():
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            turbine = simulator.open_library_turbine(p, d)
+            library = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant,
+                                                       step_fn=simulator.library_step_fn(turbine, p)), 1)
+            turbine.close()
+    rated = p["rated_rotor_speed"] * p["gearbox_ratio"]
+    win = ts.window(200.0)
+    features = [k for k in ("pitch_compensation", "torque_compensation", "ballast_control", "cable_control",
+                            "notch_enabled") if p[k]]
+    load1, load5, _ = os.getloadavg()
+    print(f"machine: {cpu_model()}, {os.cpu_count()} logical CPUs, pinned to "
+          f"{'all' if args.no_pin else 'one'} core; python {platform.python_version()}; "
+          f"load average {load1:.2f} (1 min), {load5:.2f} (5 min) at the end")
+    print(f"case: USFLOWT detune_comp_ptfm + notch/schedule/rate filters ({', '.join(features)}), "
+          f"NTM B 16 m/s seed 1, {args.duration:g} s, dt {args.dt:g} s ({n_steps} RK4 steps, {n_steps} law calls)")
+    print(f"  run status {ts.meta['status']}; generator speed std {win['generator_speed'].std() / rated:.4f}, "
+          f"max {win['generator_speed'].max() / rated:.4f} x rated; faults {int(np.count_nonzero(ts['fault']))}")
+    print(f"  cable PID (tuned) k_p {p['cable_kp']:.3g}, k_i {p['cable_ki']:.3g}, k_d {p['cable_kd']:.3g}; "
+          f"tower-base moment std {win['tower_base_moment'].std() / 1e6:.1f} MN m")
+    print(f"first call (compile or load cache + run): {warm:.2f} s")
+    print(f"compiled loop (Numba law in the Numba loop): best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms "
+          f"({median / n_steps * 1e9:.0f} ns per plant+controller step)")
+    print(f"whole simulate() incl. plant surfaces, steady start, record + wind synthesis: "
+          f"median {whole[1] * 1e3:.1f} ms (wind alone {wind_only[1] * 1e3:.1f} ms)")
+    print(f"callback path, compiled law from a Python loop: {cb[1]:.2f} s "
+          f"({cb[1] / median:.0f} x the compiled loop)")
+    if library is not None:
+        diff = np.abs(library[2]["generator_speed"] - ts["generator_speed"]).max() / rated
+        print(f"DISCON library in the loop (float32 avrSWAP, Python loop): {library[1]:.2f} s "
+              f"({library[1] / median:.0f} x the compiled loop; max generator speed difference {diff:.1e} x rated)")
+    print(f"pure-Python stepping through Controller.step(**named) -> dict: {named[1]:.2f} s "
+          f"({named[1] / median:.0f} x the compiled loop, {named[1] / n_steps * 1e6:.1f} us per step)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,32 @@
+"""Controller input files of either format: a discon_py YAML parameter file or a ROSCO DISCON.IN.
+
+:func:`load_controller_input` is what the DISCON library's initialisation
+calls with accINFILE: it looks at the content (not the file name) and reads
+a ROSCO ``DISCON.IN`` with :func:`discon_py.rosco_input.read` (with its
+companion file, if present), anything else with
+:func:`discon_py.parameter_file.load`.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from . import parameter_file, rosco_input
+from .errors import ParameterError
+from .parameter_file import ParameterSet
+
+
+def is_rosco_input(path: str | os.PathLike) -> bool:
+    """True if the file at ``path`` is a ROSCO DISCON.IN (judged by its content)."""
+    try:
+        text = Path(path).read_text(errors="replace")
+    except OSError as e:
+        raise ParameterError(str(path), "<file>", "a readable controller input file", e.strerror or str(e)) from None
+    return rosco_input.looks_like_discon_in(text)
+
+
+def load_controller_input(path: str | os.PathLike) -> ParameterSet:
+    """Read a discon_py YAML parameter file or a ROSCO DISCON.IN into a validated ParameterSet."""
+    if is_rosco_input(path):
+        return rosco_input.read(path)
+    return parameter_file.load(path)

@@ -1,0 +1,244 @@
+"""Build the DISCON shared library ``libdiscon_py.so`` with cffi's embedding mode.
+
+The library is ``csrc/discon_shim.c`` (the C entry point ``DISCON``) plus two
+functions implemented in Python and exported through cffi
+(:func:`discon_py.library_entry.open_turbine` / ``close_turbine``), which the
+shim calls once per turbine at start-up and at the final call.  The time step
+itself never enters Python: the shim calls the Numba-compiled record map
+:data:`discon_py.swap.discon_step` through a function pointer.
+
+At build time this module writes ``discon_py_tables.h``, a C header of the
+fault texts (:mod:`discon_py.faults`) and input signal records
+(:mod:`discon_py.signals`), so the C side names records and faults without
+repeating control knowledge, and records which Python the library starts:
+
+* ``discon-py build`` and ``make lib`` record ``sys.executable``, the Python
+  of the environment they run in;
+* ``pip install`` (a non-editable install builds the library in a temporary,
+  isolated environment whose Python is not the one that will run it) records
+  nothing; the library then finds the Python of the environment it is
+  installed in from its own location (``<prefix>/lib/pythonX.Y/site-packages/
+  discon_py/lib/`` -> ``<prefix>/bin/pythonX.Y``);
+* the environment variable ``DISCON_PY_PYTHON`` overrides both at run time.
+
+The library goes to ``discon_py/lib/libdiscon_py.so`` inside the package
+(:func:`library_path`).  A build is skipped when the library is up to date
+with its inputs (sources, generated header, compiler flags) unless forced.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+LIBRARY_NAME = "libdiscon_py.so"
+MODULE_NAME = "_discon_py_embedded"
+HEADER_NAME = "discon_py_tables.h"
+SHIM_NAME = "discon_shim.c"
+
+_PACKAGE = Path(__file__).resolve().parent
+
+#: the struct the Python side fills for the shim (must match csrc/discon_shim.c)
+CDEF = """
+struct discon_py_turbine {
+    double *params;
+    double *state;
+    int32_t n_params;
+    int32_t n_state;
+    void *step;
+    int32_t step_completed;
+    int32_t state_inputs;
+    int32_t state_outputs;
+    int32_t state_fault_detail;
+    int32_t output_fault_input;
+    int32_t min_records;
+    int32_t log_decimation;
+    int32_t log_columns_count;
+    const int32_t *log_columns;
+    const char *log_header;
+    const char *log_path;
+    const char *layout_hash;
+    const char *tables_hash;
+    const char *parameter_file;
+};
+"""
+
+#: functions implemented in Python, called by the shim (never on the time step)
+EMBEDDING_API = """
+int discon_py_open(const char *parameter_file, const char *root, struct discon_py_turbine *turbine,
+                   char *message, int message_size);
+int discon_py_close(const char *root);
+"""
+
+#: run once, by cffi, the first time the shim calls into Python
+INIT_CODE = f"""
+import traceback as _traceback
+from {MODULE_NAME} import ffi
+
+try:
+    from discon_py import library_entry as _entry
+    _startup_error = None
+except BaseException as _e:
+    _entry = None
+    _startup_error = "the embedded Python could not import discon_py.library_entry: " + \\
+        "".join(_traceback.format_exception_only(type(_e), _e)).strip()
+
+
+def _write(message, size, text):
+    data = text.encode("utf-8", "replace")[:max(size - 1, 0)]
+    if size > 0:
+        ffi.memmove(message, data + b"\\0", len(data) + 1)
+
+
+@ffi.def_extern()
+def discon_py_open(parameter_file, root, turbine, message, message_size):
+    if _entry is None:
+        import sys
+        _write(message, message_size, _startup_error + " (sys.executable = " + sys.executable + ")")
+        return -2
+    return _entry.open_turbine(ffi, parameter_file, root, turbine, message, message_size)
+
+
+@ffi.def_extern()
+def discon_py_close(root):
+    if _entry is None:
+        return -2
+    return _entry.close_turbine(ffi, root)
+"""
+
+
+def library_path() -> Path:
+    """Absolute path of the built library (it may not exist yet)."""
+    return _PACKAGE / "lib" / LIBRARY_NAME
+
+
+def shim_source_path() -> Path:
+    """``csrc/discon_shim.c``: in the source tree, or shipped inside the package."""
+    for candidate in (_PACKAGE.parents[1] / "csrc" / SHIM_NAME, _PACKAGE / "csrc" / SHIM_NAME):
+        if candidate.exists():
+            return candidate
+    raise FileNotFoundError(f"{SHIM_NAME} not found next to the discon_py package ({_PACKAGE})")
+
+
+def _c_string(text: str) -> str:
+    return json.dumps(text)  # a JSON string literal is a valid C string literal for our texts
+
+
+def fault_and_input_tables() -> tuple[list[tuple[int, str, str]], list[tuple[str, str, int]]]:
+    """(code, name, text) of every fault and (name, unit, record) of every law input."""
+    from .faults import DESCRIPTIONS, Fault
+    from .signals import INPUTS
+    faults = [(int(f), f.name, DESCRIPTIONS[f]) for f in Fault]
+    inputs = [(s.name, s.unit, s.record) for s in INPUTS]
+    return faults, inputs
+
+
+def tables_digest() -> str:
+    """Digest of the tables compiled into the header; the shim refuses to run
+    with a package whose tables differ (a stale library)."""
+    faults, inputs = fault_and_input_tables()
+    return hashlib.sha256(json.dumps([faults, inputs]).encode()).hexdigest()[:16]
+
+
+def header_text(python: str) -> str:
+    """The generated C header (``python``: recorded interpreter, "" to derive it)."""
+    from .faults import Fault
+    from .signals import I
+    faults, inputs = fault_and_input_tables()
+    lines = [
+        "/* generated by discon_py.library_build from discon_py.faults and discon_py.signals: do not edit */",
+        "#ifndef DISCON_PY_TABLES_H",
+        "#define DISCON_PY_TABLES_H",
+        f"#define DISCON_PY_BUILD_PYTHON {_c_string(python)}",
+        f"#define DISCON_PY_TABLES_HASH {_c_string(tables_digest())}",
+        f"#define PY_VERSION_SHORT {_c_string(f'{sys.version_info[0]}.{sys.version_info[1]}')}",
+        "#define DISCON_PY_MIN_RECORDS 129",
+        f"#define DISCON_PY_FAULT_RECORD_UNAVAILABLE ({int(Fault.RECORD_UNAVAILABLE)})",
+        f"#define DISCON_PY_INPUT_TIME {int(I.time)}",
+        f"#define DISCON_PY_N_FAULTS {len(faults)}",
+        f"#define DISCON_PY_N_INPUTS {len(inputs)}",
+        "struct discon_py_fault_text { int code; const char *name; const char *text; };",
+        "struct discon_py_input_text { const char *name; const char *unit; int record; };",
+        "static const struct discon_py_fault_text DISCON_PY_FAULTS[] = {",
+        *[f"    {{{code}, {_c_string(name)}, {_c_string(text)}}}," for code, name, text in faults],
+        "};",
+        "static const struct discon_py_input_text DISCON_PY_INPUTS[] = {",
+        *[f"    {{{_c_string(name)}, {_c_string(unit)}, {record}}}," for name, unit, record in inputs],
+        "};",
+        "#endif",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _compiler_options() -> dict:
+    libdir = sysconfig.get_config_var("LIBDIR") or ""
+    return {
+        "extra_compile_args": ["-O2", "-std=gnu11", "-Wall", "-Wno-unused-function", "-Wno-format-truncation"],
+        "extra_link_args": [f"-Wl,-rpath,{libdir}", "-Wl,-z,nodelete"],
+        "library_dirs": [libdir] if libdir else [],
+        "libraries": ["pthread", "dl", "m"],
+    }
+
+
+def _ffi(source: str, include_dir: Path):
+    import cffi
+    ffi = cffi.FFI()
+    ffi.cdef(CDEF)
+    ffi.embedding_api(EMBEDDING_API)
+    ffi.set_source(MODULE_NAME, source, include_dirs=[str(include_dir)], **_compiler_options())
+    ffi.embedding_init_code(INIT_CODE)
+    return ffi
+
+
+def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
+                  python: str | None = None) -> Path:
+    """Build (or keep, if up to date) the DISCON library; returns its path.
+
+    ``target``: where to put the library (default :func:`library_path`);
+    ``python``: the interpreter the library starts (default ``sys.executable``;
+    "" makes the library derive it from where it is installed).
+    """
+    import cffi
+    out = Path(target) if target is not None else library_path()
+    out = out.resolve()
+    python = sys.executable if python is None else python
+    c_source = shim_source_path().read_text()
+    header = header_text(python)
+    digest = hashlib.sha256(json.dumps(
+        [c_source, header, CDEF, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
+         sys.version]).encode()).hexdigest()
+    stamp = out.with_name(out.name + ".build.json")
+    if not force and out.exists() and stamp.exists():
+        try:
+            if json.loads(stamp.read_text()).get("digest") == digest:
+                return out
+        except (OSError, ValueError):
+            pass
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="discon_py_build_"))
+    try:
+        (work / HEADER_NAME).write_text(header)
+        ffi = _ffi(c_source, work)
+        built = Path(ffi.compile(tmpdir=str(work), target=LIBRARY_NAME, verbose=verbose))
+        staged = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+        shutil.copyfile(built, staged)
+        os.chmod(staged, 0o755)
+        os.replace(staged, out)  # atomic: a process that mapped the old file keeps it
+        shutil.copyfile(work / HEADER_NAME, out.with_name(HEADER_NAME))
+        stamp.write_text(json.dumps({"digest": digest, "python": python, "cffi": cffi.__version__}, indent=1))
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return out
+
+
+def build_info(path: str | os.PathLike | None = None) -> dict:
+    """What the library at ``path`` was built with (from its stamp file)."""
+    lib = Path(path) if path is not None else library_path()
+    stamp = lib.with_name(lib.name + ".build.json")
+    return json.loads(stamp.read_text()) if stamp.exists() else {}

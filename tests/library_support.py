@@ -1,0 +1,97 @@
+"""Helpers shared by the tests of the DISCON library (tests/test_library_*.py).
+
+The library is driven by the C host (tests/c/host.c) in a subprocess, so a
+crash fails a test instead of killing pytest.  Scripts for the host are
+built here from named input sequences; expected commands come from the
+Python :class:`~discon_py.controller.Controller` fed the same float32-rounded
+inputs.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from discon_py.controller import Controller
+from discon_py.library_harness import command_records
+from discon_py.parameter_file import ParameterSet, load
+from discon_py.signals import INPUTS
+
+ROOT = Path(__file__).resolve().parents[1]
+PARAMS = ROOT / "params"
+
+#: inputs the C host passes in every step of a comparison run
+INPUT_NAMES = [s.name for s in INPUTS]
+
+
+def full_features(ps: ParameterSet, **overrides) -> ParameterSet:
+    """Every feature on with strong gains (so limits are reached), plus ``overrides``."""
+    changes = dict(
+        pitch_compensation=True, torque_compensation=True, ballast_control=True, cable_control=True,
+        notch_enabled=True, platform_rate_hpf_frequency=0.01, platform_rate_lpf_frequency=1.0,
+        schedule_filter_frequency=1.0,
+        schedule_pitch=[0.0, 0.1, 0.3], kp=[-0.02, -0.01, -0.005], ki=[-0.002, -0.001, -0.0005],
+        kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 1e6],
+        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8)
+    changes.update(overrides)
+    return ps.replace(**changes)
+
+
+def write_parameters(ps: ParameterSet, path: Path) -> Path:
+    ps.write(path)
+    return path
+
+
+def input_sequence(ps: ParameterSet, n: int, dt: float = 0.02, seed: int = 0) -> dict[str, np.ndarray]:
+    """Turbulence-like float32 inputs around rated, every input of the law."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * dt
+    gb = ps["gearbox_ratio"]
+    rated = ps["rated_rotor_speed"] * gb
+    speed = rated * (1 + 0.1 * np.sin(0.2 * t + seed) + 0.02 * rng.standard_normal(n))
+    seq = {
+        "time": t, "dt": np.full(n, dt), "generator_speed": speed, "rotor_speed": speed / gb,
+        "blade_pitch": 0.1 + 0.05 * np.sin(0.2 * t), "generator_torque": np.full(n, 0.9 * ps["rated_generator_torque"]),
+        "hub_wind_speed": 15 + rng.standard_normal(n), "platform_pitch": 0.05 * np.sin(0.23 * t),
+        "platform_pitch_rate": 0.0115 * np.cos(0.23 * t), "nacelle_pitch_acceleration": 0.003 * np.sin(0.23 * t),
+        "tower_top_acceleration": 0.3 * np.sin(0.23 * t), "generator_power": np.full(n, 0.95 * ps["rated_power"]),
+    }
+    missing = set(INPUT_NAMES) - set(seq)
+    assert not missing, f"input_sequence does not cover {missing}"
+    return {k: np.asarray(v, dtype=np.float32) for k, v in seq.items()}
+
+
+def step_lines(seq: dict[str, np.ndarray], first: int = 0, last: int | None = None, start_status: int = 0) -> list[str]:
+    """``step`` commands for rows first..last-1; the first is iStatus ``start_status``."""
+    n = len(seq["time"])
+    last = n if last is None else last
+    lines = []
+    for j in range(first, last):
+        kv = " ".join(f"{s.record}={float(seq[s.name][j])!r}" for s in INPUTS)
+        lines.append(f"step {start_status if j == first else 1} {kv}")
+    return lines
+
+
+def watch_line(ps: ParameterSet) -> tuple[str, list[str]]:
+    """The host's ``watch`` command for every command record, and the output names in order."""
+    recs = command_records(ps.values)
+    return "watch " + " ".join(str(r) for _, r in recs), [name for name, _ in recs]
+
+
+def controller_commands(ps: ParameterSet, seq: dict[str, np.ndarray], names: list[str],
+                        first: int = 0, last: int | None = None) -> tuple[np.ndarray, list[int]]:
+    """float32 commands and fault codes of the Python Controller on the same inputs."""
+    c = Controller(ps)
+    n = len(seq["time"])
+    last = n if last is None else last
+    rows, faults = [], []
+    for j in range(0, last):
+        out = c.step(**{k: float(seq[k][j]) for k in INPUT_NAMES})
+        if j >= first:
+            rows.append([out[name] for name in names])
+            faults.append(int(out["fault"]))
+    return np.asarray(rows, dtype=np.float32), faults
+
+
+def load_params(name: str) -> ParameterSet:
+    return load(PARAMS / f"{name}.yaml")

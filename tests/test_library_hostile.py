@@ -1,0 +1,122 @@
+"""Hostile avrSWAP contents and call sequences through the real DISCON library.
+
+Hypothesis draws turbines (parameter file, array size) and call sequences
+(any iStatus, NaN / Inf / huge / negative values in the records the
+controller reads, lying string sizes and array sizes) and runs them through
+the C host in a subprocess.  Whatever the input: the host does not crash,
+the library writes no byte past record 49 in avcMSG, no record past record
+129 and no record it does not own; every answer is aviFAIL = -1 with a
+message, or the commands are finite and within their limits.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings, strategies as st
+
+from discon_py.library_build import build_library
+from discon_py.library_harness import command_records, compile_host, run_host
+from library_support import full_features, load_params, write_parameters
+
+HOSTILE = [math.nan, math.inf, -math.inf, 3.0e38, -3.0e38, 1e9, -1e9, 0.0, -0.0, -0.02, 1e-30, 7.0]
+INPUT_RECORDS = [2, 3, 4, 15, 20, 21, 23, 27, 53, 83, 1005, 1011]
+N_RECORDS = [3300, 3300, 3300, 1010, 2700, 200]
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory):
+    d = tmp_path_factory.mktemp("hostile")
+    base = load_params("usflowt")
+    full = full_features(base)
+    files = {
+        "plain": (base, write_parameters(base, d / "plain.yaml")),
+        "full": (full, write_parameters(full, d / "full.yaml")),
+        "logged": (full.replace(log_enabled=True, log_decimation=2), None),
+    }
+    files["logged"] = (files["logged"][0], write_parameters(files["logged"][0], d / "logged.yaml"))
+    bad = d / "bad.yaml"
+    bad.write_text("turbine: [this is not a mapping\n")
+    files["bad"] = (None, bad)
+    files["missing"] = (None, d / "missing.yaml")
+    return build_library(), compile_host(d), files, d
+
+
+def value_strategy(record):
+    plausible = {2: st.floats(0, 1e4), 3: st.sampled_from([0.02, 0.02, 0.02, 0.01]),
+                 4: st.floats(-0.1, 1.6), 20: st.floats(0, 150), 21: st.floats(0, 3)}
+    nice = plausible.get(record, st.floats(-10, 10))
+    return st.one_of(nice, nice, st.sampled_from(HOSTILE), st.floats(allow_nan=True, allow_infinity=True, width=32))
+
+
+call_strategy = st.tuples(
+    st.sampled_from([0, 1, 1, 1, 1, 1, 1, -1, -8, -9, 7, 2]),
+    st.lists(st.sampled_from(INPUT_RECORDS), unique=True, max_size=6).flatmap(
+        lambda keys: st.fixed_dictionaries({r: value_strategy(r) for r in keys})),
+    st.sampled_from([None] * 12 + ["49", "50", "51", "129"]),
+    st.sampled_from([math.nan, 0.0, 1.0, 3.0, -4.0, 2.5, 150.0, 1000.0]),
+)
+
+turbine_strategy = st.tuples(
+    st.sampled_from(["plain", "full", "full", "logged", "bad", "missing"]),
+    st.sampled_from(N_RECORDS),
+    st.integers(0, 3),  # root: turbines may share one (a conflict)
+    st.lists(call_strategy, min_size=1, max_size=25),
+)
+
+
+def fmt(x: float) -> str:
+    return repr(float(x))
+
+
+# each example is one host process (about a second): no shrinking, the failing script is printed whole
+@settings(max_examples=12, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate],
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
+                                 HealthCheck.data_too_large])
+@given(turbines=st.lists(turbine_strategy, min_size=1, max_size=6))
+def test_hostile_inputs_never_crash_and_always_answer(setup, turbines):
+    library, host, files, d = setup
+    lines = ["load", "check on"]
+    expected = []  # per call: (turbine, params or None, record 49 valid?)
+    for k, (kind, n_records, root, calls) in enumerate(turbines):
+        ps, path = files[kind]
+        lines.append(f"turbine {k} {path} {d}/root{root} {n_records}")
+        watch = [r for _, r in command_records(ps.values) if r <= n_records] if ps is not None else [45, 47]
+        lines.append("watch " + " ".join(map(str, watch)))
+        msg_ok = True
+        for istatus, records, size_record, size_value in calls:
+            if size_record == "129" and not (size_value == size_value and 0 < size_value <= n_records):
+                size_value = math.nan  # never claim more records than the array has
+            if size_record == "49" and size_value == size_value and size_value > 8197:
+                size_value = 8197.0
+            if size_record is not None:
+                lines.append(f"set {size_record} {fmt(size_value)}")
+                if size_record == "49":
+                    msg_ok = size_value == size_value and size_value >= 2 and float(size_value).is_integer()
+            kv = " ".join(f"{r}={fmt(v)}" for r, v in records.items() if r <= n_records)
+            lines.append(f"step {istatus} {kv}")
+            expected.append((k, ps, watch, msg_ok))
+    run = run_host(host, library, "\n".join(lines) + "\n", d, timeout=600)
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:], run.text[-2000:], "\n".join(lines))
+    assert run.violations == []
+    assert len(run.calls) == len(expected)
+    for call, (k, ps, watch, msg_ok) in zip(run.calls, expected):
+        assert call.turbine == k
+        if call.fail < 0:
+            if msg_ok:  # record 49 >= 2: a message, truncated to record 49 - 1 characters
+                assert call.message and (call.message.startswith("discon_py") or "discon_py".startswith(call.message)), call
+            continue
+        if call.istatus not in (0, 1) or ps is None:
+            continue
+        v = ps.values
+        got = dict(zip(watch, call.values))
+        assert all(np.isfinite(call.values)), call
+        pitch, torque = float(got[45]), float(got[47])
+        assert np.float32(v["pitch_min"]) <= pitch <= np.float32(v["pitch_max"]), call
+        assert np.float32(v["torque_min"]) <= torque <= np.float32(v["torque_max_ratio"] * v["rated_generator_torque"]) \
+            * (1 + 1e-6), call
+        for name, rec in command_records(v):
+            if name.startswith("cable_delta_length_") and "rate" not in name and rec in got:
+                assert np.float32(v["cable_length_min"]) <= got[rec] <= np.float32(v["cable_length_max"]), call

@@ -1,0 +1,304 @@
+"""discon_py computes the same commands as NREL ROSCO 2.10 where the features overlap.
+
+Both controllers read the same ROSCO ``DISCON.IN`` (copies of ROSCO's NREL 5 MW and IEA 15 MW
+files restricted to the common feature set) and get identical avrSWAP input sequences:
+
+* open loop: steps, ramps and a turbulence-like signal of generator speed through regions 1.5,
+  2, 2.5 and 3, with platform accelerations for the floating feedback;
+* closed loop: inputs recorded from discon_py's built-in simulator with discon_py in the loop,
+  then replayed to both.
+
+ROSCO runs as its compiled ``libdiscon.so`` through its DISCON entry point, each run in a fresh
+subprocess (it refuses a second initialisation in one process and prints banners).  discon_py
+runs as its per-step law (what :class:`~discon_py.controller.Controller` and the library step)
+and, where the library has been built, as the built DISCON library through its entry point.
+
+Tolerances: ``TOL_PITCH`` = 1e-6 rad and ``TOL_TORQUE`` = 1e-6 of rated torque.  ROSCO's
+commands come back through the float32 avrSWAP array: half a float32 ulp is 6e-8 relative,
+i.e. <= 1e-7 rad for pitch up to 1.6 rad and 6e-8 of the torque.  Both compute internally in
+float64 from the same float32 inputs; the remaining differences (rated speed stored as rotor
+speed times gearbox ratio, algebraically equal filter-coefficient formulas, the platform
+signal integrated before instead of after its linear filters) are ~1e-15 relative.  The
+tolerances leave a factor of 10 over the float32 rounding; any logic difference (a region
+decided one step apart, a filter initialised differently) is orders of magnitude larger.
+
+ROSCO behaviour kept out of the comparison (and why):
+
+* ``PC_FinePit`` is 0 in every case: on its first call ROSCO computes the region-3 threshold
+  from its minimum-pitch variable before it has been set (it is still 0), not from
+  ``PC_FinePit``; discon_py uses the fine pitch from the start.  We consider this a bug.
+* Every run starts at t = 0: ROSCO forces the floating-feedback accelerations to zero on its
+  first call only when the time is exactly 0; otherwise its high-pass filter starts from the
+  raw acceleration and the integrated velocity starts with a jump.  We consider this a bug.
+* The initial blade pitch lies within [PC_MinPit, PC_MaxPit]: ROSCO echoes an out-of-range
+  measured pitch on its first call unsaturated (it bypasses its own limits); discon_py
+  saturates it.  We consider this a bug.
+* Nacelle heading (record 37) and tower-top side-side acceleration (54) are zero: for
+  ``Fl_Mode`` 1 ROSCO rotates the tower-top acceleration by the nacelle heading; discon_py reads
+  the fore-aft record only (a documented difference, not a bug).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("rosco")
+
+from discon_py import parameter_file, rosco_input  # noqa: E402
+from discon_py.signals import I  # noqa: E402
+from rosco_reference import (C, COLUMNS, as_float32, rosco_paths, run_discon_py,  # noqa: E402
+                             run_discon_py_library, run_rosco, write_discon_in)
+
+from conftest import PARAMS  # noqa: E402
+
+TOL_PITCH = 1e-6      # rad
+TOL_TORQUE = 1e-6     # fraction of rated generator torque
+DT = 0.0125
+
+LIBDISCON, EXAMPLES = rosco_paths()
+NREL = EXAMPLES / "NREL-5MW" / "DISCON.IN"
+IEA = EXAMPLES / "IEA-15-240-RWT" / "IEA-15-240-RWT-UMaineSemi" / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+
+#: the common feature set: no debug files, no wind speed estimator, no peak shaving, no pitch
+#: actuator model, k omega^2 torque with PI transitions
+COMMON = {"LoggingLevel": "0", "Echo": "0", "WE_Mode": "0", "PS_Mode": "0", "PA_Mode": "0", "VS_ControlMode": "1"}
+
+CASES = {
+    # setpoint smoother on, constant power, first-order speed low-pass (the file's own settings)
+    "nrel5mw": (NREL, {}),
+    # second-order low-pass and a notch on generator speed, constant torque, no smoother
+    "nrel5mw_notch_constant_torque": (NREL, {
+        "F_LPFType": "2", "F_LPFDamping": "0.7", "F_NumNotchFilts": "1", "F_NotchFreqs": "4.0",
+        "F_NotchBetaNum": "0.05", "F_NotchBetaDen": "0.25", "F_GenSpdNotch_N": "1", "F_GenSpdNotch_Ind": "1",
+        "VS_ConstPower": "0", "SS_Mode": "0"}),
+    # floating feedback of the nacelle fore-aft velocity
+    "nrel5mw_fl_mode1": (NREL, {"Fl_Mode": "1", "Fl_Kp": "-0.1", "F_FlCornerFreq": "0.25   1.0"}),
+    # no torque control (torque = VS_MinTq), pitch PI only
+    "nrel5mw_no_torque_control": (NREL, {"VS_ControlMode": "0"}),
+    # the file's floating feedback of nacelle pitch rate, its notch moved onto generator speed,
+    # second-order low-pass, constant torque, setpoint smoother
+    "iea15mw_fl_mode2": (IEA, {"F_TwrTopNotch_N": "0", "F_GenSpdNotch_N": "1", "F_GenSpdNotch_Ind": "1"}),
+    # nacelle fore-aft velocity feedback, no smoother
+    "iea15mw_fl_mode1": (IEA, {"F_TwrTopNotch_N": "0", "Fl_Mode": "1", "Fl_Kp": "-0.05", "SS_Mode": "0"}),
+}
+
+
+@pytest.fixture(scope="module")
+def discon_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("discon_in")
+    return {name: write_discon_in(src, folder / name / "DISCON.IN", {**COMMON, **changes})
+            for name, (src, changes) in CASES.items()}
+
+
+# ---------------------------------------------------------------- sequences
+def _frame(n: int) -> np.ndarray:
+    seq = np.zeros((n, len(COLUMNS)))
+    seq[:, C["time"]] = np.arange(n) * DT
+    seq[:, C["dt"]] = DT
+    return seq
+
+
+def _fill(seq: np.ndarray, ps, speed_ratio: np.ndarray, initial_pitch: float, seed: int) -> np.ndarray:
+    """Generator speed from ``speed_ratio`` x rated, and consistent-looking other inputs."""
+    rng = np.random.default_rng(seed)
+    n = seq.shape[0]
+    t = seq[:, C["time"]]
+    rated = ps["rated_rotor_speed"] * ps["gearbox_ratio"]
+    speed = rated * speed_ratio
+    seq[:, C["generator_speed"]] = speed
+    seq[:, C["rotor_speed"]] = speed / ps["gearbox_ratio"]
+    seq[:, C["blade_pitch"]] = initial_pitch          # read on the first call only (both controllers)
+    power = ps["rated_power"] * np.minimum(np.clip(speed_ratio, 0.0, None) ** 3, 1.05)
+    seq[:, C["generator_power"]] = power * (1.0 + 0.01 * rng.standard_normal(n))
+    seq[:, C["generator_torque"]] = power / (ps["generator_efficiency"] * np.maximum(speed, 1e-3))
+    seq[:, C["hub_wind_speed"]] = 11.0 + 2.0 * np.sin(2 * np.pi * t / 60.0)
+    # platform motion at a 28 s period: nacelle pitch rate about 0.5 deg/s, fore-aft velocity about 0.3 m/s
+    seq[:, C["nacelle_pitch_acceleration"]] = 0.002 * np.sin(2 * np.pi * t / 28.0) + 0.0005 * rng.standard_normal(n)
+    seq[:, C["tower_top_acceleration"]] = 0.07 * np.sin(2 * np.pi * t / 28.0 + 0.3) + 0.01 * rng.standard_normal(n)
+    return as_float32(seq)
+
+
+def steps_sequence(ps) -> np.ndarray:
+    levels = [0.25, 0.6, 0.9, 0.98, 1.03, 1.1, 1.0, 0.95, 0.7, 1.2, 0.85]
+    hold = int(12.0 / DT)
+    ratio = np.repeat(levels, hold)
+    return _fill(_frame(ratio.size), ps, ratio, 0.0, 1)
+
+
+def ramp_sequence(ps) -> np.ndarray:
+    n = int(120.0 / DT)
+    t = np.arange(n) * DT
+    ratio = np.where(t < 60.0, 0.5 + 0.7 * t / 60.0, 1.2 - 0.7 * (t - 60.0) / 60.0)
+    return _fill(_frame(n), ps, ratio, 0.0, 2)
+
+
+def turbulence_sequence(ps, seed: int = 3) -> np.ndarray:
+    """Rated +- 8 %: an AR(1) process (5 s time constant) plus a slow swing."""
+    n = int(150.0 / DT)
+    rng = np.random.default_rng(seed)
+    a = math.exp(-DT / 5.0)
+    x = np.zeros(n)
+    w = rng.standard_normal(n) * 0.08 * math.sqrt(1 - a * a)
+    for k in range(1, n):
+        x[k] = a * x[k - 1] + w[k]
+    t = np.arange(n) * DT
+    ratio = 1.0 + x + 0.05 * np.sin(2 * np.pi * t / 70.0)
+    return _fill(_frame(n), ps, ratio, 0.08, seed)
+
+
+def near_rated_sequence(ps) -> np.ndarray:
+    """Plateaus just above and below rated speed: the torque transition PI (region 2.5) acts for
+    seconds before the pitch reaches the region-3 threshold."""
+    levels = [0.95, 1.002, 0.99, 1.004, 0.97, 1.001, 0.9]
+    ratio = np.repeat(levels, int(15.0 / DT))
+    return _fill(_frame(ratio.size), ps, ratio, 0.0, 6)
+
+
+SEQUENCES = {"steps": steps_sequence, "ramp": ramp_sequence, "turbulence": turbulence_sequence,
+             "near_rated": near_rated_sequence}
+
+
+# ---------------------------------------------------------------- comparison
+def assert_agree(ps, ours: dict, theirs: dict, label: str) -> None:
+    assert np.all(theirs["fail"] == 0), f"{label}: ROSCO failed: {theirs['message']}"
+    rated_torque = ps["rated_generator_torque"]
+    d_pitch = np.abs(ours["pitch"] - theirs["pitch"])
+    d_torque = np.abs(ours["torque"] - theirs["torque"]) / rated_torque
+    k, j = int(np.argmax(d_pitch)), int(np.argmax(d_torque))
+    assert d_pitch[k] <= TOL_PITCH, (f"{label}: pitch differs by {d_pitch[k]:.3g} rad at step {k} "
+                                     f"(discon_py {ours['pitch'][k]!r}, ROSCO {theirs['pitch'][k]!r})")
+    assert d_torque[j] <= TOL_TORQUE, (f"{label}: torque differs by {d_torque[j]:.3g} x rated at step {j} "
+                                       f"(discon_py {ours['torque'][j]!r}, ROSCO {theirs['torque'][j]!r})")
+
+
+@pytest.mark.parametrize("sequence", list(SEQUENCES))
+@pytest.mark.parametrize("case", list(CASES))
+def test_open_loop_agreement(discon_files, tmp_path, case, sequence):
+    path = discon_files[case]
+    ps = rosco_input.read(path)
+    seq = SEQUENCES[sequence](ps)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, theirs, f"{case}/{sequence}")
+    # the sequence exercises the controller: pitch leaves fine pitch and comes back
+    assert ours["pitch"].max() > ps["pitch_min"] + (0.005 if sequence == "near_rated" else 0.05)
+    assert ours["pitch"][-1] < ours["pitch"].max()
+    regions = set(np.unique(ours["region"]))
+    if ps["torque_law"] == "k_omega2_pi_transitions":
+        expected = {"steps": {1.5, 2.0, 3.0}, "ramp": {2.0, 3.0}, "turbulence": {3.0},
+                    "near_rated": {2.0, 3.0}}[sequence]
+        assert expected <= regions, f"{case}/{sequence} visits torque regions {sorted(regions)}"
+        if sequence == "near_rated":     # the transition PI acts (2.5) or ROSCO's held state occurs (0)
+            assert regions & {0.0, 2.5}, f"{case}/{sequence} visits torque regions {sorted(regions)}"
+
+
+def test_region_2_5_and_the_held_state_are_compared(discon_files, tmp_path):
+    """The torque PI transition (2.5) and ROSCO's held state (0) both occur, so their agreement is
+    checked, not assumed."""
+    path = discon_files["nrel5mw_notch_constant_torque"]
+    ps = rosco_input.read(path)
+    seq = np.concatenate([near_rated_sequence(ps), ramp_sequence(ps)[:, :]])
+    seq[:, C["time"]] = np.arange(seq.shape[0]) * DT
+    ours = run_discon_py(ps, seq)
+    counts = {r: int(np.count_nonzero(ours["region"] == r)) for r in (0.0, 2.5)}
+    assert counts[2.5] > 100 and counts[0.0] > 0, counts
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "held state")
+
+
+def test_agreement_fails_beyond_tolerance(discon_files, tmp_path):
+    """The comparison can fail: a 1 % change of one gain is far outside the tolerances."""
+    path = discon_files["nrel5mw"]
+    ps = rosco_input.read(path)
+    changed = ps.replace(kp=[1.01 * x for x in ps["kp"]])
+    seq = turbulence_sequence(ps)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    with pytest.raises(AssertionError, match="pitch differs"):
+        assert_agree(ps, run_discon_py(changed, seq), theirs, "changed gain")
+
+
+# ---------------------------------------------------------------- closed loop
+def companion_from(shipped: str, path: Path) -> dict:
+    """Write a companion file with the platform and turbine data of a shipped discon_py file."""
+    data = yaml.load((PARAMS / shipped).read_text(), Loader=parameter_file._Loader)
+    keep = {"platform": data["platform"],
+            "turbine": {k: data["turbine"][k] for k in ("hub_height", "generator_inertia", "rated_wind_speed",
+                                                         "cut_in_wind_speed", "cut_out_wind_speed")}}
+    path.write_text(yaml.safe_dump(keep))
+    return keep
+
+
+def closed_loop_inputs(ps, mean_speed: float, duration: float, seed: int) -> np.ndarray:
+    """Inputs seen by discon_py in the built-in simulator (discon_py in the loop), as a sequence."""
+    from discon_py import law, simulator, wind
+    from discon_py.signals import N_OUTPUTS
+    from discon_py.state import new_state
+
+    record, state, outputs = ps.record(), new_state(), np.zeros(N_OUTPUTS)
+    rows = []
+    efficiency = ps["generator_efficiency"]
+
+    def step_fn(inputs):
+        inputs[I.generator_power] = inputs[I.generator_torque] * inputs[I.generator_speed] * efficiency
+        rows.append(inputs.copy())
+        law.step(record, state, inputs, outputs)
+        return outputs
+
+    w = wind.for_turbine(ps, mean_speed=mean_speed, seed=seed, duration=duration)
+    ts = simulator.simulate(ps, w, duration, dt_plant=DT, step_fn=step_fn)
+    assert ts.ok, ts.meta["status"]
+    seq = np.zeros((len(rows), len(COLUMNS)))
+    for c, col in enumerate(COLUMNS):
+        seq[:, c] = [r[I[col.name]] for r in rows]
+    return as_float32(seq)
+
+
+@pytest.mark.parametrize("case,shipped,mean_speed", [("nrel5mw", "nrel5mw_oc3.yaml", 12.0),
+                                                      ("iea15mw_fl_mode2", "iea15mw_volturnus.yaml", 13.0)])
+def test_closed_loop_agreement(tmp_path, case, shipped, mean_speed):
+    source, changes = CASES[case]
+    path = write_discon_in(source, tmp_path / "DISCON.IN", {**COMMON, **changes})
+    companion = companion_from(shipped, rosco_input.default_companion_path(path))
+    ps = rosco_input.read(path)                       # picks up the companion file
+    assert ps["pitch_inertia"] == companion["platform"]["pitch_inertia"]
+    seq = closed_loop_inputs(ps, mean_speed, 100.0, seed=4)
+    ours = run_discon_py(ps, seq)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, ours, theirs, f"closed loop {case}")
+    rated = ps["rated_rotor_speed"] * ps["gearbox_ratio"]
+    speed = seq[:, C["generator_speed"]]
+    assert speed.min() < rated < speed.max()          # the trajectory crosses rated speed
+    assert ours["pitch"].max() > ps["pitch_min"] + 0.02
+
+
+# ---------------------------------------------------------------- the built library
+def built_library():
+    try:
+        from discon_py.library_build import library_path
+    except ImportError:
+        return None
+    path = library_path()
+    return path if path.exists() else None
+
+
+@pytest.mark.parametrize("case", ["nrel5mw", "iea15mw_fl_mode2"])
+def test_built_library_agrees_with_rosco(discon_files, tmp_path, case):
+    """The built discon_py DISCON library, given the same DISCON.IN as accINFILE, agrees with ROSCO."""
+    library = built_library()
+    if library is None:
+        pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
+    path = discon_files[case]
+    ps = rosco_input.read(path)
+    seq = turbulence_sequence(ps, seed=5)
+    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
+    assert np.all(ours["fail"] == 0), ours["message"]
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, ours, theirs, f"library {case}")
+    # and the library gives the law's commands (float32 output rounding only)
+    law = run_discon_py(ps, seq)
+    np.testing.assert_allclose(ours["pitch"], law["pitch"], rtol=0, atol=2e-7)
+    np.testing.assert_allclose(ours["torque"], law["torque"], rtol=1e-7, atol=0)
