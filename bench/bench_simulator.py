@@ -13,8 +13,10 @@ Reported, all in the same run:
 
 * compiled loop (``simulate`` with a prebuilt plant and record; the Numba law
   called from the Numba loop): best and median of ``--repeats``;
-* the whole ``simulate`` call including the plant's spline surfaces, the
-  steady initial state and the parameter record, plus the wind synthesis;
+* the plant alone (the same RK4 steps and rows with the commands held);
+* the whole ``simulate`` call including the plant (its table fit is cached per
+  process after the first build), the steady initial state and the parameter
+  record, plus the wind synthesis;
 * the callback path with the compiled law called from a Python loop
   (``simulator.law_step_fn``), the way the DISCON library is put in the loop;
 * the pure-Python-per-step path: ``Controller.step(**named_inputs) -> dict``
@@ -42,6 +44,7 @@ import numpy as np  # noqa: E402
 from discon_py import controller_variants, simulator, wind  # noqa: E402
 from discon_py.controller import Controller  # noqa: E402
 from discon_py.parameter_file import load  # noqa: E402
+from discon_py import plant as plant_model  # noqa: E402
 from discon_py.plant import Plant  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -98,6 +101,17 @@ def main():
     best, median, ts = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant, record=record),
                              args.repeats)
     assert np.array_equal(ts.data, first.data, equal_nan=True)  # deterministic
+    # the plant alone: the same 80 000 RK4 steps and rows with the commands held (no controller)
+    steady = plant.equilibrium(16.0)
+    rows = np.zeros_like(ts.data)
+    inv_dt = plant_model.uniform_inverse_step(w.time)
+
+    def plant_alone():
+        x, u = steady.state(), steady.commands()
+        simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, x, u, np.zeros(3), 0, n_steps,
+                          args.dt, 1, rows, np.zeros((5, x.size)))
+
+    plant_only = timed(plant_alone, args.repeats)
     whole = timed(lambda: (wind.for_turbine(p, 16.0, 1, args.duration),
                            simulator.simulate(p, w, args.duration, args.dt)), max(3, args.repeats // 2))
     wind_only = timed(lambda: wind.for_turbine(p, 16.0, 1, args.duration), args.repeats)
@@ -133,8 +147,10 @@ def main():
     print(f"first call (compile or load cache + run): {warm:.2f} s")
     print(f"compiled loop (Numba law in the Numba loop): best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms "
           f"({median / n_steps * 1e9:.0f} ns per plant+controller step)")
-    print(f"whole simulate() incl. plant surfaces, steady start, record + wind synthesis: "
-          f"median {whole[1] * 1e3:.1f} ms (wind alone {wind_only[1] * 1e3:.1f} ms)")
+    print(f"  of which the plant alone (RK4 + rows, commands held): best {plant_only[0] * 1e3:.1f} ms, "
+          f"median {plant_only[1] * 1e3:.1f} ms")
+    print(f"whole simulate() incl. plant build (table fit cached per process), steady start, record + wind "
+          f"synthesis: median {whole[1] * 1e3:.1f} ms (wind alone {wind_only[1] * 1e3:.1f} ms)")
     print(f"callback path, compiled law from a Python loop: {cb[1]:.2f} s "
           f"({cb[1] / median:.0f} x the compiled loop)")
     if library is not None:

@@ -60,6 +60,7 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+#include <emmintrin.h>
 
 #include "discon_py_tables.h" /* generated from discon_py.faults and discon_py.signals */
 
@@ -103,6 +104,8 @@ struct discon_py_turbine {
     int32_t output_fault_input;
     int32_t min_records;
     int32_t log_decimation;
+    int32_t log_row_first;
+    int32_t log_row_size;
     int32_t log_columns_count;
     const int32_t *log_columns;
     const char *log_header;
@@ -338,15 +341,20 @@ static void discon_py_library_loaded(void)
 struct log_writer {
     FILE *file;
     char *path;
+    int first;                    /* a row is the state slots first .. first + size - 1 */
+    int size;
+    int stride;                   /* doubles per ring row: size rounded up to a cache line */
     int ncols;
-    int32_t *cols;                /* state indices of the columns */
+    int32_t *cols;                /* the columns: indices into a row */
     int64_t decimation;
-    double *ring;                 /* LOG_RING_ROWS x ncols */
-    _Atomic uint64_t head;        /* rows written by the step */
-    _Atomic uint64_t tail;        /* rows formatted by the writer */
-    _Atomic int stop;
+    double *ring;                 /* LOG_RING_ROWS x size */
     int io_error;
     pthread_t thread;
+    /* the step's side and the writer's side on their own cache lines */
+    _Alignas(64) _Atomic uint64_t head;  /* rows written by the step */
+    uint64_t tail_seen;                  /* the step's last look at tail */
+    _Alignas(64) _Atomic uint64_t tail;  /* rows formatted by the writer */
+    _Atomic int stop;
 };
 
 static void sleep_ns(long ns)
@@ -362,10 +370,94 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* x with 9 significant digits, shortest of fixed or exponent form like printf's
+   "%.9g" (the last digit may differ by one unit from correct rounding: a log is
+   read back as float32-level data) */
+static char *put_number(char *p, double x)
+{
+    static const double pow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13,
+                                   1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    if (x != x) {
+        memcpy(p, "nan", 3);
+        return p + 3;
+    }
+    if (x < 0) {
+        *p++ = '-';
+        x = -x;
+    }
+    if (isinf(x)) {
+        memcpy(p, "inf", 3);
+        return p + 3;
+    }
+    if (x == 0) {
+        *p++ = '0';
+        return p;
+    }
+    int e = (int)floor(log10(x));
+    double m = x;
+    for (int k = 8 - e; k > 0; k -= 22) /* m = x 10^(8 - e) in [1e8, 1e9) */
+        m *= pow10[k > 22 ? 22 : k];
+    for (int k = e - 8; k > 0; k -= 22)
+        m /= pow10[k > 22 ? 22 : k];
+    uint64_t d = (uint64_t)(m + 0.5);
+    if (d >= 1000000000u) {
+        d = (d + 5) / 10;
+        e++;
+    } else if (d < 100000000u) {
+        d = d * 10;
+        e--;
+    }
+    if (d >= 1000000000u) { /* rounding carried again */
+        d /= 10;
+        e++;
+    }
+    char digits[10];
+    for (int k = 8; k >= 0; k--) {
+        digits[k] = (char)('0' + d % 10);
+        d /= 10;
+    }
+    int nd = 9;
+    while (nd > 1 && digits[nd - 1] == '0')
+        nd--;
+    if (e >= -5 && e < 9) {
+        if (e >= 0) {
+            for (int k = 0; k <= e; k++)
+                *p++ = k < nd ? digits[k] : '0';
+            if (nd > e + 1) {
+                *p++ = '.';
+                for (int k = e + 1; k < nd; k++)
+                    *p++ = digits[k];
+            }
+        } else {
+            *p++ = '0';
+            *p++ = '.';
+            for (int k = 0; k < -e - 1; k++)
+                *p++ = '0';
+            for (int k = 0; k < nd; k++)
+                *p++ = digits[k];
+        }
+        return p;
+    }
+    *p++ = digits[0];
+    if (nd > 1) {
+        *p++ = '.';
+        for (int k = 1; k < nd; k++)
+            *p++ = digits[k];
+    }
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    int ae = e < 0 ? -e : e;
+    if (ae >= 100)
+        *p++ = (char)('0' + ae / 100);
+    *p++ = (char)('0' + (ae / 10) % 10);
+    *p++ = (char)('0' + ae % 10);
+    return p;
+}
+
 static void *log_writer_main(void *arg)
 {
     struct log_writer *w = arg;
-    char line[64 * 512];
+    char *line = malloc((size_t)w->ncols * 32 + 2);
     double last_flush = now_s();
     long idle_ns = 200000;
     for (;;) {
@@ -386,19 +478,19 @@ static void *log_writer_main(void *arg)
         }
         idle_ns = 200000;
         for (; tail != head; tail++) {
-            const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->ncols;
-            size_t n = 0;
+            const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->stride;
+            char *p = line;
             for (int k = 0; k < w->ncols; k++) {
-                int m = snprintf(line + n, sizeof line - n, k + 1 < w->ncols ? "%.9g\t" : "%.9g\n", row[k]);
-                if (m < 0 || (size_t)m >= sizeof line - n)
-                    break;
-                n += (size_t)m;
+                p = put_number(p, row[w->cols[k]]);
+                *p++ = k + 1 < w->ncols ? '\t' : '\n';
             }
-            if (fwrite(line, 1, n, w->file) != n)
+            size_t n = (size_t)(p - line);
+            if (line != NULL && fwrite(line, 1, n, w->file) != n)
                 w->io_error = errno != 0 ? errno : EIO;
             atomic_store_explicit(&w->tail, tail + 1, memory_order_release);
         }
     }
+    free(line);
     if (fclose(w->file) != 0 && w->io_error == 0)
         w->io_error = errno != 0 ? errno : EIO;
     w->file = NULL;
@@ -420,16 +512,26 @@ static void log_free(struct log_writer *w)
 /* open the log and start its writer; NULL and a message on failure */
 static struct log_writer *log_open(const struct discon_py_turbine *info, int append, char *err, size_t err_size)
 {
-    struct log_writer *w = calloc(1, sizeof *w);
+    struct log_writer *w = aligned_alloc(64, (sizeof *w + 63) / 64 * 64);
     if (w == NULL) {
         snprintf(err, err_size, "out of memory for the log");
         return NULL;
     }
+    memset(w, 0, sizeof *w);
+    w->first = info->log_row_first;
+    w->size = info->log_row_size;
     w->ncols = info->log_columns_count;
     w->decimation = info->log_decimation;
+    if (w->first < 0 || w->size < 1 || w->first + w->size > info->n_state || w->ncols < 1) {
+        snprintf(err, err_size, "log rows (state slots %d + %d, %d columns) do not fit the state (%d slots)",
+                 w->first, w->size, w->ncols, (int)info->n_state);
+        log_free(w);
+        return NULL;
+    }
     w->path = strdup(info->log_path);
-    w->cols = malloc(sizeof(int32_t) * (size_t)(w->ncols > 0 ? w->ncols : 1));
-    w->ring = malloc(sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)(w->ncols > 0 ? w->ncols : 1));
+    w->cols = malloc(sizeof(int32_t) * (size_t)w->ncols);
+    w->stride = (w->size + 7) / 8 * 8;
+    w->ring = aligned_alloc(64, sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride);
     if (w->path == NULL || w->cols == NULL || w->ring == NULL) {
         snprintf(err, err_size, "out of memory for the log");
         log_free(w);
@@ -437,9 +539,9 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     }
     for (int k = 0; k < w->ncols; k++) {
         int32_t col = info->log_columns[k];
-        if (col < 0 || col >= info->n_state) {
-            snprintf(err, err_size, "log column %d refers to state slot %d outside the state (%d slots)", k,
-                     (int)col, (int)info->n_state);
+        if (col < 0 || col >= w->size) {
+            snprintf(err, err_size, "log column %d refers to slot %d outside the row (%d slots)", k, (int)col,
+                     w->size);
             log_free(w);
             return NULL;
         }
@@ -491,11 +593,21 @@ static int log_close(struct log_writer *w)
 static inline void log_row(struct log_writer *w, const double *state)
 {
     uint64_t head = atomic_load_explicit(&w->head, memory_order_relaxed);
-    while (head - atomic_load_explicit(&w->tail, memory_order_acquire) >= LOG_RING_ROWS)
-        sleep_ns(20000);
-    double *row = w->ring + (size_t)(head % LOG_RING_ROWS) * (size_t)w->ncols;
-    for (int k = 0; k < w->ncols; k++)
-        row[k] = state[w->cols[k]];
+    if (head - w->tail_seen >= LOG_RING_ROWS) {
+        w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
+        while (head - w->tail_seen >= LOG_RING_ROWS) {
+            sleep_ns(20000);
+            w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
+        }
+    }
+    double *row = w->ring + (size_t)(head % LOG_RING_ROWS) * (size_t)w->stride;
+    const double *src = state + w->first;
+    int k = 0;
+    for (; k + 2 <= w->size; k += 2) /* streaming stores: no read-for-ownership of the ring's lines */
+        _mm_stream_pd(row + k, _mm_loadu_pd(src + k));
+    for (; k < w->size; k++)
+        row[k] = src[k];
+    _mm_sfence(); /* the streaming stores are visible before head */
     atomic_store_explicit(&w->head, head + 1, memory_order_release);
 }
 

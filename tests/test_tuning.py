@@ -303,7 +303,13 @@ def test_cable_lag_limits_the_damping_and_the_lag_free_design_fails_with_it(usfl
     assert np.all(-lagged.real / np.abs(lagged) > 0.38)
     assert tune_cable_pid(pf, 0.5, 0.7, actuator_time_constant=tau).damping == 0.7
     with pytest.raises(TuningError, match="can only be damped to"):
-        tune_cable_pid(pf, 3.0, 0.7, actuator_time_constant=tau)
+        tune_cable_pid(pf, 1.0, 0.7, actuator_time_constant=2.0)
+    # ... unless the bandwidth may be lowered: then to the largest that keeps CABLE_MIN_DAMPING
+    low = tune_cable_pid(pf, 1.0, 0.7, actuator_time_constant=2.0, lower_bandwidth=True)
+    assert low.requested_bandwidth == 1.0 and 0.25 < low.bandwidth < 0.5
+    assert low.damping == pytest.approx(CABLE_MIN_DAMPING, rel=1e-9)
+    assert cable_damping_limit(pf, low.bandwidth * 1.001, 2.0) < CABLE_MIN_DAMPING
+    assert np.all(cable_poles_with_actuator_lag(pf, low, 2.0).real < 0.0)
     _, r = tune_parameters(usflowt)
     assert r.cable.actuator_time_constant == tau and r.cable.damping == new.damping
     assert np.all(r.cable_lag_poles.real < 0.0)

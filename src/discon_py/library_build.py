@@ -58,6 +58,8 @@ struct discon_py_turbine {
     int32_t output_fault_input;
     int32_t min_records;
     int32_t log_decimation;
+    int32_t log_row_first;
+    int32_t log_row_size;
     int32_t log_columns_count;
     const int32_t *log_columns;
     const char *log_header;

@@ -152,7 +152,9 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
         record = np.ascontiguousarray(ps.record(), dtype=np.float64)
         state = new_state()
         cols = log_columns(ps)
-        columns = np.array([c for c, _, _ in cols], dtype=np.int32)
+        row_first = min(c for c, _, _ in cols)
+        row_size = max(c for c, _, _ in cols) + 1 - row_first
+        columns = np.array([c - row_first for c, _, _ in cols], dtype=np.int32)
         turbine = _Turbine(key, ps, record, state, columns)
         if not TURBINES.add(turbine):
             _write_message(ffi, message, message_size,
@@ -183,6 +185,8 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     info.output_fault_input = int(O.fault_input)
     info.min_records = swap.MIN_RECORDS
     info.log_decimation = int(ps.values["log_decimation"]) if ps.values["log_enabled"] else 0
+    info.log_row_first = row_first  # the step copies state[first:first + size]; the writer picks columns
+    info.log_row_size = row_size
     info.log_columns_count = columns.size
     info.log_columns = ffi.cast("int32_t *", columns.ctypes.data)
     info.log_header = text(log_header(cols))

@@ -55,6 +55,12 @@ The rotor does not turn backwards: the projection after each step holds
 ``omega_r >= 0`` (a parked rotor whose generator torque exceeds the
 aerodynamic torque stays parked instead of being motored in reverse).
 
+Linearised at an operating point with the actuators held, these are the
+rotor and platform rows of eq:ss_model, with the aerodynamic damping
+``-(D_t + h_t^2 dF_a/dv) / J_t`` (the relative wind acts through the moment arm
+h_t, hence h_t^2; the paper prints h_t there, see :mod:`discon_py.linear_model`);
+tests/test_plant.py checks the nonlinear plant against that linearisation.
+
 Sign convention: phi > 0 tilts downwind; tau_p > 0 tilts downwind (the law's
 ballast and cable moments are restoring, i.e. negative for a downwind heel).
 
@@ -97,6 +103,7 @@ and :func:`outputs`, which the simulator calls in its compiled loop.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from enum import IntEnum
@@ -485,6 +492,18 @@ class Steady:
         return u
 
 
+def _fit_surfaces(table) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    cp = BicubicSurface(table.tsr, table.pitch, table.cp, "Cp").coefficients
+    ct = BicubicSurface(table.tsr, table.pitch, table.ct, "Ct").coefficients
+    return np.ascontiguousarray(table.tsr), np.ascontiguousarray(table.pitch), pack_coefficients(cp, ct)
+
+
+@functools.lru_cache(maxsize=16)
+def _table_surfaces(path: str, mtime_ns: int, size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    from .rotor_performance import read_performance_table
+    return _fit_surfaces(read_performance_table(path))
+
+
 class Plant:
     """The plant of one turbine: parameter vector and aerodynamic surfaces (see the module docstring)."""
 
@@ -498,12 +517,19 @@ class Plant:
 
     @classmethod
     def from_parameters(cls, ps, performance=None) -> "Plant":
-        """Build from a ParameterSet (and optionally an already-read RotorPerformance)."""
-        table = performance if performance is not None else ps.rotor_performance()
-        cp = BicubicSurface(table.tsr, table.pitch, table.cp, "Cp").coefficients
-        ct = BicubicSurface(table.tsr, table.pitch, table.ct, "Ct").coefficients
-        return cls(pack(ps.values, table.tsr, table.pitch), table.tsr, table.pitch, pack_coefficients(cp, ct),
-                   ps.values)
+        """Build from a ParameterSet (and optionally an already-read RotorPerformance).
+
+        The spline coefficients of a table file are cached per (path, modification
+        time, size), so a study building many plants on one turbine reads and
+        fits the table once per process (the grids and coefficients are shared
+        between those plants: treat them as read-only)."""
+        if performance is None:
+            path = ps.performance_table_path.resolve()
+            st = path.stat()
+            tsr, pitch, coefficients = _table_surfaces(str(path), st.st_mtime_ns, st.st_size)
+        else:
+            tsr, pitch, coefficients = _fit_surfaces(performance)
+        return cls(pack(ps.values, tsr, pitch), tsr, pitch, coefficients, ps.values)
 
     def copy(self) -> "Plant":
         """An independent copy (its parameter vector can be changed without touching this one)."""

@@ -166,6 +166,7 @@ class CablePID:
     poles: np.ndarray  # closed-loop poles of the design model (with the actuator lag when it is > 0)
     actuator_time_constant: float = 0.0  # tau_c [s] the design accounted for (0: eq:ptfm alone)
     requested_damping: float = float("nan")  # tuning.cable_damping
+    requested_bandwidth: float = float("nan")  # tuning.cable_bandwidth (bandwidth is lower if the lag forced it)
 
     def closed_loop_polynomials(self, platform: PlatformModel) -> tuple[np.ndarray, np.ndarray]:
         return cable_closed_loop(platform, self.kp, self.ki, self.kd, self.derivative_time_constant,
@@ -249,7 +250,7 @@ def cable_damping_limit(platform: PlatformModel, bandwidth: float, actuator_time
 
 def tune_cable_pid(platform: PlatformModel, bandwidth: float, damping: float,
                    fast_pole_ratio: float = CABLE_FAST_POLE_RATIO,
-                   actuator_time_constant: float = 0.0) -> CablePID:
+                   actuator_time_constant: float = 0.0, lower_bandwidth: bool = False) -> CablePID:
     """Cable PID for a requested closed-loop bandwidth on the platform model eq:ptfm,
     with the cable actuator lag ``1/(tau_c s + 1)`` accounted for when ``tau_c > 0``.
 
@@ -288,7 +289,11 @@ def tune_cable_pid(platform: PlatformModel, bandwidth: float, damping: float,
     where ``zeta_max`` (:func:`cable_damping_limit`) keeps the filter pole at
     ``r <= max(CABLE_FILTER_POLE_RATIO x w, 2 a)`` (:func:`cable_filter_pole_limit`;
     T_d then stays several controller steps long); below :data:`CABLE_MIN_DAMPING` the request is rejected
-    (lower the bandwidth or the lag).  For USFLOWT (tau_c = 0.5 s, w = 1 rad/s)
+    (lower the bandwidth or the lag) unless ``lower_bandwidth`` is set: then
+    the bandwidth is lowered, by bisection, to the largest at which the lag
+    still allows :data:`CABLE_MIN_DAMPING` (``zeta_max`` falls with the
+    bandwidth), and the result records the requested bandwidth
+    (:func:`tune_parameters` does this and reports it among its warnings).  For USFLOWT (tau_c = 0.5 s, w = 1 rad/s)
     the requested 0.7 becomes about 0.42: all five poles are placed exactly,
     which the lag-free design could not guarantee (with the 0.5 s lag its loop
     had a 2.3 rad/s pair at damping 0.012 and oscillated in the simulator).
@@ -315,7 +320,17 @@ def tune_cable_pid(platform: PlatformModel, bandwidth: float, damping: float,
     else:
         a = 1.0 / tau + D / J
         zc = min(z, cable_damping_limit(platform, w, tau))
-        if zc < CABLE_MIN_DAMPING:
+        if zc < CABLE_MIN_DAMPING and lower_bandwidth:
+            lo, hi = 0.0, w
+            for _ in range(100):
+                mid = 0.5 * (lo + hi)
+                if cable_damping_limit(platform, mid, tau) >= CABLE_MIN_DAMPING:
+                    lo = mid
+                else:
+                    hi = mid
+            w = lo
+            zc = min(z, cable_damping_limit(platform, w, tau))
+        if not zc >= CABLE_MIN_DAMPING:
             raise TuningError(
                 f"cable PID: with the cable lag actuators.cable_time_constant = {tau:g} s the loop at "
                 f"tuning.cable_bandwidth {w:g} rad/s can only be damped to {zc:.3g} (< {CABLE_MIN_DAMPING:g}; the "
@@ -328,7 +343,8 @@ def tune_cable_pid(platform: PlatformModel, bandwidth: float, damping: float,
         kp, ki, kd = _gains_from_characteristic(platform, T, tau, target, w)
     _, den = cable_closed_loop(platform, kp, ki, kd, T, tau)
     return CablePID(kp=kp, ki=ki, kd=kd, derivative_time_constant=T, bandwidth=w, damping=zc, fast_pole=fast,
-                    poles=np.roots(den), actuator_time_constant=tau, requested_damping=z)
+                    poles=np.roots(den), actuator_time_constant=tau, requested_damping=z,
+                    requested_bandwidth=float(bandwidth))
 
 
 def cable_poles_with_actuator_lag(platform: PlatformModel, pid: CablePID, time_constant: float) -> np.ndarray:
@@ -547,7 +563,7 @@ def tune_parameters(ps, **overrides):
     kc_pitch = m_beta * gamma_pitch
     kc_torque = m_tau * gamma_torque
     cable = tune_cable_pid(platform, float(v["cable_bandwidth"]), float(v["cable_damping"]),
-                           actuator_time_constant=float(v["cable_time_constant"]))
+                           actuator_time_constant=float(v["cable_time_constant"]), lower_bandwidth=True)
     ballast = tune_ballast(platform.pitch_stiffness, float(v["ballast_average_time_constant"]),
                            float(v["ballast_settling_time"]))
     recommended = float(v["speed_filter_frequency_ratio"]) * float(np.max(omega_pi))
@@ -597,7 +613,11 @@ def _findings(r: TuningResult) -> list[str]:
         out.append(f"the cable PID (dominant pair at {r.cable.bandwidth:g} rad/s) is UNSTABLE with the simulator's "
                    f"cable lag 1/({tau:g} s + 1) (actuators.cable_time_constant): lower tuning.cable_bandwidth "
                    f"or the lag")
-    if r.cable.damping < r.cable.requested_damping:
+    if r.cable.bandwidth < r.cable.requested_bandwidth:
+        out.append(f"the cable lag {r.cable.actuator_time_constant:g} s (actuators.cable_time_constant) cannot be "
+                   f"damped to {CABLE_MIN_DAMPING:g} at the requested {r.cable.requested_bandwidth:g} rad/s: the "
+                   f"cable PID is tuned for {r.cable.bandwidth:.3g} rad/s instead (damping {r.cable.damping:.3g})")
+    elif r.cable.damping < r.cable.requested_damping:
         out.append(f"the cable lag {r.cable.actuator_time_constant:g} s (actuators.cable_time_constant) leaves the "
                    f"cable loop at {r.cable.bandwidth:g} rad/s a damping of {r.cable.damping:.3g} (repeated pair) "
                    f"instead of the requested {r.cable.requested_damping:g}; a lower tuning.cable_bandwidth "

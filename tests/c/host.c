@@ -27,9 +27,11 @@
  *   feedback FROM TO             for `run`/`time`: copy record FROM to TO before each call
  *   run N DT                     N steps (iStatus 1) of the current turbine with the
  *                                signals; record 2 = t, record 3 = DT  -> R lines
- *   time N DT [PACE_NS]          like run, timing every call -> "TIMING n mean p50
- *                                p99 p999 max fail_count" (ns), then a second untimed
- *                                loop -> "LOOPMEAN ns"; PACE_NS busy-waits between calls
+ *   time N DT [PACE_NS [ID...]]  like run, timing every call -> "TIMING n mean p50 p99
+ *                                p999 max fail_count id" (ns), then a second untimed loop
+ *                                -> "LOOPMEAN ns_per_call ns_signals id"; PACE_NS busy-waits
+ *                                before each call; with IDs the turbines are called round
+ *                                robin in the timed loop (same conditions for each)
  *   repeat N ... end             repeat a block
  *   rss                          -> "M <VmRSS kB>"
  *   thread SCRIPT OUTPUT         run another script in a new thread (shares the library)
@@ -423,43 +425,67 @@ static void interp_lines(struct interp *in, int first, int last)
                     print_result(in, in->cur, 1, fail, seconds);
                 }
             } else {
-                int64_t *lat = malloc(sizeof(int64_t) * (size_t)n);
-                long fails = 0;
-                int fail = 0;
-                t->swap[0] = 1.0f;
+                /* the turbines to time, round robin: the current one, or the ids listed */
+                int ids[MAX_TURBINES], nids = 0;
+                for (char *w; (w = strtok_r(NULL, " \t", &save)) != NULL && nids < MAX_TURBINES;) {
+                    ids[nids] = atoi(w);
+                    if (ids[nids] < 0 || ids[nids] >= MAX_TURBINES || !in->t[ids[nids]].used)
+                        die(in, i, "time: unknown turbine");
+                    nids++;
+                }
+                if (nids == 0)
+                    ids[nids++] = in->cur;
+                int64_t *lat = malloc(sizeof(int64_t) * (size_t)n * (size_t)nids);
+                long fails[MAX_TURBINES] = {0};
+                double starts[MAX_TURBINES];
+                for (int q = 0; q < nids; q++) {
+                    starts[q] = (double)in->t[ids[q]].swap[1];
+                    in->t[ids[q]].swap[0] = 1.0f;
+                }
                 for (long k = 1; k <= n; k++) {
-                    apply_signals(t, t_start + (double)k * dt, dt);
-                    if (pace > 0) {
-                        int64_t until = now_ns() + pace;
-                        while (now_ns() < until) {
+                    for (int q = 0; q < nids; q++) {
+                        struct turbine *u = &in->t[ids[q]];
+                        int fail = 0;
+                        apply_signals(u, starts[q] + (double)k * dt, dt);
+                        if (pace > 0) {
+                            int64_t until = now_ns() + pace;
+                            while (now_ns() < until) {
+                            }
                         }
+                        int64_t a = now_ns();
+                        g_discon(u->swap, &fail, u->infile, u->outname, u->msg);
+                        lat[(size_t)q * (size_t)n + (size_t)(k - 1)] = now_ns() - a;
+                        fails[q] += fail < 0;
                     }
+                }
+                for (int q = 0; q < nids; q++) {
+                    int64_t *l = lat + (size_t)q * (size_t)n;
+                    double sum = 0.0;
+                    for (long k = 0; k < n; k++)
+                        sum += (double)l[k];
+                    qsort(l, (size_t)n, sizeof(int64_t), cmp_i64);
+                    fprintf(in->out, "TIMING %ld %.1f %lld %lld %lld %lld %ld %d\n", n, sum / (double)n,
+                            (long long)l[n / 2], (long long)l[(long)(0.99 * (double)(n - 1))],
+                            (long long)l[(long)(0.999 * (double)(n - 1))], (long long)l[n - 1], fails[q], ids[q]);
+                }
+                /* the same number of calls without a clock read around each (no pacing) */
+                for (int q = 0; q < nids; q++) {
+                    struct turbine *u = &in->t[ids[q]];
+                    int fail = 0;
+                    double base = (double)u->swap[1];
                     int64_t a = now_ns();
-                    g_discon(t->swap, &fail, t->infile, t->outname, t->msg);
-                    lat[k - 1] = now_ns() - a;
-                    fails += fail < 0;
+                    for (long k = 1; k <= n; k++) {
+                        apply_signals(u, base + (double)k * dt, dt);
+                        g_discon(u->swap, &fail, u->infile, u->outname, u->msg);
+                    }
+                    int64_t loop = now_ns() - a;
+                    int64_t b = now_ns();
+                    for (long k = 1; k <= n; k++)
+                        apply_signals(u, base + (double)(n + k) * dt, dt);
+                    int64_t signals_only = now_ns() - b;
+                    fprintf(in->out, "LOOPMEAN %.1f %.1f %d\n", (double)(loop - signals_only) / (double)n,
+                            (double)signals_only / (double)n, ids[q]);
                 }
-                double sum = 0.0;
-                for (long k = 0; k < n; k++)
-                    sum += (double)lat[k];
-                qsort(lat, (size_t)n, sizeof(int64_t), cmp_i64);
-                fprintf(in->out, "TIMING %ld %.1f %lld %lld %lld %lld %ld\n", n, sum / (double)n,
-                        (long long)lat[n / 2], (long long)lat[(long)(0.99 * (double)(n - 1))],
-                        (long long)lat[(long)(0.999 * (double)(n - 1))], (long long)lat[n - 1], fails);
-                /* the same number of calls without a clock read around each */
-                double base = (double)t->swap[1];
-                int64_t a = now_ns();
-                for (long k = 1; k <= n; k++) {
-                    apply_signals(t, base + (double)k * dt, dt);
-                    g_discon(t->swap, &fail, t->infile, t->outname, t->msg);
-                }
-                int64_t loop = now_ns() - a;
-                int64_t b = now_ns();
-                for (long k = 1; k <= n; k++)
-                    apply_signals(t, base + (double)(n + k) * dt, dt);
-                int64_t signals_only = now_ns() - b;
-                fprintf(in->out, "LOOPMEAN %.1f %.1f\n", (double)(loop - signals_only) / (double)n,
-                        (double)signals_only / (double)n);
                 free(lat);
             }
         } else if (strcmp(cmd, "repeat") == 0) {
