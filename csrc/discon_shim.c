@@ -60,7 +60,6 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
-#include <emmintrin.h>
 
 #include "discon_py_tables.h" /* generated from discon_py.faults and discon_py.signals */
 
@@ -102,7 +101,6 @@ struct discon_py_turbine {
     int32_t state_outputs;
     int32_t state_fault_detail;
     int32_t output_fault_input;
-    int32_t min_records;
     int32_t log_decimation;
     int32_t log_row_first;
     int32_t log_row_size;
@@ -143,6 +141,7 @@ struct turbine {
     char *parameter_file;
     /* written by the turbine's own calls */
     int64_t calls;
+    int64_t log_countdown;         /* calls until the next log row (1: this one) */
     int32_t last_code;
     char failure[STARTUP_ERROR_SIZE]; /* message of a failed initialisation */
 };
@@ -341,17 +340,18 @@ static void discon_py_library_loaded(void)
 struct log_writer {
     FILE *file;
     char *path;
-    int first;                    /* a row is the state slots first .. first + size - 1 */
-    int size;
-    int stride;                   /* doubles per ring row: size rounded up to a cache line */
+    int first;                    /* the columns are state slots first + cols[k], k < ncols, */
+    int size;                     /* all below first + size */
+    int stride;                   /* doubles per ring row: ncols rounded up to a cache line */
     int ncols;
-    int32_t *cols;                /* the columns: indices into a row */
+    int32_t *cols;
     int64_t decimation;
-    double *ring;                 /* LOG_RING_ROWS x size */
+    double *ring;                 /* LOG_RING_ROWS x stride */
     int io_error;
     pthread_t thread;
     /* the step's side and the writer's side on their own cache lines */
-    _Alignas(64) _Atomic uint64_t head;  /* rows written by the step */
+    _Alignas(64) _Atomic uint64_t head;  /* rows written by the step, published to the writer */
+    uint64_t written;                    /* the step's copy of head */
     uint64_t tail_seen;                  /* the step's last look at tail */
     _Alignas(64) _Atomic uint64_t tail;  /* rows formatted by the writer */
     _Atomic int stop;
@@ -459,7 +459,7 @@ static void *log_writer_main(void *arg)
     struct log_writer *w = arg;
     char *line = malloc((size_t)w->ncols * 32 + 2);
     double last_flush = now_s();
-    long idle_ns = 200000;
+    long idle_ns = 1000000;
     for (;;) {
         uint64_t tail = atomic_load_explicit(&w->tail, memory_order_relaxed);
         uint64_t head = atomic_load_explicit(&w->head, memory_order_acquire);
@@ -476,12 +476,12 @@ static void *log_writer_main(void *arg)
                 idle_ns *= 2;
             continue;
         }
-        idle_ns = 200000;
+        idle_ns = 1000000;
         for (; tail != head; tail++) {
             const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->stride;
             char *p = line;
             for (int k = 0; k < w->ncols; k++) {
-                p = put_number(p, row[w->cols[k]]);
+                p = put_number(p, row[k]);
                 *p++ = k + 1 < w->ncols ? '\t' : '\n';
             }
             size_t n = (size_t)(p - line);
@@ -530,8 +530,11 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     }
     w->path = strdup(info->log_path);
     w->cols = malloc(sizeof(int32_t) * (size_t)w->ncols);
-    w->stride = (w->size + 7) / 8 * 8;
-    w->ring = aligned_alloc(64, sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride);
+    w->stride = (w->ncols + 7) / 8 * 8;
+    size_t ring_bytes = sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride;
+    w->ring = aligned_alloc(64, ring_bytes);
+    if (w->ring != NULL)
+        memset(w->ring, 0, ring_bytes); /* fault the pages in now, not on the time step */
     if (w->path == NULL || w->cols == NULL || w->ring == NULL) {
         snprintf(err, err_size, "out of memory for the log");
         log_free(w);
@@ -589,26 +592,23 @@ static int log_close(struct log_writer *w)
     return e;
 }
 
-/* hot path: copy one row into the ring (waits only if the writer is LOG_RING_ROWS rows behind) */
+/* hot path: copy one row into the ring; waits only if the writer is LOG_RING_ROWS rows behind */
 static inline void log_row(struct log_writer *w, const double *state)
 {
-    uint64_t head = atomic_load_explicit(&w->head, memory_order_relaxed);
-    if (head - w->tail_seen >= LOG_RING_ROWS) {
+    uint64_t n = w->written;
+    if (n - w->tail_seen >= LOG_RING_ROWS) {
         w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
-        while (head - w->tail_seen >= LOG_RING_ROWS) {
+        while (n - w->tail_seen >= LOG_RING_ROWS) {
             sleep_ns(20000);
             w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
         }
     }
-    double *row = w->ring + (size_t)(head % LOG_RING_ROWS) * (size_t)w->stride;
+    double *row = w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;
     const double *src = state + w->first;
-    int k = 0;
-    for (; k + 2 <= w->size; k += 2) /* streaming stores: no read-for-ownership of the ring's lines */
-        _mm_stream_pd(row + k, _mm_loadu_pd(src + k));
-    for (; k < w->size; k++)
-        row[k] = src[k];
-    _mm_sfence(); /* the streaming stores are visible before head */
-    atomic_store_explicit(&w->head, head + 1, memory_order_release);
+    for (int k = 0; k < w->ncols; k++)
+        row[k] = src[w->cols[k]];
+    w->written = ++n;
+    atomic_store_explicit(&w->head, n, memory_order_release);
 }
 
 /* flush every log at process exit (hosts that stop without the final call) */
@@ -736,8 +736,10 @@ static void report_fault(struct call *c, struct turbine *t, int code)
 static inline void step_turbine(struct call *c, struct turbine *t, int32_t n_records)
 {
     int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.state);
-    if (t->log != NULL && t->calls % t->log->decimation == 0)
+    if (t->log != NULL && --t->log_countdown <= 0) {
         log_row(t->log, t->info.state);
+        t->log_countdown = t->log->decimation;
+    }
     t->calls++;
     if (r == 0) {
         fail(c, "the compiled step raised a Python exception (Numba printed it on stderr); commands not updated");
@@ -812,6 +814,7 @@ static int open_turbine(struct turbine *t, const char *parameter_file, const flo
     t->parameter_file = strdup(info.parameter_file);
     t->owner = owner;
     t->calls = 0;
+    t->log_countdown = 1;
     t->last_code = 0;
     t->log = NULL;
     if (info.log_decimation > 0) {
@@ -1159,6 +1162,8 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
             memcpy(t->info.params, ck.params, sizeof(double) * ck.head.n_params);
             memcpy(t->info.state, ck.state, sizeof(double) * ck.head.n_state);
             t->calls = ck.head.calls;
+            if (t->log != NULL) /* keep the decimation phase: a row on every call with calls % n == 0 */
+                t->log_countdown = (t->log->decimation - t->calls % t->log->decimation) % t->log->decimation + 1;
             t->last_code = ck.head.last_code;
             t->owner = avrSWAP;
             if (same)

@@ -29,7 +29,7 @@ platform:
   pitch_damping: 7.70e8   # ASSUMPTION 3 % of critical: 2 (0.03) sqrt(k_t J_t), N m s/rad
   pitch_stiffness: 3.03e9   # [REF] C_eff, N m/rad
   thrust_lever: 156.0   # [REF] hub 150 m minus z_rc -6 m
-  pitch_quadratic_damping: 0.0     # ASSUMPTION: none
+  pitch_quadratic_damping: 1.68e10  # [REF] HydroDyn AddBQuad of VolturnUS-S
   tower_base_height: 15.0   # [IEA] VolturnUS-S tower base 15 m above still water
   rna_mass: 1.017e6   # [IEA] rotor-nacelle assembly mass (check)
   tower_mass: 1.263e6   # [IEA] tower mass (check)

@@ -28,7 +28,7 @@ platform:
   pitch_damping: 3.67e8   # ASSUMPTION 3 % of critical: 2 (0.03) sqrt(k_t J_t), N m s/rad
   pitch_stiffness: 1.30e9   # [REF] C_eff, N m/rad
   thrust_lever: 160.1   # [REF] hub 90 m minus z_rc -70.1 m
-  pitch_quadratic_damping: 0.0     # ASSUMPTION: none
+  pitch_quadratic_damping: 0.0     # ASSUMPTION: none (linear damping only for the spar)
   tower_base_height: 10.0   # [NREL] OC3 tower base 10 m above still water
   rna_mass: 3.5e5   # [NREL] rotor 110 t + nacelle 240 t
   tower_mass: 2.49718e5   # [NREL] OC3 tower

@@ -28,7 +28,7 @@ platform:
   pitch_damping: 5.67e8            # ASSUMPTION N m s/rad: 2 (0.03) sqrt(k_t J_t)
   pitch_stiffness: 2.2e9           # ASSUMPTION N m/rad
   thrust_lever: 129.0              # ASSUMPTION m: hub height 119 m above a pitch centre at -10 m
-  pitch_quadratic_damping: 0.0     # ASSUMPTION: none
+  pitch_quadratic_damping: 3.0e10   # ASSUMPTION N m s^2/rad^2: viscous drag of a semi, between OC4 (3.7e10) and VolturnUS-S (1.68e10) [REF]
   tower_base_height: 15.0          # ASSUMPTION m above still water
   rna_mass: 6.74e5                 # [DTU] kg (rotor 2.28e5 + nacelle 4.46e5)
   tower_mass: 6.28e5               # [DTU] kg (onshore tower, used as an approximation)

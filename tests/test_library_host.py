@@ -360,9 +360,21 @@ def test_log_file_has_named_columns_units_and_decimation(library, host, tmp_path
     assert "cable_delta_length_4" not in header  # only the 3 cables configured
     assert len(data) == len(range(0, n, 3)) and all(len(r) == len(header) for r in data)
     values = np.array(data, dtype=float)
-    assert np.allclose(values[:, header.index("time")], seq["time"][::3].astype(float), rtol=0, atol=1e-6)
     commands = np.array([c.values[0] for c in run.calls[:n]])[::3]
     assert np.allclose(values[:, header.index("pitch_command")], commands, rtol=1e-6, atol=1e-9)
+    # every column carries the law's value to 9 significant digits
+    from discon_py.controller import Controller
+    from library_support import INPUT_NAMES
+    from discon_py.signals import O
+    c = Controller(ps)
+    outs = []
+    for j in range(n):
+        c.step(**{k: float(seq[k][j]) for k in INPUT_NAMES})
+        outs.append(c.outputs.copy())
+    outs = np.array(outs[::3])
+    for col, name in enumerate(header):
+        want = seq[name][::3].astype(float) if name in seq else outs[:, O[name]]
+        assert np.allclose(values[:, col], want, rtol=2e-8, atol=1e-300), name
     try:
         import pandas as pd
     except ImportError:

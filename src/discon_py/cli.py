@@ -133,14 +133,21 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("study", help="run the paper's controller study and write a report")
     p.add_argument("params")
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--speeds", default=None, help="comma list of mean wind speeds (default 12..24)")
-    p.add_argument("--seeds", type=int, default=6)
+    p.add_argument("--speeds", default=None,
+                   help="mean wind speeds: comma list and/or start:stop[:step] ranges (default 12:24)")
+    p.add_argument("--seeds", default="6", help="number of seeds N (seeds 1..N) or a comma list (default 6)")
     p.add_argument("--duration", type=float, default=800.0)
-    p.add_argument("--transient", type=float, default=200.0)
-    p.add_argument("--controllers", default=None, help="comma list of controller names (default all)")
+    p.add_argument("--transient", type=float, default=200.0, help="seconds discarded at the start (default 200)")
+    p.add_argument("--controllers", default=None,
+                   help="comma list of controller names or the paper's labels (default all ten)")
     p.add_argument("--engine", default="process", choices=("process", "serial", "dask", "mpi"))
-    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: the usable cores)")
     p.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a local cluster)")
+    p.add_argument("--ballast-mode", default="closed_loop", choices=("closed_loop", "a_priori"),
+                   help="closed-loop ballast integrator (default) or the paper's a-priori fixed ballast")
+    p.add_argument("--dt", type=float, default=0.01, help="plant (RK4) and controller time step (s)")
+    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_study)
 
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")

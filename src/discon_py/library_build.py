@@ -56,7 +56,6 @@ struct discon_py_turbine {
     int32_t state_outputs;
     int32_t state_fault_detail;
     int32_t output_fault_input;
-    int32_t min_records;
     int32_t log_decimation;
     int32_t log_row_first;
     int32_t log_row_size;
@@ -159,7 +158,7 @@ def header_text(python: str) -> str:
         f"#define DISCON_PY_BUILD_PYTHON {_c_string(python)}",
         f"#define DISCON_PY_TABLES_HASH {_c_string(tables_digest())}",
         f"#define PY_VERSION_SHORT {_c_string(f'{sys.version_info[0]}.{sys.version_info[1]}')}",
-        "#define DISCON_PY_MIN_RECORDS 129",
+        "#define DISCON_PY_MIN_RECORDS 129  /* an array too small to hold record 129 cannot state its size */",
         f"#define DISCON_PY_FAULT_RECORD_UNAVAILABLE ({int(Fault.RECORD_UNAVAILABLE)})",
         f"#define DISCON_PY_INPUT_TIME {int(I.time)}",
         f"#define DISCON_PY_N_FAULTS {len(faults)}",
@@ -199,17 +198,29 @@ def _ffi(source: str, include_dir: Path):
 
 
 def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
-                  python: str | None = None) -> Path:
+                  python: str | None = None, warm_cache: bool | None = None) -> Path:
     """Build (or keep, if up to date) the DISCON library; returns its path.
 
     ``target``: where to put the library (default :func:`library_path`);
     ``python``: the interpreter the library starts (default ``sys.executable``;
-    "" makes the library derive it from where it is installed).
+    "" makes the library derive it from where it is installed);
+    ``warm_cache``: also compile the record map (:mod:`discon_py.swap`) into
+    Numba's cache, so that the library's first start-up is fast (default: when
+    the library will run this Python).
     """
     import cffi
     out = Path(target) if target is not None else library_path()
     out = out.resolve()
     python = sys.executable if python is None else python
+    if warm_cache is None:
+        warm_cache = python == sys.executable
+    path = _build(out, python, verbose, force, cffi)
+    if warm_cache:
+        from . import swap  # noqa: F401  (compiles, or loads from Numba's cache)
+    return path
+
+
+def _build(out: Path, python: str, verbose: bool, force: bool, cffi) -> Path:
     c_source = shim_source_path().read_text()
     header = header_text(python)
     digest = hashlib.sha256(json.dumps(

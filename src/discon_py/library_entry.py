@@ -156,22 +156,21 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
         row_size = max(c for c, _, _ in cols) + 1 - row_first
         columns = np.array([c - row_first for c, _, _ in cols], dtype=np.int32)
         turbine = _Turbine(key, ps, record, state, columns)
-        if not TURBINES.add(turbine):
-            _write_message(ffi, message, message_size,
-                           f"turbine '{key}' is already open in this process (another copy of the library "
-                           f"serves it); give each turbine its own output file root")
-            return TURBINE_ERROR
+        strings = {name: ffi.new("char[]", os.fsencode(text)) for name, text in (
+            ("log_header", log_header(cols)), ("log_path", key + LOG_SUFFIX), ("layout_hash", layout_hash()),
+            ("tables_hash", tables), ("parameter_file", str(Path(path).resolve())))}
+        turbine.keep.extend(strings.values())
     except ParameterError as e:
         _write_message(ffi, message, message_size, str(e))
         return TURBINE_ERROR
     except Exception as e:  # noqa: BLE001
         _write_message(ffi, message, message_size, f"{path}: {type(e).__name__}: {e}")
         return TURBINE_ERROR
-
-    def text(s: str):
-        c = ffi.new("char[]", os.fsencode(s))
-        turbine.keep.append(c)
-        return c
+    if not TURBINES.add(turbine):
+        _write_message(ffi, message, message_size,
+                       f"turbine '{key}' is already open in this process (another copy of the library "
+                       f"serves it); give each turbine its own output file root")
+        return TURBINE_ERROR
 
     info.params = ffi.cast("double *", record.ctypes.data)
     info.state = ffi.cast("double *", state.ctypes.data)
@@ -183,17 +182,13 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     info.state_outputs = int(S.outputs)
     info.state_fault_detail = int(S.fault_detail)
     info.output_fault_input = int(O.fault_input)
-    info.min_records = swap.MIN_RECORDS
     info.log_decimation = int(ps.values["log_decimation"]) if ps.values["log_enabled"] else 0
-    info.log_row_first = row_first  # the step copies state[first:first + size]; the writer picks columns
+    info.log_row_first = row_first  # the writer's columns are state[first + columns[k]]
     info.log_row_size = row_size
     info.log_columns_count = columns.size
     info.log_columns = ffi.cast("int32_t *", columns.ctypes.data)
-    info.log_header = text(log_header(cols))
-    info.log_path = text(key + LOG_SUFFIX)
-    info.layout_hash = text(layout_hash())
-    info.tables_hash = text(tables)
-    info.parameter_file = text(str(Path(path).resolve()))
+    for name, c in strings.items():
+        setattr(info, name, c)
     return OK
 
 

@@ -69,8 +69,6 @@ CABLE_BLOCK_FIRST, CABLE_BLOCK_LAST = 2601, 2800
 STC_BLOCK_BASE, STC_BLOCK_LAST = 2800, 3000
 #: offset of the vertical (z) force slot in a structural-control group
 STC_FORCE_Z_OFFSET = 18
-#: the array must hold at least the records below 1000 the map reads and writes
-MIN_RECORDS = 129
 
 _SIG = types.int32(types.CPointer(types.float32), types.int32, types.CPointer(types.float64),
                    types.CPointer(types.float64))

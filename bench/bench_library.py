@@ -1,0 +1,239 @@
+"""Benchmark: the DISCON library per call and at start-up, against ROSCO's libdiscon.so.
+
+    .venv/bin/python bench/bench_library.py [--calls N] [--repeats R] [--startup K] [--write]
+
+Everything runs through the C test host (tests/c/host.c), which behaves like
+ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
+
+* Per call: N calls (default 1e6) of our library with the full USFLOWT law
+  (pitch and torque compensation, ballast, cables, notch, platform-rate and
+  schedule filters, nonzero gains) and of ROSCO 2.10.6's compiled
+  libdiscon.so with its NREL 5 MW DISCON.IN (LoggingLevel 0, in a temporary
+  copy that points at its Cp_Ct_Cq file), alternating R times in the same
+  run.  Each call is timed with CLOCK_MONOTONIC (mean, p50, p99, p99.9, max;
+  two clock reads included), then the same number of calls is run untimed
+  ("loop mean", the host's own input generation subtracted).
+* Logging: three turbines in one host, called round robin with the same
+  inputs and a busy-wait between calls (a stand-in for the solver's work):
+  no log, a log row every step, a row every 10th step; then the every-step
+  log in a tight loop, where the writer thread's formatting sets the pace.
+* Start-up: dlopen plus the first call (iStatus 0), in a fresh process each
+  time, with a warm Numba cache (K times) and with an empty one
+  (NUMBA_CACHE_DIR set to a new temporary folder, 2 times).
+
+``--write`` appends the Markdown summary to BENCHMARKS.md.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+
+from discon_py.library_build import build_library  # noqa: E402
+from discon_py.library_entry import log_columns  # noqa: E402
+from discon_py.library_harness import compile_host, run_host  # noqa: E402
+from discon_py.parameter_file import load  # noqa: E402
+
+ROSCO_LIB = ROOT / ".venv/lib/python3.11/site-packages/rosco/lib/libdiscon.so"
+ROSCO_CASE = ROOT / ".venv/lib/python3.11/site-packages/Examples/Test_Cases/NREL-5MW"
+
+
+def all_features(ps):
+    """USFLOWT with every feature of the law on and nonzero gains."""
+    return ps.replace(
+        pitch_compensation=True, torque_compensation=True, ballast_control=True, cable_control=True,
+        notch_enabled=True, platform_rate_hpf_frequency=0.01, platform_rate_lpf_frequency=1.0,
+        schedule_filter_frequency=1.0,
+        schedule_pitch=[0.0, 0.1, 0.3], kp=[-0.02, -0.01, -0.005], ki=[-0.002, -0.001, -0.0005],
+        kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 1e6],
+        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8)
+
+
+def rosco_input(folder: Path) -> Path:
+    """ROSCO's NREL 5 MW DISCON.IN with logging off and an absolute Cp_Ct_Cq path."""
+    text = (ROSCO_CASE / "DISCON.IN").read_text()
+    text = re.sub(r"^\s*\d+(\s+! LoggingLevel)", r"0\1", text, count=1, flags=re.M)
+    text = text.replace('"Cp_Ct_Cq.NREL5MW.txt"', f'"{ROSCO_CASE / "Cp_Ct_Cq.NREL5MW.txt"}"')
+    path = folder / "DISCON.IN"
+    path.write_text(text)
+    return path
+
+
+def turbine_lines(k: int, infile: Path, root: Path, kind: str) -> list[str]:
+    """A turbine fed turbulence-like sinusoids, with pitch and torque fed back as ServoDyn would."""
+    if kind == "rosco":  # NREL 5 MW: 122.9 rad/s rated generator speed, gearbox 97, 5 MW
+        sig = ["signal 20 122.9 3.0 0.3", "signal 21 1.267 0.03 0.3", "signal 27 15 1 0.1",
+               "set 61 3", "set 14 5e6", "set 15 5e6"]
+        first = "step 0 2=0 3=0.0125 4=0.1 33=0.1 34=0.1 20=122.9 21=1.267 27=15 23=43093"
+    else:  # USFLOWT: 50.25 rad/s rated generator speed
+        sig = ["signal 20 50.25 2.5 0.3", "signal 21 1.005 0.05 0.3", "signal 27 15 1 0.1",
+               "signal 1005 0.05 0.01 0.23", "signal 1011 0.0023 0.001 0.23", "signal 83 0.001 0.001 0.23",
+               "signal 53 0.1 0.1 0.23", "set 15 9.5e6"]
+        first = "step 0 2=0 3=0.0125 4=0.1 20=50.25 21=1.005 27=15 1005=0.05"
+    fb = ["feedback 45 4", "feedback 45 33", "feedback 45 34", "feedback 47 23"]
+    return [f"turbine {k} {infile} {root} 3300", "watch 45 47", *sig, *fb, first]
+
+
+def timing(run, turbine=None):
+    rows = [r for r in run.timings if turbine is None or int(r[7]) == turbine]
+    loops = [r for r in run.loop_means if turbine is None or int(r[2]) == turbine]
+    n, mean, p50, p99, p999, mx, fails = rows[0][:7]
+    return {"mean": float(mean), "p50": int(p50), "p99": int(p99), "p999": int(p999), "max": int(mx),
+            "fails": int(fails), "loop": float(loops[0][0])}
+
+
+def load_average() -> str:
+    try:
+        return " ".join(Path("/proc/loadavg").read_text().split()[:3])
+    except OSError:
+        return "?"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--calls", type=int, default=1_000_000)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--startup", type=int, default=5)
+    ap.add_argument("--log-calls", type=int, default=100_000)
+    ap.add_argument("--pace-ns", type=int, default=20_000)
+    ap.add_argument("--write", action="store_true", help="append the summary to BENCHMARKS.md")
+    args = ap.parse_args()
+
+    work = Path(tempfile.mkdtemp(prefix="bench_library_"))
+    library = build_library()
+    host = compile_host(work)
+    base = all_features(load(ROOT / "params" / "usflowt.yaml"))
+    ours = work / "usflowt_all_features.yaml"
+    base.write(ours)
+    logged = work / "usflowt_log.yaml"
+    base.replace(log_enabled=True, log_decimation=1).write(logged)
+    logged10 = work / "usflowt_log10.yaml"
+    base.replace(log_enabled=True, log_decimation=10).write(logged10)
+    rosco = rosco_input(work)
+    load_before = load_average()
+    started = time.time()
+
+    # ---- per call, alternating
+    per_call = {"ours": [], "rosco": []}
+    for r in range(args.repeats):
+        for kind, lib, infile in (("ours", library, ours), ("rosco", ROSCO_LIB, rosco)):
+            text = "\n".join(["load", *turbine_lines(0, infile, work / f"{kind}{r}", kind),
+                              f"time {args.calls} 0.0125", "step -1"]) + "\n"
+            run = run_host(host, lib, text, work, name=f"{kind}{r}", timeout=3600)
+            if run.returncode != 0 or not run.timings:
+                raise SystemExit(f"{kind}: host failed: {run.stderr[-2000:]}")
+            per_call[kind].append(timing(run))
+
+    # ---- logging, round robin under the same conditions
+    text = "\n".join(["load", *turbine_lines(0, ours, work / "nolog", "ours"),
+                      *turbine_lines(1, logged, work / "log1", "ours"),
+                      *turbine_lines(2, logged10, work / "log10", "ours"),
+                      f"time {args.log_calls} 0.0125 {args.pace_ns} 0 1 2", "step -1"]) + "\n"
+    log_runs = []
+    for r in range(args.repeats):
+        run = run_host(host, library, text, work, name=f"log{r}", timeout=3600)
+        log_runs.append([timing(run, k) for k in range(3)])
+    tight = run_host(host, library, "\n".join(["load", *turbine_lines(0, logged, work / "tight", "ours"),
+                                               f"time {args.log_calls} 0.0125", "step -1"]) + "\n",
+                     work, name="tight", timeout=3600)
+    tight_t = timing(tight)
+
+    # ---- start-up
+    first = "\n".join(["load", *turbine_lines(0, ours, work / "start", "ours")]) + "\n"
+    warm = []
+    run_host(host, library, first, work, name="prime")  # make sure the default cache is warm
+    for r in range(args.startup):
+        run = run_host(host, library, first, work, name=f"warm{r}")
+        warm.append(run.loads[0] + run.calls[0].seconds)
+    empty = []
+    for r in range(2):
+        cache = Path(tempfile.mkdtemp(prefix="numba_cache_", dir=work))
+        run = run_host(host, library, first, work, env=dict(os.environ, NUMBA_CACHE_DIR=str(cache)),
+                       name=f"empty{r}", timeout=600)
+        assert run.calls[0].fail == 0, run.calls[0].message
+        empty.append(run.loads[0] + run.calls[0].seconds)
+    load_after = load_average()
+
+    # ---- report
+    def med(rows, key):
+        return statistics.median(x[key] for x in rows)
+
+    o, ro = per_call["ours"], per_call["rosco"]
+    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((line.split(":", 1)[1].strip() for line in cpu.splitlines() if line.startswith("Model name")), "?")
+    lines = [
+        "",
+        "## DISCON library: per call and start-up, against ROSCO (bench/bench_library.py)",
+        "",
+        f"Command: `.venv/bin/python bench/bench_library.py --calls {args.calls} --repeats {args.repeats} "
+        f"--startup {args.startup}{' --write' if args.write else ''}`",
+        f"Machine: {os.cpu_count()} cores, `lscpu`: {model}; {platform.system()} {platform.release()}, "
+        f"Python {platform.python_version()}; load average {load_before} at the start, {load_after} at the end "
+        f"(the machine is shared); {time.time() - started:.0f} s.",
+        "",
+        f"Per call, {args.calls:,} calls per run, {args.repeats} runs alternating our library and ROSCO's in the "
+        "same benchmark run (each call timed with two CLOCK_MONOTONIC reads; \"loop mean\" is an untimed loop "
+        "of as many calls). Median over the runs (ns):",
+        "",
+        "| library | mean | p50 | p99 | p99.9 | max | loop mean | failures |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        f"| discon_py, full USFLOWT law | {med(o, 'mean'):.0f} | {med(o, 'p50'):.0f} | {med(o, 'p99'):.0f} | "
+        f"{med(o, 'p999'):.0f} | {med(o, 'max'):.0f} | {med(o, 'loop'):.0f} | {sum(x['fails'] for x in o)} |",
+        f"| ROSCO 2.10.6 libdiscon.so, NREL 5 MW, LoggingLevel 0 | {med(ro, 'mean'):.0f} | {med(ro, 'p50'):.0f} | "
+        f"{med(ro, 'p99'):.0f} | {med(ro, 'p999'):.0f} | {med(ro, 'max'):.0f} | {med(ro, 'loop'):.0f} | "
+        f"{sum(x['fails'] for x in ro)} |",
+        "",
+        f"Ratio of means, ours / ROSCO: {med(o, 'mean') / med(ro, 'mean'):.3f} (timed), "
+        f"{med(o, 'loop') / med(ro, 'loop'):.3f} (loop means). Target: <= 0.1. "
+        f"Our p99.9: {med(o, 'p999'):.0f} ns (target < 1000 ns); per run: "
+        + ", ".join(f"{x['p999']}" for x in o) + ".",
+        "",
+        f"Logging ({args.log_calls:,} calls per turbine, three turbines round robin, {args.pace_ns / 1000:g} us "
+        "busy-wait before each call; median of the runs, ns):",
+        "",
+        "| turbine | mean | p50 | p99 | p99.9 |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for k, label in enumerate(("no log", "log every step", "log every 10th step")):
+        rows = [r[k] for r in log_runs]
+        lines.append(f"| {label} | {med(rows, 'mean'):.0f} | {med(rows, 'p50'):.0f} | {med(rows, 'p99'):.0f} | "
+                     f"{med(rows, 'p999'):.0f} |")
+    m0, m1 = med([r[0] for r in log_runs], "mean"), med([r[1] for r in log_runs], "mean")
+    q0, q1 = med([r[0] for r in log_runs], "p50"), med([r[1] for r in log_runs], "p50")
+    lines += [
+        "",
+        f"Cost of a log row every step: {m1 - m0:+.0f} ns mean ({(m1 - m0) / m0 * 100:+.0f} %), "
+        f"{q1 - q0:+.0f} ns median ({(q1 - q0) / q0 * 100:+.0f} %) of the call. Target: < 10 %. "
+        f"In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
+        f"{tight_t['loop']:.0f} ns per logged call, i.e. the writer sustains about "
+        f"{1e9 / tight_t['loop'] / 1e3:.0f} k rows/s of {len(log_columns(base))} columns; a host slower than "
+        "that per logged call only pays the copy into the ring buffer.",
+        "",
+        "Start-up, dlopen + first call (iStatus 0) in a new process (s):",
+        "",
+        f"- warm Numba cache, {args.startup} runs: median {statistics.median(warm):.3f}, min {min(warm):.3f}, "
+        f"max {max(warm):.3f} (target <= 0.5)",
+        f"- empty Numba cache (NUMBA_CACHE_DIR = a new folder), 2 runs: {', '.join(f'{x:.2f}' for x in empty)} "
+        "(target <= 5)",
+        "",
+    ]
+    text = "\n".join(lines)
+    print(text)
+    if args.write:
+        with open(ROOT / "BENCHMARKS.md", "a") as f:
+            f.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
