@@ -162,6 +162,22 @@ def main() -> int:
                        name=f"empty{r}", timeout=600)
         assert run.calls[0].fail == 0, run.calls[0].message
         empty.append(run.loads[0] + run.calls[0].seconds)
+    # where a warm start-up goes: the same imports in a fresh interpreter
+    phases_code = (
+        "import time; t=[time.perf_counter()]\n"
+        "import numpy; t.append(time.perf_counter())\n"
+        "import numba; t.append(time.perf_counter())\n"
+        "from discon_py import law; t.append(time.perf_counter())\n"
+        "from discon_py import swap; t.append(time.perf_counter())\n"
+        "from discon_py import library_entry; p = library_entry.load_parameters(%r); p.record(); "
+        "t.append(time.perf_counter())\n"
+        "print(' '.join(f'{b - a:.4f}' for a, b in zip(t, t[1:])))\n" % str(ours))
+    phases = []
+    for r in range(args.startup):
+        out = subprocess.run([sys.executable, "-c", phases_code], capture_output=True, text=True, check=True)
+        phases.append([float(x) for x in out.stdout.split()])
+    phase_names = ("import numpy", "import numba", "import the law's modules",
+                   "load the record map from Numba's cache", "read the parameter file")
     load_after = load_average()
 
     # ---- report
@@ -225,6 +241,9 @@ def main() -> int:
         f"max {max(warm):.3f} (target <= 0.5)",
         f"- empty Numba cache (NUMBA_CACHE_DIR = a new folder), 2 runs: {', '.join(f'{x:.2f}' for x in empty)} "
         "(target <= 5)",
+        "- where a warm start-up goes (the same imports in a fresh interpreter, median of "
+        f"{args.startup}): " + ", ".join(f"{name} {statistics.median(r[k] for r in phases):.3f}"
+                                         for k, name in enumerate(phase_names)),
         "",
     ]
     text = "\n".join(lines)

@@ -241,34 +241,38 @@ def test_eight_turbines_in_one_process_are_independent(library, host, tmp_path):
     assert len({got.tobytes() for got in (np.array([c.values[:2] for c in run_i.of(k)[:n]]) for k in range(8))}) == 8
 
 
-def test_two_host_threads_each_with_their_own_turbines(library, host, tmp_path):
-    variants = [full_features(load_params("usflowt"), kp=[-0.02 * (1 + 0.1 * k), -0.01, -0.005]) for k in range(4)]
+def test_eight_turbines_on_two_host_threads(library, host, tmp_path):
+    """Eight turbines, four per host thread, calls interleaved within each thread
+    and concurrent between them: each is bit-identical to the Python controller."""
+    variants = [full_features(load_params("usflowt"), kp=[-0.02 * (1 + 0.1 * k), -0.01, -0.005],
+                              cable_first_channel=1 + 3 * k % 12) for k in range(8)]
     files = [write_parameters(ps, tmp_path / f"t{k}.yaml") for k, ps in enumerate(variants)]
-    n = 200
+    n = 150
     seqs = [input_sequence(ps, n, DT, seed=10 + k) for k, ps in enumerate(variants)]
-    watch, names = watch_line(variants[0])
-    for th in range(2):
+    watches = [watch_line(ps) for ps in variants]
+    mine = {0: range(0, 4), 1: range(4, 8)}
+    for th, ks in mine.items():
         lines = []
-        for k in (2 * th, 2 * th + 1):
-            lines += [f"turbine {k} {files[k]} {tmp_path}/th{th}_T{k}", watch]
-        steps = {k: step_lines(seqs[k]) for k in (2 * th, 2 * th + 1)}
+        for k in ks:
+            lines += [f"turbine {k} {files[k]} {tmp_path}/th{th}_T{k}", watches[k][0]]
+        steps = {k: step_lines(seqs[k]) for k in ks}
         for j in range(n):
-            for k in steps:
+            for k in ks:
                 lines += [f"use {k}", steps[k][j]]
-        lines += [x for k in steps for x in (f"use {k}", "step -1")]
+        lines += [x for k in ks for x in (f"use {k}", "step -1")]
         (tmp_path / f"thread{th}.txt").write_text(script(*lines))
     run = run_host(host, library, script(
         "load", f"thread {tmp_path}/thread0.txt {tmp_path}/thread0.out",
         f"thread {tmp_path}/thread1.txt {tmp_path}/thread1.out", "join"), tmp_path)
     assert run.returncode == 0, run.stderr
     from discon_py.library_harness import HostRun
-    for th in range(2):
+    for th, ks in mine.items():
         out = HostRun((tmp_path / f"thread{th}.out").read_text(), 0, "", "")
-        for k in (2 * th, 2 * th + 1):
+        for k in ks:
             got = np.array([c.values for c in out.of(k)[:n]])
-            expected, _ = controller_commands(variants[k], seqs[k], names)
+            expected, _ = controller_commands(variants[k], seqs[k], watches[k][1])
             assert np.array_equal(got, expected), f"thread {th}, turbine {k}"
-            assert all(c.fail == 0 for c in out.of(k))
+            assert all(c.fail == 0 for c in out.of(k)), [c.message for c in out.of(k) if c.fail]
 
 
 def test_checkpoint_and_restart_continue_bit_identically(library, host, usflowt_full, tmp_path):
