@@ -44,8 +44,10 @@ def _run(p, x, u, h, n, wind_time=None, wind_speed=None, t0=0.0, record=None):
 
 # ------------------------------------------------------------ platform decay
 def test_free_decay_at_configured_frequency_and_damping(ps, usflowt):
-    """Aerodynamics off: eq:ptfm is a linear oscillator with omega_n = sqrt(k_t/J_t), zeta = D_t/(2 sqrt(k_t J_t))."""
+    """Aerodynamics and quadratic damping off: eq:ptfm is a linear oscillator with
+    omega_n = sqrt(k_t/J_t), zeta = D_t/(2 sqrt(k_t J_t))."""
     p = _without_aero(usflowt)
+    p.q[Q.pitch_quadratic_damping] = 0.0
     J, D, k = ps["pitch_inertia"], ps["pitch_damping"], ps["pitch_stiffness"]
     omega_n = math.sqrt(k / J)
     zeta = D / (2.0 * math.sqrt(k * J))
@@ -71,6 +73,7 @@ def test_free_decay_at_configured_frequency_and_damping(ps, usflowt):
 def test_undamped_oscillator_conserves_energy(usflowt):
     p = _without_aero(usflowt)
     p.q[Q.pitch_damping] = 0.0
+    p.q[Q.pitch_quadratic_damping] = 0.0
     J, k = p.q[Q.pitch_inertia], p.q[Q.pitch_stiffness]
     x = np.zeros(N_STATES)
     x[X.platform_pitch] = 0.05
@@ -82,6 +85,7 @@ def test_undamped_oscillator_conserves_energy(usflowt):
 
 def test_quadratic_damping_dissipates_more_at_large_amplitude(usflowt):
     base = _without_aero(usflowt)
+    base.q[Q.pitch_quadratic_damping] = 0.0
     quad = _without_aero(usflowt)
     quad.q[Q.pitch_quadratic_damping] = 3.7e10
     peaks = []
@@ -253,7 +257,11 @@ def test_equilibrium_pitch_matches_operating_points(ps, usflowt):
 
 # ------------------------------------------------------------ RK4 accuracy
 def _open_loop_final(usflowt, h, t_end=40.0):
-    """Open loop from a perturbed 16 m/s equilibrium, smooth wind sampled every 0.2 s."""
+    """Open loop from a perturbed 16 m/s equilibrium, smooth wind sampled every 0.2 s.
+    The quadratic damping phi'|phi'| is switched off: its kink at phi' = 0 is not smooth enough
+    for a clean fourth-order error ratio."""
+    usflowt = usflowt.copy()
+    usflowt.q[Q.pitch_quadratic_damping] = 0.0
     s = usflowt.equilibrium(16.0)
     x = s.state()
     x[X.rotor_speed] *= 1.05
