@@ -342,7 +342,7 @@ struct log_writer {
     char *path;
     int first;                    /* the columns are state slots first + cols[k], k < ncols, */
     int size;                     /* all below first + size */
-    int stride;                   /* doubles per ring row: ncols rounded up to a cache line */
+    int stride;                   /* doubles per ring row: size rounded up to a cache line */
     int ncols;
     int32_t *cols;
     int64_t decimation;
@@ -481,7 +481,7 @@ static void *log_writer_main(void *arg)
             const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->stride;
             char *p = line;
             for (int k = 0; k < w->ncols; k++) {
-                p = put_number(p, row[k]);
+                p = put_number(p, row[w->cols[k]]);
                 *p++ = k + 1 < w->ncols ? '\t' : '\n';
             }
             size_t n = (size_t)(p - line);
@@ -530,7 +530,7 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     }
     w->path = strdup(info->log_path);
     w->cols = malloc(sizeof(int32_t) * (size_t)w->ncols);
-    w->stride = (w->ncols + 7) / 8 * 8;
+    w->stride = (w->size + 7) / 8 * 8;
     size_t ring_bytes = sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride;
     w->ring = aligned_alloc(64, ring_bytes);
     if (w->ring != NULL)
@@ -605,8 +605,10 @@ static inline void log_row(struct log_writer *w, const double *state)
     }
     double *row = w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;
     const double *src = state + w->first;
-    for (int k = 0; k < w->ncols; k++)
-        row[k] = src[w->cols[k]];
+    /* The hot path copies the contiguous slot range [first, first + size)
+     * (the inputs and outputs) without looking at the column list; the
+     * writer thread picks the columns. */
+    memcpy(row, src, sizeof(double) * (size_t)w->size);
     w->written = ++n;
     atomic_store_explicit(&w->head, n, memory_order_release);
 }
