@@ -23,7 +23,7 @@ from . import law
 from .faults import Fault
 from .parameter_file import ParameterSet, load
 from .signals import INPUTS, N_INPUTS, N_OUTPUTS, OUTPUTS, O
-from .state import new_state
+from .state import S, new_state
 
 _INPUT_NAMES = {s.name: k for k, s in enumerate(INPUTS)}
 
@@ -42,7 +42,8 @@ class Controller:
             self.record = np.ascontiguousarray(params, dtype=np.float64)
         self.state = new_state()
         self.inputs = np.zeros(N_INPUTS)
-        self.outputs = np.zeros(N_OUTPUTS)
+        # the law keeps its last outputs in the state: step into that very slice
+        self.outputs = self.state[S.outputs:S.outputs + N_OUTPUTS]
 
     def reset(self) -> None:
         """Forget all state: the next step initialises again."""

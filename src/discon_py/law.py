@@ -121,10 +121,15 @@ def initialise(params, state, inputs):
 
 @njit(cache=True)
 def _hold(params, state, inputs, outputs, fault, which):
-    """Fallback on a bad input: repeat the last valid commands (cables still)."""
+    """Fallback on a bad input: repeat the last call's commands (cables still).
+
+    ``state[S.outputs]`` holds the last call's outputs; after a fallback they
+    are the held ones, so a run of bad inputs keeps the last valid commands.
+    The state itself is not written (when the caller passes ``state[S.outputs]``
+    as ``outputs``, as the DISCON record map does, the copy is a no-op)."""
     if state[S.initialised] != 0.0:
         for k in range(N_OUTPUTS):
-            outputs[k] = state[S.last_good_outputs + k]
+            outputs[k] = state[S.outputs + k]
         for i in range(_N_ACT):
             outputs[O.cable_delta_length_rate_1 + i] = 0.0
     else:
@@ -265,7 +270,8 @@ def step(params, state, inputs, outputs):
     outputs[O.fault_input] = -1.0
     state[S.fault_detail] = -1.0
     state[S.steps] += 1.0
-    for j in range(N_OUTPUTS):
-        state[S.outputs + j] = outputs[j]
-        state[S.last_good_outputs + j] = outputs[j]
+    kept = state[S.outputs:S.outputs + N_OUTPUTS]
+    if kept.ctypes.data != outputs.ctypes.data:  # the record map passes this very slice
+        for j in range(N_OUTPUTS):
+            kept[j] = outputs[j]
     return result

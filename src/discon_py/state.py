@@ -50,7 +50,6 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("cable_allocation", ACTUATOR_CAPACITY, "DeltaL of each cable per N m of cable moment (m/(N m))"),
     ("inputs", N_INPUTS, "scratch copy of the inputs (used by the DISCON record map)"),
     ("outputs", N_OUTPUTS, "outputs of the last call"),
-    ("last_good_outputs", N_OUTPUTS, "outputs of the last healthy call (fallback)"),
     ("torque_pi_above", 1, "region 2.5 torque PI integral term (N m)"),
     ("torque_pi_below", 1, "region 1.5 torque PI integral term (N m)"),
     ("torque_pi_above_output", 1, "region 2.5 torque PI output of the last call (N m)"),
