@@ -49,7 +49,7 @@ def input_sequence(rated_speed, n, dt):
     return seq
 
 
-@njit(cache=True)
+@njit  # not cached: a cached loop would keep an old copy of the law (Numba caches per file)
 def run(params, state, seq, outputs):
     acc = 0.0
     for k in range(seq.shape[0]):

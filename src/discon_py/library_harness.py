@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .parameter_file import load
+from .input_files import load_controller_input
 from .signals import INPUTS, OUTPUTS, O
 from .swap import ballast_force_record, cable_records
 
@@ -106,7 +106,7 @@ class LibraryTurbine:
         self.swap = np.zeros(records, dtype=np.float32)
         self.swap[128] = records
         self.started = False
-        self._outputs = command_records(load(parameter_file).values)
+        self._outputs = command_records(load_controller_input(parameter_file).values)
 
     def call(self, istatus: int) -> tuple[int, str]:
         return self.library.call(self.swap, istatus, self.parameter_file, self.outname)
