@@ -44,19 +44,11 @@ from discon_py.library_entry import log_columns  # noqa: E402
 from discon_py.library_harness import compile_host, run_host  # noqa: E402
 from discon_py.parameter_file import load  # noqa: E402
 
+sys.path.insert(0, str(ROOT / "tests"))
+from library_support import full_features as all_features  # noqa: E402  (the tests' full law)
+
 ROSCO_LIB = ROOT / ".venv/lib/python3.11/site-packages/rosco/lib/libdiscon.so"
 ROSCO_CASE = ROOT / ".venv/lib/python3.11/site-packages/Examples/Test_Cases/NREL-5MW"
-
-
-def all_features(ps):
-    """USFLOWT with every feature of the law on and nonzero gains."""
-    return ps.replace(
-        pitch_compensation=True, torque_compensation=True, ballast_control=True, cable_control=True,
-        notch_enabled=True, platform_rate_hpf_frequency=0.01, platform_rate_lpf_frequency=1.0,
-        schedule_filter_frequency=1.0,
-        schedule_pitch=[0.0, 0.1, 0.3], kp=[-0.02, -0.01, -0.005], ki=[-0.002, -0.001, -0.0005],
-        kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 1e6],
-        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8)
 
 
 def rosco_input(folder: Path) -> Path:

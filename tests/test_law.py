@@ -15,20 +15,15 @@ from discon_py.record import P
 from discon_py.signals import I, INPUTS, N_INPUTS, N_OUTPUTS, O
 from discon_py.state import S, new_state
 
+from library_support import full_features
+
 DT = 0.02
 
 
 @pytest.fixture(scope="module")
 def full(usflowt):
     """USFLOWT with every feature on and strong gains, so limits are exercised."""
-    n = 3
-    return usflowt.replace(
-        pitch_compensation=True, torque_compensation=True, ballast_control=True, cable_control=True,
-        notch_enabled=True, platform_rate_hpf_frequency=0.01, platform_rate_lpf_frequency=1.0,
-        schedule_filter_frequency=1.0,
-        schedule_pitch=[0.0, 0.1, 0.3], kp=[-0.02, -0.01, -0.005], ki=[-0.002, -0.001, -0.0005],
-        kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 1e6],
-        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8)
+    return full_features(usflowt)
 
 
 def run(record, seq):
