@@ -89,7 +89,7 @@
 /* the compiled record map, discon_py.swap.discon_step */
 typedef int32_t (*discon_step_fn)(float *swap, int32_t n_records, double *params, double *state);
 
-/* filled by discon_py.library_entry.open_turbine (declared to cffi in library_build.py) */
+/* filled by discon_py.library_entry.open_turbine; library_build.py hands this very declaration to cffi */
 struct discon_py_turbine {
     double *params;
     double *state;

@@ -30,6 +30,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import shutil
 import sys
 import sysconfig
@@ -43,31 +44,17 @@ SHIM_NAME = "discon_shim.c"
 
 _PACKAGE = Path(__file__).resolve().parent
 
-#: the struct the Python side fills for the shim (must match csrc/discon_shim.c)
-CDEF = """
-struct discon_py_turbine {
-    double *params;
-    double *state;
-    int32_t n_params;
-    int32_t n_state;
-    void *step;
-    int32_t step_completed;
-    int32_t state_inputs;
-    int32_t state_outputs;
-    int32_t state_fault_detail;
-    int32_t output_fault_input;
-    int32_t log_decimation;
-    int32_t log_row_first;
-    int32_t log_row_size;
-    int32_t log_columns_count;
-    const int32_t *log_columns;
-    const char *log_header;
-    const char *log_path;
-    const char *layout_hash;
-    const char *tables_hash;
-    const char *parameter_file;
-};
-"""
+_STRUCT = re.compile(r"^struct discon_py_turbine \{.*?^\};", re.M | re.S)
+
+
+def struct_cdef(c_source: str) -> str:
+    """The struct the Python side fills for the shim, as cffi's cdef: taken
+    from the C source itself, so it is declared once."""
+    m = _STRUCT.search(c_source)
+    if m is None:
+        raise RuntimeError(f"struct discon_py_turbine not found in {SHIM_NAME}")
+    return m.group(0) + "\n"
+
 
 #: functions implemented in Python, called by the shim (never on the time step)
 EMBEDDING_API = """
@@ -190,7 +177,7 @@ def _compiler_options() -> dict:
 def _ffi(source: str, include_dir: Path):
     import cffi
     ffi = cffi.FFI()
-    ffi.cdef(CDEF)
+    ffi.cdef(struct_cdef(source))
     ffi.embedding_api(EMBEDDING_API)
     ffi.set_source(MODULE_NAME, source, include_dirs=[str(include_dir)], **_compiler_options())
     ffi.embedding_init_code(INIT_CODE)
@@ -224,7 +211,7 @@ def _build(out: Path, python: str, verbose: bool, force: bool, cffi) -> Path:
     c_source = shim_source_path().read_text()
     header = header_text(python)
     digest = hashlib.sha256(json.dumps(
-        [c_source, header, CDEF, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
+        [c_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
          sys.version]).encode()).hexdigest()
     stamp = out.with_name(out.name + ".build.json")
     if not force and out.exists() and stamp.exists():
