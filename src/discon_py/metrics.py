@@ -52,6 +52,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from .quantities import Quantity
+
 DISCARD = 200.0  # s, the paper's start-up transient
 WOEHLER_EXPONENT = 4.0  # steel tower
 EQUIVALENT_RATE = 1.0  # Hz: N_eq = kept seconds
@@ -76,11 +78,8 @@ class DELChoices:
                 f"{self.half_cycle_weight:g}, no range binning, no mean-stress correction")
 
 
-@dataclass(frozen=True)
-class Metric:
-    name: str
-    unit: str
-    description: str
+#: a per-case metric
+Metric = Quantity
 
 
 METRICS: tuple[Metric, ...] = (

@@ -12,13 +12,11 @@ from dataclasses import dataclass
 from enum import IntEnum
 
 from .declarations import ACTUATOR_CAPACITY
+from .quantities import Quantity
 
 
 @dataclass(frozen=True)
-class Signal:
-    name: str
-    unit: str
-    description: str
+class Signal(Quantity):
     record: int = 0  # avrSWAP record (1-based), 0 if none
 
 

@@ -88,6 +88,7 @@ from numba import njit
 from . import law, plant as plant_model
 from .parameter_file import ParameterSet
 from .plant import N_COMMANDS, N_STATES, Q, U, X, Plant
+from .quantities import Quantity
 from .signals import INPUTS, N_INPUTS, N_OUTPUTS, OUTPUTS, I, O
 from .state import new_state
 from .wind import WindSeries
@@ -95,11 +96,8 @@ from .wind import WindSeries
 SCHEME = "classical RK4, fixed step, controller commands held (zero-order hold)"
 
 
-@dataclass(frozen=True)
-class Column:
-    name: str
-    unit: str
-    description: str
+#: a recorded time-series column
+Column = Quantity
 
 
 COLUMNS: tuple[Column, ...] = (
