@@ -19,5 +19,15 @@ class ParameterError(ValueError):
         super().__init__(msg)
 
 
+def read_text(path, what: str, errors: str = "strict") -> str:
+    """The text of the input file ``path``; if it cannot be read, a
+    :class:`ParameterError` naming the file: "expected a readable <what>"."""
+    from pathlib import Path
+    try:
+        return Path(path).read_text(errors=errors)
+    except OSError as e:
+        raise ParameterError(str(path), "<file>", f"a readable {what}", e.strerror or str(e)) from None
+
+
 class TuningError(ValueError):
     """The tuning inputs cannot produce a valid controller (the message says why)."""

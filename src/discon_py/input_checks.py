@@ -11,6 +11,7 @@ from numba import njit
 
 from .faults import Fault
 from .record import P
+from .platform_rate import NACELLE_ACCELERATION, PLATFORM_MOTION, TOWER_TOP_ACCELERATION
 from .signals import I
 
 #: plausible magnitude of each input; generator speed is checked against a
@@ -76,15 +77,15 @@ def check_inputs(params, inputs, needs_pitch, rate_source):
         f = _bad(inputs[I.platform_pitch], _PHI)
         if f != 0:
             return f, _IN_PLATFORM_PITCH
-    if rate_source == 0:
+    if rate_source == PLATFORM_MOTION:
         f = _bad(inputs[I.platform_pitch_rate], _PHI_DOT)
         if f != 0:
             return f, _IN_PLATFORM_PITCH_RATE
-    elif rate_source == 1:
+    elif rate_source == NACELLE_ACCELERATION:
         f = _bad(inputs[I.nacelle_pitch_acceleration], _ALPHA)
         if f != 0:
             return f, _IN_NACELLE_PITCH_ACCELERATION
-    elif rate_source == 2:
+    elif rate_source == TOWER_TOP_ACCELERATION:
         f = _bad(inputs[I.tower_top_acceleration], _ACC)
         if f != 0:
             return f, _IN_TOWER_TOP_ACCELERATION

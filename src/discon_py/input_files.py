@@ -9,20 +9,15 @@ companion file, if present), anything else with
 from __future__ import annotations
 
 import os
-from pathlib import Path
 
 from . import parameter_file, rosco_input
-from .errors import ParameterError
+from .errors import read_text
 from .parameter_file import ParameterSet
 
 
 def is_rosco_input(path: str | os.PathLike) -> bool:
     """True if the file at ``path`` is a ROSCO DISCON.IN (judged by its content)."""
-    try:
-        text = Path(path).read_text(errors="replace")
-    except OSError as e:
-        raise ParameterError(str(path), "<file>", "a readable controller input file", e.strerror or str(e)) from None
-    return rosco_input.looks_like_discon_in(text)
+    return rosco_input.looks_like_discon_in(read_text(path, "controller input file", errors="replace"))
 
 
 def load_controller_input(path: str | os.PathLike) -> ParameterSet:

@@ -194,7 +194,8 @@ def step(params, state, inputs, outputs):
         transition_torque, transition_region = torque_transitions.step(
             params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], first_call)
     if use_smoother:
-        initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed])
+        initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed]) \
+            if first_call else 0.0  # read by update() on the first call only
         setpoint_smoother.update(params, state, state[S.pitch_command], inputs[I.generator_power], first_call,
                                  initial_power)
 

@@ -20,7 +20,7 @@ import numpy as np
 import yaml
 
 from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
-from .errors import ParameterError
+from .errors import ParameterError, read_text
 
 
 class _Loader(yaml.SafeLoader):
@@ -264,15 +264,17 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
 def load(path: str | os.PathLike, check_table: bool = True) -> ParameterSet:
     """Read and validate a parameter file."""
     path = Path(path)
-    source = str(path)
+    data = read_yaml(path, "YAML parameter file")
+    return from_dict(data, source=str(path), base_dir=path.resolve().parent, check_table=check_table)
+
+
+def read_yaml(path: str | os.PathLike, what: str) -> Any:
+    """Parse a YAML file (YAML 1.2 floats); a ParameterError names the file and
+    the line and column of a syntax error."""
+    text = read_text(path, what)
     try:
-        text = path.read_text()
-    except OSError as e:
-        raise ParameterError(source, "<file>", "a readable YAML parameter file", e.strerror or str(e)) from None
-    try:
-        data = yaml.load(text, Loader=_Loader)
+        return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
-        raise ParameterError(source, "<file>", "valid YAML", f"a syntax error at {where}") from None
-    return from_dict(data, source=source, base_dir=path.resolve().parent, check_table=check_table)
+        raise ParameterError(str(path), "<file>", "valid YAML", f"a syntax error at {where}") from None

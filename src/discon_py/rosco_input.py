@@ -78,11 +78,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from .declarations import BY_KEY
-from .errors import ParameterError
-from .parameter_file import ParameterSet, _Loader, from_dict
+from .errors import ParameterError, read_text
+from .parameter_file import ParameterSet, from_dict, read_yaml
 
 #: the companion file of ``X`` is ``X`` + this suffix, in the same folder
 COMPANION_SUFFIX = ".discon_py.yaml"
@@ -239,10 +238,7 @@ def parse(path: str | os.PathLike, text: str | None = None) -> DisconIn:
     """Read the settings of a DISCON.IN (no interpretation)."""
     path = Path(path)
     if text is None:
-        try:
-            text = path.read_text(errors="replace")
-        except OSError as e:
-            raise ParameterError(str(path), "<file>", "a readable ROSCO DISCON.IN file", e.strerror or str(e)) from None
+        text = read_text(path, "ROSCO DISCON.IN file", errors="replace")
     entries: dict[str, Entry] = {}
     title = ""
     for lineno, raw in enumerate(text.splitlines(), 1):
@@ -549,12 +545,7 @@ def default_companion_path(discon_in: str | os.PathLike) -> Path:
 
 
 def _read_companion(path: Path) -> dict[str, Any]:
-    try:
-        data = yaml.load(path.read_text(), Loader=_Loader)
-    except OSError as e:
-        raise ParameterError(str(path), "<file>", "a readable companion YAML file", e.strerror or str(e)) from None
-    except yaml.YAMLError:
-        raise ParameterError(str(path), "<file>", "valid YAML", "a syntax error") from None
+    data = read_yaml(path, "companion YAML file")
     if data is None:
         return {}
     if not isinstance(data, dict):

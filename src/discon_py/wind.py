@@ -100,7 +100,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ParameterError
+from .errors import ParameterError, read_text
 
 #: IEC 61400-1 reference turbulence intensity I_ref per turbulence class
 REFERENCE_INTENSITY = {"A+": 0.18, "A": 0.16, "B": 0.14, "C": 0.12}
@@ -388,10 +388,7 @@ def read_csv(path: str | os.PathLike) -> WindSeries:
     """Read a hub-height wind series from a CSV file with a header row (see the module docstring)."""
     path = Path(path)
     source = str(path)
-    try:
-        text = path.read_text()
-    except OSError as e:
-        raise ParameterError(source, "<file>", "a readable wind series file", e.strerror or str(e)) from None
+    text = read_text(path, "wind series file")
     lines = [(i, line) for i, line in enumerate(text.splitlines(), 1)
              if line.strip() and not line.lstrip().startswith("#")]
     if not lines:
@@ -436,10 +433,7 @@ def read_uniform_wind(path: str | os.PathLike, project_direction: bool = True) -
     """Read an OpenFAST uniform wind file (``.wnd`` / ``.hh``; see the module docstring)."""
     path = Path(path)
     source = str(path)
-    try:
-        text = path.read_text()
-    except OSError as e:
-        raise ParameterError(source, "<file>", "a readable uniform wind file", e.strerror or str(e)) from None
+    text = read_text(path, "uniform wind file")
     rows, line_of, direction = [], [], []
     for lineno, line in enumerate(text.splitlines(), 1):
         s = line.strip()
