@@ -2,8 +2,9 @@
 
 Everything else about the package is declared in pyproject.toml.  For a
 regular (non-editable) install, build_py compiles csrc/discon_shim.c with
-cffi into discon_py/lib/libdiscon_py.so inside the wheel and ships the C
-source in discon_py/csrc/.  pip builds in a temporary, isolated environment
+cffi into discon_py/lib/libdiscon_py.so inside the wheel, linking in the
+record map compiled ahead of time by Numba (discon_py.compiled_step, which is
+why numba is a build requirement), and ships the C sources in discon_py/csrc/.  pip builds in a temporary, isolated environment
 whose Python is not the one that will run the library, so no Python is
 recorded: the library starts the Python of the environment it is installed
 in, found from its own location (see discon_py.library_build).
@@ -30,7 +31,8 @@ class BuildPyWithLibrary(build_py):
             return
         package = Path(self.build_lib) / "discon_py"
         (package / "csrc").mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(HERE / "csrc" / "discon_shim.c", package / "csrc" / "discon_shim.c")
+        for source in sorted((HERE / "csrc").glob("*.c")):
+            shutil.copyfile(source, package / "csrc" / source.name)
         sys.path.insert(0, str(HERE / "src"))
         try:
             from discon_py.library_build import build_library

@@ -7,10 +7,11 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
 
 * Per call: N calls (default 1e6) of our library with the full USFLOWT law
   (pitch and torque compensation, ballast, cables, notch, platform-rate and
-  schedule filters, nonzero gains) and of ROSCO 2.10.6's compiled
-  libdiscon.so with its NREL 5 MW DISCON.IN (LoggingLevel 0, in a temporary
-  copy that points at its Cp_Ct_Cq file), alternating R times in the same
-  run.  Each call is timed with CLOCK_MONOTONIC (mean, p50, p99, p99.9, max;
+  schedule filters, nonzero gains), stepping with the compiled step linked
+  into the library (the default) and with the JIT-compiled one
+  (DISCON_PY_STEP=jit), and of ROSCO 2.10.6's compiled libdiscon.so with its
+  NREL 5 MW DISCON.IN (LoggingLevel 0, in a temporary copy that points at
+  its Cp_Ct_Cq file), alternating R times in the same run.  Each call is timed with CLOCK_MONOTONIC (mean, p50, p99, p99.9, max;
   two clock reads included), then the same number of calls is run untimed
   ("loop mean", the host's own input generation subtracted).
 * Logging: three turbines in one host, called round robin with the same
@@ -18,8 +19,10 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   no log, a log row every step, a row every 10th step; then the every-step
   log in a tight loop, where the writer thread's formatting sets the pace.
 * Start-up: dlopen plus the first call (iStatus 0), in a fresh process each
-  time, with a warm Numba cache (K times) and with an empty one
-  (NUMBA_CACHE_DIR set to a new temporary folder, 2 times).
+  time, with a warm Numba cache and with an empty one (NUMBA_CACHE_DIR set
+  to a new temporary folder), K times each with the linked compiled step,
+  and K and 2 times with the JIT-compiled step (the fallback after an edit
+  of the sources).
 
 ``--write`` appends the Markdown summary to BENCHMARKS.md.
 """
@@ -116,12 +119,13 @@ def main() -> int:
     started = time.time()
 
     # ---- per call, alternating
-    per_call = {"ours": [], "rosco": []}
+    per_call = {"ours": [], "jit": [], "rosco": []}
     for r in range(args.repeats):
-        for kind, lib, infile in (("ours", library, ours), ("rosco", ROSCO_LIB, rosco)):
+        for kind, lib, infile in (("ours", library, ours), ("jit", library, ours), ("rosco", ROSCO_LIB, rosco)):
             text = "\n".join(["load", *turbine_lines(0, infile, work / f"{kind}{r}", kind),
                               f"time {args.calls} 0.0125", "step -1"]) + "\n"
-            run = run_host(host, lib, text, work, name=f"{kind}{r}", timeout=3600)
+            env = dict(os.environ, DISCON_PY_STEP="jit" if kind == "jit" else "compiled")
+            run = run_host(host, lib, text, work, env=env, name=f"{kind}{r}", timeout=3600)
             if run.returncode != 0 or not run.timings:
                 raise SystemExit(f"{kind}: host failed: {run.stderr[-2000:]}")
             per_call[kind].append(timing(run))
@@ -142,41 +146,48 @@ def main() -> int:
 
     # ---- start-up
     first = "\n".join(["load", *turbine_lines(0, ours, work / "start", "ours")]) + "\n"
-    warm = []
-    run_host(host, library, first, work, name="prime")  # make sure the default cache is warm
-    for r in range(args.startup):
-        run = run_host(host, library, first, work, name=f"warm{r}")
-        warm.append(run.loads[0] + run.calls[0].seconds)
-    empty = []
-    for r in range(2):
-        cache = Path(tempfile.mkdtemp(prefix="numba_cache_", dir=work))
-        run = run_host(host, library, first, work, env=dict(os.environ, NUMBA_CACHE_DIR=str(cache)),
-                       name=f"empty{r}", timeout=600)
-        assert run.calls[0].fail == 0, run.calls[0].message
-        empty.append(run.loads[0] + run.calls[0].seconds)
-    # where a warm start-up goes: the same imports in a fresh interpreter
+    run_host(host, library, first, work, env=dict(os.environ, DISCON_PY_STEP="jit"),
+             name="prime")  # make sure the default cache is warm
+
+    def startups(step: str, cache: str, runs: int) -> list[float]:
+        seconds = []
+        for r in range(runs):
+            env = dict(os.environ, DISCON_PY_STEP=step)
+            if cache == "empty":
+                env["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba_cache_", dir=work)
+            run = run_host(host, library, first, work, env=env, name=f"start_{step}_{cache}{r}", timeout=600)
+            assert run.calls[0].fail == 0, run.calls[0].message
+            seconds.append(run.loads[0] + run.calls[0].seconds)
+        return seconds
+
+    start = {("compiled", "warm"): startups("compiled", "warm", args.startup),
+             ("compiled", "empty"): startups("compiled", "empty", args.startup),
+             ("jit", "warm"): startups("jit", "warm", args.startup),
+             ("jit", "empty"): startups("jit", "empty", 2)}
+    # where a start-up goes: the same imports in a fresh interpreter
     phases_code = (
         "import time; t=[time.perf_counter()]\n"
         "import numpy; t.append(time.perf_counter())\n"
+        "from discon_py import library_entry; t.append(time.perf_counter())\n"
+        "p = library_entry.load_parameters(%r); p.record(); t.append(time.perf_counter())\n"
         "import numba; t.append(time.perf_counter())\n"
         "from discon_py import law; t.append(time.perf_counter())\n"
         "from discon_py import swap; t.append(time.perf_counter())\n"
-        "from discon_py import library_entry; p = library_entry.load_parameters(%r); p.record(); "
-        "t.append(time.perf_counter())\n"
         "print(' '.join(f'{b - a:.4f}' for a, b in zip(t, t[1:])))\n" % str(ours))
     phases = []
     for r in range(args.startup):
         out = subprocess.run([sys.executable, "-c", phases_code], capture_output=True, text=True, check=True)
         phases.append([float(x) for x in out.stdout.split()])
-    phase_names = ("import numpy", "import numba", "import the law's modules",
-                   "load the record map from Numba's cache", "read the parameter file")
+    phase_names = ("import numpy", "import discon_py.library_entry", "read the parameter file",
+                   "(JIT step only) import numba", "import the law's modules",
+                   "load the record map from Numba's cache")
     load_after = load_average()
 
     # ---- report
     def med(rows, key):
         return statistics.median(x[key] for x in rows)
 
-    o, ro = per_call["ours"], per_call["rosco"]
+    o, oj, ro = per_call["ours"], per_call["jit"], per_call["rosco"]
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
     model = next((line.split(":", 1)[1].strip() for line in cpu.splitlines() if line.startswith("Model name")), "?")
     lines = [
@@ -195,8 +206,12 @@ def main() -> int:
         "",
         "| library | mean | p50 | p99 | p99.9 | max | loop mean | failures |",
         "| --- | --- | --- | --- | --- | --- | --- | --- |",
-        f"| discon_py, full USFLOWT law | {med(o, 'mean'):.0f} | {med(o, 'p50'):.0f} | {med(o, 'p99'):.0f} | "
-        f"{med(o, 'p999'):.0f} | {med(o, 'max'):.0f} | {med(o, 'loop'):.0f} | {sum(x['fails'] for x in o)} |",
+        f"| discon_py, full USFLOWT law, linked compiled step | {med(o, 'mean'):.0f} | {med(o, 'p50'):.0f} | "
+        f"{med(o, 'p99'):.0f} | {med(o, 'p999'):.0f} | {med(o, 'max'):.0f} | {med(o, 'loop'):.0f} | "
+        f"{sum(x['fails'] for x in o)} |",
+        f"| discon_py, the same, JIT-compiled step (DISCON_PY_STEP=jit) | {med(oj, 'mean'):.0f} | "
+        f"{med(oj, 'p50'):.0f} | {med(oj, 'p99'):.0f} | {med(oj, 'p999'):.0f} | {med(oj, 'max'):.0f} | "
+        f"{med(oj, 'loop'):.0f} | {sum(x['fails'] for x in oj)} |",
         f"| ROSCO 2.10.6 libdiscon.so, NREL 5 MW, LoggingLevel 0 | {med(ro, 'mean'):.0f} | {med(ro, 'p50'):.0f} | "
         f"{med(ro, 'p99'):.0f} | {med(ro, 'p999'):.0f} | {med(ro, 'max'):.0f} | {med(ro, 'loop'):.0f} | "
         f"{sum(x['fails'] for x in ro)} |",
@@ -204,7 +219,9 @@ def main() -> int:
         f"Ratio of means, ours / ROSCO: {med(o, 'mean') / med(ro, 'mean'):.3f} (timed), "
         f"{med(o, 'loop') / med(ro, 'loop'):.3f} (loop means). Target: <= 0.1. "
         f"Our p99.9: {med(o, 'p999'):.0f} ns (target < 1000 ns); per run: "
-        + ", ".join(f"{x['p999']}" for x in o) + ".",
+        + ", ".join(f"{x['p999']}" for x in o) + ". "
+        f"Linked compiled step / JIT-compiled step: {med(o, 'mean') / med(oj, 'mean'):.3f} (timed means), "
+        f"{med(o, 'loop') / med(oj, 'loop'):.3f} (loop means).",
         "",
         f"Logging ({args.log_calls:,} calls per turbine, three turbines round robin, {args.pace_ns / 1000:g} us "
         "busy-wait before each call; median of the runs, ns):",
@@ -229,11 +246,13 @@ def main() -> int:
         "",
         "Start-up, dlopen + first call (iStatus 0) in a new process (s):",
         "",
-        f"- warm Numba cache, {args.startup} runs: median {statistics.median(warm):.3f}, min {min(warm):.3f}, "
-        f"max {max(warm):.3f} (target <= 0.5)",
-        f"- empty Numba cache (NUMBA_CACHE_DIR = a new folder), 2 runs: {', '.join(f'{x:.2f}' for x in empty)} "
-        "(target <= 5)",
-        "- where a warm start-up goes (the same imports in a fresh interpreter, median of "
+        "| step | Numba cache | runs | median | min | max | target |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+        *[f"| {'linked compiled step (default)' if step == 'compiled' else 'JIT-compiled step (after an edit)'} | "
+          f"{cache} | {len(xs)} | {statistics.median(xs):.3f} | {min(xs):.3f} | {max(xs):.3f} | "
+          f"{'<= 0.5' if cache == 'warm' else '<= 5'} |" for (step, cache), xs in start.items()],
+        "",
+        "Where a start-up goes (the same imports in a fresh interpreter, median of "
         f"{args.startup}): " + ", ".join(f"{name} {statistics.median(r[k] for r in phases):.3f}"
                                          for k, name in enumerate(phase_names)),
         "",

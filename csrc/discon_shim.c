@@ -89,8 +89,19 @@
 /* the compiled record map, discon_py.swap.discon_step */
 typedef int32_t (*discon_step_fn)(float *swap, int32_t n_records, double *params, double *state);
 
+#if DISCON_PY_HAS_COMPILED_STEP
+/* the record map compiled ahead of time and linked in (discon_py.compiled_step, csrc/numba_runtime.c) */
+int32_t discon_py_compiled_step(float *swap, int32_t n_records, double *params, double *state)
+    __attribute__((visibility("hidden")));
+long discon_py_rt_reached(void) __attribute__((visibility("hidden")));
+#endif
+
 /* filled by discon_py.library_entry.open_turbine; library_build.py hands this very declaration to cffi */
 struct discon_py_turbine {
+    /* set by the shim before the call: source hash of the linked compiled step, "" if none */
+    const char *compiled_step_sources;
+    /* set by Python: 1 to step with the linked compiled step, 0 to call `step` (JIT-compiled) */
+    int32_t use_compiled_step;
     double *params;
     double *state;
     int32_t n_params;
@@ -744,6 +755,13 @@ static inline void step_turbine(struct call *c, struct turbine *t, int32_t n_rec
     }
     t->calls++;
     if (r == 0) {
+#if DISCON_PY_HAS_COMPILED_STEP
+        if (t->step == discon_py_compiled_step) {
+            fail(c, "the linked compiled step took Numba's exception path (%ld time(s)); commands not updated",
+                 discon_py_rt_reached());
+            return;
+        }
+#endif
         fail(c, "the compiled step raised a Python exception (Numba printed it on stderr); commands not updated");
         return;
     }
@@ -784,6 +802,7 @@ static int open_turbine(struct turbine *t, const char *parameter_file, const flo
     t->failure[0] = '\0';
     struct discon_py_turbine info;
     memset(&info, 0, sizeof info);
+    info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
     char message[sizeof t->failure];
     message[0] = '\0';
     int rc = discon_py_open(parameter_file, t->root, &info, message, (int)sizeof message);
@@ -812,7 +831,17 @@ static int open_turbine(struct turbine *t, const char *parameter_file, const flo
         return -1;
     }
     t->info = info;
+#if DISCON_PY_HAS_COMPILED_STEP
+    t->step = info.use_compiled_step ? discon_py_compiled_step : (discon_step_fn)info.step;
+#else
     t->step = (discon_step_fn)info.step;
+#endif
+    if (t->step == NULL) {
+        snprintf(t->failure, sizeof t->failure, "the package chose the linked compiled step, but this library "
+                 "was built without one: rebuild it with `discon-py build`");
+        discon_py_close(t->root);
+        return -1;
+    }
     t->parameter_file = strdup(info.parameter_file);
     t->owner = owner;
     t->calls = 0;

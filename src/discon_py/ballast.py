@@ -12,7 +12,7 @@ upwind), the least-norm forces producing M_b.
 """
 import math
 
-from numba import njit
+from .jit import per_step
 
 from . import filters
 from .limits import rate_limit, saturate
@@ -20,7 +20,7 @@ from .record import P
 from .state import S
 
 
-@njit(cache=True)
+@per_step
 def initialise(params, state, dt, heel):
     filters.set_lowpass1(state, S.heel_average, 1.0 / params[P.ballast_average_time_constant], dt)
     filters.reset(state, S.heel_average, heel)
@@ -37,7 +37,7 @@ def initialise(params, state, dt, heel):
     state[S.ballast_moment] = 0.0
 
 
-@njit(cache=True)
+@per_step
 def step(params, state, dt, heel):
     """Advance the ballast loop; returns (moment command, averaged heel)."""
     average = filters.step(state, S.heel_average, heel)

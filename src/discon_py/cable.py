@@ -16,7 +16,7 @@ sent lengths produce, sum_i g_i DeltaL_i.
 """
 import math
 
-from numba import njit
+from .jit import per_step
 
 from . import filters
 from .limits import rate_limit, saturate
@@ -25,7 +25,7 @@ from .signals import O
 from .state import S
 
 
-@njit(cache=True)
+@per_step
 def initialise(params, state, dt, pitch):
     filters.set_filtered_derivative(state, S.cable_derivative, params[P.cable_derivative_time_constant], dt)
     filters.reset(state, S.cable_derivative, pitch)
@@ -41,7 +41,7 @@ def initialise(params, state, dt, pitch):
     state[S.cable_integral] = 0.0
 
 
-@njit(cache=True)
+@per_step
 def step(params, state, dt, pitch, outputs):
     """Advance the PID and write DeltaL, DeltaLdot per cable into ``outputs``;
     returns the platform moment the commanded lengths produce."""

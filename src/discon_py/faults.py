@@ -7,6 +7,10 @@ maps them onto aviFAIL and a message naming the record; the Python
 """
 from enum import IntEnum
 
+#: added by the DISCON record map (:data:`discon_py.swap.discon_step`) to the
+#: fault code it returns, so that 0 can only mean "the compiled step raised"
+STEP_COMPLETED = 1 << 20
+
 
 class Fault(IntEnum):
     OK = 0

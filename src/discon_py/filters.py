@@ -17,12 +17,12 @@ filter (no cancelled pole at z = -1).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from .jit import per_step, per_step_inline
 
 B0, B1, B2, A1, A2, X1, X2, Y1, Y2 = range(9)
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def _set(state, base, b0, b1, b2, a1, a2):
     state[base + B0] = b0
     state[base + B1] = b1
@@ -31,13 +31,13 @@ def _set(state, base, b0, b1, b2, a1, a2):
     state[base + A2] = a2
 
 
-@njit(cache=True)
+@per_step
 def set_identity(state, base):
     """y = x (a filter switched off)."""
     _set(state, base, 1.0, 0.0, 0.0, 0.0, 0.0)
 
 
-@njit(cache=True)
+@per_step
 def set_first_order(state, base, n1, n0, d1, d0, dt):
     """H(s) = (n1 s + n0) / (d1 s + d0), Tustin."""
     k = 2.0 / dt
@@ -45,7 +45,7 @@ def set_first_order(state, base, n1, n0, d1, d0, dt):
     _set(state, base, (n1 * k + n0) / den, (n0 - n1 * k) / den, 0.0, (d0 - d1 * k) / den, 0.0)
 
 
-@njit(cache=True)
+@per_step
 def set_second_order(state, base, n2, n1, n0, d2, d1, d0, dt):
     """H(s) = (n2 s^2 + n1 s + n0) / (d2 s^2 + d1 s + d0), Tustin."""
     k = 2.0 / dt
@@ -56,7 +56,7 @@ def set_second_order(state, base, n2, n1, n0, d2, d1, d0, dt):
          (2.0 * d0 - 2.0 * d2 * k2) / den, (d2 * k2 - d1 * k + d0) / den)
 
 
-@njit(cache=True)
+@per_step
 def set_lowpass1(state, base, omega, dt):
     """First-order low-pass omega / (s + omega); omega <= 0 switches it off."""
     if omega <= 0.0:
@@ -65,7 +65,7 @@ def set_lowpass1(state, base, omega, dt):
         set_first_order(state, base, 0.0, omega, 1.0, omega, dt)
 
 
-@njit(cache=True)
+@per_step
 def set_lowpass2(state, base, omega, zeta, dt):
     """Second-order low-pass omega^2 / (s^2 + 2 zeta omega s + omega^2); omega <= 0: off."""
     if omega <= 0.0:
@@ -74,7 +74,7 @@ def set_lowpass2(state, base, omega, zeta, dt):
         set_second_order(state, base, 0.0, 0.0, omega * omega, 1.0, 2.0 * zeta * omega, omega * omega, dt)
 
 
-@njit(cache=True)
+@per_step
 def set_highpass1(state, base, omega, dt):
     """First-order high-pass s / (s + omega); omega <= 0 switches it off."""
     if omega <= 0.0:
@@ -83,26 +83,26 @@ def set_highpass1(state, base, omega, dt):
         set_first_order(state, base, 1.0, 0.0, 1.0, omega, dt)
 
 
-@njit(cache=True)
+@per_step
 def set_notch(state, base, omega, beta_num, beta_den, dt):
     """Notch (s^2 + 2 beta_num omega s + omega^2) / (s^2 + 2 beta_den omega s + omega^2)."""
     w2 = omega * omega
     set_second_order(state, base, 1.0, 2.0 * beta_num * omega, w2, 1.0, 2.0 * beta_den * omega, w2, dt)
 
 
-@njit(cache=True)
+@per_step
 def set_filtered_derivative(state, base, time_constant, dt):
     """Derivative with a first-order roll-off: s / (T s + 1)."""
     set_first_order(state, base, 1.0, 0.0, time_constant, 1.0, dt)
 
 
-@njit(cache=True)
+@per_step
 def dc_gain(state, base):
     s = 1.0 + state[base + A1] + state[base + A2]
     return (state[base + B0] + state[base + B1] + state[base + B2]) / s
 
 
-@njit(cache=True)
+@per_step
 def reset(state, base, x):
     """Set the memory to the steady state of a constant input ``x``."""
     y = dc_gain(state, base) * x
@@ -113,7 +113,7 @@ def reset(state, base, x):
     return y
 
 
-@njit(cache=True)
+@per_step
 def step(state, base, x):
     """Advance the filter by one sample and return its output."""
     y = (state[base + B0] * x + state[base + B1] * state[base + X1] + state[base + B2] * state[base + X2]

@@ -6,10 +6,10 @@ indexes its PI gains on pitch rather than on an estimated wind speed;
 eq:pi_gains is evaluated at each operating point by tuning).  Outside the
 breakpoints the end values are held.
 """
-from numba import njit
+from .jit import per_step, per_step_inline
 
 
-@njit(cache=True)
+@per_step
 def bracket(params, x_base, x, hint):
     """Locate ``x`` in the breakpoints at ``params[x_base]`` (count, then values).
 
@@ -34,7 +34,7 @@ def bracket(params, x_base, x, hint):
     return k, (x - x0) / (x1 - x0)
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def value(params, y_base, k, w):
     """The scheduled value of the array at ``params[y_base]`` for bracket ``(k, w)``."""
     n = int(params[y_base])

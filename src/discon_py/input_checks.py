@@ -7,7 +7,7 @@ catch garbage (uninitialised records, unit mix-ups), not unusual operation.
 """
 import math
 
-from numba import njit
+from .jit import per_step, per_step_inline
 
 from .faults import Fault
 from .record import P
@@ -42,7 +42,7 @@ _IN_TIME = int(I.time)
 _IN_TOWER_TOP_ACCELERATION = int(I.tower_top_acceleration)
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def _bad(x, limit):
     """0 ok, NONFINITE_INPUT, or IMPLAUSIBLE_INPUT."""
     if not math.isfinite(x):
@@ -52,7 +52,7 @@ def _bad(x, limit):
     return 0
 
 
-@njit(cache=True)
+@per_step
 def check_inputs(params, inputs, needs_pitch, rate_source):
     """Return (fault, input index) for the first bad input the law will read.
 
@@ -92,7 +92,7 @@ def check_inputs(params, inputs, needs_pitch, rate_source):
     return 0, -1
 
 
-@njit(cache=True)
+@per_step
 def check_generator_power(params, inputs):
     """(fault, input index) for the measured generator power, read only by the setpoint smoother."""
     f = _bad(inputs[I.generator_power], POWER_LIMIT_RATIO * params[P.rated_power])

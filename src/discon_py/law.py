@@ -42,7 +42,7 @@ rate integrator backward Euler (:mod:`discon_py.platform_rate`).
 """
 from __future__ import annotations
 
-from numba import njit
+from .jit import per_step
 
 from . import ballast, cable, filters, platform_rate, setpoint_smoother, torque_transitions
 from .faults import Fault
@@ -65,7 +65,7 @@ _TORQUE_TRANSITIONS = enum_index("torque_law", "k_omega2_pi_transitions")
 _FIRST_CALL_HOLD = enum_index("first_call", "hold")
 
 
-@njit(cache=True)
+@per_step
 def _features(params):
     pitch_comp = params[P.pitch_compensation] != 0.0
     torque_comp = params[P.torque_compensation] != 0.0
@@ -74,7 +74,7 @@ def _features(params):
     return pitch_comp, torque_comp, use_ballast, use_cable
 
 
-@njit(cache=True)
+@per_step
 def initialise(params, state, inputs):
     """Initialise every block from the first call's measurements."""
     dt = inputs[I.dt]
@@ -119,7 +119,7 @@ def initialise(params, state, inputs):
     state[S.initialised] = 1.0
 
 
-@njit(cache=True)
+@per_step
 def _hold(params, state, inputs, outputs, fault, which):
     """Fallback on a bad input: repeat the last call's commands (cables still).
 
@@ -143,7 +143,7 @@ def _hold(params, state, inputs, outputs, fault, which):
     state[S.fault_detail] = which
 
 
-@njit(cache=True)
+@per_step
 def step(params, state, inputs, outputs):
     """Run one control step; see the module docstring. Returns a Fault code."""
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)

@@ -5,7 +5,18 @@ functions implemented in Python and exported through cffi
 (:func:`discon_py.library_entry.open_turbine` / ``close_turbine``), which the
 shim calls once per turbine at start-up and at the final call.  The time step
 itself never enters Python: the shim calls the Numba-compiled record map
-:data:`discon_py.swap.discon_step` through a function pointer.
+through a function pointer, either the copy linked into the library ahead of
+time (:mod:`discon_py.compiled_step`, with ``csrc/numba_runtime.c``) or, when
+the package's sources changed since the build, the JIT-compiled
+:data:`discon_py.swap.discon_step`.
+
+The object file of the compiled step is kept next to the library
+(``discon_py_step.o`` and its ``.json`` stamp) and emitted again only when
+the package's sources or the Numba version change.  When it cannot be
+emitted (Numba missing from a build environment, or a check of
+:mod:`discon_py.compiled_step` failing) the library is built without it, the
+reason is printed and recorded in the build stamp, and every start-up uses
+the JIT-compiled step.
 
 At build time this module writes ``discon_py_tables.h``, a C header of the
 fault texts (:mod:`discon_py.faults`) and input signal records
@@ -40,7 +51,10 @@ from pathlib import Path
 LIBRARY_NAME = "libdiscon_py.so"
 MODULE_NAME = "_discon_py_embedded"
 HEADER_NAME = "discon_py_tables.h"
+OBJECT_NAME = "discon_py_step.o"
+OBJECT_STAMP = OBJECT_NAME + ".json"
 SHIM_NAME = "discon_shim.c"
+RUNTIME_NAME = "numba_runtime.c"
 
 _PACKAGE = Path(__file__).resolve().parent
 
@@ -105,12 +119,17 @@ def library_path() -> Path:
     return _PACKAGE / "lib" / LIBRARY_NAME
 
 
-def shim_source_path() -> Path:
-    """``csrc/discon_shim.c``: in the source tree, or shipped inside the package."""
-    for candidate in (_PACKAGE.parents[1] / "csrc" / SHIM_NAME, _PACKAGE / "csrc" / SHIM_NAME):
+def c_source_path(name: str = SHIM_NAME) -> Path:
+    """``csrc/<name>``: in the source tree, or shipped inside the package."""
+    for candidate in (_PACKAGE.parents[1] / "csrc" / name, _PACKAGE / "csrc" / name):
         if candidate.exists():
             return candidate
-    raise FileNotFoundError(f"{SHIM_NAME} not found next to the discon_py package ({_PACKAGE})")
+    raise FileNotFoundError(f"{name} not found next to the discon_py package ({_PACKAGE})")
+
+
+def shim_source_path() -> Path:
+    """``csrc/discon_shim.c``: in the source tree, or shipped inside the package."""
+    return c_source_path(SHIM_NAME)
 
 
 def _c_string(text: str) -> str:
@@ -133,8 +152,9 @@ def tables_digest() -> str:
     return hashlib.sha256(json.dumps([faults, inputs]).encode()).hexdigest()[:16]
 
 
-def header_text(python: str) -> str:
-    """The generated C header (``python``: recorded interpreter, "" to derive it)."""
+def header_text(python: str, compiled_sources: str = "") -> str:
+    """The generated C header (``python``: recorded interpreter, "" to derive it;
+    ``compiled_sources``: source hash of the linked compiled step, "" if none)."""
     from .faults import Fault
     from .signals import I
     faults, inputs = fault_and_input_tables()
@@ -144,6 +164,8 @@ def header_text(python: str) -> str:
         "#define DISCON_PY_TABLES_H",
         f"#define DISCON_PY_BUILD_PYTHON {_c_string(python)}",
         f"#define DISCON_PY_TABLES_HASH {_c_string(tables_digest())}",
+        f"#define DISCON_PY_HAS_COMPILED_STEP {1 if compiled_sources else 0}",
+        f"#define DISCON_PY_COMPILED_STEP_SOURCES {_c_string(compiled_sources)}",
         f"#define PY_VERSION_SHORT {_c_string(f'{sys.version_info[0]}.{sys.version_info[1]}')}",
         "#define DISCON_PY_MIN_RECORDS 129  /* an array too small to hold record 129 cannot state its size */",
         f"#define DISCON_PY_FAULT_RECORD_UNAVAILABLE ({int(Fault.RECORD_UNAVAILABLE)})",
@@ -174,14 +196,47 @@ def _compiler_options() -> dict:
     }
 
 
-def _ffi(source: str, include_dir: Path):
+def _ffi(source: str, include_dir: Path, step_object: Path | None):
     import cffi
     ffi = cffi.FFI()
     ffi.cdef(struct_cdef(source))
     ffi.embedding_api(EMBEDDING_API)
-    ffi.set_source(MODULE_NAME, source, include_dirs=[str(include_dir)], **_compiler_options())
+    linked = {"sources": [str(c_source_path(RUNTIME_NAME))], "extra_objects": [str(step_object)]} \
+        if step_object is not None else {}
+    ffi.set_source(MODULE_NAME, source, include_dirs=[str(include_dir)], **linked, **_compiler_options())
     ffi.embedding_init_code(INIT_CODE)
     return ffi
+
+
+def compiled_step(directory: Path, verbose: bool = False):
+    """The compiled step's object file in ``directory``, emitted again unless
+    it is current; ``(None, reason)`` when it cannot be emitted."""
+    from .numba_cache import source_hash
+    stamp_path = directory / (OBJECT_STAMP)
+    obj = directory / OBJECT_NAME
+    try:
+        import llvmlite
+        import numba
+    except ImportError as e:
+        return None, f"Numba is not installed in the build environment ({e})"
+    from .compiled_step import CompiledStepError, emit, read_stamp
+    stamp = read_stamp(stamp_path)
+    if obj.exists() and stamp.get("sources") == source_hash() and stamp.get("numba") == numba.__version__ \
+            and stamp.get("llvmlite") == llvmlite.__version__:
+        return stamp, ""
+    directory.mkdir(parents=True, exist_ok=True)
+    staged = directory / f".{OBJECT_NAME}.{os.getpid()}.tmp"
+    try:
+        step = emit(staged)
+    except CompiledStepError as e:
+        return None, str(e)
+    os.replace(staged, obj)
+    stamp = step.stamp()
+    stamp["path"] = str(obj)
+    stamp_path.write_text(json.dumps(stamp, indent=1))
+    if verbose:
+        print(f"discon_py: emitted the compiled step {obj} ({stamp['cpu']}, Numba {stamp['numba']})")
+    return stamp, ""
 
 
 def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
@@ -191,9 +246,10 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     ``target``: where to put the library (default :func:`library_path`);
     ``python``: the interpreter the library starts (default ``sys.executable``;
     "" makes the library derive it from where it is installed);
-    ``warm_cache``: also compile the record map (:mod:`discon_py.swap`) into
-    Numba's cache, so that the library's first start-up is fast (default: when
-    the library will run this Python).
+    ``warm_cache``: also compile the JIT record map (:mod:`discon_py.swap`)
+    into Numba's cache, for the fallback when the sources change (default:
+    when the library will run this Python).  The compiled step linked into the
+    library is emitted in any case (:func:`compiled_step`).
     """
     import cffi
     out = Path(target) if target is not None else library_path()
@@ -201,18 +257,22 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     python = sys.executable if python is None else python
     if warm_cache is None:
         warm_cache = python == sys.executable
-    path = _build(out, python, verbose, force, cffi)
     if warm_cache:
         from . import swap  # noqa: F401  (compiles, or loads from Numba's cache)
-    return path
+    step, reason = compiled_step(out.parent, verbose)
+    if step is None:
+        print(f"discon_py: building the library without a compiled step, every start-up will compile "
+              f"the law with Numba: {reason}", file=sys.stderr)
+    return _build(out, python, verbose, force, cffi, step, reason)
 
 
-def _build(out: Path, python: str, verbose: bool, force: bool, cffi) -> Path:
+def _build(out: Path, python: str, verbose: bool, force: bool, cffi, step: dict | None, reason: str) -> Path:
     c_source = shim_source_path().read_text()
-    header = header_text(python)
+    runtime_source = c_source_path(RUNTIME_NAME).read_text()
+    header = header_text(python, step["sources"] if step else "")
     digest = hashlib.sha256(json.dumps(
-        [c_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
-         sys.version]).encode()).hexdigest()
+        [c_source, runtime_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
+         sys.version, step]).encode()).hexdigest()
     stamp = out.with_name(out.name + ".build.json")
     if not force and out.exists() and stamp.exists():
         try:
@@ -224,14 +284,15 @@ def _build(out: Path, python: str, verbose: bool, force: bool, cffi) -> Path:
     work = Path(tempfile.mkdtemp(prefix="discon_py_build_"))
     try:
         (work / HEADER_NAME).write_text(header)
-        ffi = _ffi(c_source, work)
+        ffi = _ffi(c_source, work, Path(step["path"]) if step else None)
         built = Path(ffi.compile(tmpdir=str(work), target=LIBRARY_NAME, verbose=verbose))
         staged = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         shutil.copyfile(built, staged)
         os.chmod(staged, 0o755)
         os.replace(staged, out)  # atomic: a process that mapped the old file keeps it
         shutil.copyfile(work / HEADER_NAME, out.with_name(HEADER_NAME))
-        stamp.write_text(json.dumps({"digest": digest, "python": python, "cffi": cffi.__version__}, indent=1))
+        stamp.write_text(json.dumps({"digest": digest, "python": python, "cffi": cffi.__version__,
+                                     "compiled_step": step, "compiled_step_missing": reason}, indent=1))
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return out

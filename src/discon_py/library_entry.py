@@ -8,10 +8,17 @@ Nothing here runs on the time step.
 :func:`open_turbine` loads the parameter file named by accINFILE, packs its
 record, allocates a fresh state vector (:func:`discon_py.state.new_state`),
 keeps both alive in a registry keyed by the turbine's avcOUTNAME root, and
-hands the shim raw pointers to them, their sizes, the address of the
-compiled record map (:data:`discon_py.swap.discon_step`), the state offsets
-the shim reads for fault messages, the log layout and the hashes a
-checkpoint is checked against.
+hands the shim raw pointers to them, their sizes, which compiled record map
+to call (:func:`step_choice`), the state offsets the shim reads for fault
+messages, the log layout and the hashes a checkpoint is checked against.
+
+Which step: the record map linked into the library ahead of time
+(:mod:`discon_py.compiled_step`) when it was built from the package's
+current sources, so that a start-up imports neither Numba nor its cache;
+otherwise the JIT-compiled :data:`discon_py.swap.discon_step` (compiled, or
+loaded from Numba's cache).  The environment variable ``DISCON_PY_STEP``
+overrides the choice: ``jit`` always takes the JIT-compiled step,
+``compiled`` requires the linked one (an error if it is missing or stale).
 
 Return codes (the shim's contract): 1 ok; -1 this turbine cannot start (the
 message names the file, key and reason); -2 the library cannot start at all
@@ -28,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import ParameterError
+from .faults import STEP_COMPLETED
 from .parameter_file import ParameterSet, load
 from .signals import INPUTS, OUTPUTS, O
 from .state import BLOCKS, S, STATE_SIZE, new_state
@@ -129,8 +137,29 @@ def _write_message(ffi, message, size: int, text: str) -> None:
     ffi.memmove(message, data + b"\0", len(data) + 1)
 
 
+STEP_VARIABLE = "DISCON_PY_STEP"
+
+
+def step_choice(linked_sources: str, environ=os.environ) -> bool:
+    """True to step with the record map linked into the library (built from
+    ``linked_sources``), False for the JIT-compiled one; raises ValueError
+    for a ``DISCON_PY_STEP`` that cannot be honoured."""
+    from .numba_cache import source_hash
+    wanted = environ.get(STEP_VARIABLE, "")
+    if wanted not in ("", "jit", "compiled"):
+        raise ValueError(f"{STEP_VARIABLE} = '{wanted}': expected 'jit', 'compiled' or unset")
+    if wanted == "jit":
+        return False
+    current = bool(linked_sources) and linked_sources == source_hash()
+    if wanted == "compiled" and not current:
+        why = "was built without a compiled step" if not linked_sources else \
+            "was built from other sources than the installed package's"
+        raise ValueError(f"{STEP_VARIABLE} = 'compiled', but the library {why}: rebuild it with `discon-py build`")
+    return current
+
+
 def _record_map():
-    """The compiled record map (compiled or loaded from Numba's cache on first use)."""
+    """The JIT-compiled record map (compiled or loaded from Numba's cache on first use)."""
     from . import swap
     return swap
 
@@ -138,7 +167,13 @@ def _record_map():
 def open_turbine(ffi, parameter_file, root, info, message, message_size: int) -> int:
     """Initialise one turbine for the shim; see the module docstring."""
     try:
-        swap = _record_map()
+        linked = ffi.string(info.compiled_step_sources).decode() if info.compiled_step_sources else ""
+        use_linked = step_choice(linked)
+    except ValueError as e:
+        _write_message(ffi, message, message_size, str(e))
+        return STARTUP_ERROR
+    try:
+        step_address = 0 if use_linked else _record_map().discon_step.address
         from .library_build import tables_digest
         tables = tables_digest()
     except BaseException as e:  # noqa: BLE001 - every failure must reach avcMSG
@@ -176,8 +211,9 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     info.state = ffi.cast("double *", state.ctypes.data)
     info.n_params = record.size
     info.n_state = STATE_SIZE
-    info.step = ffi.cast("void *", swap.discon_step.address)
-    info.step_completed = swap.STEP_COMPLETED
+    info.use_compiled_step = 1 if use_linked else 0
+    info.step = ffi.cast("void *", step_address)
+    info.step_completed = STEP_COMPLETED
     info.state_inputs = int(S.inputs)
     info.state_outputs = int(S.outputs)
     info.state_fault_detail = int(S.fault_detail)

@@ -1,8 +1,8 @@
 """Saturation and rate limits (Numba)."""
-from numba import njit
+from .jit import per_step_inline
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def saturate(x, lower, upper):
     """Clamp ``x`` to [lower, upper]."""
     if x < lower:
@@ -12,7 +12,7 @@ def saturate(x, lower, upper):
     return x
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def rate_limit(target, previous, rate_max, dt):
     """Move from ``previous`` towards ``target`` by at most ``rate_max * dt``."""
     step = rate_max * dt

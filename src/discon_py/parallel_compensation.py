@@ -6,16 +6,16 @@ tau_g,c = -k_c,tau phi_dot, added inside the torque saturation at
 tau_g,max.  Both gains are scheduled per operating point
 (k_c,x = m_x gamma_c,x, produced by tuning).
 """
-from numba import njit
+from .jit import per_step_inline
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def pitch_compensation(kc_pitch, platform_pitch_rate):
     """beta_c = -k_c,beta phi_dot (rad)."""
     return -kc_pitch * platform_pitch_rate
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def torque_compensation(kc_torque, platform_pitch_rate):
     """tau_g,c = -k_c,tau phi_dot (N m)."""
     return -kc_torque * platform_pitch_rate

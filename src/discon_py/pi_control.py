@@ -7,12 +7,12 @@ Anti-windup: the integral term is clamped to the output limits and the output
 is saturated, so after a saturation the output leaves the limit as soon as
 the error changes sign (ROSCO clamps the same way).
 """
-from numba import njit
+from .jit import per_step
 
 from .limits import saturate
 
 
-@njit(cache=True)
+@per_step
 def pi_step(state, integral_slot, error, kp, ki, dt, lower, upper):
     """One PI step; the integral lives in ``state[integral_slot]``. Returns u."""
     integral = saturate(state[integral_slot] + ki * error * dt, lower, upper)

@@ -17,7 +17,7 @@ same integrator, whose first input ROSCO forces to zero) up to rounding.
 The paper feeds back tower-top pitch rate, equal to platform pitch rate for a
 rigid tower.
 """
-from numba import njit
+from .jit import per_step
 
 from . import filters
 from .record import P, enum_index
@@ -30,14 +30,14 @@ TOWER_TOP_ACCELERATION = enum_index("platform_rate_source", "tower_top_accelerat
 BACKWARD_EULER = enum_index("platform_rate_integration", "backward_euler")
 
 
-@njit(cache=True)
+@per_step
 def _raw_acceleration(params, inputs, source):
     if source == NACELLE_ACCELERATION:
         return inputs[I.nacelle_pitch_acceleration]
     return inputs[I.tower_top_acceleration] / params[P.thrust_lever]
 
 
-@njit(cache=True)
+@per_step
 def initialise(params, state, dt, inputs):
     filters.set_highpass1(state, S.rate_hpf, params[P.platform_rate_hpf_frequency], dt)
     filters.set_lowpass2(state, S.rate_lpf, params[P.platform_rate_lpf_frequency],
@@ -52,7 +52,7 @@ def initialise(params, state, dt, inputs):
     return filters.reset(state, S.rate_lpf, filters.reset(state, S.rate_hpf, raw))
 
 
-@njit(cache=True)
+@per_step
 def step(params, state, dt, inputs):
     """Filtered platform pitch rate (rad/s)."""
     source = int(params[P.platform_rate_source])

@@ -25,7 +25,7 @@ d_f, and on the *next* step uses
 State: ``S.smoother_lpf`` (biquad), ``S.smoother_shift`` (d_f of the last
 call), ``S.smoother_last_power`` (P_prev).
 """
-from numba import njit
+from .jit import per_step, per_step_inline
 
 from . import filters
 from .record import P, enum_index
@@ -36,7 +36,7 @@ PITCH_NORMALISATION = 0.524
 ROSCO_FIRST_CALL_POWER = enum_index("setpoint_smoother_first_call_power", "rosco")
 
 
-@njit(cache=True)
+@per_step
 def initialise(params, state, dt, measured_power):
     """Set the filter and the power memory before the first call's update."""
     filters.set_lowpass1(state, S.smoother_lpf, params[P.setpoint_smoother_frequency], dt)
@@ -47,7 +47,7 @@ def initialise(params, state, dt, measured_power):
         state[S.smoother_last_power] = measured_power
 
 
-@njit(cache=True)
+@per_step
 def rosco_initial_power(params, generator_speed):
     """ROSCO 2.10's power estimate after the first call: rated torque above 0.98 x rated speed,
     else min(rated torque, k omega^2), times the raw generator speed and the efficiency (W)."""
@@ -59,7 +59,7 @@ def rosco_initial_power(params, generator_speed):
     return torque * generator_speed * params[P.generator_efficiency]
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def pitch_reference(params, state):
     """Speed reference of the pitch PI for this step (rad/s)."""
     shift = state[S.smoother_shift]
@@ -67,7 +67,7 @@ def pitch_reference(params, state):
     return rated - shift if shift < 0.0 else rated
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def torque_reference(params, state):
     """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit."""
     shift = state[S.smoother_shift]
@@ -75,7 +75,7 @@ def torque_reference(params, state):
     return rated - shift if shift > 0.0 else rated
 
 
-@njit(cache=True)
+@per_step
 def update(params, state, previous_pitch, measured_power, first_call, initial_power):
     """Compute this step's filtered shift (used from the next step on) and remember the power.
 

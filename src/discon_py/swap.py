@@ -36,8 +36,12 @@ state vector (:mod:`discon_py.state`).  It
 It returns ``fault + STEP_COMPLETED``.  A Numba cfunc that raises prints the
 exception and returns 0, so 0 can only mean "the compiled step raised".
 
-The cfunc is cached on disk (``cache=True``), so a library start-up with a
-warm cache loads it in milliseconds.  Numba keys a cache entry on this file
+The library normally steps with a copy of this cfunc compiled ahead of time
+and linked into it (:mod:`discon_py.compiled_step`, from :func:`record_map`);
+:data:`discon_step` itself is the fallback when the package's sources
+changed since the build, and what in-process harnesses compare against.
+The cfunc is cached on disk (``cache=True``), so a fallback start-up with a
+warm cache loads it in a fraction of a second.  Numba keys a cache entry on this file
 only, not on the law's modules it links in; importing :mod:`discon_py` runs
 :func:`discon_py.numba_cache.ensure_fresh`, which clears the package's caches
 when any source changed, so a stale law is never linked.
@@ -50,13 +54,12 @@ import numpy as np
 from numba import carray, cfunc, types
 
 from . import law
-from .faults import Fault
+from .jit import OPTIONS
+from .faults import STEP_COMPLETED, Fault
 from .record import P, RECORD_SIZE
 from .signals import INPUTS, N_INPUTS, N_OUTPUTS, OUTPUTS, O
 from .state import S, STATE_SIZE
 
-#: added to the fault code returned by :data:`discon_step`
-STEP_COMPLETED = 1 << 20
 
 #: records the controller writes with a fixed value: (record, value)
 FIXED_RECORDS = ((35, 1.0), (36, 0.0), (41, 0.0), (46, 0.0), (48, 0.0), (55, 0.0), (56, 0.0),
@@ -70,7 +73,7 @@ STC_BLOCK_BASE, STC_BLOCK_LAST = 2800, 3000
 #: offset of the vertical (z) force slot in a structural-control group
 STC_FORCE_Z_OFFSET = 18
 
-_SIG = types.int32(types.CPointer(types.float32), types.int32, types.CPointer(types.float64),
+SIGNATURE = types.int32(types.CPointer(types.float32), types.int32, types.CPointer(types.float64),
                    types.CPointer(types.float64))
 
 _INPUT_RECORDS = np.array([s.record for s in INPUTS], dtype=np.int64)
@@ -113,89 +116,88 @@ def ballast_force_record(first_group: int, group_size: int, k: int) -> int:
     return STC_BLOCK_BASE + group_size * (g - 1) + STC_FORCE_Z_OFFSET
 
 
-def _make_discon_step():
-    """Compile (or load from Numba's cache) the record map."""
+def record_map(swap_ptr, n_records, params_ptr, state_ptr):
+    """The record map's Python source, compiled as :data:`discon_step`
+    (and ahead of time by :mod:`discon_py.compiled_step`)."""
+    swap = carray(swap_ptr, (n_records,))
+    params = carray(params_ptr, (RECORD_SIZE,))
+    state = carray(state_ptr, (STATE_SIZE,))
+    inputs = state[_S_INPUTS:_S_INPUTS + N_INPUTS]
+    outputs = state[_S_OUTPUTS:_S_OUTPUTS + N_OUTPUTS]
 
-    def discon_step(swap_ptr, n_records, params_ptr, state_ptr):
-        swap = carray(swap_ptr, (n_records,))
-        params = carray(params_ptr, (RECORD_SIZE,))
-        state = carray(state_ptr, (STATE_SIZE,))
-        inputs = state[_S_INPUTS:_S_INPUTS + N_INPUTS]
-        outputs = state[_S_OUTPUTS:_S_OUTPUTS + N_OUTPUTS]
+    # 1. inputs
+    for k in range(N_INPUTS):
+        rec = _INPUT_RECORDS[k]
+        if rec <= 0:
+            inputs[k] = 0.0
+        elif rec <= n_records:
+            inputs[k] = swap[rec - 1]
+        else:
+            inputs[k] = math.nan
 
-        # 1. inputs
-        for k in range(N_INPUTS):
-            rec = _INPUT_RECORDS[k]
-            if rec <= 0:
-                inputs[k] = 0.0
-            elif rec <= n_records:
-                inputs[k] = swap[rec - 1]
-            else:
-                inputs[k] = math.nan
-
-        # 2. the platform actuator records must exist
-        use_cable = params[_P_CABLE_CONTROL] != 0.0
-        use_ballast = params[_P_BALLAST_CONTROL] != 0.0
-        n_cables = int(params[_P_CABLE_COUNT])
-        n_columns = int(params[_P_BALLAST_COLUMNS])
-        first_channel = int(params[_P_CABLE_FIRST])
-        first_group = int(params[_P_STC_FIRST])
-        group_size = int(params[_P_STC_SIZE])
-        if use_cable:
-            cable_limit = n_records if n_records < CABLE_BLOCK_LAST else CABLE_BLOCK_LAST
-            for k in range(n_cables):
-                rec = CABLE_BLOCK_FIRST + 2 * (first_channel + k - 1)
-                if rec + 1 > cable_limit:
-                    state[_S_FAULT_DETAIL] = rec if rec > cable_limit else rec + 1
-                    return np.int32(_UNAVAILABLE + STEP_COMPLETED)
-        if use_ballast:
-            stc_limit = n_records if n_records < STC_BLOCK_LAST else STC_BLOCK_LAST
-            for k in range(n_columns):
-                rec = STC_BLOCK_BASE + group_size * (first_group + k - 1) + STC_FORCE_Z_OFFSET
-                if rec > stc_limit:
-                    state[_S_FAULT_DETAIL] = rec
-                    return np.int32(_UNAVAILABLE + STEP_COMPLETED)
-
-        # 3. the law
-        fault = law.step(params, state, inputs, outputs)
-        if fault == _NONFINITE:
-            which = int(outputs[_O_FAULT_INPUT])
-            if 0 <= which < N_INPUTS and _INPUT_RECORDS[which] > n_records:
-                state[_S_FAULT_DETAIL] = _INPUT_RECORDS[which]
+    # 2. the platform actuator records must exist
+    use_cable = params[_P_CABLE_CONTROL] != 0.0
+    use_ballast = params[_P_BALLAST_CONTROL] != 0.0
+    n_cables = int(params[_P_CABLE_COUNT])
+    n_columns = int(params[_P_BALLAST_COLUMNS])
+    first_channel = int(params[_P_CABLE_FIRST])
+    first_group = int(params[_P_STC_FIRST])
+    group_size = int(params[_P_STC_SIZE])
+    if use_cable:
+        cable_limit = n_records if n_records < CABLE_BLOCK_LAST else CABLE_BLOCK_LAST
+        for k in range(n_cables):
+            rec = CABLE_BLOCK_FIRST + 2 * (first_channel + k - 1)
+            if rec + 1 > cable_limit:
+                state[_S_FAULT_DETAIL] = rec if rec > cable_limit else rec + 1
+                return np.int32(_UNAVAILABLE + STEP_COMPLETED)
+    if use_ballast:
+        stc_limit = n_records if n_records < STC_BLOCK_LAST else STC_BLOCK_LAST
+        for k in range(n_columns):
+            rec = STC_BLOCK_BASE + group_size * (first_group + k - 1) + STC_FORCE_Z_OFFSET
+            if rec > stc_limit:
+                state[_S_FAULT_DETAIL] = rec
                 return np.int32(_UNAVAILABLE + STEP_COMPLETED)
 
-        # 4. outputs: only records the controller owns, never a non-finite value
-        pitch = outputs[_O_PITCH]
-        torque = outputs[_O_TORQUE]
-        finite = math.isfinite(pitch) and math.isfinite(torque)
-        if use_cable:
-            for k in range(n_cables):
-                finite = finite and math.isfinite(outputs[_O_CABLE_1 + k]) and \
-                    math.isfinite(outputs[_O_CABLE_RATE_1 + k])
-        if use_ballast:
-            for k in range(n_columns):
-                finite = finite and math.isfinite(outputs[_O_BALLAST_1 + k])
-        if not finite:
-            return np.int32(_NONFINITE_COMMAND + STEP_COMPLETED)
-        swap[_PITCH_RECORD - 1] = pitch
-        for j in range(_IPC_REC.size):
-            swap[_IPC_REC[j] - 1] = pitch
-        swap[_TORQUE_RECORD - 1] = torque
-        for j in range(_FIXED_REC.size):
-            swap[_FIXED_REC[j] - 1] = _FIXED_VAL[j]
-        if use_cable:
-            for k in range(n_cables):
-                rec = CABLE_BLOCK_FIRST + 2 * (first_channel + k - 1)
-                swap[rec - 1] = outputs[_O_CABLE_1 + k]
-                swap[rec] = outputs[_O_CABLE_RATE_1 + k]
-        if use_ballast:
-            for k in range(n_columns):
-                rec = STC_BLOCK_BASE + group_size * (first_group + k - 1) + STC_FORCE_Z_OFFSET
-                swap[rec - 1] = outputs[_O_BALLAST_1 + k]
-        return np.int32(fault + STEP_COMPLETED)
+    # 3. the law
+    fault = law.step(params, state, inputs, outputs)
+    if fault == _NONFINITE:
+        which = int(outputs[_O_FAULT_INPUT])
+        if 0 <= which < N_INPUTS and _INPUT_RECORDS[which] > n_records:
+            state[_S_FAULT_DETAIL] = _INPUT_RECORDS[which]
+            return np.int32(_UNAVAILABLE + STEP_COMPLETED)
 
-    return cfunc(_SIG, cache=True, nopython=True)(discon_step)
+    # 4. outputs: only records the controller owns, never a non-finite value
+    pitch = outputs[_O_PITCH]
+    torque = outputs[_O_TORQUE]
+    finite = math.isfinite(pitch) and math.isfinite(torque)
+    if use_cable:
+        for k in range(n_cables):
+            finite = finite and math.isfinite(outputs[_O_CABLE_1 + k]) and \
+                math.isfinite(outputs[_O_CABLE_RATE_1 + k])
+    if use_ballast:
+        for k in range(n_columns):
+            finite = finite and math.isfinite(outputs[_O_BALLAST_1 + k])
+    if not finite:
+        return np.int32(_NONFINITE_COMMAND + STEP_COMPLETED)
+    swap[_PITCH_RECORD - 1] = pitch
+    for j in range(_IPC_REC.size):
+        swap[_IPC_REC[j] - 1] = pitch
+    swap[_TORQUE_RECORD - 1] = torque
+    for j in range(_FIXED_REC.size):
+        swap[_FIXED_REC[j] - 1] = _FIXED_VAL[j]
+    if use_cable:
+        for k in range(n_cables):
+            rec = CABLE_BLOCK_FIRST + 2 * (first_channel + k - 1)
+            swap[rec - 1] = outputs[_O_CABLE_1 + k]
+            swap[rec] = outputs[_O_CABLE_RATE_1 + k]
+    if use_ballast:
+        for k in range(n_columns):
+            rec = STC_BLOCK_BASE + group_size * (first_group + k - 1) + STC_FORCE_Z_OFFSET
+            swap[rec - 1] = outputs[_O_BALLAST_1 + k]
+    return np.int32(fault + STEP_COMPLETED)
 
 
-#: the compiled record map; ``discon_step.address`` is what the C shim calls
-discon_step = _make_discon_step()
+#: the compiled record map (compiled, or loaded from Numba's cache, on import);
+#: ``discon_step.address`` is what the C shim calls when the library has no
+#: up-to-date ahead-of-time step
+discon_step = cfunc(SIGNATURE, nopython=True, **OPTIONS)(record_map)

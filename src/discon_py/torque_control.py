@@ -9,14 +9,14 @@ threshold minus region3_hysteresis, so pitch noise near fine pitch does not
 make the torque chatter between the two laws; the torque rate limit smooths
 the remaining step.
 """
-from numba import njit
+from .jit import per_step
 
 from .record import P, enum_index
 
 CONSTANT_POWER = enum_index("region3_mode", "constant_power")
 
 
-@njit(cache=True)
+@per_step
 def update_region(params, in_region3, pitch_command):
     """Return 1.0 in region 3, 0.0 in region 2, given the last pitch command."""
     threshold = params[P.pitch_min] + params[P.region3_pitch_margin]
@@ -25,7 +25,7 @@ def update_region(params, in_region3, pitch_command):
     return 1.0 if pitch_command >= threshold else 0.0
 
 
-@njit(cache=True)
+@per_step
 def base_torque(params, in_region3, generator_speed):
     """Torque before compensation and limits (N m, high-speed shaft)."""
     rated = params[P.rated_generator_torque]

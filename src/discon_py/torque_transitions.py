@@ -36,7 +36,7 @@ The result is limited to [torque_min, tau_g,rated] in constant-torque mode
 and to [torque_min, min(tau_g,max, P_rated / (eta omega_f))] in
 constant-power mode, as ROSCO does.
 """
-from numba import njit
+from .jit import per_step, per_step_inline
 
 from .limits import saturate
 from .pi_control import pi_step
@@ -54,12 +54,12 @@ ENTRY_MARGIN = 1.01
 _MIN_SPEED = 1e-3
 
 
-@njit(cache=True, inline="always")
+@per_step_inline
 def _min_generator_speed(params):
     return params[P.min_rotor_speed] * params[P.gearbox_ratio]
 
 
-@njit(cache=True)
+@per_step
 def initialise(params, state):
     """Start both PI loops at their bumpless values (the torque at rated and at minimum speed)."""
     k = params[P.k_omega2]
@@ -72,7 +72,7 @@ def initialise(params, state):
     state[S.torque_region] = REGION_2
 
 
-@njit(cache=True)
+@per_step
 def step(params, state, dt, speed, reference, previous_pitch, previous_torque, first_call):
     """Return (torque before rate limit, region code) for this call."""
     k = params[P.k_omega2]

@@ -1,0 +1,170 @@
+"""The record map compiled ahead of time and linked into libdiscon_py.so
+(discon_py.compiled_step): what the build links, what it refuses, and that the
+library starts and steps with it without Numba, identically to the JIT step."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba import cfunc, njit, types
+
+from discon_py import compiled_step
+from discon_py.compiled_step import ENTRY, RUNTIME_PREFIX, CompiledStepError, _renamed_module
+from discon_py.library_build import OBJECT_NAME, build_info, build_library
+from discon_py.library_entry import STEP_VARIABLE, step_choice
+from discon_py.library_harness import compile_host, run_host
+from discon_py.numba_cache import source_hash
+from library_support import full_features, input_sequence, load_params, step_lines, watch_line, write_parameters
+
+DT = 0.02
+
+
+@pytest.fixture(scope="module")
+def library():
+    return build_library()
+
+
+@pytest.fixture(scope="module")
+def host(tmp_path_factory):
+    return compile_host(tmp_path_factory.mktemp("host"))
+
+
+def _symbols(path: Path, *flags: str) -> list[tuple[str, str]]:
+    out = subprocess.run(["nm", *flags, str(path)], capture_output=True, text=True, check=True).stdout
+    return [(line.split()[-2], line.split()[-1]) for line in out.splitlines() if len(line.split()) >= 2]
+
+
+def test_the_library_links_the_step_built_from_the_current_sources(library):
+    info = build_info(library)
+    assert info["compiled_step_missing"] == ""
+    step = info["compiled_step"]
+    assert step["sources"] == source_hash()
+    assert step["cpu"] in {cpu for cpu, _ in compiled_step.BASELINE_CPU.values()}
+    header = (library.parent / "discon_py_tables.h").read_text()
+    assert f'#define DISCON_PY_COMPILED_STEP_SOURCES "{source_hash()}"' in header
+    assert "#define DISCON_PY_HAS_COMPILED_STEP 1" in header
+    # linked, but neither the step nor Numba's runtime names leave the library
+    local = dict((name, kind) for kind, name in _symbols(library))
+    assert local.get(ENTRY) == "t"  # a local (hidden) text symbol
+    dynamic = [name for _, name in _symbols(library, "-D")]
+    assert not [n for n in dynamic if n.startswith(RUNTIME_PREFIX) or n == ENTRY]
+    assert not [n for n in dynamic if n.startswith(("NRT_", "numba_"))]
+
+
+def test_the_object_needs_only_the_c_library_and_the_renamed_runtime(library):
+    obj = library.parent / OBJECT_NAME
+    undefined = [name for kind, name in _symbols(obj, "-u") if kind == "U"]
+    assert undefined, "nm found no undefined symbol at all: not an object of the step?"
+    for name in undefined:
+        assert name in compiled_step.C_LIBRARY or (
+            name.startswith(RUNTIME_PREFIX) and name[len(RUNTIME_PREFIX):] in
+            compiled_step.NUMBA_RUNTIME | compiled_step.NUMBA_RUNTIME_DATA), name
+    runtime = (Path(__file__).resolve().parents[1] / "csrc" / "numba_runtime.c").read_text()
+    for name in compiled_step.NUMBA_RUNTIME | compiled_step.NUMBA_RUNTIME_DATA:
+        assert RUNTIME_PREFIX + name in runtime, f"csrc/numba_runtime.c does not define {RUNTIME_PREFIX + name}"
+
+
+_SIG = types.float64(types.float64, types.float64)
+
+
+def test_a_step_that_can_raise_is_refused():
+    def divide(a, b):
+        return a / b  # Python's error model: ZeroDivisionError for b = 0
+
+    f = cfunc(_SIG)(divide)
+    with pytest.raises(CompiledStepError, match=r"1 raise site\(s\).*error_model='numpy'"):
+        _renamed_module(str(f._library._final_module), f.native_name)
+    g = cfunc(_SIG, error_model="numpy")(divide)
+    module = _renamed_module(str(g._library._final_module), g.native_name)
+    assert module.get_function(ENTRY).name == ENTRY
+
+
+def test_a_step_that_allocates_is_refused():
+    @njit(error_model="numpy")
+    def scratch(n):
+        return np.zeros(int(n)).sum()
+
+    def allocate(a, b):
+        return scratch(a) + b
+
+    f = cfunc(_SIG, error_model="numpy")(allocate)
+    with pytest.raises(CompiledStepError, match=r"calls 'NRT_MemInfo_alloc\w*'.*allocation"):
+        _renamed_module(str(f._library._final_module), f.native_name)
+
+
+def test_step_choice_follows_the_sources_and_the_override():
+    current = source_hash()
+    assert step_choice(current, {}) is True
+    assert step_choice("0" * 40, {}) is False  # sources edited since the build: the JIT step
+    assert step_choice("", {}) is False         # built without a compiled step
+    assert step_choice(current, {STEP_VARIABLE: "jit"}) is False
+    assert step_choice(current, {STEP_VARIABLE: "compiled"}) is True
+    with pytest.raises(ValueError, match=r"DISCON_PY_STEP = 'compiled', but the library was built from other "
+                                         r"sources.*discon-py build"):
+        step_choice("0" * 40, {STEP_VARIABLE: "compiled"})
+    with pytest.raises(ValueError, match=r"was built without a compiled step"):
+        step_choice("", {STEP_VARIABLE: "compiled"})
+    with pytest.raises(ValueError, match=r"DISCON_PY_STEP = 'fast': expected 'jit', 'compiled' or unset"):
+        step_choice(current, {STEP_VARIABLE: "fast"})
+
+
+def _run(host, library, ps, path, seq, tmp_path, name, env):
+    watch, names = watch_line(ps)
+    text = "\n".join(["load", f"turbine 0 {path} {tmp_path}/{name}", watch, "check on", *step_lines(seq),
+                      "step -1"]) + "\n"
+    return run_host(host, library, text, tmp_path, env=env, name=name), names
+
+
+def test_compiled_and_jit_steps_give_identical_commands(library, host, tmp_path):
+    ps = full_features(load_params("usflowt"))
+    path = write_parameters(ps, tmp_path / "full.yaml")
+    seq = input_sequence(ps, 300, DT, seed=5)
+    got = {}
+    for mode in ("compiled", "jit"):
+        run, names = _run(host, library, ps, path, seq, tmp_path, mode, dict(os.environ, **{STEP_VARIABLE: mode}))
+        assert run.returncode == 0 and run.violations == [], (run.stderr, run.violations)
+        steps = [c for c in run.calls if c.istatus in (0, 1)]
+        assert [c.fail for c in steps] == [0] * 300, [c.message for c in steps if c.fail][:3]
+        got[mode] = np.array([c.values for c in steps])
+    assert np.array_equal(got["compiled"], got["jit"])
+    assert np.ptp(got["compiled"][:, 0]) > 0.01  # the pitch command moves
+
+
+def _environment_without_numba(root: Path) -> Path:
+    """A Python environment (as the library finds one) where `import numba` fails."""
+    version = f"{sys.version_info[0]}.{sys.version_info[1]}"
+    site = root / "lib" / f"python{version}" / "site-packages"
+    (root / "bin").mkdir(parents=True)
+    python = root / "bin" / f"python{version}"
+    os.symlink(Path(sys.base_prefix) / "bin" / f"python{version}", python)
+    (root / "pyvenv.cfg").write_text(f"home = {Path(sys.base_prefix) / 'bin'}\ninclude-system-site-packages = false\n")
+    (site / "numba").mkdir(parents=True)
+    (site / "numba" / "__init__.py").write_text("raise ImportError('numba is blocked by this test')\n")
+    src = Path(__file__).resolve().parents[1] / "src"
+    (site / "deps.pth").write_text(f"{src}\n{sysconfig.get_paths()['purelib']}\n")  # after site-packages itself
+    return python
+
+
+def test_the_library_starts_and_steps_without_numba(library, host, tmp_path):
+    python = _environment_without_numba(tmp_path / "env")
+    check = subprocess.run([str(python), "-c", "import numba"], capture_output=True, text=True)
+    assert "numba is blocked by this test" in check.stderr
+    ps = load_params("usflowt")
+    path = write_parameters(ps, tmp_path / "p.yaml")
+    seq = input_sequence(ps, 50, DT)
+    env = dict(os.environ, DISCON_PY_PYTHON=str(python), NUMBA_CACHE_DIR=str(tmp_path / "empty_cache"))
+    run, _ = _run(host, library, ps, path, seq, tmp_path, "no_numba", env)
+    assert run.returncode == 0, run.stderr
+    assert [c.fail for c in run.calls] == [0] * 51, [c.message for c in run.calls if c.fail][:2]
+    # the JIT step needs Numba: a start-up error naming it, on every later call too
+    run, _ = _run(host, library, ps, path, seq, tmp_path, "no_numba_jit", dict(env, **{STEP_VARIABLE: "jit"}))
+    assert run.returncode == 0, run.stderr
+    assert run.calls[0].fail == -1
+    assert "Numba could not compile the record map" in run.calls[0].message
+    assert "numba is blocked by this test" in run.calls[0].message
+    assert all(c.fail == -1 for c in run.calls[1:])
