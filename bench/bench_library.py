@@ -1,6 +1,6 @@
 """Benchmark: the DISCON library per call and at start-up, against ROSCO's libdiscon.so.
 
-    .venv/bin/python bench/bench_library.py [--calls N] [--repeats R] [--startup K] [--write]
+    .venv/bin/python bench/bench_library.py [--calls N] [--repeats R] [--startup K] [--log-repeats L] [--write]
 
 Everything runs through the C test host (tests/c/host.c), which behaves like
 ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
@@ -16,8 +16,11 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   ("loop mean", the host's own input generation subtracted).
 * Logging: three turbines in one host, called round robin with the same
   inputs and a busy-wait between calls (a stand-in for the solver's work):
-  no log, a log row every step, a row every 10th step; then the every-step
-  log in a tight loop, where the writer thread's formatting sets the pace.
+  no log, a log row every step, a row every 10th step, L times; the cost is
+  the logged minus the unlogged turbine of the same run (the machine's
+  speed changes between runs by up to 2x, and both turbines of a run share
+  it); then the every-step log in a tight loop, where the writer thread's
+  formatting sets the pace.
 * Start-up: dlopen plus the first call (iStatus 0), in a fresh process each
   time, with a warm Numba cache and with an empty one (NUMBA_CACHE_DIR set
   to a new temporary folder), K times each with the linked compiled step,
@@ -100,6 +103,7 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--startup", type=int, default=5)
     ap.add_argument("--log-calls", type=int, default=100_000)
+    ap.add_argument("--log-repeats", type=int, default=7)
     ap.add_argument("--pace-ns", type=int, default=20_000)
     ap.add_argument("--write", action="store_true", help="append the summary to BENCHMARKS.md")
     args = ap.parse_args()
@@ -136,7 +140,7 @@ def main() -> int:
                       *turbine_lines(2, logged10, work / "log10", "ours"),
                       f"time {args.log_calls} 0.0125 {args.pace_ns} 0 1 2", "step -1"]) + "\n"
     log_runs = []
-    for r in range(args.repeats):
+    for r in range(args.log_repeats):
         run = run_host(host, library, text, work, name=f"log{r}", timeout=3600)
         log_runs.append([timing(run, k) for k in range(3)])
     tight = run_host(host, library, "\n".join(["load", *turbine_lines(0, logged, work / "tight", "ours"),
@@ -195,7 +199,7 @@ def main() -> int:
         "## DISCON library: per call and start-up, against ROSCO (bench/bench_library.py)",
         "",
         f"Command: `.venv/bin/python bench/bench_library.py --calls {args.calls} --repeats {args.repeats} "
-        f"--startup {args.startup}{' --write' if args.write else ''}`",
+        f"--startup {args.startup} --log-repeats {args.log_repeats}{' --write' if args.write else ''}`",
         f"Machine: {os.cpu_count()} cores, `lscpu`: {model}; {platform.system()} {platform.release()}, "
         f"Python {platform.python_version()}; load average {load_before} at the start, {load_after} at the end "
         f"(the machine is shared); {time.time() - started:.0f} s.",
@@ -224,7 +228,7 @@ def main() -> int:
         f"{med(o, 'loop') / med(oj, 'loop'):.3f} (loop means).",
         "",
         f"Logging ({args.log_calls:,} calls per turbine, three turbines round robin, {args.pace_ns / 1000:g} us "
-        "busy-wait before each call; median of the runs, ns):",
+        f"busy-wait before each call; median of {args.log_repeats} runs, ns):",
         "",
         "| turbine | mean | p50 | p99 | p99.9 |",
         "| --- | --- | --- | --- | --- |",
@@ -233,12 +237,18 @@ def main() -> int:
         rows = [r[k] for r in log_runs]
         lines.append(f"| {label} | {med(rows, 'mean'):.0f} | {med(rows, 'p50'):.0f} | {med(rows, 'p99'):.0f} | "
                      f"{med(rows, 'p999'):.0f} |")
-    m0, m1 = med([r[0] for r in log_runs], "mean"), med([r[1] for r in log_runs], "mean")
-    q0, q1 = med([r[0] for r in log_runs], "p50"), med([r[1] for r in log_runs], "p50")
+    # paired: the logged and the unlogged turbine of the same run share the machine's phase
+    d_mean = [r[1]["mean"] - r[0]["mean"] for r in log_runs]
+    d_p50 = [r[1]["p50"] - r[0]["p50"] for r in log_runs]
+    rel_mean = [d / r[0]["mean"] * 100 for d, r in zip(d_mean, log_runs)]
+    rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(d_p50, log_runs)]
     lines += [
         "",
-        f"Cost of a log row every step: {m1 - m0:+.0f} ns mean ({(m1 - m0) / m0 * 100:+.0f} %), "
-        f"{q1 - q0:+.0f} ns median ({(q1 - q0) / q0 * 100:+.0f} %) of the call. Target: < 10 %. "
+        f"Cost of a log row every step, logged minus unlogged turbine of the same run ({args.log_repeats} runs): "
+        f"mean {statistics.median(d_mean):+.0f} ns ({statistics.median(rel_mean):+.1f} % of the unlogged call), "
+        f"median {statistics.median(d_p50):+.0f} ns ({statistics.median(rel_p50):+.1f} %); median over the runs. "
+        "Per run, mean: " + ", ".join(f"{d:+.0f} ns ({x:+.0f} %)" for d, x in zip(d_mean, rel_mean)) + ". "
+        "Target: < 10 %. "
         f"In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
         f"{tight_t['loop']:.0f} ns per logged call, i.e. the writer sustains about "
         f"{1e9 / tight_t['loop'] / 1e3:.0f} k rows/s of {len(log_columns(base))} columns; a host slower than "

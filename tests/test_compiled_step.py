@@ -168,3 +168,25 @@ def test_the_library_starts_and_steps_without_numba(library, host, tmp_path):
     assert "Numba could not compile the record map" in run.calls[0].message
     assert "numba is blocked by this test" in run.calls[0].message
     assert all(c.fail == -1 for c in run.calls[1:])
+
+
+def test_a_library_built_from_other_sources_falls_back_on_the_jit_step(host, tmp_path):
+    """The shim hands the package the source hash its step was built from; a
+    stale one (as after an edit of the law) makes the package choose the JIT
+    step and say so, or refuse under DISCON_PY_STEP=compiled."""
+    from discon_py.library_build import shim_source_path
+    shim = shim_source_path().read_text()
+    marker = "info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;"
+    assert marker in shim
+    stale = build_library(target=tmp_path / "stale" / "libdiscon_py.so", force=True,
+                          shim_source=shim.replace(marker, 'info.compiled_step_sources = "0123456789abcdef";'))
+    ps = load_params("usflowt")
+    path = write_parameters(ps, tmp_path / "p.yaml")
+    seq = input_sequence(ps, 20, DT)
+    env = {k: v for k, v in os.environ.items() if k != STEP_VARIABLE}
+    run, _ = _run(host, stale, ps, path, seq, tmp_path, "stale", env)
+    assert run.returncode == 0 and [c.fail for c in run.calls] == [0] * 21, run.stderr
+    assert "built from other sources than the installed package's; stepping with the JIT-compiled law" in run.stderr
+    run, _ = _run(host, stale, ps, path, seq, tmp_path, "stale_compiled", dict(env, **{STEP_VARIABLE: "compiled"}))
+    assert run.calls[0].fail == -1
+    assert "DISCON_PY_STEP = 'compiled', but the library was built from other sources" in run.calls[0].message

@@ -230,6 +230,9 @@ def compiled_step(directory: Path, verbose: bool = False):
         step = emit(staged)
     except CompiledStepError as e:
         return None, str(e)
+    except Exception as e:  # noqa: BLE001 - emit() uses Numba internals; a new Numba may break them
+        staged.unlink(missing_ok=True)
+        return None, f"emitting the compiled step failed: {type(e).__name__}: {e}"
     os.replace(staged, obj)
     stamp = step.stamp()
     stamp["path"] = str(obj)
@@ -240,7 +243,8 @@ def compiled_step(directory: Path, verbose: bool = False):
 
 
 def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
-                  python: str | None = None, warm_cache: bool | None = None) -> Path:
+                  python: str | None = None, warm_cache: bool | None = None,
+                  shim_source: str | None = None) -> Path:
     """Build (or keep, if up to date) the DISCON library; returns its path.
 
     ``target``: where to put the library (default :func:`library_path`);
@@ -249,7 +253,9 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     ``warm_cache``: also compile the JIT record map (:mod:`discon_py.swap`)
     into Numba's cache, for the fallback when the sources change (default:
     when the library will run this Python).  The compiled step linked into the
-    library is emitted in any case (:func:`compiled_step`).
+    library is emitted in any case (:func:`compiled_step`);
+    ``shim_source``: the text of a modified ``discon_shim.c`` to build instead
+    of the shipped one (benchmarks of variants of the shim).
     """
     import cffi
     out = Path(target) if target is not None else library_path()
@@ -263,11 +269,12 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     if step is None:
         print(f"discon_py: building the library without a compiled step, every start-up will compile "
               f"the law with Numba: {reason}", file=sys.stderr)
-    return _build(out, python, verbose, force, cffi, step, reason)
+    c_source = shim_source if shim_source is not None else shim_source_path().read_text()
+    return _build(out, c_source, python, verbose, force, cffi, step, reason)
 
 
-def _build(out: Path, python: str, verbose: bool, force: bool, cffi, step: dict | None, reason: str) -> Path:
-    c_source = shim_source_path().read_text()
+def _build(out: Path, c_source: str, python: str, verbose: bool, force: bool, cffi, step: dict | None,
+           reason: str) -> Path:
     runtime_source = c_source_path(RUNTIME_NAME).read_text()
     header = header_text(python, step["sources"] if step else "")
     digest = hashlib.sha256(json.dumps(

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import sys
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -169,6 +170,10 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     try:
         linked = ffi.string(info.compiled_step_sources).decode() if info.compiled_step_sources else ""
         use_linked = step_choice(linked)
+        if linked and not use_linked and os.environ.get(STEP_VARIABLE, "") != "jit":
+            print("discon_py: the library's compiled step was built from other sources than the installed "
+                  "package's; stepping with the JIT-compiled law (slower start-up) until `discon-py build`",
+                  file=sys.stderr)
     except ValueError as e:
         _write_message(ffi, message, message_size, str(e))
         return STARTUP_ERROR
