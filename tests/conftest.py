@@ -20,3 +20,17 @@ def usflowt():
 @pytest.fixture(scope="session", params=SHIPPED)
 def shipped(request):
     return load(PARAMS / f"{request.param}.yaml")
+
+
+@pytest.fixture(scope="session")
+def library():
+    """The built DISCON library (built, or kept if up to date, once per test session)."""
+    from discon_py.library_build import build_library
+    return build_library()
+
+
+@pytest.fixture(scope="session")
+def host(tmp_path_factory):
+    """The C test host that behaves like ServoDyn (tests/c/host.c), compiled once per session."""
+    from discon_py.library_harness import compile_host
+    return compile_host(tmp_path_factory.mktemp("host"))

@@ -17,21 +17,11 @@ from discon_py import compiled_step
 from discon_py.compiled_step import ENTRY, RUNTIME_PREFIX, CompiledStepError, _renamed_module
 from discon_py.library_build import OBJECT_NAME, build_info, build_library
 from discon_py.library_entry import STEP_VARIABLE, step_choice
-from discon_py.library_harness import compile_host, run_host
+from discon_py.library_harness import run_host
 from discon_py.numba_cache import source_hash
 from library_support import full_features, input_sequence, load_params, step_lines, watch_line, write_parameters
 
 DT = 0.02
-
-
-@pytest.fixture(scope="module")
-def library():
-    return build_library()
-
-
-@pytest.fixture(scope="module")
-def host(tmp_path_factory):
-    return compile_host(tmp_path_factory.mktemp("host"))
 
 
 def _symbols(path: Path, *flags: str) -> list[tuple[str, str]]:

@@ -8,19 +8,12 @@ import sys
 import sysconfig
 from pathlib import Path
 
-import pytest
-
 from discon_py import cli
 from discon_py.faults import DESCRIPTIONS, Fault
 from discon_py.library_build import HEADER_NAME, build_info, build_library, header_text, library_path
 from discon_py.library_harness import compile_host, run_host
 from discon_py.signals import INPUTS
 from library_support import input_sequence, load_params, step_lines, write_parameters
-
-
-@pytest.fixture(scope="module")
-def library():
-    return build_library()
 
 
 def test_library_exports_discon_and_links_as_required(library):

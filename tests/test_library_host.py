@@ -13,22 +13,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from discon_py.library_build import build_library
-from discon_py.library_harness import compile_host, run_host
+from discon_py.library_harness import run_host
 from library_support import (controller_commands, full_features, input_sequence, load_params, step_lines,
                              watch_line, write_parameters)
 
 DT = 0.02
-
-
-@pytest.fixture(scope="module")
-def library():
-    return build_library()
-
-
-@pytest.fixture(scope="module")
-def host(tmp_path_factory):
-    return compile_host(tmp_path_factory.mktemp("host"))
 
 
 @pytest.fixture(scope="module")

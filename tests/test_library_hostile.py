@@ -11,7 +11,6 @@ message, or the commands are finite and within their limits.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -2,7 +2,6 @@
 with a message naming the file, the key and what was expected."""
 from __future__ import annotations
 
-import copy
 import math
 import subprocess
 import sys
@@ -15,7 +14,7 @@ from discon_py import parameter_file
 from discon_py.declarations import PARAMETERS
 from discon_py.errors import ParameterError
 from discon_py.parameter_docs import reference_markdown
-from discon_py.record import P, RECORD_SIZE, pack, unpack
+from discon_py.record import P, RECORD_SIZE, unpack
 from discon_py.rotor_performance import read_performance_table
 
 from conftest import PARAMS, ROOT, SHIPPED

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from discon_py import cli, engines, report, study
+from discon_py import cli, engines, study
 from discon_py.engines import EngineError
 from discon_py.metrics import METRIC_NAMES
 from discon_py.report import evaluate_findings, read_cases_csv

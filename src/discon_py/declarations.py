@@ -16,7 +16,7 @@ the names (``kc_pitch`` is k_c,beta, ``omega_pi`` is omega_pi).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 REQUIRED = object()  # marker: the file must give this key

@@ -37,7 +37,7 @@ import numpy as np
 
 from .errors import ParameterError
 from .faults import STEP_COMPLETED
-from .parameter_file import ParameterSet, load
+from .parameter_file import ParameterSet
 from .signals import INPUTS, OUTPUTS, O
 from .state import BLOCKS, S, STATE_SIZE, new_state
 

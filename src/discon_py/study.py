@@ -59,15 +59,12 @@ from __future__ import annotations
 import argparse
 import concurrent.futures as cf
 import math
-import os
 import platform as _platform
 import sys
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
-
-import numpy as np
 
 from . import controller_variants, metrics as metrics_module
 from .parameter_file import ParameterSet
