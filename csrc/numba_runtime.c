@@ -12,8 +12,10 @@
  * of these is reachable.  They are defined here anyway, hidden, so that the
  * library links without Numba and never binds to a Numba loaded in the same
  * process.  Should one be reached all the same, it counts the event and does
- * nothing else; the wrapper then returns 0, which the shim reports as a
- * failed step (aviFAIL = -1) with discon_py_rt_reached() in the message.
+ * nothing else; the wrapper then returns its return slot, which it
+ * initialises to 0 (so in Numba 0.68's generated wrapper), and the shim
+ * reports a return of 0 as a failed step (aviFAIL = -1) with
+ * discon_py_rt_reached() in the message.
  *
  * Signatures are those of the declarations in Numba's module (pointer and
  * integer arguments only).

@@ -15,7 +15,7 @@ from numba import cfunc, njit, types
 
 from discon_py import compiled_step
 from discon_py.compiled_step import ENTRY, RUNTIME_PREFIX, CompiledStepError, _renamed_module
-from discon_py.library_build import OBJECT_NAME, build_info, build_library
+from discon_py.library_build import OBJECT_NAME, OBJECT_STAMP, build_info, build_library
 from discon_py.library_entry import STEP_VARIABLE, step_choice
 from discon_py.library_harness import run_host
 from discon_py.numba_cache import source_hash
@@ -47,7 +47,8 @@ def test_the_library_links_the_step_built_from_the_current_sources(library):
 
 
 def test_the_object_needs_only_the_c_library_and_the_renamed_runtime(library):
-    obj = library.parent / OBJECT_NAME
+    obj = Path(build_info(library)["compiled_step"]["path"])
+    assert obj == library.parent / OBJECT_NAME  # the object the library was linked with
     undefined = [name for kind, name in _symbols(obj, "-u") if kind == "U"]
     assert undefined, "nm found no undefined symbol at all: not an object of the step?"
     for name in undefined:
@@ -180,3 +181,44 @@ def test_a_library_built_from_other_sources_falls_back_on_the_jit_step(host, tmp
     run, _ = _run(host, stale, ps, path, seq, tmp_path, "stale_compiled", dict(env, **{STEP_VARIABLE: "compiled"}))
     assert run.calls[0].fail == -1
     assert "DISCON_PY_STEP = 'compiled', but the library was built from other sources" in run.calls[0].message
+
+
+def test_a_moved_object_is_reused_and_a_damaged_one_emitted_again(library, host, tmp_path):
+    """The stamp describes the object next to it (its digest, sources, machine
+    and Numba version), not a path: a copied library folder reuses it, a
+    damaged object is emitted again and the library still steps."""
+    import json
+    import shutil
+    moved = tmp_path / "moved"
+    moved.mkdir()
+    for name in (OBJECT_NAME, OBJECT_STAMP):
+        shutil.copy2(library.parent / name, moved / name)
+    before = (moved / OBJECT_NAME).stat().st_mtime_ns
+    lib = build_library(target=moved / "libdiscon_py.so")
+    step = build_info(lib)["compiled_step"]
+    assert step["path"] == str(moved / OBJECT_NAME)
+    assert (moved / OBJECT_NAME).stat().st_mtime_ns == before  # reused, not emitted again
+
+    (moved / OBJECT_NAME).write_bytes(b"not an object file")
+    lib = build_library(target=moved / "libdiscon_py.so")
+    stamp = json.loads((moved / OBJECT_STAMP).read_text())
+    assert (moved / OBJECT_NAME).read_bytes()[:4] == b"\x7fELF"
+    assert build_info(lib)["compiled_step"]["object_sha256"] == stamp["object_sha256"]
+    ps = load_params("usflowt")
+    path = write_parameters(ps, tmp_path / "p.yaml")
+    run, _ = _run(host, lib, ps, path, input_sequence(ps, 10, DT), tmp_path, "moved",
+                  dict(os.environ, **{STEP_VARIABLE: "compiled"}))
+    assert run.returncode == 0 and [c.fail for c in run.calls] == [0] * 11, (run.stderr, run.calls[0].message)
+
+
+def test_a_stamp_is_current_only_for_its_object_sources_machine_and_numba(library):
+    import json
+    from discon_py.compiled_step import stamp_is_current
+    obj = library.parent / OBJECT_NAME
+    stamp = json.loads((library.parent / OBJECT_STAMP).read_text())
+    assert stamp_is_current(stamp, obj)
+    for key, other in (("sources", "0" * 40), ("machine", "sparc64"), ("numba", "0.1.0"), ("llvmlite", "0.1.0"),
+                       ("object_sha256", "0" * 64)):
+        assert not stamp_is_current(dict(stamp, **{key: other}), obj), key
+    assert not stamp_is_current({}, obj)
+    assert not stamp_is_current(stamp, obj.with_name("missing.o"))

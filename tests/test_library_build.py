@@ -78,3 +78,33 @@ def test_library_finds_its_environment_from_where_it_is_installed(tmp_path):
     env["DISCON_PY_PYTHON"] = str(Path(sys.base_prefix) / "bin" / f"python{version}")
     run = run_host(host, lib, text, tmp_path, env=env, name="override")
     assert run.calls[0].fail == -1 and "could not import discon_py" in run.calls[0].message
+
+
+def test_pip_wheel_builds_the_library_with_the_linked_step(host, tmp_path):
+    """`pip wheel .` (pip's isolated build, as `pip install .` runs it) builds
+    libdiscon_py.so into the wheel with the compiled step linked, for the
+    sources the wheel carries; the library from the wheel steps with it."""
+    import json
+    import zipfile
+
+    from discon_py.library_entry import STEP_VARIABLE
+    from discon_py.numba_cache import source_hash
+    root = Path(__file__).resolve().parents[1]
+    out = tmp_path / "wheel"
+    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", str(root), "--no-deps", "-q", "-w", str(out)],
+                          capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    wheel, = out.glob("discon_py-*.whl")
+    unpacked = tmp_path / "unpacked"
+    zipfile.ZipFile(wheel).extractall(unpacked)
+    info = json.loads((unpacked / "discon_py" / "lib" / "libdiscon_py.so.build.json").read_text())
+    assert info["compiled_step_missing"] == "" and info["python"] == ""
+    assert info["compiled_step"]["sources"] == source_hash(unpacked / "discon_py") == source_hash()
+    lib = unpacked / "discon_py" / "lib" / "libdiscon_py.so"
+    ps = load_params("usflowt")
+    path = write_parameters(ps, tmp_path / "p.yaml")
+    text = "\n".join(["load", f"turbine 0 {path} {tmp_path}/W", "watch 45 47",
+                      *step_lines(input_sequence(ps, 3, 0.02)), "step -1"]) + "\n"
+    env = dict(os.environ, DISCON_PY_PYTHON=sys.executable, **{STEP_VARIABLE: "compiled"})
+    run = run_host(host, lib, text, tmp_path, env=env, name="wheel")
+    assert run.returncode == 0 and [c.fail for c in run.calls] == [0, 0, 0, 0], [c.message for c in run.calls]

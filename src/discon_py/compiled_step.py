@@ -45,10 +45,13 @@ environment variable ``DISCON_PY_STEP=jit`` forces the fallback.
 """
 from __future__ import annotations
 
+import hashlib
 import json
+import os
 import platform
 import re
-from dataclasses import asdict, dataclass
+import subprocess
+import sys
 from pathlib import Path
 
 #: the symbol of the compiled step in the library (hidden)
@@ -85,23 +88,6 @@ _PICKLED_EXCEPTION = ".const.picklebuf"
 
 class CompiledStepError(RuntimeError):
     """The record map cannot be linked ahead of time (the reason is the message)."""
-
-
-@dataclass(frozen=True)
-class CompiledStep:
-    """An emitted object file and what it was built from."""
-
-    path: Path
-    sources: str          #: :func:`discon_py.numba_cache.source_hash` of the package
-    numba: str
-    llvmlite: str
-    cpu: str
-    triple: str
-
-    def stamp(self) -> dict:
-        d = asdict(self)
-        d["path"] = str(self.path)
-        return d
 
 
 def _renamed_module(ir: str, entry_name: str):
@@ -145,18 +131,24 @@ def _renamed_module(ir: str, entry_name: str):
     return module
 
 
-def emit(path: str | Path) -> CompiledStep:
+def emit(path: str | Path) -> dict:
     """Compile the record map (a fresh, uncached cfunc of the same Python
-    function; the law's functions come from Numba's cache when it is warm)
-    and write its object file to ``path``."""
+    function; the law's functions come from Numba's cache when it is warm),
+    write its object file to ``path`` and return its stamp.
+
+    Run it in a process that has not imported the law before (as
+    :func:`emit_in_subprocess` does): the stamp's source hash must describe
+    the code Numba compiled, so it is taken before the law is imported and
+    checked again after the object is written."""
     import llvmlite
     import llvmlite.binding as llvm
     import numba
     from numba import cfunc
 
+    from .numba_cache import source_hash
+    sources = source_hash()
     from . import swap
     from .jit import OPTIONS
-    from .numba_cache import source_hash
 
     machine = platform.machine()
     if machine not in BASELINE_CPU:
@@ -167,10 +159,67 @@ def emit(path: str | Path) -> CompiledStep:
     cpu, features = BASELINE_CPU[machine]
     target = llvm.Target.from_triple(module.triple)
     tm = target.create_target_machine(cpu=cpu, features=features, opt=3, reloc="pic", codemodel="default")
-    path = Path(path)
-    path.write_bytes(tm.emit_object(module))
-    return CompiledStep(path=path, sources=source_hash(), numba=numba.__version__,
-                        llvmlite=llvmlite.__version__, cpu=cpu, triple=module.triple)
+    data = tm.emit_object(module)
+    if source_hash() != sources:
+        raise CompiledStepError("the package's sources changed while the step was compiled; build again")
+    Path(path).write_bytes(data)
+    return {"sources": sources, "object_sha256": hashlib.sha256(data).hexdigest(), "machine": machine,
+            "cpu": cpu, "triple": module.triple, "numba": numba.__version__, "llvmlite": llvmlite.__version__}
+
+
+def _versions() -> dict:
+    from importlib.metadata import PackageNotFoundError, version
+    out = {}
+    for name in ("numba", "llvmlite"):
+        try:
+            out[name] = version(name)
+        except PackageNotFoundError:
+            out[name] = None
+    return out
+
+
+def stamp_is_current(stamp: dict, obj: Path) -> bool:
+    """Whether the object ``obj`` with ``stamp`` is the step of the package's
+    current sources, for this machine and these Numba and llvmlite versions."""
+    from .numba_cache import source_hash
+    if not stamp or not obj.is_file():
+        return False
+    versions = _versions()
+    try:
+        digest = hashlib.sha256(obj.read_bytes()).hexdigest()
+    except OSError:
+        return False
+    return (stamp.get("sources") == source_hash() and stamp.get("object_sha256") == digest
+            and stamp.get("machine") == platform.machine() and stamp.get("numba") == versions["numba"]
+            and stamp.get("llvmlite") == versions["llvmlite"])
+
+
+def emit_in_subprocess(obj: Path, stamp_path: Path, timeout: float = 900.0) -> dict:
+    """Emit the object and its stamp in a fresh interpreter (see :func:`emit`);
+    both files are replaced atomically, the object first, so an interrupted
+    build leaves a stamp whose object digest does not match."""
+    if _versions()["numba"] is None:
+        raise CompiledStepError("Numba is not installed in the build environment")
+    staged_obj = obj.with_name(f".{obj.name}.{os.getpid()}.tmp")
+    staged_stamp = stamp_path.with_name(f".{stamp_path.name}.{os.getpid()}.tmp")
+    # this very package, first on sys.path once site initialisation is over (a
+    # PYTHONPATH entry can be dropped again by a build front end's site hooks)
+    bootstrap = (f"import sys; sys.path.insert(0, {str(Path(__file__).resolve().parents[1])!r}); "
+                 "from discon_py.compiled_step import _main; sys.exit(_main(sys.argv[1:]))")
+    try:
+        proc = subprocess.run([sys.executable, "-c", bootstrap, str(staged_obj), str(staged_stamp)],
+                              capture_output=True, text=True, timeout=timeout)
+        if proc.returncode != 0:
+            lines = [line for line in proc.stderr.strip().splitlines() if line.strip()]
+            last = lines[-1] if lines else f"the emitting interpreter exited with {proc.returncode}"
+            raise CompiledStepError(last.removeprefix("CompiledStepError: "))
+        stamp = read_stamp(staged_stamp)
+        os.replace(staged_obj, obj)
+        os.replace(staged_stamp, stamp_path)
+    finally:
+        staged_obj.unlink(missing_ok=True)
+        staged_stamp.unlink(missing_ok=True)
+    return stamp
 
 
 def read_stamp(path: Path) -> dict:
@@ -178,3 +227,18 @@ def read_stamp(path: Path) -> dict:
         return json.loads(path.read_text())
     except (OSError, ValueError):
         return {}
+
+
+def _main(argv: list[str]) -> int:
+    obj, stamp_path = Path(argv[0]), Path(argv[1])
+    try:
+        stamp = emit(obj)
+    except CompiledStepError as e:
+        print(f"CompiledStepError: {e}", file=sys.stderr)
+        return 2
+    stamp_path.write_text(json.dumps(stamp, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(_main(sys.argv[1:]))

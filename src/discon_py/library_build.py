@@ -208,38 +208,25 @@ def _ffi(source: str, include_dir: Path, step_object: Path | None):
     return ffi
 
 
-def compiled_step(directory: Path, verbose: bool = False):
-    """The compiled step's object file in ``directory``, emitted again unless
-    it is current; ``(None, reason)`` when it cannot be emitted."""
-    from .numba_cache import source_hash
-    stamp_path = directory / (OBJECT_STAMP)
+def compiled_step(directory: Path, verbose: bool = False, force: bool = False) -> tuple[dict | None, str]:
+    """The compiled step's object file in ``directory`` and its stamp (with
+    ``path`` set to the object), emitted again unless it is current (or
+    ``force``); ``(None, reason)`` when it cannot be emitted."""
+    from .compiled_step import CompiledStepError, emit_in_subprocess, read_stamp, stamp_is_current
+    stamp_path = directory / OBJECT_STAMP
     obj = directory / OBJECT_NAME
-    try:
-        import llvmlite
-        import numba
-    except ImportError as e:
-        return None, f"Numba is not installed in the build environment ({e})"
-    from .compiled_step import CompiledStepError, emit, read_stamp
     stamp = read_stamp(stamp_path)
-    if obj.exists() and stamp.get("sources") == source_hash() and stamp.get("numba") == numba.__version__ \
-            and stamp.get("llvmlite") == llvmlite.__version__:
-        return stamp, ""
-    directory.mkdir(parents=True, exist_ok=True)
-    staged = directory / f".{OBJECT_NAME}.{os.getpid()}.tmp"
-    try:
-        step = emit(staged)
-    except CompiledStepError as e:
-        return None, str(e)
-    except Exception as e:  # noqa: BLE001 - emit() uses Numba internals; a new Numba may break them
-        staged.unlink(missing_ok=True)
-        return None, f"emitting the compiled step failed: {type(e).__name__}: {e}"
-    os.replace(staged, obj)
-    stamp = step.stamp()
-    stamp["path"] = str(obj)
-    stamp_path.write_text(json.dumps(stamp, indent=1))
-    if verbose:
-        print(f"discon_py: emitted the compiled step {obj} ({stamp['cpu']}, Numba {stamp['numba']})")
-    return stamp, ""
+    if force or not stamp_is_current(stamp, obj):
+        directory.mkdir(parents=True, exist_ok=True)
+        try:
+            stamp = emit_in_subprocess(obj, stamp_path)
+        except CompiledStepError as e:
+            return None, str(e)
+        except Exception as e:  # noqa: BLE001 - emitting uses Numba internals; a new Numba may break them
+            return None, f"emitting the compiled step failed: {type(e).__name__}: {e}"
+        if verbose:
+            print(f"discon_py: emitted the compiled step {obj} ({stamp['cpu']}, Numba {stamp['numba']})")
+    return dict(stamp, path=str(obj)), ""
 
 
 def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
@@ -250,10 +237,13 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     ``target``: where to put the library (default :func:`library_path`);
     ``python``: the interpreter the library starts (default ``sys.executable``;
     "" makes the library derive it from where it is installed);
+    ``force``: build again even if up to date, and emit the compiled step again;
     ``warm_cache``: also compile the JIT record map (:mod:`discon_py.swap`)
-    into Numba's cache, for the fallback when the sources change (default:
-    when the library will run this Python).  The compiled step linked into the
-    library is emitted in any case (:func:`compiled_step`);
+    into Numba's cache, so that ``DISCON_PY_STEP=jit`` and in-process uses of
+    the law start warm (default: when the library will run this Python; an
+    edit of the sources clears that cache again, see
+    :mod:`discon_py.numba_cache`).  The compiled step linked into the library
+    is emitted in any case (:func:`compiled_step`);
     ``shim_source``: the text of a modified ``discon_shim.c`` to build instead
     of the shipped one (benchmarks of variants of the shim).
     """
@@ -265,7 +255,7 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
         warm_cache = python == sys.executable
     if warm_cache:
         from . import swap  # noqa: F401  (compiles, or loads from Numba's cache)
-    step, reason = compiled_step(out.parent, verbose)
+    step, reason = compiled_step(out.parent, verbose, force)
     if step is None:
         print(f"discon_py: building the library without a compiled step, every start-up will compile "
               f"the law with Numba: {reason}", file=sys.stderr)

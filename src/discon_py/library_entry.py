@@ -170,20 +170,30 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     try:
         linked = ffi.string(info.compiled_step_sources).decode() if info.compiled_step_sources else ""
         use_linked = step_choice(linked)
-        if linked and not use_linked and os.environ.get(STEP_VARIABLE, "") != "jit":
-            print("discon_py: the library's compiled step was built from other sources than the installed "
-                  "package's; stepping with the JIT-compiled law (slower start-up) until `discon-py build`",
-                  file=sys.stderr)
     except ValueError as e:
         _write_message(ffi, message, message_size, str(e))
         return STARTUP_ERROR
+    except BaseException as e:  # noqa: BLE001 - e.g. a library older than the package's struct
+        _write_message(ffi, message, message_size,
+                       f"the library does not match the installed discon_py package ({type(e).__name__}: {e}); "
+                       f"rebuild it with `discon-py build`")
+        return STARTUP_ERROR
+    if linked and not use_linked and os.environ.get(STEP_VARIABLE, "") != "jit":
+        print("discon_py: the library's compiled step was built from other sources than the installed "
+              "package's; stepping with the JIT-compiled law (slower start-up) until `discon-py build`",
+              file=sys.stderr)
     try:
         step_address = 0 if use_linked else _record_map().discon_step.address
-        from .library_build import tables_digest
-        tables = tables_digest()
     except BaseException as e:  # noqa: BLE001 - every failure must reach avcMSG
         _write_message(ffi, message, message_size,
                        f"Numba could not compile the record map (discon_py.swap): {type(e).__name__}: {e}")
+        return STARTUP_ERROR
+    try:
+        from .library_build import tables_digest
+        tables = tables_digest()
+    except BaseException as e:  # noqa: BLE001
+        _write_message(ffi, message, message_size,
+                       f"discon_py could not read its fault and signal tables: {type(e).__name__}: {e}")
         return STARTUP_ERROR
     path = os.fsdecode(ffi.string(parameter_file))
     key = os.fsdecode(ffi.string(root))
