@@ -39,6 +39,16 @@ STEP = "    int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.s
 RING = "#define LOG_RING_ROWS 4096"
 WRITER_LOOP = "        for (; tail != head; tail++) {\n            const double *row"
 FORMAT = "            char *p = line;\n"
+LOG_CALL = "        log_row(t->log, t->info.state);\n"
+INCLUDE_SSE2 = ("#include <unistd.h>\n", "#include <unistd.h>\n#include <emmintrin.h>\n")
+STREAM = ("    for (int k = 0; k < w->size; k += 2)\n"
+          "        _mm_stream_pd(row + k, _mm_loadu_pd(src + k));\n"
+          "    _mm_sfence();\n")
+PUBLISH = "    w->written = ++n;\n    atomic_store_explicit(&w->head, n, memory_order_release);\n"
+BATCHED_PUBLISH = ("    w->written = ++n;\n    if ((n & 31) == 0)\n"
+                   "        atomic_store_explicit(&w->head, n, memory_order_release);\n")
+CLOSE = "    atomic_store_explicit(&w->stop, 1, memory_order_release);\n    pthread_join(w->thread, NULL);\n"
+FINAL_PUBLISH = "    atomic_store_explicit(&w->head, w->written, memory_order_release);\n"
 PREFETCH = ("    if (t->log != NULL && t->log_countdown <= 1) {\n"
             "        struct log_writer *w = t->log;\n"
             "        double *next = w->ring + (size_t)(w->written % LOG_RING_ROWS) * (size_t)w->stride;\n"
@@ -52,6 +62,10 @@ def variants(shim: str) -> dict[str, tuple[str, list[tuple[str, str]]]]:
         "shipped": ("4096-row ring, contiguous memcpy of the logged slot range", []),
         "no_copy": ("the row is not copied (the head is still published): what the copy costs",
                     [(COPY, "    (void)row; (void)src;\n")]),
+        "row_in_turbine_struct": ("the row copied over the turbine's own struct (memory the call has just "
+                                  "touched; the log is then wrong): what cold ring memory costs",
+                                  [(LOG_CALL, "        memcpy(t->failure + 64, t->info.state + t->log->first,\n"
+                                              "               sizeof(double) * (size_t)t->log->size);\n")]),
         "no_writer_8_rows": ("8-row ring the writer never reads (stays in the step core's L1)",
                              [(RING, "#define LOG_RING_ROWS 8"),
                               (WRITER_LOOP, "        atomic_store_explicit(&w->tail, head, memory_order_release);\n"
@@ -62,10 +76,14 @@ def variants(shim: str) -> dict[str, tuple[str, list[tuple[str, str]]]]:
         "scalar_copy": ("a scalar copy loop instead of memcpy",
                         [(COPY, "    for (int k = 0; k < w->size; k++) ((volatile double *)row)[k] = src[k];\n")]),
         "streaming_stores": ("non-temporal (streaming) stores, no ring line enters the step core's caches",
-                             [("#include <unistd.h>\n", "#include <unistd.h>\n#include <emmintrin.h>\n"),
-                              (COPY, "    for (int k = 0; k < w->size; k += 2)\n"
-                                     "        _mm_stream_pd(row + k, _mm_loadu_pd(src + k));\n"
-                                     "    _mm_sfence();\n")]),
+                             [INCLUDE_SSE2, (COPY, STREAM)]),
+        "head_every_32_rows": ("the head published to the writer every 32 rows (and at close), not every row",
+                               [(PUBLISH, BATCHED_PUBLISH), (CLOSE, FINAL_PUBLISH + CLOSE)]),
+        "streaming_head_every_32_rows": ("streaming stores and one store fence per 32 rows before the head",
+                                         [INCLUDE_SSE2, (COPY, STREAM.replace("    _mm_sfence();\n", "")),
+                                          (PUBLISH, BATCHED_PUBLISH.replace("== 0)\n", "== 0) {\n        _mm_sfence();\n")
+                                           .replace("release);\n", "release);\n    }\n")),
+                                          (CLOSE, "    _mm_sfence();\n" + FINAL_PUBLISH + CLOSE)]),
         "writer_formats_3x": ("the writer formats every row three times (more work on the other core)",
                               [(FORMAT, "            for (int again = 0; again < 2; again++) {\n"
                                         "                char *q = line;\n"
