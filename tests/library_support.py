@@ -8,6 +8,9 @@ inputs.
 """
 from __future__ import annotations
 
+import os
+import sys
+import sysconfig
 from pathlib import Path
 
 import numpy as np
@@ -95,3 +98,20 @@ def controller_commands(ps: ParameterSet, seq: dict[str, np.ndarray], names: lis
 
 def load_params(name: str) -> ParameterSet:
     return load(PARAMS / f"{name}.yaml")
+
+
+def python_environment(prefix: Path) -> tuple[Path, Path]:
+    """A Python environment laid out as ``python -m venv`` makes one (where the
+    library looks for it): ``<prefix>/bin/pythonX.Y``, ``pyvenv.cfg`` and a
+    site-packages whose ``deps.pth`` adds the source tree and this venv's
+    packages after site-packages itself.  Returns (python, site-packages)."""
+    version = f"{sys.version_info[0]}.{sys.version_info[1]}"
+    site = prefix / "lib" / f"python{version}" / "site-packages"
+    (prefix / "bin").mkdir(parents=True)
+    python = prefix / "bin" / f"python{version}"
+    os.symlink(Path(sys.base_prefix) / "bin" / f"python{version}", python)
+    (prefix / "pyvenv.cfg").write_text(f"home = {Path(sys.base_prefix) / 'bin'}\n"
+                                       "include-system-site-packages = false\n")
+    site.mkdir(parents=True)
+    (site / "deps.pth").write_text(f"{ROOT / 'src'}\n{sysconfig.get_paths()['purelib']}\n")
+    return python, site

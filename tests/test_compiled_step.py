@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
-import sysconfig
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +17,8 @@ from discon_py.library_build import OBJECT_NAME, OBJECT_STAMP, build_info, build
 from discon_py.library_entry import STEP_VARIABLE, step_choice
 from discon_py.library_harness import run_host
 from discon_py.numba_cache import source_hash
-from library_support import full_features, input_sequence, load_params, step_lines, watch_line, write_parameters
+from library_support import (full_features, input_sequence, load_params, python_environment, step_lines,
+                             watch_line, write_parameters)
 
 DT = 0.02
 
@@ -128,16 +127,9 @@ def test_compiled_and_jit_steps_give_identical_commands(library, host, tmp_path)
 
 def _environment_without_numba(root: Path) -> Path:
     """A Python environment (as the library finds one) where `import numba` fails."""
-    version = f"{sys.version_info[0]}.{sys.version_info[1]}"
-    site = root / "lib" / f"python{version}" / "site-packages"
-    (root / "bin").mkdir(parents=True)
-    python = root / "bin" / f"python{version}"
-    os.symlink(Path(sys.base_prefix) / "bin" / f"python{version}", python)
-    (root / "pyvenv.cfg").write_text(f"home = {Path(sys.base_prefix) / 'bin'}\ninclude-system-site-packages = false\n")
-    (site / "numba").mkdir(parents=True)
+    python, site = python_environment(root)
+    (site / "numba").mkdir()
     (site / "numba" / "__init__.py").write_text("raise ImportError('numba is blocked by this test')\n")
-    src = Path(__file__).resolve().parents[1] / "src"
-    (site / "deps.pth").write_text(f"{src}\n{sysconfig.get_paths()['purelib']}\n")  # after site-packages itself
     return python
 
 

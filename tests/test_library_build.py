@@ -13,7 +13,7 @@ from discon_py.faults import DESCRIPTIONS, Fault
 from discon_py.library_build import HEADER_NAME, build_info, build_library, header_text, library_path
 from discon_py.library_harness import compile_host, run_host
 from discon_py.signals import INPUTS
-from library_support import input_sequence, load_params, step_lines, write_parameters
+from library_support import input_sequence, load_params, python_environment, step_lines, write_parameters
 
 
 def test_library_exports_discon_and_links_as_required(library):
@@ -53,16 +53,7 @@ def test_library_finds_its_environment_from_where_it_is_installed(tmp_path):
     installed in <prefix>/lib/pythonX.Y/site-packages/discon_py/lib/ starts the
     <prefix>/bin/pythonX.Y of that environment, whatever PATH says."""
     version = f"{sys.version_info[0]}.{sys.version_info[1]}"
-    prefix = tmp_path / "env"
-    site = prefix / "lib" / f"python{version}" / "site-packages"
-    (prefix / "bin").mkdir(parents=True)
-    os.symlink(Path(sys.base_prefix) / "bin" / f"python{version}", prefix / "bin" / f"python{version}")
-    (prefix / "pyvenv.cfg").write_text(f"home = {Path(sys.base_prefix) / 'bin'}\n"
-                                       "include-system-site-packages = false\n")
-    site.mkdir(parents=True)
-    src = Path(__file__).resolve().parents[1] / "src"
-    venv_site = Path(sysconfig.get_paths()["purelib"])
-    (site / "deps.pth").write_text(f"{src}\n{venv_site}\n")
+    _, site = python_environment(tmp_path / "env")
     lib = build_library(target=site / "discon_py" / "lib" / "libdiscon_py.so", python="")
     assert build_info(lib)["python"] == ""
     host = compile_host(tmp_path)

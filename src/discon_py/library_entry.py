@@ -145,13 +145,13 @@ def step_choice(linked_sources: str, environ=os.environ) -> bool:
     """True to step with the record map linked into the library (built from
     ``linked_sources``), False for the JIT-compiled one; raises ValueError
     for a ``DISCON_PY_STEP`` that cannot be honoured."""
-    from .numba_cache import source_hash
+    from .numba_cache import imported_source_hash
     wanted = environ.get(STEP_VARIABLE, "")
     if wanted not in ("", "jit", "compiled"):
         raise ValueError(f"{STEP_VARIABLE} = '{wanted}': expected 'jit', 'compiled' or unset")
     if wanted == "jit":
         return False
-    current = bool(linked_sources) and linked_sources == source_hash()
+    current = bool(linked_sources) and linked_sources == imported_source_hash()
     if wanted == "compiled" and not current:
         why = "was built without a compiled step" if not linked_sources else \
             "was built from other sources than the installed package's"

@@ -18,6 +18,7 @@ processes: Numba tolerates missing cache files and rewrites them atomically.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 from pathlib import Path
@@ -44,9 +45,16 @@ def _cache_dirs(package: Path) -> list[Path]:
     return dirs
 
 
+@functools.cache
+def imported_source_hash() -> str:
+    """:func:`source_hash` of this package as the process first imported it
+    (computed once, by :func:`ensure_fresh` on ``import discon_py``)."""
+    return source_hash(_PACKAGE)
+
+
 def ensure_fresh(package: Path = _PACKAGE) -> bool:
     """Clear stale Numba caches of the package; returns True if it cleared anything."""
-    current = source_hash(package)
+    current = imported_source_hash() if package == _PACKAGE else source_hash(package)
     stamp = package / "__pycache__" / _STAMP_NAME
     try:
         if stamp.read_text().strip() == current:
