@@ -87,7 +87,7 @@ def timing(run, turbine=None):
     loops = [r for r in run.loop_means if turbine is None or int(r[2]) == turbine]
     n, mean, p50, p99, p999, mx, fails = rows[0][:7]
     return {"mean": float(mean), "p50": int(p50), "p99": int(p99), "p999": int(p999), "max": int(mx),
-            "fails": int(fails), "loop": float(loops[0][0])}
+            "fails": int(fails), "loop": float(loops[0][0]), "mean99": float(rows[0][8])}
 
 
 def load_average() -> str:

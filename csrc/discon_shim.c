@@ -85,6 +85,8 @@
 #define MAX_RECORDS (1 << 24)    /* largest array size accepted from record 129 */
 #define STARTUP_ERROR_SIZE 2048
 #define LOG_RING_ROWS 4096       /* rows buffered between the step and the writer thread */
+#define LOG_WAIT_MIN_NS 100000L /* the writer's wait between batches adapts between these */
+#define LOG_WAIT_MAX_NS 50000000L
 
 /* the compiled record map, discon_py.swap.discon_step */
 typedef int32_t (*discon_step_fn)(float *swap, int32_t n_records, double *params, double *state);
@@ -360,6 +362,9 @@ struct log_writer {
     double *ring;                 /* LOG_RING_ROWS x stride */
     int io_error;
     pthread_t thread;
+    pthread_mutex_t wake_lock;    /* the writer waits on wake between batches; close and a full */
+    pthread_cond_t wake;          /* ring wake it early (never the step's ordinary path) */
+    int wake_ready;
     /* the step's side and the writer's side on their own cache lines */
     _Alignas(64) _Atomic uint64_t head;  /* rows written by the step, published to the writer */
     uint64_t written;                    /* the step's copy of head */
@@ -465,29 +470,47 @@ static char *put_number(char *p, double x)
     return p;
 }
 
+/* the writer's wait between batches: until ns have passed, close is called or the ring is at
+   least half full (the step found it full and woke the writer) */
+static void log_writer_wait(struct log_writer *w, uint64_t tail, long ns)
+{
+    struct timespec until;
+    clock_gettime(CLOCK_MONOTONIC, &until);
+    until.tv_sec += ns / 1000000000L;
+    until.tv_nsec += ns % 1000000000L;
+    if (until.tv_nsec >= 1000000000L) {
+        until.tv_sec++;
+        until.tv_nsec -= 1000000000L;
+    }
+    pthread_mutex_lock(&w->wake_lock);
+    if (!atomic_load_explicit(&w->stop, memory_order_acquire)
+        && atomic_load_explicit(&w->head, memory_order_acquire) - tail < LOG_RING_ROWS / 2)
+        pthread_cond_timedwait(&w->wake, &w->wake_lock, &until);
+    pthread_mutex_unlock(&w->wake_lock);
+}
+
+static void log_writer_wake(struct log_writer *w)
+{
+    pthread_mutex_lock(&w->wake_lock);
+    pthread_cond_signal(&w->wake);
+    pthread_mutex_unlock(&w->wake_lock);
+}
+
+/* The writer formats rows in batches and then waits, for longer when the
+ * batches are small: each wake-up of the writer costs the step's core time
+ * too (bench/bench_log_variants.py), so at a solver's pace of a few thousand
+ * rows per second it wakes a few tens of times per second, not a thousand. */
 static void *log_writer_main(void *arg)
 {
     struct log_writer *w = arg;
     char *line = malloc((size_t)w->ncols * 32 + 2);
     double last_flush = now_s();
-    long idle_ns = 1000000;
+    long wait_ns = LOG_WAIT_MIN_NS;
+    uint64_t tail = atomic_load_explicit(&w->tail, memory_order_relaxed);
     for (;;) {
-        uint64_t tail = atomic_load_explicit(&w->tail, memory_order_relaxed);
+        int stopping = atomic_load_explicit(&w->stop, memory_order_acquire); /* before head: no row is left */
         uint64_t head = atomic_load_explicit(&w->head, memory_order_acquire);
-        if (tail == head) {
-            if (atomic_load_explicit(&w->stop, memory_order_acquire)
-                && tail == atomic_load_explicit(&w->head, memory_order_acquire))
-                break;
-            if (now_s() - last_flush > 1.0) {
-                fflush(w->file);
-                last_flush = now_s();
-            }
-            sleep_ns(idle_ns);
-            if (idle_ns < 5000000)
-                idle_ns *= 2;
-            continue;
-        }
-        idle_ns = 1000000;
+        uint64_t batch = head - tail;
         for (; tail != head; tail++) {
             const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->stride;
             char *p = line;
@@ -500,6 +523,17 @@ static void *log_writer_main(void *arg)
                 w->io_error = errno != 0 ? errno : EIO;
             atomic_store_explicit(&w->tail, tail + 1, memory_order_release);
         }
+        if (stopping)
+            break;
+        if (now_s() - last_flush > 1.0) {
+            fflush(w->file);
+            last_flush = now_s();
+        }
+        if (batch >= LOG_RING_ROWS / 8)
+            wait_ns = wait_ns / 2 > LOG_WAIT_MIN_NS ? wait_ns / 2 : LOG_WAIT_MIN_NS;
+        else if (batch < LOG_RING_ROWS / 32)
+            wait_ns = wait_ns * 2 < LOG_WAIT_MAX_NS ? wait_ns * 2 : LOG_WAIT_MAX_NS;
+        log_writer_wait(w, tail, wait_ns);
     }
     free(line);
     if (fclose(w->file) != 0 && w->io_error == 0)
@@ -514,6 +548,10 @@ static void log_free(struct log_writer *w)
         return;
     if (w->file != NULL)
         fclose(w->file);
+    if (w->wake_ready) {
+        pthread_cond_destroy(&w->wake);
+        pthread_mutex_destroy(&w->wake_lock);
+    }
     free(w->path);
     free(w->cols);
     free(w->ring);
@@ -533,15 +571,15 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     w->size = info->log_row_size;
     w->ncols = info->log_columns_count;
     w->decimation = info->log_decimation;
-    if (w->first < 0 || w->size < 1 || w->first + w->size > info->n_state || w->ncols < 1) {
-        snprintf(err, err_size, "log rows (state slots %d + %d, %d columns) do not fit the state (%d slots)",
-                 w->first, w->size, w->ncols, (int)info->n_state);
+    w->stride = (w->size + 7) / 8 * 8;
+    if (w->first < 0 || w->size < 1 || w->first + w->stride > info->n_state || w->ncols < 1) {
+        snprintf(err, err_size, "log rows (state slots %d + %d rounded up to %d, %d columns) do not fit the state "
+                 "(%d slots)", w->first, w->size, w->stride, w->ncols, (int)info->n_state);
         log_free(w);
         return NULL;
     }
     w->path = strdup(info->log_path);
     w->cols = malloc(sizeof(int32_t) * (size_t)w->ncols);
-    w->stride = (w->size + 7) / 8 * 8;
     size_t ring_bytes = sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride;
     w->ring = aligned_alloc(64, ring_bytes);
     if (w->ring != NULL)
@@ -575,6 +613,20 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
         log_free(w);
         return NULL;
     }
+    pthread_condattr_t cattr;
+    pthread_condattr_init(&cattr);
+    pthread_condattr_setclock(&cattr, CLOCK_MONOTONIC);
+    int rc_cond = pthread_cond_init(&w->wake, &cattr);
+    pthread_condattr_destroy(&cattr);
+    int rc_mutex = rc_cond == 0 ? pthread_mutex_init(&w->wake_lock, NULL) : 0;
+    if (rc_cond != 0 || rc_mutex != 0) {
+        if (rc_cond == 0)
+            pthread_cond_destroy(&w->wake);
+        snprintf(err, err_size, "cannot set up the log writer's wake-up: %s", strerror(rc_cond ? rc_cond : rc_mutex));
+        log_free(w);
+        return NULL;
+    }
+    w->wake_ready = 1;
     pthread_attr_t attr;
     pthread_attr_init(&attr);
     sigset_t all, old;
@@ -596,7 +648,10 @@ static int log_close(struct log_writer *w)
 {
     if (w == NULL)
         return 0;
+    pthread_mutex_lock(&w->wake_lock);
     atomic_store_explicit(&w->stop, 1, memory_order_release);
+    pthread_cond_signal(&w->wake);
+    pthread_mutex_unlock(&w->wake_lock);
     pthread_join(w->thread, NULL);
     int e = w->io_error;
     log_free(w);
@@ -609,6 +664,8 @@ static inline void log_row(struct log_writer *w, const double *state)
     uint64_t n = w->written;
     if (n - w->tail_seen >= LOG_RING_ROWS) {
         w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
+        if (n - w->tail_seen >= LOG_RING_ROWS)
+            log_writer_wake(w); /* the ring is full: the writer is waiting, or about to see it full */
         while (n - w->tail_seen >= LOG_RING_ROWS) {
             sleep_ns(20000);
             w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
@@ -618,8 +675,11 @@ static inline void log_row(struct log_writer *w, const double *state)
     const double *src = state + w->first;
     /* The hot path copies the contiguous slot range [first, first + size)
      * (the inputs and outputs) without looking at the column list; the
-     * writer thread picks the columns. */
-    memcpy(row, src, sizeof(double) * (size_t)w->size);
+     * writer thread picks the columns. It copies whole cache lines, the
+     * row's stride (log_open checks that the state holds them): a fixed
+     * 64-byte copy is inlined, where memcpy of a run-time size is a call. */
+    for (int k = 0; k < w->stride; k += 8)
+        __builtin_memcpy(row + k, src + k, 64);
     w->written = ++n;
     atomic_store_explicit(&w->head, n, memory_order_release);
 }

@@ -440,3 +440,64 @@ def test_a_warning_is_reported_once_when_it_appears(library, host, tmp_path):
     assert fails[first + 1:] == [0] * (len(fails) - first - 1)
     pitch = np.array([c.values[0] for c in run.calls[first:]])
     assert np.all(np.diff(pitch) > 0)  # feathering at the rate limit
+
+
+def test_log_keeps_every_row_when_the_host_outruns_the_writer(library, host, tmp_path):
+    """Two 10,000-call loops without pause fill the log's 4096-row ring several
+    times over: the step then waits for the writer thread, and no row is lost or
+    repeated. The rows reach the file while the turbine is still open (the
+    writer flushes at least once a second)."""
+    ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=1)
+    path = write_parameters(ps, tmp_path / "fast.yaml")
+    log = tmp_path / "F1.discon_py.tsv"
+    run = run_host(host, library, script(
+        "load", f"turbine 0 {path} {tmp_path}/F1", "signal 20 50.25 2.5 0.3", "signal 21 1.005 0.05 0.3",
+        "signal 27 15 1 0.1", "step 0 2=0 3=0.0125 4=0.1 20=50.25 21=1.005 27=15", "time 10000 0.0125",
+        "sleep 1500", f"lines {log}", "step -1"), tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert [c.fail for c in run.calls] == [0, 0] and int(run.timings[0][6]) == 0
+    rows = list(csv.reader(log.open(), delimiter="\t"))
+    header, data = rows[0], np.array(rows[2:], dtype=float)
+    assert data.shape == (1 + 2 * 10000, len(header))
+    time = data[:, header.index("time")]
+    assert time[0] == 0.0 and np.allclose(np.diff(time), 0.0125, atol=1e-4), "a row lost or repeated"
+    assert run.line_counts == [2 + data.shape[0]], "rows not on disk while the turbine is open"
+
+
+@pytest.mark.parametrize("decimation", [1, 3])
+def test_the_log_continues_across_checkpoint_and_restart(library, host, tmp_path, decimation):
+    """A log row per logged call, in call order, whether the run restores a
+    checkpoint in place or restarts in a new process (which appends to the
+    log): the rows are the uninterrupted run's, line for line."""
+    ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=decimation)
+    path = write_parameters(ps, tmp_path / "logged.yaml")
+    n, k = 120, 47
+    seq = input_sequence(ps, n, DT, seed=9)
+    lines = step_lines(seq)
+
+    def log_rows(root):
+        return (tmp_path / f"{root}.discon_py.tsv").read_text().splitlines()
+
+    runs = [run_host(host, library, script("load", f"turbine 0 {path} {tmp_path}/L0", *lines, "step -1"),
+                     tmp_path, name="reference"),
+            run_host(host, library, script(
+                "load", f"turbine 0 {path} {tmp_path}/L1", *lines[:k], "step -8", *lines[k:k + 30], "step -9",
+                *step_lines(seq, k, n, start_status=1), "step -1"), tmp_path, name="in_place"),
+            run_host(host, library, script(
+                "load", f"turbine 0 {path} {tmp_path}/L2", *lines[:k], "step -8", *lines[k:k + 20], "step -1"),
+                tmp_path, name="first"),
+            run_host(host, library, script(
+                "load", f"turbine 0 {path} {tmp_path}/L2", "step -9", *step_lines(seq, k, n, start_status=1),
+                "step -1"), tmp_path, name="second")]
+    for r in runs:
+        assert r.returncode == 0, r.stderr
+        assert all(c.fail == 0 for c in r.calls), [c.message for c in r.calls if c.fail]
+    reference = log_rows("L0")
+    header, body = reference[:2], reference[2:]
+    assert len(body) == len(range(0, n, decimation))
+
+    def rows_of(calls):  # the reference's rows of these call indices (a row on every call j % decimation == 0)
+        return [body[j // decimation] for j in calls if j % decimation == 0]
+
+    assert log_rows("L1") == header + rows_of([*range(k + 30), *range(k, n)])
+    assert log_rows("L2") == header + rows_of([*range(k + 20), *range(k, n)])

@@ -189,6 +189,7 @@ class HostRun:
         self.loads = [float(line.split()[1]) for line in text.splitlines()
                       if line.startswith("L ") and line.split()[1] != "error"]
         self.rss_kb = [int(line.split()[1]) for line in text.splitlines() if line.startswith("M ")]
+        self.line_counts = [int(line.split()[1]) for line in text.splitlines() if line.startswith("N ")]
         self.violations = [line for line in text.splitlines() if line.startswith("V ")]
         self.timings = [line.split()[1:] for line in text.splitlines() if line.startswith("TIMING ")]
         self.loop_means = [line.split()[1:] for line in text.splitlines() if line.startswith("LOOPMEAN ")]

@@ -28,15 +28,22 @@
  *   run N DT                     N steps (iStatus 1) of the current turbine with the
  *                                signals; record 2 = t, record 3 = DT  -> R lines
  *   time N DT [PACE_NS [ID...]]  like run, timing every call -> "TIMING n mean p50 p99
- *                                p999 max fail_count id" (ns), then a second untimed loop
+ *                                p999 max fail_count id mean99" (ns; mean99: the mean of
+ *                                the fastest 99 % of the calls), then a second untimed loop
  *                                -> "LOOPMEAN ns_per_call ns_signals id"; PACE_NS busy-waits
  *                                before each call; with IDs the turbines are called round
  *                                robin in the timed loop (same conditions for each)
+ *   block B                      in later `time` commands with IDs, B calls of one turbine
+ *                                before the next (default 1: the turbines alternate every
+ *                                call, as in a farm; B > 1: each stretch is like a host with
+ *                                one turbine, while the turbines still share the machine)
  *   repeat N ... end             repeat a block
  *   rss                          -> "M <VmRSS kB>"
  *   thread SCRIPT OUTPUT         run another script in a new thread (shares the library)
  *   join                         wait for every thread
  *   echo TEXT                    -> "E TEXT"
+ *   sleep MS                     wait MS milliseconds (the library's threads go on)
+ *   lines PATH                   -> "N <newlines in PATH>" (-1 if it cannot be read)
  *
  * Exit status: 0, or 2 for a bad script, 3 if the library wrote past the
  * message buffer (record 49) or past the array.
@@ -89,6 +96,7 @@ struct interp {
     struct turbine t[MAX_TURBINES];
     int cur;
     int check;
+    int block;       /* calls of one turbine in a row in `time` with several IDs */
     int violations;
     char **lines;
     int nlines;
@@ -442,8 +450,10 @@ static void interp_lines(struct interp *in, int first, int last)
                     starts[q] = (double)in->t[ids[q]].swap[1];
                     in->t[ids[q]].swap[0] = 1.0f;
                 }
-                for (long k = 1; k <= n; k++) {
+                long block = in->block > 0 ? in->block : 1;
+                for (long k0 = 1; k0 <= n; k0 += block) {
                     for (int q = 0; q < nids; q++) {
+                      for (long k = k0; k < k0 + block && k <= n; k++) {
                         struct turbine *u = &in->t[ids[q]];
                         int fail = 0;
                         apply_signals(u, starts[q] + (double)k * dt, dt);
@@ -456,6 +466,7 @@ static void interp_lines(struct interp *in, int first, int last)
                         g_discon(u->swap, &fail, u->infile, u->outname, u->msg);
                         lat[(size_t)q * (size_t)n + (size_t)(k - 1)] = now_ns() - a;
                         fails[q] += fail < 0;
+                      }
                     }
                 }
                 for (int q = 0; q < nids; q++) {
@@ -464,9 +475,14 @@ static void interp_lines(struct interp *in, int first, int last)
                     for (long k = 0; k < n; k++)
                         sum += (double)l[k];
                     qsort(l, (size_t)n, sizeof(int64_t), cmp_i64);
-                    fprintf(in->out, "TIMING %ld %.1f %lld %lld %lld %lld %ld %d\n", n, sum / (double)n,
+                    long body = (long)(0.99 * (double)n); /* the fastest 99 % of the calls */
+                    double body_sum = 0.0;
+                    for (long k = 0; k < body; k++)
+                        body_sum += (double)l[k];
+                    fprintf(in->out, "TIMING %ld %.1f %lld %lld %lld %lld %ld %d %.1f\n", n, sum / (double)n,
                             (long long)l[n / 2], (long long)l[(long)(0.99 * (double)(n - 1))],
-                            (long long)l[(long)(0.999 * (double)(n - 1))], (long long)l[n - 1], fails[q], ids[q]);
+                            (long long)l[(long)(0.999 * (double)(n - 1))], (long long)l[n - 1], fails[q], ids[q],
+                            body > 0 ? body_sum / (double)body : 0.0);
                 }
                 /* the same number of calls without a clock read around each (no pacing) */
                 for (int q = 0; q < nids; q++) {
@@ -522,6 +538,26 @@ static void interp_lines(struct interp *in, int first, int last)
         } else if (strcmp(cmd, "echo") == 0) {
             char *rest = strtok_r(NULL, "", &save);
             fprintf(in->out, "E %s\n", rest ? rest : "");
+        } else if (strcmp(cmd, "block") == 0) {
+            char *b = strtok_r(NULL, " \t", &save);
+            in->block = b ? atoi(b) : 1;
+        } else if (strcmp(cmd, "sleep") == 0) {
+            char *ms = strtok_r(NULL, " \t", &save);
+            long v = ms ? strtol(ms, NULL, 10) : 0;
+            struct timespec ts = {v / 1000, (v % 1000) * 1000000L};
+            while (nanosleep(&ts, &ts) != 0 && errno == EINTR) {
+            }
+        } else if (strcmp(cmd, "lines") == 0) {
+            char *path = strtok_r(NULL, "", &save);
+            FILE *f = path ? fopen(path, "r") : NULL;
+            long count = -1;
+            if (f != NULL) {
+                count = 0;
+                for (int ch; (ch = fgetc(f)) != EOF;)
+                    count += ch == '\n';
+                fclose(f);
+            }
+            fprintf(in->out, "N %ld\n", count);
         } else {
             die(in, i, "unknown command");
         }
