@@ -470,8 +470,8 @@ static char *put_number(char *p, double x)
     return p;
 }
 
-/* the writer's wait between batches: until ns have passed, close is called or the ring is at
-   least half full (the step found it full and woke the writer) */
+/* the writer's wait between batches: until ns have passed or it is woken (by close, or by
+   the step when it finds the ring full); no wait once stop is set or the ring is half full */
 static void log_writer_wait(struct log_writer *w, uint64_t tail, long ns)
 {
     struct timespec until;
@@ -511,7 +511,9 @@ static void *log_writer_main(void *arg)
         int stopping = atomic_load_explicit(&w->stop, memory_order_acquire); /* before head: no row is left */
         uint64_t head = atomic_load_explicit(&w->head, memory_order_acquire);
         uint64_t batch = head - tail;
-        for (; tail != head; tail++) {
+        if (line == NULL && tail != head) /* rows are consumed, not written: the close reports it */
+            w->io_error = ENOMEM;
+        for (; line != NULL && tail != head; tail++) {
             const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->stride;
             char *p = line;
             for (int k = 0; k < w->ncols; k++) {
@@ -519,9 +521,13 @@ static void *log_writer_main(void *arg)
                 *p++ = k + 1 < w->ncols ? '\t' : '\n';
             }
             size_t n = (size_t)(p - line);
-            if (line != NULL && fwrite(line, 1, n, w->file) != n)
+            if (fwrite(line, 1, n, w->file) != n)
                 w->io_error = errno != 0 ? errno : EIO;
             atomic_store_explicit(&w->tail, tail + 1, memory_order_release);
+        }
+        if (line == NULL) {
+            tail = head;
+            atomic_store_explicit(&w->tail, tail, memory_order_release);
         }
         if (stopping)
             break;
@@ -571,8 +577,9 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     w->size = info->log_row_size;
     w->ncols = info->log_columns_count;
     w->decimation = info->log_decimation;
-    w->stride = (w->size + 7) / 8 * 8;
-    if (w->first < 0 || w->size < 1 || w->first + w->stride > info->n_state || w->ncols < 1) {
+    /* the hot path copies whole cache lines: the state must hold the row rounded up to 8 slots */
+    w->stride = w->size >= 1 && w->size <= info->n_state ? (w->size + 7) / 8 * 8 : 0;
+    if (w->first < 0 || w->stride == 0 || w->first > info->n_state - w->stride || w->ncols < 1) {
         snprintf(err, err_size, "log rows (state slots %d + %d rounded up to %d, %d columns) do not fit the state "
                  "(%d slots)", w->first, w->size, w->stride, w->ncols, (int)info->n_state);
         log_free(w);
