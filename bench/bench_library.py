@@ -90,6 +90,14 @@ def timing(run, turbine=None):
             "fails": int(fails), "loop": float(loops[0][0]), "mean99": float(rows[0][8])}
 
 
+def publish(text: str, write: bool) -> None:
+    """Print a benchmark's Markdown report; with ``write``, append it to BENCHMARKS.md."""
+    print(text)
+    if write:
+        with open(ROOT / "BENCHMARKS.md", "a") as f:
+            f.write(text)
+
+
 def load_average() -> str:
     try:
         return " ".join(Path("/proc/loadavg").read_text().split()[:3])
@@ -267,11 +275,7 @@ def main() -> int:
                                          for k, name in enumerate(phase_names)),
         "",
     ]
-    text = "\n".join(lines)
-    print(text)
-    if args.write:
-        with open(ROOT / "BENCHMARKS.md", "a") as f:
-            f.write(text)
+    publish("\n".join(lines), args.write)
     return 0
 
 

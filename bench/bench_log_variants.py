@@ -1,6 +1,7 @@
 """Benchmark: what a log row costs the DISCON call, for variants of the shim's log path.
 
-    .venv/bin/python bench/bench_log_variants.py [--repeats R] [--calls N] [--block B] [--write]
+    .venv/bin/python bench/bench_log_variants.py [--repeats R] [--calls N] [--block B] [--before REV]
+        [--only VARIANT ...] [--write]
 
 Each variant is ``csrc/discon_shim.c`` with one textual change (below), built
 into its own library (``build_library(shim_source=...)``; the shipped source
@@ -14,7 +15,9 @@ alternating every call (the host's ``block``), like a host with one turbine.
 Variants that change what is logged (no copy, one line) are measurements, not
 candidates.
 
-``--write`` appends the Markdown table to BENCHMARKS.md.
+``--before REV`` adds the shim of a git revision as variant ``before`` (an A/B
+against it); ``--only`` runs the variants named.  ``--write`` appends the
+Markdown table to BENCHMARKS.md.
 """
 from __future__ import annotations
 
@@ -33,7 +36,7 @@ sys.path.insert(0, str(ROOT / "src"))
 sys.path.insert(0, str(ROOT / "bench"))
 sys.path.insert(0, str(ROOT / "tests"))
 
-from bench_library import all_features, load_average, timing, turbine_lines  # noqa: E402
+from bench_library import all_features, load_average, publish, timing, turbine_lines  # noqa: E402
 from discon_py.library_build import build_library, shim_source_path  # noqa: E402
 from discon_py.library_harness import compile_host, run_host  # noqa: E402
 from discon_py.parameter_file import load  # noqa: E402
@@ -101,9 +104,9 @@ def main() -> int:
     if args.only:
         table = {name: table[name] for name in args.only}
     if args.before:
-        old = subprocess.run(["git", "-C", str(ROOT), "show", f"{args.before}:csrc/discon_shim.c"],
-                             capture_output=True, text=True, check=True).stdout
-        table["before"] = (f"the shim of {args.before}", [(shim, old)])
+        before = subprocess.run(["git", "-C", str(ROOT), "show", f"{args.before}:csrc/discon_shim.c"],
+                                capture_output=True, text=True, check=True).stdout
+        table["before"] = (f"the shim of {args.before}", [(shim, before)])
     for name, (_, edits) in table.items():
         text = shim
         for old, new in edits:
@@ -129,8 +132,8 @@ def main() -> int:
             if run.returncode != 0 or not run.timings:
                 raise SystemExit(f"{name}: host failed: {run.stderr[-2000:]}")
             t0, t1 = timing(run, 0), timing(run, 1)
-            extra[name].append((t1["mean"] - t0["mean"], t1["p50"] - t0["p50"], t0["mean"],
-                                t1["mean99"] - t0["mean99"]))
+            extra[name].append({"mean": t1["mean"] - t0["mean"], "mean99": t1["mean99"] - t0["mean99"],
+                                "p50": t1["p50"] - t0["p50"], "unlogged": t0["mean"]})
     lines = [
         "",
         "## DISCON library: what a log row costs, variants of the shim's log path (bench/bench_log_variants.py)",
@@ -149,14 +152,11 @@ def main() -> int:
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     for name, xs in extra.items():
-        lines.append(f"| {name} | {table[name][0]} | {statistics.median(x[0] for x in xs):.0f} | "
-                     f"{statistics.median(x[3] for x in xs):.0f} | {statistics.median(x[1] for x in xs):.0f} | {', '.join(f'{x[0]:.0f}' for x in xs)} | "
-                     f"{statistics.median(x[2] for x in xs):.0f} |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if args.write:
-        with open(ROOT / "BENCHMARKS.md", "a") as f:
-            f.write(text)
+        med = {key: statistics.median(x[key] for x in xs) for key in xs[0]}
+        per_repeat = ", ".join(f"{x['mean']:.0f}" for x in xs)
+        lines.append(f"| {name} | {table[name][0]} | {med['mean']:.0f} | {med['mean99']:.0f} | {med['p50']:.0f} | "
+                     f"{per_repeat} | {med['unlogged']:.0f} |")
+    publish("\n".join(lines) + "\n", args.write)
     return 0
 
 

@@ -362,6 +362,7 @@ struct log_writer {
     double *ring;                 /* LOG_RING_ROWS x stride */
     int io_error;
     pthread_t thread;
+    char *line;                   /* the writer's line buffer: ncols numbers of at most 32 characters */
     pthread_mutex_t wake_lock;    /* the writer waits on wake between batches; close and a full */
     pthread_cond_t wake;          /* ring wake it early (never the step's ordinary path) */
     int wake_ready;
@@ -497,13 +498,14 @@ static void log_writer_wake(struct log_writer *w)
 }
 
 /* The writer formats rows in batches and then waits, for longer when the
- * batches are small: each wake-up of the writer costs the step's core time
- * too (bench/bench_log_variants.py), so at a solver's pace of a few thousand
- * rows per second it wakes a few tens of times per second, not a thousand. */
+ * batches are small: at a solver's pace of a few thousand rows per second it
+ * wakes a few tens of times per second, not a thousand (with the inline row
+ * copy, a logged call costs about 11 ns less than with a wake-up every
+ * millisecond: bench/bench_log_variants.py --before, BENCHMARKS.md). */
 static void *log_writer_main(void *arg)
 {
     struct log_writer *w = arg;
-    char *line = malloc((size_t)w->ncols * 32 + 2);
+    char *line = w->line;
     double last_flush = now_s();
     long wait_ns = LOG_WAIT_MIN_NS;
     uint64_t tail = atomic_load_explicit(&w->tail, memory_order_relaxed);
@@ -511,9 +513,7 @@ static void *log_writer_main(void *arg)
         int stopping = atomic_load_explicit(&w->stop, memory_order_acquire); /* before head: no row is left */
         uint64_t head = atomic_load_explicit(&w->head, memory_order_acquire);
         uint64_t batch = head - tail;
-        if (line == NULL && tail != head) /* rows are consumed, not written: the close reports it */
-            w->io_error = ENOMEM;
-        for (; line != NULL && tail != head; tail++) {
+        for (; tail != head; tail++) {
             const double *row = w->ring + (size_t)(tail % LOG_RING_ROWS) * (size_t)w->stride;
             char *p = line;
             for (int k = 0; k < w->ncols; k++) {
@@ -524,10 +524,6 @@ static void *log_writer_main(void *arg)
             if (fwrite(line, 1, n, w->file) != n)
                 w->io_error = errno != 0 ? errno : EIO;
             atomic_store_explicit(&w->tail, tail + 1, memory_order_release);
-        }
-        if (line == NULL) {
-            tail = head;
-            atomic_store_explicit(&w->tail, tail, memory_order_release);
         }
         if (stopping)
             break;
@@ -541,7 +537,6 @@ static void *log_writer_main(void *arg)
             wait_ns = wait_ns * 2 < LOG_WAIT_MAX_NS ? wait_ns * 2 : LOG_WAIT_MAX_NS;
         log_writer_wait(w, tail, wait_ns);
     }
-    free(line);
     if (fclose(w->file) != 0 && w->io_error == 0)
         w->io_error = errno != 0 ? errno : EIO;
     w->file = NULL;
@@ -560,6 +555,7 @@ static void log_free(struct log_writer *w)
     }
     free(w->path);
     free(w->cols);
+    free(w->line);
     free(w->ring);
     free(w);
 }
@@ -587,11 +583,12 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     }
     w->path = strdup(info->log_path);
     w->cols = malloc(sizeof(int32_t) * (size_t)w->ncols);
+    w->line = malloc((size_t)w->ncols * 32 + 2);
     size_t ring_bytes = sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride;
     w->ring = aligned_alloc(64, ring_bytes);
     if (w->ring != NULL)
         memset(w->ring, 0, ring_bytes); /* fault the pages in now, not on the time step */
-    if (w->path == NULL || w->cols == NULL || w->ring == NULL) {
+    if (w->path == NULL || w->cols == NULL || w->line == NULL || w->ring == NULL) {
         snprintf(err, err_size, "out of memory for the log");
         log_free(w);
         return NULL;

@@ -453,20 +453,20 @@ static void interp_lines(struct interp *in, int first, int last)
                 long block = in->block > 0 ? in->block : 1;
                 for (long k0 = 1; k0 <= n; k0 += block) {
                     for (int q = 0; q < nids; q++) {
-                      for (long k = k0; k < k0 + block && k <= n; k++) {
-                        struct turbine *u = &in->t[ids[q]];
-                        int fail = 0;
-                        apply_signals(u, starts[q] + (double)k * dt, dt);
-                        if (pace > 0) {
-                            int64_t until = now_ns() + pace;
-                            while (now_ns() < until) {
+                        for (long k = k0; k < k0 + block && k <= n; k++) {
+                            struct turbine *u = &in->t[ids[q]];
+                            int fail = 0;
+                            apply_signals(u, starts[q] + (double)k * dt, dt);
+                            if (pace > 0) {
+                                int64_t until = now_ns() + pace;
+                                while (now_ns() < until) {
+                                }
                             }
+                            int64_t a = now_ns();
+                            g_discon(u->swap, &fail, u->infile, u->outname, u->msg);
+                            lat[(size_t)q * (size_t)n + (size_t)(k - 1)] = now_ns() - a;
+                            fails[q] += fail < 0;
                         }
-                        int64_t a = now_ns();
-                        g_discon(u->swap, &fail, u->infile, u->outname, u->msg);
-                        lat[(size_t)q * (size_t)n + (size_t)(k - 1)] = now_ns() - a;
-                        fails[q] += fail < 0;
-                      }
                     }
                 }
                 for (int q = 0; q < nids; q++) {
