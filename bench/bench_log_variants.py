@@ -12,8 +12,9 @@ The figure per run is the logged turbine's mean (also the mean of its
 fastest 99 % of calls, and the median) minus the unlogged one's, in ns per
 call.  ``--block B`` calls each turbine B times in a row instead of
 alternating every call (the host's ``block``), like a host with one turbine.
-Variants that change what is logged (no copy, one line) are measurements, not
-candidates.
+Variants that change what is logged or lose rows (no copy, one line, a
+writer that reads nothing, a hot scratch line, staged rows) are measurements,
+not candidates.
 
 ``--before REV`` adds the shim of a git revision as variant ``before`` (an A/B
 against it); ``--only`` runs the variants named.  ``--write`` appends the
@@ -58,6 +59,45 @@ DEFERRED = [(STEP, "    if (t->log_row_pending) {\n        t->log_row_pending = 
             ("    int64_t log_countdown; ", "    int log_row_pending;\n    int64_t log_countdown; ")]
 TOUCH_NEXT = ("    { volatile double *next = w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;\n"
               "      for (int k = 0; k < w->stride; k += 8)\n          next[k] = 0.0; }\n")
+INCLUDE = "#include <stdatomic.h>\n"
+# non-temporal stores: the row goes to memory through write-combining buffers,
+# without reading its lines for ownership first; the sfence orders them before the head
+NT_COPY = [(INCLUDE, INCLUDE + "#include <emmintrin.h>\n"),
+           (COPY, "    for (int k = 0; k < w->stride; k += 2)\n"
+                  "        _mm_stream_si128((__m128i *)(row + k), _mm_loadu_si128((const __m128i *)(src + k)));\n"
+                  "    _mm_sfence();\n")]
+FORMAT = "            for (int k = 0; k < w->ncols; k++) {\n"
+# the row's lines prefetched for writing before the step, to overlap their transfer with it
+PREFETCHW_THIS = ("    if (t->log != NULL && t->log_countdown == 1) {\n"
+                  "        const char *row = (const char *)(t->log->ring + (size_t)(t->log->written % LOG_RING_ROWS)\n"
+                  "                                         * (size_t)t->log->stride);\n"
+                  "        for (int k = 0; k < t->log->stride * 8; k += 64)\n"
+                  "            __asm__ volatile(\"prefetchw %0\" : : \"m\"(row[k]));\n"
+                  "    }\n")
+# each slot loaded on its own (8 bytes, as the step stored it: a 16-byte load of two slots
+# still in the store buffer cannot be forwarded and waits for the stores to commit)
+LOADS_8 = [(INCLUDE, INCLUDE + "#include <emmintrin.h>\n"),
+           (COPY, "    for (int k = 0; k < w->stride; k += 2)\n"
+                  "        _mm_store_pd(row + k, _mm_loadh_pd(_mm_load_sd(src + k), src + k + 1));\n")]
+# rows staged in a small buffer the step keeps hot (a line stored every call costs
+# nothing: one_line_hot), moved to the ring 8 rows at a time. A measurement: the rows
+# of an unfinished group are not written at the close.
+STAGED = [(INCLUDE, INCLUDE + "static _Alignas(64) double g_stage[8 * 64];\n"),
+          ("    double *row = w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;\n",
+           "    double *row = g_stage + (size_t)(n % 8) * (size_t)w->stride;\n"),
+          (PUBLISH, "    w->written = ++n;\n    if (n % 8 == 0) {\n"
+                    "        memcpy(w->ring + (size_t)((n - 8) % LOG_RING_ROWS) * (size_t)w->stride, g_stage,\n"
+                    "               sizeof(double) * 8 * (size_t)w->stride);\n"
+                    "        atomic_store_explicit(&w->head, n, memory_order_release);\n    }\n")]
+# the ring on a transparent huge page: one TLB entry for 2 MiB instead of 4 KiB pages
+HUGE = [(INCLUDE, INCLUDE + "#include <sys/mman.h>\n"),
+        ("    w->ring = aligned_alloc(64, ring_bytes);\n",
+         "    ring_bytes = (ring_bytes + (2u << 20) - 1) / (2u << 20) * (2u << 20);\n"
+         "    w->ring = aligned_alloc(2u << 20, ring_bytes);\n"
+         "    if (w->ring != NULL) madvise(w->ring, ring_bytes, MADV_HUGEPAGE);\n")]
+ONE_LINE_HOT = [(INCLUDE, INCLUDE + "static _Alignas(64) double g_scratch[8];\n"),
+                (COPY, "    (void)row;\n    __builtin_memcpy(g_scratch, src, 64);\n"
+                       "    __asm__ volatile(\"\" : : \"r\"(g_scratch) : \"memory\");\n")]
 F32_COLUMNS = [(COPY, "    { float *f = (float *)row;\n"
                       "      for (int k = 0; k < w->ncols; k++) f[k] = (float)src[w->cols[k]]; }\n"),
                ("    w->stride = (w->size + 7) / 8 * 8;", "    w->stride = (w->ncols + 15) / 16 * 8;"),
@@ -82,6 +122,20 @@ def variants(shim: str) -> dict[str, tuple[str, list[tuple[str, str]]]]:
                            [(PUBLISH, PUBLISH + PREFETCHW_NEXT)]),
         "deferred": ("the row copied at the start of the next call, before its step", DEFERRED),
         "float32_columns": ("the logged columns only, as float32 (3 cache lines instead of 7)", F32_COLUMNS),
+        "non_temporal": ("the row written with non-temporal stores and an sfence before the head", NT_COPY),
+        "writer_idle": ("the writer consumes rows without reading or formatting them (a measurement)",
+                        [(FORMAT, "            for (int k = 0; k < 0; k++) {\n")]),
+        "ring_256": ("a ring of 256 rows (112 KiB, stays in L2) instead of 4096",
+                     [("#define LOG_RING_ROWS 4096 ", "#define LOG_RING_ROWS 256 ")]),
+        "prefetchw_this": ("the row's lines prefetched for writing before the step",
+                           [(STEP, PREFETCHW_THIS + STEP)]),
+        "loads_8": ("each slot loaded on its own (8 bytes), pairs stored as 16 bytes", LOADS_8),
+        "one_line_hot": ("the row's first line copied into one scratch line, the same every call and never read "
+                         "(a measurement)", ONE_LINE_HOT),
+        "staged_8": ("rows staged in a hot buffer, moved to the ring 8 at a time", STAGED),
+        "huge_pages": ("the ring on a transparent huge page (madvise)", HUGE),
+        "writer_wait_50ms": ("the writer always waits 50 ms (the ring holds 186 ms of this bench's rows)",
+                             [(WAIT, "        log_writer_wait(w, tail, 50000000L);\n")]),
         "touch_next": ("the next row's lines written once (a store, not a hint) after the copy",
                        [(PUBLISH, PUBLISH + TOUCH_NEXT)]),
     }
