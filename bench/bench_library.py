@@ -1,6 +1,7 @@
 """Benchmark: the DISCON library per call and at start-up, against ROSCO's libdiscon.so.
 
-    .venv/bin/python bench/bench_library.py [--calls N] [--repeats R] [--startup K] [--log-repeats L] [--write]
+    .venv/bin/python bench/bench_library.py [--calls N] [--repeats R] [--startup K] [--log-repeats L]
+        [--work-kb KB] [--write]
 
 Everything runs through the C test host (tests/c/host.c), which behaves like
 ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
@@ -19,8 +20,12 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   no log, a log row every step, a row every 10th step, L times; the cost is
   the logged minus the unlogged turbine of the same run (the machine's
   speed changes between runs by up to 2x, and both turbines of a run share
-  it); then the every-step log in a tight loop, where the writer thread's
-  formatting sets the pace.
+  it).  Each of the L runs is repeated with a solver's work between calls:
+  the host stores to every cache line of a KB-KiB buffer (default 1024, the
+  core's L2) before each call, so the controller's memory is evicted from
+  the caches as in an aeroelastic solver, where the step is dearer and the
+  log row's store costs what it costs.  Then the every-step log in a tight
+  loop, where the writer thread's formatting sets the pace.
 * Start-up: dlopen plus the first call (iStatus 0), in a fresh process each
   time, with a warm Numba cache and with an empty one (NUMBA_CACHE_DIR set
   to a new temporary folder), K times each with the linked compiled step,
@@ -113,6 +118,8 @@ def main() -> int:
     ap.add_argument("--log-calls", type=int, default=100_000)
     ap.add_argument("--log-repeats", type=int, default=7)
     ap.add_argument("--pace-ns", type=int, default=20_000)
+    ap.add_argument("--work-kb", type=int, default=1024,
+                    help="the logging runs again with the host storing to this many KiB between calls (0: not)")
     ap.add_argument("--write", action="store_true", help="append the summary to BENCHMARKS.md")
     args = ap.parse_args()
 
@@ -147,10 +154,14 @@ def main() -> int:
                       *turbine_lines(1, logged, work / "log1", "ours"),
                       *turbine_lines(2, logged10, work / "log10", "ours"),
                       f"time {args.log_calls} 0.0125 {args.pace_ns} 0 1 2", "step -1"]) + "\n"
-    log_runs = []
+    log_runs, work_runs = [], []
     for r in range(args.log_repeats):
         run = run_host(host, library, text, work, name=f"log{r}", timeout=3600)
         log_runs.append([timing(run, k) for k in range(3)])
+        if args.work_kb > 0:  # the same, with a solver's work between calls (the host's `work`)
+            run = run_host(host, library, text.replace("\ntime ", f"\nwork {args.work_kb}\ntime "), work,
+                           name=f"logwork{r}", timeout=3600)
+            work_runs.append([timing(run, k) for k in range(3)])
     tight = run_host(host, library, "\n".join(["load", *turbine_lines(0, logged, work / "tight", "ours"),
                                                f"time {args.log_calls} 0.0125", "step -1"]) + "\n",
                      work, name="tight", timeout=3600)
@@ -207,7 +218,8 @@ def main() -> int:
         "## DISCON library: per call and start-up, against ROSCO (bench/bench_library.py)",
         "",
         f"Command: `.venv/bin/python bench/bench_library.py --calls {args.calls} --repeats {args.repeats} "
-        f"--startup {args.startup} --log-repeats {args.log_repeats}{' --write' if args.write else ''}`",
+        f"--startup {args.startup} --log-repeats {args.log_repeats}"
+        f"{f' --work-kb {args.work_kb}' if args.work_kb != 1024 else ''}{' --write' if args.write else ''}`",
         f"Machine: {os.cpu_count()} cores, `lscpu`: {model}; {platform.system()} {platform.release()}, "
         f"Python {platform.python_version()}; load average {load_before} at the start, {load_after} at the end "
         f"(the machine is shared); {time.time() - started:.0f} s.",
@@ -250,6 +262,21 @@ def main() -> int:
     d_p50 = [r[1]["p50"] - r[0]["p50"] for r in log_runs]
     rel_mean = [d / r[0]["mean"] * 100 for d, r in zip(d_mean, log_runs)]
     rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(d_p50, log_runs)]
+    work_text = ""
+    if work_runs:
+        w_mean = [r[1]["mean"] - r[0]["mean"] for r in work_runs]
+        w_rel = [d / r[0]["mean"] * 100 for d, r in zip(w_mean, work_runs)]
+        w_p50 = [r[1]["p50"] - r[0]["p50"] for r in work_runs]
+        w_rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(w_p50, work_runs)]
+        work_text = (
+            f"With a solver's work between calls (the host stores to every cache line of {args.work_kb} KiB "
+            f"before each call; {len(work_runs)} runs, each after the run above): unlogged call mean "
+            f"{statistics.median(r[0]['mean'] for r in work_runs):.0f} ns, log every step "
+            f"{statistics.median(r[1]['mean'] for r in work_runs):.0f} ns, every 10th "
+            f"{statistics.median(r[2]['mean'] for r in work_runs):.0f} ns; cost of a row every step: mean "
+            f"{statistics.median(w_mean):+.0f} ns ({statistics.median(w_rel):+.1f} %), median "
+            f"{statistics.median(w_p50):+.0f} ns ({statistics.median(w_rel_p50):+.1f} %). Per run, mean: "
+            + ", ".join(f"{d:+.0f} ns ({x:+.0f} %)" for d, x in zip(w_mean, w_rel)) + ". ")
     lines += [
         "",
         f"Cost of a log row every step, logged minus unlogged turbine of the same run ({args.log_repeats} runs): "
@@ -257,6 +284,7 @@ def main() -> int:
         f"median {statistics.median(d_p50):+.0f} ns ({statistics.median(rel_p50):+.1f} %); median over the runs. "
         "Per run, mean: " + ", ".join(f"{d:+.0f} ns ({x:+.0f} %)" for d, x in zip(d_mean, rel_mean)) + ". "
         "Target: < 10 %. "
+        f"{work_text}"
         f"In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
         f"{tight_t['loop']:.0f} ns per logged call, i.e. the writer sustains about "
         f"{1e9 / tight_t['loop'] / 1e3:.0f} k rows/s of {len(log_columns(base))} columns; a host slower than "

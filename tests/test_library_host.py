@@ -464,6 +464,23 @@ def test_log_keeps_every_row_when_the_host_outruns_the_writer(library, host, tmp
     assert run.line_counts == [2 + data.shape[0]], "rows not on disk while the turbine is open"
 
 
+def test_the_hosts_work_between_calls_leaves_the_steps_unchanged(library, host, tmp_path):
+    """The host's `work KB` (bench_library.py's solver-like runs) stores to its
+    own buffer between timed calls: the logged steps are the same, line for
+    line, as without it."""
+    ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=1)
+    path = write_parameters(ps, tmp_path / "work.yaml")
+    logs = []
+    for name, work in (("plain", []), ("work", ["work 256"])):
+        run = run_host(host, library, script(
+            "load", f"turbine 0 {path} {tmp_path}/{name}", "signal 20 50.25 2.5 0.3", "signal 21 1.005 0.05 0.3",
+            "step 0 2=0 3=0.0125 4=0.1 20=50.25 21=1.005 27=15", *work, "time 300 0.0125 1000", "step -1"),
+            tmp_path, name=name)
+        assert run.returncode == 0 and int(run.timings[0][6]) == 0, run.stderr
+        logs.append((tmp_path / f"{name}.discon_py.tsv").read_text().splitlines())
+    assert len(logs[0]) == 2 + 1 + 2 * 300 and logs[1] == logs[0]
+
+
 @pytest.mark.parametrize("decimation", [1, 3])
 def test_the_log_continues_across_checkpoint_and_restart(library, host, tmp_path, decimation):
     """A log row per logged call, in call order, whether the run restores a

@@ -37,6 +37,10 @@
  *                                before the next (default 1: the turbines alternate every
  *                                call, as in a farm; B > 1: each stretch is like a host with
  *                                one turbine, while the turbines still share the machine)
+ *   work KB                      in later `time` commands, before each call (after the
+ *                                PACE_NS wait), store to every cache line of a KB-kilobyte
+ *                                buffer, as a solver's own work between two controller calls
+ *                                evicts the controller's memory from the caches (0: off)
  *   repeat N ... end             repeat a block
  *   rss                          -> "M <VmRSS kB>"
  *   thread SCRIPT OUTPUT         run another script in a new thread (shares the library)
@@ -97,6 +101,8 @@ struct interp {
     int cur;
     int check;
     int block;       /* calls of one turbine in a row in `time` with several IDs */
+    size_t work_bytes;      /* `work`: bytes stored to between calls in `time` */
+    volatile char *work_buf;
     int violations;
     char **lines;
     int nlines;
@@ -462,6 +468,8 @@ static void interp_lines(struct interp *in, int first, int last)
                                 while (now_ns() < until) {
                                 }
                             }
+                            for (size_t b = 0; b < in->work_bytes; b += 64)
+                                in->work_buf[b]++;
                             int64_t a = now_ns();
                             g_discon(u->swap, &fail, u->infile, u->outname, u->msg);
                             lat[(size_t)q * (size_t)n + (size_t)(k - 1)] = now_ns() - a;
@@ -538,6 +546,14 @@ static void interp_lines(struct interp *in, int first, int last)
         } else if (strcmp(cmd, "echo") == 0) {
             char *rest = strtok_r(NULL, "", &save);
             fprintf(in->out, "E %s\n", rest ? rest : "");
+        } else if (strcmp(cmd, "work") == 0) {
+            char *kb = strtok_r(NULL, " \t", &save);
+            long v = kb ? strtol(kb, NULL, 10) : 0;
+            free((void *)in->work_buf);
+            in->work_bytes = v > 0 ? (size_t)v * 1024u : 0;
+            in->work_buf = in->work_bytes ? calloc(in->work_bytes, 1) : NULL;
+            if (in->work_bytes && in->work_buf == NULL)
+                die(in, i, "work: out of memory");
         } else if (strcmp(cmd, "block") == 0) {
             char *b = strtok_r(NULL, " \t", &save);
             in->block = b ? atoi(b) : 1;
@@ -567,6 +583,9 @@ static void interp_lines(struct interp *in, int first, int last)
 static void run_script(struct interp *in)
 {
     interp_lines(in, 0, in->nlines);
+    free((void *)in->work_buf);
+    in->work_buf = NULL;
+    in->work_bytes = 0;
     if (in->violations)
         fprintf(in->out, "VIOLATIONS %d\n", in->violations);
     fflush(in->out);
