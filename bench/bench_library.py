@@ -103,6 +103,19 @@ def publish(text: str, write: bool) -> None:
             f.write(text)
 
 
+def row_cost(runs: list[list[dict]]) -> str:
+    """The cost of a log row every step over runs of (unlogged, every step, ...)
+    turbines: the logged minus the unlogged turbine of each run (the two share
+    the run's machine phase), the median over the runs and every run's mean."""
+    d_mean = [r[1]["mean"] - r[0]["mean"] for r in runs]
+    d_p50 = [r[1]["p50"] - r[0]["p50"] for r in runs]
+    rel_mean = [d / r[0]["mean"] * 100 for d, r in zip(d_mean, runs)]
+    rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(d_p50, runs)]
+    return (f"mean {statistics.median(d_mean):+.0f} ns ({statistics.median(rel_mean):+.1f} % of the unlogged call), "
+            f"median {statistics.median(d_p50):+.0f} ns ({statistics.median(rel_p50):+.1f} %); median over the runs. "
+            "Per run, mean: " + ", ".join(f"{d:+.0f} ns ({x:+.0f} %)" for d, x in zip(d_mean, rel_mean)) + ". ")
+
+
 def load_average() -> str:
     try:
         return " ".join(Path("/proc/loadavg").read_text().split()[:3])
@@ -150,17 +163,18 @@ def main() -> int:
             per_call[kind].append(timing(run))
 
     # ---- logging, round robin under the same conditions
-    text = "\n".join(["load", *turbine_lines(0, ours, work / "nolog", "ours"),
-                      *turbine_lines(1, logged, work / "log1", "ours"),
-                      *turbine_lines(2, logged10, work / "log10", "ours"),
-                      f"time {args.log_calls} 0.0125 {args.pace_ns} 0 1 2", "step -1"]) + "\n"
+    def log_script(work_kb: int) -> str:
+        return "\n".join(["load", *turbine_lines(0, ours, work / "nolog", "ours"),
+                          *turbine_lines(1, logged, work / "log1", "ours"),
+                          *turbine_lines(2, logged10, work / "log10", "ours"), f"work {work_kb}",
+                          f"time {args.log_calls} 0.0125 {args.pace_ns} 0 1 2", "step -1"]) + "\n"
+
     log_runs, work_runs = [], []
     for r in range(args.log_repeats):
-        run = run_host(host, library, text, work, name=f"log{r}", timeout=3600)
+        run = run_host(host, library, log_script(0), work, name=f"log{r}", timeout=3600)
         log_runs.append([timing(run, k) for k in range(3)])
         if args.work_kb > 0:  # the same, with a solver's work between calls (the host's `work`)
-            run = run_host(host, library, text.replace("\ntime ", f"\nwork {args.work_kb}\ntime "), work,
-                           name=f"logwork{r}", timeout=3600)
+            run = run_host(host, library, log_script(args.work_kb), work, name=f"logwork{r}", timeout=3600)
             work_runs.append([timing(run, k) for k in range(3)])
     tight = run_host(host, library, "\n".join(["load", *turbine_lines(0, logged, work / "tight", "ours"),
                                                f"time {args.log_calls} 0.0125", "step -1"]) + "\n",
@@ -257,33 +271,19 @@ def main() -> int:
         rows = [r[k] for r in log_runs]
         lines.append(f"| {label} | {med(rows, 'mean'):.0f} | {med(rows, 'p50'):.0f} | {med(rows, 'p99'):.0f} | "
                      f"{med(rows, 'p999'):.0f} |")
-    # paired: the logged and the unlogged turbine of the same run share the machine's phase
-    d_mean = [r[1]["mean"] - r[0]["mean"] for r in log_runs]
-    d_p50 = [r[1]["p50"] - r[0]["p50"] for r in log_runs]
-    rel_mean = [d / r[0]["mean"] * 100 for d, r in zip(d_mean, log_runs)]
-    rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(d_p50, log_runs)]
     work_text = ""
     if work_runs:
-        w_mean = [r[1]["mean"] - r[0]["mean"] for r in work_runs]
-        w_rel = [d / r[0]["mean"] * 100 for d, r in zip(w_mean, work_runs)]
-        w_p50 = [r[1]["p50"] - r[0]["p50"] for r in work_runs]
-        w_rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(w_p50, work_runs)]
         work_text = (
             f"With a solver's work between calls (the host stores to every cache line of {args.work_kb} KiB "
             f"before each call; {len(work_runs)} runs, each after the run above): unlogged call mean "
             f"{statistics.median(r[0]['mean'] for r in work_runs):.0f} ns, log every step "
             f"{statistics.median(r[1]['mean'] for r in work_runs):.0f} ns, every 10th "
-            f"{statistics.median(r[2]['mean'] for r in work_runs):.0f} ns; cost of a row every step: mean "
-            f"{statistics.median(w_mean):+.0f} ns ({statistics.median(w_rel):+.1f} %), median "
-            f"{statistics.median(w_p50):+.0f} ns ({statistics.median(w_rel_p50):+.1f} %). Per run, mean: "
-            + ", ".join(f"{d:+.0f} ns ({x:+.0f} %)" for d, x in zip(w_mean, w_rel)) + ". ")
+            f"{statistics.median(r[2]['mean'] for r in work_runs):.0f} ns; cost of a row every step: "
+            + row_cost(work_runs))
     lines += [
         "",
         f"Cost of a log row every step, logged minus unlogged turbine of the same run ({args.log_repeats} runs): "
-        f"mean {statistics.median(d_mean):+.0f} ns ({statistics.median(rel_mean):+.1f} % of the unlogged call), "
-        f"median {statistics.median(d_p50):+.0f} ns ({statistics.median(rel_p50):+.1f} %); median over the runs. "
-        "Per run, mean: " + ", ".join(f"{d:+.0f} ns ({x:+.0f} %)" for d, x in zip(d_mean, rel_mean)) + ". "
-        "Target: < 10 %. "
+        + row_cost(log_runs) + "Target: < 10 %. "
         f"{work_text}"
         f"In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
         f"{tight_t['loop']:.0f} ns per logged call, i.e. the writer sustains about "

@@ -60,9 +60,10 @@ DEFERRED = [(STEP, "    if (t->log_row_pending) {\n        t->log_row_pending = 
 TOUCH_NEXT = ("    { volatile double *next = w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;\n"
               "      for (int k = 0; k < w->stride; k += 8)\n          next[k] = 0.0; }\n")
 INCLUDE = "#include <stdatomic.h>\n"
+SSE2 = (INCLUDE, INCLUDE + "#include <emmintrin.h>\n")
 # non-temporal stores: the row goes to memory through write-combining buffers,
 # without reading its lines for ownership first; the sfence orders them before the head
-NT_COPY = [(INCLUDE, INCLUDE + "#include <emmintrin.h>\n"),
+NT_COPY = [SSE2,
            (COPY, "    for (int k = 0; k < w->stride; k += 2)\n"
                   "        _mm_stream_si128((__m128i *)(row + k), _mm_loadu_si128((const __m128i *)(src + k)));\n"
                   "    _mm_sfence();\n")]
@@ -76,7 +77,7 @@ PREFETCHW_THIS = ("    if (t->log != NULL && t->log_countdown == 1) {\n"
                   "    }\n")
 # each slot loaded on its own (8 bytes, as the step stored it: a 16-byte load of two slots
 # still in the store buffer cannot be forwarded and waits for the stores to commit)
-LOADS_8 = [(INCLUDE, INCLUDE + "#include <emmintrin.h>\n"),
+LOADS_8 = [SSE2,
            (COPY, "    for (int k = 0; k < w->stride; k += 2)\n"
                   "        _mm_store_pd(row + k, _mm_loadh_pd(_mm_load_sd(src + k), src + k + 1));\n")]
 # rows staged in a small buffer the step keeps hot (a line stored every call costs

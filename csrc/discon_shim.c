@@ -499,9 +499,10 @@ static void log_writer_wake(struct log_writer *w)
 
 /* The writer formats rows in batches and then waits, for longer when the
  * batches are small: at a solver's pace of a few thousand rows per second it
- * wakes a few tens of times per second, not a thousand (with the inline row
- * copy, a logged call costs about 11 ns less than with a wake-up every
- * millisecond: bench/bench_log_variants.py --before, BENCHMARKS.md). */
+ * wakes a few tens of times per second, not a thousand. (This wait and the
+ * inline row copy together cut a logged call by about 11 ns against a wake-up
+ * every millisecond and a memcpy, bench/bench_log_variants.py --before; each
+ * alone, and a fixed 50 ms wait, are within the machine's spread: BENCHMARKS.md.) */
 static void *log_writer_main(void *arg)
 {
     struct log_writer *w = arg;
