@@ -13,8 +13,8 @@ fastest 99 % of calls, and the median) minus the unlogged one's, in ns per
 call.  ``--block B`` calls each turbine B times in a row instead of
 alternating every call (the host's ``block``), like a host with one turbine.
 Variants that change what is logged or lose rows (no copy, one line, a
-writer that reads nothing, a hot scratch line, staged rows) are measurements,
-not candidates.
+writer that reads nothing, a hot scratch line or row, staged rows, float32
+rows) are measurements, not candidates.
 
 ``--before REV`` adds the shim of a git revision as variant ``before`` (an A/B
 against it); ``--only`` runs the variants named.  ``--write`` appends the
@@ -99,6 +99,31 @@ HUGE = [(INCLUDE, INCLUDE + "#include <sys/mman.h>\n"),
 ONE_LINE_HOT = [(INCLUDE, INCLUDE + "static _Alignas(64) double g_scratch[8];\n"),
                 (COPY, "    (void)row;\n    __builtin_memcpy(g_scratch, src, 64);\n"
                        "    __asm__ volatile(\"\" : : \"r\"(g_scratch) : \"memory\");\n")]
+# the whole row copied into one scratch row that every call stores to (so always in the
+# step core's L1): what moving the row's bytes costs without any memory the call has not
+# just touched (a measurement: nothing is logged)
+HOT_ROW = [(INCLUDE, INCLUDE + "static _Alignas(64) double g_scratch[64];\n"),
+           (COPY, "    (void)row;\n    for (int k = 0; k < w->stride; k += 8)\n"
+                  "        __builtin_memcpy(g_scratch + k, src + k, 64);\n"
+                  "    __asm__ volatile(\"\" : : \"r\"(g_scratch) : \"memory\");\n")]
+# 64-byte AVX-512 loads and stores (one store per cache line), chosen at run time
+AVX512_COPY = [(INCLUDE, INCLUDE + "#include <immintrin.h>\n"
+                "__attribute__((target(\"avx512f\"))) static void copy_lines_avx512(double *dst, const double *src, int n)\n"
+                "{\n    for (int k = 0; k < n; k += 8)\n        _mm512_store_pd(dst + k, _mm512_loadu_pd(src + k));\n}\n"
+                "static int g_avx512 = -1;\n"),
+               (COPY, "    if (__builtin_expect(g_avx512 < 0, 0))\n        g_avx512 = __builtin_cpu_supports(\"avx512f\");\n"
+                      "    if (g_avx512)\n        copy_lines_avx512(row, src, w->stride);\n    else\n" + COPY.replace("    ", "        ", 1)
+                      .replace("\n        __builtin", "\n            __builtin"))]
+# the slot range converted to float32 (8 per AVX-512 instruction; half the bytes, 4 lines
+# instead of 7); the writer prints the float32 values (a measurement: the log loses digits)
+F32_RANGE = [(INCLUDE, INCLUDE + "#include <immintrin.h>\n"
+              "__attribute__((target(\"avx512f\"))) static void copy_f32(float *dst, const double *src, int n)\n"
+              "{\n    for (int k = 0; k < n; k += 8)\n        _mm256_store_ps(dst + k, _mm512_cvtpd_ps(_mm512_loadu_pd(src + k)));\n}\n"),
+             (COPY, "    copy_f32((float *)row, src, w->stride * 2);\n"),
+             ("    w->stride = w->size >= 1 && w->size <= info->n_state ? (w->size + 7) / 8 * 8 : 0;",
+              "    w->stride = w->size >= 1 && w->size <= info->n_state ? (w->size + 15) / 16 * 8 : 0;"),
+             ("                p = put_number(p, row[w->cols[k]]);",
+              "                p = put_number(p, (double)((const float *)row)[w->cols[k]]);")]
 F32_COLUMNS = [(COPY, "    { float *f = (float *)row;\n"
                       "      for (int k = 0; k < w->ncols; k++) f[k] = (float)src[w->cols[k]]; }\n"),
                ("    w->stride = (w->size + 7) / 8 * 8;", "    w->stride = (w->ncols + 15) / 16 * 8;"),
@@ -137,6 +162,10 @@ def variants(shim: str) -> dict[str, tuple[str, list[tuple[str, str]]]]:
         "huge_pages": ("the ring on a transparent huge page (madvise)", HUGE),
         "writer_wait_50ms": ("the writer always waits 50 ms (the ring holds 186 ms of this bench's rows)",
                              [(WAIT, "        log_writer_wait(w, tail, 50000000L);\n")]),
+        "hot_row": ("the whole row copied into one scratch row, the same every call (a measurement)", HOT_ROW),
+        "avx512_copy": ("64-byte AVX-512 loads and stores, one store per cache line", AVX512_COPY),
+        "f32_range": ("the slot range as float32, 4 lines instead of 7 (a measurement: the log loses digits)",
+                      F32_RANGE),
         "touch_next": ("the next row's lines written once (a store, not a hint) after the copy",
                        [(PUBLISH, PUBLISH + TOUCH_NEXT)]),
     }
