@@ -365,7 +365,9 @@ struct log_writer {
     char *line;                   /* the writer's line buffer: ncols numbers of at most 32 characters */
     pthread_mutex_t wake_lock;    /* the writer waits on wake between batches; close and a full */
     pthread_cond_t wake;          /* ring wake it early (never the step's ordinary path) */
+    clockid_t wake_clock;         /* the clock of wake's deadlines */
     int wake_ready;
+    int stopped;                  /* the writer has been stopped and joined (log_stop) */
     /* the step's side and the writer's side on their own cache lines */
     _Alignas(64) _Atomic uint64_t head;  /* rows written by the step, published to the writer */
     uint64_t written;                    /* the step's copy of head */
@@ -476,7 +478,7 @@ static char *put_number(char *p, double x)
 static void log_writer_wait(struct log_writer *w, uint64_t tail, long ns)
 {
     struct timespec until;
-    clock_gettime(CLOCK_MONOTONIC, &until);
+    clock_gettime(w->wake_clock, &until);
     until.tv_sec += ns / 1000000000L;
     until.tv_nsec += ns % 1000000000L;
     if (until.tv_nsec >= 1000000000L) {
@@ -620,7 +622,8 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     }
     pthread_condattr_t cattr;
     pthread_condattr_init(&cattr);
-    pthread_condattr_setclock(&cattr, CLOCK_MONOTONIC);
+    /* deadlines on the monotonic clock, or on the realtime clock where it cannot be set */
+    w->wake_clock = pthread_condattr_setclock(&cattr, CLOCK_MONOTONIC) == 0 ? CLOCK_MONOTONIC : CLOCK_REALTIME;
     int rc_cond = pthread_cond_init(&w->wake, &cattr);
     pthread_condattr_destroy(&cattr);
     int rc_mutex = rc_cond == 0 ? pthread_mutex_init(&w->wake_lock, NULL) : 0;
@@ -648,16 +651,26 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     return w;
 }
 
-/* stop the writer after it has written every row; 0 or the errno of a write failure */
-static int log_close(struct log_writer *w)
+/* stop the writer after it has written every row published so far and closed the file;
+   the ring stays allocated (a step still running writes into it, and nothing reads it) */
+static void log_stop(struct log_writer *w)
 {
-    if (w == NULL)
-        return 0;
+    if (w->stopped)
+        return;
     pthread_mutex_lock(&w->wake_lock);
     atomic_store_explicit(&w->stop, 1, memory_order_release);
     pthread_cond_signal(&w->wake);
     pthread_mutex_unlock(&w->wake_lock);
     pthread_join(w->thread, NULL);
+    w->stopped = 1;
+}
+
+/* stop the writer and free the log; 0 or the errno of a write failure */
+static int log_close(struct log_writer *w)
+{
+    if (w == NULL)
+        return 0;
+    log_stop(w);
     int e = w->io_error;
     log_free(w);
     return e;
@@ -689,17 +702,20 @@ static inline void log_row(struct log_writer *w, const double *state)
     atomic_store_explicit(&w->head, n, memory_order_release);
 }
 
-/* flush every log at process exit (hosts that stop without the final call) */
+/* Flush every log at process exit or library unload (hosts that stop without
+ * the final call). The logs are stopped, not freed: another host thread may
+ * still be stepping a turbine while the process exits, and its rows then go
+ * to a ring that is still there. Under g_lock, as the final call's close. */
 static void close_logs_at_exit(void)
 {
+    pthread_mutex_lock(&g_lock);
     int n = atomic_load_explicit(&g_count, memory_order_acquire);
     for (int i = 0; i < n; i++) {
         struct turbine *t = atomic_load_explicit(&g_turbines[i], memory_order_acquire);
-        if (atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE && t->log != NULL) {
-            log_close(t->log);
-            t->log = NULL;
-        }
+        if (atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE && t->log != NULL)
+            log_stop(t->log);
     }
+    pthread_mutex_unlock(&g_lock);
 }
 
 /* ------------------------------------------------------------------ registry */

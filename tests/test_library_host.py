@@ -464,6 +464,54 @@ def test_log_keeps_every_row_when_the_host_outruns_the_writer(library, host, tmp
     assert run.line_counts == [2 + data.shape[0]], "rows not on disk while the turbine is open"
 
 
+def _log_rows(path: Path) -> tuple[list[str], np.ndarray]:
+    """A log's header names and its rows, each checked to be whole (as many fields as names)."""
+    rows = list(csv.reader(path.open(), delimiter="\t"))
+    header = rows[0]
+    assert all(len(r) == len(header) for r in rows[1:]), "a torn or short row"
+    return header, np.array(rows[2:], dtype=float)
+
+
+def test_a_host_that_exits_without_the_final_call_gets_every_row(library, host, tmp_path):
+    """A host that exits without iStatus -1 or dlclose: the library's exit
+    handler stops the writer after the last published row, so the log on
+    disk holds every step."""
+    ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=1)
+    path = write_parameters(ps, tmp_path / "exit.yaml")
+    run = run_host(host, library, script(
+        "load", f"turbine 0 {path} {tmp_path}/X1", "signal 20 50.25 2.5 0.3", "signal 21 1.005 0.05 0.3",
+        "step 0 2=0 3=0.0125 4=0.1 20=50.25 21=1.005 27=15", "time 3000 0.0125", "exit 5"), tmp_path)
+    assert run.returncode == 5, run.stderr
+    header, data = _log_rows(tmp_path / "X1.discon_py.tsv")
+    assert data.shape == (1 + 2 * 3000, len(header))
+    assert np.allclose(np.diff(data[:, header.index("time")]), 0.0125, atol=1e-4), "a row lost or repeated"
+
+
+def test_a_host_that_exits_while_another_thread_steps_does_not_crash(library, host, tmp_path):
+    """The host's main thread exits while a second thread is still stepping a
+    logged turbine (a paced loop of seconds, each call logging). The exit handler
+    stops the logs without freeing them, so the stepping thread's rows go to
+    memory that is still there: the process ends with the host's exit code,
+    and each log holds whole, consecutive rows up to where it was stopped."""
+    ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=1)
+    path = write_parameters(ps, tmp_path / "exit.yaml")
+    (tmp_path / "stepper.txt").write_text(script(
+        f"turbine 1 {path} {tmp_path}/S2", "signal 20 50.25 2.5 0.3", "signal 21 1.005 0.05 0.3",
+        "step 0 2=0 3=0.0125 4=0.1 20=50.25 21=1.005 27=15", "time 1000000 0.0125 5000"))
+    for attempt in range(3):
+        run = run_host(host, library, script(
+            "load", f"turbine 0 {path} {tmp_path}/S1", "step 0 2=0 3=0.0125 4=0.1 20=50.25 21=1.005 27=15",
+            f"thread {tmp_path}/stepper.txt {tmp_path}/stepper.out", "sleep 1000", "exit 5"), tmp_path,
+            name=f"exit{attempt}")
+        assert run.returncode == 5, f"attempt {attempt}: exit status {run.returncode}: {run.stderr[-2000:]}"
+        header, main_rows = _log_rows(tmp_path / "S1.discon_py.tsv")
+        assert main_rows.shape == (1, len(header))
+        header, rows = _log_rows(tmp_path / "S2.discon_py.tsv")
+        assert rows.shape[0] > 1000, "the stepping thread had not run long when the host exited"
+        expected = (np.arange(rows.shape[0]) * 0.0125).astype(np.float32)  # record 2 is float32
+        assert np.array_equal(rows[:, header.index("time")].astype(np.float32), expected), "a row lost or repeated"
+
+
 def test_the_hosts_work_between_calls_leaves_the_steps_unchanged(library, host, tmp_path):
     """The host's `work KB` (bench_library.py's solver-like runs) stores to its
     own buffer between timed calls: the logged steps are the same, line for

@@ -48,6 +48,8 @@
  *   echo TEXT                    -> "E TEXT"
  *   sleep MS                     wait MS milliseconds (the library's threads go on)
  *   lines PATH                   -> "N <newlines in PATH>" (-1 if it cannot be read)
+ *   exit CODE                    exit(CODE) at once, without the final call or dlclose,
+ *                                other threads still running (the library's exit handlers run)
  *
  * Exit status: 0, or 2 for a bad script, 3 if the library wrote past the
  * message buffer (record 49) or past the array.
@@ -574,6 +576,10 @@ static void interp_lines(struct interp *in, int first, int last)
                 fclose(f);
             }
             fprintf(in->out, "N %ld\n", count);
+        } else if (strcmp(cmd, "exit") == 0) {
+            char *code = strtok_r(NULL, " \t", &save);
+            fflush(NULL);
+            exit(code ? atoi(code) : 0);
         } else {
             die(in, i, "unknown command");
         }
