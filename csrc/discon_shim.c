@@ -705,7 +705,9 @@ static inline void log_row(struct log_writer *w, const double *state)
 /* Flush every log at process exit or library unload (hosts that stop without
  * the final call). The logs are stopped, not freed: another host thread may
  * still be stepping a turbine while the process exits, and its rows then go
- * to a ring that is still there. Under g_lock, as the final call's close. */
+ * to a ring that is still there (a host that unloads the library without the
+ * final call leaves the rings allocated, as it leaves the turbines). Under
+ * g_lock, as the final call's close. */
 static void close_logs_at_exit(void)
 {
     pthread_mutex_lock(&g_lock);
