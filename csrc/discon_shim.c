@@ -230,6 +230,8 @@ static int is_count(float v, double lo, double hi)
 static void startup_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void startup_error(const char *fmt, ...)
 {
+    if (atomic_load_explicit(&g_startup_failed, memory_order_acquire))
+        return; /* written once: later calls read it without the lock */
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(g_startup_error, sizeof g_startup_error, fmt, ap);
@@ -685,6 +687,8 @@ static inline void log_row(struct log_writer *w, const double *state)
         if (n - w->tail_seen >= LOG_RING_ROWS)
             log_writer_wake(w); /* the ring is full: the writer is waiting, or about to see it full */
         while (n - w->tail_seen >= LOG_RING_ROWS) {
+            if (atomic_load_explicit(&w->stop, memory_order_acquire))
+                return; /* stopped at process exit: no writer will free a slot, nothing reads the row */
             sleep_ns(20000);
             w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
         }
@@ -926,6 +930,11 @@ static int open_turbine(struct turbine *t, const char *parameter_file, const flo
         return -1;
     }
     t->parameter_file = strdup(info.parameter_file);
+    if (t->parameter_file == NULL) {
+        snprintf(t->failure, sizeof t->failure, "out of memory");
+        release_turbine(t, NULL, 0);
+        return -1;
+    }
     t->owner = owner;
     t->calls = 0;
     t->log_countdown = 1;
@@ -1162,6 +1171,10 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
 
     pthread_mutex_lock(&g_lock);
     struct turbine *t = NULL;
+    if (atomic_load_explicit(&g_startup_failed, memory_order_acquire)) { /* while this call waited for the lock */
+        fail(c, "%s", g_startup_error);
+        goto done;
+    }
     if (istatus == STATUS_INIT || istatus == STATUS_RESTART)
         t = get_or_create(outname, outname_len);
     else
@@ -1175,7 +1188,7 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
              MAX_TURBINES);
         goto done;
     }
-    if (status == T_ACTIVE && t->owner != avrSWAP && istatus != STATUS_RESTART) {
+    if (status == T_ACTIVE && t->owner != avrSWAP) { /* also a restart: the owner may still be stepping */
         fail(c, "turbine '%s' is already running with another avrSWAP array: two turbines share this "
              "avcOUTNAME root; give each turbine its own output file root", t->root);
         goto done;
@@ -1269,8 +1282,14 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
         }
         if (strcmp(ck.layout_hash, t->info.layout_hash) != 0 || ck.head.n_params != (uint32_t)t->info.n_params
             || ck.head.n_state != (uint32_t)t->info.n_state) {
-            fail(c, "%s: the checkpoint was written by a discon_py with another state or parameter layout "
-                 "(%s, this one has %s)", path, ck.layout_hash, t->info.layout_hash);
+            snprintf(t->failure, sizeof t->failure, "%s: the checkpoint was written by a discon_py with another "
+                     "state or parameter layout (%s, this one has %s)", path, ck.layout_hash, t->info.layout_hash);
+            fail(c, "%s", t->failure);
+            if (status != T_ACTIVE) { /* opened by this call: failed, not running from a cold state */
+                atomic_store_explicit(&t->status, T_CLOSED, memory_order_release);
+                release_turbine(t, NULL, 0);
+                atomic_store_explicit(&t->status, T_FAILED, memory_order_release);
+            }
         } else {
             int same = memcmp(ck.params, t->info.params, sizeof(double) * ck.head.n_params) == 0;
             memcpy(t->info.params, ck.params, sizeof(double) * ck.head.n_params);

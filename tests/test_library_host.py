@@ -336,6 +336,55 @@ def test_openfast_style_checkpoint_names_and_bad_checkpoints(library, host, usfl
     assert refused.calls[2].fail == -1 and "before the turbine" in refused.calls[2].message
 
 
+def _fnv1a(data: bytes) -> int:
+    h = 14695981039346656037
+    for b in data:
+        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def test_a_restart_cannot_take_over_a_running_turbine_or_run_from_a_foreign_checkpoint(
+        library, host, usflowt_full, tmp_path):
+    """-9 from a second avrSWAP array with the running turbine's root is refused
+    like a second iStatus 0 (the owner may still be stepping it), and the owner
+    steps on as if nothing happened. A checkpoint of another state layout is
+    refused, and a turbine that this -9 opened stays failed instead of running
+    from a cold state."""
+    ps, path = usflowt_full
+    n, k = 80, 40
+    seq = input_sequence(ps, n, DT, seed=8)
+    watch, _ = watch_line(ps)
+    lines = step_lines(seq)
+    root = tmp_path / "TK"
+    run = run_host(host, library, script(
+        "load", f"turbine 0 {path} {root}", watch, *lines[:k], "step -8",
+        f"turbine 1 {path} {root}", watch, "step -9", "use 0", *lines[k:], "step -1"), tmp_path, name="takeover")
+    reference = run_host(host, library, script("load", f"turbine 0 {path} {root}2", watch, *lines, "step -1"),
+                         tmp_path, name="reference")
+    assert run.returncode == 0 and reference.returncode == 0, run.stderr + reference.stderr
+    (refused,) = run.of(1)
+    assert refused.fail == -1 and "already running with another avrSWAP array" in refused.message, refused.message
+    owner = [c for c in run.of(0) if c.istatus == 1]
+    assert all(c.fail == 0 for c in run.of(0)), [c.message for c in run.of(0) if c.fail]
+    assert np.array_equal(np.array([c.values for c in owner]),
+                          np.array([c.values for c in reference.calls if c.istatus == 1]))
+    # a checkpoint whose layout hash is another (a valid file: the checksum recomputed)
+    data = bytearray((tmp_path / "TK.discon_py.chkp").read_bytes())
+    hash_len = int.from_bytes(data[16:20], "little")
+    assert hash_len > 0 and chr(data[40]) in "0123456789abcdef"
+    data[40] = ord("g")
+    data[-8:] = _fnv1a(bytes(data[:-8])).to_bytes(8, "little")
+    foreign = tmp_path / "foreign.dll.chkp"
+    foreign.write_bytes(bytes(data))
+    restart = run_host(host, library, script(
+        "load", f"turbine 0 {foreign} {tmp_path}/FG", watch, "step -9", f"infile {path}", lines[k], lines[k + 1]),
+        tmp_path, name="foreign")
+    assert restart.returncode == 0, restart.stderr
+    assert [c.fail for c in restart.calls] == [-1, -1, -1]
+    assert all("another state or parameter layout" in c.message and str(foreign) in c.message
+               for c in restart.calls), [c.message for c in restart.calls]
+
+
 def test_log_file_has_named_columns_units_and_decimation(library, host, tmp_path):
     ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=3)
     path = write_parameters(ps, tmp_path / "log.yaml")
