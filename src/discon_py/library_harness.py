@@ -66,7 +66,8 @@ class Library:
         self._ffi.cdef("void DISCON(float *avrSWAP, int *aviFAIL, const char *accINFILE, char *avcOUTNAME, "
                        "char *avcMSG);")
         # cffi's ABI-mode calls release the GIL, which the library's initialisation takes in
-        # this process (ctypes.CDLL would too; ctypes.PyDLL, which keeps it, would deadlock)
+        # this process (ctypes.CDLL would too; with ctypes.PyDLL, which keeps it, two calling threads
+        # could deadlock: one holding the GIL waits for the library's lock, held by one waiting for the GIL)
         self._lib = self._ffi.dlopen(str(self.path))
 
     def call(self, swap: np.ndarray, istatus: int, infile: str, outname: str,
