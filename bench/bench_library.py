@@ -15,12 +15,15 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   its Cp_Ct_Cq file), alternating R times in the same run.  Each call is timed with CLOCK_MONOTONIC (mean, p50, p99, p99.9, max;
   two clock reads included), then the same number of calls is run untimed
   ("loop mean", the host's own input generation subtracted).
-* Logging: three turbines in one host, called round robin with the same
+* Logging: four turbines in one host, called round robin with the same
   inputs and a busy-wait between calls (a stand-in for the solver's work):
-  no log, a log row every step, a row every 10th step, L times; the cost is
-  the logged minus the unlogged turbine of the same run (the machine's
-  speed changes between runs by up to 2x, and both turbines of a run share
-  it).  Each of the L runs is repeated with a solver's work between calls:
+  no log, a log row every step, a row every 10th step, and a second one
+  without a log (an A/A control), L times, the roles moving to the next
+  turbine slot in each run (L a multiple of 4 puts each role in each slot
+  equally often); the cost is the logged minus the unlogged turbine of the
+  same run (the machine's speed changes between runs by up to 2x, and both
+  turbines of a run share it), and the control minus the unlogged turbine
+  is the method's own spread.  Each of the L runs is repeated with a solver's work between calls:
   the host stores to every cache line of a KB-KiB buffer (default 1024, the
   core's L2) before each call, so the controller's memory is evicted from
   the caches as in an aeroelastic solver, where the step is dearer and the
@@ -103,12 +106,12 @@ def publish(text: str, write: bool) -> None:
             f.write(text)
 
 
-def row_cost(runs: list[list[dict]]) -> str:
+def row_cost(runs: list[list[dict]], other: int = 1) -> str:
     """The cost of a log row every step over runs of (unlogged, every step, ...)
-    turbines: the logged minus the unlogged turbine of each run (the two share
-    the run's machine phase), the median over the runs and every run's mean."""
-    d_mean = [r[1]["mean"] - r[0]["mean"] for r in runs]
-    d_p50 = [r[1]["p50"] - r[0]["p50"] for r in runs]
+    turbines: the logged (``other``) minus the unlogged turbine of each run (the
+    two share the run's machine phase), the median over the runs and every run's mean."""
+    d_mean = [r[other]["mean"] - r[0]["mean"] for r in runs]
+    d_p50 = [r[other]["p50"] - r[0]["p50"] for r in runs]
     rel_mean = [d / r[0]["mean"] * 100 for d, r in zip(d_mean, runs)]
     rel_p50 = [d / r[0]["p50"] * 100 for d, r in zip(d_p50, runs)]
     return (f"mean {statistics.median(d_mean):+.0f} ns ({statistics.median(rel_mean):+.1f} % of the unlogged call), "
@@ -162,20 +165,28 @@ def main() -> int:
                 raise SystemExit(f"{kind}: host failed: {run.stderr[-2000:]}")
             per_call[kind].append(timing(run))
 
-    # ---- logging, round robin under the same conditions
-    def log_script(work_kb: int) -> str:
-        return "\n".join(["load", *turbine_lines(0, ours, work / "nolog", "ours"),
-                          *turbine_lines(1, logged, work / "log1", "ours"),
-                          *turbine_lines(2, logged10, work / "log10", "ours"), f"work {work_kb}",
-                          f"time {args.log_calls} 0.0125 {args.pace_ns} 0 1 2", "step -1"]) + "\n"
+    # ---- logging, round robin under the same conditions: the roles (unlogged, every step,
+    # every 10th, a second unlogged turbine as an A/A control) move to the next turbine slot
+    # in each run, so that where a slot's memory lands is not counted as a role's cost
+    roles = [(ours, "nolog"), (logged, "log1"), (logged10, "log10"), (ours, "control")]
+
+    def log_script(work_kb: int, run: int) -> str:
+        slots = [roles[(k - run) % len(roles)] for k in range(len(roles))]
+        return "\n".join(["load", *[x for k, (infile, name) in enumerate(slots)
+                                    for x in turbine_lines(k, infile, work / name, "ours")], f"work {work_kb}",
+                          f"time {args.log_calls} 0.0125 {args.pace_ns} " + " ".join(map(str, range(len(roles)))),
+                          "step -1"]) + "\n"
+
+    def by_role(run, r: int) -> list[dict]:
+        return [timing(run, (role + r) % len(roles)) for role in range(len(roles))]
 
     log_runs, work_runs = [], []
     for r in range(args.log_repeats):
-        run = run_host(host, library, log_script(0), work, name=f"log{r}", timeout=3600)
-        log_runs.append([timing(run, k) for k in range(3)])
+        run = run_host(host, library, log_script(0, r), work, name=f"log{r}", timeout=3600)
+        log_runs.append(by_role(run, r))
         if args.work_kb > 0:  # the same, with a solver's work between calls (the host's `work`)
-            run = run_host(host, library, log_script(args.work_kb), work, name=f"logwork{r}", timeout=3600)
-            work_runs.append([timing(run, k) for k in range(3)])
+            run = run_host(host, library, log_script(args.work_kb, r), work, name=f"logwork{r}", timeout=3600)
+            work_runs.append(by_role(run, r))
     tight = run_host(host, library, "\n".join(["load", *turbine_lines(0, logged, work / "tight", "ours"),
                                                f"time {args.log_calls} 0.0125", "step -1"]) + "\n",
                      work, name="tight", timeout=3600)
@@ -261,13 +272,14 @@ def main() -> int:
         f"Linked compiled step / JIT-compiled step: {med(o, 'mean') / med(oj, 'mean'):.3f} (timed means), "
         f"{med(o, 'loop') / med(oj, 'loop'):.3f} (loop means).",
         "",
-        f"Logging ({args.log_calls:,} calls per turbine, three turbines round robin, {args.pace_ns / 1000:g} us "
-        f"busy-wait before each call; median of {args.log_repeats} runs, ns):",
+        f"Logging ({args.log_calls:,} calls per turbine, four turbines round robin, {args.pace_ns / 1000:g} us "
+        f"busy-wait before each call; the roles move to the next turbine slot in each run; median of "
+        f"{args.log_repeats} runs, ns):",
         "",
         "| turbine | mean | p50 | p99 | p99.9 |",
         "| --- | --- | --- | --- | --- |",
     ]
-    for k, label in enumerate(("no log", "log every step", "log every 10th step")):
+    for k, label in enumerate(("no log", "log every step", "log every 10th step", "no log (A/A control)")):
         rows = [r[k] for r in log_runs]
         lines.append(f"| {label} | {med(rows, 'mean'):.0f} | {med(rows, 'p50'):.0f} | {med(rows, 'p99'):.0f} | "
                      f"{med(rows, 'p999'):.0f} |")
@@ -278,14 +290,16 @@ def main() -> int:
             f"before each call; {len(work_runs)} runs, each after the run above): unlogged call mean "
             f"{statistics.median(r[0]['mean'] for r in work_runs):.0f} ns, log every step "
             f"{statistics.median(r[1]['mean'] for r in work_runs):.0f} ns, every 10th "
-            f"{statistics.median(r[2]['mean'] for r in work_runs):.0f} ns; cost of a row every step: "
-            + row_cost(work_runs))
+            f"{statistics.median(r[2]['mean'] for r in work_runs):.0f} ns, the A/A control "
+            f"{statistics.median(r[3]['mean'] for r in work_runs):.0f} ns; cost of a row every step: "
+            + row_cost(work_runs) + "The A/A control minus the unlogged turbine: " + row_cost(work_runs, 3))
     lines += [
         "",
         f"Cost of a log row every step, logged minus unlogged turbine of the same run ({args.log_repeats} runs): "
-        + row_cost(log_runs) + "Target: < 10 %. "
-        f"{work_text}"
-        f"In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
+        + row_cost(log_runs) + "Target: < 10 %. The A/A control (a second unlogged turbine) minus the "
+        "unlogged turbine, the spread of the method itself: " + row_cost(log_runs, 3)
+        + work_text
+        + "In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
         f"{tight_t['loop']:.0f} ns per logged call, i.e. the writer sustains about "
         f"{1e9 / tight_t['loop'] / 1e3:.0f} k rows/s of {len(log_columns(base))} columns; a host slower than "
         "that per logged call only pays the copy into the ring buffer.",

@@ -88,13 +88,15 @@
 #define LOG_WAIT_MIN_NS 100000L /* the writer's wait between batches adapts between these */
 #define LOG_WAIT_MAX_NS 50000000L
 
-/* the compiled record map, discon_py.swap.discon_step */
-typedef int32_t (*discon_step_fn)(float *swap, int32_t n_records, double *params, double *state);
+/* the compiled record map, discon_py.swap.discon_step: io is this call's inputs and outputs
+   (the state's own slots, or the log row of a logged call), last_io the previous call's */
+typedef int32_t (*discon_step_fn)(float *swap, int32_t n_records, double *params, double *state, double *io,
+                                  double *last_io);
 
 #if DISCON_PY_HAS_COMPILED_STEP
 /* the record map compiled ahead of time and linked in (discon_py.compiled_step, csrc/numba_runtime.c) */
-int32_t discon_py_compiled_step(float *swap, int32_t n_records, double *params, double *state)
-    __attribute__((visibility("hidden")));
+int32_t discon_py_compiled_step(float *swap, int32_t n_records, double *params, double *state, double *io,
+                                double *last_io) __attribute__((visibility("hidden")));
 long discon_py_rt_reached(void) __attribute__((visibility("hidden")));
 #endif
 
@@ -110,15 +112,14 @@ struct discon_py_turbine {
     int32_t n_state;
     void *step;
     int32_t step_completed;
-    int32_t state_inputs;
-    int32_t state_outputs;
+    int32_t io_first;           /* the state slot of the io vector's home: the inputs, then the outputs */
+    int32_t io_size;            /* slots of an io vector (a log row) */
+    int32_t io_outputs;         /* the first output's slot in an io vector */
     int32_t state_fault_detail;
     int32_t output_fault_input;
     int32_t log_decimation;
-    int32_t log_row_first;
-    int32_t log_row_size;
     int32_t log_columns_count;
-    const int32_t *log_columns;
+    const int32_t *log_columns; /* the io slot of each logged column */
     const char *log_header;
     const char *log_path;
     const char *layout_hash;
@@ -151,6 +152,8 @@ struct turbine {
     struct discon_py_turbine info;
     discon_step_fn step;
     struct log_writer *log;
+    double *io;                    /* the io vector's home in the state (info.io_first) */
+    double *last_io;               /* the last call's io vector: io, or a row of log's ring */
     char *parameter_file;
     /* written by the turbine's own calls */
     int64_t calls;
@@ -355,9 +358,8 @@ static void discon_py_library_loaded(void)
 struct log_writer {
     FILE *file;
     char *path;
-    int first;                    /* the columns are state slots first + cols[k], k < ncols, */
-    int size;                     /* all below first + size */
-    int stride;                   /* doubles per ring row: size rounded up to a cache line */
+    int size;                     /* slots of a row: the step's io vector; the columns are row[cols[k]], */
+    int stride;                   /* k < ncols; doubles per ring row: size rounded up to a cache line */
     int ncols;
     int32_t *cols;
     int64_t decimation;
@@ -574,15 +576,13 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
         return NULL;
     }
     memset(w, 0, sizeof *w);
-    w->first = info->log_row_first;
-    w->size = info->log_row_size;
+    w->size = info->io_size;
     w->ncols = info->log_columns_count;
     w->decimation = info->log_decimation;
-    /* the hot path copies whole cache lines: the state must hold the row rounded up to 8 slots */
-    w->stride = w->size >= 1 && w->size <= info->n_state ? (w->size + 7) / 8 * 8 : 0;
-    if (w->first < 0 || w->stride == 0 || w->first > info->n_state - w->stride || w->ncols < 1) {
-        snprintf(err, err_size, "log rows (state slots %d + %d rounded up to %d, %d columns) do not fit the state "
-                 "(%d slots)", w->first, w->size, w->stride, w->ncols, (int)info->n_state);
+    /* each row on its own cache lines: the step writes one while the writer reads the one before */
+    w->stride = (w->size + 7) / 8 * 8;
+    if (w->size < 1 || w->ncols < 1) {
+        snprintf(err, err_size, "log rows of %d slots and %d columns", w->size, w->ncols);
         log_free(w);
         return NULL;
     }
@@ -678,8 +678,11 @@ static int log_close(struct log_writer *w)
     return e;
 }
 
-/* hot path: copy one row into the ring; waits only if the writer is LOG_RING_ROWS rows behind */
-static inline void log_row(struct log_writer *w, const double *state)
+/* hot path: the ring row a logged call's step writes its io vector into (the step
+ * writes the log row itself; nothing is copied); waits only if the writer is
+ * LOG_RING_ROWS rows behind.  NULL once the writers were stopped at process
+ * exit with the ring full: the call then steps in the state's own io slots. */
+static inline double *log_reserve(struct log_writer *w)
 {
     uint64_t n = w->written;
     if (n - w->tail_seen >= LOG_RING_ROWS) {
@@ -688,22 +691,35 @@ static inline void log_row(struct log_writer *w, const double *state)
             log_writer_wake(w); /* the ring is full: the writer is waiting, or about to see it full */
         while (n - w->tail_seen >= LOG_RING_ROWS) {
             if (atomic_load_explicit(&w->stop, memory_order_acquire))
-                return; /* stopped at process exit: no writer will free a slot, nothing reads the row */
+                return NULL; /* stopped at process exit: no writer will free a slot, nothing reads the row */
             sleep_ns(20000);
             w->tail_seen = atomic_load_explicit(&w->tail, memory_order_acquire);
         }
     }
-    double *row = w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;
-    const double *src = state + w->first;
-    /* The hot path copies the contiguous slot range [first, first + size)
-     * (the inputs and outputs) without looking at the column list; the
-     * writer thread picks the columns. It copies whole cache lines, the
-     * row's stride (log_open checks that the state holds them): a fixed
-     * 64-byte copy is inlined, where memcpy of a run-time size is a call. */
-    for (int k = 0; k < w->stride; k += 8)
-        __builtin_memcpy(row + k, src + k, 64);
-    w->written = ++n;
+    return w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;
+}
+
+/* ask for a cache line in the state to write it (a hint: nothing is stored) */
+static inline void prefetch_for_write(const void *p)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __asm__ volatile("prefetchw %0" : : "m"(*(const char *)p));
+#else
+    __builtin_prefetch(p, 1, 3);
+#endif
+}
+
+/* hot path: hand the reserved row, now written by the step, to the writer, and
+ * ask for the next row's cache lines (last written LOG_RING_ROWS rows ago, so
+ * far out of this core's caches) while the host works until the next call
+ * (bench/bench_log_variants.py: prefetchw_next) */
+static inline void log_publish(struct log_writer *w)
+{
+    uint64_t n = ++w->written;
     atomic_store_explicit(&w->head, n, memory_order_release);
+    const char *next = (const char *)(w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride);
+    for (int k = 0; k < w->stride * (int)sizeof(double); k += 64)
+        prefetch_for_write(next + k);
 }
 
 /* Flush every log at process exit or library unload (hosts that stop without
@@ -807,7 +823,8 @@ static const char *fault_text(int code)
 static void report_fault(struct call *c, struct turbine *t, int code)
 {
     const double *state = t->info.state;
-    double time_s = state[t->info.state_inputs + DISCON_PY_INPUT_TIME];
+    const double *io = t->last_io; /* this call's inputs and outputs */
+    double time_s = io[DISCON_PY_INPUT_TIME];
     if (code == DISCON_PY_FAULT_RECORD_UNAVAILABLE) {
         double rec = state[t->info.state_fault_detail];
         const char *name = "";
@@ -818,11 +835,11 @@ static void report_fault(struct call *c, struct turbine *t, int code)
              name[0] ? ")" : "", fault_text(code), (double)c->avrSWAP[REC_ARRAY_SIZE - 1]);
         return;
     }
-    int which = (int)state[t->info.state_outputs + t->info.output_fault_input];
+    int which = (int)io[t->info.io_outputs + t->info.output_fault_input];
     if (code < 0 && which >= 0 && which < DISCON_PY_N_INPUTS) {
         const struct discon_py_input_text *in = &DISCON_PY_INPUTS[which];
         fail(c, "t = %.9g s: record %d (%s, %s) = %.9g: %s", time_s, in->record, in->name, in->unit,
-             state[t->info.state_inputs + which], fault_text(code));
+             io[which], fault_text(code));
         return;
     }
     if (code < 0) {
@@ -835,11 +852,20 @@ static void report_fault(struct call *c, struct turbine *t, int code)
 /* one step of an initialised turbine (hot path) */
 static inline void step_turbine(struct call *c, struct turbine *t, int32_t n_records)
 {
-    int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.state);
+    double *io = t->io;
+    struct log_writer *log = NULL;
     if (t->log != NULL && --t->log_countdown <= 0) {
-        log_row(t->log, t->info.state);
         t->log_countdown = t->log->decimation;
+        double *row = log_reserve(t->log);
+        if (row != NULL) {
+            io = row;
+            log = t->log;
+        }
     }
+    int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.state, io, t->last_io);
+    if (log != NULL)
+        log_publish(log);
+    t->last_io = io;
     t->calls++;
     if (r == 0) {
 #if DISCON_PY_HAS_COMPILED_STEP
@@ -870,6 +896,7 @@ static inline void step_turbine(struct call *c, struct turbine *t, int32_t n_rec
 
 static void release_turbine(struct turbine *t, char *err, size_t err_size)
 {
+    t->last_io = t->io; /* never into the ring freed below */
     int e = log_close(t->log);
     t->log = NULL;
     if (e != 0 && err != NULL)
@@ -880,6 +907,7 @@ static void release_turbine(struct turbine *t, char *err, size_t err_size)
     t->parameter_file = NULL;
     memset(&t->info, 0, sizeof t->info);
     t->step = NULL;
+    t->io = t->last_io = NULL;
 }
 
 /* initialise a turbine from a parameter file; 0 or -1 with t->failure set */
@@ -917,7 +945,17 @@ static int open_turbine(struct turbine *t, const char *parameter_file, const flo
         discon_py_close(t->root);
         return -1;
     }
+    if (info.io_first < 0 || info.io_size < 1 || info.io_first > info.n_state - info.io_size
+        || info.io_outputs < 0 || info.io_outputs >= info.io_size) {
+        snprintf(t->failure, sizeof t->failure, "the io vector (state slots %d + %d, outputs from %d) does not fit "
+                 "the state (%d slots)", (int)info.io_first, (int)info.io_size, (int)info.io_outputs,
+                 (int)info.n_state);
+        discon_py_close(t->root);
+        return -1;
+    }
     t->info = info;
+    t->io = info.state + info.io_first;
+    t->last_io = t->io;
 #if DISCON_PY_HAS_COMPILED_STEP
     t->step = info.use_compiled_step ? discon_py_compiled_step : (discon_step_fn)info.step;
 #else
@@ -1000,8 +1038,11 @@ static char *checkpoint_path(const struct turbine *t, const char *infile)
     return p;
 }
 
-static int write_checkpoint(const struct turbine *t, const char *path, char *err, size_t err_size)
+static int write_checkpoint(struct turbine *t, const char *path, char *err, size_t err_size)
 {
+    /* the last call's io vector (the held commands of a restart's first bad call) goes into the state */
+    if (t->last_io != t->io)
+        memcpy(t->io, t->last_io, sizeof(double) * (size_t)t->info.io_size);
     struct checkpoint_head h;
     memset(&h, 0, sizeof h);
     memcpy(h.magic, CHECKPOINT_MAGIC, sizeof h.magic);
@@ -1294,6 +1335,7 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
             int same = memcmp(ck.params, t->info.params, sizeof(double) * ck.head.n_params) == 0;
             memcpy(t->info.params, ck.params, sizeof(double) * ck.head.n_params);
             memcpy(t->info.state, ck.state, sizeof(double) * ck.head.n_state);
+            t->last_io = t->io;
             t->calls = ck.head.calls;
             if (t->log != NULL) /* keep the decimation phase: a row on every call with calls % n == 0 */
                 t->log_countdown = (t->log->decimation - t->calls % t->log->decimation) % t->log->decimation + 1;

@@ -578,6 +578,92 @@ def test_the_hosts_work_between_calls_leaves_the_steps_unchanged(library, host, 
     assert len(logs[0]) == 2 + 1 + 2 * 300 and logs[1] == logs[0]
 
 
+#: calls with a NaN generator speed: runs of held calls, on logged and unlogged calls of a log every third call
+HELD_CALLS = (40, 41, 42, 45, 46, 50, 51, 52, 53, 70)
+
+
+def _with_bad_speed(seq: dict[str, np.ndarray], calls) -> dict[str, np.ndarray]:
+    bad = {k: v.copy() for k, v in seq.items()}
+    bad["generator_speed"][list(calls)] = np.nan
+    return bad
+
+
+def test_logged_turbines_hold_and_report_as_an_unlogged_one(library, host, tmp_path):
+    """A logged call's step writes its inputs and outputs straight into its
+    log row, and the next call finds the last commands there: with runs of bad
+    inputs on logged and unlogged calls, turbines logging every call, every
+    third call and none give the Python controller's commands and faults and
+    the same messages, and the log rows hold the commands the calls returned."""
+    base = full_features(load_params("usflowt"))
+    variants = {"off": base, "every": base.replace(log_enabled=True, log_decimation=1),
+                "third": base.replace(log_enabled=True, log_decimation=3)}
+    n = 90
+    seq = _with_bad_speed(input_sequence(base, n, DT, seed=4), HELD_CALLS)
+    watch, names = watch_line(base)
+    expected, faults = controller_commands(base, seq, names)
+    assert [j for j in range(n) if faults[j] != 0] == list(HELD_CALLS)
+    lines = step_lines(seq)
+    commands = ["load"]
+    for k, (name, ps) in enumerate(variants.items()):
+        commands += [f"turbine {k} {write_parameters(ps, tmp_path / f'{name}.yaml')} {tmp_path}/{name}", watch]
+    for j in range(n):
+        for k in range(len(variants)):
+            commands += [f"use {k}", lines[j]]
+    commands += [x for k in range(len(variants)) for x in (f"use {k}", "step -1")]
+    run = run_host(host, library, script(*commands), tmp_path)
+    assert run.returncode == 0, run.stderr
+    plain = run.of(0)[:n]
+    assert [j for j in range(n) if plain[j].fail == -1] == list(HELD_CALLS)
+    assert all("record 20 (generator_speed" in plain[j].message for j in HELD_CALLS), plain[HELD_CALLS[0]].message
+    for k, name in enumerate(variants):
+        calls = run.of(k)[:n]
+        assert np.array_equal(np.array([c.values for c in calls]), expected), name
+        assert [(c.fail, c.message.replace(f"/{name}]", "/off]")) for c in calls] == \
+            [(c.fail, c.message) for c in plain], name
+    for name, decimation in (("every", 1), ("third", 3)):
+        header, rows = _log_rows(tmp_path / f"{name}.discon_py.tsv")
+        logged = list(range(0, n, decimation))
+        assert rows.shape == (len(logged), len(header))
+        for col in ("pitch_command", "torque_command", "cable_delta_length_1", "ballast_force_1"):
+            # the log's float64 (9 significant digits) against the host's float32 records
+            np.testing.assert_allclose(rows[:, header.index(col)], expected[logged, names.index(col)],
+                                       rtol=1e-7, atol=1e-12, err_msg=f"{name}: {col}")
+            if decimation == 1:  # a held call's row repeats the command of the call before
+                held = rows[list(HELD_CALLS), header.index(col)]
+                assert np.array_equal(held, rows[[j - 1 for j in HELD_CALLS], header.index(col)]), (name, col)
+        assert np.isnan(rows[[logged.index(j) for j in HELD_CALLS if j in logged], header.index("generator_speed")]).all()
+
+
+@pytest.mark.parametrize("decimation", [1, 3])
+def test_a_restart_holds_the_commands_of_the_checkpointed_call(library, host, tmp_path, decimation):
+    """A checkpoint keeps the last call's commands, which a logged turbine's
+    step wrote into its log row: a run restarted in a new process whose
+    first calls have bad inputs holds the commands the uninterrupted run holds."""
+    ps = full_features(load_params("usflowt"), log_enabled=True, log_decimation=decimation)
+    path = write_parameters(ps, tmp_path / "held.yaml")
+    n, k = 80, 46  # call 45, the last before the checkpoint, is logged with either decimation
+    seq = _with_bad_speed(input_sequence(ps, n, DT, seed=6), (k, k + 1, k + 2))
+    watch, names = watch_line(ps)
+    lines = step_lines(seq)
+    runs = [run_host(host, library, script("load", f"turbine 0 {path} {tmp_path}/R0", watch, *lines, "step -1"),
+                     tmp_path, name="reference"),
+            run_host(host, library, script("load", f"turbine 0 {path} {tmp_path}/R1", watch, *lines[:k], "step -8",
+                                           "step -1"), tmp_path, name="first"),
+            run_host(host, library, script("load", f"turbine 0 {path} {tmp_path}/R1", watch, "step -9",
+                                           *step_lines(seq, k, n, start_status=1), "step -1"), tmp_path, name="second")]
+    for r in runs:
+        assert r.returncode == 0, r.stderr
+    reference = [c for c in runs[0].calls if c.istatus in (0, 1)]
+    second = [c for c in runs[2].calls if c.istatus == 1]
+    assert len(reference) == n and len(second) == n - k
+    assert [c.fail for c in second[:4]] == [-1, -1, -1, 0]
+    assert np.array_equal(np.array([c.values for c in second]), np.array([c.values for c in reference[k:]]))
+    assert [c.message.replace("/R1]", "/R0]") for c in second] == [c.message for c in reference[k:]]
+    expected, _ = controller_commands(ps, seq, names)
+    assert np.array_equal(np.array([c.values for c in second]), expected[k:])
+    assert second[0].values[names.index("pitch_command")] == reference[k - 1].values[names.index("pitch_command")]
+
+
 @pytest.mark.parametrize("decimation", [1, 3])
 def test_the_log_continues_across_checkpoint_and_restart(library, host, tmp_path, decimation):
     """A log row per logged call, in call order, whether the run restores a

@@ -120,16 +120,16 @@ def initialise(params, state, inputs):
 
 
 @per_step
-def _hold(params, state, inputs, outputs, fault, which):
+def _hold(params, state, inputs, outputs, last_outputs, fault, which):
     """Fallback on a bad input: repeat the last call's commands (cables still).
 
-    ``state[S.outputs]`` holds the last call's outputs; after a fallback they
-    are the held ones, so a run of bad inputs keeps the last valid commands.
-    The state itself is not written (when the caller passes ``state[S.outputs]``
-    as ``outputs``, as the DISCON record map does, the copy is a no-op)."""
+    ``last_outputs`` holds the last call's outputs (it may be ``outputs``
+    itself, and the copy is then a no-op); after a fallback they are the held
+    ones, so a run of bad inputs keeps the last valid commands.  The state
+    itself is not written."""
     if state[S.initialised] != 0.0:
         for k in range(N_OUTPUTS):
-            outputs[k] = state[S.outputs + k]
+            outputs[k] = last_outputs[k]
         for i in range(_N_ACT):
             outputs[O.cable_delta_length_rate_1 + i] = 0.0
     else:
@@ -145,7 +145,29 @@ def _hold(params, state, inputs, outputs, fault, which):
 
 @per_step
 def step(params, state, inputs, outputs):
-    """Run one control step; see the module docstring. Returns a Fault code."""
+    """Run one control step; see the module docstring. Returns a Fault code.
+
+    The last outputs live in ``state[S.outputs]``: pass that very slice as
+    ``outputs`` (as :class:`discon_py.controller.Controller` does), or any
+    vector, which is then copied there after a completed step."""
+    kept = state[S.outputs:S.outputs + N_OUTPUTS]
+    result = advance(params, state, inputs, outputs, kept)
+    if result != 0 and result != _OVERSPEED:
+        return result  # a held call (every fault but the overspeed warning): the state is not written
+    if kept.ctypes.data != outputs.ctypes.data:
+        for j in range(N_OUTPUTS):
+            kept[j] = outputs[j]
+    return result
+
+
+@per_step
+def advance(params, state, inputs, outputs, last_outputs):
+    """One control step with the last call's outputs passed in (:func:`step`
+    keeps them in the state).  The DISCON record map
+    (:mod:`discon_py.swap`) steps in place in the library's log ring: the
+    inputs and outputs of a logged call are written straight into its log
+    row, and ``last_outputs`` is the previous call's row.  Returns a Fault
+    code."""
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = check_inputs(params, inputs, use_ballast or use_cable, rate_source)
@@ -155,7 +177,7 @@ def step(params, state, inputs, outputs):
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault != 0:
-        _hold(params, state, inputs, outputs, fault, which)
+        _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
     first_call = state[S.initialised] == 0.0
     if first_call:
@@ -271,8 +293,4 @@ def step(params, state, inputs, outputs):
     outputs[O.fault_input] = -1.0
     state[S.fault_detail] = -1.0
     state[S.steps] += 1.0
-    kept = state[S.outputs:S.outputs + N_OUTPUTS]
-    if kept.ctypes.data != outputs.ctypes.data:  # the record map passes this very slice
-        for j in range(N_OUTPUTS):
-            kept[j] = outputs[j]
     return result

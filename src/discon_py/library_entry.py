@@ -38,7 +38,7 @@ import numpy as np
 from .errors import ParameterError
 from .faults import STEP_COMPLETED
 from .parameter_file import ParameterSet
-from .signals import INPUTS, OUTPUTS, O
+from .signals import INPUTS, IO_OUTPUTS, IO_SIZE, OUTPUTS, O
 from .state import BLOCKS, S, STATE_SIZE, new_state
 
 OK, TURBINE_ERROR, STARTUP_ERROR = 1, -1, -2
@@ -202,9 +202,7 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
         record = np.ascontiguousarray(ps.record(), dtype=np.float64)
         state = new_state()
         cols = log_columns(ps)
-        row_first = min(c for c, _, _ in cols)
-        row_size = max(c for c, _, _ in cols) + 1 - row_first
-        columns = np.array([c - row_first for c, _, _ in cols], dtype=np.int32)
+        columns = np.array([c - int(S.inputs) for c, _, _ in cols], dtype=np.int32)  # slots of a log row
         turbine = _Turbine(key, ps, record, state, columns)
         strings = {name: ffi.new("char[]", os.fsencode(text)) for name, text in (
             ("log_header", log_header(cols)), ("log_path", key + LOG_SUFFIX), ("layout_hash", layout_hash()),
@@ -229,13 +227,12 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     info.use_compiled_step = 1 if use_linked else 0
     info.step = ffi.cast("void *", step_address)
     info.step_completed = STEP_COMPLETED
-    info.state_inputs = int(S.inputs)
-    info.state_outputs = int(S.outputs)
+    info.io_first = int(S.inputs)  # the io vector's home; a logged call's step writes a log row instead
+    info.io_size = IO_SIZE
+    info.io_outputs = IO_OUTPUTS
     info.state_fault_detail = int(S.fault_detail)
     info.output_fault_input = int(O.fault_input)
     info.log_decimation = int(ps.values["log_decimation"]) if ps.values["log_enabled"] else 0
-    info.log_row_first = row_first  # the writer's columns are state[first + columns[k]]
-    info.log_row_size = row_size
     info.log_columns_count = columns.size
     info.log_columns = ffi.cast("int32_t *", columns.ctypes.data)
     for name, c in strings.items():

@@ -74,3 +74,8 @@ I = IntEnum("I", {s.name: k for k, s in enumerate(INPUTS)})
 O = IntEnum("O", {s.name: k for k, s in enumerate(OUTPUTS)})
 N_INPUTS = len(INPUTS)
 N_OUTPUTS = len(OUTPUTS)
+
+#: a call's io vector (the DISCON record map's, and a row of the library's
+#: log): the inputs, then the outputs from slot IO_OUTPUTS
+IO_SIZE = N_INPUTS + N_OUTPUTS
+IO_OUTPUTS = N_INPUTS

@@ -15,7 +15,7 @@ from enum import IntEnum
 import numpy as np
 
 from .declarations import ACTUATOR_CAPACITY
-from .signals import N_INPUTS, N_OUTPUTS
+from .signals import IO_OUTPUTS, N_INPUTS, N_OUTPUTS
 
 BIQUAD_SIZE = 9  # b0 b1 b2 a1 a2 | x1 x2 y1 y2
 
@@ -48,8 +48,8 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("ballast_force_gain", ACTUATOR_CAPACITY, "column vertical force per N m of ballast moment (1/m)"),
     ("cable_moment_gain", ACTUATOR_CAPACITY, "platform moment per metre of DeltaL of each cable (N m/m)"),
     ("cable_allocation", ACTUATOR_CAPACITY, "DeltaL of each cable per N m of cable moment (m/(N m))"),
-    ("inputs", N_INPUTS, "scratch copy of the inputs (used by the DISCON record map)"),
-    ("outputs", N_OUTPUTS, "outputs of the last call"),
+    ("inputs", N_INPUTS, "inputs of the last call (the io vector's home; a logged library call writes its log row)"),
+    ("outputs", N_OUTPUTS, "outputs of the last call (after the inputs: one io vector)"),
     ("torque_pi_above", 1, "region 2.5 torque PI integral term (N m)"),
     ("torque_pi_below", 1, "region 1.5 torque PI integral term (N m)"),
     ("torque_pi_above_output", 1, "region 2.5 torque PI output of the last call (N m)"),
@@ -71,6 +71,7 @@ def _layout() -> tuple[dict[str, int], int]:
 
 _OFF, STATE_SIZE = _layout()
 S = IntEnum("S", _OFF)
+assert S.outputs == S.inputs + IO_OUTPUTS, "the state's inputs and outputs must form one io vector"
 
 
 def new_state() -> np.ndarray:

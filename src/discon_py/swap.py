@@ -4,23 +4,29 @@
 (``csrc/discon_shim.c``) calls on every time step, through a function pointer
 fetched once at start-up::
 
-    int32 discon_step(float32 *swap, int32 n_records, float64 *params, float64 *state)
+    int32 discon_step(float32 *swap, int32 n_records, float64 *params, float64 *state,
+                      float64 *io, const float64 *last_io)
 
 ``swap`` is the host's avrSWAP array (record k is ``swap[k - 1]``),
 ``n_records`` its size from record 129 (checked by the shim), ``params`` the
 packed parameter record (:mod:`discon_py.record`) and ``state`` the turbine's
-state vector (:mod:`discon_py.state`).  It
+state vector (:mod:`discon_py.state`).  ``io`` is the call's vector of
+:data:`~discon_py.signals.IO_SIZE` slots, the inputs then the outputs, and
+``last_io`` the previous call's: the shim passes the state's own ``S.inputs``
+and ``S.outputs`` slots (the same vector for both), or, on a call it logs, a
+row of the turbine's log ring, so the step writes the log row itself and
+logging copies nothing.  It
 
 1. copies the input records named in :data:`discon_py.signals.INPUTS` into
-   the state's ``S.inputs`` scratch region (float32 -> float64).  Records past
+   the inputs of ``io`` (float32 -> float64).  Records past
    ``n_records`` (platform motion, 1005 and 1011) are never touched: their
    inputs become NaN, so the law reports them only if an enabled feature reads
    them, and the fault is then re-labelled :attr:`Fault.RECORD_UNAVAILABLE`
    with the record number in ``state[S.fault_detail]``;
 2. checks that the cable-control (2601-2800) and structural-control
    (2801-3000) records the enabled features write lie within ``n_records``;
-3. calls :func:`discon_py.law.step` with ``S.inputs`` and ``S.outputs`` as the
-   input and output vectors (the law itself is the paper's Fig. 2: PI pitch
+3. calls :func:`discon_py.law.advance` with the inputs and outputs of ``io``
+   and the outputs of ``last_io`` (the law itself is the paper's Fig. 2: PI pitch
    with eq:pi_gains gains, parallel compensation eq:beta_c / eq:m_tau,
    ballast and cable loops on eq:ptfm);
 4. writes only the records the controller owns: 45 and 42-44 (collective
@@ -57,7 +63,7 @@ from . import law
 from .jit import OPTIONS
 from .faults import STEP_COMPLETED, Fault
 from .record import P, RECORD_SIZE
-from .signals import INPUTS, N_INPUTS, N_OUTPUTS, OUTPUTS, O
+from .signals import INPUTS, IO_OUTPUTS, IO_SIZE, N_INPUTS, OUTPUTS, O
 from .state import S, STATE_SIZE
 
 
@@ -74,7 +80,7 @@ STC_BLOCK_BASE, STC_BLOCK_LAST = 2800, 3000
 STC_FORCE_Z_OFFSET = 18
 
 SIGNATURE = types.int32(types.CPointer(types.float32), types.int32, types.CPointer(types.float64),
-                   types.CPointer(types.float64))
+                        types.CPointer(types.float64), types.CPointer(types.float64), types.CPointer(types.float64))
 
 _INPUT_RECORDS = np.array([s.record for s in INPUTS], dtype=np.int64)
 _PITCH_RECORD = OUTPUTS[O.pitch_command].record
@@ -83,8 +89,6 @@ _FIXED_REC = np.array([r for r, _ in FIXED_RECORDS], dtype=np.int64)
 _FIXED_VAL = np.array([v for _, v in FIXED_RECORDS], dtype=np.float32)
 _IPC_REC = np.array(INDIVIDUAL_PITCH_RECORDS, dtype=np.int64)
 
-_S_INPUTS = int(S.inputs)
-_S_OUTPUTS = int(S.outputs)
 _S_FAULT_DETAIL = int(S.fault_detail)
 _O_PITCH = int(O.pitch_command)
 _O_TORQUE = int(O.torque_command)
@@ -116,14 +120,16 @@ def ballast_force_record(first_group: int, group_size: int, k: int) -> int:
     return STC_BLOCK_BASE + group_size * (g - 1) + STC_FORCE_Z_OFFSET
 
 
-def record_map(swap_ptr, n_records, params_ptr, state_ptr):
+def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
     """The record map's Python source, compiled as :data:`discon_step`
     (and ahead of time by :mod:`discon_py.compiled_step`)."""
     swap = carray(swap_ptr, (n_records,))
     params = carray(params_ptr, (RECORD_SIZE,))
     state = carray(state_ptr, (STATE_SIZE,))
-    inputs = state[_S_INPUTS:_S_INPUTS + N_INPUTS]
-    outputs = state[_S_OUTPUTS:_S_OUTPUTS + N_OUTPUTS]
+    io = carray(io_ptr, (IO_SIZE,))
+    inputs = io[:IO_OUTPUTS]
+    outputs = io[IO_OUTPUTS:]
+    last_outputs = carray(last_io_ptr, (IO_SIZE,))[IO_OUTPUTS:]
 
     # 1. inputs
     for k in range(N_INPUTS):
@@ -159,7 +165,7 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr):
                 return np.int32(_UNAVAILABLE + STEP_COMPLETED)
 
     # 3. the law
-    fault = law.step(params, state, inputs, outputs)
+    fault = law.advance(params, state, inputs, outputs, last_outputs)
     if fault == _NONFINITE:
         which = int(outputs[_O_FAULT_INPUT])
         if 0 <= which < N_INPUTS and _INPUT_RECORDS[which] > n_records:
