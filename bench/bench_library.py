@@ -302,7 +302,7 @@ def main() -> int:
         + "In a tight loop (no busy-wait) the writer thread's formatting sets the pace: "
         f"{tight_t['loop']:.0f} ns per logged call, i.e. the writer sustains about "
         f"{1e9 / tight_t['loop'] / 1e3:.0f} k rows/s of {len(log_columns(base))} columns; a host slower than "
-        "that per logged call only pays the copy into the ring buffer.",
+        "that per logged call only pays for writing its row into the ring buffer.",
         "",
         "Start-up, dlopen + first call (iStatus 0) in a new process (s):",
         "",

@@ -54,8 +54,9 @@ RESERVE = "        double *row = log_reserve(t->log);\n"
 IN_ROW = "            io = row;\n"
 WAIT = "        log_writer_wait(w, tail, wait_ns);\n"
 PUBLISH = "    uint64_t n = ++w->written;\n    atomic_store_explicit(&w->head, n, memory_order_release);\n"
-PREFETCH_NEXT = ("    for (int k = 0; k < w->stride * (int)sizeof(double); k += 64)\n"
-                 "        prefetch_for_write(next + k);\n")
+PREFETCH_NEXT = ("    const char *next = (const char *)(w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride);\n"
+                 "    for (int k = 0; k < w->stride * (int)sizeof(double); k += 64)\n"
+                 "        prefetch_for_write(next + k, w->prefetchw);\n")
 RING = "#define LOG_RING_ROWS 4096 "
 INCLUDE = "#include <stdatomic.h>\n"
 

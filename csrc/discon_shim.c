@@ -60,6 +60,9 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
 
 #include "discon_py_tables.h" /* generated from discon_py.faults and discon_py.signals */
 
@@ -355,6 +358,32 @@ static void discon_py_library_loaded(void)
 
 /* ------------------------------------------------------------------ log writer */
 
+/* 1 if the processor has PREFETCHW (CPUID 0x80000001, ECX bit 8; the compiler emits it only for
+   targets that have it, and the library is built for any x86-64) */
+static int cpu_has_prefetchw(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    unsigned a, b, c, d;
+    return __get_cpuid(0x80000001u, &a, &b, &c, &d) && (c & (1u << 8)) != 0;
+#else
+    return 0;
+#endif
+}
+
+/* ask for a cache line to write it (a hint: nothing is stored); a read prefetch without PREFETCHW */
+static inline void prefetch_for_write(const void *p, int prefetchw)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    if (prefetchw) {
+        __asm__ volatile("prefetchw %0" : : "m"(*(const char *)p));
+        return;
+    }
+#else
+    (void)prefetchw;
+#endif
+    __builtin_prefetch(p, 1, 3);
+}
+
 struct log_writer {
     FILE *file;
     char *path;
@@ -363,6 +392,7 @@ struct log_writer {
     int ncols;
     int32_t *cols;
     int64_t decimation;
+    int prefetchw;                /* the processor has PREFETCHW (cpu_has_prefetchw) */
     double *ring;                 /* LOG_RING_ROWS x stride */
     int io_error;
     pthread_t thread;
@@ -579,6 +609,7 @@ static struct log_writer *log_open(const struct discon_py_turbine *info, int app
     w->size = info->io_size;
     w->ncols = info->log_columns_count;
     w->decimation = info->log_decimation;
+    w->prefetchw = cpu_has_prefetchw();
     /* each row on its own cache lines: the step writes one while the writer reads the one before */
     w->stride = (w->size + 7) / 8 * 8;
     if (w->size < 1 || w->ncols < 1) {
@@ -699,16 +730,6 @@ static inline double *log_reserve(struct log_writer *w)
     return w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride;
 }
 
-/* ask for a cache line in the state to write it (a hint: nothing is stored) */
-static inline void prefetch_for_write(const void *p)
-{
-#if defined(__x86_64__) || defined(__i386__)
-    __asm__ volatile("prefetchw %0" : : "m"(*(const char *)p));
-#else
-    __builtin_prefetch(p, 1, 3);
-#endif
-}
-
 /* hot path: hand the reserved row, now written by the step, to the writer, and
  * ask for the next row's cache lines (last written LOG_RING_ROWS rows ago, so
  * far out of this core's caches) while the host works until the next call
@@ -719,7 +740,7 @@ static inline void log_publish(struct log_writer *w)
     atomic_store_explicit(&w->head, n, memory_order_release);
     const char *next = (const char *)(w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride);
     for (int k = 0; k < w->stride * (int)sizeof(double); k += 64)
-        prefetch_for_write(next + k);
+        prefetch_for_write(next + k, w->prefetchw);
 }
 
 /* Flush every log at process exit or library unload (hosts that stop without
