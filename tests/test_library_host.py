@@ -634,6 +634,46 @@ def test_logged_turbines_hold_and_report_as_an_unlogged_one(library, host, tmp_p
         assert np.isnan(rows[[logged.index(j) for j in HELD_CALLS if j in logged], header.index("generator_speed")]).all()
 
 
+def test_a_call_with_an_unavailable_record_repeats_the_last_commands_on_logged_turbines(library, host, tmp_path):
+    """A call whose ballast record lies past record 129 does not step: its
+    log row and the held calls after it repeat the last commands, on turbines
+    logging every call, every third call and none alike."""
+    base = full_features(load_params("usflowt"))
+    variants = {"off": base, "every": base.replace(log_enabled=True, log_decimation=1),
+                "third": base.replace(log_enabled=True, log_decimation=3)}
+    n, short, held = 40, (30, 31), (32, 33)  # call 30 is logged with either decimation
+    seq = _with_bad_speed(input_sequence(base, n, DT, seed=5), held)
+    watch, names = watch_line(base)
+    lines = step_lines(seq)
+    commands = ["load"]
+    for k, (name, ps) in enumerate(variants.items()):
+        commands += [f"turbine {k} {write_parameters(ps, tmp_path / f'{name}.yaml')} {tmp_path}/{name}", watch]
+    for j in range(n):
+        for k in range(len(variants)):
+            commands += [f"use {k}", *(["set 129 2700"] if j in short else []), lines[j],
+                         *(["set 129 3300"] if j in short else [])]
+    commands += [x for k in range(len(variants)) for x in (f"use {k}", "step -1")]
+    run = run_host(host, library, script(*commands), tmp_path)
+    assert run.returncode == 0, run.stderr
+    plain = run.of(0)[:n]
+    assert [j for j in range(n) if plain[j].fail == -1] == [*short, *held]
+    assert all("record 2818" in plain[j].message for j in short), plain[short[0]].message
+    pitch, torque = names.index("pitch_command"), names.index("torque_command")
+    last = plain[short[0] - 1].values
+    for j in (*short, *held):
+        assert (plain[j].values[pitch], plain[j].values[torque]) == (last[pitch], last[torque]), j
+    assert last[pitch] != 0.0 and last[torque] != 0.0
+    for k, name in enumerate(variants):
+        calls = run.of(k)[:n]
+        assert np.array_equal(np.array([c.values for c in calls]), np.array([c.values for c in plain])), name
+        assert [(c.fail, c.message.replace(f"/{name}]", "/off]")) for c in calls] == \
+            [(c.fail, c.message) for c in plain], name
+    header, rows = _log_rows(tmp_path / "every.discon_py.tsv")
+    for j in (*short, *held):
+        assert rows[j, header.index("pitch_command")] == rows[short[0] - 1, header.index("pitch_command")], j
+        assert rows[j, header.index("torque_command")] == rows[short[0] - 1, header.index("torque_command")], j
+
+
 @pytest.mark.parametrize("decimation", [1, 3])
 def test_a_restart_holds_the_commands_of_the_checkpointed_call(library, host, tmp_path, decimation):
     """A checkpoint keeps the last call's commands, which a logged turbine's

@@ -60,10 +60,10 @@ import numpy as np
 from numba import carray, cfunc, types
 
 from . import law
-from .jit import OPTIONS
+from .jit import OPTIONS, per_step
 from .faults import STEP_COMPLETED, Fault
 from .record import P, RECORD_SIZE
-from .signals import INPUTS, IO_OUTPUTS, IO_SIZE, N_INPUTS, OUTPUTS, O
+from .signals import INPUTS, IO_OUTPUTS, IO_SIZE, N_INPUTS, N_OUTPUTS, OUTPUTS, O
 from .state import S, STATE_SIZE
 
 
@@ -120,6 +120,17 @@ def ballast_force_record(first_group: int, group_size: int, k: int) -> int:
     return STC_BLOCK_BASE + group_size * (g - 1) + STC_FORCE_Z_OFFSET
 
 
+@per_step
+def _unavailable(state, outputs, last_outputs, record):
+    """A call that cannot step because an actuator record lies past record 129:
+    the law does not run, and the call's outputs repeat the last call's (its
+    log row, and a later held call, show the last commands)."""
+    state[_S_FAULT_DETAIL] = record
+    for k in range(N_OUTPUTS):
+        outputs[k] = last_outputs[k]
+    return np.int32(_UNAVAILABLE + STEP_COMPLETED)
+
+
 def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
     """The record map's Python source, compiled as :data:`discon_step`
     (and ahead of time by :mod:`discon_py.compiled_step`)."""
@@ -154,15 +165,13 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
         for k in range(n_cables):
             rec = CABLE_BLOCK_FIRST + 2 * (first_channel + k - 1)
             if rec + 1 > cable_limit:
-                state[_S_FAULT_DETAIL] = rec if rec > cable_limit else rec + 1
-                return np.int32(_UNAVAILABLE + STEP_COMPLETED)
+                return _unavailable(state, outputs, last_outputs, rec if rec > cable_limit else rec + 1)
     if use_ballast:
         stc_limit = n_records if n_records < STC_BLOCK_LAST else STC_BLOCK_LAST
         for k in range(n_columns):
             rec = STC_BLOCK_BASE + group_size * (first_group + k - 1) + STC_FORCE_Z_OFFSET
             if rec > stc_limit:
-                state[_S_FAULT_DETAIL] = rec
-                return np.int32(_UNAVAILABLE + STEP_COMPLETED)
+                return _unavailable(state, outputs, last_outputs, rec)
 
     # 3. the law
     fault = law.advance(params, state, inputs, outputs, last_outputs)
