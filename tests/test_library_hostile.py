@@ -6,11 +6,14 @@ controller reads, lying string sizes and array sizes) and runs them through
 the C host in a subprocess.  Whatever the input: the host does not crash,
 the library writes no byte past record 49 in avcMSG, no record past record
 129 and no record it does not own; every answer is aviFAIL = -1 with a
-message, or the commands are finite and within their limits.
+message, or the commands are finite and within their limits.  And a
+turbine that logs answers hostile calls exactly as one that does not (a
+logged call's step writes into its log row, not the turbine's own slots).
 """
 from __future__ import annotations
 
 import math
+import uuid
 
 import numpy as np
 import pytest
@@ -18,7 +21,7 @@ from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 
 from discon_py.library_build import build_library
 from discon_py.library_harness import command_records, compile_host, run_host
-from library_support import full_features, load_params, write_parameters
+from library_support import full_features, input_sequence, load_params, step_lines, write_parameters
 
 HOSTILE = [math.nan, math.inf, -math.inf, 3.0e38, -3.0e38, 1e9, -1e9, 0.0, -0.0, -0.02, 1e-30, 7.0]
 INPUT_RECORDS = [2, 3, 4, 15, 20, 21, 23, 27, 53, 83, 1005, 1011]
@@ -119,3 +122,55 @@ def test_hostile_inputs_never_crash_and_always_answer(setup, turbines):
         for name, rec in command_records(v):
             if name.startswith("cable_delta_length_") and "rate" not in name and rec in got:
                 assert np.float32(v["cable_length_min"]) <= got[rec] <= np.float32(v["cable_length_max"]), call
+
+
+def _size_line(size_record, size_value, n_records) -> str | None:
+    """The host's ``set`` of a string or array size, kept within what the host's arrays hold."""
+    if size_record is None:
+        return None
+    if size_record == "129" and not (size_value == size_value and 0 < size_value <= n_records):
+        size_value = math.nan
+    if size_record == "49" and size_value == size_value and size_value > 8197:
+        size_value = 8197.0
+    return f"set {size_record} {fmt(size_value)}"
+
+
+# each example is one short host process (a quarter of a second)
+@settings(max_examples=20, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate],
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
+                                 HealthCheck.data_too_large])
+@given(n_records=st.sampled_from(N_RECORDS), decimation=st.integers(1, 3),
+       calls=st.lists(call_strategy, min_size=1, max_size=30))
+def test_a_logged_turbine_answers_hostile_calls_as_an_unlogged_one(setup, n_records, decimation, calls):
+    """A logged call's step writes straight into its log row and the next call
+    reads the last commands from there: under the same hostile calls, a turbine
+    logging every call, or every second or third, answers each call with the
+    unlogged turbine's aviFAIL, message and commands."""
+    library, host, files, d = setup
+    full, plain_path = files["full"]
+    logged_path = write_parameters(full.replace(log_enabled=True, log_decimation=decimation),
+                                   d / f"logged_{decimation}.yaml")
+    tag = uuid.uuid4().hex[:8]  # roots of this example only: no checkpoint of another example is restored
+    roots = [f"{d}/u_{tag}", f"{d}/l_{tag}"]  # of one length: a message truncated to record 49 cuts both alike
+    watch = "watch " + " ".join(str(r) for _, r in command_records(full.values) if r <= n_records)
+    lines = ["load", f"turbine 0 {plain_path} {roots[0]} {n_records}", watch,
+             f"turbine 1 {logged_path} {roots[1]} {n_records}", watch]
+    # a running turbine first (the records the array holds), then the hostile calls
+    good = [" ".join(w for w in line.split() if "=" not in w or int(w.split("=")[0]) <= n_records)
+            for line in step_lines(input_sequence(full, 6, 0.02, seed=1))]
+    steps = [*good, *(f"step {c[0]} " + " ".join(f"{r}={fmt(v)}" for r, v in c[1].items() if r <= n_records)
+                      for c in calls)]
+    # record 50 and 51 sizes are left out: a root or file name cut short would make the two turbines one
+    sizes = [None] * len(good) + [_size_line(c[2] if c[2] in ("49", "129") else None, c[3], n_records)
+                                  for c in calls]
+    for size, step in zip(sizes, steps):
+        for k in (0, 1):
+            lines += [f"use {k}", *([size] if size else []), step]
+    run = run_host(host, library, "\n".join(lines) + "\n", d, timeout=600)
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:], "\n".join(lines))
+    plain, logged = run.of(0), run.of(1)
+    assert len(plain) == len(logged) == len(steps)
+    for j, (a, b) in enumerate(zip(plain, logged)):
+        assert (b.istatus, b.fail, b.message.replace(roots[1], roots[0])) == (a.istatus, a.fail, a.message), \
+            (j, "\n".join(lines))
+        assert np.array_equal(np.asarray(b.values), np.asarray(a.values), equal_nan=True), (j, "\n".join(lines))
