@@ -147,11 +147,13 @@ def test_a_logged_turbine_answers_hostile_calls_as_an_unlogged_one(setup, n_reco
     logging every call, or every second or third, answers each call with the
     unlogged turbine's aviFAIL, message and commands."""
     library, host, files, d = setup
-    full, plain_path = files["full"]
-    logged_path = write_parameters(full.replace(log_enabled=True, log_decimation=decimation),
-                                   d / f"logged_{decimation}.yaml")
+    full = files["full"][0]
+    # the two turbines' file names and roots differ only in the letter after d/ (p or l): a message
+    # cut short by record 49 is cut alike, and mapping d/l to d/p maps every name in it
+    plain_path = write_parameters(full, d / f"p{decimation}.yaml")
+    logged_path = write_parameters(full.replace(log_enabled=True, log_decimation=decimation), d / f"l{decimation}.yaml")
     tag = uuid.uuid4().hex[:8]  # roots of this example only: no checkpoint of another example is restored
-    roots = [f"{d}/u_{tag}", f"{d}/l_{tag}"]  # of one length: a message truncated to record 49 cuts both alike
+    roots = [f"{d}/p_{tag}", f"{d}/l_{tag}"]
     watch = "watch " + " ".join(str(r) for _, r in command_records(full.values) if r <= n_records)
     lines = ["load", f"turbine 0 {plain_path} {roots[0]} {n_records}", watch,
              f"turbine 1 {logged_path} {roots[1]} {n_records}", watch]
@@ -171,6 +173,6 @@ def test_a_logged_turbine_answers_hostile_calls_as_an_unlogged_one(setup, n_reco
     plain, logged = run.of(0), run.of(1)
     assert len(plain) == len(logged) == len(steps)
     for j, (a, b) in enumerate(zip(plain, logged)):
-        assert (b.istatus, b.fail, b.message.replace(roots[1], roots[0])) == (a.istatus, a.fail, a.message), \
+        assert (b.istatus, b.fail, b.message.replace(f"{d}/l", f"{d}/p")) == (a.istatus, a.fail, a.message), \
             (j, "\n".join(lines))
         assert np.array_equal(np.asarray(b.values), np.asarray(a.values), equal_nan=True), (j, "\n".join(lines))
