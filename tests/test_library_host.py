@@ -588,6 +588,37 @@ def _with_bad_speed(seq: dict[str, np.ndarray], calls) -> dict[str, np.ndarray]:
     return bad
 
 
+#: (name, decimation) of the turbines beside each other in the logging tests: no log, every call, every third
+LOG_VARIANTS = (("off", None), ("every", 1), ("third", 3))
+
+
+def _run_beside_unlogged(library, host, tmp_path, base, seq, watch, around=lambda j: ((), ())):
+    """The turbines of LOG_VARIANTS, one parameter file and root each, called
+    round robin on the same inputs (``around(j)``: host commands before and
+    after call j); checks that the logged ones answer every call with the
+    unlogged turbine's commands, aviFAIL and message, and returns its calls."""
+    n = len(seq["time"])
+    lines = step_lines(seq)
+    commands = ["load"]
+    for k, (name, decimation) in enumerate(LOG_VARIANTS):
+        ps = base if decimation is None else base.replace(log_enabled=True, log_decimation=decimation)
+        commands += [f"turbine {k} {write_parameters(ps, tmp_path / f'{name}.yaml')} {tmp_path}/{name}", watch]
+    for j in range(n):
+        before, after = around(j)
+        for k in range(len(LOG_VARIANTS)):
+            commands += [f"use {k}", *before, lines[j], *after]
+    commands += [x for k in range(len(LOG_VARIANTS)) for x in (f"use {k}", "step -1")]
+    run = run_host(host, library, script(*commands), tmp_path)
+    assert run.returncode == 0, run.stderr
+    plain = run.of(0)[:n]
+    for k, (name, _) in enumerate(LOG_VARIANTS):
+        calls = run.of(k)[:n]
+        assert np.array_equal(np.array([c.values for c in calls]), np.array([c.values for c in plain])), name
+        assert [(c.fail, c.message.replace(f"/{name}]", "/off]")) for c in calls] == \
+            [(c.fail, c.message) for c in plain], name
+    return plain
+
+
 def test_logged_turbines_hold_and_report_as_an_unlogged_one(library, host, tmp_path):
     """A logged call's step writes its inputs and outputs straight into its
     log row, and the next call finds the last commands there: with runs of bad
@@ -595,32 +626,16 @@ def test_logged_turbines_hold_and_report_as_an_unlogged_one(library, host, tmp_p
     third call and none give the Python controller's commands and faults and
     the same messages, and the log rows hold the commands the calls returned."""
     base = full_features(load_params("usflowt"))
-    variants = {"off": base, "every": base.replace(log_enabled=True, log_decimation=1),
-                "third": base.replace(log_enabled=True, log_decimation=3)}
     n = 90
     seq = _with_bad_speed(input_sequence(base, n, DT, seed=4), HELD_CALLS)
     watch, names = watch_line(base)
     expected, faults = controller_commands(base, seq, names)
     assert [j for j in range(n) if faults[j] != 0] == list(HELD_CALLS)
-    lines = step_lines(seq)
-    commands = ["load"]
-    for k, (name, ps) in enumerate(variants.items()):
-        commands += [f"turbine {k} {write_parameters(ps, tmp_path / f'{name}.yaml')} {tmp_path}/{name}", watch]
-    for j in range(n):
-        for k in range(len(variants)):
-            commands += [f"use {k}", lines[j]]
-    commands += [x for k in range(len(variants)) for x in (f"use {k}", "step -1")]
-    run = run_host(host, library, script(*commands), tmp_path)
-    assert run.returncode == 0, run.stderr
-    plain = run.of(0)[:n]
+    plain = _run_beside_unlogged(library, host, tmp_path, base, seq, watch)
+    assert np.array_equal(np.array([c.values for c in plain]), expected)
     assert [j for j in range(n) if plain[j].fail == -1] == list(HELD_CALLS)
     assert all("record 20 (generator_speed" in plain[j].message for j in HELD_CALLS), plain[HELD_CALLS[0]].message
-    for k, name in enumerate(variants):
-        calls = run.of(k)[:n]
-        assert np.array_equal(np.array([c.values for c in calls]), expected), name
-        assert [(c.fail, c.message.replace(f"/{name}]", "/off]")) for c in calls] == \
-            [(c.fail, c.message) for c in plain], name
-    for name, decimation in (("every", 1), ("third", 3)):
+    for name, decimation in LOG_VARIANTS[1:]:
         header, rows = _log_rows(tmp_path / f"{name}.discon_py.tsv")
         logged = list(range(0, n, decimation))
         assert rows.shape == (len(logged), len(header))
@@ -639,23 +654,11 @@ def test_a_call_with_an_unavailable_record_repeats_the_last_commands_on_logged_t
     log row and the held calls after it repeat the last commands, on turbines
     logging every call, every third call and none alike."""
     base = full_features(load_params("usflowt"))
-    variants = {"off": base, "every": base.replace(log_enabled=True, log_decimation=1),
-                "third": base.replace(log_enabled=True, log_decimation=3)}
     n, short, held = 40, (30, 31), (32, 33)  # call 30 is logged with either decimation
     seq = _with_bad_speed(input_sequence(base, n, DT, seed=5), held)
     watch, names = watch_line(base)
-    lines = step_lines(seq)
-    commands = ["load"]
-    for k, (name, ps) in enumerate(variants.items()):
-        commands += [f"turbine {k} {write_parameters(ps, tmp_path / f'{name}.yaml')} {tmp_path}/{name}", watch]
-    for j in range(n):
-        for k in range(len(variants)):
-            commands += [f"use {k}", *(["set 129 2700"] if j in short else []), lines[j],
-                         *(["set 129 3300"] if j in short else [])]
-    commands += [x for k in range(len(variants)) for x in (f"use {k}", "step -1")]
-    run = run_host(host, library, script(*commands), tmp_path)
-    assert run.returncode == 0, run.stderr
-    plain = run.of(0)[:n]
+    plain = _run_beside_unlogged(library, host, tmp_path, base, seq, watch, around=lambda j: (
+        (["set 129 2700"], ["set 129 3300"]) if j in short else ((), ())))
     assert [j for j in range(n) if plain[j].fail == -1] == [*short, *held]
     assert all("record 2818" in plain[j].message for j in short), plain[short[0]].message
     pitch, torque = names.index("pitch_command"), names.index("torque_command")
@@ -663,11 +666,6 @@ def test_a_call_with_an_unavailable_record_repeats_the_last_commands_on_logged_t
     for j in (*short, *held):
         assert (plain[j].values[pitch], plain[j].values[torque]) == (last[pitch], last[torque]), j
     assert last[pitch] != 0.0 and last[torque] != 0.0
-    for k, name in enumerate(variants):
-        calls = run.of(k)[:n]
-        assert np.array_equal(np.array([c.values for c in calls]), np.array([c.values for c in plain])), name
-        assert [(c.fail, c.message.replace(f"/{name}]", "/off]")) for c in calls] == \
-            [(c.fail, c.message) for c in plain], name
     header, rows = _log_rows(tmp_path / "every.discon_py.tsv")
     for j in (*short, *held):
         assert rows[j, header.index("pitch_command")] == rows[short[0] - 1, header.index("pitch_command")], j
