@@ -52,7 +52,6 @@ from discon_py.parameter_file import load  # noqa: E402
 STEP = "    int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.state, io, t->last_io);\n"
 RESERVE = "        double *row = log_reserve(t->log);\n"
 IN_ROW = "            io = row;\n"
-WAIT = "        log_writer_wait(w, tail, wait_ns);\n"
 PUBLISH = "    uint64_t n = ++w->written;\n    atomic_store_explicit(&w->head, n, memory_order_release);\n"
 PREFETCH_NEXT = ("    const char *next = (const char *)(w->ring + (size_t)(n % LOG_RING_ROWS) * (size_t)w->stride);\n"
                  "    for (int k = 0; k < w->stride * (int)sizeof(double); k += 64)\n"

@@ -917,7 +917,6 @@ static inline void step_turbine(struct call *c, struct turbine *t, int32_t n_rec
 
 static void release_turbine(struct turbine *t, char *err, size_t err_size)
 {
-    t->last_io = t->io; /* never into the ring freed below */
     int e = log_close(t->log);
     t->log = NULL;
     if (e != 0 && err != NULL)
@@ -928,7 +927,7 @@ static void release_turbine(struct turbine *t, char *err, size_t err_size)
     t->parameter_file = NULL;
     memset(&t->info, 0, sizeof t->info);
     t->step = NULL;
-    t->io = t->last_io = NULL;
+    t->io = t->last_io = NULL; /* last_io may point into the ring freed above */
 }
 
 /* initialise a turbine from a parameter file; 0 or -1 with t->failure set */

@@ -5,7 +5,7 @@
 fetched once at start-up::
 
     int32 discon_step(float32 *swap, int32 n_records, float64 *params, float64 *state,
-                      float64 *io, const float64 *last_io)
+                      float64 *io, float64 *last_io)
 
 ``swap`` is the host's avrSWAP array (record k is ``swap[k - 1]``),
 ``n_records`` its size from record 129 (checked by the shim), ``params`` the
