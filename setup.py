@@ -1,18 +1,17 @@
 """Build hook: `pip install` builds the DISCON shared library into the package.
 
 Everything else about the package is declared in pyproject.toml.  For a
-regular (non-editable) install, build_py compiles csrc/discon_shim.c with
+regular (non-editable) install, build_py compiles the C sources in discon_py/discon/csrc/ with
 cffi into discon_py/lib/libdiscon_py.so inside the wheel, linking in the
-record map compiled ahead of time by Numba (discon_py.compiled_step, which is
-why numba is a build requirement), and ships the C sources in discon_py/csrc/.  pip builds in a temporary, isolated environment
+record map compiled ahead of time by Numba (discon_py.discon.compiled_step, which is
+why numba is a build requirement); the C sources ship as package data.  pip builds in a temporary, isolated environment
 whose Python is not the one that will run the library, so no Python is
 recorded: the library starts the Python of the environment it is installed
-in, found from its own location (see discon_py.library_build).
+in, found from its own location (see discon_py.discon.build).
 
 Editable installs (`pip install -e .`) leave the library to `discon-py build`
 (`make lib`), which records the environment's Python.
 """
-import shutil
 import sys
 from pathlib import Path
 
@@ -30,12 +29,9 @@ class BuildPyWithLibrary(build_py):
             print("discon_py: editable install: build the DISCON library with `discon-py build` (make lib)")
             return
         package = Path(self.build_lib) / "discon_py"
-        (package / "csrc").mkdir(parents=True, exist_ok=True)
-        for source in sorted((HERE / "csrc").glob("*.c")):
-            shutil.copyfile(source, package / "csrc" / source.name)
         sys.path.insert(0, str(HERE / "src"))
         try:
-            from discon_py.library_build import build_library
+            from discon_py.discon.build import build_library
         finally:
             sys.path.pop(0)
         path = build_library(verbose=bool(self.verbose), force=True, target=package / "lib" / "libdiscon_py.so",

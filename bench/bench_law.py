@@ -20,10 +20,10 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from discon_py import law
-from discon_py.parameter_file import load
-from discon_py.signals import N_INPUTS, N_OUTPUTS, I
-from discon_py.state import new_state
+from discon_py.law import step as law
+from discon_py.law.signals import N_INPUTS, N_OUTPUTS, I
+from discon_py.law.state import new_state
+from discon_py.params.parameter_file import load
 
 ROOT = Path(__file__).resolve().parents[1]
 

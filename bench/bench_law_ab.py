@@ -41,9 +41,20 @@ def runner(law):
     return run
 
 
+#: where each module the benchmark uses lives: the subpackage layout, then the flat one of earlier revisions
+LAYOUTS = ({"law": "law.step", "parameter_file": "params.parameter_file", "signals": "law.signals",
+            "state": "law.state"},
+           {"law": "law", "parameter_file": "parameter_file", "signals": "signals", "state": "state"})
+
+
 def package(name: str):
-    mods = {m: importlib.import_module(f"{name}.{m}") for m in ("law", "parameter_file", "signals", "state")}
-    return mods
+    """The benchmark's modules of package ``name``, in whichever layout it has."""
+    for layout in LAYOUTS:
+        try:
+            return {m: importlib.import_module(f"{name}.{path}") for m, path in layout.items()}
+        except ModuleNotFoundError:
+            continue
+    raise ModuleNotFoundError(f"{name}: neither the subpackage nor the flat layout of discon_py")
 
 
 def inputs(signals, ps, n: int, dt: float = 0.01) -> np.ndarray:
@@ -91,7 +102,8 @@ def main() -> None:
     shutil.copytree(args.before, tmp / "discon_py_before", ignore=shutil.ignore_patterns("__pycache__"))
     sys.path.insert(0, str(tmp))
     import bench_law
-    from discon_py import rosco_input
+
+    from discon_py.rosco import convert
 
     cases = {}
     for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
@@ -104,7 +116,7 @@ def main() -> None:
     m = package("discon_py")
     run = runner(m["law"])
     for variant, path in rosco_cases(tmp):
-        ps = rosco_input.read(path)
+        ps = convert.read(path)
         cases[("after", variant)] = (run, ps.record(), m, inputs(m["signals"], ps, args.steps))
     for run, rec, m, seq in cases.values():
         run(rec, m["state"].new_state(), seq[:100], np.zeros(m["signals"].N_OUTPUTS))   # compile

@@ -52,14 +52,14 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
-
-from discon_py.library_build import build_library  # noqa: E402
-from discon_py.library_entry import log_columns  # noqa: E402
-from discon_py.library_harness import compile_host, run_host  # noqa: E402
-from discon_py.parameter_file import load  # noqa: E402
-
 sys.path.insert(0, str(ROOT / "tests"))
+
+from host_runner import compile_host, run_host  # noqa: E402
 from library_support import full_features as all_features  # noqa: E402  (the tests' full law)
+
+from discon_py.discon.build import build_library  # noqa: E402
+from discon_py.discon.entry import log_columns  # noqa: E402
+from discon_py.params.parameter_file import load  # noqa: E402
 
 ROSCO_LIB = ROOT / ".venv/lib/python3.11/site-packages/rosco/lib/libdiscon.so"
 ROSCO_CASE = ROOT / ".venv/lib/python3.11/site-packages/Examples/Test_Cases/NREL-5MW"
@@ -226,7 +226,7 @@ def main() -> int:
     for r in range(args.startup):
         out = subprocess.run([sys.executable, "-c", phases_code], capture_output=True, text=True, check=True)
         phases.append([float(x) for x in out.stdout.split()])
-    phase_names = ("import numpy", "import discon_py.library_entry", "read the parameter file",
+    phase_names = ("import numpy", "import discon_py.discon.entry", "read the parameter file",
                    "(JIT step only) import numba", "import the law's modules",
                    "load the record map from Numba's cache")
     load_after = load_average()

@@ -3,7 +3,7 @@
     .venv/bin/python bench/bench_log_variants.py [--repeats R] [--calls N] [--block B] [--work-kb KB]
         [--before REV] [--only VARIANT ...] [--roles ROLE ...] [--write]
 
-Each variant is ``csrc/discon_shim.c`` with one textual change (below), built
+Each variant is ``discon/csrc/discon_shim.c`` with one textual change (below), built
 into its own library (``build_library(shim_source=...)``; the shipped source
 is not touched).  Every repeat runs each library once, in alternation, in the
 C test host: a turbine without a log and one logging every step, called round
@@ -45,9 +45,10 @@ sys.path.insert(0, str(ROOT / "bench"))
 sys.path.insert(0, str(ROOT / "tests"))
 
 from bench_library import all_features, load_average, publish, timing, turbine_lines  # noqa: E402
-from discon_py.library_build import build_library, shim_source_path  # noqa: E402
-from discon_py.library_harness import compile_host, run_host  # noqa: E402
-from discon_py.parameter_file import load  # noqa: E402
+from host_runner import compile_host, run_host  # noqa: E402
+
+from discon_py.discon.build import build_library, shim_source_path  # noqa: E402
+from discon_py.params.parameter_file import load  # noqa: E402
 
 STEP = "    int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.state, io, t->last_io);\n"
 RESERVE = "        double *row = log_reserve(t->log);\n"
@@ -130,7 +131,7 @@ def main() -> int:
     if args.only:
         table = {name: table[name] for name in args.only}
     if args.before:
-        before = subprocess.run(["git", "-C", str(ROOT), "show", f"{args.before}:csrc/discon_shim.c"],
+        before = subprocess.run(["git", "-C", str(ROOT), "show", f"{args.before}:src/discon_py/discon/csrc/discon_shim.c"],
                                 capture_output=True, text=True, check=True).stdout
         table["before"] = (f"the shim of {args.before}", [(shim, before)])
     for name, (_, edits) in table.items():

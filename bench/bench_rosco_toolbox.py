@@ -15,7 +15,7 @@ Cp_Ct_Cq table, its shipped NREL 5 MW DISCON.IN with LoggingLevel 0, a wind
 ramp 11 -> 20 m/s sampled at dt = 0.025 s, ``Sim.sim_ws_series``; the time
 is the wall clock of that call divided by its steps.  Our side: the same
 wind ramp on params/nrel5mw_oc3.yaml (rotor and platform, as-is gains) with
-the compiled closed loop of ``discon_py.simulator`` at the same dt.  Note that
+the compiled closed loop of ``discon_py.sim.simulator`` at the same dt.  Note that
 ROSCO's model is a rigid rotor only, ours adds the platform pitch DOF and RK4.
 """
 from __future__ import annotations
@@ -83,9 +83,9 @@ def rosco_side(python: str, duration: float, dt: float, repeats: int) -> dict:
 def ours(duration: float, dt: float, repeats: int) -> dict:
     import numpy as np
 
-    from discon_py.parameter_file import load
-    from discon_py.simulator import simulate
-    from discon_py.wind import WindSeries
+    from discon_py.params.parameter_file import load
+    from discon_py.sim.simulator import simulate
+    from discon_py.sim.wind import WindSeries
 
     ps = load(ROOT / "params" / "nrel5mw_oc3.yaml")
     t = np.arange(0.0, duration + dt, dt)

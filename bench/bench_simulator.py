@@ -6,7 +6,7 @@ Case: params/usflowt.yaml resolved to the ``detune_comp_ptfm`` controller
 (scheduled detuning, pitch and torque compensation, ballast and cable) with
 the remaining optional blocks switched on as well (speed notch, schedule input
 low-pass, platform-rate high- and low-pass), IEC NTM class B rotor-effective
-wind at 16 m/s, seed 1, with the gains ``discon_py.tuning`` produces.  The process is pinned to one core (``sched_setaffinity``)
+wind at 16 m/s, seed 1, with the gains ``discon_py.tuning.gains`` produces.  The process is pinned to one core (``sched_setaffinity``)
 unless ``--no-pin``, and BLAS runs one thread.
 
 Reported, all in the same run:
@@ -18,10 +18,10 @@ Reported, all in the same run:
   process after the first build), the steady initial state and the parameter
   record, plus the wind synthesis;
 * the callback path with the compiled law called from a Python loop
-  (``simulator.law_step_fn``), the way the DISCON library is put in the loop;
+  (``callbacks.law_step_fn``), the way the DISCON library is put in the loop;
 * the pure-Python-per-step path: ``Controller.step(**named_inputs) -> dict``
-  (``simulator.controller_step_fn``);
-* the built DISCON library in the loop (``simulator.library_step_fn``), when built;
+  (``callbacks.controller_step_fn``);
+* the built DISCON library in the loop (``callbacks.library_step_fn``), when built;
 and the ratios against the compiled loop.
 """
 from __future__ import annotations
@@ -41,18 +41,23 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from discon_py import controller_variants, simulator, wind  # noqa: E402
-from discon_py.controller import Controller  # noqa: E402
-from discon_py.parameter_file import load  # noqa: E402
-from discon_py import plant as plant_model  # noqa: E402
-from discon_py.plant import Plant  # noqa: E402
+from discon_py.harness.controller import Controller  # noqa: E402
+from discon_py.params.parameter_file import load  # noqa: E402
+from discon_py.sim import (  # noqa: E402
+    callbacks,
+    plant as plant_model,  # noqa: E402
+    simulator,
+    wind,
+)
+from discon_py.sim.plant import Plant  # noqa: E402
+from discon_py.tuning import variants  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def full_law_parameters():
     ps = load(ROOT / "params" / "usflowt.yaml")
-    p = controller_variants.resolve(ps, "detune_comp_ptfm")
+    p = variants.resolve(ps, "detune_comp_ptfm")
     return p.replace(notch_enabled=True, schedule_filter_frequency=0.5,
                      platform_rate_hpf_frequency=max(p["platform_rate_hpf_frequency"], 0.01),
                      platform_rate_lpf_frequency=max(p["platform_rate_lpf_frequency"], 1.0))
@@ -116,19 +121,19 @@ def main():
                            simulator.simulate(p, w, args.duration, args.dt)), max(3, args.repeats // 2))
     wind_only = timed(lambda: wind.for_turbine(p, 16.0, 1, args.duration), args.repeats)
     cb = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant,
-                                          step_fn=simulator.law_step_fn(p)), 2)
+                                          step_fn=callbacks.law_step_fn(p)), 2)
     named = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant,
-                                             step_fn=simulator.controller_step_fn(Controller(p))), 1)
+                                             step_fn=callbacks.controller_step_fn(Controller(p))), 1)
     assert np.array_equal(cb[2].data, ts.data, equal_nan=True)
     assert np.array_equal(named[2].data, ts.data, equal_nan=True)
     library = None
-    from discon_py.library_build import library_path
+    from discon_py.discon.build import library_path
     if library_path().exists():
         import tempfile
         with tempfile.TemporaryDirectory() as d:
-            turbine = simulator.open_library_turbine(p, d)
+            turbine = callbacks.open_library_turbine(p, d)
             library = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant,
-                                                       step_fn=simulator.library_step_fn(turbine, p)), 1)
+                                                       step_fn=callbacks.library_step_fn(turbine, p)), 1)
             turbine.close()
     rated = p["rated_rotor_speed"] * p["gearbox_ratio"]
     win = ts.window(200.0)

@@ -106,8 +106,8 @@ class PeakMemory:
 
 # ----------------------------------------------------------------- study
 def run(spec, engine, workers):
-    from discon_py import study
-    from discon_py.parameter_file import load
+    from discon_py.params.parameter_file import load
+    from discon_py.study import runner as study
     ps = load(PARAMS)
     with PeakMemory() as mem:
         t0 = time.perf_counter()
@@ -172,7 +172,7 @@ def _swap_writer(swap):
 
 
 def _performance(path):
-    from discon_py.rotor_performance import read_performance_table
+    from discon_py.aero.performance_table import read_performance_table
     t = read_performance_table(path)
     return list(map(float, t.pitch)), list(map(float, t.tsr)), t.cp.tolist()
 
@@ -180,7 +180,8 @@ def _performance(path):
 def _rosco_subprocess(out_json: str, steps: int, logging_level: str) -> None:
     """Run in a fresh process: the ROSCO equivalent loop (see the module docstring)."""
     import rosco
-    from discon_py import wind
+
+    from discon_py.sim import wind
     root = Path(rosco.__file__).resolve().parent
     lib_path = root / "lib" / "libdiscon.so"
     case = root.parent / "Examples" / "Test_Cases" / "NREL-5MW"
@@ -241,11 +242,13 @@ def _rosco_subprocess(out_json: str, steps: int, logging_level: str) -> None:
 
 
 def per_step_comparison(steps: int = 40000) -> dict:
-    from discon_py import controller_variants, law, simulator, wind
-    from discon_py.parameter_file import load
-    from discon_py.plant import Plant
-    from discon_py.signals import I, N_INPUTS, N_OUTPUTS, O
-    from discon_py.state import new_state
+    from discon_py.law import step as law
+    from discon_py.law.signals import N_INPUTS, N_OUTPUTS, I, O
+    from discon_py.law.state import new_state
+    from discon_py.params.parameter_file import load
+    from discon_py.sim import simulator, wind
+    from discon_py.sim.plant import Plant
+    from discon_py.tuning import variants
 
     out = {}
     try:
@@ -267,7 +270,7 @@ def per_step_comparison(steps: int = 40000) -> dict:
         out[f"rosco_final_rotor_speed{tag}"] = rosco["final_rotor_speed"]
     # (a) ours, compiled closed loop, 800 s at 0.01 s
     ps = load(PARAMS)
-    p = controller_variants.resolve(ps, "detune_comp_ptfm")
+    p = variants.resolve(ps, "detune_comp_ptfm")
     plant = Plant.from_parameters(p)
     rec = p.record()
     w = wind.for_turbine(p, 16.0, 1, 800.0)
@@ -304,7 +307,7 @@ def per_step_comparison(steps: int = 40000) -> dict:
     out["ours_python_loop_law_per_step"] = sec / n
     # (c) the same loop calling our built DISCON library
     try:
-        from discon_py.library_harness import Library
+        from discon_py.harness.library import Library
         lib = Library()
         swap = np.zeros(3300, dtype=np.float32)
         swap[128] = 3300
@@ -335,7 +338,7 @@ def main() -> None:
     if args.rosco_subprocess:
         _rosco_subprocess(args.rosco_subprocess[0], int(args.rosco_subprocess[1]), args.rosco_subprocess[2])
         return
-    from discon_py import study
+    from discon_py.study import runner as study
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), platform.processor())
     print(f"machine: {cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, "

@@ -31,11 +31,11 @@ from pathlib import Path
 
 import numpy as np
 
-from discon_py.linear_model import build_linear_model
-from discon_py.operating_points import find_operating_points
-from discon_py.parameter_file import load
-from discon_py.rotor_surfaces import RotorAerodynamics, RotorSurfaces
-from discon_py.tuning import pi_gains, pi_targets, tune_parameters
+from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
+from discon_py.params.parameter_file import load
+from discon_py.tuning.gains import pi_gains, pi_targets, tune_parameters
+from discon_py.tuning.linear_model import build_linear_model
+from discon_py.tuning.operating_points import find_operating_points
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from discon_py.parameter_file import load
+from discon_py.params.parameter_file import load
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "params"
@@ -25,12 +25,12 @@ def shipped(request):
 @pytest.fixture(scope="session")
 def library():
     """The built DISCON library (built, or kept if up to date, once per test session)."""
-    from discon_py.library_build import build_library
+    from discon_py.discon.build import build_library
     return build_library()
 
 
 @pytest.fixture(scope="session")
 def host(tmp_path_factory):
     """The C test host that behaves like ServoDyn (tests/c/host.c), compiled once per session."""
-    from discon_py.library_harness import compile_host
+    from host_runner import compile_host
     return compile_host(tmp_path_factory.mktemp("host"))

@@ -3,7 +3,7 @@
 The library is driven by the C host (tests/c/host.c) in a subprocess, so a
 crash fails a test instead of killing pytest.  Scripts for the host are
 built here from named input sequences; expected commands come from the
-Python :class:`~discon_py.controller.Controller` fed the same float32-rounded
+Python :class:`~discon_py.harness.controller.Controller` fed the same float32-rounded
 inputs.
 """
 from __future__ import annotations
@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-from discon_py.controller import Controller
-from discon_py.library_harness import command_records
-from discon_py.parameter_file import ParameterSet, load
-from discon_py.signals import INPUTS
+from discon_py.harness.controller import Controller
+from discon_py.harness.library import command_records
+from discon_py.law.signals import INPUTS
+from discon_py.params.parameter_file import ParameterSet, load
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "params"

@@ -7,7 +7,7 @@ banners to stdout and writes files next to avcOUTNAME, so every run happens in a
 subprocess (this file run as a script) with a temporary working directory.
 
 The built discon_py library is driven the same way (its own subprocess, through its DISCON entry
-point, :class:`discon_py.library_harness.Library`).
+point, :class:`discon_py.harness.library.Library`).
 
 An input sequence is a float array shaped (steps, len(COLUMNS)); column ``c`` is written to
 avrSWAP record ``COLUMNS[c].record`` (blade pitch also to records 33 and 34).  Both sides see
@@ -135,7 +135,7 @@ def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inp
     if kind == "rosco":
         call = _rosco_caller(lib_path)
     else:
-        from discon_py.library_harness import Library
+        from discon_py.harness.library import Library
         call = Library(lib_path).call
     swap = np.zeros(N_RECORDS, dtype=np.float32)
     swap[129 - 1] = N_RECORDS
@@ -160,9 +160,9 @@ def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inp
 # --------------------------------------------------------------- discon_py side
 def run_discon_py(params, seq: np.ndarray) -> dict[str, np.ndarray]:
     """Step discon_py's per-step law (the Numba law the Controller and the library run) through ``seq``."""
-    from discon_py import law
-    from discon_py.signals import I, N_INPUTS, N_OUTPUTS, O
-    from discon_py.state import new_state
+    from discon_py.law import step as law
+    from discon_py.law.signals import N_INPUTS, N_OUTPUTS, I, O
+    from discon_py.law.state import new_state
 
     record = params.record() if hasattr(params, "record") else params
     state, outputs, inputs = new_state(), np.zeros(N_OUTPUTS), np.zeros(N_INPUTS)

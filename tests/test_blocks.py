@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from discon_py import ballast, cable, gain_schedule, torque_control
-from discon_py.limits import rate_limit, saturate
-from discon_py.pi_control import pi_step
-from discon_py.record import P
-from discon_py.signals import N_OUTPUTS, O
-from discon_py.state import S, new_state
+from discon_py.law.blocks import ballast, cable, gain_schedule, torque_control
+from discon_py.law.blocks.limits import rate_limit, saturate
+from discon_py.law.blocks.pi_control import pi_step
+from discon_py.law.signals import N_OUTPUTS, O
+from discon_py.law.state import S, new_state
+from discon_py.params.record import P
 
 
 # ------------------------------------------------------------------ PI

@@ -1,5 +1,5 @@
 """The record map compiled ahead of time and linked into libdiscon_py.so
-(discon_py.compiled_step): what the build links, what it refuses, and that the
+(discon_py.discon.compiled_step): what the build links, what it refuses, and that the
 library starts and steps with it without Numba, identically to the JIT step."""
 from __future__ import annotations
 
@@ -9,16 +9,23 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from host_runner import run_host
+from library_support import (
+    full_features,
+    input_sequence,
+    load_params,
+    python_environment,
+    step_lines,
+    watch_line,
+    write_parameters,
+)
 from numba import cfunc, njit, types
 
-from discon_py import compiled_step
-from discon_py.compiled_step import ENTRY, RUNTIME_PREFIX, CompiledStepError, _renamed_module
-from discon_py.library_build import OBJECT_NAME, OBJECT_STAMP, build_info, build_library
-from discon_py.library_entry import STEP_VARIABLE, step_choice
-from discon_py.library_harness import run_host
-from discon_py.numba_cache import source_hash
-from library_support import (full_features, input_sequence, load_params, python_environment, step_lines,
-                             watch_line, write_parameters)
+from discon_py.discon import compiled_step
+from discon_py.discon.build import OBJECT_NAME, OBJECT_STAMP, build_info, build_library
+from discon_py.discon.compiled_step import ENTRY, RUNTIME_PREFIX, CompiledStepError, _renamed_module
+from discon_py.discon.entry import STEP_VARIABLE, step_choice
+from discon_py.discon.numba_cache import source_hash
 
 DT = 0.02
 
@@ -54,7 +61,7 @@ def test_the_object_needs_only_the_c_library_and_the_renamed_runtime(library):
         assert name in compiled_step.C_LIBRARY or (
             name.startswith(RUNTIME_PREFIX) and name[len(RUNTIME_PREFIX):] in
             compiled_step.NUMBA_RUNTIME | compiled_step.NUMBA_RUNTIME_DATA), name
-    runtime = (Path(__file__).resolve().parents[1] / "csrc" / "numba_runtime.c").read_text()
+    runtime = (Path(__file__).resolve().parents[1] / "src" / "discon_py" / "discon" / "csrc" / "numba_runtime.c").read_text()
     for name in compiled_step.NUMBA_RUNTIME | compiled_step.NUMBA_RUNTIME_DATA:
         assert RUNTIME_PREFIX + name in runtime, f"csrc/numba_runtime.c does not define {RUNTIME_PREFIX + name}"
 
@@ -157,7 +164,7 @@ def test_a_library_built_from_other_sources_falls_back_on_the_jit_step(host, tmp
     """The shim hands the package the source hash its step was built from; a
     stale one (as after an edit of the law) makes the package choose the JIT
     step and say so, or refuse under DISCON_PY_STEP=compiled."""
-    from discon_py.library_build import shim_source_path
+    from discon_py.discon.build import shim_source_path
     shim = shim_source_path().read_text()
     marker = "info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;"
     assert marker in shim
@@ -205,7 +212,8 @@ def test_a_moved_object_is_reused_and_a_damaged_one_emitted_again(library, host,
 
 def test_a_stamp_is_current_only_for_its_object_sources_machine_and_numba(library):
     import json
-    from discon_py.compiled_step import stamp_is_current
+
+    from discon_py.discon.compiled_step import stamp_is_current
     obj = library.parent / OBJECT_NAME
     stamp = json.loads((library.parent / OBJECT_STAMP).read_text())
     assert stamp_is_current(stamp, obj)

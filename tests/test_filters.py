@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from discon_py import filters
-from discon_py.state import BIQUAD_SIZE
+from discon_py.law.blocks import filters
+from discon_py.law.state import BIQUAD_SIZE
 
 DT = 0.01
 

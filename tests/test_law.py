@@ -7,15 +7,14 @@ import math
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
-
-from discon_py import law
-from discon_py.controller import Controller
-from discon_py.faults import Fault
-from discon_py.record import P
-from discon_py.signals import I, INPUTS, N_INPUTS, N_OUTPUTS, O
-from discon_py.state import S, new_state
-
 from library_support import full_features
+
+from discon_py.harness.controller import Controller
+from discon_py.law import step as law
+from discon_py.law.faults import Fault
+from discon_py.law.signals import INPUTS, N_INPUTS, N_OUTPUTS, I, O
+from discon_py.law.state import S, new_state
+from discon_py.params.record import P
 
 DT = 0.02
 

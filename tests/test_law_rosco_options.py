@@ -7,17 +7,17 @@ import math
 
 import numpy as np
 import pytest
+from conftest import PARAMS
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from discon_py import filters, law, setpoint_smoother
-from discon_py.controller import Controller
-from discon_py.faults import Fault
-from discon_py.signals import I, N_INPUTS, N_OUTPUTS, O
-from discon_py.state import S, new_state
-from discon_py.parameter_file import load
-from discon_py.torque_transitions import ENTRY_MARGIN
-
-from conftest import PARAMS
+from discon_py.harness.controller import Controller
+from discon_py.law import step as law
+from discon_py.law.blocks import filters, setpoint_smoother
+from discon_py.law.blocks.torque_transitions import ENTRY_MARGIN
+from discon_py.law.faults import Fault
+from discon_py.law.signals import N_INPUTS, N_OUTPUTS, I, O
+from discon_py.law.state import S, new_state
+from discon_py.params.parameter_file import load
 
 DT = 0.0125
 

@@ -8,12 +8,13 @@ import sys
 import sysconfig
 from pathlib import Path
 
-from discon_py import cli
-from discon_py.faults import DESCRIPTIONS, Fault
-from discon_py.library_build import HEADER_NAME, build_info, build_library, header_text, library_path
-from discon_py.library_harness import compile_host, run_host
-from discon_py.signals import INPUTS
+from host_runner import compile_host, run_host
 from library_support import input_sequence, load_params, python_environment, step_lines, write_parameters
+
+from discon_py import cli
+from discon_py.discon.build import HEADER_NAME, build_info, build_library, header_text, library_path
+from discon_py.law.faults import DESCRIPTIONS, Fault
+from discon_py.law.signals import INPUTS
 
 
 def test_library_exports_discon_and_links_as_required(library):
@@ -78,8 +79,8 @@ def test_pip_wheel_builds_the_library_with_the_linked_step(host, tmp_path):
     import json
     import zipfile
 
-    from discon_py.library_entry import STEP_VARIABLE
-    from discon_py.numba_cache import source_hash
+    from discon_py.discon.entry import STEP_VARIABLE
+    from discon_py.discon.numba_cache import source_hash
     root = Path(__file__).resolve().parents[1]
     out = tmp_path / "wheel"
     proc = subprocess.run([sys.executable, "-m", "pip", "wheel", str(root), "--no-deps", "-q", "-w", str(out)],

@@ -10,11 +10,18 @@ import threading
 
 import numpy as np
 import pytest
+from library_support import (
+    INPUT_NAMES,
+    controller_commands,
+    full_features,
+    input_sequence,
+    load_params,
+    watch_line,
+    write_parameters,
+)
 
-from discon_py.library_build import build_library
-from discon_py.library_harness import Library, LibraryTurbine
-from library_support import INPUT_NAMES, controller_commands, full_features, input_sequence, load_params, \
-    watch_line, write_parameters
+from discon_py.discon.build import build_library
+from discon_py.harness.library import Library, LibraryTurbine
 
 DT = 0.02
 

@@ -12,10 +12,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from discon_py.library_harness import run_host
-from library_support import (controller_commands, full_features, input_sequence, load_params, step_lines,
-                             watch_line, write_parameters)
+from host_runner import run_host
+from library_support import (
+    controller_commands,
+    full_features,
+    input_sequence,
+    load_params,
+    step_lines,
+    watch_line,
+    write_parameters,
+)
 
 DT = 0.02
 
@@ -254,7 +260,7 @@ def test_eight_turbines_on_two_host_threads(library, host, tmp_path):
         "load", f"thread {tmp_path}/thread0.txt {tmp_path}/thread0.out",
         f"thread {tmp_path}/thread1.txt {tmp_path}/thread1.out", "join"), tmp_path)
     assert run.returncode == 0, run.stderr
-    from discon_py.library_harness import HostRun
+    from host_runner import HostRun
     for th, ks in mine.items():
         out = HostRun((tmp_path / f"thread{th}.out").read_text(), 0, "", "")
         for k in ks:
@@ -405,9 +411,10 @@ def test_log_file_has_named_columns_units_and_decimation(library, host, tmp_path
     commands = np.array([c.values[0] for c in run.calls[:n]])[::3]
     assert np.allclose(values[:, header.index("pitch_command")], commands, rtol=1e-6, atol=1e-9)
     # every column carries the law's value to 9 significant digits
-    from discon_py.controller import Controller
     from library_support import INPUT_NAMES
-    from discon_py.signals import O
+
+    from discon_py.harness.controller import Controller
+    from discon_py.law.signals import O
     c = Controller(ps)
     outs = []
     for j in range(n):
@@ -454,7 +461,7 @@ def test_start_up_failure_is_reported_on_every_call(library, host, tmp_path):
     run = run_host(host, library, text, tmp_path, env=env, name="barepython")
     assert run.returncode == 0, run.stderr
     assert [c.fail for c in run.calls] == [-1] * 4
-    assert "could not import discon_py.library_entry" in run.calls[0].message, run.calls[0].message
+    assert "could not import discon_py.discon.entry" in run.calls[0].message, run.calls[0].message
     assert all(c.message.endswith(run.calls[0].message.split(": ", 1)[1]) for c in run.calls)
 
 

@@ -17,11 +17,12 @@ import uuid
 
 import numpy as np
 import pytest
+from host_runner import compile_host, run_host
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
-
-from discon_py.library_build import build_library
-from discon_py.library_harness import command_records, compile_host, run_host
 from library_support import full_features, input_sequence, load_params, step_lines, write_parameters
+
+from discon_py.discon.build import build_library
+from discon_py.harness.library import command_records
 
 HOSTILE = [math.nan, math.inf, -math.inf, 3.0e38, -3.0e38, 1e9, -1e9, 0.0, -0.0, -0.02, 1e-30, 7.0]
 INPUT_RECORDS = [2, 3, 4, 15, 20, 21, 23, 27, 53, 83, 1005, 1011]

@@ -6,12 +6,22 @@ import math
 import numpy as np
 import pytest
 
+from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
 from discon_py.errors import TuningError
-from discon_py.linear_model import (GEN_TORQUE, OMEGA_G, PHI, PHI_DOT, PTFM_MOMENT, THETA,
-                                    build_linear_model, drivetrain_inertia, is_non_minimum_phase,
-                                    nmpz_margin, pitch_to_speed_zeros)
-from discon_py.operating_points import find_operating_points, steady_pitch, wind_speed_grid
-from discon_py.rotor_surfaces import RotorAerodynamics, RotorSurfaces
+from discon_py.tuning.linear_model import (
+    GEN_TORQUE,
+    OMEGA_G,
+    PHI,
+    PHI_DOT,
+    PTFM_MOMENT,
+    THETA,
+    build_linear_model,
+    drivetrain_inertia,
+    is_non_minimum_phase,
+    nmpz_margin,
+    pitch_to_speed_zeros,
+)
+from discon_py.tuning.operating_points import find_operating_points, steady_pitch, wind_speed_grid
 
 
 @pytest.fixture(scope="module")
@@ -148,7 +158,7 @@ def test_full_torque_compensation_removes_every_nmpz(usflowt_model):
 
 
 def _table_with(ps, cp):
-    from discon_py.rotor_performance import RotorPerformance
+    from discon_py.aero.performance_table import RotorPerformance
     t = ps.rotor_performance()
     return RotorSurfaces(RotorPerformance(pitch=t.pitch, tsr=t.tsr, cp=cp, ct=t.ct, cq=t.cq, source="<edited>"))
 

@@ -1,4 +1,4 @@
-"""Study metrics on synthetic series with known answers (discon_py.metrics)."""
+"""Study metrics on synthetic series with known answers (discon_py.study.metrics)."""
 from __future__ import annotations
 
 import math
@@ -8,11 +8,21 @@ import pytest
 import rainflow
 from hypothesis import given, settings, strategies as st
 
-from discon_py import metrics
-from discon_py.metrics import (DELChoices, absolute_max, case_metrics, combined_del, damage_equivalent_load,
-                               normalise_tower, rainflow_cycles, standard_deviation, tower_normaliser, travel,
-                               turning_points)
-from discon_py.simulator import COLUMNS, TimeSeries
+from discon_py.sim.timeseries import COLUMNS, TimeSeries
+from discon_py.study import metrics
+from discon_py.study.metrics import (
+    DELChoices,
+    absolute_max,
+    case_metrics,
+    combined_del,
+    damage_equivalent_load,
+    normalise_tower,
+    rainflow_cycles,
+    standard_deviation,
+    tower_normaliser,
+    travel,
+    turning_points,
+)
 
 RATED = 50.0 * 1.005  # USFLOWT rated generator speed [rad/s]
 

@@ -1,7 +1,7 @@
 """The guard that clears stale Numba caches when any package source changes (numba_cache)."""
 from __future__ import annotations
 
-from discon_py import numba_cache
+from discon_py.discon import numba_cache
 
 
 def _fake_package(tmp_path):

@@ -9,15 +9,14 @@ from pathlib import Path
 
 import pytest
 import yaml
-
-from discon_py import parameter_file
-from discon_py.declarations import PARAMETERS
-from discon_py.errors import ParameterError
-from discon_py.parameter_docs import reference_markdown
-from discon_py.record import P, RECORD_SIZE, unpack
-from discon_py.rotor_performance import read_performance_table
-
 from conftest import PARAMS, ROOT, SHIPPED
+
+from discon_py.aero.performance_table import read_performance_table
+from discon_py.errors import ParameterError
+from discon_py.params import parameter_file
+from discon_py.params.declarations import PARAMETERS
+from discon_py.params.record import RECORD_SIZE, P, unpack
+from discon_py.params.reference import reference_markdown
 
 
 def raw(name="usflowt"):

@@ -6,10 +6,10 @@ import math
 import numpy as np
 import pytest
 
-from discon_py import plant as pm
-from discon_py.parameter_file import load
-from discon_py.plant import N_COMMANDS, N_STATES, Q, U, X, Plant
-from discon_py.rotor_surfaces import RotorAerodynamics, RotorSurfaces
+from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
+from discon_py.params.parameter_file import load
+from discon_py.sim import plant as pm
+from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, U, X
 
 
 @pytest.fixture(scope="module")
@@ -249,7 +249,7 @@ def test_equilibrium_is_a_fixed_point(ps, usflowt, v):
 
 
 def test_equilibrium_pitch_matches_operating_points(ps, usflowt):
-    from discon_py.operating_points import find_operating_points
+    from discon_py.tuning.operating_points import find_operating_points
     pts = find_operating_points(ps.values, RotorSurfaces(ps.rotor_performance()), wind_speeds=[12.0, 16.0, 20.0, 24.0])
     for v, beta in zip(pts.wind_speed, pts.pitch):
         assert usflowt.equilibrium(v).blade_pitch == pytest.approx(beta, abs=1e-9)

@@ -10,7 +10,7 @@ files restricted to the common feature set) and get identical avrSWAP input sequ
 
 ROSCO runs as its compiled ``libdiscon.so`` through its DISCON entry point, each run in a fresh
 subprocess (it refuses a second initialisation in one process and prints banners).  discon_py
-runs as its per-step law (what :class:`~discon_py.controller.Controller` and the library step)
+runs as its per-step law (what :class:`~discon_py.harness.controller.Controller` and the library step)
 and, where the library has been built, as the built DISCON library through its entry point.
 
 Tolerances: ``TOL_PITCH`` = 1e-6 rad and ``TOL_TORQUE`` = 1e-6 of rated torque.  ROSCO's
@@ -48,12 +48,21 @@ import yaml
 
 pytest.importorskip("rosco")
 
-from discon_py import parameter_file, rosco_input  # noqa: E402
-from discon_py.signals import I  # noqa: E402
-from rosco_reference import (C, COLUMNS, as_float32, rosco_paths, run_discon_py,  # noqa: E402
-                             run_discon_py_library, run_rosco, write_discon_in)
-
 from conftest import PARAMS  # noqa: E402
+from rosco_reference import (  # noqa: E402
+    COLUMNS,
+    C,
+    as_float32,
+    rosco_paths,
+    run_discon_py,
+    run_discon_py_library,
+    run_rosco,
+    write_discon_in,
+)
+
+from discon_py.law.signals import I  # noqa: E402
+from discon_py.params import parameter_file
+from discon_py.rosco import convert  # noqa: E402
 
 TOL_PITCH = 1e-6      # rad
 TOL_TORQUE = 1e-6     # fraction of rated generator torque
@@ -179,7 +188,7 @@ def assert_agree(ps, ours: dict, theirs: dict, label: str) -> None:
 @pytest.mark.parametrize("case", list(CASES))
 def test_open_loop_agreement(discon_files, tmp_path, case, sequence):
     path = discon_files[case]
-    ps = rosco_input.read(path)
+    ps = convert.read(path)
     seq = SEQUENCES[sequence](ps)
     theirs = run_rosco(path, seq, tmp_path / "rosco")
     ours = run_discon_py(ps, seq)
@@ -201,7 +210,7 @@ def test_region_2_5_and_the_held_state_are_compared(discon_files, tmp_path):
     """The torque PI transition (2.5) and ROSCO's held state (0) both occur, so their agreement is
     checked, not assumed."""
     path = discon_files["nrel5mw_notch_constant_torque"]
-    ps = rosco_input.read(path)
+    ps = convert.read(path)
     seq = np.concatenate([near_rated_sequence(ps), ramp_sequence(ps)[:, :]])
     seq[:, C["time"]] = np.arange(seq.shape[0]) * DT
     ours = run_discon_py(ps, seq)
@@ -213,7 +222,7 @@ def test_region_2_5_and_the_held_state_are_compared(discon_files, tmp_path):
 def test_agreement_fails_beyond_tolerance(discon_files, tmp_path):
     """The comparison can fail: a 1 % change of one gain is far outside the tolerances."""
     path = discon_files["nrel5mw"]
-    ps = rosco_input.read(path)
+    ps = convert.read(path)
     changed = ps.replace(kp=[1.01 * x for x in ps["kp"]])
     seq = turbulence_sequence(ps)
     theirs = run_rosco(path, seq, tmp_path / "rosco")
@@ -234,9 +243,10 @@ def companion_from(shipped: str, path: Path) -> dict:
 
 def closed_loop_inputs(ps, mean_speed: float, duration: float, seed: int) -> np.ndarray:
     """Inputs seen by discon_py in the built-in simulator (discon_py in the loop), as a sequence."""
-    from discon_py import law, simulator, wind
-    from discon_py.signals import N_OUTPUTS
-    from discon_py.state import new_state
+    from discon_py.law import step as law
+    from discon_py.law.signals import N_OUTPUTS
+    from discon_py.law.state import new_state
+    from discon_py.sim import simulator, wind
 
     record, state, outputs = ps.record(), new_state(), np.zeros(N_OUTPUTS)
     rows = []
@@ -262,8 +272,8 @@ def closed_loop_inputs(ps, mean_speed: float, duration: float, seed: int) -> np.
 def test_closed_loop_agreement(tmp_path, case, shipped, mean_speed):
     source, changes = CASES[case]
     path = write_discon_in(source, tmp_path / "DISCON.IN", {**COMMON, **changes})
-    companion = companion_from(shipped, rosco_input.default_companion_path(path))
-    ps = rosco_input.read(path)                       # picks up the companion file
+    companion = companion_from(shipped, convert.default_companion_path(path))
+    ps = convert.read(path)                       # picks up the companion file
     assert ps["pitch_inertia"] == companion["platform"]["pitch_inertia"]
     seq = closed_loop_inputs(ps, mean_speed, 100.0, seed=4)
     ours = run_discon_py(ps, seq)
@@ -278,7 +288,7 @@ def test_closed_loop_agreement(tmp_path, case, shipped, mean_speed):
 # ---------------------------------------------------------------- the built library
 def built_library():
     try:
-        from discon_py.library_build import library_path
+        from discon_py.discon.build import library_path
     except ImportError:
         return None
     path = library_path()
@@ -292,7 +302,7 @@ def test_built_library_agrees_with_rosco(discon_files, tmp_path, case):
     if library is None:
         pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
     path = discon_files[case]
-    ps = rosco_input.read(path)
+    ps = convert.read(path)
     seq = turbulence_sequence(ps, seed=5)
     ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
     assert np.all(ours["fail"] == 0), ours["message"]

@@ -7,13 +7,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from conftest import PARAMS, SHIPPED
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from discon_py import cli, input_files, parameter_file, rosco_input
+from discon_py import cli
+from discon_py.discon import controller_input as input_files
 from discon_py.errors import ParameterError
-from discon_py.rosco_input import UNSUPPORTED_FLAGS
-
-from conftest import PARAMS, SHIPPED
+from discon_py.params import parameter_file
+from discon_py.rosco import convert, discon_in
+from discon_py.rosco.mapping import UNSUPPORTED_FLAGS
 
 rosco = pytest.importorskip("rosco")
 EXAMPLES = Path(rosco.__file__).resolve().parent.parent / "Examples" / "Test_Cases"
@@ -36,7 +38,7 @@ def write(tmp_path: Path, changes: dict[str, str] | None = None, source: Path = 
 def rejected(tmp_path, changes, source=NREL) -> ParameterError:
     path = write(tmp_path, changes, source)
     with pytest.raises(ParameterError) as e:
-        rosco_input.read(path)
+        convert.read(path)
     assert str(path) in str(e.value)
     return e.value
 
@@ -46,7 +48,7 @@ def rejected(tmp_path, changes, source=NREL) -> ParameterError:
                                          (IEA_MONOPILE, ["PS_Mode 1"])])
 def test_shipped_rosco_files_name_their_unsupported_settings(path, others):
     with pytest.raises(ParameterError) as e:
-        rosco_input.read(path)
+        convert.read(path)
     assert e.value.key == "VS_ControlMode" and e.value.found == 2
     text = str(e.value)
     assert f"{path}: VS_ControlMode: expected 0 or 1" in text and "found 2" in text and "line 13" in text
@@ -55,7 +57,7 @@ def test_shipped_rosco_files_name_their_unsupported_settings(path, others):
 
 
 def test_parse_reads_values_keys_strings_and_arrays():
-    d = rosco_input.parse(NREL)
+    d = discon_in.parse(NREL)
     assert d.title == "NREL-5MW"
     assert d.integer("PC_GS_n") == 30
     angles = d.array("PC_GS_angles", 30)
@@ -70,8 +72,8 @@ def test_parse_reads_values_keys_strings_and_arrays():
 
 def test_nrel5mw_maps_onto_discon_py(tmp_path):
     path = write(tmp_path)
-    ps = rosco_input.read(path)
-    d = rosco_input.parse(path)
+    ps = convert.read(path)
+    d = discon_in.parse(path)
     v = ps.values
     assert v["name"] == "NREL-5MW"
     assert v["rated_rotor_speed"] * v["gearbox_ratio"] == pytest.approx(122.90967, rel=1e-15)
@@ -107,7 +109,7 @@ def test_nrel5mw_maps_onto_discon_py(tmp_path):
 
 def test_iea15mw_floating_feedback_notch_and_second_order_filter(tmp_path):
     path = write(tmp_path, {"F_TwrTopNotch_N": "0", "F_GenSpdNotch_N": "1", "F_GenSpdNotch_Ind": "1"}, IEA_SEMI)
-    v = rosco_input.read(path).values
+    v = convert.read(path).values
     assert v["gearbox_ratio"] == 1.0 and v["rated_rotor_speed"] == 0.79168
     assert v["speed_filter_order"] == 2 and v["speed_filter_damping"] == 0.7 and v["speed_filter_frequency"] == 1.0081
     assert v["notch_enabled"] and (v["notch_frequency"], v["notch_beta_num"], v["notch_beta_den"]) == \
@@ -122,13 +124,13 @@ def test_iea15mw_floating_feedback_notch_and_second_order_filter(tmp_path):
 
 def test_fl_mode1_gain_is_scaled_by_the_thrust_lever(tmp_path):
     path = write(tmp_path, {"Fl_Mode": "1", "Fl_Kp": "-0.1", "F_FlCornerFreq": "0.25 1.0"})
-    v = rosco_input.read(path).values
+    v = convert.read(path).values
     assert v["platform_rate_source"] == "tower_top_acceleration"
     assert v["kc_pitch"][0] == pytest.approx(-0.1 * v["thrust_lever"], rel=1e-15)
 
 
 def test_vs_control_mode_0_means_no_torque_control(tmp_path):
-    v = rosco_input.read(write(tmp_path, {"VS_ControlMode": "0", "VS_Rgn2K": "0"})).values
+    v = convert.read(write(tmp_path, {"VS_ControlMode": "0", "VS_Rgn2K": "0"})).values
     assert v["torque_law"] == "none"
     # the region-2 gain the law does not use is estimated from the table for tuning and simulation
     assert v["k_omega2"] == pytest.approx(2.31055, rel=0.1)
@@ -196,7 +198,7 @@ def test_missing_required_key_is_named(tmp_path):
     path = write(tmp_path)
     path.write_text("\n".join(line for line in path.read_text().splitlines() if "! VS_RtTq" not in line))
     with pytest.raises(ParameterError, match="VS_RtTq: expected the rated generator torque .* found missing key"):
-        rosco_input.read(path)
+        convert.read(path)
 
 
 def test_all_unsupported_settings_are_listed(tmp_path):
@@ -223,13 +225,13 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
     path = write(tmp, changes)
     bad = {k for k, v in flags.items() if v not in SUPPORTED_VALUES[k]}
     if not bad:
-        ps = rosco_input.read(path)
+        ps = convert.read(path)
         assert ps["pitch_compensation"] == (flags["Fl_Mode"] > 0)
         assert ps["setpoint_smoother"] == (flags["SS_Mode"] == 1)
         assert ps["torque_law"] == ("none" if flags["VS_ControlMode"] == 0 else "k_omega2_pi_transitions")
     else:
         with pytest.raises(ParameterError) as e:
-            rosco_input.read(path)
+            convert.read(path)
         assert e.value.key in bad
         for k in bad:
             assert k in str(e.value)
@@ -238,7 +240,7 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
 def test_settings_without_effect_are_accepted_and_reported(tmp_path):
     path = write(tmp_path, {"LoggingLevel": "2", "WE_Mode": "2", "Echo": "1"})
     out = tmp_path / "converted.yaml"
-    rosco_input.convert(path, out)
+    convert.convert(path, out)
     header = out.read_text().split("turbine:")[0]
     assert "LoggingLevel 2: accepted, no effect" in header and "WE_Mode 2: accepted, no effect" in header
     assert "Echo 1: accepted, no effect" in header
@@ -252,37 +254,37 @@ def test_companion_file_supplies_turbine_and_platform_data(tmp_path):
     companion = {"platform": shipped["platform"],
                  "turbine": {"hub_height": 90.0, "generator_inertia": 534.116, "rated_wind_speed": 11.4},
                  "controller": {"safety": {"overspeed_protection": True}}}
-    rosco_input.default_companion_path(path).write_text(yaml.safe_dump(companion))
-    v = rosco_input.read(path).values
+    convert.default_companion_path(path).write_text(yaml.safe_dump(companion))
+    v = convert.read(path).values
     assert v["hub_height"] == 90.0 and v["rated_wind_speed"] == 11.4 and v["overspeed_protection"]
     assert v["pitch_stiffness"] == shipped["platform"]["pitch_stiffness"]
     assert v["rotor_inertia"] == pytest.approx(43702538.057 - 534.116 * 97.0 ** 2)
     # an explicit companion path is used instead of the default one
     other = tmp_path / "other.yaml"
     other.write_text(yaml.safe_dump({"turbine": {"hub_height": 100.0}}))
-    assert rosco_input.read(path, companion=other)["hub_height"] == 100.0
+    assert convert.read(path, companion=other)["hub_height"] == 100.0
 
 
 def test_companion_cannot_override_the_discon_in(tmp_path):
     path = write(tmp_path)
-    comp = rosco_input.default_companion_path(path)
+    comp = convert.default_companion_path(path)
     comp.write_text(yaml.safe_dump({"actuators": {"pitch_rate_max": 0.2}}))
     with pytest.raises(ParameterError) as e:
-        rosco_input.read(path)
+        convert.read(path)
     assert str(comp) in str(e.value) and e.value.key == "actuators.pitch_rate_max" and "PC_MaxRat" in str(e.value)
     comp.write_text(yaml.safe_dump({"turbine": {"hub_hieght": 90.0}}))
     with pytest.raises(ParameterError, match="turbine.hub_hieght: expected a known discon_py key"):
-        rosco_input.read(path)
+        convert.read(path)
     comp.write_text(yaml.safe_dump({"turbine": {"hub_height": -5.0}}))
     with pytest.raises(ParameterError) as e:
-        rosco_input.read(path)
+        convert.read(path)
     assert str(comp) in str(e.value) and e.value.key == "turbine.hub_height"
 
 
 # ------------------------------------------------------------ convert, dispatch
 def test_convert_round_trip_gives_the_same_record(tmp_path):
     path = write(tmp_path, {"F_TwrTopNotch_N": "0", "F_GenSpdNotch_N": "1", "F_GenSpdNotch_Ind": "1"}, IEA_SEMI)
-    direct = rosco_input.read(path)
+    direct = convert.read(path)
     out = tmp_path / "sub" / "params.yaml"
     out.parent.mkdir()
     assert cli.main(["convert", str(path), "-o", str(out)]) == 0
@@ -303,7 +305,7 @@ def test_convert_cli_reports_errors(tmp_path, capsys):
 def test_load_controller_input_dispatches_on_content(tmp_path):
     discon = write(tmp_path, name="looks_like.yaml")        # a DISCON.IN with a YAML-looking name
     assert input_files.is_rosco_input(discon)
-    assert np.array_equal(input_files.load_controller_input(discon).record(), rosco_input.read(discon).record())
+    assert np.array_equal(input_files.load_controller_input(discon).record(), convert.read(discon).record())
     for name in SHIPPED:
         yaml_path = PARAMS / f"{name}.yaml"
         copy = tmp_path / "DISCON.IN"                       # a YAML file with a DISCON-looking name
@@ -316,6 +318,6 @@ def test_load_controller_input_dispatches_on_content(tmp_path):
 
 
 def test_library_entry_reads_rosco_input(tmp_path):
-    from discon_py.library_entry import load_parameters
+    from discon_py.discon.entry import load_parameters
     path = write(tmp_path)
-    assert np.array_equal(load_parameters(path).record(), rosco_input.read(path).record())
+    assert np.array_equal(load_parameters(path).record(), convert.read(path).record())

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from discon_py.aero.performance_table import RotorPerformance
+from discon_py.aero.surfaces import BicubicSurface, RotorAerodynamics, RotorSurfaces, spline_slope_matrix
 from discon_py.errors import TuningError
-from discon_py.rotor_performance import RotorPerformance
-from discon_py.rotor_surfaces import BicubicSurface, RotorAerodynamics, RotorSurfaces, spline_slope_matrix
 
 RHO, RADIUS = 1.225, 80.0
 

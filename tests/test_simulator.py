@@ -7,15 +7,17 @@ import math
 import numpy as np
 import pytest
 
-from discon_py import controller_variants, simulator, wind
+from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
 from discon_py.cli import main
-from discon_py.controller import Controller
-from discon_py.operating_points import steady_pitch
-from discon_py.parameter_file import load
-from discon_py.plant import Q, X, Plant
-from discon_py.rotor_surfaces import RotorAerodynamics, RotorSurfaces
-from discon_py.signals import N_OUTPUTS, O
-from discon_py.simulator import COLUMNS, TimeSeries, simulate
+from discon_py.harness.controller import Controller
+from discon_py.law.signals import N_OUTPUTS, O
+from discon_py.params.parameter_file import load
+from discon_py.sim import callbacks, wind
+from discon_py.sim.plant import Plant, Q, X
+from discon_py.sim.simulator import simulate
+from discon_py.sim.timeseries import COLUMNS, TimeSeries
+from discon_py.tuning import variants
+from discon_py.tuning.operating_points import steady_pitch
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +27,7 @@ def ps():
 
 @pytest.fixture(scope="module")
 def detuned(ps):
-    return controller_variants.resolve(ps, "detuned")
+    return variants.resolve(ps, "detuned")
 
 
 def _perturbed_start(plant, v):
@@ -40,8 +42,8 @@ def _perturbed_start(plant, v):
 @pytest.mark.parametrize("name, v", [("detuned", 20.0), ("detuned", 22.0), ("detune_comp", 22.0)])
 def test_closed_loop_settles_to_rated_speed_and_the_operating_point_pitch(ps, name, v):
     """From a perturbed start at constant wind, the real law drives the plant to the stationary solution
-    of eq:rotor that discon_py.operating_points predicts, and the platform to eq:ptfm at rest."""
-    params = controller_variants.resolve(ps, name)
+    of eq:rotor that discon_py.tuning.operating_points predicts, and the platform to eq:ptfm at rest."""
+    params = variants.resolve(ps, name)
     plant = Plant.from_parameters(params)
     ts = simulate(params, wind.steady(v), 900.0, 0.02, initial=_perturbed_start(plant, v), plant=plant,
                   output_every=5)
@@ -107,12 +109,12 @@ def test_step_halving_with_the_controller_in_the_loop(detuned):
 
 # ------------------------------------------------------------ controller paths
 def test_fast_path_and_callback_paths_are_bit_identical(ps):
-    params = controller_variants.resolve(ps, "detune_comp_ptfm")
+    params = variants.resolve(ps, "detune_comp_ptfm")
     w = wind.for_turbine(params, 15.0, 4, 40.0)
     kw = dict(dt_controller=0.02, output_every=3)
     fast = simulate(params, w, 40.0, 0.01, **kw)
-    law_cb = simulate(params, w, 40.0, 0.01, step_fn=simulator.law_step_fn(params), **kw)
-    named = simulate(params, w, 40.0, 0.01, step_fn=simulator.controller_step_fn(Controller(params)), **kw)
+    law_cb = simulate(params, w, 40.0, 0.01, step_fn=callbacks.law_step_fn(params), **kw)
+    named = simulate(params, w, 40.0, 0.01, step_fn=callbacks.controller_step_fn(Controller(params)), **kw)
     assert fast.ok and len(fast) == 40.0 / 0.01 // 3 + 1
     np.testing.assert_array_equal(fast.data, law_cb.data)
     np.testing.assert_array_equal(fast.data, named.data)
@@ -124,10 +126,10 @@ def test_fast_path_and_callback_paths_are_bit_identical(ps):
 def test_commands_follow_the_controller_outputs(ps):
     """The plant receives pitch, torque, ballast moment and sum_i g_i DeltaL_i of what the law sent;
     the law's own cable moment report agrees with the plant's cable gains."""
-    params = controller_variants.resolve(ps, "detune_comp_ptfm")
+    params = variants.resolve(ps, "detune_comp_ptfm")
     w = wind.for_turbine(params, 17.0, 2, 20.0)
     sent = []
-    inner = simulator.law_step_fn(params)
+    inner = callbacks.law_step_fn(params)
 
     def step_fn(inputs):
         out = inner(inputs)
@@ -260,23 +262,23 @@ def test_variants_follow_the_study_table(ps):
         "detune_comp_ptfm": ("scheduled", "dual", True, True),
     }
     for name, (pi_mode, comp, ballast, cable) in table.items():
-        v = controller_variants.lookup(name)
+        v = variants.lookup(name)
         assert (v.pi_mode, v.compensation, v.ballast, v.cable) == (pi_mode, comp, ballast, cable)
-    assert controller_variants.lookup("Detune + Comp + Ptfm").name == "detune_comp_ptfm"
-    assert controller_variants.lookup("as-is") is None
-    assert controller_variants.resolve(ps, "as-is") is ps
-    dual = controller_variants.resolve(ps, "dual_comp")
+    assert variants.lookup("Detune + Comp + Ptfm").name == "detune_comp_ptfm"
+    assert variants.lookup("as-is") is None
+    assert variants.resolve(ps, "as-is") is ps
+    dual = variants.resolve(ps, "dual_comp")
     assert dual["pitch_compensation"] and dual["torque_compensation"]
     assert not dual["ballast_control"] and not dual["cable_control"]
     assert np.all(np.array(dual["kc_torque"]) > 0.0)
-    ptfm = controller_variants.resolve(ps, "detune_comp_ptfm")
+    ptfm = variants.resolve(ps, "detune_comp_ptfm")
     assert ptfm["ballast_control"] and ptfm["cable_control"] and ptfm["pi_mode"] == "scheduled"
     with pytest.raises(ValueError, match="unknown controller 'x'"):
-        controller_variants.resolve(ps, "x")
+        variants.resolve(ps, "x")
 
 
 def _built_library():
-    from discon_py.library_build import library_path
+    from discon_py.discon.build import library_path
     path = library_path()
     if not path.exists():
         pytest.skip(f"the DISCON library is not built ({path}); run `discon-py build`")
@@ -287,13 +289,13 @@ def test_library_in_the_loop_matches_the_numba_law_to_float32_rounding(ps, tmp_p
     """End-to-end path: the built DISCON library (float32 avrSWAP) stepped by the simulator gives the
     fast path's series to float32 rounding, every feature on (ballast forces and cable lengths too)."""
     _built_library()
-    params = controller_variants.resolve(ps, "detune_comp_ptfm").replace(cable_kp=1.0e9, cable_ki=0.0,
+    params = variants.resolve(ps, "detune_comp_ptfm").replace(cable_kp=1.0e9, cable_ki=0.0,
                                                                          cable_kd=2.0e10)
     w = wind.for_turbine(params, 16.0, 1, 60.0)
     fast = simulate(params, w, 60.0, 0.01, 0.02)
-    turbine = simulator.open_library_turbine(params, tmp_path)
+    turbine = callbacks.open_library_turbine(params, tmp_path)
     try:
-        lib = simulate(params, w, 60.0, 0.01, 0.02, step_fn=simulator.library_step_fn(turbine, params))
+        lib = simulate(params, w, 60.0, 0.01, 0.02, step_fn=callbacks.library_step_fn(turbine, params))
     finally:
         turbine.close()
     assert fast.ok and lib.ok

@@ -1,4 +1,4 @@
-"""The controller study (discon_py.study, report, engines): end to end on tiny grids."""
+"""The controller study (discon_py.study.runner, report, engines): end to end on tiny grids."""
 from __future__ import annotations
 
 import json
@@ -6,14 +6,16 @@ import math
 
 import numpy as np
 import pytest
-
-from discon_py import cli, engines, study
-from discon_py.engines import EngineError
-from discon_py.metrics import METRIC_NAMES
-from discon_py.report import evaluate_findings, read_cases_csv
-from discon_py.study import StudySpec, parse_controllers, parse_seeds, parse_speeds, run_study
-
 from conftest import PARAMS
+
+from discon_py import cli
+from discon_py.study import executors, runner as study
+from discon_py.study.command import parse_controllers, parse_seeds, parse_speeds
+from discon_py.study.executors import EngineError
+from discon_py.study.metrics import METRIC_NAMES
+from discon_py.study.report import evaluate_findings, read_cases_csv
+from discon_py.study.runner import StudySpec, run_study
+from discon_py.tuning import variants
 
 USFLOWT = str(PARAMS / "usflowt.yaml")
 
@@ -89,7 +91,7 @@ def test_cli_study_writes_the_report(tmp_path, capsys):
 
 def test_engines_give_bit_identical_results():
     """serial, local process pool and a local Dask cluster: the same rows, bit for bit."""
-    from discon_py.parameter_file import load
+    from discon_py.params.parameter_file import load
     ps = load(USFLOWT)
     spec = StudySpec(speeds=(14.0,), seeds=(1, 2), duration=260.0, controllers=("baseline", "torque_comp"))
     serial = run_study(ps, spec, engine="serial", progress=False)
@@ -106,21 +108,21 @@ def test_engines_give_bit_identical_results():
 
 def test_engine_errors_are_clear():
     with pytest.raises(EngineError, match="unknown engine 'gpu'"):
-        with engines.open_executor("gpu"):
+        with executors.open_executor("gpu"):
             pass
     with pytest.raises(EngineError, match="needs --engine dask"):
-        with engines.open_executor("process", scheduler="tcp://localhost:8786"):
+        with executors.open_executor("process", scheduler="tcp://localhost:8786"):
             pass
     with pytest.raises(EngineError, match="--workers must be >= 1"):
-        with engines.open_executor("serial", workers=0):
+        with executors.open_executor("serial", workers=0):
             pass
     try:
         import mpi4py.futures  # noqa: F401
     except ImportError:
         with pytest.raises(EngineError, match="needs mpi4py"):
-            with engines.open_executor("mpi"):
+            with executors.open_executor("mpi"):
                 pass
-    with engines.open_executor("serial") as ex:
+    with executors.open_executor("serial") as ex:
         assert ex.submit(pow, 2, 10).result() == 1024
         with pytest.raises(ZeroDivisionError):
             ex.submit(divmod, 1, 0).result()
@@ -183,7 +185,7 @@ def test_cable_controllers_are_stable_and_the_ballast_levels_the_platform(usflow
     task = study.plan_tasks(usflowt, spec, resolved)[0]
     (prior, *_), _ = study.run_task(task)
     assert prior["ballast_mode"] == "a_priori" and prior["ballast_travel"] == 0.0
-    from discon_py.plant import Plant
+    from discon_py.sim.plant import Plant
     steady = Plant.from_parameters(usflowt).equilibrium(24.0)
     assert prior["ballast_effort"] == pytest.approx(usflowt["thrust_lever"] * steady.thrust, rel=1e-12)
 
@@ -195,7 +197,7 @@ def _rows(speeds, values):
     for c, f in values.items():
         for v in speeds:
             r = dict.fromkeys(METRIC_NAMES, 0.0)
-            r.update(controller=c, label=study.label(c), wind_speed=v, seed=1, status="ok", role="study")
+            r.update(controller=c, label=variants.label(c), wind_speed=v, seed=1, status="ok", role="study")
             r.update(f(v))
             out.append(r)
     return out

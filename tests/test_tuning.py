@@ -9,23 +9,32 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from conftest import PARAMS, SHIPPED
 from hypothesis import given, settings, strategies as st
 
-from discon_py import ballast, cable, cli
-from discon_py.controller import Controller
+from discon_py import cli
+from discon_py.aero.performance_table import read_performance_table
+from discon_py.aero.surfaces import BicubicSurface, RotorAerodynamics, RotorSurfaces
 from discon_py.errors import TuningError
-from discon_py.linear_model import OMEGA_G, PHI_DOT, PITCH, PlatformModel, THETA, pitch_to_speed_zeros
-from discon_py.operating_points import steady_pitch
-from discon_py.parameter_file import load
-from discon_py.rotor_performance import read_performance_table
-from discon_py.rotor_surfaces import BicubicSurface, RotorAerodynamics, RotorSurfaces
-from discon_py.state import new_state
-from discon_py.tuning import (CABLE_FILTER_POLE_RATIO, CABLE_MIN_DAMPING, cable_damping_limit, cable_filter_pole_limit,
-                              cable_poles_with_actuator_lag,
-                              ballast_settling_time, cable_closed_loop, pi_gains, torque_share, tune_ballast,
-                              tune_cable_pid, tune_parameters, write_schedule_in_place)
-
-from conftest import PARAMS, SHIPPED
+from discon_py.harness.controller import Controller
+from discon_py.law.blocks import ballast, cable
+from discon_py.law.state import new_state
+from discon_py.params.parameter_file import load
+from discon_py.tuning.actuator_gains import (
+    CABLE_FILTER_POLE_RATIO,
+    CABLE_MIN_DAMPING,
+    ballast_settling_time,
+    cable_closed_loop,
+    cable_damping_limit,
+    cable_filter_pole_limit,
+    cable_poles_with_actuator_lag,
+    tune_ballast,
+    tune_cable_pid,
+)
+from discon_py.tuning.gains import pi_gains, torque_share, tune_parameters
+from discon_py.tuning.linear_model import OMEGA_G, PHI_DOT, PITCH, THETA, PlatformModel, pitch_to_speed_zeros
+from discon_py.tuning.operating_points import steady_pitch
+from discon_py.tuning.schedule_file import write_schedule_in_place
 
 
 @pytest.fixture(scope="module")
@@ -129,7 +138,7 @@ def test_features_follow_the_compensation_mode(tuned):
 
 def test_full_torque_share_leaves_no_nmpz(tuned):
     _, r = tuned[("baseline", "dual")]
-    from discon_py.linear_model import is_non_minimum_phase
+    from discon_py.tuning.linear_model import is_non_minimum_phase
     assert np.any(r.nmpz)  # otherwise the check below proves nothing
     assert not np.any(is_non_minimum_phase(r.points, r.model.platform, m_tau=np.ones(len(r))))
     A_full = r.model.compensated_A(0.0, r.gamma_c_torque)

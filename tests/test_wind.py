@@ -1,6 +1,6 @@
 """IEC NTM turbulence, rotor-effective averaging, synthesis statistics and wind file readers.
 
-Targets are computed here independently of discon_py.wind: the NTM sigma from
+Targets are computed here independently of discon_py.sim.wind: the NTM sigma from
 the IEC formula, the rotor-averaging filter by Monte Carlo over pairs of
 points of the rotor disc (not the module's closed-form distance density and
 quadrature), the Kaimal spectrum from its formula.
@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from discon_py import wind
 from discon_py.errors import ParameterError
+from discon_py.sim import wind
 
 R_DTU = 89.15
 Z_DTU = 119.0
@@ -263,7 +263,7 @@ def test_wind_series_interpolates_and_holds_ends():
 
 
 def test_for_turbine_uses_the_parameter_file_rotor():
-    from discon_py.parameter_file import load
+    from discon_py.params.parameter_file import load
     ps = load("params/usflowt.yaml")
     s = wind.for_turbine(ps, 16.0, 2, 100.0)
     assert s.meta["rotor_radius"] == ps["rotor_radius"]

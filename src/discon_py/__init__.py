@@ -5,6 +5,6 @@ The per-step law is compiled with Numba; the same law runs behind a Bladed
 """
 __version__ = "0.1.0"
 
-from . import numba_cache as _numba_cache
+from .discon import numba_cache as _numba_cache
 
 _numba_cache.ensure_fresh()  # Numba's cache does not see edits of other modules: see numba_cache

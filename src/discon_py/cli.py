@@ -14,8 +14,8 @@ from .errors import ParameterError, TuningError
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    from . import parameter_file
-    from .declarations import PARAMETERS
+    from .params import parameter_file
+    from .params.declarations import PARAMETERS
 
     ps = parameter_file.load(args.params)
     v = ps.values
@@ -36,14 +36,14 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
 
 def _cmd_docs(args: argparse.Namespace) -> int:
-    from .parameter_docs import write_reference
+    from .params.reference import write_reference
     path = write_reference(Path(args.output))
     print(f"wrote {path}")
     return 0
 
 
 def _cmd_libpath(args: argparse.Namespace) -> int:
-    from .library_build import library_path
+    from .discon.build import library_path
     path = library_path()
     if not path.exists():
         print(f"discon-py: the library is not built yet ({path}); run `discon-py build`", file=sys.stderr)
@@ -53,29 +53,29 @@ def _cmd_libpath(args: argparse.Namespace) -> int:
 
 
 def _cmd_build(args: argparse.Namespace) -> int:
-    from .library_build import build_library
+    from .discon.build import build_library
     path = build_library(verbose=args.verbose, force=args.force)
     print(path)
     return 0
 
 
 def _cmd_tune(args: argparse.Namespace) -> int:
-    from .tuning import cli_tune
+    from .tuning.command import cli_tune
     return cli_tune(args)
 
 
 def _cmd_sim(args: argparse.Namespace) -> int:
-    from .simulator import cli_sim
+    from .sim.command import cli_sim
     return cli_sim(args)
 
 
 def _cmd_study(args: argparse.Namespace) -> int:
-    from .study import cli_study
+    from .study.command import cli_study
     return cli_study(args)
 
 
 def _cmd_convert(args: argparse.Namespace) -> int:
-    from .rosco_input import cli_convert
+    from .rosco.convert import cli_convert
     return cli_convert(args)
 
 
@@ -119,7 +119,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--duration", type=float, default=800.0)
     p.add_argument("--controller", default="baseline",
-                   help="controller variant (discon_py.controller_variants: as-is, baseline, detuned, ...)")
+                   help="controller variant (discon_py.tuning.variants: as-is, baseline, detuned, ...)")
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--library", action="store_true", help="step the built DISCON library instead of the Numba law")
     p.add_argument("--steady", action="store_true", help="constant wind at --wind instead of turbulence")

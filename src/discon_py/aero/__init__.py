@@ -1,0 +1,1 @@
+"""Rotor aerodynamics: the Cp/Ct/Cq performance table and its smooth surfaces."""

@@ -1,0 +1,302 @@
+"""Build the DISCON shared library ``libdiscon_py.so`` with cffi's embedding mode.
+
+The library is ``discon/csrc/discon_shim.c`` (the C entry point ``DISCON``) plus two
+functions implemented in Python and exported through cffi
+(:func:`discon_py.discon.entry.open_turbine` / ``close_turbine``), which the
+shim calls once per turbine at start-up and at the final call.  The time step
+itself never enters Python: the shim calls the Numba-compiled record map
+through a function pointer, either the copy linked into the library ahead of
+time (:mod:`discon_py.discon.compiled_step`, with ``discon/csrc/numba_runtime.c``) or, when
+the package's sources changed since the build, the JIT-compiled
+:data:`discon_py.discon.record_map.discon_step`.
+
+The object file of the compiled step is kept next to the library
+(``discon_py_step.o`` and its ``.json`` stamp) and emitted again only when
+the package's sources or the Numba version change.  When it cannot be
+emitted (Numba missing from a build environment, or a check of
+:mod:`discon_py.discon.compiled_step` failing) the library is built without it, the
+reason is printed and recorded in the build stamp, and every start-up uses
+the JIT-compiled step.
+
+At build time this module writes ``discon_py_tables.h``, a C header of the
+fault texts (:mod:`discon_py.law.faults`) and input signal records
+(:mod:`discon_py.law.signals`), so the C side names records and faults without
+repeating control knowledge, and records which Python the library starts:
+
+* ``discon-py build`` and ``make lib`` record ``sys.executable``, the Python
+  of the environment they run in;
+* ``pip install`` (a non-editable install builds the library in a temporary,
+  isolated environment whose Python is not the one that will run it) records
+  nothing; the library then finds the Python of the environment it is
+  installed in from its own location (``<prefix>/lib/pythonX.Y/site-packages/
+  discon_py/lib/`` -> ``<prefix>/bin/pythonX.Y``);
+* the environment variable ``DISCON_PY_PYTHON`` overrides both at run time.
+
+The library goes to ``discon_py/lib/libdiscon_py.so`` inside the package
+(:func:`library_path`).  A build is skipped when the library is up to date
+with its inputs (sources, generated header, compiler flags) unless forced.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import shutil
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+
+LIBRARY_NAME = "libdiscon_py.so"
+MODULE_NAME = "_discon_py_embedded"
+HEADER_NAME = "discon_py_tables.h"
+OBJECT_NAME = "discon_py_step.o"
+OBJECT_STAMP = OBJECT_NAME + ".json"
+SHIM_NAME = "discon_shim.c"
+RUNTIME_NAME = "numba_runtime.c"
+
+_PACKAGE = Path(__file__).resolve().parents[1]  # the discon_py package
+
+_STRUCT = re.compile(r"^struct discon_py_turbine \{.*?^\};", re.M | re.S)
+
+
+def struct_cdef(c_source: str) -> str:
+    """The struct the Python side fills for the shim, as cffi's cdef: taken
+    from the C source itself, so it is declared once."""
+    m = _STRUCT.search(c_source)
+    if m is None:
+        raise RuntimeError(f"struct discon_py_turbine not found in {SHIM_NAME}")
+    return m.group(0) + "\n"
+
+
+#: functions implemented in Python, called by the shim (never on the time step)
+EMBEDDING_API = """
+int discon_py_open(const char *parameter_file, const char *root, struct discon_py_turbine *turbine,
+                   char *message, int message_size);
+int discon_py_close(const char *root);
+"""
+
+#: run once, by cffi, the first time the shim calls into Python
+INIT_CODE = f"""
+import traceback as _traceback
+from {MODULE_NAME} import ffi
+
+try:
+    from discon_py.discon import entry as _entry
+    _startup_error = None
+except BaseException as _e:
+    _entry = None
+    _startup_error = "the embedded Python could not import discon_py.discon.entry: " + \\
+        "".join(_traceback.format_exception_only(type(_e), _e)).strip()
+
+
+def _write(message, size, text):
+    data = text.encode("utf-8", "replace")[:max(size - 1, 0)]
+    if size > 0:
+        ffi.memmove(message, data + b"\\0", len(data) + 1)
+
+
+@ffi.def_extern()
+def discon_py_open(parameter_file, root, turbine, message, message_size):
+    if _entry is None:
+        import sys
+        _write(message, message_size, _startup_error + " (sys.executable = " + sys.executable + ")")
+        return -2
+    return _entry.open_turbine(ffi, parameter_file, root, turbine, message, message_size)
+
+
+@ffi.def_extern()
+def discon_py_close(root):
+    if _entry is None:
+        return -2
+    return _entry.close_turbine(ffi, root)
+"""
+
+
+def library_path() -> Path:
+    """Absolute path of the built library (it may not exist yet)."""
+    return _PACKAGE / "lib" / LIBRARY_NAME
+
+
+def c_source_path(name: str = SHIM_NAME) -> Path:
+    """``discon/csrc/<name>``: the C sources ship inside the package."""
+    candidate = Path(__file__).resolve().parent / "csrc" / name
+    if candidate.exists():
+        return candidate
+    raise FileNotFoundError(f"{name} not found in the discon_py package ({candidate.parent})")
+
+
+def shim_source_path() -> Path:
+    """``discon/csrc/discon_shim.c``: in the source tree, or shipped inside the package."""
+    return c_source_path(SHIM_NAME)
+
+
+def _c_string(text: str) -> str:
+    return json.dumps(text)  # a JSON string literal is a valid C string literal for our texts
+
+
+def fault_and_input_tables() -> tuple[list[tuple[int, str, str]], list[tuple[str, str, int]]]:
+    """(code, name, text) of every fault and (name, unit, record) of every law input."""
+    from ..law.faults import DESCRIPTIONS, Fault
+    from ..law.signals import INPUTS
+    faults = [(int(f), f.name, DESCRIPTIONS[f]) for f in Fault]
+    inputs = [(s.name, s.unit, s.record) for s in INPUTS]
+    return faults, inputs
+
+
+def tables_digest() -> str:
+    """Digest of the tables compiled into the header; the shim refuses to run
+    with a package whose tables differ (a stale library)."""
+    faults, inputs = fault_and_input_tables()
+    return hashlib.sha256(json.dumps([faults, inputs]).encode()).hexdigest()[:16]
+
+
+def header_text(python: str, compiled_sources: str = "") -> str:
+    """The generated C header (``python``: recorded interpreter, "" to derive it;
+    ``compiled_sources``: source hash of the linked compiled step, "" if none)."""
+    from ..law.faults import Fault
+    from ..law.signals import I
+    faults, inputs = fault_and_input_tables()
+    lines = [
+        "/* generated by discon_py.discon.build from discon_py.law.faults and discon_py.law.signals: do not edit */",
+        "#ifndef DISCON_PY_TABLES_H",
+        "#define DISCON_PY_TABLES_H",
+        f"#define DISCON_PY_BUILD_PYTHON {_c_string(python)}",
+        f"#define DISCON_PY_TABLES_HASH {_c_string(tables_digest())}",
+        f"#define DISCON_PY_HAS_COMPILED_STEP {1 if compiled_sources else 0}",
+        f"#define DISCON_PY_COMPILED_STEP_SOURCES {_c_string(compiled_sources)}",
+        f"#define PY_VERSION_SHORT {_c_string(f'{sys.version_info[0]}.{sys.version_info[1]}')}",
+        "#define DISCON_PY_MIN_RECORDS 129  /* an array too small to hold record 129 cannot state its size */",
+        f"#define DISCON_PY_FAULT_RECORD_UNAVAILABLE ({int(Fault.RECORD_UNAVAILABLE)})",
+        f"#define DISCON_PY_INPUT_TIME {int(I.time)}",
+        f"#define DISCON_PY_N_FAULTS {len(faults)}",
+        f"#define DISCON_PY_N_INPUTS {len(inputs)}",
+        "struct discon_py_fault_text { int code; const char *name; const char *text; };",
+        "struct discon_py_input_text { const char *name; const char *unit; int record; };",
+        "static const struct discon_py_fault_text DISCON_PY_FAULTS[] = {",
+        *[f"    {{{code}, {_c_string(name)}, {_c_string(text)}}}," for code, name, text in faults],
+        "};",
+        "static const struct discon_py_input_text DISCON_PY_INPUTS[] = {",
+        *[f"    {{{_c_string(name)}, {_c_string(unit)}, {record}}}," for name, unit, record in inputs],
+        "};",
+        "#endif",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _compiler_options() -> dict:
+    libdir = sysconfig.get_config_var("LIBDIR") or ""
+    return {
+        "extra_compile_args": ["-O2", "-std=gnu11", "-Wall", "-Wno-unused-function", "-Wno-format-truncation"],
+        "extra_link_args": [f"-Wl,-rpath,{libdir}", "-Wl,-z,nodelete"],
+        "library_dirs": [libdir] if libdir else [],
+        "libraries": ["pthread", "dl", "m"],
+    }
+
+
+def _ffi(source: str, include_dir: Path, step_object: Path | None):
+    import cffi
+    ffi = cffi.FFI()
+    ffi.cdef(struct_cdef(source))
+    ffi.embedding_api(EMBEDDING_API)
+    linked = {"sources": [str(c_source_path(RUNTIME_NAME))], "extra_objects": [str(step_object)]} \
+        if step_object is not None else {}
+    ffi.set_source(MODULE_NAME, source, include_dirs=[str(include_dir)], **linked, **_compiler_options())
+    ffi.embedding_init_code(INIT_CODE)
+    return ffi
+
+
+def compiled_step(directory: Path, verbose: bool = False, force: bool = False) -> tuple[dict | None, str]:
+    """The compiled step's object file in ``directory`` and its stamp (with
+    ``path`` set to the object), emitted again unless it is current (or
+    ``force``); ``(None, reason)`` when it cannot be emitted."""
+    from .compiled_step import CompiledStepError, emit_in_subprocess, read_stamp, stamp_is_current
+    stamp_path = directory / OBJECT_STAMP
+    obj = directory / OBJECT_NAME
+    stamp = read_stamp(stamp_path)
+    if force or not stamp_is_current(stamp, obj):
+        directory.mkdir(parents=True, exist_ok=True)
+        try:
+            stamp = emit_in_subprocess(obj, stamp_path)
+        except CompiledStepError as e:
+            return None, str(e)
+        except Exception as e:  # noqa: BLE001 - emitting uses Numba internals; a new Numba may break them
+            return None, f"emitting the compiled step failed: {type(e).__name__}: {e}"
+        if verbose:
+            print(f"discon_py: emitted the compiled step {obj} ({stamp['cpu']}, Numba {stamp['numba']})")
+    return dict(stamp, path=str(obj)), ""
+
+
+def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
+                  python: str | None = None, warm_cache: bool | None = None,
+                  shim_source: str | None = None) -> Path:
+    """Build (or keep, if up to date) the DISCON library; returns its path.
+
+    ``target``: where to put the library (default :func:`library_path`);
+    ``python``: the interpreter the library starts (default ``sys.executable``;
+    "" makes the library derive it from where it is installed);
+    ``force``: build again even if up to date, and emit the compiled step again;
+    ``warm_cache``: also compile the JIT record map (:mod:`discon_py.discon.record_map`)
+    into Numba's cache, so that ``DISCON_PY_STEP=jit`` and in-process uses of
+    the law start warm (default: when the library will run this Python; an
+    edit of the sources clears that cache again, see
+    :mod:`discon_py.discon.numba_cache`).  The compiled step linked into the library
+    is emitted in any case (:func:`compiled_step`);
+    ``shim_source``: the text of a modified ``discon_shim.c`` to build instead
+    of the shipped one (benchmarks of variants of the shim).
+    """
+    import cffi
+    out = Path(target) if target is not None else library_path()
+    out = out.resolve()
+    python = sys.executable if python is None else python
+    if warm_cache is None:
+        warm_cache = python == sys.executable
+    if warm_cache:
+        from . import record_map as swap  # noqa: F401  (compiles, or loads from Numba's cache)
+    step, reason = compiled_step(out.parent, verbose, force)
+    if step is None:
+        print(f"discon_py: building the library without a compiled step, every start-up will compile "
+              f"the law with Numba: {reason}", file=sys.stderr)
+    c_source = shim_source if shim_source is not None else shim_source_path().read_text()
+    return _build(out, c_source, python, verbose, force, cffi, step, reason)
+
+
+def _build(out: Path, c_source: str, python: str, verbose: bool, force: bool, cffi, step: dict | None,
+           reason: str) -> Path:
+    runtime_source = c_source_path(RUNTIME_NAME).read_text()
+    header = header_text(python, step["sources"] if step else "")
+    digest = hashlib.sha256(json.dumps(
+        [c_source, runtime_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
+         sys.version, step]).encode()).hexdigest()
+    stamp = out.with_name(out.name + ".build.json")
+    if not force and out.exists() and stamp.exists():
+        try:
+            if json.loads(stamp.read_text()).get("digest") == digest:
+                return out
+        except (OSError, ValueError):
+            pass
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="discon_py_build_"))
+    try:
+        (work / HEADER_NAME).write_text(header)
+        ffi = _ffi(c_source, work, Path(step["path"]) if step else None)
+        built = Path(ffi.compile(tmpdir=str(work), target=LIBRARY_NAME, verbose=verbose))
+        staged = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+        shutil.copyfile(built, staged)
+        os.chmod(staged, 0o755)
+        os.replace(staged, out)  # atomic: a process that mapped the old file keeps it
+        shutil.copyfile(work / HEADER_NAME, out.with_name(HEADER_NAME))
+        stamp.write_text(json.dumps({"digest": digest, "python": python, "cffi": cffi.__version__,
+                                     "compiled_step": step, "compiled_step_missing": reason}, indent=1))
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return out
+
+
+def build_info(path: str | os.PathLike | None = None) -> dict:
+    """What the library at ``path`` was built with (from its stamp file)."""
+    lib = Path(path) if path is not None else library_path()
+    stamp = lib.with_name(lib.name + ".build.json")
+    return json.loads(stamp.read_text()) if stamp.exists() else {}

@@ -1,0 +1,245 @@
+"""Python side of the DISCON library: what the C shim calls once per turbine.
+
+``discon/csrc/discon_shim.c`` calls :func:`open_turbine` (through cffi's embedding,
+see :mod:`discon_py.discon.build`) on a turbine's first call (iStatus = 0)
+or on a restart (-9), and :func:`close_turbine` on its final call (-1).
+Nothing here runs on the time step.
+
+:func:`open_turbine` loads the parameter file named by accINFILE, packs its
+record, allocates a fresh state vector (:func:`discon_py.law.state.new_state`),
+keeps both alive in a registry keyed by the turbine's avcOUTNAME root, and
+hands the shim raw pointers to them, their sizes, which compiled record map
+to call (:func:`step_choice`), the state offsets the shim reads for fault
+messages, the log layout and the hashes a checkpoint is checked against.
+
+Which step: the record map linked into the library ahead of time
+(:mod:`discon_py.discon.compiled_step`) when it was built from the package's
+current sources, so that a start-up imports neither Numba nor its cache;
+otherwise the JIT-compiled :data:`discon_py.discon.record_map.discon_step` (compiled, or
+loaded from Numba's cache).  The environment variable ``DISCON_PY_STEP``
+overrides the choice: ``jit`` always takes the JIT-compiled step,
+``compiled`` requires the linked one (an error if it is missing or stale).
+
+Return codes (the shim's contract): 1 ok; -1 this turbine cannot start (the
+message names the file, key and reason); -2 the library cannot start at all
+(Numba or the package failed; permanent).
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import sys
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ParameterError
+from ..law.faults import STEP_COMPLETED
+from ..law.signals import INPUTS, IO_OUTPUTS, IO_SIZE, OUTPUTS, O
+from ..law.state import BLOCKS, STATE_SIZE, S, new_state
+from ..params.parameter_file import ParameterSet
+
+OK, TURBINE_ERROR, STARTUP_ERROR = 1, -1, -2
+
+LOG_SUFFIX = ".discon_py.tsv"
+CHECKPOINT_SUFFIX = ".discon_py.chkp"
+
+
+def layout_hash() -> str:
+    """Version of the parameter-record and state layouts (stored in checkpoints)."""
+    from ..params.record import LAYOUT_HASH
+    state = ";".join(f"{name}:{n}" for name, n, _ in BLOCKS)
+    return LAYOUT_HASH + hashlib.sha1(state.encode()).hexdigest()[:16]
+
+
+def load_parameters(path: str | os.PathLike) -> ParameterSet:
+    """The parameters of one turbine from ServoDyn's DLL_InFile.
+
+    A discon_py YAML parameter file or a ROSCO ``DISCON.IN`` (recognised by
+    its content, read with its optional companion file); see
+    :func:`discon_py.discon.controller_input.load_controller_input`.
+    """
+    from .controller_input import load_controller_input
+    return load_controller_input(path)
+
+
+def log_columns(ps: ParameterSet) -> list[tuple[int, str, str]]:
+    """(state slot, name, unit) of each logged column: every input, then the
+    outputs of the enabled features (unused actuator channels left out)."""
+    v = ps.values
+    cols = [(int(S.inputs) + k, s.name, s.unit) for k, s in enumerate(INPUTS)]
+    skip = set()
+    for i in range(len(OUTPUTS)):
+        name = OUTPUTS[i].name
+        if name.startswith("ballast_force_"):
+            if not v["ballast_control"] or int(name.rsplit("_", 1)[1]) > v["ballast_columns"]:
+                skip.add(i)
+        elif name.startswith("cable_delta_length"):
+            if not v["cable_control"] or int(name.rsplit("_", 1)[1]) > v["cable_count"]:
+                skip.add(i)
+    cols += [(int(S.outputs) + k, s.name, s.unit) for k, s in enumerate(OUTPUTS) if k not in skip]
+    return cols
+
+
+def log_header(columns: list[tuple[int, str, str]]) -> str:
+    """Two tab-separated header lines: names, then units (read with
+    ``pandas.read_csv(path, sep="\\t", header=[0, 1])``)."""
+    return "\t".join(n for _, n, _ in columns) + "\n" + "\t".join(u for _, _, u in columns) + "\n"
+
+
+@dataclass
+class _Turbine:
+    """Everything one turbine's C side points into: kept alive until its close."""
+
+    root: str
+    parameters: ParameterSet
+    record: np.ndarray
+    state: np.ndarray
+    columns: np.ndarray
+    keep: list = field(default_factory=list)
+
+
+class _Registry:
+    """Open turbines by avcOUTNAME root (the shim serialises calls; the lock guards direct use)."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._turbines: dict[str, _Turbine] = {}
+
+    def add(self, turbine: _Turbine) -> bool:
+        with self._lock:
+            if turbine.root in self._turbines:
+                return False
+            self._turbines[turbine.root] = turbine
+            return True
+
+    def remove(self, root: str) -> bool:
+        with self._lock:
+            return self._turbines.pop(root, None) is not None
+
+    def get(self, root: str) -> _Turbine | None:
+        with self._lock:
+            return self._turbines.get(root)
+
+    def __len__(self) -> int:
+        with self._lock:
+            return len(self._turbines)
+
+
+TURBINES = _Registry()
+
+
+def _write_message(ffi, message, size: int, text: str) -> None:
+    if size <= 0:
+        return
+    data = text.encode("utf-8", "replace")[:size - 1]
+    ffi.memmove(message, data + b"\0", len(data) + 1)
+
+
+STEP_VARIABLE = "DISCON_PY_STEP"
+
+
+def step_choice(linked_sources: str, environ=os.environ) -> bool:
+    """True to step with the record map linked into the library (built from
+    ``linked_sources``), False for the JIT-compiled one; raises ValueError
+    for a ``DISCON_PY_STEP`` that cannot be honoured."""
+    from .numba_cache import imported_source_hash
+    wanted = environ.get(STEP_VARIABLE, "")
+    if wanted not in ("", "jit", "compiled"):
+        raise ValueError(f"{STEP_VARIABLE} = '{wanted}': expected 'jit', 'compiled' or unset")
+    if wanted == "jit":
+        return False
+    current = bool(linked_sources) and linked_sources == imported_source_hash()
+    if wanted == "compiled" and not current:
+        why = "was built without a compiled step" if not linked_sources else \
+            "was built from other sources than the installed package's"
+        raise ValueError(f"{STEP_VARIABLE} = 'compiled', but the library {why}: rebuild it with `discon-py build`")
+    return current
+
+
+def _record_map():
+    """The JIT-compiled record map (compiled or loaded from Numba's cache on first use)."""
+    from . import record_map
+    return record_map
+
+
+def open_turbine(ffi, parameter_file, root, info, message, message_size: int) -> int:
+    """Initialise one turbine for the shim; see the module docstring."""
+    try:
+        linked = ffi.string(info.compiled_step_sources).decode() if info.compiled_step_sources else ""
+        use_linked = step_choice(linked)
+    except ValueError as e:
+        _write_message(ffi, message, message_size, str(e))
+        return STARTUP_ERROR
+    except BaseException as e:  # noqa: BLE001 - e.g. a library older than the package's struct
+        _write_message(ffi, message, message_size,
+                       f"the library does not match the installed discon_py package ({type(e).__name__}: {e}); "
+                       f"rebuild it with `discon-py build`")
+        return STARTUP_ERROR
+    if linked and not use_linked and os.environ.get(STEP_VARIABLE, "") != "jit":
+        print("discon_py: the library's compiled step was built from other sources than the installed "
+              "package's; stepping with the JIT-compiled law (slower start-up) until `discon-py build`",
+              file=sys.stderr)
+    try:
+        step_address = 0 if use_linked else _record_map().discon_step.address
+    except BaseException as e:  # noqa: BLE001 - every failure must reach avcMSG
+        _write_message(ffi, message, message_size,
+                       f"Numba could not compile the record map (discon_py.discon.record_map): {type(e).__name__}: {e}")
+        return STARTUP_ERROR
+    try:
+        from .build import tables_digest
+        tables = tables_digest()
+    except BaseException as e:  # noqa: BLE001
+        _write_message(ffi, message, message_size,
+                       f"discon_py could not read its fault and signal tables: {type(e).__name__}: {e}")
+        return STARTUP_ERROR
+    path = os.fsdecode(ffi.string(parameter_file))
+    key = os.fsdecode(ffi.string(root))
+    try:
+        ps = load_parameters(path)
+        record = np.ascontiguousarray(ps.record(), dtype=np.float64)
+        state = new_state()
+        cols = log_columns(ps)
+        columns = np.array([c - int(S.inputs) for c, _, _ in cols], dtype=np.int32)  # slots of a log row
+        turbine = _Turbine(key, ps, record, state, columns)
+        strings = {name: ffi.new("char[]", os.fsencode(text)) for name, text in (
+            ("log_header", log_header(cols)), ("log_path", key + LOG_SUFFIX), ("layout_hash", layout_hash()),
+            ("tables_hash", tables), ("parameter_file", str(Path(path).resolve())))}
+        turbine.keep.extend(strings.values())
+    except ParameterError as e:
+        _write_message(ffi, message, message_size, str(e))
+        return TURBINE_ERROR
+    except Exception as e:  # noqa: BLE001
+        _write_message(ffi, message, message_size, f"{path}: {type(e).__name__}: {e}")
+        return TURBINE_ERROR
+    if not TURBINES.add(turbine):
+        _write_message(ffi, message, message_size,
+                       f"turbine '{key}' is already open in this process (another copy of the library "
+                       f"serves it); give each turbine its own output file root")
+        return TURBINE_ERROR
+
+    info.params = ffi.cast("double *", record.ctypes.data)
+    info.state = ffi.cast("double *", state.ctypes.data)
+    info.n_params = record.size
+    info.n_state = STATE_SIZE
+    info.use_compiled_step = 1 if use_linked else 0
+    info.step = ffi.cast("void *", step_address)
+    info.step_completed = STEP_COMPLETED
+    info.io_first = int(S.inputs)  # the io vector's home; a logged call's step writes a log row instead
+    info.io_size = IO_SIZE
+    info.io_outputs = IO_OUTPUTS
+    info.state_fault_detail = int(S.fault_detail)
+    info.output_fault_input = int(O.fault_input)
+    info.log_decimation = int(ps.values["log_decimation"]) if ps.values["log_enabled"] else 0
+    info.log_columns_count = columns.size
+    info.log_columns = ffi.cast("int32_t *", columns.ctypes.data)
+    for name, c in strings.items():
+        setattr(info, name, c)
+    return OK
+
+
+def close_turbine(ffi, root) -> int:
+    """Forget a turbine: its record and state are freed once the shim stops using them."""
+    return OK if TURBINES.remove(os.fsdecode(ffi.string(root))) else TURBINE_ERROR

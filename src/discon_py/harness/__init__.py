@@ -1,0 +1,1 @@
+"""Python harnesses that step the law (Controller) and the built shared library."""

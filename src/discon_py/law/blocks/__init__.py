@@ -1,0 +1,1 @@
+"""The law's blocks, each a Numba function on explicit named state."""

@@ -1,0 +1,97 @@
+"""Setpoint smoother: moves the pitch and torque speed references apart near rated (Numba).
+
+Near rated wind both the blade pitch PI (eq:pi_gains gains) and the
+generator-torque law regulate generator speed; with one shared reference
+omega_rated they fight.  The smoother (ROSCO's ``SS_Mode 1``) computes a
+reference shift
+
+    d = omega_rated [ g_tau (beta_prev - beta_min) / 0.524
+                      - g_beta (P_rated - P_prev) / P_rated ]
+
+from the previous pitch command beta_prev (how far into region 3 the rotor
+is) and the previous electrical power P_prev (how far below rated power it
+is), low-passes it (first order, corner ``setpoint_smoother_frequency``) to
+d_f, and on the *next* step uses
+
+* pitch reference  omega_rated - d_f  when d_f < 0 (raised below rated, so
+  the pitch loop stays at fine pitch while torque tracks),
+* torque reference omega_rated - d_f  when d_f > 0 (lowered above rated, so
+  the torque loop saturates while pitch regulates).
+
+0.524 rad (30 deg) normalises the pitch term.  g_tau is
+``setpoint_smoother_torque_gain`` (ROSCO SS_VSGain), g_beta
+``setpoint_smoother_pitch_gain`` (SS_PCGain).
+
+State: ``S.smoother_lpf`` (biquad), ``S.smoother_shift`` (d_f of the last
+call), ``S.smoother_last_power`` (P_prev).
+"""
+from ...params.record import P, enum_index
+from ..jit import per_step, per_step_inline
+from ..state import S
+from . import filters
+
+#: pitch normalisation of the reference shift (30 degrees), as ROSCO 2.10
+PITCH_NORMALISATION = 0.524
+ROSCO_FIRST_CALL_POWER = enum_index("setpoint_smoother_first_call_power", "rosco")
+
+
+@per_step
+def initialise(params, state, dt, measured_power):
+    """Set the filter and the power memory before the first call's update."""
+    filters.set_lowpass1(state, S.smoother_lpf, params[P.setpoint_smoother_frequency], dt)
+    state[S.smoother_shift] = 0.0
+    if int(params[P.setpoint_smoother_first_call_power]) == ROSCO_FIRST_CALL_POWER:
+        state[S.smoother_last_power] = 0.0
+    else:
+        state[S.smoother_last_power] = measured_power
+
+
+@per_step
+def rosco_initial_power(params, generator_speed):
+    """ROSCO 2.10's power estimate after the first call: rated torque above 0.98 x rated speed,
+    else min(rated torque, k omega^2), times the raw generator speed and the efficiency (W)."""
+    rated_torque = params[P.rated_generator_torque]
+    if generator_speed > 0.98 * params[P.rated_generator_speed]:
+        torque = rated_torque
+    else:
+        torque = min(rated_torque, params[P.k_omega2] * generator_speed * generator_speed)
+    return torque * generator_speed * params[P.generator_efficiency]
+
+
+@per_step_inline
+def pitch_reference(params, state):
+    """Speed reference of the pitch PI for this step (rad/s)."""
+    shift = state[S.smoother_shift]
+    rated = params[P.rated_generator_speed]
+    return rated - shift if shift < 0.0 else rated
+
+
+@per_step_inline
+def torque_reference(params, state):
+    """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit."""
+    shift = state[S.smoother_shift]
+    rated = params[P.rated_generator_speed]
+    return rated - shift if shift > 0.0 else rated
+
+
+@per_step
+def update(params, state, previous_pitch, measured_power, first_call, initial_power):
+    """Compute this step's filtered shift (used from the next step on) and remember the power.
+
+    ``initial_power`` is the power remembered after the first call in the
+    ROSCO start mode (initial torque x raw speed x efficiency).
+    """
+    rated_power = params[P.rated_power]
+    shift = ((previous_pitch - params[P.pitch_min]) / PITCH_NORMALISATION * params[P.setpoint_smoother_torque_gain]
+             - (rated_power - state[S.smoother_last_power]) / rated_power * params[P.setpoint_smoother_pitch_gain])
+    shift *= params[P.rated_generator_speed]
+    if first_call:
+        filtered = filters.reset(state, S.smoother_lpf, shift)
+    else:
+        filtered = filters.step(state, S.smoother_lpf, shift)
+    state[S.smoother_shift] = filtered
+    if first_call and int(params[P.setpoint_smoother_first_call_power]) == ROSCO_FIRST_CALL_POWER:
+        state[S.smoother_last_power] = initial_power
+    else:
+        state[S.smoother_last_power] = measured_power
+    return filtered

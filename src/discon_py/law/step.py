@@ -1,0 +1,295 @@
+"""The per-step floating-turbine control law (Numba, nopython).
+
+``step(params, state, inputs, outputs) -> fault`` is the whole controller for
+one turbine and one time step.  ``params`` is the packed record
+(:mod:`discon_py.params.record`), ``state`` the turbine's state vector
+(:mod:`discon_py.law.state`), ``inputs``/``outputs`` float64 vectors named by
+:data:`discon_py.law.signals.I` / :data:`~discon_py.law.signals.O`.  It allocates
+nothing, reads no globals but compile-time constants, and the same inputs
+give bit-identical outputs.
+
+Per step (the paper's Fig. 2 block diagram):
+
+1. validate the inputs it will read (:mod:`discon_py.law.input_checks`); on a bad
+   input or time step, hold the last valid commands and return the fault;
+2. on the first call, initialise every filter to steady state on the current
+   measurements and the PI integral to the measured pitch (bumpless start);
+3. filter generator speed (low-pass, optional notch) and platform pitch rate
+   (:mod:`discon_py.law.blocks.platform_rate`);
+4. look up k_p, k_i, k_c,beta, k_c,tau on the (optionally filtered) previous
+   pitch command (:mod:`discon_py.law.blocks.gain_schedule`);
+5. blade pitch: PI on e = omega_ref - omega_f (eq:pi_gains gains), plus
+   beta_c = -k_c,beta phi_dot (eq:beta_c) before the pitch saturation, then
+   the pitch rate limit;
+6. generator torque: k omega^2 / rated torque (:mod:`discon_py.law.blocks.torque_control`)
+   plus tau_g,c = -k_c,tau phi_dot inside the saturation at tau_g,max, then the
+   torque rate limit;
+7. ballast integrator and cable PID for the platform actuators;
+8. overspeed protection: above ``overspeed_ratio`` x rated generator speed a
+   shutdown latches: pitch runs to pitch_max at the rate limit, torque holds
+   rated torque (through its rate limit), compensation stops; the law returns
+   ``Fault.OVERSPEED`` (a warning) on every later call.
+
+Options that reproduce NREL ROSCO 2.10 (set by :mod:`discon_py.rosco.discon_in`;
+all off by default): the setpoint smoother shifts the pitch and torque speed
+references (:mod:`discon_py.law.blocks.setpoint_smoother`); ``torque_law`` selects
+k omega^2 with region 1.5 / 2.5 PI transitions, decided before the pitch
+update from the previous pitch command (:mod:`discon_py.law.blocks.torque_transitions`)
+or no torque control; ``first_call = hold`` returns the measured pitch and
+the region's torque on the first call without advancing integrators or rate
+limits; the schedule's input filter may be second order and the platform
+rate integrator backward Euler (:mod:`discon_py.law.blocks.platform_rate`).
+"""
+from __future__ import annotations
+
+from ..params.record import P, enum_index
+from .blocks import ballast, cable, filters, platform_rate, setpoint_smoother, torque_transitions
+from .blocks.gain_schedule import bracket, value
+from .blocks.limits import rate_limit, saturate
+from .blocks.parallel_compensation import pitch_compensation, torque_compensation
+from .blocks.pi_control import pi_step
+from .blocks.torque_control import base_torque, update_region
+from .faults import Fault
+from .input_checks import check_generator_power, check_inputs
+from .jit import per_step
+from .signals import N_OUTPUTS, I, O
+from .state import S
+
+_OVERSPEED = int(Fault.OVERSPEED)
+_DT_CHANGED = int(Fault.TIME_STEP_CHANGED)
+_N_ACT = 8
+_IN_DT = int(I.dt)
+_TORQUE_K_OMEGA2 = enum_index("torque_law", "k_omega2")
+_TORQUE_TRANSITIONS = enum_index("torque_law", "k_omega2_pi_transitions")
+_FIRST_CALL_HOLD = enum_index("first_call", "hold")
+
+
+@per_step
+def _features(params):
+    pitch_comp = params[P.pitch_compensation] != 0.0
+    torque_comp = params[P.torque_compensation] != 0.0
+    use_ballast = params[P.ballast_control] != 0.0
+    use_cable = params[P.cable_control] != 0.0
+    return pitch_comp, torque_comp, use_ballast, use_cable
+
+
+@per_step
+def initialise(params, state, inputs):
+    """Initialise every block from the first call's measurements."""
+    dt = inputs[I.dt]
+    state[S.dt] = dt
+    if int(params[P.speed_filter_order]) == 1:
+        filters.set_lowpass1(state, S.speed_lpf, params[P.speed_filter_frequency], dt)
+    else:
+        filters.set_lowpass2(state, S.speed_lpf, params[P.speed_filter_frequency],
+                             params[P.speed_filter_damping], dt)
+    if params[P.notch_enabled] != 0.0:
+        filters.set_notch(state, S.speed_notch, params[P.notch_frequency], params[P.notch_beta_num],
+                          params[P.notch_beta_den], dt)
+    else:
+        filters.set_identity(state, S.speed_notch)
+    speed = filters.reset(state, S.speed_notch, filters.reset(state, S.speed_lpf, inputs[I.generator_speed]))
+    platform_rate.initialise(params, state, dt, inputs)
+    pitch = saturate(inputs[I.blade_pitch], params[P.pitch_min], params[P.pitch_max])
+    if int(params[P.schedule_filter_order]) == 2:
+        filters.set_lowpass2(state, S.schedule_lpf, params[P.schedule_filter_frequency],
+                             params[P.schedule_filter_damping], dt)
+    else:
+        filters.set_lowpass1(state, S.schedule_lpf, params[P.schedule_filter_frequency], dt)
+    filters.reset(state, S.schedule_lpf, pitch)
+    state[S.schedule_index] = 0.0
+    state[S.pi_integral] = pitch
+    state[S.pitch_command] = pitch
+    state[S.pitch_unlimited] = pitch
+    region = update_region(params, 0.0, pitch)
+    state[S.region3] = region
+    state[S.torque_command] = saturate(base_torque(params, region, speed), params[P.torque_min],
+                                       params[P.torque_max])
+    torque_transitions.initialise(params, state)
+    if params[P.setpoint_smoother] != 0.0:
+        setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
+    _, _, use_ballast, use_cable = _features(params)
+    heel = inputs[I.platform_pitch] if (use_ballast or use_cable) else 0.0
+    ballast.initialise(params, state, dt, heel)
+    cable.initialise(params, state, dt, heel)
+    state[S.steps] = 0.0
+    state[S.fault_latched] = 0.0
+    state[S.fault_detail] = -1.0
+    state[S.initialised] = 1.0
+
+
+@per_step
+def _hold(params, state, inputs, outputs, last_outputs, fault, which):
+    """Fallback on a bad input: repeat the last call's commands (cables still).
+
+    ``last_outputs`` holds the last call's outputs (it may be ``outputs``
+    itself, and the copy is then a no-op); after a fallback they are the held
+    ones, so a run of bad inputs keeps the last valid commands.  The state
+    itself is not written."""
+    if state[S.initialised] != 0.0:
+        for k in range(N_OUTPUTS):
+            outputs[k] = last_outputs[k]
+        for i in range(_N_ACT):
+            outputs[O.cable_delta_length_rate_1 + i] = 0.0
+    else:
+        for k in range(N_OUTPUTS):
+            outputs[k] = 0.0
+        measured = inputs[I.blade_pitch]
+        pitch = measured if (measured == measured and abs(measured) <= 3.2) else params[P.pitch_max]
+        outputs[O.pitch_command] = saturate(pitch, params[P.pitch_min], params[P.pitch_max])
+    outputs[O.fault] = fault
+    outputs[O.fault_input] = which
+    state[S.fault_detail] = which
+
+
+@per_step
+def step(params, state, inputs, outputs):
+    """Run one control step; see the module docstring. Returns a Fault code.
+
+    The last outputs live in ``state[S.outputs]``: pass that very slice as
+    ``outputs`` (as :class:`discon_py.harness.controller.Controller` does), or any
+    vector, which is then copied there after a completed step."""
+    kept = state[S.outputs:S.outputs + N_OUTPUTS]
+    result = advance(params, state, inputs, outputs, kept)
+    if result != 0 and result != _OVERSPEED:
+        return result  # a held call (every fault but the overspeed warning): the state is not written
+    if kept.ctypes.data != outputs.ctypes.data:
+        for j in range(N_OUTPUTS):
+            kept[j] = outputs[j]
+    return result
+
+
+@per_step
+def advance(params, state, inputs, outputs, last_outputs):
+    """One control step with the last call's outputs passed in (:func:`step`
+    keeps them in the state).  The DISCON record map
+    (:mod:`discon_py.discon.record_map`) steps in place in the library's log ring: the
+    inputs and outputs of a logged call are written straight into its log
+    row, and ``last_outputs`` is the previous call's row.  Returns a Fault
+    code."""
+    pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
+    rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
+    fault, which = check_inputs(params, inputs, use_ballast or use_cable, rate_source)
+    use_smoother = params[P.setpoint_smoother] != 0.0
+    if fault == 0 and use_smoother:
+        fault, which = check_generator_power(params, inputs)
+    if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
+        fault, which = _DT_CHANGED, _IN_DT
+    if fault != 0:
+        _hold(params, state, inputs, outputs, last_outputs, fault, which)
+        return fault
+    first_call = state[S.initialised] == 0.0
+    if first_call:
+        initialise(params, state, inputs)
+    dt = state[S.dt]
+    torque_law = int(params[P.torque_law])
+
+    # measurements
+    speed = filters.step(state, S.speed_notch, filters.step(state, S.speed_lpf, inputs[I.generator_speed]))
+    rate = platform_rate.step(params, state, dt, inputs) if rate_source >= 0 else 0.0
+
+    # gain schedule on the previous pitch command
+    schedule_input = filters.step(state, S.schedule_lpf, state[S.pitch_command])
+    k, w = bracket(params, P.schedule_pitch, schedule_input, int(state[S.schedule_index]))
+    state[S.schedule_index] = k
+    kp = value(params, P.kp, k, w)
+    ki = value(params, P.ki, k, w)
+
+    pitch_min = params[P.pitch_min]
+    pitch_max = params[P.pitch_max]
+    rated_speed = params[P.rated_generator_speed]
+    if params[P.overspeed_protection] != 0.0 and speed > params[P.overspeed_ratio] * rated_speed:
+        state[S.fault_latched] = _OVERSPEED
+    shutdown = state[S.fault_latched] == _OVERSPEED
+    hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
+
+    # speed references (setpoint smoother) and the torque transitions, which
+    # read the previous pitch command (ROSCO's order of operations)
+    pitch_reference = rated_speed
+    if use_smoother:
+        pitch_reference = setpoint_smoother.pitch_reference(params, state)
+    transition_torque = 0.0
+    transition_region = 0.0
+    if torque_law == _TORQUE_TRANSITIONS:
+        reference = setpoint_smoother.torque_reference(params, state) if use_smoother else rated_speed
+        transition_torque, transition_region = torque_transitions.step(
+            params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], first_call)
+    if use_smoother:
+        initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed]) \
+            if first_call else 0.0  # read by update() on the first call only
+        setpoint_smoother.update(params, state, state[S.pitch_command], inputs[I.generator_power], first_call,
+                                 initial_power)
+
+    # blade pitch
+    beta_c = 0.0
+    if hold:
+        pitch_pi = state[S.pitch_command]
+        pitch = pitch_pi
+        state[S.pitch_unlimited] = pitch
+    else:
+        pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
+        if pitch_comp and not shutdown:
+            beta_c = pitch_compensation(value(params, P.kc_pitch, k, w), rate)
+        target = pitch_max if shutdown else saturate(pitch_pi + beta_c, pitch_min, pitch_max)
+        state[S.pitch_unlimited] = target
+        pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
+    state[S.pitch_command] = pitch
+
+    # generator torque
+    if torque_law == _TORQUE_TRANSITIONS:
+        region_code = transition_region
+        region = 1.0 if transition_region == torque_transitions.REGION_3 else 0.0
+        torque_base = transition_torque
+    else:
+        region = update_region(params, state[S.region3], pitch)
+        region_code = 3.0 if region > 0.5 else 2.0
+        torque_base = base_torque(params, region, speed) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
+    state[S.region3] = region
+    tau_c = 0.0
+    if shutdown:
+        torque_target = params[P.rated_generator_torque]
+    else:
+        if torque_comp:
+            tau_c = torque_compensation(value(params, P.kc_torque, k, w), rate)
+        torque_target = torque_base + tau_c
+    torque_target = saturate(torque_target, params[P.torque_min], params[P.torque_max])
+    if hold:
+        torque = torque_target
+    else:
+        torque = rate_limit(torque_target, state[S.torque_command], params[P.torque_rate_max], dt)
+    state[S.torque_command] = torque
+
+    # platform actuators
+    moment_b = 0.0
+    heel_avg = 0.0
+    if use_ballast:
+        moment_b, heel_avg = ballast.step(params, state, dt, inputs[I.platform_pitch])
+    for i in range(_N_ACT):
+        outputs[O.ballast_force_1 + i] = moment_b * state[S.ballast_force_gain + i]
+    moment_c = 0.0
+    if use_cable:
+        moment_c = cable.step(params, state, dt, inputs[I.platform_pitch], outputs)
+    else:
+        for i in range(_N_ACT):
+            outputs[O.cable_delta_length_1 + i] = 0.0
+            outputs[O.cable_delta_length_rate_1 + i] = 0.0
+
+    result = _OVERSPEED if shutdown else 0
+    outputs[O.pitch_command] = pitch
+    outputs[O.torque_command] = torque
+    outputs[O.pitch_pi] = pitch_pi
+    outputs[O.pitch_compensation] = beta_c
+    outputs[O.torque_compensation] = tau_c
+    outputs[O.generator_speed_filtered] = speed
+    outputs[O.platform_pitch_rate_filtered] = rate
+    outputs[O.region] = region_code
+    outputs[O.kp] = kp
+    outputs[O.ki] = ki
+    outputs[O.ballast_moment] = moment_b
+    outputs[O.heel_average] = heel_avg
+    outputs[O.cable_moment] = moment_c
+    outputs[O.fault] = result
+    outputs[O.fault_input] = -1.0
+    state[S.fault_detail] = -1.0
+    state[S.steps] += 1.0
+    return result

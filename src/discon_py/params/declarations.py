@@ -1,0 +1,351 @@
+"""The single declaration of every discon_py parameter.
+
+Each :class:`Parameter` states its YAML location, type, SI unit, admissible
+range, default and a one-line description.  Everything else derives from this
+table:
+
+* :mod:`discon_py.params.parameter_file` validates YAML files against it and fills
+  defaults;
+* :mod:`discon_py.params.record` packs the parameters the per-step law reads into one
+  float64 record and exposes their offsets as the ``P`` enumeration;
+* ``discon-py docs`` writes ``docs/parameters.md`` from it (a test keeps the
+  committed reference up to date).
+
+Units are SI with angles in radians; the paper's symbols are spelled out in
+the names (``kc_pitch`` is k_c,beta, ``omega_pi`` is omega_pi).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+REQUIRED = object()  # marker: the file must give this key
+
+#: capacity of every gain-schedule array packed into the record
+SCHEDULE_CAPACITY = 128
+#: capacity of per-actuator arrays (ballast columns, cables)
+ACTUATOR_CAPACITY = 8
+
+
+@dataclass(frozen=True)
+class Parameter:
+    section: str
+    field: str
+    kind: str  # float | int | bool | enum | str | path | array
+    unit: str
+    description: str
+    default: Any = REQUIRED
+    minimum: float | None = None
+    maximum: float | None = None
+    exclusive_minimum: bool = False
+    choices: tuple = ()
+    capacity: int = 0  # arrays only
+    increasing: bool = False  # arrays only: strictly increasing
+    same_length_as: str | None = None  # arrays only: key of a sibling array
+    packed: bool = True  # read by the per-step law
+    name_: str | None = None  # identifier when it differs from `field`
+    nullable: bool = False  # None allowed (means "derive it")
+
+    @property
+    def key(self) -> str:
+        return f"{self.section}.{self.field}"
+
+    @property
+    def name(self) -> str:
+        return self.name_ or self.field
+
+    @property
+    def size(self) -> int:
+        """Slots taken in the packed record."""
+        return 1 + self.capacity if self.kind == "array" else 1
+
+    def range_text(self) -> str:
+        if self.kind == "enum":
+            return " | ".join(self.choices)
+        if self.kind in ("bool", "str", "path"):
+            return ""
+        lo = "-inf" if self.minimum is None else f"{self.minimum:g}"
+        hi = "inf" if self.maximum is None else f"{self.maximum:g}"
+        left = "(" if (self.exclusive_minimum or self.minimum is None) else "["
+        text = f"{left}{lo}, {hi}]" if self.maximum is not None else f"{left}{lo}, inf)"
+        if self.kind == "array":
+            text += f", at most {self.capacity} values"
+            if self.increasing:
+                text += ", strictly increasing"
+            if self.same_length_as:
+                text += f", as many as {self.same_length_as}"
+        return text
+
+
+def _p(section, fld, kind, unit, description, default=REQUIRED, **kw):
+    return Parameter(section, fld, kind, unit, description, default, **kw)
+
+
+def _pos(section, fld, unit, description, default=REQUIRED, maximum=None, **kw):
+    """A strictly positive float."""
+    return _p(section, fld, "float", unit, description, default, minimum=0.0,
+              exclusive_minimum=True, maximum=maximum, **kw)
+
+
+def _nonneg(section, fld, unit, description, default=REQUIRED, maximum=None, **kw):
+    return _p(section, fld, "float", unit, description, default, minimum=0.0,
+              maximum=maximum, **kw)
+
+
+_S = SCHEDULE_CAPACITY
+_A = ACTUATOR_CAPACITY
+PI = 3.141592653589793
+
+PARAMETERS: tuple[Parameter, ...] = (
+    # ---------------------------------------------------------------- turbine
+    _p("turbine", "name", "str", "-", "turbine name used in reports", packed=False),
+    _pos("turbine", "rotor_radius", "m", "rotor radius R", maximum=300.0),
+    _pos("turbine", "hub_height", "m", "hub height above still water level", maximum=400.0),
+    _p("turbine", "gearbox_ratio", "float", "-", "gearbox ratio N_g (1 for direct drive)",
+       minimum=1.0, maximum=500.0),
+    _pos("turbine", "rotor_inertia", "kg m^2", "rotor inertia about the low-speed shaft"),
+    _nonneg("turbine", "generator_inertia", "kg m^2", "generator inertia on the high-speed shaft"),
+    _p("turbine", "generator_efficiency", "float", "-", "generator efficiency (electrical / mechanical power)",
+       1.0, minimum=0.5, maximum=1.0),
+    _pos("turbine", "rated_rotor_speed", "rad/s", "rated rotor speed", maximum=10.0),
+    _nonneg("turbine", "min_rotor_speed", "rad/s", "minimum rotor speed in region 1.5", 0.0, maximum=10.0),
+    _pos("turbine", "rated_generator_torque", "N m", "rated generator torque tau_g,rated on the high-speed shaft"),
+    _pos("turbine", "rated_power", "W", "rated electrical power"),
+    _pos("turbine", "rated_wind_speed", "m/s", "rated wind speed", maximum=30.0),
+    _pos("turbine", "cut_in_wind_speed", "m/s", "cut-in wind speed", maximum=30.0),
+    _pos("turbine", "cut_out_wind_speed", "m/s", "cut-out wind speed", maximum=60.0),
+    _pos("turbine", "air_density", "kg/m^3", "air density", 1.225, maximum=2.0),
+    _p("turbine", "performance_table", "path", "-",
+       "rotor performance table (ROSCO Cp_Ct_Cq text format), relative to the parameter file", packed=False),
+    # --------------------------------------------------------------- platform
+    _pos("platform", "pitch_inertia", "kg m^2", "J_t: total pitch inertia incl. added mass (eq:ptfm)"),
+    _nonneg("platform", "pitch_damping", "N m s/rad", "D_t: linear pitch damping, aerodynamics excluded (eq:ptfm)"),
+    _pos("platform", "pitch_stiffness", "N m/rad", "k_t: hydrostatic and mooring pitch restoring (eq:ptfm)"),
+    _pos("platform", "thrust_lever", "m", "h_t: height of the rotor above the pitch centre (eq:ptfm)", maximum=500.0),
+    _nonneg("platform", "pitch_quadratic_damping", "N m s^2/rad^2",
+            "quadratic pitch damping used by the simulator", 0.0, packed=False),
+    _p("platform", "tower_base_height", "float", "m", "tower base height above still water level",
+       10.0, minimum=-200.0, maximum=200.0, packed=False),
+    _nonneg("platform", "rna_mass", "kg", "rotor-nacelle assembly mass (tower-base moment)", 0.0, packed=False),
+    _nonneg("platform", "tower_mass", "kg", "tower mass (tower-base moment)", 0.0, packed=False),
+    # -------------------------------------------------------------- actuators
+    _p("actuators", "pitch_min", "float", "rad", "minimum (fine) blade pitch", 0.0, minimum=-0.35, maximum=1.0),
+    _p("actuators", "pitch_max", "float", "rad", "maximum blade pitch (feather)", 1.5708, minimum=0.0, maximum=1.6),
+    _pos("actuators", "pitch_rate_max", "rad/s", "blade pitch rate limit", maximum=1.0),
+    _pos("actuators", "pitch_actuator_frequency", "rad/s", "pitch actuator natural frequency (simulator)",
+         10.0, packed=False),
+    _pos("actuators", "pitch_actuator_damping", "-", "pitch actuator damping ratio (simulator)", 0.7,
+         maximum=5.0, packed=False),
+    _p("actuators", "torque_max_ratio", "float", "-", "tau_g,max / tau_g,rated: generator torque saturation",
+       1.2, minimum=1.0, maximum=3.0),
+    _nonneg("actuators", "torque_min", "N m", "minimum generator torque", 0.0),
+    _pos("actuators", "torque_rate_max", "N m/s", "generator torque rate limit"),
+    _pos("actuators", "torque_time_constant", "s", "generator torque lag (simulator)", 0.05, packed=False),
+    _p("actuators", "ballast_columns", "int", "-", "number of ballast columns (equally spaced in azimuth)",
+       3, minimum=1, maximum=_A),
+    _pos("actuators", "ballast_column_radius", "m", "column centre distance from the platform axis", 50.0),
+    _p("actuators", "ballast_first_azimuth", "float", "rad",
+       "azimuth of column 1, 0 = downwind, counter-clockwise seen from above", 0.0, minimum=-PI, maximum=PI),
+    _nonneg("actuators", "ballast_moment_max", "N m", "largest restoring moment the ballast can produce", 0.0),
+    _nonneg("actuators", "ballast_moment_rate_max", "N m/s", "ballast moment rate limit", 0.0),
+    _pos("actuators", "ballast_time_constant", "s", "ballast actuator lag (simulator)", 60.0, packed=False),
+    _p("actuators", "cable_count", "int", "-", "number of controlled cables (equally spaced in azimuth)",
+       3, minimum=1, maximum=_A),
+    _p("actuators", "cable_first_azimuth", "float", "rad",
+       "azimuth of cable 1, 0 = downwind, counter-clockwise seen from above", 0.0, minimum=-PI, maximum=PI),
+    _pos("actuators", "cable_moment_per_length", "N m/m",
+         "platform pitch moment per metre of length change DeltaL of a cable at azimuth 0; a cable at "
+         "azimuth a contributes cos(a) times this", 1.0e8),
+    _p("actuators", "cable_length_min", "float", "m", "smallest cable length change DeltaL", -1.0,
+       minimum=-100.0, maximum=0.0),
+    _p("actuators", "cable_length_max", "float", "m", "largest cable length change DeltaL", 1.0,
+       minimum=0.0, maximum=100.0),
+    _nonneg("actuators", "cable_length_rate_max", "m/s", "cable length rate limit |DeltaLdot|", 0.5),
+    _pos("actuators", "cable_time_constant", "s", "cable actuator lag (simulator); the paper asks < 15 s",
+         1.0, maximum=15.0, packed=False),
+    # ------------------------------------------------------ controller features
+    _p("controller.features", "pitch_compensation", "bool", "-",
+       "blade pitch parallel compensation beta_c = -kc_pitch phi_dot (eq:beta_c)", False),
+    _p("controller.features", "torque_compensation", "bool", "-",
+       "generator torque parallel compensation tau_g,c = -kc_torque phi_dot", False),
+    _p("controller.features", "ballast_control", "bool", "-", "low-bandwidth ballast integrator", False),
+    _p("controller.features", "cable_control", "bool", "-", "high-bandwidth cable PID", False),
+    # ---------------------------------------------------------- speed filter
+    _p("controller.speed_filter", "order", "int", "-", "generator speed low-pass order (1 or 2)", 1,
+       minimum=1, maximum=2, name_="speed_filter_order"),
+    _pos("controller.speed_filter", "frequency", "rad/s", "generator speed low-pass corner frequency",
+         name_="speed_filter_frequency"),
+    _pos("controller.speed_filter", "damping", "-", "second-order low-pass damping ratio", 0.7,
+         maximum=5.0, name_="speed_filter_damping"),
+    _p("controller.speed_filter", "notch", "bool", "-", "apply a notch after the low-pass", False,
+       name_="notch_enabled"),
+    _pos("controller.speed_filter", "notch_frequency", "rad/s", "notch centre frequency", 1.0),
+    _nonneg("controller.speed_filter", "notch_beta_num", "-", "notch numerator damping", 0.0, maximum=5.0),
+    _pos("controller.speed_filter", "notch_beta_den", "-", "notch denominator damping", 0.25, maximum=5.0),
+    # ---------------------------------------------------- platform pitch rate
+    _p("controller.platform_rate", "source", "enum", "-",
+       "signal the platform pitch rate phi_dot is taken from",
+       "platform_motion", choices=("platform_motion", "nacelle_acceleration", "tower_top_acceleration"),
+       name_="platform_rate_source"),
+    _nonneg("controller.platform_rate", "highpass_frequency", "rad/s",
+            "high-pass corner removing drift (0 = off)", 0.0, name_="platform_rate_hpf_frequency"),
+    _nonneg("controller.platform_rate", "lowpass_frequency", "rad/s",
+            "second-order low-pass natural frequency (0 = off)", 0.0, name_="platform_rate_lpf_frequency"),
+    _pos("controller.platform_rate", "lowpass_damping", "-", "second-order low-pass damping ratio", 1.0,
+         maximum=5.0, name_="platform_rate_lpf_damping"),
+    _p("controller.platform_rate", "integration", "enum", "-",
+       "integration of an acceleration source: trapezoidal, or backward Euler without integrating the "
+       "first sample (as ROSCO's Fl_Mode integrator, whose first input is zero)",
+       "trapezoidal", choices=("trapezoidal", "backward_euler"), name_="platform_rate_integration"),
+    # --------------------------------------------------------- gain schedule
+    _p("controller.schedule", "pitch", "array", "rad",
+       "steady blade pitch of each operating point: the schedule's breakpoints",
+       capacity=_S, increasing=True, minimum=-0.35, maximum=1.6, name_="schedule_pitch"),
+    _p("controller.schedule", "kp", "array", "s",
+       "pitch PI proportional gain k_p per operating point (eq:pi_gains), on generator speed",
+       capacity=_S, same_length_as="controller.schedule.pitch"),
+    _p("controller.schedule", "ki", "array", "-",
+       "pitch PI integral gain k_i per operating point (eq:pi_gains), on generator speed",
+       capacity=_S, same_length_as="controller.schedule.pitch"),
+    _p("controller.schedule", "kc_pitch", "array", "s",
+       "blade pitch compensation gain k_c,beta = m_beta gamma_c,beta per operating point (rad per rad/s)",
+       [0.0], capacity=_S, same_length_as="controller.schedule.pitch"),
+    _p("controller.schedule", "kc_torque", "array", "N m s/rad",
+       "generator torque compensation gain k_c,tau = m_tau gamma_c,tau per operating point",
+       [0.0], capacity=_S, same_length_as="controller.schedule.pitch"),
+    _nonneg("controller.schedule", "input_filter_frequency", "rad/s",
+            "low-pass on the previous pitch command that indexes the schedule (0 = off)", 0.0,
+            name_="schedule_filter_frequency"),
+    _p("controller.schedule", "input_filter_order", "int", "-",
+       "order of the schedule's input low-pass (ROSCO: 2, at F_LPFCornerFreq / 4, damping 0.7)", 1,
+       minimum=1, maximum=2, name_="schedule_filter_order"),
+    _pos("controller.schedule", "input_filter_damping", "-", "damping ratio of the second-order schedule input "
+         "low-pass", 0.7, maximum=5.0, name_="schedule_filter_damping"),
+    # ---------------------------------------------------------------- torque
+    _pos("controller.torque", "k_omega2", "N m s^2/rad^2",
+         "region-2 gain k in tau_g = k omega_g^2 (high-speed shaft)"),
+    _p("controller.torque", "region3_mode", "enum", "-", "generator torque above rated",
+       "constant_torque", choices=("constant_torque", "constant_power")),
+    _nonneg("controller.torque", "region3_pitch_margin", "rad",
+            "pitch above pitch_min at which region 3 (rated torque) is entered", 0.0174533, maximum=0.5),
+    _nonneg("controller.torque", "region3_hysteresis", "rad",
+            "region 3 is left when the pitch command falls this far below the entry threshold",
+            0.0087266, maximum=0.5),
+    _p("controller.torque", "law", "enum", "-",
+       "below-rated torque law: k omega^2 with the pitch-hysteresis region switch; k omega^2 with "
+       "ROSCO's region 1.5 / 2.5 PI transitions and state machine (VS_ControlMode 1); or none "
+       "(torque_min, VS_ControlMode 0)",
+       "k_omega2", choices=("k_omega2", "k_omega2_pi_transitions", "none"), name_="torque_law"),
+    _p("controller.torque", "transition_kp", "float", "N m s/rad",
+       "proportional gain of the region 1.5 / 2.5 torque PI on e = omega_ref - omega_f (negative; ROSCO VS_KP)",
+       0.0, name_="torque_transition_kp"),
+    _p("controller.torque", "transition_ki", "float", "N m/rad",
+       "integral gain of the region 1.5 / 2.5 torque PI (negative; ROSCO VS_KI)", 0.0,
+       name_="torque_transition_ki"),
+    _p("controller.torque", "transition_torque_max_ratio", "float", "-",
+       "upper limit of the region 2.5 torque PI as a multiple of tau_g,rated (ROSCO VS_ArSatTq / VS_RtTq)",
+       1.0, minimum=0.1, maximum=3.0),
+    # ------------------------------------------------------ setpoint smoother
+    _p("controller.setpoint_smoother", "enabled", "bool", "-",
+       "shift the pitch and torque speed references apart near rated (ROSCO SS_Mode 1)", False,
+       name_="setpoint_smoother"),
+    _nonneg("controller.setpoint_smoother", "torque_gain", "-",
+            "weight of the pitch above fine pitch (per 0.524 rad) in the reference shift (ROSCO SS_VSGain)", 1.0,
+            name_="setpoint_smoother_torque_gain"),
+    _nonneg("controller.setpoint_smoother", "pitch_gain", "-",
+            "weight of the power deficit (per rated power) in the reference shift (ROSCO SS_PCGain)", 0.001,
+            name_="setpoint_smoother_pitch_gain"),
+    _pos("controller.setpoint_smoother", "frequency", "rad/s",
+         "corner of the first-order low-pass on the reference shift (ROSCO F_SSCornerFreq)", 0.6283,
+         name_="setpoint_smoother_frequency"),
+    _p("controller.setpoint_smoother", "first_call_power", "enum", "-",
+       "generator power assumed before the first call: the measured power, or as ROSCO 2.10 (zero on the "
+       "first call, then the initial torque x speed x efficiency)",
+       "measured", choices=("measured", "rosco"), name_="setpoint_smoother_first_call_power"),
+    # -------------------------------------------------------- initialisation
+    _p("controller.initialisation", "first_call", "enum", "-",
+       "first call: initialise to steady state and run a full step, or hold: return the measured blade pitch "
+       "and the region's torque without advancing integrators or rate limits (as ROSCO)",
+       "step", choices=("step", "hold")),
+    # -------------------------------------------------------------- ballast
+    _pos("controller.ballast", "average_time_constant", "s",
+         "time constant of the exponential moving average of the heel angle", 120.0,
+         name_="ballast_average_time_constant"),
+    _nonneg("controller.ballast", "integral_gain", "N m/(rad s)",
+            "ballast integrator gain on the averaged heel angle", 0.0, name_="ballast_integral_gain"),
+    _p("controller.ballast", "target_pitch", "float", "rad", "heel angle the ballast drives towards", 0.0,
+       minimum=-0.2, maximum=0.2, name_="ballast_target_pitch"),
+    # ----------------------------------------------------------------- cable
+    _nonneg("controller.cable", "kp", "N m/rad", "cable PID proportional gain on platform pitch", 0.0,
+            name_="cable_kp"),
+    _nonneg("controller.cable", "ki", "N m/(rad s)", "cable PID integral gain", 0.0, name_="cable_ki"),
+    _nonneg("controller.cable", "kd", "N m s/rad", "cable PID derivative gain", 0.0, name_="cable_kd"),
+    _pos("controller.cable", "derivative_time_constant", "s", "first-order filter on the derivative term",
+         0.5, name_="cable_derivative_time_constant"),
+    _nonneg("controller.cable", "moment_max", "N m", "largest platform moment the cables are asked for",
+            0.0, name_="cable_moment_max"),
+    # ---------------------------------------------------------------- safety
+    _p("controller.safety", "overspeed_protection", "bool", "-",
+       "latch a feathering shutdown when filtered generator speed exceeds the threshold", True),
+    _p("controller.safety", "overspeed_ratio", "float", "-",
+       "overspeed threshold as a multiple of rated generator speed", 1.5, minimum=1.0, maximum=3.0),
+    # ---------------------------------------------------------------- tuning
+    _p("tuning", "pi_mode", "enum", "-", "pitch PI tuning: one (omega, zeta) or a wind-speed schedule",
+       "baseline", choices=("baseline", "detuned", "scheduled"), packed=False),
+    _pos("tuning", "omega_pi", "rad/s", "baseline closed-loop natural frequency omega_pi", 0.3, packed=False),
+    _pos("tuning", "zeta_pi", "-", "baseline closed-loop damping zeta_pi", 0.7, packed=False),
+    _pos("tuning", "omega_pi_detuned", "rad/s", "detuned omega_pi", 0.2, packed=False),
+    _pos("tuning", "zeta_pi_detuned", "-", "detuned zeta_pi", 1.0, packed=False),
+    _pos("tuning", "omega_pi_low", "rad/s", "scheduled detuning: omega_pi just above rated", 0.2, packed=False),
+    _pos("tuning", "zeta_pi_low", "-", "scheduled detuning: zeta_pi just above rated", 1.0, packed=False),
+    _pos("tuning", "omega_pi_high", "rad/s", "scheduled detuning: omega_pi at the highest wind", 0.5,
+         packed=False),
+    _pos("tuning", "zeta_pi_high", "-", "scheduled detuning: zeta_pi at the highest wind", 0.7, packed=False),
+    _p("tuning", "compensation", "enum", "-", "parallel compensation tuned", "none",
+       choices=("none", "pitch", "torque", "dual"), packed=False),
+    _p("tuning", "m_beta", "float", "-", "blade pitch share of full compensation (pitch-only mode)", 0.5,
+       minimum=-1.0, maximum=1.0, packed=False),
+    _pos("tuning", "phi_dot_max", "rad/s", "largest expected platform pitch rate (eq:m_tau)", 0.0174533,
+         packed=False),
+    _pos("tuning", "wind_speed_min", "m/s", "first operating point (default: just above rated)", None,
+         nullable=True, packed=False),
+    _pos("tuning", "wind_speed_max", "m/s", "last operating point (default: cut-out)", None,
+         nullable=True, packed=False),
+    _p("tuning", "operating_points", "int", "-", "number of operating points", 60, minimum=2,
+       maximum=_S, packed=False),
+    _pos("tuning", "cable_bandwidth", "rad/s", "requested closed-loop bandwidth of the cable PID", 1.0,
+         packed=False),
+    _pos("tuning", "cable_damping", "-", "requested closed-loop damping of the cable loop", 0.7, packed=False),
+    _pos("tuning", "ballast_settling_time", "s", "requested 2 % settling time of the ballast loop", 720.0,
+         packed=False),
+    _pos("tuning", "speed_filter_frequency_ratio", "-",
+         "speed low-pass corner as a multiple of the fastest omega_pi (used when tuning)", 10.0,
+         packed=False),
+    # ------------------------------------------------------------- interface
+    _p("interface", "stc_group_size", "int", "-",
+       "records per structural-control group: 25 for OpenFAST v5, 20 for v4", 25, minimum=20, maximum=25),
+    _p("interface", "ballast_first_stc_group", "int", "-",
+       "structural-control group receiving column 1's vertical force", 1, minimum=1, maximum=8),
+    _p("interface", "cable_first_channel", "int", "-", "cable control channel of cable 1", 1,
+       minimum=1, maximum=100),
+    _p("interface", "log", "bool", "-", "write <root>.discon_py.tsv", False, name_="log_enabled",
+       packed=False),
+    _p("interface", "log_decimation", "int", "-", "log every n-th call", 1, minimum=1, maximum=1000000,
+       packed=False),
+)
+
+
+def _check_unique() -> dict[str, Parameter]:
+    by_name: dict[str, Parameter] = {}
+    by_key: set[str] = set()
+    for p in PARAMETERS:
+        assert p.name not in by_name, f"duplicate parameter name {p.name}"
+        assert p.key not in by_key, f"duplicate parameter key {p.key}"
+        by_name[p.name] = p
+        by_key.add(p.key)
+    return by_name
+
+
+BY_NAME: dict[str, Parameter] = _check_unique()
+BY_KEY: dict[str, Parameter] = {p.key: p for p in PARAMETERS}
+SECTIONS: tuple[str, ...] = tuple(dict.fromkeys(p.section for p in PARAMETERS))

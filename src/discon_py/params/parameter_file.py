@@ -1,0 +1,280 @@
+"""YAML parameter files: loading, validation against the declarations, writing.
+
+A parameter file is a nested mapping whose sections and keys are those of
+:mod:`discon_py.params.declarations`.  Loading rejects unknown keys, wrong types,
+missing keys, non-finite or out-of-range values, schedules that are not
+strictly increasing or whose lengths disagree, and a missing or malformed
+rotor performance table, with a :class:`ParameterError` naming the file,
+the key, what was expected and what was found.
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ..errors import ParameterError, read_text
+from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that reads YAML 1.2 floats such as ``1e8`` as numbers (PyYAML's
+    YAML 1.1 resolver would read them as strings)."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+    |\.[0-9_]+(?:[eE][-+][0-9]+)?
+    |[-+]?\.(?:inf|Inf|INF)
+    |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."))
+
+
+def _describe(p: Parameter) -> str:
+    base = {"float": "a finite number", "int": "an integer", "bool": "true or false",
+            "enum": "one of " + ", ".join(repr(c) for c in p.choices), "str": "a string",
+            "path": "a file path", "array": "a list of finite numbers"}[p.kind]
+    rng = p.range_text()
+    if p.kind in ("float", "int", "array") and rng:
+        base += f" in {rng}"
+    if p.nullable:
+        base += " or null"
+    return base
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _check_range(p: Parameter, x: float, source: str, key: str) -> None:
+    lo, hi = p.minimum, p.maximum
+    bad = (lo is not None and (x < lo or (p.exclusive_minimum and x == lo))) or (hi is not None and x > hi)
+    if bad:
+        raise ParameterError(source, key, _describe(p), x)
+
+
+def coerce(p: Parameter, raw: Any, source: str) -> Any:
+    """Validate one raw YAML value for parameter ``p``; return the clean value."""
+    key = p.key
+    if raw is None and p.nullable:
+        return None
+    if p.kind == "float":
+        if not _is_number(raw):
+            raise ParameterError(source, key, _describe(p), raw)
+        x = float(raw)
+        if not math.isfinite(x):
+            raise ParameterError(source, key, _describe(p), raw)
+        _check_range(p, x, source, key)
+        return x
+    if p.kind == "int":
+        if not (_is_number(raw) and float(raw).is_integer()):
+            raise ParameterError(source, key, _describe(p), raw)
+        x = int(raw)
+        _check_range(p, x, source, key)
+        return x
+    if p.kind == "bool":
+        if not isinstance(raw, bool):
+            raise ParameterError(source, key, _describe(p), raw)
+        return raw
+    if p.kind == "enum":
+        if raw not in p.choices:
+            raise ParameterError(source, key, _describe(p), raw)
+        return raw
+    if p.kind in ("str", "path"):
+        if not isinstance(raw, str) or not raw:
+            raise ParameterError(source, key, _describe(p), raw)
+        return raw
+    if p.kind == "array":
+        if _is_number(raw):
+            raw = [raw]
+        if not isinstance(raw, (list, tuple)) or not raw:
+            raise ParameterError(source, key, _describe(p), raw)
+        vals = []
+        for i, v in enumerate(raw):
+            if not _is_number(v) or not math.isfinite(float(v)):
+                raise ParameterError(source, f"{key}[{i}]", "a finite number", v)
+            vals.append(float(v))
+            _check_range(p, float(v), source, f"{key}[{i}]")
+        if len(vals) > p.capacity:
+            raise ParameterError(source, key, f"at most {p.capacity} values", f"{len(vals)} values")
+        if p.increasing:
+            for i in range(1, len(vals)):
+                if not vals[i] > vals[i - 1]:
+                    raise ParameterError(source, f"{key}[{i}]", f"strictly increasing values (> {vals[i - 1]!r})",
+                                         vals[i])
+        return vals
+    raise AssertionError(p.kind)
+
+
+@dataclass
+class ParameterSet:
+    """Validated parameters of one turbine: ``values`` maps names to values."""
+
+    values: dict[str, Any]
+    source: str = "<dict>"
+    base_dir: Path = field(default_factory=Path.cwd)
+
+    def __getitem__(self, name: str) -> Any:
+        return self.values[name]
+
+    @property
+    def performance_table_path(self) -> Path:
+        p = Path(self.values["performance_table"])
+        return p if p.is_absolute() else (self.base_dir / p).resolve()
+
+    def rotor_performance(self):
+        from ..aero.performance_table import read_performance_table
+        return read_performance_table(self.performance_table_path)
+
+    def record(self) -> np.ndarray:
+        from .record import pack
+        return pack(self.values)
+
+    def replace(self, **changes: Any) -> "ParameterSet":
+        """A validated copy with some parameters (by name) changed."""
+        data = self.to_dict()
+        for name, v in changes.items():
+            from .declarations import BY_NAME
+            p = BY_NAME[name]
+            node = data
+            for part in p.section.split("."):
+                node = node.setdefault(part, {})
+            node[p.field] = v
+        return from_dict(data, source=self.source, base_dir=self.base_dir)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Nested mapping as written to YAML (every parameter, defaults included)."""
+        out: dict[str, Any] = {}
+        for p in PARAMETERS:
+            node = out
+            for part in p.section.split("."):
+                node = node.setdefault(part, {})
+            v = self.values[p.name]
+            node[p.field] = list(v) if isinstance(v, (list, tuple, np.ndarray)) else v
+        return out
+
+    def write(self, path: str | os.PathLike, header: str = "") -> None:
+        """Write a complete parameter file; the performance table path is made
+        relative to the new file's folder when possible."""
+        path = Path(path)
+        data = self.to_dict()
+        table = self.performance_table_path.resolve()
+        try:
+            rel = os.path.relpath(table, path.resolve().parent)
+        except ValueError:
+            rel = str(table)
+        data["turbine"]["performance_table"] = rel
+        text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+        if header:
+            text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
+        path.write_text(text)
+
+
+def _flatten(data: Any, source: str) -> dict[str, Any]:
+    """Nested mapping -> {dotted key: value}; rejects unknown sections/keys."""
+    if not isinstance(data, dict):
+        raise ParameterError(source, "<top level>", "a mapping of sections", type(data).__name__)
+    flat: dict[str, Any] = {}
+
+    def walk(node: dict, prefix: str) -> None:
+        for k, v in node.items():
+            if not isinstance(k, str):
+                raise ParameterError(source, f"{prefix}{k!r}", "a string key", k)
+            key = f"{prefix}{k}"
+            if key in BY_KEY:
+                flat[key] = v
+            elif key in SECTIONS or any(s.startswith(key + ".") for s in SECTIONS):
+                if not isinstance(v, dict):
+                    raise ParameterError(source, key, "a mapping (section)", v)
+                walk(v, key + ".")
+            else:
+                known = sorted({p.field for p in PARAMETERS if p.section == prefix[:-1]}
+                               | {s[len(prefix):].split(".")[0] for s in SECTIONS if s.startswith(prefix)})
+                raise ParameterError(source, key, "a known key" + (f" (one of {', '.join(known)})" if known else ""),
+                                     "unknown key")
+
+    walk(data, "")
+    return flat
+
+
+def from_dict(data: dict, source: str = "<dict>", base_dir: str | os.PathLike | None = None,
+              check_table: bool = True) -> ParameterSet:
+    """Validate a nested mapping and return a :class:`ParameterSet`."""
+    base = Path(base_dir) if base_dir is not None else Path.cwd()
+    flat = _flatten(data, source)
+    values: dict[str, Any] = {}
+    for p in PARAMETERS:
+        if p.key in flat:
+            values[p.name] = coerce(p, flat[p.key], source)
+        elif p.default is REQUIRED:
+            raise ParameterError(source, p.key, _describe(p), "missing key")
+        else:
+            d = p.default
+            values[p.name] = list(d) if isinstance(d, list) else d
+    _check_relations(values, source)
+    ps = ParameterSet(values, source, base)
+    if check_table:
+        path = ps.performance_table_path
+        from ..aero.performance_table import read_performance_table
+        try:
+            read_performance_table(path)
+        except ParameterError as e:
+            raise ParameterError(source, "turbine.performance_table", e.expected, e.found,
+                                 detail=f"in {e.source}: {e.key}") from None
+        except OSError as e:
+            raise ParameterError(source, "turbine.performance_table", "a readable rotor performance file",
+                                 f"{path} ({e.strerror or e})") from None
+    return ps
+
+
+def _check_relations(v: dict[str, Any], source: str) -> None:
+    n = len(v["schedule_pitch"])
+    for p in PARAMETERS:
+        if p.kind == "array" and p.same_length_as:
+            m = len(v[p.name])
+            if m != n and not (m == 1 and p.default is not REQUIRED):
+                raise ParameterError(source, p.key, f"{n} values (as many as {p.same_length_as})",
+                                     f"{m} values")
+            if m == 1 and n > 1:
+                v[p.name] = v[p.name] * n  # a single value applies at every operating point
+    if v["pitch_max"] <= v["pitch_min"]:
+        raise ParameterError(source, "actuators.pitch_max", f"a value above actuators.pitch_min ({v['pitch_min']})",
+                             v["pitch_max"])
+    if v["cut_out_wind_speed"] <= v["rated_wind_speed"]:
+        raise ParameterError(source, "turbine.cut_out_wind_speed",
+                             f"a value above turbine.rated_wind_speed ({v['rated_wind_speed']})",
+                             v["cut_out_wind_speed"])
+    if v["min_rotor_speed"] >= v["rated_rotor_speed"]:
+        raise ParameterError(source, "turbine.min_rotor_speed",
+                             f"a value below turbine.rated_rotor_speed ({v['rated_rotor_speed']})",
+                             v["min_rotor_speed"])
+    if v["torque_min"] >= v["rated_generator_torque"]:
+        raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
+                             v["torque_min"])
+
+
+def load(path: str | os.PathLike, check_table: bool = True) -> ParameterSet:
+    """Read and validate a parameter file."""
+    path = Path(path)
+    data = read_yaml(path, "YAML parameter file")
+    return from_dict(data, source=str(path), base_dir=path.resolve().parent, check_table=check_table)
+
+
+def read_yaml(path: str | os.PathLike, what: str) -> Any:
+    """Parse a YAML file (YAML 1.2 floats); a ParameterError names the file and
+    the line and column of a syntax error."""
+    text = read_text(path, what)
+    try:
+        return yaml.load(text, Loader=_Loader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
+        raise ParameterError(str(path), "<file>", "valid YAML", f"a syntax error at {where}") from None

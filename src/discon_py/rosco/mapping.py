@@ -1,0 +1,476 @@
+"""Map the settings of a parsed ROSCO ``DISCON.IN`` onto discon_py parameters: which
+settings are supported, which have no effect, which are refused, and the defaults for
+what a DISCON.IN lacks.
+
+Mapping (ROSCO key -> discon_py parameter)
+------------------------------------------
+* ``PC_GS_angles / PC_GS_KP / PC_GS_KI`` -> ``controller.schedule.pitch / kp / ki``
+  (``PC_GS_KD``, ``PC_GS_TF`` must be zero); the schedule input is ROSCO's:
+  a second-order low-pass (damping 0.7) at ``F_LPFCornerFreq / 4`` of the
+  previous pitch command;
+* ``PC_RefSpd / WE_GearboxRatio`` -> ``turbine.rated_rotor_speed``
+  (``VS_RefSpd`` must equal ``PC_RefSpd``); ``PC_FinePit`` ->
+  ``actuators.pitch_min`` (``PC_MinPit`` must not exceed it); ``PC_MaxPit``,
+  ``PC_MaxRat`` -> ``pitch_max``, ``pitch_rate_max`` (``PC_MinRat`` must be
+  ``-PC_MaxRat``); ``PC_Switch`` -> ``controller.torque.region3_pitch_margin``;
+* ``VS_ControlMode`` 1 -> ``torque_law = k_omega2_pi_transitions`` with
+  ``VS_Rgn2K``, ``VS_KP``, ``VS_KI``, ``VS_ArSatTq / VS_RtTq``, ``VS_MinOMSpd``;
+  0 -> ``torque_law = none``; ``VS_ConstPower`` -> ``region3_mode``;
+  ``VS_RtTq``, ``VS_RtPwr``, ``VS_GenEff / 100``, ``VS_MaxTq / VS_RtTq``,
+  ``VS_MinTq``, ``VS_MaxRat`` -> rated torque, rated power, efficiency,
+  ``torque_max_ratio``, ``torque_min``, ``torque_rate_max``;
+* ``F_LPFType / F_LPFCornerFreq / F_LPFDamping`` -> ``controller.speed_filter``;
+  one notch listed in ``F_GenSpdNotch_Ind`` -> the speed notch;
+* ``Fl_Mode`` 1 / 2 -> pitch compensation on the tower-top fore-aft
+  acceleration (record 53) / the nacelle pitch acceleration (record 83),
+  integrated backward Euler after ``F_FlCornerFreq`` (second-order low-pass)
+  and ``F_FlHighPassFreq``; ``Fl_Kp`` (a single value, or ``Fl_n`` equal
+  values: ROSCO schedules it on the estimated wind speed, discon_py on pitch)
+  -> ``kc_pitch`` (times ``thrust_lever`` for ``Fl_Mode`` 1, whose signal is a
+  velocity in m/s);
+* ``SS_Mode / SS_VSGain / SS_PCGain / F_SSCornerFreq`` -> ``controller.setpoint_smoother``;
+* ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
+  ``PerfFileName`` (relative to the DISCON.IN) -> rotor radius, gearbox
+  ratio, rotor inertia (``WE_Jtot`` minus the generator's share), air density,
+  performance table.
+
+ROSCO behaviour reproduced by the mapping: ``first_call = hold``, the gain
+schedule, the torque state machine, the setpoint smoother's start-up
+(``first_call_power = rosco``), no region-3 hysteresis, and no overspeed
+shutdown (``SD_Mode 0``; a companion file may switch discon_py's on).
+
+Companion file and defaults
+---------------------------
+Quantities a DISCON.IN lacks come from an optional companion YAML file (a
+partial discon_py parameter file), by default ``<DISCON.IN name>.discon_py.yaml``
+next to it.  It may set any discon_py key that the DISCON.IN does not
+determine (platform model, hub height, rated wind speed, generator inertia,
+the overspeed protection, discon_py's torque compensation and platform
+actuators...); setting a key that comes from the DISCON.IN is an error.
+Without it the defaults of :data:`DEFAULT_NOTES` apply; none of them is read
+by the per-step law except ``thrust_lever`` where ``Fl_Mode`` 1 cancels it.
+
+``discon-py convert DISCON.IN -o PARAMS.yaml`` (:func:`cli_convert`) writes
+the complete equivalent discon_py file, listing the assumptions and the
+accepted settings without effect in its header.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import ParameterError
+from ..params.declarations import BY_KEY
+from .discon_in import DisconIn
+
+#: mode flags that must be 0: key -> the ROSCO feature discon_py does not implement
+UNSUPPORTED_FLAGS = {
+    "IPC_ControlMode": "individual pitch control",
+    "VS_FBP": "fixed-blade-pitch region-3 torque control",
+    "Y_ControlMode": "yaw control",
+    "PRC_Mode": "power reference tracking",
+    "PS_Mode": "pitch saturation (peak shaving)",
+    "SU_Mode": "the start-up procedure",
+    "SD_Mode": "the shutdown procedure",
+    "TD_Mode": "tower fore-aft damping",
+    "TRA_Mode": "tower resonance avoidance",
+    "Flp_Mode": "flap control",
+    "OL_Mode": "open-loop control",
+    "PA_Mode": "the pitch actuator model",
+    "PF_Mode": "pitch actuator faults",
+    "AWC_Mode": "active wake control",
+    "Ext_Mode": "an external controller library",
+    "ZMQ_Mode": "the ZeroMQ interface",
+    "CC_Mode": "ROSCO cable control (discon_py has its own, set in the companion file)",
+    "StC_Mode": "ROSCO structural control (discon_py's ballast control is set in the companion file)",
+}
+
+
+#: settings accepted although they change no command (reported in the converted file's header)
+NO_EFFECT = {
+    "LoggingLevel": "ROSCO's debug files are not written",
+    "DT_Out": "ROSCO's debug files are not written",
+    "Echo": "no echo file is written",
+    "Ext_Interface": "the extended records are read as the enabled features need them",
+    "WE_Mode": "the wind speed estimate feeds no feature discon_py accepts (Fl_Kp must be one value, "
+               "PS_Mode, PRC_Mode and VS_ControlMode 2-4 are rejected)",
+}
+
+
+#: documented defaults for quantities a DISCON.IN lacks (overridable in the companion file)
+DEFAULT_NOTES = {
+    "turbine.name": "the turbine named in the DISCON.IN's title line, else the file name",
+    "turbine.hub_height": "1.33 x rotor radius (ASSUMPTION; NREL 5 MW 1.43, DTU 10 MW 1.33, IEA 15 MW 1.24)",
+    "turbine.generator_inertia": "0: WE_Jtot is taken as the rotor inertia",
+    "turbine.rated_wind_speed": "(2 P_rated / (eta rho pi R^2 Cp_max))^(1/3) from the performance table",
+    "turbine.cut_in_wind_speed": "3 m/s (ASSUMPTION)",
+    "turbine.cut_out_wind_speed": "25 m/s (ASSUMPTION)",
+    "platform": "a generic floating platform scaled to the rotor (ASSUMPTION): thrust lever = hub height, "
+                "rated thrust heels it 5 deg, pitch period 30 s, 5 % of critical damping",
+    "controller.safety.overspeed_protection": "false, as ROSCO with SD_Mode 0",
+}
+
+
+_DEFAULT_CUT_IN = 3.0
+
+
+_DEFAULT_CUT_OUT = 25.0
+
+
+_HUB_HEIGHT_PER_RADIUS = 1.33
+
+
+_PLATFORM_HEEL_AT_RATED = math.radians(5.0)
+
+
+_PLATFORM_PERIOD = 30.0
+
+
+_PLATFORM_DAMPING_RATIO = 0.05
+
+
+#: ROSCO fixes the damping of the schedule's input filter and its corner at a quarter of F_LPFCornerFreq
+_SCHEDULE_FILTER_DAMPING = 0.7
+
+
+_SCHEDULE_FILTER_FRACTION = 0.25
+
+
+# ----------------------------------------------------------------- mapping
+@dataclass
+class Mapping:
+    """The discon_py data derived from a DISCON.IN, before the companion file."""
+
+    mapped: dict[str, Any]       # dotted discon_py key -> value fixed by the DISCON.IN
+    origin: dict[str, str]       # dotted discon_py key -> the ROSCO key(s) it comes from
+    notes: list[str]             # accepted settings without effect
+
+
+def _check_flags(d: DisconIn) -> dict[str, int]:
+    """Every mode flag; all unsupported settings are collected and the first (in file order) raised,
+    the others named in the error's detail."""
+    flags: dict[str, int] = {}
+    problems: list[tuple[int, str, str, int]] = []
+    for key, feature in UNSUPPORTED_FLAGS.items():
+        v = d.integer(key, 0)
+        flags[key] = v
+        if v != 0:
+            problems.append((_line(d, key), key, f"0 ({feature} is not implemented by discon_py)", v))
+    for key, (allowed, why) in _FLAG_CHOICES.items():
+        v = d.integer(key, 0)
+        flags[key] = v
+        if v not in allowed:
+            problems.append((_line(d, key), key, why, v))
+    if problems:
+        problems.sort()
+        _, key, expected, v = problems[0]
+        e = d.error(key, expected, v)
+        if len(problems) > 1:
+            others = ", ".join(f"{k} {x}" for _, k, _, x in problems[1:])
+            e = ParameterError(e.source, e.key, e.expected, e.found,
+                               detail=f"{e.detail}; also not supported: {others}")
+        raise e
+    return flags
+
+
+def _line(d: DisconIn, key: str) -> int:
+    e = d.entries.get(key.upper())
+    return e.line if e else 10 ** 9
+
+
+def _close(a: float, b: float, rel: float = 1e-6) -> bool:
+    return abs(a - b) <= rel * max(abs(a), abs(b), 1e-12)
+
+
+def map_settings(d: DisconIn) -> Mapping:
+    """Check every setting and derive the discon_py values fixed by the DISCON.IN."""
+    flags = _check_flags(d)
+    m: dict[str, Any] = {}
+    origin: dict[str, str] = {}
+    notes: list[str] = []
+
+    def put(key: str, value: Any, rosco: str) -> None:
+        assert key in BY_KEY, key
+        m[key] = value
+        origin[key] = rosco
+
+    for key, why in NO_EFFECT.items():
+        if d.entry(key) is not None and d.number(key, 0.0) != 0.0:
+            notes.append(f"{key} {' '.join(d.entries[key.upper()].values)}: accepted, no effect ({why})")
+
+    # ---- turbine
+    gearbox = d.number("WE_GearboxRatio", expected="a gearbox ratio >= 1")
+    if gearbox < 1.0:
+        raise d.error("WE_GearboxRatio", "a gearbox ratio >= 1", gearbox)
+    put("turbine.gearbox_ratio", gearbox, "WE_GearboxRatio")
+    put("turbine.rotor_radius", d.number("WE_BladeRadius", expected="the blade radius (m)"), "WE_BladeRadius")
+    m["_name"] = d.title or d.path.name
+    eff_percent = d.number("VS_GenEff", expected="the generator efficiency in %")
+    put("turbine.generator_efficiency", eff_percent / 100.0, "VS_GenEff")
+    pc_ref = d.number("PC_RefSpd", expected="the rated generator speed (rad/s)")
+    vs_ref = d.number("VS_RefSpd", expected="the rated generator speed (rad/s)")
+    if not _close(pc_ref, vs_ref):
+        raise d.error("VS_RefSpd", f"PC_RefSpd ({pc_ref!r}): discon_py uses one rated generator speed", vs_ref)
+    put("turbine.rated_rotor_speed", pc_ref / gearbox, "PC_RefSpd / WE_GearboxRatio")
+    put("turbine.min_rotor_speed", d.number("VS_MinOMSpd", 0.0) / gearbox, "VS_MinOMSpd / WE_GearboxRatio")
+    rated_torque = d.number("VS_RtTq", expected="the rated generator torque (N m)")
+    if rated_torque <= 0.0:
+        raise d.error("VS_RtTq", "a positive rated generator torque (N m)", rated_torque)
+    put("turbine.rated_generator_torque", rated_torque, "VS_RtTq")
+    put("turbine.rated_power", d.number("VS_RtPwr", expected="the rated power (W)"), "VS_RtPwr")
+    put("turbine.air_density", d.number("WE_RhoAir", 1.225), "WE_RhoAir")
+    table = d.string("PerfFileName")
+    if not table or table.lower() == "unused":
+        raise d.error("PerfFileName", "the rotor performance file (discon_py needs it for tuning and simulation)",
+                      table if table else "missing key")
+    put("turbine.performance_table", table, "PerfFileName")
+
+    # ---- blade pitch
+    n = d.integer("PC_GS_n", None)
+    if n < 1:
+        raise d.error("PC_GS_n", "at least 1 gain-schedule entry", n)
+    put("controller.schedule.pitch", d.array("PC_GS_angles", n), "PC_GS_angles")
+    put("controller.schedule.kp", d.array("PC_GS_KP", n), "PC_GS_KP")
+    put("controller.schedule.ki", d.array("PC_GS_KI", n), "PC_GS_KI")
+    for key in ("PC_GS_KD", "PC_GS_TF"):
+        vals = d.array(key, n, 0.0)
+        if any(v != 0.0 for v in vals):
+            raise d.error(key, "zeros (the derivative term is not implemented by discon_py)",
+                          vals if n > 1 else vals[0])
+    min_pit = d.number("PC_MinPit", expected="the minimum pitch (rad)")
+    fine_pit = d.number("PC_FinePit", expected="the fine pitch (rad)")
+    if fine_pit < min_pit:
+        raise d.error("PC_FinePit", f"a value >= PC_MinPit ({min_pit!r}): discon_py has one lower pitch limit",
+                      fine_pit)
+    put("actuators.pitch_min", fine_pit, "PC_FinePit")
+    put("actuators.pitch_max", d.number("PC_MaxPit", expected="the maximum pitch (rad)"), "PC_MaxPit")
+    max_rat = d.number("PC_MaxRat", expected="the pitch rate limit (rad/s)")
+    min_rat = d.number("PC_MinRat", -max_rat)
+    if not _close(min_rat, -max_rat):
+        raise d.error("PC_MinRat", f"-PC_MaxRat ({-max_rat!r}): discon_py has one symmetric pitch rate limit",
+                      min_rat)
+    put("actuators.pitch_rate_max", max_rat, "PC_MaxRat")
+    put("controller.torque.region3_pitch_margin", d.number("PC_Switch", 0.0), "PC_Switch")
+    put("controller.torque.region3_hysteresis", 0.0, "PC_Switch (ROSCO switches without hysteresis)")
+
+    # ---- speed filter and notch
+    lpf = d.number("F_LPFCornerFreq", expected="the speed low-pass corner (rad/s)")
+    put("controller.speed_filter.order", flags["F_LPFType"], "F_LPFType")
+    put("controller.speed_filter.frequency", lpf, "F_LPFCornerFreq")
+    if flags["F_LPFType"] == 2:
+        put("controller.speed_filter.damping", d.number("F_LPFDamping", expected="the low-pass damping"),
+            "F_LPFDamping")
+    put("controller.schedule.input_filter_frequency", _SCHEDULE_FILTER_FRACTION * lpf, "F_LPFCornerFreq / 4")
+    put("controller.schedule.input_filter_order", 2, "ROSCO's schedule input filter")
+    put("controller.schedule.input_filter_damping", _SCHEDULE_FILTER_DAMPING, "ROSCO's schedule input filter")
+    n_notch = d.integer("F_NumNotchFilts", 0)
+    freqs = d.array("F_NotchFreqs", n_notch)
+    beta_num = d.array("F_NotchBetaNum", n_notch)
+    beta_den = d.array("F_NotchBetaDen", n_notch)
+    n_gen = d.integer("F_GenSpdNotch_N", 0)
+    if n_gen > 1:
+        raise d.error("F_GenSpdNotch_N", "0 or 1 (discon_py has one notch on generator speed)", n_gen)
+    put("controller.speed_filter.notch", n_gen == 1, "F_GenSpdNotch_N")
+    if n_gen == 1:
+        ind = d.array("F_GenSpdNotch_Ind", 1)[0]
+        if not (ind.is_integer() and 1 <= ind <= n_notch):
+            raise d.error("F_GenSpdNotch_Ind", f"an index in 1..F_NumNotchFilts ({n_notch})", ind)
+        i = int(ind) - 1
+        put("controller.speed_filter.notch_frequency", freqs[i], "F_NotchFreqs")
+        put("controller.speed_filter.notch_beta_num", beta_num[i], "F_NotchBetaNum")
+        put("controller.speed_filter.notch_beta_den", beta_den[i], "F_NotchBetaDen")
+    n_twr = d.integer("F_TwrTopNotch_N", 0)
+
+    # ---- generator torque
+    mode = flags["VS_ControlMode"]
+    put("controller.torque.law", "k_omega2_pi_transitions" if mode == 1 else "none", "VS_ControlMode")
+    put("controller.torque.region3_mode", "constant_power" if flags["VS_ConstPower"] == 1 else "constant_torque",
+        "VS_ConstPower")
+    k = d.number("VS_Rgn2K", 0.0)
+    if mode == 1 and k <= 0.0:
+        raise d.error("VS_Rgn2K", "a positive region-2 gain (N m s^2/rad^2)", k)
+    if k > 0.0:
+        put("controller.torque.k_omega2", k, "VS_Rgn2K")
+    max_tq = d.number("VS_MaxTq", expected="the maximum generator torque (N m)")
+    if max_tq < rated_torque:
+        raise d.error("VS_MaxTq", f"a value >= VS_RtTq ({rated_torque!r})", max_tq)
+    put("actuators.torque_max_ratio", max_tq / rated_torque, "VS_MaxTq / VS_RtTq")
+    put("actuators.torque_min", d.number("VS_MinTq", 0.0), "VS_MinTq")
+    max_rate = d.number("VS_MaxRat", expected="the torque rate limit (N m/s)")
+    if max_rate <= 0.0:
+        raise d.error("VS_MaxRat", "a positive torque rate limit (N m/s)", max_rate)
+    put("actuators.torque_rate_max", max_rate, "VS_MaxRat")
+    if mode == 1:
+        vs_n = d.integer("VS_n", 1)
+        if vs_n != 1:
+            raise d.error("VS_n", "1 (one torque PI gain pair)", vs_n)
+        put("controller.torque.transition_kp", d.array("VS_KP", 1)[0], "VS_KP")
+        put("controller.torque.transition_ki", d.array("VS_KI", 1)[0], "VS_KI")
+        ar_sat = d.number("VS_ArSatTq", expected="the region 2.5 torque limit (N m)")
+        put("controller.torque.transition_torque_max_ratio", ar_sat / rated_torque, "VS_ArSatTq / VS_RtTq")
+
+    # ---- setpoint smoother
+    put("controller.setpoint_smoother.enabled", flags["SS_Mode"] == 1, "SS_Mode")
+    if flags["SS_Mode"] == 1:
+        put("controller.setpoint_smoother.torque_gain", d.number("SS_VSGain"), "SS_VSGain")
+        put("controller.setpoint_smoother.pitch_gain", d.number("SS_PCGain"), "SS_PCGain")
+        put("controller.setpoint_smoother.frequency", d.number("F_SSCornerFreq"), "F_SSCornerFreq")
+        put("controller.setpoint_smoother.first_call_power", "rosco", "ROSCO's setpoint smoother start")
+
+    # ---- floating feedback
+    fl = flags["Fl_Mode"]
+    put("controller.features.pitch_compensation", fl > 0, "Fl_Mode")
+    if fl > 0:
+        if n_twr > 0:
+            raise d.error("F_TwrTopNotch_N", "0 with Fl_Mode > 0 (discon_py has no notch on the platform rate)",
+                          n_twr)
+        corner = d.array("F_FlCornerFreq", 2)
+        if corner[0] <= 0.0:
+            raise d.error("F_FlCornerFreq", "a positive low-pass frequency with Fl_Mode > 0 (at 0 ROSCO's filter "
+                          "blocks the feedback)", corner)
+        put("controller.platform_rate.source", "tower_top_acceleration" if fl == 1 else "nacelle_acceleration",
+            "Fl_Mode")
+        put("controller.platform_rate.lowpass_frequency", corner[0], "F_FlCornerFreq")
+        put("controller.platform_rate.lowpass_damping", corner[1], "F_FlCornerFreq")
+        put("controller.platform_rate.highpass_frequency", d.number("F_FlHighPassFreq"), "F_FlHighPassFreq")
+        put("controller.platform_rate.integration", "backward_euler", "ROSCO's Fl_Mode integrator")
+        fl_n = d.integer("Fl_n", 1) or 1
+        gains = d.array("Fl_Kp", fl_n)
+        if any(g != gains[0] for g in gains):
+            raise d.error("Fl_Kp", "one gain (ROSCO schedules Fl_Kp on the estimated wind speed Fl_U, discon_py "
+                          "on pitch: give Fl_n 1)", gains)
+        m["_fl_kp"] = gains[0]  # scaled by the thrust lever once it is known (Fl_Mode 1)
+        m["_fl_mode"] = fl
+    elif n_twr > 0:
+        notes.append(f"F_TwrTopNotch_N {n_twr}: accepted, no effect (it filters the Fl_Mode signal, Fl_Mode 0)")
+
+    put("controller.initialisation.first_call", "hold", "ROSCO's first call")
+    jtot = d.number("WE_Jtot", 0.0)
+    m["_jtot"] = jtot
+    return Mapping(m, origin, notes)
+
+
+def _set(data: dict, dotted: str, value: Any) -> None:
+    parts = dotted.split(".")
+    node = data
+    for part in parts[:-1]:
+        node = node.setdefault(part, {})
+    node[parts[-1]] = value
+
+
+def flatten(data: Any, prefix: str = "") -> dict[str, Any]:
+    out = {}
+    if isinstance(data, dict):
+        for k, v in data.items():
+            key = f"{prefix}{k}"
+            if key in BY_KEY:
+                out[key] = v
+            elif isinstance(v, dict):
+                out.update(flatten(v, key + "."))
+            else:
+                out[key] = v
+    return out
+
+
+def _rotor_estimates(table_path: Path):
+    """(Cp_max, Ct at Cp_max, optimal TSR) from the performance table, or None if it cannot be read."""
+    from ..aero.performance_table import read_performance_table
+    try:
+        t = read_performance_table(table_path)
+    except (OSError, ParameterError):
+        return None
+    i, j = np.unravel_index(int(np.nanargmax(t.cp)), t.cp.shape)
+    return float(t.cp[i, j]), float(t.ct[i, j]), float(t.tsr[i])
+
+
+def mapping_to_data(d: DisconIn, mp: Mapping, companion: dict[str, Any], companion_source: str) -> tuple[dict, dict]:
+    """Nested discon_py data (mapped + companion + defaults) and the provenance of each key."""
+    m = dict(mp.mapped)
+    fl_kp = m.pop("_fl_kp", None)
+    fl_mode = m.pop("_fl_mode", 0)
+    jtot = m.pop("_jtot")
+    name = m.pop("_name")
+    origin = dict(mp.origin)
+    for key, v in companion.items():
+        if key in m:
+            raise ParameterError(companion_source, key, f"a key the DISCON.IN does not set (this one comes from "
+                                 f"{origin[key]} in {d.source})", v)
+        if key not in BY_KEY:
+            raise ParameterError(companion_source, key, "a known discon_py key", "unknown key")
+        m[key] = v
+        origin[key] = f"the companion file {companion_source}"
+
+    def have(key):
+        return key in m
+
+    def default(key, value):
+        if not have(key):
+            m[key] = value
+            origin[key] = f"discon_py's default for DISCON.IN input ({DEFAULT_NOTES.get(key, key)})"
+
+    default("turbine.name", name)
+    radius = float(m["turbine.rotor_radius"])
+    default("turbine.hub_height", _HUB_HEIGHT_PER_RADIUS * radius)
+    default("turbine.generator_inertia", 0.0)
+    gen_inertia = m["turbine.generator_inertia"]
+    gearbox = float(m["turbine.gearbox_ratio"])
+    if not have("turbine.rotor_inertia"):
+        if jtot <= 0.0:
+            raise d.error("WE_Jtot", "the total drivetrain inertia (kg m^2), or turbine.rotor_inertia in the "
+                          f"companion file {companion_source}", jtot if d.entry("WE_Jtot") else "missing key")
+        g = float(gen_inertia) if isinstance(gen_inertia, (int, float)) else 0.0
+        m["turbine.rotor_inertia"] = jtot - g * gearbox * gearbox
+        origin["turbine.rotor_inertia"] = "WE_Jtot minus generator_inertia x WE_GearboxRatio^2"
+    table_path = Path(m["turbine.performance_table"])
+    if not table_path.is_absolute():
+        table_path = d.path.resolve().parent / table_path
+    est = _rotor_estimates(table_path)
+    area = math.pi * radius * radius
+    rho = float(m["turbine.air_density"])
+    if not have("turbine.rated_wind_speed") and est is not None:
+        cp_max = est[0]
+        v = (2.0 * float(m["turbine.rated_power"]) / (float(m["turbine.generator_efficiency"]) * rho * area
+                                                       * cp_max)) ** (1.0 / 3.0)
+        default("turbine.rated_wind_speed", v)
+    default("turbine.cut_in_wind_speed", _DEFAULT_CUT_IN)
+    default("turbine.cut_out_wind_speed", max(_DEFAULT_CUT_OUT, float(m.get("turbine.rated_wind_speed", 0)) + 1.0))
+    if not have("controller.torque.k_omega2") and est is not None:
+        # VS_ControlMode 0: not used by the law, but tuning and the simulator want a region-2 gain
+        cp_max, _, tsr = est
+        default("controller.torque.k_omega2", 0.5 * rho * area * radius ** 3 * cp_max / (tsr ** 3 * gearbox ** 3))
+    # platform placeholders (ASSUMPTION, see DEFAULT_NOTES)
+    default("platform.thrust_lever", float(m["turbine.hub_height"]))
+    if est is not None and "turbine.rated_wind_speed" in m:
+        v = float(m["turbine.rated_wind_speed"])
+        thrust = 0.5 * rho * area * v * v * est[1]
+        lever = float(m["platform.thrust_lever"])
+        stiffness = thrust * lever / _PLATFORM_HEEL_AT_RATED
+        inertia = stiffness * (_PLATFORM_PERIOD / (2.0 * math.pi)) ** 2
+        default("platform.pitch_stiffness", stiffness)
+        default("platform.pitch_inertia", inertia)
+        default("platform.pitch_damping", 2.0 * _PLATFORM_DAMPING_RATIO * math.sqrt(stiffness * inertia))
+    default("controller.safety.overspeed_protection", False)
+    if fl_kp is not None:
+        lever = float(m["platform.thrust_lever"]) if fl_mode == 1 else 1.0
+        m["controller.schedule.kc_pitch"] = [fl_kp * lever] * len(m["controller.schedule.pitch"])
+        origin["controller.schedule.kc_pitch"] = "Fl_Kp" + (" x platform.thrust_lever" if fl_mode == 1 else "")
+    data: dict = {}
+    for key, v in m.items():
+        _set(data, key, v)
+    return data, origin
+
+
+_FLAG_CHOICES = {
+    "F_LPFType": ((1, 2), "1 or 2 (first- or second-order speed low-pass)"),
+    "VS_ControlMode": ((0, 1), "0 or 1 (no torque control, or k omega^2 with PI transitions; the TSR-tracking "
+                               "modes 2-4 are not implemented by discon_py)"),
+    "VS_ConstPower": ((0, 1), "0 or 1"),
+    "PC_ControlMode": ((1,), "1 (PI blade pitch control; fixed fine pitch is not implemented by discon_py)"),
+    "SS_Mode": ((0, 1), "0 or 1"),
+    "Fl_Mode": ((0, 1, 2), "0, 1 or 2 (no floating feedback, nacelle velocity, nacelle pitch rate)"),
+    "WE_Mode": ((0, 1, 2), "0, 1 or 2"),
+}

@@ -1,0 +1,1 @@
+"""The built-in floating-turbine simulator: plant, wind, closed loop, time series."""

@@ -1,0 +1,586 @@
+"""Nonlinear reduced-order floating wind turbine (Numba): the built-in simulator's plant.
+
+States (:data:`X`), all SI with radians
+---------------------------------------
+``rotor_speed`` omega_r, ``platform_pitch`` phi, ``platform_pitch_rate``
+phi_dot, ``blade_pitch`` beta and ``blade_pitch_rate`` beta_dot,
+``generator_torque`` tau_g (high-speed shaft), ``ballast_moment`` M_b and
+``cable_moment`` M_c (platform pitch moments).
+
+Equations
+---------
+Rotor (eq:rotor, on the low-speed shaft, rigid drivetrain, omega_g = N_g omega_r)::
+
+    J omega_r' = tau_a(omega_r, v_r, beta) - N_g tau_g,     J = J_rotor + N_g^2 J_generator
+
+Platform pitch (eq:ptfm, plus the simulator's quadratic damping)::
+
+    J_t phi'' + D_t phi' + B_q phi'|phi'| + k_t phi = h_t F_a(omega_r, v_r, beta) + tau_p,
+    tau_p = M_b + M_c
+
+Aerodynamics at the relative wind ``v_r = v - h_t phi'`` (v the rotor-effective
+wind) and tip-speed ratio ``lambda = omega_r R / v_r``::
+
+    tau_a = 0.5 rho pi R^3 v_r^2 Cp(lambda, beta) / lambda,   F_a = 0.5 rho pi R^2 v_r^2 Ct(lambda, beta)
+
+Cp and Ct are the tensor-product not-a-knot bicubic splines of the tabulated
+surfaces built by :class:`discon_py.aero.surfaces.BicubicSurface` (the same
+interpolant the tuning linearises, so the plant's steady states are the
+tuning's operating points), evaluated here in Numba from the per-cell
+polynomial coefficients.  Outside the table the surfaces are extended
+linearly from the nearest edge point with the edge slopes (continuous value
+and slope) for up to :data:`PITCH_EXTENSION` (10 deg) in pitch and
+:data:`TSR_EXTENSION` (2) in tip-speed ratio, and held constant beyond, so
+high-wind gusts that need more pitch than the table holds still see a
+decreasing Cp while a feathered rotor (pitch far beyond the table) does not
+get an unbounded negative thrust.  ``lambda`` is floored at 0.5 and ``v_r`` at
+0.1 m/s (guards against division by zero only).
+
+Actuators:
+
+* blade pitch, second order with rate and position limits:
+  ``beta'' = w_a^2 (sat(beta_c) - beta) - 2 zeta_a w_a beta_rate`` and
+  ``beta' = sat(beta_rate, +-pitch_rate_max)``; after every step the rate
+  state is clamped to the rate limit and the angle to [pitch_min, pitch_max]
+  (the rate is zeroed when it pushes into a position limit);
+* generator torque, first-order lag: ``tau_g' = (tau_g,c - tau_g) / T_tau``;
+* ballast, first-order lag with the moment rate limit and the moment authority:
+  ``M_b' = sat((sat(M_b,c, +-M_max) - M_b) / T_b, +-ballast_moment_rate_max)``;
+* cables, first-order lag on the cable moment:
+  ``M_c' = (M_c,c - M_c) / T_c`` with ``M_c,c = sum_i g_i DeltaL_i`` for the
+  commanded length changes DeltaL_i, ``g_i = cable_moment_per_length
+  cos(cable_first_azimuth + 2 pi (i - 1) / n)`` (:meth:`Plant.cable_moment`).
+
+The rotor does not turn backwards: the projection after each step holds
+``omega_r >= 0`` (a parked rotor whose generator torque exceeds the
+aerodynamic torque stays parked instead of being motored in reverse).
+
+Linearised at an operating point with the actuators held, these are the
+rotor and platform rows of eq:ss_model, with the aerodynamic damping
+``-(D_t + h_t^2 dF_a/dv) / J_t`` (the relative wind acts through the moment arm
+h_t, hence h_t^2; the paper prints h_t there, see :mod:`discon_py.tuning.linear_model`);
+tests/test_plant.py checks the nonlinear plant against that linearisation.
+
+Sign convention: phi > 0 tilts downwind; tau_p > 0 tilts downwind (the law's
+ballast and cable moments are restoring, i.e. negative for a downwind heel).
+
+Tower-base fore-aft bending moment (rigid tower)
+------------------------------------------------
+Tower from its base at ``z_b`` (tower_base_height) to the hub at ``z_h``
+(hub_height), length ``L = z_h - z_b``, uniform mass ``m_t / L`` per metre,
+RNA mass ``m_RNA`` lumped at the hub; the platform rotates about the pitch
+centre ``z_rc = z_h - h_t``.  Moments about the tower base, positive downwind,
+small angles::
+
+    M_tb = F_a L                                    (thrust at the hub)
+         + g phi (m_RNA L + m_t L / 2)              (gravity of the tilted RNA and tower)
+         - phi'' [m_RNA (z_h - z_rc) L
+                  + (m_t / L) (L^3 / 3 + (z_b - z_rc) L^2 / 2)]   (d'Alembert inertia of the
+                                                     RNA and tower accelerating about z_rc)
+
+(the last term is the integral of (m_t/L)(z - z_rc)(z - z_b) phi'' dz over the
+tower).  RNA rotary inertia, tower flexibility, the shaft tilt and the
+aerodynamic loads on the tower are neglected.  **Not modelled**: a tower
+fore-aft mode and wave excitation (the paper found waves unimportant for
+USFLOWT); the platform has the single pitch degree of freedom of eq:ptfm.
+
+Integration (:func:`rk4_step`)
+------------------------------
+Classical 4th-order Runge-Kutta at a fixed step ``h`` with the commands held
+over the step (zero-order hold) and the wind interpolated linearly at t,
+t + h/2 and t + h, followed by the limit projection above.  With smooth inputs
+the global error is O(h^4) (tests/test_plant.py checks the step-halving
+ratio); limits and wind-sample kinks lower the order locally.
+
+API
+---
+``Plant.from_parameters(ps)`` packs a :class:`~discon_py.params.parameter_file.ParameterSet`
+into the float64 vector :attr:`Plant.q` (offsets :data:`Q`) and the spline
+coefficients; :meth:`Plant.aero`, :meth:`Plant.derivatives`,
+:meth:`Plant.outputs` and :meth:`Plant.equilibrium` are Python conveniences
+over the Numba kernels :func:`aero`, :func:`derivatives`, :func:`rk4_step`
+and :func:`outputs`, which the simulator calls in its compiled loop.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+from numba import njit
+
+from ..aero.cell_polynomials import cell_slopes, cell_value, locate
+from ..aero.surfaces import BicubicSurface
+from ..params.declarations import ACTUATOR_CAPACITY
+
+GRAVITY = 9.80665
+
+X = IntEnum("X", {name: k for k, name in enumerate((
+    "rotor_speed", "platform_pitch", "platform_pitch_rate", "blade_pitch", "blade_pitch_rate",
+    "generator_torque", "ballast_moment", "cable_moment"))})
+N_STATES = len(X)
+
+#: commands held over a plant step
+U = IntEnum("U", {name: k for k, name in enumerate((
+    "pitch_command", "torque_command", "ballast_moment_command", "cable_moment_command"))})
+N_COMMANDS = len(U)
+
+#: algebraic outputs of :func:`outputs`
+Y = IntEnum("Y", {name: k for k, name in enumerate((
+    "aero_torque", "thrust", "relative_wind", "tip_speed_ratio", "generator_speed", "electrical_power",
+    "platform_pitch_acceleration", "tower_top_acceleration", "tower_base_moment"))})
+N_OUTPUTS = len(Y)
+
+_Q_NAMES = (
+    "rotor_radius", "air_density", "gearbox_ratio", "drivetrain_inertia", "generator_efficiency",
+    "pitch_inertia", "pitch_damping", "pitch_quadratic_damping", "pitch_stiffness", "thrust_lever",
+    "pitch_min", "pitch_max", "pitch_rate_max", "pitch_actuator_frequency", "pitch_actuator_damping",
+    "torque_time_constant", "ballast_moment_max", "ballast_moment_rate_max", "ballast_time_constant",
+    "cable_time_constant", "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
+    "tsr_inverse_step", "pitch_inverse_step", "cable_count", "cable_gain")
+Q = IntEnum("Q", {name: k for k, name in enumerate(_Q_NAMES)})
+Q_SIZE = len(_Q_NAMES) - 1 + ACTUATOR_CAPACITY  # cable_gain holds one g_i per cable
+
+_TSR_FLOOR = 0.5
+_WIND_FLOOR = 0.1
+#: the surfaces are extended linearly this far beyond the table, then held
+TSR_EXTENSION = 2.0
+PITCH_EXTENSION = math.radians(10.0)
+
+
+# ------------------------------------------------------------ surfaces
+@njit(cache=True, error_model="numpy")
+def surface_pair(q, tsr_grid, pitch_grid, coef, tsr, pitch):
+    """(Cp, Ct) at (tsr, pitch) from the bicubic cells; bounded linear extension outside the table.
+
+    ``coef[i, j, 0:16]`` are the Cp cell polynomial's coefficients (index 4 p + q
+    of t^p u^q), ``coef[i, j, 16:32]`` the Ct ones (:func:`pack_coefficients`)."""
+    tsr = min(max(tsr, tsr_grid[0] - TSR_EXTENSION), tsr_grid[-1] + TSR_EXTENSION)
+    pitch = min(max(pitch, pitch_grid[0] - PITCH_EXTENSION), pitch_grid[-1] + PITCH_EXTENSION)
+    xc = min(max(tsr, tsr_grid[0]), tsr_grid[-1])
+    yc = min(max(pitch, pitch_grid[0]), pitch_grid[-1])
+    i, t = locate(tsr_grid, q[Q.tsr_inverse_step], xc)
+    j, u = locate(pitch_grid, q[Q.pitch_inverse_step], yc)
+    c = coef[i, j]
+    cp = cell_value(c, 0, t, u)
+    ct = cell_value(c, 16, t, u)
+    if xc != tsr or yc != pitch:
+        hx = tsr_grid[i + 1] - tsr_grid[i]
+        hy = pitch_grid[j + 1] - pitch_grid[j]
+        pt, pu = cell_slopes(c, 0, t, u)
+        tt, tu = cell_slopes(c, 16, t, u)
+        cp += pt / hx * (tsr - xc) + pu / hy * (pitch - yc)
+        ct += tt / hx * (tsr - xc) + tu / hy * (pitch - yc)
+    return cp, ct
+
+
+def pack_coefficients(cp_coefficients: np.ndarray, ct_coefficients: np.ndarray) -> np.ndarray:
+    """Cp and Ct cell polynomials (each shaped (nx-1, ny-1, 4, 4), from BicubicSurface) as one
+    contiguous (nx-1, ny-1, 32) array: both surfaces of a cell in adjacent memory."""
+    a = np.asarray(cp_coefficients, dtype=np.float64)
+    b = np.asarray(ct_coefficients, dtype=np.float64)
+    return np.ascontiguousarray(np.concatenate([a.reshape(*a.shape[:2], 16), b.reshape(*b.shape[:2], 16)], axis=2))
+
+
+@njit(cache=True, error_model="numpy")
+def aero(q, tsr_grid, pitch_grid, coef, omega_r, v_r, beta):
+    """(tau_a [N m, low-speed shaft], F_a [N], lambda) at rotor speed, relative wind and pitch."""
+    R = q[Q.rotor_radius]
+    v = v_r if v_r > _WIND_FLOOR else _WIND_FLOOR
+    lam = omega_r * R / v
+    if lam < _TSR_FLOOR:
+        lam = _TSR_FLOOR
+    cp, ct = surface_pair(q, tsr_grid, pitch_grid, coef, lam, beta)
+    qa = 0.5 * q[Q.air_density] * math.pi * R * R * v * v
+    return qa * R * cp / lam, qa * ct, lam
+
+
+# ------------------------------------------------------------ dynamics
+@njit(cache=True, inline="always", error_model="numpy")
+def _sat(x, lo, hi):
+    return lo if x < lo else (hi if x > hi else x)
+
+
+@njit(cache=True, error_model="numpy")
+def platform_acceleration(q, x, thrust):
+    """phi'' from eq:ptfm (with the quadratic damping) at state ``x`` and thrust F_a."""
+    phi_dot = x[X.platform_pitch_rate]
+    return (q[Q.thrust_lever] * thrust + x[X.ballast_moment] + x[X.cable_moment]
+            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
+            - q[Q.pitch_stiffness] * x[X.platform_pitch]) / q[Q.pitch_inertia]
+
+
+@njit(cache=True, error_model="numpy")
+def rates(q, x, u, tau_a, thrust, dx):
+    """dx/dt given the aerodynamic torque and thrust at ``x``; returns phi''."""
+    # eq:rotor (low-speed shaft)
+    dx[X.rotor_speed] = (tau_a - q[Q.gearbox_ratio] * x[X.generator_torque]) / q[Q.drivetrain_inertia]
+    # eq:ptfm with the simulator's quadratic damping
+    phi_ddot = platform_acceleration(q, x, thrust)
+    dx[X.platform_pitch] = x[X.platform_pitch_rate]
+    dx[X.platform_pitch_rate] = phi_ddot
+    # pitch actuator: second order, rate limited
+    rate_max = q[Q.pitch_rate_max]
+    w = q[Q.pitch_actuator_frequency]
+    target = _sat(u[U.pitch_command], q[Q.pitch_min], q[Q.pitch_max])
+    beta_rate = x[X.blade_pitch_rate]
+    dx[X.blade_pitch] = _sat(beta_rate, -rate_max, rate_max)
+    dx[X.blade_pitch_rate] = w * w * (target - x[X.blade_pitch]) - 2.0 * q[Q.pitch_actuator_damping] * w * beta_rate
+    # generator torque lag
+    dx[X.generator_torque] = (u[U.torque_command] - x[X.generator_torque]) / q[Q.torque_time_constant]
+    # ballast: lag, rate limit, authority
+    m_max = q[Q.ballast_moment_max]
+    m_rate = q[Q.ballast_moment_rate_max]
+    dx[X.ballast_moment] = _sat((_sat(u[U.ballast_moment_command], -m_max, m_max) - x[X.ballast_moment])
+                                / q[Q.ballast_time_constant], -m_rate, m_rate)
+    # cables: lag on the moment
+    dx[X.cable_moment] = (u[U.cable_moment_command] - x[X.cable_moment]) / q[Q.cable_time_constant]
+    return phi_ddot
+
+
+@njit(cache=True, error_model="numpy")
+def derivatives(q, tsr_grid, pitch_grid, coef, x, v, u, dx):
+    """dx/dt of the plant (module docstring) at state ``x``, wind ``v`` and commands ``u``; returns phi''."""
+    tau_a, thrust, _ = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed],
+                            v - q[Q.thrust_lever] * x[X.platform_pitch_rate], x[X.blade_pitch])
+    return rates(q, x, u, tau_a, thrust, dx)
+
+
+@njit(cache=True, error_model="numpy")
+def project(q, x):
+    """Apply the actuators' position and rate limits (and omega_r >= 0) to a state after a step."""
+    rate_max = q[Q.pitch_rate_max]
+    r = x[X.blade_pitch_rate]
+    if r > rate_max:
+        r = rate_max
+    elif r < -rate_max:
+        r = -rate_max
+    b = x[X.blade_pitch]
+    if b <= q[Q.pitch_min]:
+        b = q[Q.pitch_min]
+        if r < 0.0:
+            r = 0.0
+    elif b >= q[Q.pitch_max]:
+        b = q[Q.pitch_max]
+        if r > 0.0:
+            r = 0.0
+    x[X.blade_pitch] = b
+    x[X.blade_pitch_rate] = r
+    if x[X.rotor_speed] < 0.0:
+        x[X.rotor_speed] = 0.0  # the rotor does not turn backwards (see the module docstring)
+    m_max = q[Q.ballast_moment_max]
+    x[X.ballast_moment] = _sat(x[X.ballast_moment], -m_max, m_max)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def wind_at(wind_time, wind_speed, inv_dt, t):
+    """Linear interpolation of the wind series (ends held); O(1) when ``inv_dt`` > 0 (uniform samples)."""
+    n = wind_time.size
+    if t <= wind_time[0]:
+        return wind_speed[0]
+    if t >= wind_time[n - 1]:
+        return wind_speed[n - 1]
+    if inv_dt > 0.0:
+        k = int((t - wind_time[0]) * inv_dt)
+        if k > n - 2:
+            k = n - 2
+    else:
+        k = np.searchsorted(wind_time, t, side="right") - 1
+    w = (t - wind_time[k]) / (wind_time[k + 1] - wind_time[k])
+    return wind_speed[k] + w * (wind_speed[k + 1] - wind_speed[k])
+
+
+def uniform_inverse_step(grid: np.ndarray) -> float:
+    """1 / spacing if ``grid`` is uniformly spaced (to 1e-9 relative), else 0."""
+    grid = np.asarray(grid, dtype=float)
+    d = np.diff(grid)
+    if d.size and np.all(np.abs(d - d.mean()) <= 1e-9 * abs(d.mean())):
+        return float(1.0 / d.mean())
+    return 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def rk4_rest(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_dt, u, work):
+    """Finish an RK4 step from t to t + h whose first stage is already in ``work[0]``, then :func:`project`.
+
+    ``work`` is a (5, N_STATES) scratch array (no allocation per step)."""
+    k1 = work[0]
+    k2 = work[1]
+    k3 = work[2]
+    k4 = work[3]
+    xt = work[4]
+    n = x.size
+    vm = wind_at(wind_time, wind_speed, inv_dt, t + 0.5 * h)
+    v1 = wind_at(wind_time, wind_speed, inv_dt, t + h)
+    for i in range(n):
+        xt[i] = x[i] + 0.5 * h * k1[i]
+    derivatives(q, tsr_grid, pitch_grid, coef, xt, vm, u, k2)
+    for i in range(n):
+        xt[i] = x[i] + 0.5 * h * k2[i]
+    derivatives(q, tsr_grid, pitch_grid, coef, xt, vm, u, k3)
+    for i in range(n):
+        xt[i] = x[i] + h * k3[i]
+    derivatives(q, tsr_grid, pitch_grid, coef, xt, v1, u, k4)
+    for i in range(n):
+        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    project(q, x)
+
+
+@njit(cache=True, error_model="numpy")
+def rk4_step(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_dt, u, work):
+    """Advance ``x`` in place from t to t + h (classical RK4, commands held, then :func:`project`)."""
+    derivatives(q, tsr_grid, pitch_grid, coef, x, wind_at(wind_time, wind_speed, inv_dt, t), u,
+                work[0])
+    rk4_rest(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_dt, u, work)
+
+
+@njit(cache=True, error_model="numpy")
+def tower_base_moment(q, x, thrust, phi_ddot):
+    """M_tb of the rigid tower (module docstring), N m, positive downwind."""
+    return (thrust * q[Q.tower_thrust_arm] + q[Q.tower_gravity_moment] * x[X.platform_pitch]
+            - q[Q.tower_inertia_moment] * phi_ddot)
+
+
+@njit(cache=True, error_model="numpy")
+def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
+    """Fill ``y`` (offsets :data:`Y`) at state ``x``, wind ``v``, commands ``u``.
+
+    ``scratch`` is an N_STATES work vector (receives dx/dt)."""
+    h_t = q[Q.thrust_lever]
+    v_r = v - h_t * x[X.platform_pitch_rate]
+    tau_a, thrust, lam = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed], v_r,
+                              x[X.blade_pitch])
+    phi_ddot = rates(q, x, u, tau_a, thrust, scratch)
+    omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
+    y[Y.aero_torque] = tau_a
+    y[Y.thrust] = thrust
+    y[Y.relative_wind] = v_r
+    y[Y.tip_speed_ratio] = lam
+    y[Y.generator_speed] = omega_g
+    y[Y.electrical_power] = q[Q.generator_efficiency] * x[X.generator_torque] * omega_g
+    y[Y.platform_pitch_acceleration] = phi_ddot
+    y[Y.tower_top_acceleration] = h_t * phi_ddot
+    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, phi_ddot)
+
+
+@njit(cache=True, error_model="numpy")
+def cable_moment(q, delta_lengths):
+    """M_c,c = sum_i g_i DeltaL_i for the commanded cable length changes."""
+    m = 0.0
+    for i in range(int(q[Q.cable_count])):
+        m += q[Q.cable_gain + i] * delta_lengths[i]
+    return m
+
+
+# ------------------------------------------------------------ Python side
+def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
+    """The plant parameter vector (offsets :data:`Q`) from ParameterSet values and the table grids."""
+    v = values
+    q = np.zeros(Q_SIZE)
+    q[Q.tsr_inverse_step] = uniform_inverse_step(tsr_grid) if tsr_grid is not None else 0.0
+    q[Q.pitch_inverse_step] = uniform_inverse_step(pitch_grid) if pitch_grid is not None else 0.0
+    q[Q.rotor_radius] = v["rotor_radius"]
+    q[Q.air_density] = v["air_density"]
+    q[Q.gearbox_ratio] = v["gearbox_ratio"]
+    q[Q.drivetrain_inertia] = v["rotor_inertia"] + v["gearbox_ratio"] ** 2 * v["generator_inertia"]
+    q[Q.generator_efficiency] = v["generator_efficiency"]
+    q[Q.pitch_inertia] = v["pitch_inertia"]
+    q[Q.pitch_damping] = v["pitch_damping"]
+    q[Q.pitch_quadratic_damping] = v["pitch_quadratic_damping"]
+    q[Q.pitch_stiffness] = v["pitch_stiffness"]
+    q[Q.thrust_lever] = v["thrust_lever"]
+    q[Q.pitch_min] = v["pitch_min"]
+    q[Q.pitch_max] = v["pitch_max"]
+    q[Q.pitch_rate_max] = v["pitch_rate_max"]
+    q[Q.pitch_actuator_frequency] = v["pitch_actuator_frequency"]
+    q[Q.pitch_actuator_damping] = v["pitch_actuator_damping"]
+    q[Q.torque_time_constant] = v["torque_time_constant"]
+    q[Q.ballast_moment_max] = v["ballast_moment_max"]
+    q[Q.ballast_moment_rate_max] = v["ballast_moment_rate_max"]
+    q[Q.ballast_time_constant] = v["ballast_time_constant"]
+    q[Q.cable_time_constant] = v["cable_time_constant"]
+    z_h = v["hub_height"]
+    z_b = v["tower_base_height"]
+    z_rc = z_h - v["thrust_lever"]
+    L = z_h - z_b
+    m_rna = v["rna_mass"]
+    m_t = v["tower_mass"]
+    q[Q.tower_thrust_arm] = L
+    q[Q.tower_gravity_moment] = GRAVITY * (m_rna * L + 0.5 * m_t * L)
+    per_metre = m_t / L if L > 0.0 else 0.0
+    q[Q.tower_inertia_moment] = m_rna * (z_h - z_rc) * L + per_metre * (L ** 3 / 3.0 + (z_b - z_rc) * L ** 2 / 2.0)
+    n = int(v["cable_count"])
+    q[Q.cable_count] = n
+    for i in range(n):
+        q[Q.cable_gain + i] = v["cable_moment_per_length"] * math.cos(v["cable_first_azimuth"] + 2.0 * math.pi * i / n)
+    return q
+
+
+@dataclass
+class Steady:
+    """A steady operating point of the plant (see :meth:`Plant.equilibrium`)."""
+
+    wind_speed: float
+    rotor_speed: float
+    blade_pitch: float
+    generator_torque: float
+    platform_pitch: float
+    aero_torque: float
+    thrust: float
+    region: int  # 2 or 3
+
+    def state(self) -> np.ndarray:
+        x = np.zeros(N_STATES)
+        x[X.rotor_speed] = self.rotor_speed
+        x[X.platform_pitch] = self.platform_pitch
+        x[X.blade_pitch] = self.blade_pitch
+        x[X.generator_torque] = self.generator_torque
+        return x
+
+    def commands(self) -> np.ndarray:
+        u = np.zeros(N_COMMANDS)
+        u[U.pitch_command] = self.blade_pitch
+        u[U.torque_command] = self.generator_torque
+        return u
+
+
+def _fit_surfaces(table) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    cp = BicubicSurface(table.tsr, table.pitch, table.cp, "Cp").coefficients
+    ct = BicubicSurface(table.tsr, table.pitch, table.ct, "Ct").coefficients
+    return np.ascontiguousarray(table.tsr), np.ascontiguousarray(table.pitch), pack_coefficients(cp, ct)
+
+
+@functools.lru_cache(maxsize=16)
+def _table_surfaces(path: str, mtime_ns: int, size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    from ..aero.performance_table import read_performance_table
+    return _fit_surfaces(read_performance_table(path))
+
+
+class Plant:
+    """The plant of one turbine: parameter vector and aerodynamic surfaces (see the module docstring)."""
+
+    def __init__(self, q: np.ndarray, tsr: np.ndarray, pitch: np.ndarray, coefficients: np.ndarray,
+                 values: dict | None = None):
+        self.q = np.ascontiguousarray(q, dtype=np.float64)
+        self.tsr = np.ascontiguousarray(tsr, dtype=np.float64)
+        self.pitch = np.ascontiguousarray(pitch, dtype=np.float64)
+        self.coefficients = np.ascontiguousarray(coefficients, dtype=np.float64)
+        self.values = dict(values or {})
+
+    @classmethod
+    def from_parameters(cls, ps, performance=None) -> "Plant":
+        """Build from a ParameterSet (and optionally an already-read RotorPerformance).
+
+        The spline coefficients of a table file are cached per (path, modification
+        time, size), so a study building many plants on one turbine reads and
+        fits the table once per process (the grids and coefficients are shared
+        between those plants: treat them as read-only)."""
+        if performance is None:
+            path = ps.performance_table_path.resolve()
+            st = path.stat()
+            tsr, pitch, coefficients = _table_surfaces(str(path), st.st_mtime_ns, st.st_size)
+        else:
+            tsr, pitch, coefficients = _fit_surfaces(performance)
+        return cls(pack(ps.values, tsr, pitch), tsr, pitch, coefficients, ps.values)
+
+    def copy(self) -> "Plant":
+        """An independent copy (its parameter vector can be changed without touching this one)."""
+        return Plant(self.q.copy(), self.tsr, self.pitch, self.coefficients, self.values)
+
+    @property
+    def surfaces(self) -> tuple:
+        """(tsr grid, pitch grid, packed Cp/Ct coefficients) for the Numba kernels."""
+        return self.tsr, self.pitch, self.coefficients
+
+    def aero(self, rotor_speed: float, relative_wind: float, blade_pitch: float) -> tuple[float, float]:
+        """(aerodynamic torque [N m, low-speed shaft], thrust [N])."""
+        tau, thrust, _ = aero(self.q, *self.surfaces, float(rotor_speed), float(relative_wind),
+                              float(blade_pitch))
+        return float(tau), float(thrust)
+
+    def derivatives(self, x, v: float, u) -> np.ndarray:
+        dx = np.zeros(N_STATES)
+        derivatives(self.q, *self.surfaces, np.asarray(x, dtype=float), float(v), np.asarray(u, dtype=float), dx)
+        return dx
+
+    def outputs(self, x, v: float, u) -> dict[str, float]:
+        y = np.zeros(N_OUTPUTS)
+        outputs(self.q, *self.surfaces, np.asarray(x, dtype=float), float(v), np.asarray(u, dtype=float), y,
+                np.zeros(N_STATES))
+        return {name: float(y[k]) for name, k in Y.__members__.items()}
+
+    def cable_moment(self, delta_lengths) -> float:
+        d = np.zeros(ACTUATOR_CAPACITY)
+        d[:len(delta_lengths)] = delta_lengths
+        return float(cable_moment(self.q, d))
+
+    # -------------------------------------------------------- steady states
+    def _bisect(self, fun, lo: float, hi: float, tol: float = 1e-12, iterations: int = 200) -> float:
+        f_lo = fun(lo)
+        f_hi = fun(hi)
+        if f_lo == 0.0:
+            return lo
+        if f_hi == 0.0:
+            return hi
+        if (f_lo > 0.0) == (f_hi > 0.0):
+            raise ValueError("no sign change")
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            f_mid = fun(mid)
+            if (f_mid > 0.0) == (f_lo > 0.0):
+                lo, f_lo = mid, f_mid
+            else:
+                hi = mid
+            if hi - lo < tol:
+                break
+        return 0.5 * (lo + hi)
+
+    def equilibrium(self, wind_speed: float) -> Steady:
+        """Steady state at a constant wind under the law's steady commands.
+
+        Region 3 (above rated): omega_g = rated generator speed, tau_g =
+        rated torque (constant torque; constant power gives the same at
+        rated speed) and the blade pitch that balances eq:rotor, found by
+        bisection on [pitch at maximum torque, pitch_max + 30 deg].
+        Region 2 (when even fine pitch cannot absorb rated torque):
+        beta = pitch_min and the rotor speed at which tau_a = N_g k omega_g^2,
+        by bisection from the table's lowest tip-speed ratio.  Platform pitch from eq:ptfm at rest with tau_p = 0:
+        phi = h_t F_a / k_t.
+        """
+        v = self.values
+        n_g = v["gearbox_ratio"]
+        omega_rated = v["rated_rotor_speed"]
+        tau_rated = v["rated_generator_torque"]
+        p_min = v["pitch_min"]
+        W = float(wind_speed)
+
+        def torque_gap(beta):
+            return self.aero(omega_rated, W, beta)[0] - n_g * tau_rated
+
+        region = 3
+        if torque_gap(p_min) > 0.0:
+            # aero torque decreases with pitch above the pitch of maximum torque
+            grid = np.linspace(p_min, v["pitch_max"], 400)
+            gaps = np.array([torque_gap(b) for b in grid])
+            k = int(np.argmax(gaps))
+            lo = grid[k]
+            hi = v["pitch_max"] + math.radians(30.0)
+            beta = self._bisect(torque_gap, lo, hi)
+            omega = omega_rated
+            tau_g = tau_rated
+        else:
+            region = 2
+            beta = p_min
+            k_omega2 = v["k_omega2"]
+
+            def gap2(om):
+                return self.aero(om, W, beta)[0] - n_g * min(k_omega2 * (n_g * om) ** 2, tau_rated)
+
+            lo = min(max(self.tsr[0] * W / v["rotor_radius"], 1e-3), omega_rated)
+            omega = self._bisect(gap2, lo, omega_rated)
+            tau_g = min(k_omega2 * (n_g * omega) ** 2, tau_rated)
+        tau_a, thrust = self.aero(omega, W, beta)
+        phi = v["thrust_lever"] * thrust / v["pitch_stiffness"]
+        return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region)

@@ -1,0 +1,353 @@
+"""The built-in closed-loop simulator: plant (:mod:`discon_py.sim.plant`) + controller + wind.
+
+Usage
+-----
+>>> from discon_py import parameter_file, wind, simulator
+>>> ps = parameter_file.load("params/usflowt.yaml")
+>>> w = wind.for_turbine(ps, mean_speed=16.0, seed=1, duration=800.0)
+>>> ts = simulator.simulate(ps, w, duration=800.0, dt_plant=0.01)
+>>> ts["generator_speed"].std(), ts.window(200.0)["tower_base_moment"].max()
+>>> ts.write_csv("out.csv")
+
+Scheme
+------
+Fixed-step classical RK4 at ``dt_plant`` (:func:`discon_py.sim.plant.rk4_step`);
+the controller runs every ``n = dt_controller / dt_plant`` plant steps (``n``
+must be a positive integer) at ``t_k = k dt_controller``, sees the plant's
+state at ``t_k`` (:func:`measure`) and its commands are held over the next
+``n`` plant steps (zero-order hold, no extra delay).  Row ``j`` of the output
+is the state at ``t = j output_every dt_plant`` with the commands in force
+from that instant (so row 0 holds the controller's first commands).
+
+Two controller paths
+--------------------
+* **fast path** (``step_fn=None``): the whole loop is one Numba function
+  that calls :func:`discon_py.law.step.step` on the packed record and a fresh state
+  vector; no Python runs per step.
+* **callback path** (``step_fn`` given): a Python loop calls
+  ``step_fn(inputs) -> outputs`` once per controller step and advances the
+  plant ``n`` steps in a compiled block between calls.  ``inputs`` is a
+  float64 vector named by :data:`discon_py.law.signals.I` (the simulator reuses
+  one buffer: copy it if you keep it), ``outputs`` anything indexable by
+  :data:`discon_py.law.signals.O` (at least ``pitch_command``,
+  ``torque_command``, ``ballast_moment``, ``cable_delta_length_1..n`` and
+  ``fault``).  This is how the DISCON library is put in the loop
+  (:func:`library_step_fn` over a ``discon_py.harness.library.LibraryTurbine``,
+  opened by :func:`open_library_turbine`); :func:`law_step_fn` and
+  :func:`controller_step_fn` build callbacks over the Numba law for
+  comparison.  Both paths share the measurement, command and recording code,
+  so the same controller gives bit-identical series through either.
+
+Controller inputs written at each call: time, dt, generator and rotor speed,
+measured blade pitch (the actuator's angle), measured generator torque (the
+lagged torque) and electrical power, the rotor-effective wind as hub wind
+speed, platform pitch and rate, nacelle pitch acceleration phi'' and
+tower-top fore-aft acceleration h_t phi'' (rigid tower; phi'' from eq:ptfm at
+the current state, which does not depend on the commands being replaced).  Commands taken: ``pitch_command``,
+``torque_command``, ``ballast_moment`` (tau_p share, N m) and the per-cable
+``cable_delta_length_i``, turned into the commanded cable moment
+``sum_i g_i DeltaL_i`` (:func:`discon_py.sim.plant.cable_moment`).
+
+Output: :class:`TimeSeries`
+---------------------------
+Columns :data:`COLUMNS` (name, unit, description), named by :data:`C`;
+``ts[name]`` is a column, ``ts.time``, ``ts.names``, ``ts.units``,
+``ts.window(t0, t1)``, ``ts.write_csv(path)`` (first row the header
+``name [unit]``), ``ts.write_meta(path)`` (JSON: metadata and column table)
+and ``TimeSeries.read_csv(path)``; ``ts.meta`` records the case (parameter
+source, controller name, wind, time steps, scheme, status).  A plant that
+diverges (non-finite state) stops the run: the remaining rows are NaN and
+``ts.meta["status"]`` says when (``ts.ok`` is False).
+
+For studies
+-----------
+``simulate_case(params, mean_speed, seed, duration, ...)`` generates the
+NTM wind (:func:`discon_py.sim.wind.for_turbine`) and runs one case.  To run
+many cases of one controller, build the plant once
+(``Plant.from_parameters(params)``, about 15 ms) and the record once
+(``params.record()``) and pass ``plant=`` and ``record=``; ``output_every``
+thins the stored rows (an 800 s case at 0.01 s is 80 001 rows x 24 columns,
+15 MB).  Results depend only on (parameters, wind, time steps, initial
+state): they are bit-identical across processes on one machine (Numba
+compiles for the host CPU, so another CPU model may round differently).
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import numpy as np
+from numba import njit
+
+from ..law import step as law
+from ..law.signals import N_INPUTS, N_OUTPUTS, I, O
+from ..law.state import new_state
+from ..params.parameter_file import ParameterSet
+from . import plant as plant_model
+from .plant import N_COMMANDS, N_STATES, Plant, Q, U, X
+from .timeseries import COLUMNS, N_COLUMNS, C, TimeSeries
+from .wind import WindSeries
+
+SCHEME = "classical RK4, fixed step, controller commands held (zero-order hold)"
+
+
+# ---------------------------------------------------------- shared kernels
+@njit(cache=True)
+def _measure(q, x, t, dt_controller, v, phi_ddot, inputs):
+    inputs[I.time] = t
+    inputs[I.dt] = dt_controller
+    inputs[I.generator_speed] = q[Q.gearbox_ratio] * x[X.rotor_speed]
+    inputs[I.rotor_speed] = x[X.rotor_speed]
+    inputs[I.blade_pitch] = x[X.blade_pitch]
+    inputs[I.generator_torque] = x[X.generator_torque]
+    inputs[I.hub_wind_speed] = v
+    inputs[I.platform_pitch] = x[X.platform_pitch]
+    inputs[I.platform_pitch_rate] = x[X.platform_pitch_rate]
+    inputs[I.nacelle_pitch_acceleration] = phi_ddot
+    inputs[I.tower_top_acceleration] = q[Q.thrust_lever] * phi_ddot
+    inputs[I.generator_power] = q[Q.generator_efficiency] * x[X.generator_torque] * q[Q.gearbox_ratio] * x[X.rotor_speed]
+
+
+@njit(cache=True)
+def _aero_now(q, tsr, pit, coef, x, v):
+    return plant_model.aero(q, tsr, pit, coef, x[X.rotor_speed], v - q[Q.thrust_lever] * x[X.platform_pitch_rate],
+                            x[X.blade_pitch])
+
+
+@njit(cache=True)
+def measure(q, tsr, pit, coef, x, t, dt_controller, wt, wv, inv_dt, inputs):
+    """Write the controller inputs (:data:`I`) for the plant state at time ``t``."""
+    v = plant_model.wind_at(wt, wv, inv_dt, t)
+    _, thrust, _ = _aero_now(q, tsr, pit, coef, x, v)
+    _measure(q, x, t, dt_controller, v, plant_model.platform_acceleration(q, x, thrust), inputs)
+
+
+@njit(cache=True)
+def apply(q, outputs, u, reported):
+    """Take the commands from the controller outputs (:data:`O`) into ``u``.
+
+    ``reported`` receives (pitch_compensation, torque_compensation, fault)."""
+    u[U.pitch_command] = outputs[O.pitch_command]
+    u[U.torque_command] = outputs[O.torque_command]
+    u[U.ballast_moment_command] = outputs[O.ballast_moment]
+    m = 0.0
+    for i in range(int(q[Q.cable_count])):
+        m += q[Q.cable_gain + i] * outputs[O.cable_delta_length_1 + i]
+    u[U.cable_moment_command] = m
+    reported[0] = outputs[O.pitch_compensation]
+    reported[1] = outputs[O.torque_compensation]
+    reported[2] = outputs[O.fault]
+
+
+@njit(cache=True)
+def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
+    omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
+    r[C.time] = t
+    r[C.wind] = v
+    r[C.relative_wind] = v - q[Q.thrust_lever] * x[X.platform_pitch_rate]
+    r[C.generator_speed] = omega_g
+    r[C.rotor_speed] = x[X.rotor_speed]
+    r[C.blade_pitch] = x[X.blade_pitch]
+    r[C.pitch_command] = u[U.pitch_command]
+    r[C.generator_torque] = x[X.generator_torque]
+    r[C.torque_command] = u[U.torque_command]
+    r[C.electrical_power] = q[Q.generator_efficiency] * x[X.generator_torque] * omega_g
+    r[C.aero_torque] = tau_a
+    r[C.thrust] = thrust
+    r[C.tip_speed_ratio] = lam
+    r[C.platform_pitch] = x[X.platform_pitch]
+    r[C.platform_pitch_rate] = x[X.platform_pitch_rate]
+    r[C.platform_pitch_acceleration] = phi_ddot
+    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, phi_ddot)
+    r[C.ballast_moment] = x[X.ballast_moment]
+    r[C.ballast_moment_command] = u[U.ballast_moment_command]
+    r[C.cable_moment] = x[X.cable_moment]
+    r[C.cable_moment_command] = u[U.cable_moment_command]
+    r[C.pitch_compensation] = reported[0]
+    r[C.torque_compensation] = reported[1]
+    r[C.fault] = reported[2]
+
+
+@njit(cache=True)
+def _finite(x):
+    for i in range(x.size):
+        if not math.isfinite(x[i]):
+            return False
+    return True
+
+
+@njit(cache=True)
+def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
+                v, tau_a, thrust, lam):
+    """Record row (if due) and advance one RK4 step, given the aerodynamics at the current state."""
+    t = k * h
+    phi_ddot = plant_model.rates(q, x, u, tau_a, thrust, work[0])  # RK4 stage 1
+    if k % output_every == 0:
+        _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, out[k // output_every])
+    plant_model.rk4_rest(q, tsr, pit, coef, x, t, h, wt, wv, inv_dt, u, work)
+
+
+@njit(cache=True)
+def advance(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k0, k1, h, output_every, out, work):
+    """Plant steps k0 .. k1-1 (t = k h) with commands held, recording rows at k % output_every == 0.
+
+    Returns the number of the step at which the state became non-finite, or -1."""
+    for k in range(k0, k1):
+        v = plant_model.wind_at(wt, wv, inv_dt, k * h)
+        tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
+        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
+                    v, tau_a, thrust, lam)
+        if not _finite(x):
+            return k + 1
+    return -1
+
+
+@njit(cache=True)
+def record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work):
+    """Record the row of the last instant (no step follows)."""
+    if k % output_every == 0:
+        t = k * h
+        v = plant_model.wind_at(wt, wv, inv_dt, t)
+        tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
+        phi_ddot = plant_model.rates(q, x, u, tau_a, thrust, work[0])
+        _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, out[k // output_every])
+
+
+@njit(cache=True)
+def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, x, u, n_steps, n_sub, h, output_every,
+             out, inputs, outputs, reported, work):
+    """Fast path: the whole closed loop with discon_py.law.step.step (see the module docstring)."""
+    dt_c = n_sub * h
+    for k in range(n_steps):
+        t = k * h
+        v = plant_model.wind_at(wt, wv, inv_dt, t)
+        tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
+        if k % n_sub == 0:
+            _measure(q, x, t, dt_c, v, plant_model.platform_acceleration(q, x, thrust), inputs)
+            law.step(record, cstate, inputs, outputs)
+            apply(q, outputs, u, reported)
+        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
+                    v, tau_a, thrust, lam)
+        if not _finite(x):
+            return k + 1
+    if n_steps % n_sub == 0:
+        measure(q, tsr, pit, coef, x, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
+        law.step(record, cstate, inputs, outputs)
+        apply(q, outputs, u, reported)
+    record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, n_steps, h, output_every, out, work)
+    return -1
+
+
+# -------------------------------------------------------------- simulate
+def _steps(duration: float, dt_plant: float, dt_controller: float) -> tuple[int, int]:
+    if not (dt_plant > 0.0 and math.isfinite(dt_plant)):
+        raise ValueError(f"dt_plant must be positive, found {dt_plant!r}")
+    if not (duration > 0.0 and math.isfinite(duration)):
+        raise ValueError(f"duration must be positive, found {duration!r}")
+    n_sub = int(round(dt_controller / dt_plant))
+    if n_sub < 1 or abs(n_sub * dt_plant - dt_controller) > 1e-9 * dt_controller:
+        raise ValueError(f"dt_controller ({dt_controller!r} s) must be a positive integer multiple of "
+                         f"dt_plant ({dt_plant!r} s)")
+    n_steps = int(round(duration / dt_plant))
+    if abs(n_steps * dt_plant - duration) > 1e-6 * dt_plant:
+        raise ValueError(f"duration ({duration!r} s) must be a multiple of dt_plant ({dt_plant!r} s)")
+    return n_steps, n_sub
+
+
+def initial_state(plant: Plant, wind: WindSeries, initial=None) -> np.ndarray:
+    """Initial plant state: ``None`` = the steady state at the wind's mean speed
+    (:meth:`Plant.equilibrium`), a :class:`~discon_py.sim.plant.Steady`, or a state vector."""
+    if initial is None:
+        return plant.equilibrium(float(wind.mean_speed)).state()
+    if isinstance(initial, plant_model.Steady):
+        return initial.state()
+    x0 = np.array(initial, dtype=np.float64)
+    if x0.shape != (N_STATES,):
+        raise ValueError(f"initial state must have {N_STATES} values ({', '.join(X.__members__)})")
+    return x0
+
+
+def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: float = 0.01,
+             dt_controller: float | None = None, *, step_fn: Callable | None = None, initial=None,
+             output_every: int = 1, plant: Plant | None = None, controller_name: str = "",
+             record: np.ndarray | None = None) -> TimeSeries:
+    """Run one closed-loop case and return its :class:`TimeSeries`.
+
+    ``params``: the (already resolved) controller and turbine parameters;
+    ``wind``: rotor-effective wind (:mod:`discon_py.sim.wind`); ``dt_controller``
+    defaults to ``dt_plant``; ``step_fn=None`` runs the Numba law in the
+    compiled loop, otherwise ``step_fn(inputs) -> outputs`` is called from
+    Python every controller step; ``initial``: see :func:`initial_state`;
+    ``output_every``: record every n-th plant step; ``plant``: a prebuilt
+    :class:`~discon_py.sim.plant.Plant` (saves rebuilding the spline surfaces in
+    studies); ``record``: a packed parameter record to use instead of
+    ``params.record()`` (fast path only).
+    """
+    dt_controller = dt_plant if dt_controller is None else float(dt_controller)
+    n_steps, n_sub = _steps(float(duration), float(dt_plant), dt_controller)
+    output_every = int(output_every)
+    if output_every < 1:
+        raise ValueError("output_every must be >= 1")
+    plant = plant if plant is not None else Plant.from_parameters(params)
+    x = initial_state(plant, wind, initial)
+    u = np.zeros(N_COMMANDS)
+    u[U.pitch_command] = x[X.blade_pitch]
+    u[U.torque_command] = x[X.generator_torque]
+    n_rows = n_steps // output_every + 1
+    out = np.full((n_rows, N_COLUMNS), np.nan)
+    inputs = np.zeros(N_INPUTS)
+    reported = np.zeros(3)
+    work = np.zeros((5, N_STATES))
+    h = float(dt_plant)
+    surf = plant.surfaces
+    wt, wv = wind.time, wind.speed
+    inv_dt = plant_model.uniform_inverse_step(wt)
+    if step_fn is None:
+        rec = params.record() if record is None else np.ascontiguousarray(record, dtype=np.float64)
+        outputs = np.zeros(N_OUTPUTS)
+        bad = _run_law(rec, new_state(), plant.q, *surf, wt, wv, inv_dt, x, u, n_steps, n_sub, h, output_every,
+                       out, inputs, outputs, reported, work)
+        path = "numba law (compiled loop)"
+    else:
+        bad = -1
+        dt_c = n_sub * h
+        for k in range(0, n_steps, n_sub):
+            measure(plant.q, *surf, x, k * h, dt_c, wt, wv, inv_dt, inputs)
+            apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
+            bad = advance(plant.q, *surf, wt, wv, inv_dt, x, u, reported, k, min(k + n_sub, n_steps), h,
+                          output_every, out, work)
+            if bad >= 0:
+                break
+        if bad < 0:
+            if n_steps % n_sub == 0:
+                measure(plant.q, *surf, x, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
+                apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
+            record_final(plant.q, *surf, wt, wv, inv_dt, x, u, reported, n_steps, h, output_every, out, work)
+        path = "callback step_fn (Python loop)"
+    status = "ok" if bad < 0 else f"diverged: non-finite plant state at t = {bad * h:.6g} s"
+    meta = {
+        "parameters": params.source if isinstance(params, ParameterSet) else "",
+        "controller": controller_name,
+        "controller_path": path,
+        "wind": wind.description,
+        "wind_mean_speed": float(wind.mean_speed),
+        "wind_seed": wind.seed,
+        "duration": float(duration),
+        "dt_plant": h,
+        "dt_controller": dt_controller,
+        "output_every": output_every,
+        "scheme": SCHEME,
+        "status": status,
+    }
+    return TimeSeries(out, COLUMNS, meta)
+
+
+def simulate_case(params: ParameterSet, mean_speed: float, seed: int, duration: float = 800.0,
+                  dt_plant: float = 0.01, dt_controller: float | None = None, turbulence_class: str = "B",
+                  wind_dt: float = 0.05, **kw) -> TimeSeries:
+    """One turbulent case: :func:`discon_py.sim.wind.for_turbine` wind, then :func:`simulate`."""
+    from .wind import for_turbine
+    w = for_turbine(params, mean_speed, seed, duration, dt=wind_dt, turbulence_class=turbulence_class)
+    ts = simulate(params, w, duration, dt_plant, dt_controller, **kw)
+    ts.meta["turbulence_class"] = turbulence_class
+    return ts

@@ -1,0 +1,1 @@
+"""The paper's controller study: variants, runner, executors, metrics, report."""
