@@ -1,6 +1,13 @@
 """Benchmark: one 800 s closed-loop case of the built-in simulator at dt = 0.01 s.
 
     .venv/bin/python bench/bench_simulator.py [--duration 800] [--dt 0.01] [--repeats 7] [--no-pin]
+    git archive REV src/discon_py | tar -x -C /tmp/sim_before
+    .venv/bin/python bench/bench_simulator.py --before /tmp/sim_before/src/discon_py [--repeats 9]
+
+``--before DIR`` runs only the compiled loop of this case, alternating between
+the package in DIR (copied as ``discon_py_before``; flat or subpackage layout)
+and this one on the same parameters and wind, and checks that both give the
+same time series.
 
 Case: params/usflowt.yaml resolved to the ``detune_comp_ptfm`` controller
 (scheduled detuning, pitch and torque compensation, ballast and cable) with
@@ -84,8 +91,61 @@ def cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+#: where the modules of the paired run live: the subpackage layout, then the flat one of earlier revisions
+LAYOUTS = ({"parameter_file": "params.parameter_file", "simulator": "sim.simulator", "plant": "sim.plant"},
+           {"parameter_file": "parameter_file", "simulator": "simulator", "plant": "plant"})
+
+
+def _modules(name: str) -> dict:
+    import importlib
+    for layout in LAYOUTS:
+        try:
+            return {m: importlib.import_module(f"{name}.{path}") for m, path in layout.items()}
+        except ModuleNotFoundError:
+            continue
+    raise ModuleNotFoundError(f"{name}: neither the subpackage nor the flat layout of discon_py")
+
+
+def paired_before(args) -> None:
+    """The compiled loop of this case, alternating between the package in ``args.before`` and this one."""
+    import shutil
+    import sys
+    import tempfile
+    tmp = Path(tempfile.mkdtemp(prefix="bench_simulator_ab_"))
+    shutil.copytree(args.before, tmp / "discon_py_before", ignore=shutil.ignore_patterns("__pycache__", "lib"))
+    sys.path.insert(0, str(tmp))
+    p = full_law_parameters()
+    path = p.write(tmp / "case.yaml", header="bench_simulator --before: the benchmark case")
+    w = wind.for_turbine(p, 16.0, 1, args.duration)
+    cases = {}
+    for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
+        m = _modules(name)
+        ps = m["parameter_file"].load(path)
+        plant, record = m["plant"].Plant.from_parameters(ps), ps.record()
+        sim = m["simulator"]
+        cases[label] = (lambda sim=sim, ps=ps, plant=plant, record=record:
+                        sim.simulate(ps, w, args.duration, args.dt, plant=plant, record=record))
+    results = {label: run() for label, run in cases.items()}  # compile or load the caches
+    same = np.array_equal(results["before"].data, results["after"].data, equal_nan=True)
+    times = {label: [] for label in cases}
+    for _ in range(args.repeats):
+        for label, run in cases.items():
+            t0 = time.perf_counter()
+            run()
+            times[label].append(time.perf_counter() - t0)
+    load1, _, _ = os.getloadavg()
+    print(f"machine: {cpu_model()}, pinned to {'all' if args.no_pin else 'one'} core; load average {load1:.2f}")
+    print(f"{args.duration:g} s case at dt {args.dt:g} s, {args.repeats} alternating repeats; before = {args.before}")
+    for label, v in times.items():
+        print(f"  {label:6s} compiled loop: best {min(v) * 1e3:.1f} ms, median {statistics.median(v) * 1e3:.1f} ms")
+    print(f"  after / before (median): {statistics.median(times['after']) / statistics.median(times['before']):.3f}; "
+          f"time series {'identical' if same else 'DIFFERENT'}")
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--before", help="folder of another discon_py package: a paired run of the compiled loop")
     ap.add_argument("--duration", type=float, default=800.0)
     ap.add_argument("--dt", type=float, default=0.01)
     ap.add_argument("--repeats", type=int, default=7)
@@ -93,6 +153,9 @@ def main():
     args = ap.parse_args()
     if not args.no_pin and hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    if args.before:
+        paired_before(args)
+        return
     n_steps = int(round(args.duration / args.dt))
 
     p = full_law_parameters()

@@ -424,12 +424,10 @@ def test_log_file_has_named_columns_units_and_decimation(library, host, tmp_path
     for col, name in enumerate(header):
         want = seq[name][::3].astype(float) if name in seq else outs[:, O[name]]
         assert np.allclose(values[:, col], want, rtol=2e-8, atol=1e-300), name
-    try:
-        import pandas as pd
-    except ImportError:
-        return
-    frame = pd.read_csv(log, sep="\t", header=[0, 1])
-    assert frame[("pitch_command", "rad")].shape == (len(data),)
+    # a reader that knows only "two header lines, then tab-separated numbers" gets the same table
+    table = np.loadtxt(log, delimiter="\t", skiprows=2, ndmin=2)
+    assert table.shape == (len(data), len(header))
+    assert np.array_equal(table, values)
 
 
 def test_one_hundred_load_unload_cycles_do_not_grow_memory(library, host, tmp_path):

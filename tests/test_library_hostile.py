@@ -17,6 +17,7 @@ import uuid
 
 import numpy as np
 import pytest
+from conftest import CI_PROFILE
 from host_runner import compile_host, run_host
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 from library_support import full_features, input_sequence, load_params, step_lines, write_parameters
@@ -27,6 +28,10 @@ from discon_py.harness.library import command_records
 HOSTILE = [math.nan, math.inf, -math.inf, 3.0e38, -3.0e38, 1e9, -1e9, 0.0, -0.0, -0.02, 1e-30, 7.0]
 INPUT_RECORDS = [2, 3, 4, 15, 20, 21, 23, 27, 53, 83, 1005, 1011]
 N_RECORDS = [3300, 3300, 3300, 1010, 2700, 200]
+#: examples of the two property tests, and campaigns per example of the first: a few here, several hundred
+#: campaigns under the CI profile (tests/conftest.py: CI=true, derandomized, so every CI run is the same)
+HOSTILE_EXAMPLES, CAMPAIGNS = (30, 8) if CI_PROFILE else (6, 4)
+LOGGED_EXAMPLES = 150 if CI_PROFILE else 20
 
 
 @pytest.fixture(scope="module")
@@ -74,33 +79,37 @@ def fmt(x: float) -> str:
     return repr(float(x))
 
 
-# each example is one host process (about a second): no shrinking, the failing script is printed whole
-@settings(max_examples=12, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate],
+# each example is one host process running CAMPAIGNS independent campaigns (turbines of their own, in
+# turn): no shrinking, the failing script is printed whole
+@settings(max_examples=HOSTILE_EXAMPLES, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate],
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
                                  HealthCheck.data_too_large])
-@given(turbines=st.lists(turbine_strategy, min_size=1, max_size=6))
-def test_hostile_inputs_never_crash_and_always_answer(setup, turbines):
+@given(campaigns=st.lists(st.lists(turbine_strategy, min_size=1, max_size=6), min_size=CAMPAIGNS,
+                          max_size=CAMPAIGNS))
+def test_hostile_inputs_never_crash_and_always_answer(setup, campaigns):
     library, host, files, d = setup
     lines = ["load", "check on"]
     expected = []  # per call: (turbine, params or None, record 49 valid?)
-    for k, (kind, n_records, root, calls) in enumerate(turbines):
-        ps, path = files[kind]
-        lines.append(f"turbine {k} {path} {d}/root{root} {n_records}")
-        watch = [r for _, r in command_records(ps.values) if r <= n_records] if ps is not None else [45, 47]
-        lines.append("watch " + " ".join(map(str, watch)))
-        msg_ok = True
-        for istatus, records, size_record, size_value in calls:
-            if size_record == "129" and not (size_value == size_value and 0 < size_value <= n_records):
-                size_value = math.nan  # never claim more records than the array has
-            if size_record == "49" and size_value == size_value and size_value > 8197:
-                size_value = 8197.0
-            if size_record is not None:
-                lines.append(f"set {size_record} {fmt(size_value)}")
-                if size_record == "49":
-                    msg_ok = size_value == size_value and size_value >= 2 and float(size_value).is_integer()
-            kv = " ".join(f"{r}={fmt(v)}" for r, v in records.items() if r <= n_records)
-            lines.append(f"step {istatus} {kv}")
-            expected.append((k, ps, watch, msg_ok))
+    for c, turbines in enumerate(campaigns):
+        for j, (kind, n_records, root, calls) in enumerate(turbines):
+            k = 6 * c + j
+            ps, path = files[kind]
+            lines.append(f"turbine {k} {path} {d}/c{c}root{root} {n_records}")
+            watch = [r for _, r in command_records(ps.values) if r <= n_records] if ps is not None else [45, 47]
+            lines.append("watch " + " ".join(map(str, watch)))
+            msg_ok = True
+            for istatus, records, size_record, size_value in calls:
+                if size_record == "129" and not (size_value == size_value and 0 < size_value <= n_records):
+                    size_value = math.nan  # never claim more records than the array has
+                if size_record == "49" and size_value == size_value and size_value > 8197:
+                    size_value = 8197.0
+                if size_record is not None:
+                    lines.append(f"set {size_record} {fmt(size_value)}")
+                    if size_record == "49":
+                        msg_ok = size_value == size_value and size_value >= 2 and float(size_value).is_integer()
+                kv = " ".join(f"{r}={fmt(v)}" for r, v in records.items() if r <= n_records)
+                lines.append(f"step {istatus} {kv}")
+                expected.append((k, ps, watch, msg_ok))
     run = run_host(host, library, "\n".join(lines) + "\n", d, timeout=600)
     assert run.returncode == 0, (run.returncode, run.stderr[-2000:], run.text[-2000:], "\n".join(lines))
     assert run.violations == []
@@ -137,7 +146,7 @@ def _size_line(size_record, size_value, n_records) -> str | None:
 
 
 # each example is one short host process (a quarter of a second)
-@settings(max_examples=20, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate],
+@settings(max_examples=LOGGED_EXAMPLES, deadline=None, phases=[Phase.explicit, Phase.reuse, Phase.generate],
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
                                  HealthCheck.data_too_large])
 @given(n_records=st.sampled_from(N_RECORDS), decimation=st.integers(1, 3),

@@ -2,14 +2,13 @@
 ballast integrator), the tuned parameter file, the shipped schedules, and ROSCO."""
 from __future__ import annotations
 
-import importlib.util
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
-from conftest import PARAMS, SHIPPED
+from conftest import PARAMS, SHIPPED, rosco_root
 from hypothesis import given, settings, strategies as st
 
 from discon_py import cli
@@ -450,9 +449,7 @@ def test_finite_difference_variant_gives_the_same_gains(usflowt):
 
 # ---------------------------------------------------------------------- ROSCO
 def _rosco_examples() -> Path:
-    spec = importlib.util.find_spec("rosco")
-    assert spec is not None and spec.origin, "PyPI rosco must be installed (make venv installs rosco==2.10.6)"
-    return Path(spec.origin).resolve().parents[1] / "Examples"
+    return rosco_root() / "Examples"
 
 
 def _discon_in(path: Path) -> dict[str, list[str]]:
