@@ -115,7 +115,8 @@ def paired_before(args) -> None:
     shutil.copytree(args.before, tmp / "discon_py_before", ignore=shutil.ignore_patterns("__pycache__", "lib"))
     sys.path.insert(0, str(tmp))
     p = full_law_parameters()
-    path = p.write(tmp / "case.yaml", header="bench_simulator --before: the benchmark case")
+    path = tmp / "case.yaml"
+    p.write(path, header="bench_simulator --before: the benchmark case")
     w = wind.for_turbine(p, 16.0, 1, args.duration)
     cases = {}
     for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
