@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,6 +105,30 @@ def test_engines_give_bit_identical_results():
     assert serial.tower_normaliser == process.tower_normaliser == dask.tower_normaliser
     assert "Dask" in dask.engine and "process pool" in process.engine
     assert all(r["status"] == "ok" for r in serial.rows) and len(serial.rows) == 4
+
+
+def test_the_mpi_engine_runs_the_study_under_mpiexec(tmp_path):
+    """`mpiexec -n 3 python -m mpi4py.futures -m discon_py.cli study ... --engine mpi` (how a cluster runs the
+    study) writes the same cases as the serial engine on the same grid."""
+    import shutil
+    import subprocess
+    import sys
+    pytest.importorskip("mpi4py", reason="the MPI engine needs mpi4py and an MPI: pip install mpi4py mpich "
+                                         "(make test does)")
+    mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or shutil.which("mpiexec")
+    if mpiexec is None:
+        pytest.skip("no mpiexec: pip install mpich (make test does), or put an MPI's mpiexec on PATH")
+    grid = ["--speeds", "14", "--seeds", "2", "--duration", "260", "--controllers", "baseline,torque_comp",
+            "--no-progress"]
+    proc = subprocess.run([mpiexec, "-n", "3", sys.executable, "-m", "mpi4py.futures", "-m", "discon_py.cli",
+                           "study", str(USFLOWT), "-o", str(tmp_path / "mpi"), "--engine", "mpi", *grid],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert cli.main(["study", str(USFLOWT), "-o", str(tmp_path / "serial"), "--engine", "serial", *grid]) == 0
+    mpi, serial = (read_cases_csv(tmp_path / d / "cases.csv") for d in ("mpi", "serial"))
+    assert len(mpi) == 4 and all(r["status"] == "ok" for r in mpi)
+    assert _same(mpi, serial)
+    assert json.loads((tmp_path / "mpi" / "study.json").read_text())["engine"].startswith("MPI pool")
 
 
 def test_engine_errors_are_clear():
