@@ -79,6 +79,11 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     return cli_convert(args)
 
 
+def _cmd_openfast(args: argparse.Namespace) -> int:
+    from .openfast import cli_openfast
+    return cli_openfast(args.args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="discon-py", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -157,6 +162,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="partial discon_py YAML with what DISCON.IN lacks (default: <DISCON.IN>.discon_py.yaml "
                         "if it exists)")
     p.set_defaults(func=_cmd_convert)
+
+    # the sub-command parses its own options (discon_py.openfast.command): this parser takes none
+    p = sub.add_parser("openfast", add_help=False, prefix_chars="\0",
+                       help="fly discon_py (or ROSCO) in an OpenFAST model: discon-py openfast --help")
+    p.add_argument("args", nargs=argparse.REMAINDER)
+    p.set_defaults(func=_cmd_openfast)
     return ap
 
 
