@@ -1,0 +1,392 @@
+"""The OpenFAST runner (discon_py.openfast).
+
+Pure tests (discovery errors, deck rewriting on a copied model, output and
+log reading of small generated files, the error extraction, TurbSim inputs,
+initial conditions, the command line) always run where their inputs exist.
+Tests that fly OpenFAST skip, with the reason, when no OpenFAST executable is
+found ($OPENFAST or ``openfast`` on PATH); tests that need the IEA 15 MW
+VolturnUS-S model skip when neither the installed ``rosco`` package nor a
+downloaded ROSCO 2.10.6 wheel provides it.  The OpenFAST tests share one
+20 s steady comparison (discon_py and ROSCO, about 70 s) and one model that
+OpenFAST rejects at once.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from discon_py.openfast import discovery
+from discon_py.openfast.run import OpenFASTError, first_error
+
+ROOT = Path(__file__).resolve().parents[1]
+PARAMS = ROOT / "params" / "iea15mw_volturnus.yaml"
+ROSCO_VERSION = "2.10.6"
+WHEEL_CACHE = Path(os.environ.get("DISCON_PY_ROSCO_WHEEL_CACHE", Path.home() / ".cache" / "discon_py" / "rosco"))
+
+
+# ----------------------------------------------------------------- fixtures
+def _model_from_wheel() -> Path:
+    """The model from a ROSCO wheel downloaded (pip download --no-deps) into the cache and unzipped."""
+    from discon_py.openfast import rosco_files
+    root = WHEEL_CACHE / f"rosco-{ROSCO_VERSION}"
+    try:
+        return rosco_files.umaine_semi_model(root)
+    except rosco_files.RoscoNotFound:
+        pass
+    WHEEL_CACHE.mkdir(parents=True, exist_ok=True)
+    subprocess.run([sys.executable, "-m", "pip", "download", "-q", "--no-deps", f"rosco=={ROSCO_VERSION}",
+                    "-d", str(WHEEL_CACHE)], check=True, capture_output=True, timeout=300)
+    wheel = next(WHEEL_CACHE.glob(f"rosco-{ROSCO_VERSION}-*.whl"))
+    with zipfile.ZipFile(wheel) as z:
+        z.extractall(root)
+    return rosco_files.umaine_semi_model(root)
+
+
+@pytest.fixture(scope="session")
+def umaine_model() -> Path:
+    """The IEA-15-240-RWT-UMaineSemi .fst: the installed rosco package's, else a downloaded wheel's."""
+    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    from discon_py.openfast import rosco_files
+    try:
+        return rosco_files.umaine_semi_model()
+    except rosco_files.RoscoNotFound:
+        pass
+    try:
+        return _model_from_wheel()
+    except (OSError, subprocess.SubprocessError, StopIteration, rosco_files.RoscoNotFound) as e:
+        pytest.skip(f"the ROSCO {ROSCO_VERSION} wheel's IEA-15-240-RWT-UMaineSemi model is not available ({e})")
+
+
+@pytest.fixture(scope="session")
+def openfast_exe() -> Path:
+    try:
+        return discovery.find_openfast()
+    except discovery.ExecutableNotFound:
+        pytest.skip("OpenFAST not found: set $OPENFAST or put openfast on PATH")
+
+
+def _tree_digest(folder: Path) -> str:
+    h = hashlib.sha1()
+    for p in sorted(folder.rglob("*")):
+        if p.is_file():
+            h.update(str(p.relative_to(folder)).encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+@pytest.fixture(scope="session")
+def copied_model(umaine_model, tmp_path_factory) -> Path:
+    """A copy of the model and its shared sibling folder (without the large linearisation files)."""
+    src = umaine_model.parents[1]
+    dst = tmp_path_factory.mktemp("model") / src.name
+    for sub in ("IEA-15-240-RWT", umaine_model.parent.name):
+        shutil.copytree(src / sub, dst / sub, ignore=shutil.ignore_patterns("linearizations"))
+    return dst / umaine_model.parent.name / umaine_model.name
+
+
+# ----------------------------------------------------------------- discovery
+def test_discovery_names_the_variable_when_missing(monkeypatch, tmp_path):
+    monkeypatch.delenv("OPENFAST", raising=False)
+    monkeypatch.delenv("TURBSIM", raising=False)
+    monkeypatch.setenv("PATH", str(tmp_path))
+    with pytest.raises(discovery.ExecutableNotFound, match=r"set \$OPENFAST .* put openfast on PATH"):
+        discovery.find_openfast()
+    with pytest.raises(discovery.ExecutableNotFound, match=r"set \$TURBSIM .* put turbsim on PATH"):
+        discovery.find_turbsim()
+    monkeypatch.setenv("OPENFAST", str(tmp_path / "nope"))
+    with pytest.raises(discovery.ExecutableNotFound, match=r"\$OPENFAST is .*nope.*not an executable"):
+        discovery.find_openfast()
+
+
+def test_discovery_prefers_the_variable_then_path(monkeypatch, tmp_path):
+    bindir = tmp_path / "bin"
+    bindir.mkdir()
+    for name in ("openfast", "turbsim"):
+        exe = bindir / name
+        exe.write_text("#!/bin/sh\n")
+        exe.chmod(0o755)
+    other = tmp_path / "my-openfast"
+    other.write_text("#!/bin/sh\n")
+    other.chmod(0o755)
+    monkeypatch.setenv("PATH", str(bindir))
+    monkeypatch.delenv("TURBSIM", raising=False)
+    monkeypatch.setenv("OPENFAST", str(other))
+    assert discovery.find_openfast() == other.resolve()
+    assert discovery.find_turbsim() == (bindir / "turbsim").resolve()
+    monkeypatch.delenv("OPENFAST")
+    assert discovery.find_openfast() == (bindir / "openfast").resolve()
+
+
+def test_command_without_openfast_exits_2_naming_the_variable(monkeypatch, tmp_path, capsys):
+    from discon_py.cli import main
+    monkeypatch.delenv("OPENFAST", raising=False)
+    monkeypatch.setenv("PATH", str(tmp_path))
+    code = main(["openfast", str(tmp_path / "m.fst"), str(PARAMS), "--steady", "14", "-o", str(tmp_path / "o")])
+    assert code == 2
+    assert "OpenFAST not found: set $OPENFAST" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+
+
+def test_command_help_reaches_the_subcommand(capsys):
+    from discon_py.cli import main
+    with pytest.raises(SystemExit) as e:
+        main(["openfast", "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert "--compare" in out and "--wind-file" in out and "--rosco" in out
+
+
+# ----------------------------------------------------------------- errors
+HYDRODYN_FAILURE = """
+ FAST_Solution:FAST_UpdateStates:Solver_Step:FAST_CalcOutput:AD_CalcOutput:RotCalcOutput:BEMT_CalcO
+ utput(node 5, blade 3):UA_CalcOutput:UA_BlendSteady:Temporarily turning off UA due to high angle
+ of attack or low relative velocity. This warning will not be repeated though the condition may
+ persist.
+
+  Running HydroDyn.
+
+ FAST_InitializeAll:HydroDyn_Init:ProcessComFile:ScanComFile:OpenFInpFile:The input file,
+ "./missing_HydroDyn.dat", was not found.
+
+ OpenFAST encountered an error during module initialization.
+  Simulation error level: FATAL ERROR
+
+  Aborting OpenFAST.
+"""
+
+
+def test_first_error_is_the_paragraph_before_the_failure_not_a_warning():
+    msg = first_error(HYDRODYN_FAILURE)
+    assert msg.startswith("FAST_InitializeAll:HydroDyn_Init:")
+    assert msg.endswith('"./missing_HydroDyn.dat", was not found.')
+    assert first_error("Time: 1 of 2 seconds.\r garbage\n\n ERROR: bad thing\n") == "ERROR: bad thing"
+
+
+# ----------------------------------------------------------------- output
+def _write_text_output(path: Path, names, units, rows) -> None:
+    lines = ["", "", "Predictions were generated on 17-Dec-2026", "", " a generated test file", "",
+             "\t".join(names), "\t".join(f"({u})" for u in units)]
+    lines += ["\t".join(f"{x:.6E}" for x in row) for row in rows]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_read_text_output_with_units_and_si(tmp_path):
+    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    from discon_py.metrics import case_metrics
+    from discon_py.openfast.output import read_output, to_time_series
+
+    t = np.arange(0.0, 10.0001, 0.5)
+    names = ["Time", "Wind1VelX", "GenSpeed", "RotSpeed", "BldPitch1", "GenTq", "GenPwr", "PtfmPitch",
+             "PtfmRVyt", "TwrBsMyt"]
+    units = ["s", "m/s", "rpm", "rpm", "deg", "kN-m", "kW", "deg", "deg/s", "kN-m"]
+    rows = np.column_stack([t, 14 + 0 * t, 7.56 + 0.1 * np.sin(t), 7.56 + 0 * t, 10 + t, 19786.8 + 0 * t,
+                            15000 + 0 * t, 2.6 + 0 * t, 0 * t, 1e5 + 1e3 * np.sin(t)])
+    path = tmp_path / "small.out"
+    _write_text_output(path, names, units, rows)
+    out = read_output(path)
+    assert out.names == tuple(names) and len(out) == t.size
+    assert out.units["GenSpeed"] == "rpm" and out.si_unit("GenSpeed") == "rad/s"
+    np.testing.assert_allclose(out["BldPitch1"], 10 + t, rtol=1e-6)
+    np.testing.assert_allclose(out.si("BldPitch1"), np.radians(10 + t), rtol=1e-6)
+    np.testing.assert_allclose(out.si("GenTq"), 19786.8e3, rtol=1e-6)
+    assert out.si_unit("TwrBsMyt") == "N m"
+    ts = to_time_series(out)
+    m = case_metrics(ts, 7.56 * 2 * math.pi / 60, discard=2.0)
+    assert m["power_mean"] == pytest.approx(15e6, rel=1e-6)
+    assert m["platform_pitch_mean"] == pytest.approx(math.radians(2.6), rel=1e-6)
+    assert m["pitch_travel"] == pytest.approx(math.radians(8.0), rel=1e-5)
+    assert m["wind_mean"] == pytest.approx(14.0)
+    assert m["fault_steps"] == 0.0 and m["ballast_effort"] == 0.0
+    assert math.isnan(ts["thrust"][0])  # not in this file
+
+
+def test_read_library_log(tmp_path):
+    from discon_py.openfast.output import read_library_log
+    path = tmp_path / "x.discon_py.tsv"
+    path.write_text("time\tpitch_command\tfault\ns\trad\t-\n0\t0.1\t0\n0.025\t0.2\t-1\n")
+    log = read_library_log(path)
+    np.testing.assert_array_equal(log["pitch_command"], [0.1, 0.2])
+    assert log.units["pitch_command"] == "rad" and len(log) == 2
+    np.testing.assert_array_equal(log.time, [0.0, 0.025])
+
+
+# ----------------------------------------------------------------- TurbSim
+def test_turbsim_input_round_trips_through_openfast_io(tmp_path):
+    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    from openfast_io.turbsim_util import TurbsimReader
+    from discon_py.openfast.turbsim import ANALYSIS_MARGIN, TurbulenceSpec, write_input
+
+    spec = TurbulenceSpec.for_rotor(14.0, 7, "b", hub_height=150.0, rotor_diameter=241.94, duration=400.0)
+    assert spec.grid_size == 280.0 and spec.turbulence_class == "B"
+    path = write_input(spec, tmp_path / "ts.inp")
+    r = TurbsimReader()
+    r.read_input_file(str(path))
+    assert int(r.RandSeed1) == 7
+    assert int(r.NumGrid_Z) == int(r.NumGrid_Y) == 15
+    assert float(r.AnalysisTime) == 400.0 + ANALYSIS_MARGIN and float(r.UsableTime) == 400.0
+    assert float(r.HubHt) == 150.0 and float(r.GridWidth) == 280.0 and float(r.URef) == 14.0
+    assert r.TurbModel.strip('"') == "IECKAI" and r.IEC_WindType.strip('"') == "NTM"
+    assert r.IECturbc.strip('"') == "B" and float(r.PLExp) == 0.14
+
+
+# ----------------------------------------------------------- initial conditions
+def test_initial_conditions_near_the_measured_operating_point(umaine_model):
+    from discon_py.parameter_file import load
+    from discon_py.openfast.initial_conditions import RPM, for_case
+
+    ic = for_case(umaine_model, 14.0, load(PARAMS))
+    assert math.degrees(ic.blade_pitch) == pytest.approx(9.7, abs=0.5)  # tuning operating point vs OpenFAST
+    assert ic.rotor_speed / RPM == pytest.approx(7.56, abs=0.01)
+    assert math.degrees(ic.platform_pitch) == pytest.approx(2.6) and ic.platform_surge == pytest.approx(15.0)
+    rosco = for_case(umaine_model, 20.0, None)
+    assert math.degrees(rosco.blade_pitch) == pytest.approx(17.5) and rosco.platform_surge == pytest.approx(11.7)
+    assert for_case(umaine_model, None, None).blade_pitch is None  # a wind file of unknown mean
+
+
+# ----------------------------------------------------------------- the deck
+def test_deck_rewrites_a_copy_and_leaves_the_model_alone(copied_model, tmp_path):
+    from discon_py.openfast.controllers import ControllerSetup
+    from discon_py.openfast.deck import Deck, DeckError
+    from discon_py.openfast.initial_conditions import InitialConditions
+
+    model_tree = copied_model.parents[1]
+    before = _tree_digest(model_tree)
+    lib, infile = tmp_path / "libfake.so", tmp_path / "controller.yaml"
+    setup = ControllerSetup("discon_py", lib, infile, 0.79, infile)
+    deck = Deck.read(copied_model)
+    assert deck.hub_height == 150.0 and deck.rotor_diameter == pytest.approx(241.94)
+    deck.configure(setup, 123.0, InitialConditions(math.radians(9.7), 7.56 * 2 * math.pi / 60,
+                                                   math.radians(2.6), 15.0))
+    deck.set_steady_wind(14.0)
+    with pytest.raises(DeckError, match="model's own folder"):
+        deck.write(copied_model.parent, "case")
+    fst = deck.write(tmp_path / "case", "case")
+    assert _tree_digest(model_tree) == before
+
+    back = Deck.read(fst).fst_vt
+    assert back["Fst"]["TMax"] == 123.0 and back["Fst"]["OutFileFmt"] == 2
+    sd = back["ServoDyn"]
+    assert Path(sd["DLL_FileName"]) == lib and Path(sd["DLL_InFile"]) == infile
+    assert sd["PCMode"] == 5 and sd["VSContrl"] == 5
+    assert back["ElastoDyn"]["BldNd_BladesOut"] == 0 and back["AeroDyn"]["BldNd_BladesOut"] == 0
+    assert back["ElastoDyn"]["BlPitch1"] == pytest.approx(9.7) and back["ElastoDyn"]["PtfmSurge"] == 15.0
+    assert back["ElastoDyn"]["RotSpeed"] == pytest.approx(7.56) and back["ElastoDyn"]["PtfmPitch"] == pytest.approx(2.6)
+    assert back["InflowWind"]["WindType"] == 1 and back["InflowWind"]["HWindSpeed"] == 14.0
+    moordyn = back["outlist"]["MoorDyn"]
+    assert not any(moordyn.get(k) for k in ("fx", "fy", "fz")) and moordyn.get("FairTen1")
+    for module, channel in (("ElastoDyn", "TwrBsMyt"), ("ServoDyn", "GenTq"), ("InflowWind", "Wind1VelX")):
+        assert back["outlist"][module][channel]
+    # every file the case reads is in the case folder or an absolute path to a read-only input
+    shared = [p for p in fst.parent.iterdir() if p.suffix == ".dat"]
+    assert any("InflowWind" in p.name for p in shared) and (fst.parent / "Airfoils").is_dir()
+    assert Path(back["HydroDyn"]["PotFile"][0]).is_absolute()
+
+
+def test_wind_files_set_the_inflow_type(copied_model, tmp_path):
+    from discon_py.openfast.deck import Deck, DeckError
+    deck = Deck.read(copied_model)
+    bts, uni = tmp_path / "w.bts", tmp_path / "w.wnd"
+    bts.write_bytes(b"")
+    uni.write_text("! uniform\n0 14 0 0 0 0 0 0\n")
+    deck.set_wind_file(bts)
+    assert deck.fst_vt["InflowWind"]["WindType"] == 3 and deck.fst_vt["InflowWind"]["FileName_BTS"] == str(bts)
+    deck.set_wind_file(uni)
+    assert deck.fst_vt["InflowWind"]["WindType"] == 2 and deck.fst_vt["InflowWind"]["Filename_Uni"] == str(uni)
+    with pytest.raises(DeckError, match="does not exist"):
+        deck.set_wind_file(tmp_path / "none.bts")
+
+
+# ------------------------------------------------------------ flying OpenFAST
+STEADY_TMAX, STEADY_TRANSIENT = 20.0, 5.0
+
+
+@pytest.fixture(scope="module")
+def steady_compare(umaine_model, openfast_exe, library, tmp_path_factory):
+    """discon_py (shipped IEA 15 MW file, library log on) and ROSCO at a steady 14 m/s for 20 s."""
+    from discon_py.cli import main
+    out = tmp_path_factory.mktemp("compare")
+    before = _tree_digest(umaine_model.parent)
+    code = main(["openfast", str(umaine_model), str(PARAMS), "--compare", "--steady", "14", "--log",
+                 "--tmax", str(STEADY_TMAX), "--transient", str(STEADY_TRANSIENT), "--no-progress", "-o", str(out)])
+    assert code == 0
+    assert _tree_digest(umaine_model.parent) == before  # the user's model is never written to
+    return out
+
+
+def test_openfast_received_the_library_commands(steady_compare):
+    from discon_py.parameter_file import load
+    from discon_py.openfast.output import read_output, read_library_log
+
+    case = steady_compare / "discon_py"
+    out = read_output(case / "discon_py.outb")
+    log = read_library_log(case / "discon_py.discon_py.tsv")
+    dt = float(json.loads((case / "metrics.json").read_text())["case"]["dt"])
+    assert out.time[-1] == pytest.approx(STEADY_TMAX)
+    # one library call per OpenFAST step; row k of both is t = k dt (the log's time is float32)
+    rows = np.rint(log.time / dt).astype(int)
+    np.testing.assert_array_equal(rows, np.arange(len(out)))
+    pitch, torque = out.si("BldPitch1"), out.si("GenTq")
+    ps = load(PARAMS)
+    rated = ps["rated_generator_torque"]
+    # OpenFAST applied exactly what the library commanded (float32 avrSWAP records)
+    np.testing.assert_allclose(pitch, log["pitch_command"], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(torque, log["torque_command"], rtol=0, atol=1e-6 * rated)
+    # and the library saw OpenFAST's speed
+    np.testing.assert_allclose(log["generator_speed"], out.si("GenSpeed"), rtol=1e-6)
+    assert np.all((pitch >= ps["pitch_min"] - 1e-6) & (pitch <= ps["pitch_max"] + 1e-6))
+    assert np.all(torque <= ps["torque_max_ratio"] * rated * (1 + 1e-6))
+    assert np.count_nonzero(log["fault"]) == 0
+    # steady 14 m/s, started near the operating point: on rated speed, pitch near its steady value
+    kept = out.time >= STEADY_TRANSIENT
+    assert np.mean(out.si("GenSpeed")[kept]) == pytest.approx(ps["rated_rotor_speed"] * ps["gearbox_ratio"], rel=0.02)
+    assert math.degrees(np.mean(pitch[kept])) == pytest.approx(9.7, abs=1.5)
+
+
+def test_compare_writes_one_table_with_both_controllers(steady_compare):
+    text = (steady_compare / "compare.md").read_text()
+    rows = [line for line in text.splitlines() if line.startswith("| ") and "---" not in line]
+    assert [r.split("|")[1].strip() for r in rows] == ["controller", "discon_py", "ROSCO"]
+    assert "n/a" not in rows[1] and "n/a" not in rows[2]
+    doc = json.loads((steady_compare / "compare.json").read_text())
+    assert set(doc["cases"]) == {"discon_py", "rosco"}
+    for kind, case in doc["cases"].items():
+        m = case["metrics"]
+        assert m["kept_seconds"] == pytest.approx(STEADY_TMAX - STEADY_TRANSIENT)
+        assert 0.0 <= m["speed_std"] < 0.05 and 10e6 < m["power_mean"] < 16e6, kind
+        assert (steady_compare / kind / "timeseries.png").stat().st_size > 10_000
+        assert (steady_compare / kind / "metrics.md").is_file()
+    assert doc["cases"]["rosco"]["case"]["library"].endswith("libdiscon.so")
+    assert (steady_compare / "compare.png").stat().st_size > 10_000
+
+
+def test_a_model_openfast_rejects_gives_its_first_error_and_the_log(umaine_model, openfast_exe, tmp_path):
+    from discon_py.openfast.controllers import ControllerSetup
+    from discon_py.openfast.deck import Deck
+    from discon_py.openfast.initial_conditions import InitialConditions
+    from discon_py.openfast.run import run_openfast
+
+    deck = Deck.read(umaine_model)
+    setup = ControllerSetup("discon_py", tmp_path / "lib.so", tmp_path / "in.yaml", 0.79, tmp_path / "in.yaml")
+    deck.configure(setup, 10.0, InitialConditions())
+    fst = deck.write(tmp_path / "case", "broken")
+    ed = fst.parent / "broken_ElastoDyn.dat"
+    lines = ed.read_text().splitlines()
+    k = next(i for i, line in enumerate(lines) if line.split()[1:2] == ["NumBl"])
+    lines[k] = "many   NumBl - Number of blades (-)"  # OpenFAST rejects this; openfast-io is not asked
+    ed.write_text("\n".join(lines) + "\n")
+    with pytest.raises(OpenFASTError) as e:
+        run_openfast(fst, openfast_exe, progress=False)
+    err = e.value
+    assert err.log == fst.with_suffix(".log") and err.log.is_file()
+    assert "NumBl" in err.first_error and "ElastoDyn" in err.first_error
+    assert str(err.log) in str(err) and err.returncode not in (None, 0)
