@@ -75,12 +75,15 @@ def discon_py_controller(controller_file: str | os.PathLike, case_dir: str | os.
 
 def rosco_controller(discon_in: str | os.PathLike, library: str | os.PathLike | None = None) -> ControllerSetup:
     """ROSCO's library (default: the installed ``rosco`` package's) with ``discon_in``."""
+    from ..input_files import is_rosco_input
     from ..rosco_input import parse
     from . import rosco_files
 
     path = Path(discon_in).resolve()
     if not path.is_file():
         raise ControllerError(f"ROSCO's DISCON.IN {path} does not exist")
+    if not is_rosco_input(path):
+        raise ControllerError(f"{path} is not a ROSCO DISCON.IN (ROSCO's library reads only that format)")
     lib = Path(library).resolve() if library is not None else rosco_files.library()
     rated = parse(path).number("PC_RefSpd", expected="ROSCO's rated generator speed (rad/s)")
     return ControllerSetup(ROSCO, lib, path, rated, path)
