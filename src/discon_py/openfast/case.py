@@ -142,6 +142,8 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
     if log is not None and "fault" in log:
         kept = log["time"] >= transient - 1e-9
         values["fault_steps"] = float(np.count_nonzero(log["fault"][kept]))
+    else:  # OpenFAST does not output the controller's fault code: unknown without the library's log
+        values["fault_steps"] = float("nan")
     info = {
         "model": str(model), "case_folder": str(case_dir), "fst": str(fst),
         "controller": controller.label, "library": str(controller.library),
