@@ -341,8 +341,10 @@ def test_openfast_received_the_library_commands(steady_compare):
     # OpenFAST applied exactly what the library commanded (float32 avrSWAP records)
     np.testing.assert_allclose(pitch, log["pitch_command"], rtol=0, atol=1e-6)
     np.testing.assert_allclose(torque, log["torque_command"], rtol=0, atol=1e-6 * rated)
-    # and the library saw OpenFAST's speed
-    np.testing.assert_allclose(log["generator_speed"], out.si("GenSpeed"), rtol=1e-6)
+    # and the library saw OpenFAST's speed: with InterpOrder 2, ServoDyn calls the library with its
+    # inputs extrapolated quadratically from the three previous steps' outputs (measured behaviour)
+    y = out.si("GenSpeed")
+    np.testing.assert_allclose(log["generator_speed"][3:], 3 * y[2:-1] - 3 * y[1:-2] + y[:-3], rtol=1e-5)
     assert np.all((pitch >= ps["pitch_min"] - 1e-6) & (pitch <= ps["pitch_max"] + 1e-6))
     assert np.all(torque <= ps["torque_max_ratio"] * rated * (1 + 1e-6))
     assert np.count_nonzero(log["fault"]) == 0
