@@ -1,6 +1,6 @@
 """The package layout is the architecture: no module imports another in a circle, and each
 subpackage imports only the stages before it in the flow params -> tuning -> law -> discon
-(with aero below tuning and simulation, and harness, sim, study and rosco beside the flow)."""
+(with aero below tuning and simulation, and harness, sim, study, rosco and openfast beside the flow)."""
 from __future__ import annotations
 
 import ast
@@ -23,7 +23,8 @@ ALLOWED = {
     "harness": {"discon", "law", "params"},
     "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
     "study": {"sim", "tuning", "params", "harness", "law", "errors", "quantities"},
-    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "errors"},
+    "openfast": {"aero", "discon", "rosco", "sim", "study", "tuning", "params", "law", "errors"},
+    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
     "__init__": {"discon"},
 }
 
@@ -116,7 +117,8 @@ def test_each_subpackage_imports_only_the_stages_before_it():
     assert wrong == []
 
 
-@pytest.mark.parametrize("stage", ["params", "aero", "law", "tuning", "discon", "sim", "study", "rosco", "harness"])
+@pytest.mark.parametrize("stage", ["params", "aero", "law", "tuning", "discon", "sim", "study", "rosco", "harness",
+                                   "openfast"])
 def test_every_stage_is_a_subpackage_with_a_docstring(stage):
     init = PACKAGE / stage / "__init__.py"
     assert init.exists(), f"{stage}/ is not a package"

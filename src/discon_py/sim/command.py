@@ -54,7 +54,7 @@ def cli_sim(args: argparse.Namespace) -> int:
     turbulence_class = getattr(args, "turbulence_class", "B") or "B"
     wind_file = getattr(args, "wind_file", None)
     if wind_file:
-        w = wind_module.read_wind_file(wind_file)
+        w = wind_module.read_wind_file(wind_file, resolved["rotor_radius"], resolved["hub_height"])
     elif getattr(args, "steady", False):
         w = wind_module.steady(float(args.wind), duration)
     else:

@@ -80,6 +80,8 @@ Files
   linear vertical shear, gust speed; the horizontal speed plus the gust
   speed, projected on the rotor axis of a turbine facing 0 deg
   (``V cos(direction)``), is the rotor wind.
+* :func:`read_turbsim` reduces a TurbSim full-field ``.bts`` file (what OpenFAST's
+  InflowWind reads) to its rotor-effective wind;
 * :func:`read_wind_file` dispatches on the suffix.
 
 API
@@ -466,8 +468,49 @@ def read_uniform_wind(path: str | os.PathLike, project_direction: bool = True) -
                       meta={"direction": np.array(direction)})
 
 
-def read_wind_file(path: str | os.PathLike) -> WindSeries:
-    """Read ``.csv`` with :func:`read_csv`, anything else (``.wnd``, ``.hh``) with :func:`read_uniform_wind`."""
-    if Path(path).suffix.lower() == ".csv":
+def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float | None = None) -> WindSeries:
+    """The rotor-effective wind of a TurbSim full-field file (``.bts``): at each time, the mean of the
+    longitudinal component ``u`` over the grid points inside the rotor disc of radius ``rotor_radius``
+    centred at ``(y = 0, z = hub_height)`` (the file's reference height when None), the disc average
+    ``v(t) = (1/A) int_A u dA`` of the module docstring on TurbSim's grid.  The time axis is the
+    file's, which is the time at which OpenFAST's InflowWind presents each plane at the rotor
+    (Taylor's frozen turbulence at the mean speed).  Read with openfast-io's reader (the ``openfast``
+    extra)."""
+    try:
+        from openfast_io.turbsim_file import TurbSimFile
+    except ImportError:
+        raise ParameterError(str(path), "wind file", "openfast-io to read a TurbSim .bts file "
+                             "(pip install 'discon_py[openfast]')", "it is not installed") from None
+    if not (math.isfinite(rotor_radius) and rotor_radius > 0.0):
+        raise ValueError(f"rotor_radius must be finite and > 0, got {rotor_radius!r}")
+    try:
+        field = TurbSimFile(str(path))
+    except (OSError, ValueError, Exception) as e:  # the reader raises plain Exceptions on bad files
+        raise ParameterError(str(path), "wind file", "a TurbSim full-field (.bts) file", f"{type(e).__name__}: {e}") \
+            from None
+    z_hub = float(field["zRef"]) if hub_height is None else float(hub_height)
+    y, z = np.asarray(field["y"], dtype=float), np.asarray(field["z"], dtype=float)
+    inside = (y[:, None] ** 2 + (z[None, :] - z_hub) ** 2) <= rotor_radius ** 2
+    if not inside.any():
+        raise ParameterError(str(path), "wind file", f"grid points inside the rotor disc (radius {rotor_radius:g} m "
+                             f"at {z_hub:g} m)", f"a grid y {y[0]:g}..{y[-1]:g} m, z {z[0]:g}..{z[-1]:g} m")
+    u = np.asarray(field["u"][0], dtype=float)  # (nt, ny, nz)
+    speed = u[:, inside].mean(axis=1)
+    t = np.asarray(field["t"], dtype=float)
+    return WindSeries(t, speed, mean_speed=float(field["uRef"]),
+                      description=f"TurbSim {Path(path).name}: disc average over {int(inside.sum())} grid points",
+                      meta={"grid_points": int(inside.sum()), "hub_height": z_hub})
+
+
+def read_wind_file(path: str | os.PathLike, rotor_radius: float | None = None,
+                   hub_height: float | None = None) -> WindSeries:
+    """Read ``.csv`` with :func:`read_csv`, ``.bts`` with :func:`read_turbsim` (which needs the rotor
+    radius), anything else (``.wnd``, ``.hh``) with :func:`read_uniform_wind`."""
+    suffix = Path(path).suffix.lower()
+    if suffix == ".csv":
         return read_csv(path)
+    if suffix == ".bts":
+        if rotor_radius is None:
+            raise ValueError(f"{path}: a TurbSim .bts file is reduced to the rotor-effective wind: give the rotor radius")
+        return read_turbsim(path, rotor_radius, hub_height)
     return read_uniform_wind(path)
