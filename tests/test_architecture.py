@@ -22,8 +22,8 @@ ALLOWED = {
     "discon": {"law", "params", "rosco", "errors"},
     "harness": {"discon", "law", "params"},
     "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
-    "study": {"sim", "tuning", "params", "harness", "law", "errors", "quantities"},
-    "openfast": {"aero", "discon", "rosco", "sim", "study", "tuning", "params", "law", "errors"},
+    "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities"},
+    "openfast": {"aero", "discon", "rosco", "sim", "tuning", "params", "law", "errors"},
     "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
     "__init__": {"discon"},
 }

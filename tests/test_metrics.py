@@ -1,4 +1,4 @@
-"""Study metrics on synthetic series with known answers (discon_py.study.metrics)."""
+"""Study metrics on synthetic series with known answers (discon_py.sim.metrics)."""
 from __future__ import annotations
 
 import math
@@ -8,9 +8,8 @@ import pytest
 import rainflow
 from hypothesis import given, settings, strategies as st
 
-from discon_py.sim.timeseries import COLUMNS, TimeSeries
-from discon_py.study import metrics
-from discon_py.study.metrics import (
+from discon_py.sim import metrics
+from discon_py.sim.metrics import (
     DELChoices,
     absolute_max,
     case_metrics,
@@ -23,6 +22,7 @@ from discon_py.study.metrics import (
     travel,
     turning_points,
 )
+from discon_py.sim.timeseries import COLUMNS, TimeSeries
 
 RATED = 50.0 * 1.005  # USFLOWT rated generator speed [rad/s]
 

@@ -183,7 +183,7 @@ def _write_text_output(path: Path, names, units, rows) -> None:
 def test_read_text_output_with_units_and_si(tmp_path):
     pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
     from discon_py.openfast.output import read_output, to_time_series
-    from discon_py.study.metrics import case_metrics
+    from discon_py.sim.metrics import case_metrics
 
     t = np.arange(0.0, 10.0001, 0.5)
     names = ["Time", "Wind1VelX", "GenSpeed", "RotSpeed", "BldPitch1", "GenTq", "GenPwr", "PtfmPitch",
@@ -393,3 +393,58 @@ def test_a_model_openfast_rejects_gives_its_first_error_and_the_log(umaine_model
     assert err.log == fst.with_suffix(".log") and err.log.is_file()
     assert "NumBl" in err.first_error and "ElastoDyn" in err.first_error
     assert str(err.log) in str(err) and err.returncode not in (None, 0)
+
+
+# ------------------------------------------------------------ the study in OpenFAST
+@pytest.fixture(scope="session")
+def turbsim_exe() -> Path:
+    try:
+        return discovery.find_turbsim()
+    except discovery.ExecutableNotFound:
+        pytest.skip("TurbSim not found: set $TURBSIM or put turbsim on PATH")
+
+
+def test_the_study_in_openfast_on_dask_and_mpi(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):
+    """`discon-py study --simulator openfast` on a tiny grid through the Dask engine and under mpiexec
+    (--engine mpi): the same TurbSim field and the same OpenFAST case give the same metrics on either, the
+    case ran healthy, and the report says it was OpenFAST."""
+    pytest.importorskip("distributed", reason="the Dask engine needs dask[distributed] (the test extra has it)")
+    pytest.importorskip("mpi4py", reason="the MPI engine needs mpi4py and an MPI: pip install mpi4py mpich")
+    mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or shutil.which("mpiexec")
+    if mpiexec is None:
+        pytest.skip("no mpiexec: pip install mpich (make test does)")
+    from discon_py import cli
+    from discon_py.study.report import read_cases_csv
+    grid = ["--simulator", "openfast", "--model", str(umaine_model), "--speeds", "12", "--seeds", "1",
+            "--duration", "15", "--transient", "3", "--controllers", "baseline", "--no-progress"]
+    assert cli.main(["study", str(PARAMS), "-o", str(tmp_path / "dask"),
+                     "--engine", "dask", "--workers", "1", *grid]) == 0
+    proc = subprocess.run([mpiexec, "-n", "2", sys.executable, "-m", "mpi4py.futures", "-m", "discon_py.cli", "study",
+                           str(PARAMS), "-o", str(tmp_path / "mpi"), "--engine", "mpi",
+                           *grid], capture_output=True, text=True, timeout=900, env=dict(os.environ))
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    dask, mpi = (read_cases_csv(tmp_path / d / "cases.csv") for d in ("dask", "mpi"))
+    assert len(dask) == len(mpi) == 1
+    row = dask[0]
+    assert row["status"] == "ok" and row["fault_steps"] == 0.0
+    assert 0.9 < row["speed_mean"] < 1.1 and row["overspeed"] < 0.2
+    assert 5e6 < row["power_mean"] < 1.6e7
+    assert {k: v for k, v in row.items()} == {k: v for k, v in mpi[0].items()}  # OpenFAST is deterministic
+    facts = json.loads((tmp_path / "dask" / "study.json").read_text())
+    assert "Dask" in facts["engine"]
+    assert (tmp_path / "dask" / "report.md").read_text().startswith("# Controller study in OpenFAST")
+    assert (tmp_path / "dask" / "openfast_cases" / "12ms_seed1" / "baseline").is_dir()
+
+
+def test_the_study_in_openfast_refuses_what_it_cannot_fly(tmp_path, capsys):
+    from discon_py import cli
+    fst = tmp_path / "model.fst"
+    fst.write_text("not read: the controllers are refused first\n")
+    code = cli.main(["study", str(ROOT / "params" / "usflowt.yaml"), "-o", str(tmp_path / "o"), "--simulator", "openfast",
+                     "--model", str(fst), "--speeds", "12", "--seeds", "1", "--duration", "20", "--transient", "5",
+                     "--controllers", "cable", "--engine", "serial", "--no-progress"])
+    assert code == 2
+    assert "flies no platform actuators yet" in capsys.readouterr().err
+    assert cli.main(["study", str(ROOT / "params" / "usflowt.yaml"), "-o", str(tmp_path / "o"), "--simulator", "openfast",
+                     "--speeds", "12", "--no-progress"]) == 2
+    assert "needs --model MODEL.fst" in capsys.readouterr().err

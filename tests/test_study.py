@@ -10,10 +10,10 @@ import pytest
 from conftest import PARAMS
 
 from discon_py import cli
+from discon_py.sim.metrics import METRIC_NAMES
 from discon_py.study import executors, runner as study
 from discon_py.study.command import parse_controllers, parse_seeds, parse_speeds
 from discon_py.study.executors import EngineError
-from discon_py.study.metrics import METRIC_NAMES
 from discon_py.study.report import evaluate_findings, read_cases_csv
 from discon_py.study.runner import StudySpec, run_study
 from discon_py.tuning import variants

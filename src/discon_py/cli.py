@@ -152,6 +152,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="closed-loop ballast integrator (default) or the paper's a-priori fixed ballast")
     p.add_argument("--dt", type=float, default=0.01, help="plant (RK4) and controller time step (s)")
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--simulator", default="builtin", choices=("builtin", "openfast"),
+                   help="the built-in simulator (default) or OpenFAST ($OPENFAST or PATH; TurbSim for the wind)")
+    p.add_argument("--model", default=None, help="the OpenFAST model (.fst) of --simulator openfast")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_study)
 

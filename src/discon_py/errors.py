@@ -31,3 +31,7 @@ def read_text(path, what: str, errors: str = "strict") -> str:
 
 class TuningError(ValueError):
     """The tuning inputs cannot produce a valid controller (the message says why)."""
+
+
+class StudyError(ValueError):
+    """A study that cannot be run as asked (the message says why and what to change)."""

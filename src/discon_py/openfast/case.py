@@ -4,7 +4,7 @@
 the wind, ``TMax`` and initial conditions (:mod:`.deck`), run OpenFAST
 (:mod:`.run`), read its output (:mod:`.output`), compute the built-in study's
 per-case metrics over ``t >= transient`` with
-:func:`discon_py.study.metrics.case_metrics`, and write beside the deck:
+:func:`discon_py.sim.metrics.case_metrics`, and write beside the deck:
 
 * ``metrics.json``: the case (model, controller, wind, times, initial
   conditions, run time) and every metric in SI units with its unit;
@@ -115,7 +115,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
              name: str | None = None, progress: bool = True, openfast: str | os.PathLike | None = None,
              deck=None) -> CaseResult:
     """Run one case in ``case_dir`` and write its metrics and figure (see the module docstring)."""
-    from ..study import metrics as metrics_module
+    from ..sim import metrics as metrics_module
     from .deck import Deck
     from .figure import plot_cases
     from .initial_conditions import for_case
@@ -165,7 +165,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
 
 
 def _metric_units() -> dict[str, tuple[str, str]]:
-    from ..study.metrics import METRICS
+    from ..sim.metrics import METRICS
     units = {m.name: (m.unit, m.description) for m in METRICS}
     units["speed_std_rpm"] = ("rpm", "generator speed STD")
     return units

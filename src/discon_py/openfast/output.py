@@ -7,7 +7,7 @@ the same channel in SI (rad/s; :data:`SI_UNITS` lists the conversions).
 
 :func:`to_time_series` maps a case's channels onto the built-in simulator's
 :class:`~discon_py.sim.simulator.TimeSeries` columns, so that the study's own
-:func:`discon_py.study.metrics.case_metrics` computes the per-case metrics (the
+:func:`discon_py.sim.metrics.case_metrics` computes the per-case metrics (the
 mapping is :data:`STUDY_COLUMNS`; columns OpenFAST does not output are NaN,
 the ballast and cable moments are zero: the plain case has no platform
 actuators, and the fault count is the library's log's when there is one).

@@ -6,7 +6,9 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from pathlib import Path
 
+from ..errors import StudyError
 from ..params import parameter_file
 from ..tuning import variants
 from . import report
@@ -80,7 +82,10 @@ def spec_from_args(args: argparse.Namespace) -> StudySpec:
         dt_plant=float(getattr(args, "dt", None) or DT),
         dt_controller=getattr(args, "dt_controller", None),
         turbulence_class=getattr(args, "turbulence_class", None) or "B",
-        ballast_mode=(getattr(args, "ballast_mode", None) or "closed_loop").replace("-", "_"))
+        ballast_mode=(getattr(args, "ballast_mode", None) or "closed_loop").replace("-", "_"),
+        simulator=getattr(args, "simulator", None) or "builtin",
+        model=str(Path(args.model).resolve()) if getattr(args, "model", None) else None,
+        workdir=str(Path(args.output).resolve() / "openfast_cases") if getattr(args, "output", None) else None)
 
 
 def cli_study(args: argparse.Namespace) -> int:
@@ -97,7 +102,7 @@ def cli_study(args: argparse.Namespace) -> int:
         result = run_study(ps, spec, engine=getattr(args, "engine", None) or "process",
                            workers=getattr(args, "workers", None), scheduler=getattr(args, "scheduler", None),
                            progress=not getattr(args, "no_progress", False))
-    except EngineError as e:
+    except (EngineError, StudyError) as e:
         print(f"discon-py: error: {e}", file=sys.stderr)
         return 2
     files = report.write_report(result, args.output)

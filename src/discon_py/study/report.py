@@ -37,8 +37,8 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-from . import metrics as metrics_module
-from .metrics import METRICS
+from ..sim import metrics as metrics_module
+from ..sim.metrics import METRICS
 
 LOW_BAND_MAX = 14.0
 HIGH_BAND_MIN = 20.0
@@ -524,7 +524,7 @@ def _health_section(result) -> list[str]:
     rows = result.rows
     facts = result.plant_facts
     lines = ["## How the cases behaved", ""]
-    if facts:
+    if facts and getattr(result.spec, "simulator", "builtin") == "builtin":
         wn = facts["platform_natural_frequency"]
         lines.append(f"- simulated platform pitch mode: {wn:.3f} rad/s ({2 * math.pi / wn:.1f} s), linear damping "
                      f"{100 * facts['platform_damping_ratio']:.1f} % of critical, quadratic damping coefficient "
@@ -557,15 +557,24 @@ def _write_report_md(result, outdir: Path, findings: list[Finding], figures: lis
     rows = result.rows
     spec = result.spec
     bad = [r for r in rows if r["status"] != "ok"]
-    lines = ["# Controller study on the built-in simulator", "",
-             "The paper's controller comparison (shared/reference/study.md) re-run on discon_py's reduced-order "
-             "floating-turbine simulator (rigid tower, single platform pitch degree of freedom of eq:ptfm, "
-             "rotor eq:rotor with the Cp/Ct surfaces, actuator models; no waves) instead of OpenFAST.", "",
-             "## Set-up", "",
+    if getattr(spec, "simulator", "builtin") == "openfast":
+        head = ["# Controller study in OpenFAST", "",
+                f"The paper's controller comparison (shared/reference/study.md) flown in OpenFAST on the model "
+                f"`{spec.model}`, the discon_py DISCON library in the loop, each controller tuned from the "
+                f"parameter file; the case folders (deck, output, metrics) are under `{spec.workdir}`.", ""]
+        wind_line = (f"- wind: TurbSim IEC 61400-1 NTM class {spec.turbulence_class}, one full field per "
+                     f"(speed, seed) shared by all controllers")
+    else:
+        head = ["# Controller study on the built-in simulator", "",
+                "The paper's controller comparison (shared/reference/study.md) re-run on discon_py's reduced-order "
+                "floating-turbine simulator (rigid tower, single platform pitch degree of freedom of eq:ptfm, "
+                "rotor eq:rotor with the Cp/Ct surfaces, actuator models; no waves) instead of OpenFAST.", ""]
+        wind_line = (f"- wind: IEC 61400-1 NTM class {spec.turbulence_class}, Kaimal spectrum, rotor-effective, one "
+                     f"series per (speed, seed) shared by all controllers")
+    lines = head + ["## Set-up", "",
              f"- parameters: `{result.params_source}`",
              f"- grid: {spec.describe()}",
-             f"- wind: IEC 61400-1 NTM class {spec.turbulence_class}, Kaimal spectrum, rotor-effective, one series "
-             f"per (speed, seed) shared by all controllers",
+             wind_line,
              f"- engine: {result.engine}; machine: {result.machine}",
              f"- run time: {result.wall_seconds:.1f} s wall clock ({result.tuning_seconds:.1f} s tuning the "
              f"controllers, {result.case_seconds:.1f} s of case time summed over workers)",

@@ -68,8 +68,8 @@ from pathlib import Path
 from typing import Sequence
 
 from ..params.parameter_file import ParameterSet
+from ..sim import metrics as metrics_module
 from ..tuning import variants
-from . import metrics as metrics_module
 
 SPEEDS: tuple[float, ...] = tuple(float(v) for v in range(12, 25))
 SEEDS: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
@@ -80,6 +80,9 @@ WIND_DT = 0.05
 REFERENCE_CONTROLLER = "baseline"
 REFERENCE_SPEED = 12.0
 BALLAST_MODES = ("closed_loop", "a_priori")
+
+#: where a study's cases run: the built-in simulator or OpenFAST (:mod:`discon_py.study.openfast_cases`)
+SIMULATORS = ("builtin", "openfast")
 
 #: the paper's controller table (study.md), in the paper's order: variant names of
 #: :mod:`discon_py.tuning.variants` (labels from there)
@@ -101,6 +104,9 @@ class StudySpec:
     turbulence_class: str = "B"
     ballast_mode: str = "closed_loop"
     wind_dt: float = WIND_DT
+    simulator: str = "builtin"  # builtin | openfast
+    model: str | None = None  # the OpenFAST model (.fst) of an OpenFAST study
+    workdir: str | None = None  # where an OpenFAST study's case folders go
 
     def __post_init__(self):
         if not self.speeds:
@@ -115,6 +121,15 @@ class StudySpec:
         if not (self.duration > self.discard >= 0.0):
             raise ValueError(f"the duration ({self.duration:g} s) must exceed the discarded transient "
                              f"({self.discard:g} s)")
+        if self.simulator not in SIMULATORS:
+            raise ValueError(f"simulator must be one of {', '.join(SIMULATORS)}, found {self.simulator!r}")
+        if self.simulator == "openfast":
+            if not self.model:
+                raise ValueError("--simulator openfast needs --model MODEL.fst")
+            if not Path(self.model).is_file():
+                raise ValueError(f"the OpenFAST model {self.model} does not exist")
+            if self.ballast_mode == "a_priori":
+                raise ValueError("--simulator openfast has no a-priori ballast: use --ballast-mode closed-loop")
         if self.ballast_mode not in BALLAST_MODES:
             raise ValueError(f"ballast mode must be one of {', '.join(BALLAST_MODES)}, found {self.ballast_mode!r}")
         known = set(variants.VARIANTS)
@@ -127,6 +142,10 @@ class StudySpec:
         return len(self.speeds) * len(self.seeds) * len(self.controllers)
 
     def describe(self) -> str:
+        if self.simulator == "openfast":
+            return (f"{len(self.controllers)} controllers x {len(self.speeds)} wind speeds x {len(self.seeds)} seeds "
+                    f"= {self.n_cases} OpenFAST cases of {self.duration:g} s (first {self.discard:g} s discarded) "
+                    f"on {Path(self.model).name}, TurbSim NTM class {self.turbulence_class}")
         return (f"{len(self.controllers)} controllers x {len(self.speeds)} wind speeds x {len(self.seeds)} seeds "
                 f"= {self.n_cases} cases of {self.duration:g} s (first {self.discard:g} s discarded), "
                 f"NTM class {self.turbulence_class}, plant RK4 dt {self.dt_plant:g} s, controller dt "
@@ -153,6 +172,9 @@ class CaseTask:
     ballast_mode: str
     wind_dt: float
     base: ParameterSet  # the turbine (wind geometry, rated speed)
+    simulator: str = "builtin"
+    model: str | None = None
+    workdir: str | None = None
 
     @property
     def n_cases(self) -> int:
@@ -197,6 +219,9 @@ def _a_priori_ballast(plant, params: ParameterSet, wind_speed: float):
 
 def run_task(task: CaseTask) -> tuple[list[dict], float]:
     """Run the controllers of one (wind speed, seed); returns (rows, seconds spent)."""
+    if task.simulator == "openfast":
+        from .openfast_cases import run_openfast_task
+        return run_openfast_task(task)
     from ..sim import simulator, wind
     from ..sim.plant import Plant
 
@@ -264,7 +289,7 @@ def plan_tasks(ps: ParameterSet, spec: StudySpec, resolved: dict[str, ParameterS
             tasks.append(CaseTask(float(v), int(s), tuple(pairs), tuple(roles), tuple(a_priori[c] for c, _ in pairs),
                                   spec.duration, spec.discard,
                                   spec.dt_plant, spec.dt_controller, spec.turbulence_class, spec.ballast_mode,
-                                  spec.wind_dt, ps))
+                                  spec.wind_dt, ps, spec.simulator, spec.model, spec.workdir))
     return tasks
 
 
@@ -304,9 +329,12 @@ def run_study(ps: ParameterSet, spec: StudySpec = StudySpec(), engine: str = "pr
         names.append(REFERENCE_CONTROLLER)
     resolved, notes = resolve_controllers(ps, names)
     tuning_seconds = time.perf_counter() - t0
+    if spec.simulator == "openfast":
+        from .openfast_cases import check_controllers
+        check_controllers(resolved)
     tasks = plan_tasks(ps, spec, resolved)
     total = sum(t.n_cases for t in tasks)
-    if engine != "serial":
+    if engine != "serial" and spec.simulator == "builtin":
         warm_up(resolved[spec.controllers[0]], spec)
     results: list[list[dict] | None] = [None] * len(tasks)
     case_seconds = 0.0
