@@ -18,6 +18,7 @@ from discon_py.law.faults import Fault
 from discon_py.law.signals import N_INPUTS, N_OUTPUTS, I, O
 from discon_py.law.state import S, new_state
 from discon_py.params.parameter_file import load
+from discon_py.params.record import P
 
 DT = 0.0125
 
@@ -137,7 +138,7 @@ def test_setpoint_smoother_shift_and_references(nrel):
     setpoint_smoother.initialise(rec, state, DT, 0.8 * ps["rated_power"])
     beta, power = 0.2, 0.8 * ps["rated_power"]
     for k in range(4000):                                # 50 s, many time constants
-        setpoint_smoother.update(rec, state, beta, power, k == 0, 0.0)
+        setpoint_smoother.update(rec, state, beta, rec[P.pitch_min], power, k == 0, 0.0)
     expected = rated(ps) * (beta / 0.524 * 1.0 - 0.2 * 0.05)
     assert state[S.smoother_shift] == pytest.approx(expected, rel=1e-9)
     assert setpoint_smoother.torque_reference(rec, state) == pytest.approx(rated(ps) - expected)
@@ -153,7 +154,7 @@ def test_setpoint_smoother_first_call_power(nrel):
         rec = ps.replace(setpoint_smoother_first_call_power=mode).record()
         state = new_state()
         setpoint_smoother.initialise(rec, state, DT, ps["rated_power"])
-        setpoint_smoother.update(rec, state, 0.0, ps["rated_power"], True, 1234.0)
+        setpoint_smoother.update(rec, state, 0.0, rec[P.pitch_min], ps["rated_power"], True, 1234.0)
         assert state[S.smoother_shift] == pytest.approx(shift, abs=1e-12)
         assert state[S.smoother_last_power] == (1234.0 if mode == "rosco" else ps["rated_power"])
 

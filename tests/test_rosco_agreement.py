@@ -96,6 +96,18 @@ CASES = {
 }
 
 
+#: ROSCO 2.10.6's own files, run unchanged (TSR tracking on the extended Kalman filter's wind estimate,
+#: peak shaving, setpoint smoother; the IEA 15 MW semi also floating feedback through a tower-top notch
+#: and the second-order pitch actuator model)
+SHIPPED = {"nrel5mw_shipped": NREL, "iea15mw_semi_shipped": IEA}
+
+
+@pytest.fixture(scope="module")
+def shipped_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("shipped")
+    return {name: write_discon_in(src, folder / name / "DISCON.IN") for name, src in SHIPPED.items()}
+
+
 @pytest.fixture(scope="module")
 def discon_files(tmp_path_factory):
     folder = tmp_path_factory.mktemp("discon_in")
@@ -230,6 +242,77 @@ def test_agreement_fails_beyond_tolerance(discon_files, tmp_path):
         assert_agree(ps, run_discon_py(changed, seq), theirs, "changed gain")
 
 
+def _estimator_trace(ps, seq):
+    """(operating flags, wind estimates, minimum pitch) of discon_py's law through ``seq``."""
+    from discon_py.law import step as law
+    from discon_py.law.signals import N_INPUTS, N_OUTPUTS
+    from discon_py.law.state import S, new_state
+    record, state, outputs, inputs = ps.record(), new_state(), np.zeros(N_OUTPUTS), np.zeros(N_INPUTS)
+    idx = [int(I[c.name]) for c in COLUMNS]
+    trace = np.zeros((seq.shape[0], 3))
+    for k, row in enumerate(seq):
+        inputs[idx] = row
+        law.step(record, state, inputs, outputs)
+        trace[k] = state[S.estimator_operating], state[S.wind_estimate], state[S.min_pitch]
+    return trace
+
+
+@pytest.mark.parametrize("sequence", list(SEQUENCES))
+@pytest.mark.parametrize("case", list(SHIPPED))
+def test_shipped_files_open_loop_agreement(shipped_files, tmp_path, case, sequence):
+    """ROSCO's own DISCON.IN, unchanged: the law agrees with libdiscon.so, and the sequence moves the
+    estimate, the peak-shaving minimum pitch and the pitch."""
+    path = shipped_files[case]
+    ps = convert.read(path)
+    assert ps["torque_law"] == "tsr_tracking" and ps["wind_estimator"] == "extended_kalman" and ps["peak_shaving"]
+    seq = SEQUENCES[sequence](ps)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"{case}/{sequence}")
+    trace = _estimator_trace(ps, seq)
+    assert trace[:, 0].mean() > 0.25                       # the Kalman filter runs (not the hub-wind fallback)
+    assert np.ptp(trace[:, 1]) > 2.0 and np.ptp(trace[:, 2]) > 0.05
+    assert ours["pitch"].max() > ps["pitch_min"] + 0.05
+
+
+def estimator_sequence(ps, mean_speed: float, seed: int = 4) -> np.ndarray:
+    """Closed-loop inputs from the built-in simulator with the file's own controller in the loop:
+    rotor speed, pitch and torque move together as the Kalman filter's model expects."""
+    return closed_loop_inputs(ps, mean_speed, 100.0, seed)
+
+
+@pytest.mark.parametrize("mean_speed", [9.0, 11.5, 14.0])
+@pytest.mark.parametrize("case", list(SHIPPED))
+def test_shipped_files_estimator_agreement(shipped_files, tmp_path, case, mean_speed):
+    """Region 2 (9 m/s), the transition (11.5 m/s) and region 3 (14 m/s) on turbulent wind."""
+    path = shipped_files[case]
+    ps = convert.read(path)
+    seq = estimator_sequence(ps, mean_speed)
+    ours = run_discon_py(ps, seq)
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"{case}/{mean_speed} m/s")
+    trace = _estimator_trace(ps, seq)
+    assert trace[:, 0].min() == 1.0                         # in range throughout: the estimate is the filter's
+    hub = seq[:, C["hub_wind_speed"]]
+    assert abs(trace[-2000:, 1].mean() - hub[-2000:].mean()) < 0.15 * mean_speed
+
+
+@pytest.mark.parametrize("change", [{"kp": 1.01}, {"measurement_noise": 1.05}, {"tsr_optimal": 1.01},
+                                    {"peak_shaving_pitch_min": 1.05}])
+def test_shipped_agreement_fails_beyond_tolerance(shipped_files, tmp_path, change):
+    """A small change of a pitch gain, of the Kalman filter's noise, of the TSR or of the peak-shaving
+    table is far outside the tolerances."""
+    path = shipped_files["iea15mw_semi_shipped"]
+    ps = convert.read(path)
+    (name, factor), = change.items()
+    v = ps[name]
+    changed = ps.replace(**{name: [factor * x for x in v] if isinstance(v, list) else factor * v})
+    seq = estimator_sequence(ps, 11.5)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="differs"):
+        assert_agree(ps, run_discon_py(changed, seq), theirs, f"changed {name}")
+
+
 # ---------------------------------------------------------------- closed loop
 def companion_from(shipped: str, path: Path) -> dict:
     """Write a companion file with the platform and turbine data of a shipped discon_py file."""
@@ -295,15 +378,15 @@ def built_library():
     return path if path.exists() else None
 
 
-@pytest.mark.parametrize("case", ["nrel5mw", "iea15mw_fl_mode2"])
-def test_built_library_agrees_with_rosco(discon_files, tmp_path, case):
+@pytest.mark.parametrize("case", ["nrel5mw", "iea15mw_fl_mode2", "nrel5mw_shipped", "iea15mw_semi_shipped"])
+def test_built_library_agrees_with_rosco(discon_files, shipped_files, tmp_path, case):
     """The built discon_py DISCON library, given the same DISCON.IN as accINFILE, agrees with ROSCO."""
     library = built_library()
     if library is None:
         pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
-    path = discon_files[case]
+    path = shipped_files[case] if case in SHIPPED else discon_files[case]
     ps = convert.read(path)
-    seq = turbulence_sequence(ps, seed=5)
+    seq = estimator_sequence(ps, 11.5) if case in SHIPPED else turbulence_sequence(ps, seed=5)
     ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
     assert np.all(ours["fail"] == 0), ours["message"]
     theirs = run_rosco(path, seq, tmp_path / "rosco")

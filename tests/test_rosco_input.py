@@ -44,16 +44,18 @@ def rejected(tmp_path, changes, source=NREL) -> ParameterError:
 
 
 # ------------------------------------------------------------ shipped files
-@pytest.mark.parametrize("path,others", [(NREL, ["PS_Mode 1"]), (IEA_SEMI, ["PS_Mode 1", "PA_Mode 2"]),
-                                         (IEA_MONOPILE, ["PS_Mode 1"])])
-def test_shipped_rosco_files_name_their_unsupported_settings(path, others):
-    with pytest.raises(ParameterError) as e:
-        convert.read(path)
-    assert e.value.key == "VS_ControlMode" and e.value.found == 2
-    text = str(e.value)
-    assert f"{path}: VS_ControlMode: expected 0 or 1" in text and "found 2" in text and "line 13" in text
-    for other in others:
-        assert other in text
+def test_shipped_nrel5mw_and_iea15mw_semi_are_accepted():
+    nrel, iea = convert.read(NREL), convert.read(IEA_SEMI)
+    for ps in (nrel, iea):
+        assert (ps["torque_law"], ps["tsr_reference"], ps["wind_estimator"], ps["peak_shaving"]) == \
+            ("tsr_tracking", "wind_estimate", "extended_kalman", True)
+    assert nrel["tsr_optimal"] == 7.5 and nrel["region3_mode"] == "constant_power"
+    assert nrel["pitch_actuator_model"] == "none" and len(nrel["poles"]) == 60
+    assert iea["pitch_actuator_model"] == "second_order" and iea["pitch_actuator_model_frequency"] == 1.5708
+    assert iea["rate_notch_frequency"] == [3.355] and iea["rate_notch_beta_den"] == [0.25]
+    assert iea["platform_rate_source"] == "nacelle_acceleration" and iea["kc_pitch"][0] == -9.1984
+    assert iea["wind_estimate_frequency"] == 0.20944 and iea["hub_wind_frequency"] == pytest.approx(0.020944)
+    assert iea["peak_shaving_pitch_min"][-1] == 0.3013 and iea["peak_shaving_wind_speeds"][0] == 3.0
 
 
 def test_parse_reads_values_keys_strings_and_arrays():
@@ -144,7 +146,7 @@ def test_every_unsupported_mode_names_key_and_value(tmp_path, key):
     assert f"{key}: expected 0 (" in str(e) and "not implemented by discon_py" in str(e) and "found 1" in str(e)
 
 
-@pytest.mark.parametrize("key,value", [("VS_ControlMode", "2"), ("VS_ControlMode", "3"), ("VS_ControlMode", "4"),
+@pytest.mark.parametrize("key,value", [("VS_ControlMode", "5"), ("PS_Mode", "2"), ("PA_Mode", "3"),
                                        ("F_LPFType", "0"), ("F_LPFType", "3"), ("PC_ControlMode", "0"),
                                        ("Fl_Mode", "3"), ("SS_Mode", "2"), ("VS_ConstPower", "2"),
                                        ("WE_Mode", "3")])
@@ -167,8 +169,8 @@ def test_unsupported_choices_name_key_and_value(tmp_path, key, value):
     ({"F_NumNotchFilts": "1", "F_NotchFreqs": "3", "F_NotchBetaNum": "0", "F_NotchBetaDen": "0.25",
       "F_GenSpdNotch_N": "1", "F_GenSpdNotch_Ind": "2"}, "F_GenSpdNotch_Ind", "2.0"),
     ({"Fl_Mode": "2", "F_FlCornerFreq": "0.2 1.0", "F_NumNotchFilts": "1", "F_NotchFreqs": "3",
-      "F_NotchBetaNum": "0", "F_NotchBetaDen": "0.25", "F_TwrTopNotch_N": "1", "F_TwrTopNotch_Ind": "1"},
-     "F_TwrTopNotch_N", "1"),
+      "F_NotchBetaNum": "0", "F_NotchBetaDen": "0.25", "F_TwrTopNotch_N": "1", "F_TwrTopNotch_Ind": "2"},
+     "F_TwrTopNotch_Ind", "2.0"),
     ({"Fl_Mode": "2", "F_FlCornerFreq": "0.0 1.0", "Fl_Kp": "-9"}, "F_FlCornerFreq", "[0.0, 1.0]"),
     ({"Fl_Mode": "2", "F_FlCornerFreq": "0.2 1.0", "Fl_n": "2", "Fl_Kp": "-9 -8", "Fl_U": "11 13"}, "Fl_Kp",
      "[-9.0, -8.0]"),
@@ -202,17 +204,19 @@ def test_missing_required_key_is_named(tmp_path):
 
 
 def test_all_unsupported_settings_are_listed(tmp_path):
-    e = rejected(tmp_path, {"IPC_ControlMode": "1", "SD_Mode": "1", "VS_ControlMode": "2"})
+    e = rejected(tmp_path, {"IPC_ControlMode": "1", "SD_Mode": "1", "VS_ControlMode": "5"})
     assert e.key == "IPC_ControlMode"                       # the first in file order
-    assert "also not supported: VS_ControlMode 2, SD_Mode 1" in str(e)
+    assert "also not supported: VS_ControlMode 5, SD_Mode 1" in str(e)
 
 
-FLAG_VALUES = {"IPC_ControlMode": [0, 1], "VS_ControlMode": [0, 1, 2], "PC_ControlMode": [0, 1],
+FLAG_VALUES = {"IPC_ControlMode": [0, 1], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],
                "SS_Mode": [0, 1, 2], "PS_Mode": [0, 1], "SD_Mode": [0, 1], "Fl_Mode": [0, 1, 2],
-               "TD_Mode": [0, 1], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 2]}
-SUPPORTED_VALUES = {"IPC_ControlMode": {0}, "VS_ControlMode": {0, 1}, "PC_ControlMode": {1}, "SS_Mode": {0, 1},
-                    "PS_Mode": {0}, "SD_Mode": {0}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0}, "F_LPFType": {1, 2},
-                    "VS_ConstPower": {0, 1}, "WE_Mode": {0, 2}}
+               "TD_Mode": [0, 1], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 1, 2],
+               "PA_Mode": [0, 1, 2, 3]}
+SUPPORTED_VALUES = {"IPC_ControlMode": {0}, "VS_ControlMode": {0, 1, 2, 3}, "PC_ControlMode": {1},
+                    "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0},
+                    "F_LPFType": {1, 2}, "VS_ConstPower": {0, 1}, "WE_Mode": {0, 1, 2}, "PA_Mode": {0, 1, 2}}
+TORQUE_LAWS = {0: "none", 1: "k_omega2_pi_transitions", 2: "tsr_tracking", 3: "tsr_tracking"}
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -228,7 +232,9 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
         ps = convert.read(path)
         assert ps["pitch_compensation"] == (flags["Fl_Mode"] > 0)
         assert ps["setpoint_smoother"] == (flags["SS_Mode"] == 1)
-        assert ps["torque_law"] == ("none" if flags["VS_ControlMode"] == 0 else "k_omega2_pi_transitions")
+        assert ps["torque_law"] == TORQUE_LAWS[flags["VS_ControlMode"]]
+        assert ps["wind_estimator"] == ("hub_wind", "immersion_invariance", "extended_kalman")[flags["WE_Mode"]]
+        assert ps["peak_shaving"] == (flags["PS_Mode"] == 1)
     else:
         with pytest.raises(ParameterError) as e:
             convert.read(path)
@@ -238,11 +244,11 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
 
 
 def test_settings_without_effect_are_accepted_and_reported(tmp_path):
-    path = write(tmp_path, {"LoggingLevel": "2", "WE_Mode": "2", "Echo": "1"})
+    path = write(tmp_path, {"LoggingLevel": "2", "Echo": "1"})
     out = tmp_path / "converted.yaml"
     convert.convert(path, out)
     header = out.read_text().split("turbine:")[0]
-    assert "LoggingLevel 2: accepted, no effect" in header and "WE_Mode 2: accepted, no effect" in header
+    assert "LoggingLevel 2: accepted, no effect" in header
     assert "Echo 1: accepted, no effect" in header
     assert "turbine.hub_height: 1.33 x rotor radius" in header
 
@@ -297,8 +303,9 @@ def test_convert_round_trip_gives_the_same_record(tmp_path):
 
 
 def test_convert_cli_reports_errors(tmp_path, capsys):
-    assert cli.main(["convert", str(NREL), "-o", str(tmp_path / "x.yaml")]) == 2
-    assert "VS_ControlMode: expected 0 or 1" in capsys.readouterr().err
+    bad = write(tmp_path, {"VS_ControlMode": "5"}, name="bad.IN")
+    assert cli.main(["convert", str(bad), "-o", str(tmp_path / "x.yaml")]) == 2
+    assert "VS_ControlMode: expected 0, 1, 2, 3 or 4" in capsys.readouterr().err
     assert not (tmp_path / "x.yaml").exists()
 
 

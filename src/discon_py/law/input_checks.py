@@ -20,7 +20,7 @@ SPEED_LIMIT_RATIO = 5.0
 POWER_LIMIT_RATIO = 5.0
 LIMITS = {
     "time": 1e9, "dt": 10.0, "blade_pitch": 3.2, "platform_pitch": 1.0, "platform_pitch_rate": 2.0,
-    "nacelle_pitch_acceleration": 100.0, "tower_top_acceleration": 100.0,
+    "nacelle_pitch_acceleration": 100.0, "tower_top_acceleration": 100.0, "hub_wind_speed": 100.0,
 }
 _T, _DT, _PITCH = LIMITS["time"], LIMITS["dt"], LIMITS["blade_pitch"]
 _PHI, _PHI_DOT = LIMITS["platform_pitch"], LIMITS["platform_pitch_rate"]
@@ -39,6 +39,9 @@ _IN_PLATFORM_PITCH = int(I.platform_pitch)
 _IN_PLATFORM_PITCH_RATE = int(I.platform_pitch_rate)
 _IN_TIME = int(I.time)
 _IN_TOWER_TOP_ACCELERATION = int(I.tower_top_acceleration)
+_IN_ROTOR_SPEED = int(I.rotor_speed)
+_IN_HUB_WIND_SPEED = int(I.hub_wind_speed)
+_WIND = LIMITS["hub_wind_speed"]
 
 
 @per_step_inline
@@ -97,4 +100,16 @@ def check_generator_power(params, inputs):
     f = _bad(inputs[I.generator_power], POWER_LIMIT_RATIO * params[P.rated_power])
     if f != 0:
         return f, _IN_GENERATOR_POWER
+    return 0, -1
+
+
+@per_step
+def check_estimator_inputs(params, inputs):
+    """(fault, input index) for the rotor speed and hub-height wind, read by the wind speed estimator."""
+    f = _bad(inputs[I.rotor_speed], SPEED_LIMIT_RATIO * params[P.rated_rotor_speed])
+    if f != 0:
+        return f, _IN_ROTOR_SPEED
+    f = _bad(inputs[I.hub_wind_speed], _WIND)
+    if f != 0:
+        return f, _IN_HUB_WIND_SPEED
     return 0, -1

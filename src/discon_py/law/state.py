@@ -14,7 +14,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from ..params.declarations import ACTUATOR_CAPACITY
+from ..params.declarations import ACTUATOR_CAPACITY, NOTCH_CAPACITY
 from .signals import IO_OUTPUTS, N_INPUTS, N_OUTPUTS
 
 BIQUAD_SIZE = 9  # b0 b1 b2 a1 a2 | x1 x2 y1 y2
@@ -58,6 +58,28 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("smoother_lpf", BIQUAD_SIZE, "setpoint smoother: low-pass of the reference shift"),
     ("smoother_shift", 1, "setpoint smoother: filtered reference shift of the last call (rad/s)"),
     ("smoother_last_power", 1, "setpoint smoother: generator power of the last call (W)"),
+    ("min_pitch", 1, "minimum blade pitch of the last call: pitch_min, raised by peak shaving (rad)"),
+    ("rate_notches", NOTCH_CAPACITY * BIQUAD_SIZE, "platform-rate notch filters, one biquad each"),
+    ("rotor_speed_lpf", BIQUAD_SIZE, "wind speed estimator: rotor speed low-pass (as the generator speed's)"),
+    ("estimator_torque_lpf", BIQUAD_SIZE, "wind speed estimator: low-pass of the last torque command"),
+    ("hub_wind_lpf", BIQUAD_SIZE, "wind speed estimator: hub-height wind low-pass"),
+    ("wind_estimate_lpf", BIQUAD_SIZE, "low-pass of the wind speed estimate (peak shaving, floating gain)"),
+    ("wind_estimate", 1, "wind speed estimate of the last call (m/s)"),
+    ("wind_estimate_filtered", 1, "low-passed wind speed estimate of this call (m/s)"),
+    ("estimator_operating", 1, "1 while the estimator's inputs lie within its operating range"),
+    ("ii_integral", 1, "immersion and invariance estimator: integral state (m/s)"),
+    ("ekf_x", 3, "Kalman filter state estimate: rotor speed (rad/s), turbulent and mean wind (m/s)"),
+    ("ekf_rotor_speed", 1, "Kalman filter: estimated rotor speed of the last update (rad/s)"),
+    ("ekf_turbulent_wind", 1, "Kalman filter: turbulent wind v_t of the last update (m/s)"),
+    ("ekf_mean_wind", 1, "Kalman filter: mean wind v_m of the last update (m/s)"),
+    ("ekf_wind", 1, "Kalman filter: rotor-effective wind v_m + v_t of the last update (m/s)"),
+    ("ekf_covariance", 9, "Kalman filter: state covariance P, row by row"),
+    ("ekf_gain", 3, "Kalman filter: gain K of the last update"),
+    ("tsr_reference_lpf", BIQUAD_SIZE, "TSR tracking: low-pass of the generator speed reference"),
+    ("tsr_pi", 1, "TSR tracking: torque PI integral term (N m)"),
+    ("tsr_reference", 1, "TSR tracking: generator speed reference of the last call (rad/s)"),
+    ("pitch_actuator_lpf", BIQUAD_SIZE, "pitch actuator model filter"),
+    ("pitch_pre_actuator", 1, "last pitch command before the actuator model (rad)"),
 )
 
 

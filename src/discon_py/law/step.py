@@ -43,14 +43,25 @@ rate integrator backward Euler (:mod:`discon_py.law.blocks.platform_rate`).
 from __future__ import annotations
 
 from ..params.record import P, enum_index
-from .blocks import ballast, cable, filters, platform_rate, setpoint_smoother, torque_transitions
+from .blocks import (
+    ballast,
+    cable,
+    filters,
+    peak_shaving,
+    pitch_actuator,
+    platform_rate,
+    setpoint_smoother,
+    torque_transitions,
+    tsr_tracking,
+    wind_estimator,
+)
 from .blocks.gain_schedule import bracket, value
 from .blocks.limits import rate_limit, saturate
 from .blocks.parallel_compensation import pitch_compensation, torque_compensation
 from .blocks.pi_control import pi_step
 from .blocks.torque_control import base_torque, update_region
 from .faults import Fault
-from .input_checks import check_generator_power, check_inputs
+from .input_checks import check_estimator_inputs, check_generator_power, check_inputs
 from .jit import per_step
 from .signals import N_OUTPUTS, I, O
 from .state import S
@@ -61,6 +72,10 @@ _N_ACT = 8
 _IN_DT = int(I.dt)
 _TORQUE_K_OMEGA2 = enum_index("torque_law", "k_omega2")
 _TORQUE_TRANSITIONS = enum_index("torque_law", "k_omega2_pi_transitions")
+_TORQUE_TSR = enum_index("torque_law", "tsr_tracking")
+_TSR_FROM_WIND = enum_index("tsr_reference", "wind_estimate")
+_TSR_FROM_POWER = enum_index("tsr_reference", "power")
+_NO_ACTUATOR_MODEL = enum_index("pitch_actuator_model", "none")
 _FIRST_CALL_HOLD = enum_index("first_call", "hold")
 
 
@@ -71,6 +86,18 @@ def _features(params):
     use_ballast = params[P.ballast_control] != 0.0
     use_cable = params[P.cable_control] != 0.0
     return pitch_comp, torque_comp, use_ballast, use_cable
+
+
+@per_step
+def _rosco_features(params):
+    """(wind speed estimator, peak shaving, pitch actuator model, measured power read)."""
+    tsr = int(params[P.torque_law]) == _TORQUE_TSR
+    reference = int(params[P.tsr_reference])
+    use_peak_shaving = params[P.peak_shaving] != 0.0
+    use_estimator = use_peak_shaving or (tsr and reference == _TSR_FROM_WIND)
+    use_actuator = int(params[P.pitch_actuator_model]) != _NO_ACTUATOR_MODEL
+    reads_power = params[P.setpoint_smoother] != 0.0 or (tsr and reference == _TSR_FROM_POWER)
+    return use_estimator, use_peak_shaving, use_actuator, reads_power
 
 
 @per_step
@@ -105,6 +132,16 @@ def initialise(params, state, inputs):
     state[S.region3] = region
     state[S.torque_command] = saturate(base_torque(params, region, speed), params[P.torque_min],
                                        params[P.torque_max])
+    state[S.min_pitch] = params[P.pitch_min]
+    if int(params[P.torque_law]) == _TORQUE_TSR:
+        # ROSCO starts the TSR loop (and the estimator's torque filter) from this torque
+        initial = setpoint_smoother.rosco_initial_torque(params, inputs[I.generator_speed])
+        state[S.torque_command] = initial
+        tsr_tracking.initialise(params, state, dt, initial)
+    use_estimator, _, _, _ = _rosco_features(params)
+    if use_estimator:
+        wind_estimator.initialise(params, state, dt, inputs)
+    pitch_actuator.initialise(params, state, dt, pitch)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -171,8 +208,11 @@ def advance(params, state, inputs, outputs, last_outputs):
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = check_inputs(params, inputs, use_ballast or use_cable, rate_source)
     use_smoother = params[P.setpoint_smoother] != 0.0
-    if fault == 0 and use_smoother:
+    use_estimator, use_peak_shaving, use_actuator, reads_power = _rosco_features(params)
+    if fault == 0 and reads_power:
         fault, which = check_generator_power(params, inputs)
+    if fault == 0 and use_estimator:
+        fault, which = check_estimator_inputs(params, inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault != 0:
@@ -187,6 +227,10 @@ def advance(params, state, inputs, outputs, last_outputs):
     # measurements
     speed = filters.step(state, S.speed_notch, filters.step(state, S.speed_lpf, inputs[I.generator_speed]))
     rate = platform_rate.step(params, state, dt, inputs) if rate_source >= 0 else 0.0
+    wind_filtered = 0.0
+    if use_estimator:
+        wind_filtered = wind_estimator.step(params, state, dt, inputs, state[S.torque_command],
+                                            state[S.pitch_command], first_call)
 
     # gain schedule on the previous pitch command
     schedule_input = filters.step(state, S.schedule_lpf, state[S.pitch_command])
@@ -195,7 +239,7 @@ def advance(params, state, inputs, outputs, last_outputs):
     kp = value(params, P.kp, k, w)
     ki = value(params, P.ki, k, w)
 
-    pitch_min = params[P.pitch_min]
+    pitch_min = state[S.min_pitch]  # the last call's (raised by peak shaving), as ROSCO's PI limits
     pitch_max = params[P.pitch_max]
     rated_speed = params[P.rated_generator_speed]
     if params[P.overspeed_protection] != 0.0 and speed > params[P.overspeed_ratio] * rated_speed:
@@ -213,12 +257,23 @@ def advance(params, state, inputs, outputs, last_outputs):
     if torque_law == _TORQUE_TRANSITIONS:
         reference = setpoint_smoother.torque_reference(params, state) if use_smoother else rated_speed
         transition_torque, transition_region = torque_transitions.step(
-            params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], first_call)
+            params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], pitch_min,
+            first_call)
+    tsr_reference = 0.0
+    tsr_region3 = False
+    if torque_law == _TORQUE_TSR:
+        shift = state[S.smoother_shift] if use_smoother else 0.0
+        power = inputs[I.generator_power]
+        if first_call:
+            power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed])
+        tsr_reference = tsr_tracking.reference(params, state, state[S.wind_estimate], power,
+                                               state[S.torque_command], shift, first_call)
+        tsr_region3 = state[S.pitch_command] >= pitch_min + params[P.region3_pitch_margin]
     if use_smoother:
         initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed]) \
             if first_call else 0.0  # read by update() on the first call only
-        setpoint_smoother.update(params, state, state[S.pitch_command], inputs[I.generator_power], first_call,
-                                 initial_power)
+        setpoint_smoother.update(params, state, state[S.pitch_command], pitch_min, inputs[I.generator_power],
+                                 first_call, initial_power)
 
     # blade pitch
     beta_c = 0.0
@@ -230,9 +285,16 @@ def advance(params, state, inputs, outputs, last_outputs):
         pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
         if pitch_comp and not shutdown:
             beta_c = pitch_compensation(value(params, P.kc_pitch, k, w), rate)
-        target = pitch_max if shutdown else saturate(pitch_pi + beta_c, pitch_min, pitch_max)
+        lower = peak_shaving.update(params, state, wind_filtered) if use_peak_shaving else params[P.pitch_min]
+        target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)
         state[S.pitch_unlimited] = target
-        pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
+        if use_actuator:
+            command = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
+            pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command])
+        else:
+            pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
+    if hold and use_peak_shaving:
+        peak_shaving.update(params, state, wind_filtered)
     state[S.pitch_command] = pitch
 
     # generator torque
@@ -240,6 +302,10 @@ def advance(params, state, inputs, outputs, last_outputs):
         region_code = transition_region
         region = 1.0 if transition_region == torque_transitions.REGION_3 else 0.0
         torque_base = transition_torque
+    elif torque_law == _TORQUE_TSR:
+        region = 1.0 if tsr_region3 else 0.0
+        region_code = 3.0 if tsr_region3 else 2.0
+        torque_base = tsr_tracking.step(params, state, dt, speed, tsr_reference, first_call)
     else:
         region = update_region(params, state[S.region3], pitch)
         region_code = 3.0 if region > 0.5 else 2.0

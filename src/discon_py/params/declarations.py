@@ -25,6 +25,8 @@ REQUIRED = object()  # marker: the file must give this key
 SCHEDULE_CAPACITY = 128
 #: capacity of per-actuator arrays (ballast columns, cables)
 ACTUATOR_CAPACITY = 8
+#: most notch filters in one chain (generator speed, platform rate)
+NOTCH_CAPACITY = 4
 
 
 @dataclass(frozen=True)
@@ -131,6 +133,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     # -------------------------------------------------------------- actuators
     _p("actuators", "pitch_min", "float", "rad", "minimum (fine) blade pitch", 0.0, minimum=-0.35, maximum=1.0),
     _p("actuators", "pitch_max", "float", "rad", "maximum blade pitch (feather)", 1.5708, minimum=0.0, maximum=1.6),
+    _p("actuators", "pitch_floor", "float", "rad",
+       "lowest physical blade pitch (ROSCO PC_MinPit): bounds the wind speed estimator's pitch input and the "
+       "output of the pitch actuator model; null = pitch_min (the law reads the derived pitch_floor_value)", None,
+       minimum=-0.35, maximum=1.0, nullable=True, packed=False),
     _pos("actuators", "pitch_rate_max", "rad/s", "blade pitch rate limit", maximum=1.0),
     _pos("actuators", "pitch_actuator_frequency", "rad/s", "pitch actuator natural frequency (simulator)",
          10.0, packed=False),
@@ -197,6 +203,16 @@ PARAMETERS: tuple[Parameter, ...] = (
        "integration of an acceleration source: trapezoidal, or backward Euler without integrating the "
        "first sample (as ROSCO's Fl_Mode integrator, whose first input is zero)",
        "trapezoidal", choices=("trapezoidal", "backward_euler"), name_="platform_rate_integration"),
+    _p("controller.platform_rate", "notch_frequencies", "array", "rad/s",
+       "notch filters on the platform-rate signal after its low- and high-pass (ROSCO F_TwrTopNotch): "
+       "centre frequencies (none by default)", [], capacity=NOTCH_CAPACITY, minimum=0.0,
+       exclusive_minimum=True, name_="rate_notch_frequency"),
+    _p("controller.platform_rate", "notch_beta_num", "array", "-", "numerator damping of each platform-rate notch",
+       [], capacity=NOTCH_CAPACITY, minimum=0.0, maximum=5.0,
+       same_length_as="controller.platform_rate.notch_frequencies", name_="rate_notch_beta_num"),
+    _p("controller.platform_rate", "notch_beta_den", "array", "-", "denominator damping of each platform-rate notch",
+       [], capacity=NOTCH_CAPACITY, minimum=0.0, exclusive_minimum=True, maximum=5.0,
+       same_length_as="controller.platform_rate.notch_frequencies", name_="rate_notch_beta_den"),
     # --------------------------------------------------------- gain schedule
     _p("controller.schedule", "pitch", "array", "rad",
        "steady blade pitch of each operating point: the schedule's breakpoints",
@@ -235,13 +251,24 @@ PARAMETERS: tuple[Parameter, ...] = (
        "below-rated torque law: k omega^2 with the pitch-hysteresis region switch; k omega^2 with "
        "ROSCO's region 1.5 / 2.5 PI transitions and state machine (VS_ControlMode 1); or none "
        "(torque_min, VS_ControlMode 0)",
-       "k_omega2", choices=("k_omega2", "k_omega2_pi_transitions", "none"), name_="torque_law"),
+       "k_omega2", choices=("k_omega2", "k_omega2_pi_transitions", "none", "tsr_tracking"), name_="torque_law"),
     _p("controller.torque", "transition_kp", "float", "N m s/rad",
-       "proportional gain of the region 1.5 / 2.5 torque PI on e = omega_ref - omega_f (negative; ROSCO VS_KP)",
+       "proportional gain of the torque PI on e = omega_ref - omega_f: the region 1.5 / 2.5 transitions, or "
+       "the TSR tracking loop (negative; ROSCO VS_KP)",
        0.0, name_="torque_transition_kp"),
     _p("controller.torque", "transition_ki", "float", "N m/rad",
-       "integral gain of the region 1.5 / 2.5 torque PI (negative; ROSCO VS_KI)", 0.0,
+       "integral gain of the torque PI: region 1.5 / 2.5 transitions or TSR tracking (negative; ROSCO VS_KI)", 0.0,
        name_="torque_transition_ki"),
+    _p("controller.torque", "tsr_reference", "enum", "-",
+       "speed reference of torque_law tsr_tracking: tip-speed ratio x estimated wind (ROSCO VS_ControlMode 2), "
+       "(P / eta k)^(1/3) from the measured power (3), or (tau / k)^(1/2) from the last torque command (4)",
+       "wind_estimate", choices=("wind_estimate", "power", "torque")),
+    _pos("controller.torque", "tsr_optimal", "-",
+         "power-maximising tip-speed ratio lambda_opt of the TSR tracking reference (ROSCO VS_TSRopt)", 8.0,
+         maximum=30.0),
+    _nonneg("controller.torque", "tsr_reference_frequency", "rad/s",
+            "corner of the first-order low-pass on the TSR tracking speed reference (ROSCO F_VSRefSpdCornerFreq; "
+            "0 = off)", 0.2094),
     _p("controller.torque", "transition_torque_max_ratio", "float", "-",
        "upper limit of the region 2.5 torque PI as a multiple of tau_g,rated (ROSCO VS_ArSatTq / VS_RtTq)",
        1.0, minimum=0.1, maximum=3.0),
@@ -262,6 +289,55 @@ PARAMETERS: tuple[Parameter, ...] = (
        "generator power assumed before the first call: the measured power, or as ROSCO 2.10 (zero on the "
        "first call, then the initial torque x speed x efficiency)",
        "measured", choices=("measured", "rosco"), name_="setpoint_smoother_first_call_power"),
+    # ------------------------------------------------- wind speed estimator
+    _p("controller.wind_estimator", "mode", "enum", "-",
+       "rotor-effective wind speed estimate: the low-passed hub-height wind (ROSCO WE_Mode 0), the immersion "
+       "and invariance estimator (1) or the extended Kalman filter on the Cp surface (2)",
+       "hub_wind", choices=("hub_wind", "immersion_invariance", "extended_kalman"), name_="wind_estimator"),
+    _nonneg("controller.wind_estimator", "frequency", "rad/s",
+            "corner of the first-order low-pass on the estimate read by peak shaving and the floating gain "
+            "(ROSCO F_WECornerFreq)", 0.20944, name_="wind_estimate_frequency"),
+    _nonneg("controller.wind_estimator", "hub_wind_frequency", "rad/s",
+            "corner of the first-order low-pass on the hub-height wind (ROSCO F_WECornerFreq / 10)", 0.020944),
+    _p("controller.wind_estimator", "gamma", "float", "m/rad",
+       "adaptation gain of the immersion and invariance estimator (ROSCO WE_Gamma)", 0.0,
+       name_="wind_estimator_gamma"),
+    _p("controller.wind_estimator", "pole_wind_speeds", "array", "m/s",
+       "wind speeds of the first-order rotor-speed poles A(v) of the Kalman filter model (ROSCO WE_FOPoles_v)",
+       [10.0], capacity=_S, increasing=True, minimum=0.0, maximum=100.0),
+    _p("controller.wind_estimator", "poles", "array", "1/s",
+       "first-order pole A(v) = d(domega_r/dt)/d(omega_r) per wind speed (ROSCO WE_FOPoles)",
+       [-0.05], capacity=_S, same_length_as="controller.wind_estimator.pole_wind_speeds"),
+    _pos("controller.wind_estimator", "turbulence_length_ratio", "-",
+         "Kalman filter: turbulence length scale L as a multiple of the rotor radius (ROSCO: 6)", 6.0),
+    _nonneg("controller.wind_estimator", "turbulence_intensity", "-",
+            "Kalman filter: turbulence intensity Ti of the turbulent wind state's process noise "
+            "q_t = pi v_m^3 Ti^2 / L (ROSCO: 0.18)", 0.18, maximum=1.0),
+    _nonneg("controller.wind_estimator", "speed_process_noise", "rad^2/s^3",
+            "Kalman filter: process noise of the rotor speed state (ROSCO: 1e-5)", 1e-5),
+    _nonneg("controller.wind_estimator", "mean_wind_process_noise", "m^2/s^3",
+            "Kalman filter: process noise of the mean wind state (ROSCO: 2^2 / 600)", 4.0 / 600.0),
+    _pos("controller.wind_estimator", "measurement_noise", "rad^2/s^2",
+         "Kalman filter: rotor speed measurement noise covariance R_m (ROSCO: 0.02)", 0.02),
+    # ----------------------------------------------------------- peak shaving
+    _p("controller.peak_shaving", "enabled", "bool", "-",
+       "raise the minimum blade pitch with the filtered estimated wind (ROSCO PS_Mode 1)", False,
+       name_="peak_shaving"),
+    _p("controller.peak_shaving", "wind_speeds", "array", "m/s",
+       "wind speeds of the minimum pitch table (ROSCO PS_WindSpeeds)", [10.0], capacity=_S, increasing=True,
+       minimum=0.0, maximum=100.0, name_="peak_shaving_wind_speeds"),
+    _p("controller.peak_shaving", "pitch_min", "array", "rad",
+       "minimum blade pitch per wind speed (ROSCO PS_BldPitchMin); never below actuators.pitch_min",
+       [0.0], capacity=_S, same_length_as="controller.peak_shaving.wind_speeds", minimum=-0.35, maximum=1.6,
+       name_="peak_shaving_pitch_min"),
+    # ------------------------------------------------- pitch actuator model
+    _p("controller.pitch_actuator", "model", "enum", "-",
+       "model of the pitch actuator applied to the command before it is sent (ROSCO PA_Mode 0, 1, 2)",
+       "none", choices=("none", "first_order", "second_order"), name_="pitch_actuator_model"),
+    _pos("controller.pitch_actuator", "frequency", "rad/s", "actuator model bandwidth (ROSCO PA_CornerFreq)",
+         3.14, name_="pitch_actuator_model_frequency"),
+    _pos("controller.pitch_actuator", "damping", "-", "second-order actuator model damping (ROSCO PA_Damping)",
+         0.707, maximum=5.0, name_="pitch_actuator_model_damping"),
     # -------------------------------------------------------- initialisation
     _p("controller.initialisation", "first_call", "enum", "-",
        "first call: initialise to steady state and run a full step, or hold: return the measured blade pitch "

@@ -95,7 +95,7 @@ def coerce(p: Parameter, raw: Any, source: str) -> Any:
     if p.kind == "array":
         if _is_number(raw):
             raw = [raw]
-        if not isinstance(raw, (list, tuple)) or not raw:
+        if not isinstance(raw, (list, tuple)) or (not raw and p.default != []):
             raise ParameterError(source, key, _describe(p), raw)
         vals = []
         for i, v in enumerate(raw):
@@ -135,8 +135,8 @@ class ParameterSet:
         return read_performance_table(self.performance_table_path)
 
     def record(self) -> np.ndarray:
-        from .record import pack
-        return pack(self.values)
+        from .record import needs_rotor_table, pack
+        return pack(self.values, self.rotor_performance() if needs_rotor_table(self.values) else None)
 
     def replace(self, **changes: Any) -> "ParameterSet":
         """A validated copy with some parameters (by name) changed."""
@@ -236,15 +236,18 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: str | os.PathLike | 
 
 
 def _check_relations(v: dict[str, Any], source: str) -> None:
-    n = len(v["schedule_pitch"])
     for p in PARAMETERS:
         if p.kind == "array" and p.same_length_as:
+            n = len(v[BY_KEY[p.same_length_as].name])
             m = len(v[p.name])
             if m != n and not (m == 1 and p.default is not REQUIRED):
                 raise ParameterError(source, p.key, f"{n} values (as many as {p.same_length_as})",
                                      f"{m} values")
             if m == 1 and n > 1:
                 v[p.name] = v[p.name] * n  # a single value applies at every operating point
+    if v["pitch_floor"] is not None and v["pitch_floor"] > v["pitch_min"]:
+        raise ParameterError(source, "actuators.pitch_floor", f"a value <= actuators.pitch_min ({v['pitch_min']})",
+                             v["pitch_floor"])
     if v["pitch_max"] <= v["pitch_min"]:
         raise ParameterError(source, "actuators.pitch_max", f"a value above actuators.pitch_min ({v['pitch_min']})",
                              v["pitch_max"])

@@ -11,6 +11,14 @@ gets a slot range in one contiguous float64 vector, in declaration order:
 needs every step (rated generator speed, torque limits) are appended after
 the declared parameters and named in ``P`` as well, so the law never
 recomputes them.
+
+Last comes the rotor table block read by the wind speed estimator (ROSCO's
+Cp surface): ``cp_pitch`` (count, then up to :data:`CP_PITCH_CAPACITY` blade
+pitch angles, rad), ``cp_tsr`` (count, then up to :data:`CP_TSR_CAPACITY`
+tip-speed ratios) and ``cp_table`` (the power coefficients row by row, one
+row per tip-speed ratio).  It is filled from ``turbine.performance_table``
+when an estimator that reads the surface is selected (``pack(values,
+rotor)``), and left zero otherwise.
 """
 from __future__ import annotations
 
@@ -28,7 +36,16 @@ DERIVED = {
     "rated_generator_speed": "rated_rotor_speed * gearbox_ratio (rad/s)",
     "torque_max": "torque_max_ratio * rated_generator_torque (N m)",
     "rated_mechanical_power": "rated_power / generator_efficiency (W)",
+    "drivetrain_inertia": "rotor_inertia + generator_inertia * gearbox_ratio^2, on the low-speed shaft (kg m^2)",
+    "pitch_floor_value": "pitch_floor, or pitch_min where it is null (rad)",
 }
+
+#: capacities of the rotor table block (pitch angles, tip-speed ratios)
+CP_PITCH_CAPACITY = 64
+CP_TSR_CAPACITY = 64
+#: the rotor table block: name -> slots
+TABLE = {"cp_pitch": 1 + CP_PITCH_CAPACITY, "cp_tsr": 1 + CP_TSR_CAPACITY,
+         "cp_table": CP_PITCH_CAPACITY * CP_TSR_CAPACITY}
 
 
 def _layout() -> dict[str, int]:
@@ -40,6 +57,9 @@ def _layout() -> dict[str, int]:
     for name in DERIVED:
         offsets[name] = k
         k += 1
+    for name, size in TABLE.items():
+        offsets[name] = k
+        k += size
     offsets["_size"] = k
     return offsets
 
@@ -52,11 +72,23 @@ P = IntEnum("P", _OFFSETS)
 #: restored into an incompatible build
 LAYOUT_HASH = hashlib.sha1(
     ";".join(f"{p.name}:{p.kind}:{p.size}" for p in PACKED).encode() + b"|" + ",".join(DERIVED).encode()
+    + b"|" + ",".join(f"{k}:{v}" for k, v in TABLE.items()).encode()
 ).hexdigest()[:16]
 
+#: estimator modes that read the rotor table
+_TABLE_READERS = ("immersion_invariance", "extended_kalman")
 
-def pack(values: dict[str, object]) -> np.ndarray:
-    """Pack validated parameter values (name -> value) into a record."""
+
+def needs_rotor_table(values: dict[str, object]) -> bool:
+    """True if the law reads the Cp surface with these parameters."""
+    return values.get("wind_estimator") in _TABLE_READERS
+
+
+def pack(values: dict[str, object], rotor=None) -> np.ndarray:
+    """Pack validated parameter values (name -> value) into a record.
+
+    ``rotor`` (a :class:`discon_py.aero.performance_table.RotorPerformance`)
+    fills the rotor table block; it is required when :func:`needs_rotor_table`."""
     rec = np.zeros(RECORD_SIZE, dtype=np.float64)
     for p in PACKED:
         v = values[p.name]
@@ -74,7 +106,28 @@ def pack(values: dict[str, object]) -> np.ndarray:
     rec[P.rated_generator_speed] = values["rated_rotor_speed"] * values["gearbox_ratio"]
     rec[P.torque_max] = values["torque_max_ratio"] * values["rated_generator_torque"]
     rec[P.rated_mechanical_power] = values["rated_power"] / values["generator_efficiency"]
+    rec[P.drivetrain_inertia] = values["rotor_inertia"] + values["generator_inertia"] * values["gearbox_ratio"] ** 2
+    floor = values["pitch_floor"]
+    rec[P.pitch_floor_value] = values["pitch_min"] if floor is None else floor
+    if rotor is not None:
+        _pack_table(rec, rotor)
+    elif needs_rotor_table(values):
+        raise ValueError("the wind speed estimator reads the rotor table: pass the rotor performance")
     return rec
+
+
+def _pack_table(rec: np.ndarray, rotor) -> None:
+    from ..errors import ParameterError
+    pitch, tsr, cp = (np.asarray(a, dtype=np.float64) for a in (rotor.pitch, rotor.tsr, rotor.cp))
+    if pitch.size > CP_PITCH_CAPACITY or tsr.size > CP_TSR_CAPACITY:
+        raise ParameterError(rotor.source, "turbine.performance_table",
+                             f"at most {CP_PITCH_CAPACITY} pitch angles and {CP_TSR_CAPACITY} tip-speed ratios "
+                             "(the estimator's table capacity)", f"{pitch.size} x {tsr.size}")
+    rec[P.cp_pitch] = pitch.size
+    rec[P.cp_pitch + 1:P.cp_pitch + 1 + pitch.size] = pitch
+    rec[P.cp_tsr] = tsr.size
+    rec[P.cp_tsr + 1:P.cp_tsr + 1 + tsr.size] = tsr
+    rec[P.cp_table:P.cp_table + cp.size] = cp.reshape(-1)
 
 
 def unpack(rec: np.ndarray) -> dict[str, object]:

@@ -64,7 +64,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
-from ..params.declarations import BY_KEY
+from ..params.declarations import BY_KEY, NOTCH_CAPACITY
 from .discon_in import DisconIn
 
 #: mode flags that must be 0: key -> the ROSCO feature discon_py does not implement
@@ -73,14 +73,12 @@ UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
     "Y_ControlMode": "yaw control",
     "PRC_Mode": "power reference tracking",
-    "PS_Mode": "pitch saturation (peak shaving)",
     "SU_Mode": "the start-up procedure",
     "SD_Mode": "the shutdown procedure",
     "TD_Mode": "tower fore-aft damping",
     "TRA_Mode": "tower resonance avoidance",
     "Flp_Mode": "flap control",
     "OL_Mode": "open-loop control",
-    "PA_Mode": "the pitch actuator model",
     "PF_Mode": "pitch actuator faults",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library",
@@ -96,8 +94,6 @@ NO_EFFECT = {
     "DT_Out": "ROSCO's debug files are not written",
     "Echo": "no echo file is written",
     "Ext_Interface": "the extended records are read as the enabled features need them",
-    "WE_Mode": "the wind speed estimate feeds no feature discon_py accepts (Fl_Kp must be one value, "
-               "PS_Mode, PRC_Mode and VS_ControlMode 2-4 are rejected)",
 }
 
 
@@ -247,6 +243,7 @@ def map_settings(d: DisconIn) -> Mapping:
         raise d.error("PC_FinePit", f"a value >= PC_MinPit ({min_pit!r}): discon_py has one lower pitch limit",
                       fine_pit)
     put("actuators.pitch_min", fine_pit, "PC_FinePit")
+    put("actuators.pitch_floor", min_pit, "PC_MinPit")
     put("actuators.pitch_max", d.number("PC_MaxPit", expected="the maximum pitch (rad)"), "PC_MaxPit")
     max_rat = d.number("PC_MaxRat", expected="the pitch rate limit (rad/s)")
     min_rat = d.number("PC_MinRat", -max_rat)
@@ -287,11 +284,12 @@ def map_settings(d: DisconIn) -> Mapping:
 
     # ---- generator torque
     mode = flags["VS_ControlMode"]
-    put("controller.torque.law", "k_omega2_pi_transitions" if mode == 1 else "none", "VS_ControlMode")
+    put("controller.torque.law", {0: "none", 1: "k_omega2_pi_transitions"}.get(mode, "tsr_tracking"),
+        "VS_ControlMode")
     put("controller.torque.region3_mode", "constant_power" if flags["VS_ConstPower"] == 1 else "constant_torque",
         "VS_ConstPower")
     k = d.number("VS_Rgn2K", 0.0)
-    if mode == 1 and k <= 0.0:
+    if mode in (1, 3, 4) and k <= 0.0:
         raise d.error("VS_Rgn2K", "a positive region-2 gain (N m s^2/rad^2)", k)
     if k > 0.0:
         put("controller.torque.k_omega2", k, "VS_Rgn2K")
@@ -304,14 +302,59 @@ def map_settings(d: DisconIn) -> Mapping:
     if max_rate <= 0.0:
         raise d.error("VS_MaxRat", "a positive torque rate limit (N m/s)", max_rate)
     put("actuators.torque_rate_max", max_rate, "VS_MaxRat")
-    if mode == 1:
+    if mode >= 2:
+        put("controller.torque.tsr_reference", {2: "wind_estimate", 3: "power", 4: "torque"}[mode],
+            "VS_ControlMode")
+        if mode == 2:
+            put("controller.torque.tsr_optimal", d.number("VS_TSRopt", expected="the optimal tip-speed ratio"),
+                "VS_TSRopt")
+        put("controller.torque.tsr_reference_frequency",
+            d.number("F_VSRefSpdCornerFreq", expected="the speed reference low-pass corner (rad/s)"),
+            "F_VSRefSpdCornerFreq")
+    if mode >= 1:
         vs_n = d.integer("VS_n", 1)
         if vs_n != 1:
             raise d.error("VS_n", "1 (one torque PI gain pair)", vs_n)
         put("controller.torque.transition_kp", d.array("VS_KP", 1)[0], "VS_KP")
         put("controller.torque.transition_ki", d.array("VS_KI", 1)[0], "VS_KI")
+    if mode == 1:
         ar_sat = d.number("VS_ArSatTq", expected="the region 2.5 torque limit (N m)")
         put("controller.torque.transition_torque_max_ratio", ar_sat / rated_torque, "VS_ArSatTq / VS_RtTq")
+
+    # ---- wind speed estimator
+    we = flags["WE_Mode"]
+    put("controller.wind_estimator.mode", ("hub_wind", "immersion_invariance", "extended_kalman")[we], "WE_Mode")
+    we_corner = d.number("F_WECornerFreq", 0.20944)
+    put("controller.wind_estimator.frequency", we_corner, "F_WECornerFreq")
+    put("controller.wind_estimator.hub_wind_frequency", we_corner / 10.0, "F_WECornerFreq / 10")
+    if we == 1:
+        put("controller.wind_estimator.gamma", d.number("WE_Gamma", expected="the estimator's adaptation gain"),
+            "WE_Gamma")
+    if we == 2:
+        n_poles = d.integer("WE_FOPoles_N", None)
+        if n_poles < 1:
+            raise d.error("WE_FOPoles_N", "at least 1 pole", n_poles)
+        put("controller.wind_estimator.pole_wind_speeds", d.array("WE_FOPoles_v", n_poles), "WE_FOPoles_v")
+        put("controller.wind_estimator.poles", d.array("WE_FOPoles", n_poles), "WE_FOPoles")
+
+    # ---- peak shaving
+    put("controller.peak_shaving.enabled", flags["PS_Mode"] == 1, "PS_Mode")
+    if flags["PS_Mode"] == 1:
+        n_ps = d.integer("PS_BldPitchMin_N", None)
+        if n_ps < 1:
+            raise d.error("PS_BldPitchMin_N", "at least 1 table entry", n_ps)
+        put("controller.peak_shaving.wind_speeds", d.array("PS_WindSpeeds", n_ps), "PS_WindSpeeds")
+        put("controller.peak_shaving.pitch_min", d.array("PS_BldPitchMin", n_ps), "PS_BldPitchMin")
+
+    # ---- pitch actuator model
+    pa = flags["PA_Mode"]
+    put("controller.pitch_actuator.model", ("none", "first_order", "second_order")[pa], "PA_Mode")
+    if pa > 0:
+        put("controller.pitch_actuator.frequency", d.number("PA_CornerFreq", expected="the actuator bandwidth"),
+            "PA_CornerFreq")
+    if pa == 2:
+        put("controller.pitch_actuator.damping", d.number("PA_Damping", expected="the actuator damping"),
+            "PA_Damping")
 
     # ---- setpoint smoother
     put("controller.setpoint_smoother.enabled", flags["SS_Mode"] == 1, "SS_Mode")
@@ -325,9 +368,13 @@ def map_settings(d: DisconIn) -> Mapping:
     fl = flags["Fl_Mode"]
     put("controller.features.pitch_compensation", fl > 0, "Fl_Mode")
     if fl > 0:
+        if n_twr > NOTCH_CAPACITY:
+            raise d.error("F_TwrTopNotch_N", f"at most {NOTCH_CAPACITY} notches on the floating feedback signal", n_twr)
         if n_twr > 0:
-            raise d.error("F_TwrTopNotch_N", "0 with Fl_Mode > 0 (discon_py has no notch on the platform rate)",
-                          n_twr)
+            idx = _notch_indices(d, "F_TwrTopNotch_Ind", n_twr, n_notch)
+            put("controller.platform_rate.notch_frequencies", [freqs[i] for i in idx], "F_NotchFreqs")
+            put("controller.platform_rate.notch_beta_num", [beta_num[i] for i in idx], "F_NotchBetaNum")
+            put("controller.platform_rate.notch_beta_den", [beta_den[i] for i in idx], "F_NotchBetaDen")
         corner = d.array("F_FlCornerFreq", 2)
         if corner[0] <= 0.0:
             raise d.error("F_FlCornerFreq", "a positive low-pass frequency with Fl_Mode > 0 (at 0 ROSCO's filter "
@@ -352,6 +399,16 @@ def map_settings(d: DisconIn) -> Mapping:
     jtot = d.number("WE_Jtot", 0.0)
     m["_jtot"] = jtot
     return Mapping(m, origin, notes)
+
+
+def _notch_indices(d: DisconIn, key: str, n: int, n_notch: int) -> list[int]:
+    """The 0-based notch indices listed in ``key`` (1-based in the file)."""
+    out = []
+    for ind in d.array(key, n):
+        if not (ind.is_integer() and 1 <= ind <= n_notch):
+            raise d.error(key, f"indices in 1..F_NumNotchFilts ({n_notch})", ind)
+        out.append(int(ind) - 1)
+    return out
 
 
 def _set(data: dict, dotted: str, value: Any) -> None:
@@ -466,8 +523,10 @@ def mapping_to_data(d: DisconIn, mp: Mapping, companion: dict[str, Any], compani
 
 _FLAG_CHOICES = {
     "F_LPFType": ((1, 2), "1 or 2 (first- or second-order speed low-pass)"),
-    "VS_ControlMode": ((0, 1), "0 or 1 (no torque control, or k omega^2 with PI transitions; the TSR-tracking "
-                               "modes 2-4 are not implemented by discon_py)"),
+    "VS_ControlMode": ((0, 1, 2, 3, 4), "0, 1, 2, 3 or 4 (no torque control, k omega^2 with PI transitions, "
+                                        "TSR tracking of the estimated wind, of the power, of the torque)"),
+    "PS_Mode": ((0, 1), "0 or 1 (no peak shaving, or the minimum pitch table on the estimated wind)"),
+    "PA_Mode": ((0, 1, 2), "0, 1 or 2 (no pitch actuator model, first order, second order)"),
     "VS_ConstPower": ((0, 1), "0 or 1"),
     "PC_ControlMode": ((1,), "1 (PI blade pitch control; fixed fine pitch is not implemented by discon_py)"),
     "SS_Mode": ((0, 1), "0 or 1"),

@@ -14,13 +14,17 @@ backward_euler``) v[k] = v[k-1] + dt a[k] with the first call's sample not
 integrated: the chain is linear and time-invariant, so integrating first and
 filtering after equals ROSCO's Fl_Mode order (low-pass, high-pass, then the
 same integrator, whose first input ROSCO forces to zero) up to rounding.
+Up to NOTCH_CAPACITY notch filters (``rate_notch_frequency``,
+``rate_notch_beta_num/den``; ROSCO's F_TwrTopNotch) follow the low-pass; the
+whole chain still starts from zero, so the commutation argument holds.
+
 The paper feeds back tower-top pitch rate, equal to platform pitch rate for a
 rigid tower.
 """
 from ...params.record import P, enum_index
 from ..jit import per_step
 from ..signals import I
-from ..state import S
+from ..state import BIQUAD_SIZE, S
 from . import filters
 
 PLATFORM_MOTION = enum_index("platform_rate_source", "platform_motion")
@@ -48,7 +52,13 @@ def initialise(params, state, dt, inputs):
         state[S.rate_integrator] = 0.0
         state[S.rate_acc_prev] = _raw_acceleration(params, inputs, source)
         raw = 0.0
-    return filters.reset(state, S.rate_lpf, filters.reset(state, S.rate_hpf, raw))
+    y = filters.reset(state, S.rate_lpf, filters.reset(state, S.rate_hpf, raw))
+    for n in range(int(params[P.rate_notch_frequency])):
+        base = S.rate_notches + n * BIQUAD_SIZE
+        filters.set_notch(state, base, params[P.rate_notch_frequency + 1 + n],
+                          params[P.rate_notch_beta_num + 1 + n], params[P.rate_notch_beta_den + 1 + n], dt)
+        y = filters.reset(state, base, y)
+    return y
 
 
 @per_step
@@ -65,4 +75,7 @@ def step(params, state, dt, inputs):
             raw = state[S.rate_integrator] + 0.5 * dt * (a + state[S.rate_acc_prev])
         state[S.rate_integrator] = raw
         state[S.rate_acc_prev] = a
-    return filters.step(state, S.rate_lpf, filters.step(state, S.rate_hpf, raw))
+    y = filters.step(state, S.rate_lpf, filters.step(state, S.rate_hpf, raw))
+    for n in range(int(params[P.rate_notch_frequency])):
+        y = filters.step(state, S.rate_notches + n * BIQUAD_SIZE, y)
+    return y

@@ -47,15 +47,20 @@ def initialise(params, state, dt, measured_power):
 
 
 @per_step
-def rosco_initial_power(params, generator_speed):
-    """ROSCO 2.10's power estimate after the first call: rated torque above 0.98 x rated speed,
-    else min(rated torque, k omega^2), times the raw generator speed and the efficiency (W)."""
+def rosco_initial_torque(params, generator_speed):
+    """ROSCO 2.10's torque before the first call: rated torque above 0.98 x rated speed,
+    else min(rated torque, k omega^2) on the raw generator speed (N m)."""
     rated_torque = params[P.rated_generator_torque]
     if generator_speed > 0.98 * params[P.rated_generator_speed]:
-        torque = rated_torque
-    else:
-        torque = min(rated_torque, params[P.k_omega2] * generator_speed * generator_speed)
-    return torque * generator_speed * params[P.generator_efficiency]
+        return rated_torque
+    return min(rated_torque, params[P.k_omega2] * generator_speed * generator_speed)
+
+
+@per_step
+def rosco_initial_power(params, generator_speed):
+    """ROSCO 2.10's power estimate after the first call: :func:`rosco_initial_torque` times the raw
+    generator speed and the efficiency (W)."""
+    return rosco_initial_torque(params, generator_speed) * generator_speed * params[P.generator_efficiency]
 
 
 @per_step_inline
@@ -75,14 +80,15 @@ def torque_reference(params, state):
 
 
 @per_step
-def update(params, state, previous_pitch, measured_power, first_call, initial_power):
+def update(params, state, previous_pitch, min_pitch, measured_power, first_call, initial_power):
     """Compute this step's filtered shift (used from the next step on) and remember the power.
 
     ``initial_power`` is the power remembered after the first call in the
-    ROSCO start mode (initial torque x raw speed x efficiency).
+    ROSCO start mode (initial torque x raw speed x efficiency); ``min_pitch`` the
+    last call's minimum pitch (pitch_min, or raised by peak shaving).
     """
     rated_power = params[P.rated_power]
-    shift = ((previous_pitch - params[P.pitch_min]) / PITCH_NORMALISATION * params[P.setpoint_smoother_torque_gain]
+    shift = ((previous_pitch - min_pitch) / PITCH_NORMALISATION * params[P.setpoint_smoother_torque_gain]
              - (rated_power - state[S.smoother_last_power]) / rated_power * params[P.setpoint_smoother_pitch_gain])
     shift *= params[P.rated_generator_speed]
     if first_call:

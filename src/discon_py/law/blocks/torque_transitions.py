@@ -72,8 +72,9 @@ def initialise(params, state):
 
 
 @per_step
-def step(params, state, dt, speed, reference, previous_pitch, previous_torque, first_call):
-    """Return (torque before rate limit, region code) for this call."""
+def step(params, state, dt, speed, reference, previous_pitch, previous_torque, min_pitch, first_call):
+    """Return (torque before rate limit, region code) for this call; ``min_pitch`` is the last
+    call's minimum pitch (pitch_min, or raised by peak shaving)."""
     k = params[P.k_omega2]
     rated_speed = params[P.rated_generator_speed]
     w_min = _min_generator_speed(params)
@@ -82,7 +83,7 @@ def step(params, state, dt, speed, reference, previous_pitch, previous_torque, f
     constant_power = int(params[P.region3_mode]) == CONSTANT_POWER
 
     # region, from the previous call's pitch and PI outputs
-    if previous_pitch >= params[P.pitch_min] + params[P.region3_pitch_margin]:
+    if previous_pitch >= min_pitch + params[P.region3_pitch_margin]:
         region = REGION_3
     elif first_call:
         region = REGION_2
