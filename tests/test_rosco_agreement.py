@@ -395,3 +395,54 @@ def test_built_library_agrees_with_rosco(discon_files, shipped_files, tmp_path, 
     law = run_discon_py(ps, seq)
     np.testing.assert_allclose(ours["pitch"], law["pitch"], rtol=0, atol=2e-7)
     np.testing.assert_allclose(ours["torque"], law["torque"], rtol=1e-7, atol=0)
+
+
+# ---------------------------------------------------------------- the ten files ROSCO 2.10.6 ships
+EXAMPLE_FILES = {
+    "NREL-5MW": ("Test_Cases/NREL-5MW/DISCON.IN", None),
+    "IEA-15-240-RWT-UMaineSemi": (
+        "Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi/IEA-15-240-RWT-UMaineSemi_DISCON.IN", None),
+    "IEA-15-240-RWT-Monopile": (
+        "Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-Monopile/IEA-15-240-RWT-Monopile_DISCON.IN", None),
+    "IEA-15-240-RWT-Monopile_wDTUcontroller": (
+        "Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-Monopile_wDTUcontroller/control/DISCON.IN",
+        ("file", "DTU Wind Energy's basic controller")),
+    "BAR_10": ("Test_Cases/BAR_10/BAR_10_DISCON.IN", ("Flp_Mode", "flap control is not implemented")),
+    "MHK_RM1": ("Test_Cases/MHK_RM1/MHK_RM1_DISCON.IN", None),
+    "NREL-2p8-127": ("Test_Cases/NREL_2p8_127/NREL-2p8-127_DISCON.IN",
+                     ("IPC_ControlMode", "individual pitch control is not implemented")),
+    "DISCON_v2.2.0": ("example_inputs/DISCON_v2.2.0.IN", ("PerfFileName", "an input file not supplied")),
+    "minimal_DISCON": ("example_inputs/minimal_DISCON.IN", None),
+    "minimal_DISCON_err": ("example_inputs/minimal_DISCON_err.IN", ("StC_Mode", "user code built into ROSCO")),
+}
+
+
+@pytest.mark.parametrize("name", list(EXAMPLE_FILES))
+def test_rosco_example_files(tmp_path, name):
+    """Each DISCON.IN ROSCO 2.10.6 ships is accepted, by `convert` and by the library's input reader,
+    and agrees with libdiscon.so; or it is refused naming the key and the reason.  (Flap control and
+    IPC, the two refusals that are not an outside program or a missing file, are still to do.)"""
+    from discon_py.discon.controller_input import load_controller_input
+    from discon_py.errors import ParameterError
+    relative, refusal = EXAMPLE_FILES[name]
+    source = EXAMPLES.parent / relative
+    if refusal is not None:
+        key, reason = refusal
+        for reader in (convert.read, load_controller_input):
+            with pytest.raises(ParameterError) as e:
+                reader(source)
+            assert e.value.key == key and reason in str(e.value), str(e.value)
+        return
+    assert load_controller_input(source).values == convert.read(source).values
+    path = write_discon_in(source, tmp_path / "DISCON.IN")
+    ps = convert.read(path)
+    for sequence in ("steps", "turbulence"):
+        seq = SEQUENCES[sequence](ps)
+        # start within the pitch limits (ROSCO echoes an out-of-range first pitch unsaturated, see above)
+        seq[:, C["blade_pitch"]] = np.maximum(seq[:, C["blade_pitch"]], as_float32(np.array([ps["pitch_min"]]))[0])
+        seq[:, C["blade_pitch"]] = np.where(seq[:, C["blade_pitch"]] < ps["pitch_min"],
+                                            np.nextafter(np.float32(ps["pitch_min"]), np.float32(1)),
+                                            seq[:, C["blade_pitch"]])
+        ours = run_discon_py(ps, seq)
+        assert set(ours["fault"]) == {0}
+        assert_agree(ps, ours, run_rosco(path, seq, tmp_path / f"rosco_{sequence}"), f"{name}/{sequence}")

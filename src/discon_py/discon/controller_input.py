@@ -23,6 +23,7 @@ def is_rosco_input(path: str | os.PathLike) -> bool:
 
 def load_controller_input(path: str | os.PathLike) -> ParameterSet:
     """Read a discon_py YAML parameter file or a ROSCO DISCON.IN into a validated ParameterSet."""
-    if is_rosco_input(path):
+    if is_rosco_input(path) or discon_in.foreign_controller_input(
+            read_text(path, "controller input file", errors="replace")) is not None:
         return convert.read(path)
     return parameter_file.load(path)

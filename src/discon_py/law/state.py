@@ -60,6 +60,7 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("smoother_last_power", 1, "setpoint smoother: generator power of the last call (W)"),
     ("min_pitch", 1, "minimum blade pitch of the last call: pitch_min, raised by peak shaving (rad)"),
     ("rate_notches", NOTCH_CAPACITY * BIQUAD_SIZE, "platform-rate notch filters, one biquad each"),
+    ("speed_notches", (NOTCH_CAPACITY - 1) * BIQUAD_SIZE, "further generator speed notches, one biquad each"),
     ("rotor_speed_lpf", BIQUAD_SIZE, "wind speed estimator: rotor speed low-pass (as the generator speed's)"),
     ("estimator_torque_lpf", BIQUAD_SIZE, "wind speed estimator: low-pass of the last torque command"),
     ("hub_wind_lpf", BIQUAD_SIZE, "wind speed estimator: hub-height wind low-pass"),

@@ -64,7 +64,7 @@ from .faults import Fault
 from .input_checks import check_estimator_inputs, check_generator_power, check_inputs
 from .jit import per_step
 from .signals import N_OUTPUTS, I, O
-from .state import S
+from .state import BIQUAD_SIZE, S
 
 _OVERSPEED = int(Fault.OVERSPEED)
 _DT_CHANGED = int(Fault.TIME_STEP_CHANGED)
@@ -116,6 +116,11 @@ def initialise(params, state, inputs):
     else:
         filters.set_identity(state, S.speed_notch)
     speed = filters.reset(state, S.speed_notch, filters.reset(state, S.speed_lpf, inputs[I.generator_speed]))
+    for n in range(int(params[P.speed_notch_frequency])):
+        base = S.speed_notches + n * BIQUAD_SIZE
+        filters.set_notch(state, base, params[P.speed_notch_frequency + 1 + n], params[P.speed_notch_beta_num + 1 + n],
+                          params[P.speed_notch_beta_den + 1 + n], dt)
+        speed = filters.reset(state, base, speed)
     platform_rate.initialise(params, state, dt, inputs)
     pitch = saturate(inputs[I.blade_pitch], params[P.pitch_min], params[P.pitch_max])
     if int(params[P.schedule_filter_order]) == 2:
@@ -226,6 +231,8 @@ def advance(params, state, inputs, outputs, last_outputs):
 
     # measurements
     speed = filters.step(state, S.speed_notch, filters.step(state, S.speed_lpf, inputs[I.generator_speed]))
+    for n in range(int(params[P.speed_notch_frequency])):
+        speed = filters.step(state, S.speed_notches + n * BIQUAD_SIZE, speed)
     rate = platform_rate.step(params, state, dt, inputs) if rate_source >= 0 else 0.0
     wind_filtered = 0.0
     if use_estimator:
@@ -255,7 +262,8 @@ def advance(params, state, inputs, outputs, last_outputs):
     transition_torque = 0.0
     transition_region = 0.0
     if torque_law == _TORQUE_TRANSITIONS:
-        reference = setpoint_smoother.torque_reference(params, state) if use_smoother else rated_speed
+        reference = setpoint_smoother.torque_reference(params, state) if use_smoother \
+            else params[P.torque_reference_speed_value]
         transition_torque, transition_region = torque_transitions.step(
             params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], pitch_min,
             first_call)

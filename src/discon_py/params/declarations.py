@@ -116,7 +116,8 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("turbine", "rated_wind_speed", "m/s", "rated wind speed", maximum=30.0),
     _pos("turbine", "cut_in_wind_speed", "m/s", "cut-in wind speed", maximum=30.0),
     _pos("turbine", "cut_out_wind_speed", "m/s", "cut-out wind speed", maximum=60.0),
-    _pos("turbine", "air_density", "kg/m^3", "air density", 1.225, maximum=2.0),
+    _pos("turbine", "air_density", "kg/m^3", "density of the air (or, for a marine turbine, the water)", 1.225,
+         maximum=1100.0),
     _p("turbine", "performance_table", "path", "-",
        "rotor performance table (ROSCO Cp_Ct_Cq text format), relative to the parameter file", packed=False),
     # --------------------------------------------------------------- platform
@@ -188,6 +189,15 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("controller.speed_filter", "notch_frequency", "rad/s", "notch centre frequency", 1.0),
     _nonneg("controller.speed_filter", "notch_beta_num", "-", "notch numerator damping", 0.0, maximum=5.0),
     _pos("controller.speed_filter", "notch_beta_den", "-", "notch denominator damping", 0.25, maximum=5.0),
+    _p("controller.speed_filter", "extra_notch_frequencies", "array", "rad/s",
+       "further notches on generator speed after the first (ROSCO F_GenSpdNotch_N > 1): centre frequencies",
+       [], capacity=NOTCH_CAPACITY - 1, minimum=0.0, exclusive_minimum=True, name_="speed_notch_frequency"),
+    _p("controller.speed_filter", "extra_notch_beta_num", "array", "-", "numerator damping of each further notch",
+       [], capacity=NOTCH_CAPACITY - 1, minimum=0.0, maximum=5.0,
+       same_length_as="controller.speed_filter.extra_notch_frequencies", name_="speed_notch_beta_num"),
+    _p("controller.speed_filter", "extra_notch_beta_den", "array", "-", "denominator damping of each further notch",
+       [], capacity=NOTCH_CAPACITY - 1, minimum=0.0, exclusive_minimum=True, maximum=5.0,
+       same_length_as="controller.speed_filter.extra_notch_frequencies", name_="speed_notch_beta_den"),
     # ---------------------------------------------------- platform pitch rate
     _p("controller.platform_rate", "source", "enum", "-",
        "signal the platform pitch rate phi_dot is taken from",
@@ -259,6 +269,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("controller.torque", "transition_ki", "float", "N m/rad",
        "integral gain of the torque PI: region 1.5 / 2.5 transitions or TSR tracking (negative; ROSCO VS_KI)", 0.0,
        name_="torque_transition_ki"),
+    _pos("controller.torque", "reference_speed", "rad/s",
+         "generator speed the torque loop regulates to near rated (ROSCO VS_RefSpd): the TSR reference's upper "
+         "limit and the region 2.5 reference; null = the rated generator speed (the pitch loop's)", None,
+         nullable=True, packed=False, name_="torque_reference_speed"),
     _p("controller.torque", "tsr_reference", "enum", "-",
        "speed reference of torque_law tsr_tracking: tip-speed ratio x estimated wind (ROSCO VS_ControlMode 2), "
        "(P / eta k)^(1/3) from the measured power (3), or (tau / k)^(1/2) from the last torque command (4)",

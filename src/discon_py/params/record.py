@@ -38,6 +38,7 @@ DERIVED = {
     "rated_mechanical_power": "rated_power / generator_efficiency (W)",
     "drivetrain_inertia": "rotor_inertia + generator_inertia * gearbox_ratio^2, on the low-speed shaft (kg m^2)",
     "pitch_floor_value": "pitch_floor, or pitch_min where it is null (rad)",
+    "torque_reference_speed_value": "torque reference_speed, or the rated generator speed where it is null (rad/s)",
 }
 
 #: capacities of the rotor table block (pitch angles, tip-speed ratios)
@@ -109,6 +110,8 @@ def pack(values: dict[str, object], rotor=None) -> np.ndarray:
     rec[P.drivetrain_inertia] = values["rotor_inertia"] + values["generator_inertia"] * values["gearbox_ratio"] ** 2
     floor = values["pitch_floor"]
     rec[P.pitch_floor_value] = values["pitch_min"] if floor is None else floor
+    ref = values["torque_reference_speed"]
+    rec[P.torque_reference_speed_value] = rec[P.rated_generator_speed] if ref is None else ref
     if rotor is not None:
         _pack_table(rec, rotor)
     elif needs_rotor_table(values):

@@ -124,6 +124,9 @@ def parse(path: str | os.PathLike, text: str | None = None) -> DisconIn:
     path = Path(path)
     if text is None:
         text = read_text(path, "ROSCO DISCON.IN file", errors="replace")
+    foreign = foreign_controller_input(text)
+    if foreign is not None:
+        raise ParameterError(str(path), "file", "a ROSCO DISCON.IN or a discon_py parameter file", foreign)
     entries: dict[str, Entry] = {}
     title = ""
     for lineno, raw in enumerate(text.splitlines(), 1):
@@ -176,3 +179,19 @@ def looks_like_discon_in(text: str) -> bool:
     return False
 
 
+
+
+#: input files of other controllers, recognised so that they are refused with the reason
+_FOREIGN = (
+    (re.compile(r"^\s*;?\s*begin\s+init\b.*^\s*constant\s+1\b", re.IGNORECASE | re.MULTILINE | re.DOTALL),
+     "an input file of DTU Wind Energy's basic controller (HAWC2 'constant N value ;' format): it configures "
+     "that controller's own external library (ServoDyn DLL_FileName), an outside program discon_py does not run"),
+)
+
+
+def foreign_controller_input(text: str) -> str | None:
+    """If ``text`` is another controller's input file that discon_py recognises, what it is; else None."""
+    for pattern, what in _FOREIGN:
+        if pattern.search(text):
+            return what
+    return None

@@ -78,13 +78,15 @@ UNSUPPORTED_FLAGS = {
     "TD_Mode": "tower fore-aft damping",
     "TRA_Mode": "tower resonance avoidance",
     "Flp_Mode": "flap control",
-    "OL_Mode": "open-loop control",
     "PF_Mode": "pitch actuator faults",
     "AWC_Mode": "active wake control",
-    "Ext_Mode": "an external controller library",
-    "ZMQ_Mode": "the ZeroMQ interface",
-    "CC_Mode": "ROSCO cable control (discon_py has its own, set in the companion file)",
-    "StC_Mode": "ROSCO structural control (discon_py's ballast control is set in the companion file)",
+    "Ext_Mode": "an external controller library: an outside program",
+    "ZMQ_Mode": "the ZeroMQ interface: an outside program",
+    "CC_Mode": "ROSCO cable control, user code built into ROSCO's library (1) or an open-loop input file (2) "
+               "(discon_py has its own, set in the companion file)",
+    "StC_Mode": "ROSCO structural control, user code built into ROSCO's library (1) or an open-loop input file "
+                "(2) (discon_py's ballast control is set in the companion file)",
+    "OL_Mode": "open-loop control from the input file OL_Filename",
 }
 
 
@@ -210,7 +212,7 @@ def map_settings(d: DisconIn) -> Mapping:
     pc_ref = d.number("PC_RefSpd", expected="the rated generator speed (rad/s)")
     vs_ref = d.number("VS_RefSpd", expected="the rated generator speed (rad/s)")
     if not _close(pc_ref, vs_ref):
-        raise d.error("VS_RefSpd", f"PC_RefSpd ({pc_ref!r}): discon_py uses one rated generator speed", vs_ref)
+        put("controller.torque.reference_speed", vs_ref, "VS_RefSpd")
     put("turbine.rated_rotor_speed", pc_ref / gearbox, "PC_RefSpd / WE_GearboxRatio")
     put("turbine.min_rotor_speed", d.number("VS_MinOMSpd", 0.0) / gearbox, "VS_MinOMSpd / WE_GearboxRatio")
     rated_torque = d.number("VS_RtTq", expected="the rated generator torque (N m)")
@@ -223,6 +225,10 @@ def map_settings(d: DisconIn) -> Mapping:
     if not table or table.lower() == "unused":
         raise d.error("PerfFileName", "the rotor performance file (discon_py needs it for tuning and simulation)",
                       table if table else "missing key")
+    table_path = Path(table) if Path(table).is_absolute() else d.path.resolve().parent / table
+    if not table_path.is_file():
+        raise d.error("PerfFileName", "an existing rotor performance file (an input file not supplied with this "
+                      "DISCON.IN)", f"{table} ({table_path} does not exist)")
     put("turbine.performance_table", table, "PerfFileName")
 
     # ---- blade pitch
@@ -269,17 +275,19 @@ def map_settings(d: DisconIn) -> Mapping:
     beta_num = d.array("F_NotchBetaNum", n_notch)
     beta_den = d.array("F_NotchBetaDen", n_notch)
     n_gen = d.integer("F_GenSpdNotch_N", 0)
-    if n_gen > 1:
-        raise d.error("F_GenSpdNotch_N", "0 or 1 (discon_py has one notch on generator speed)", n_gen)
-    put("controller.speed_filter.notch", n_gen == 1, "F_GenSpdNotch_N")
-    if n_gen == 1:
-        ind = d.array("F_GenSpdNotch_Ind", 1)[0]
-        if not (ind.is_integer() and 1 <= ind <= n_notch):
-            raise d.error("F_GenSpdNotch_Ind", f"an index in 1..F_NumNotchFilts ({n_notch})", ind)
-        i = int(ind) - 1
+    if n_gen > NOTCH_CAPACITY:
+        raise d.error("F_GenSpdNotch_N", f"at most {NOTCH_CAPACITY} notches on generator speed", n_gen)
+    put("controller.speed_filter.notch", n_gen >= 1, "F_GenSpdNotch_N")
+    if n_gen >= 1:
+        idx = _notch_indices(d, "F_GenSpdNotch_Ind", n_gen, n_notch)
+        i = idx[0]
         put("controller.speed_filter.notch_frequency", freqs[i], "F_NotchFreqs")
         put("controller.speed_filter.notch_beta_num", beta_num[i], "F_NotchBetaNum")
         put("controller.speed_filter.notch_beta_den", beta_den[i], "F_NotchBetaDen")
+        if n_gen > 1:
+            put("controller.speed_filter.extra_notch_frequencies", [freqs[i] for i in idx[1:]], "F_NotchFreqs")
+            put("controller.speed_filter.extra_notch_beta_num", [beta_num[i] for i in idx[1:]], "F_NotchBetaNum")
+            put("controller.speed_filter.extra_notch_beta_den", [beta_den[i] for i in idx[1:]], "F_NotchBetaDen")
     n_twr = d.integer("F_TwrTopNotch_N", 0)
 
     # ---- generator torque

@@ -75,7 +75,7 @@ def pitch_reference(params, state):
 def torque_reference(params, state):
     """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit."""
     shift = state[S.smoother_shift]
-    rated = params[P.rated_generator_speed]
+    rated = params[P.torque_reference_speed_value]
     return rated - shift if shift > 0.0 else rated
 
 

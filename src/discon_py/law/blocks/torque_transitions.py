@@ -62,7 +62,7 @@ def _min_generator_speed(params):
 def initialise(params, state):
     """Start both PI loops at their bumpless values (the torque at rated and at minimum speed)."""
     k = params[P.k_omega2]
-    rated = params[P.rated_generator_speed]
+    rated = params[P.torque_reference_speed_value]
     w_min = _min_generator_speed(params)
     state[S.torque_pi_above] = k * rated * rated
     state[S.torque_pi_above_output] = k * rated * rated
@@ -76,7 +76,7 @@ def step(params, state, dt, speed, reference, previous_pitch, previous_torque, m
     """Return (torque before rate limit, region code) for this call; ``min_pitch`` is the last
     call's minimum pitch (pitch_min, or raised by peak shaving)."""
     k = params[P.k_omega2]
-    rated_speed = params[P.rated_generator_speed]
+    rated_speed = params[P.torque_reference_speed_value]
     w_min = _min_generator_speed(params)
     floor_above = k * rated_speed * rated_speed
     ceiling_below = k * w_min * w_min

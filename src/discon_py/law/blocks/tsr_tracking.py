@@ -10,7 +10,7 @@ the filtered generator speed (Abbas et al. 2022, WES 7, sect. 2.2, eq. 10-12):
 with v_hat the wind speed estimate (:mod:`discon_py.law.blocks.wind_estimator`),
 P the measured electrical power, tau_prev the last torque command and k the
 region-2 gain.  omega_ref is low-passed (first order, ``tsr_reference_frequency``,
-restarted on the first call), limited to [omega_min, omega_rated], lowered by
+restarted on the first call), limited to [omega_min, omega_ref,max] (``torque_reference_speed``, ROSCO VS_RefSpd), lowered by
 the setpoint smoother's shift when it is positive
 (:mod:`discon_py.law.blocks.setpoint_smoother`) and kept at or above omega_min.
 
@@ -73,7 +73,7 @@ def reference(params, state, wind_estimate, power, last_torque, smoother_shift, 
     else:
         ref = filters.step(state, S.tsr_reference_lpf, raw)
     w_min = params[P.min_rotor_speed] * params[P.gearbox_ratio]
-    ref = saturate(ref, w_min, params[P.rated_generator_speed])
+    ref = saturate(ref, w_min, params[P.torque_reference_speed_value])
     if smoother_shift > 0.0:
         ref = ref - smoother_shift
     if ref < w_min:
