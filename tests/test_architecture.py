@@ -23,7 +23,7 @@ ALLOWED = {
     "harness": {"discon", "law", "params"},
     "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
     "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities"},
-    "openfast": {"aero", "discon", "rosco", "sim", "tuning", "params", "law", "errors"},
+    "openfast": {"aero", "discon", "harness", "rosco", "sim", "tuning", "params", "law", "errors"},
     "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
     "__init__": {"discon"},
 }

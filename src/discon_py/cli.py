@@ -74,6 +74,11 @@ def _cmd_study(args: argparse.Namespace) -> int:
     return cli_study(args)
 
 
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from .openfast.validation import cli_validate
+    return cli_validate(args)
+
+
 def _cmd_convert(args: argparse.Namespace) -> int:
     from .rosco.convert import cli_convert
     return cli_convert(args)
@@ -157,6 +162,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", default=None, help="the OpenFAST model (.fst) of --simulator openfast")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_study)
+
+    p = sub.add_parser("validate", help="the built-in simulator against OpenFAST on the same TurbSim winds")
+    p.add_argument("params")
+    p.add_argument("--model", required=True, help="the OpenFAST model (.fst) of the same turbine")
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--speeds", default="14,17,20")
+    p.add_argument("--seeds", default="1,2")
+    p.add_argument("--tmax", type=float, default=400.0)
+    p.add_argument("--transient", type=float, default=100.0)
+    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
     p.add_argument("discon_in")

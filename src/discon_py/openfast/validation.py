@@ -1,0 +1,168 @@
+"""The built-in simulator against OpenFAST on the same case (``discon-py validate``).
+
+For each (wind speed, seed) of a small grid, one TurbSim field drives both:
+OpenFAST flies the model with the discon_py library (:func:`.case.run_case`),
+and the built-in simulator flies the parameter file's own plant with the same
+library in the loop (:func:`discon_py.sim.callbacks.library_step_fn`), on the
+field's rotor-effective wind (:func:`discon_py.sim.wind.read_turbsim`, the disc
+average of ``u``).  Both start from the same initial conditions, and the
+statistics are taken over the same window after the transient.
+
+The table gives, per case and quantity (generator speed, blade pitch, platform
+pitch, tower-base fore-aft moment, electrical power), the mean and the STD of
+each simulator and their ratio built-in / OpenFAST; :data:`TARGETS` are the
+agreement the built-in simulator aims at.  The USFLOWT platform of the paper
+cannot be validated this way: no OpenFAST model of it is public.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+#: (time-series column, label, scale from SI, unit shown)
+QUANTITIES: tuple[tuple[str, str, float, str], ...] = (
+    ("generator_speed", "generator speed", 60.0 / (2.0 * math.pi), "rpm"),
+    ("blade_pitch", "blade pitch", 180.0 / math.pi, "deg"),
+    ("platform_pitch", "platform pitch", 180.0 / math.pi, "deg"),
+    ("tower_base_moment", "tower-base fore-aft moment", 1e-6, "MN m"),
+    ("electrical_power", "electrical power", 1e-6, "MW"),
+)
+#: the agreement aimed at: |ratio - 1| of every STD and of every mean
+TARGETS = {"std": 0.15, "mean": 0.05}
+
+
+@dataclass
+class ValidationCase:
+    wind_speed: float
+    seed: int
+    openfast: object  # TimeSeries
+    builtin: object  # TimeSeries
+    transient: float
+
+    def statistics(self) -> dict[str, dict[str, float]]:
+        """{quantity: {mean_builtin, mean_openfast, std_builtin, std_openfast}} after the transient."""
+        out = {}
+        for column, _, scale, _ in QUANTITIES:
+            row = {}
+            for label, ts in (("builtin", self.builtin), ("openfast", self.openfast)):
+                kept = ts.window(self.transient)[column] * scale
+                kept = kept[np.isfinite(kept)]
+                row[f"mean_{label}"] = float(kept.mean()) if kept.size else float("nan")
+                row[f"std_{label}"] = float(kept.std()) if kept.size else float("nan")
+            out[column] = row
+        return out
+
+
+def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, speeds: Sequence[float],
+                   seeds: Sequence[int], tmax: float, transient: float, out: str | os.PathLike,
+                   turbulence_class: str = "B", progress: bool = True) -> list[ValidationCase]:
+    """Run the grid in both simulators and write ``validation.md``, ``validation.json`` and one
+    overlay figure per case into ``out``."""
+    from ..harness.library import Library
+    from ..sim import callbacks, simulator, wind as wind_module
+    from .case import WindSpec, resolve_wind, run_case
+    from .controllers import discon_py_controller
+    from .deck import Deck
+    from .discovery import find_openfast
+    from .figure import plot_cases
+    from .initial_conditions import for_case
+
+    openfast = find_openfast()
+    out = Path(out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    deck = Deck.read(model)
+    library = Library()
+    cases = []
+    for v in speeds:
+        for s in seeds:
+            folder = out / f"{v:g}ms_seed{s}"
+            setup = discon_py_controller(params_path, folder / "openfast")
+            ps = setup.parameters
+            wind = resolve_wind(WindSpec("turbulent", float(v), int(s), turbulence_class), deck, tmax,
+                                out / "turbsim")
+            initial = for_case(model, float(v), ps)
+            result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient, initial=initial,
+                              name="discon_py", progress=progress, openfast=openfast)
+            w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]))
+            x0 = _initial_state(ps, initial, w)
+            turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
+            try:
+                builtin = simulator.simulate(ps, w, tmax, 0.01, step_fn=callbacks.library_step_fn(turbine, ps),
+                                             initial=x0, controller_name="discon_py library")
+            finally:
+                turbine.close()
+            case = ValidationCase(float(v), int(s), result.series, builtin, transient)
+            cases.append(case)
+            plot_cases([("OpenFAST", result.series), ("built-in", builtin)], folder / "overlay.png", transient,
+                       title=f"{Path(model).stem}: built-in against OpenFAST, {wind.describe()}")
+    write_tables(cases, out, model, params_path, tmax, transient)
+    return cases
+
+
+def _initial_state(ps, initial, w):
+    """The built-in plant's state at OpenFAST's initial conditions (the rest at the plant's steady state)."""
+    from ..sim.plant import Plant, X
+    x0 = Plant.from_parameters(ps).equilibrium(float(w.speed[0])).state()
+    x0[X.rotor_speed] = initial.rotor_speed
+    x0[X.blade_pitch] = initial.blade_pitch
+    x0[X.platform_pitch] = initial.platform_pitch
+    return x0
+
+
+def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path, tmax: float,
+                 transient: float) -> Path:
+    """``validation.md`` (one table per quantity) and ``validation.json``."""
+    lines = ["# The built-in simulator against OpenFAST", "",
+             f"Model `{model}`, parameters `{params_path}`, the discon_py library in both loops; {tmax:g} s per "
+             f"case, statistics after {transient:g} s.  Ratio = built-in / OpenFAST; the target is every STD "
+             f"within {TARGETS['std']:.0%} and every mean within {TARGETS['mean']:.0%}.", ""]
+    records = []
+    missed = 0
+    for column, label, _, unit in QUANTITIES:
+        lines += [f"## {label} [{unit}]", "", "| case | mean built-in | mean OpenFAST | ratio | STD built-in | "
+                  "STD OpenFAST | ratio |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+        for c in cases:
+            st = c.statistics()[column]
+            rm = st["mean_builtin"] / st["mean_openfast"] if st["mean_openfast"] else float("nan")
+            rs = st["std_builtin"] / st["std_openfast"] if st["std_openfast"] else float("nan")
+            ok_m = abs(rm - 1.0) <= TARGETS["mean"]
+            ok_s = abs(rs - 1.0) <= TARGETS["std"]
+            missed += (not ok_m) + (not ok_s)
+            lines.append(f"| {c.wind_speed:g} m/s, seed {c.seed} | {st['mean_builtin']:.4g} | "
+                         f"{st['mean_openfast']:.4g} | {rm:.3f}{'' if ok_m else ' (missed)'} | "
+                         f"{st['std_builtin']:.4g} | {st['std_openfast']:.4g} | {rs:.3f}{'' if ok_s else ' (missed)'} |")
+            records.append({"quantity": column, "unit": unit, "wind_speed": c.wind_speed, "seed": c.seed, **st,
+                            "mean_ratio": rm, "std_ratio": rs})
+        lines.append("")
+    total = 2 * len(QUANTITIES) * len(cases)
+    lines += [f"Targets met: {total - missed} of {total} comparisons.", ""]
+    path = out / "validation.md"
+    path.write_text("\n".join(lines))
+    (out / "validation.json").write_text(json.dumps({"model": str(model), "parameters": str(params_path),
+                                                     "tmax": tmax, "transient": transient, "targets": TARGETS,
+                                                     "rows": records}, indent=1))
+    return path
+
+
+def cli_validate(args) -> int:
+    """``discon-py validate --model MODEL.fst PARAMS [--speeds 14,17,20] [--seeds 1,2] [--tmax 400]``."""
+    import sys
+
+    from .command import _errors
+    try:
+        speeds = [float(x) for x in str(args.speeds).split(",") if x.strip()]
+        seeds = [int(x) for x in str(args.seeds).split(",") if x.strip()]
+        cases = run_validation(args.model, args.params, speeds, seeds, float(args.tmax), float(args.transient),
+                               args.output, args.turbulence_class, progress=not args.no_progress)
+    except _errors() as e:
+        print(f"discon-py validate: error: {e}", file=sys.stderr)
+        return 2
+    print((Path(args.output) / "validation.md").read_text(), end="")
+    print(f"wrote {Path(args.output) / 'validation.md'} ({len(cases)} cases)")
+    return 0
