@@ -486,3 +486,35 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     # both loops ran the same controller near rated speed (7.56 rpm) on the same wind
     assert 6.5 < speed["mean_openfast"] < 8.5 and 6.5 < speed["mean_builtin"] < 8.5
     assert (tmp_path / "14ms_seed1" / "overlay.png").stat().st_size > 10_000
+
+
+# ------------------------------------------------ ROSCO's own model, closed loop, both libraries
+def relative_rms(a: np.ndarray, b: np.ndarray) -> float:
+    """sqrt(mean((a - b)^2)) / sqrt(mean(b^2))."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(np.sqrt(np.mean((a - b) ** 2)) / np.sqrt(np.mean(b ** 2)))
+
+
+def test_relative_rms():
+    assert relative_rms([1.0, 1.0], [1.0, 1.0]) == 0.0
+    assert relative_rms([1.1, 0.9], [1.0, 1.0]) == pytest.approx(0.1)
+
+
+def test_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):
+    """The IEA-15-240-RWT-UMaineSemi model with its own DISCON.IN, flown once by the discon_py library
+    (reading the DISCON.IN unchanged) and once by ROSCO's libdiscon.so, on the same 100 s of TurbSim
+    turbulence from the same initial conditions: generator speed and blade pitch differ by at most 1e-3
+    relative RMS."""
+    from discon_py.openfast.case import WindSpec, compare
+    from discon_py.openfast.controllers import discon_py_controller, rosco_controller
+    discon_in = umaine_model.parent / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+    ours = discon_py_controller(discon_in, tmp_path / "discon_py")
+    theirs = rosco_controller(discon_in)
+    results = compare(umaine_model, [ours, theirs], WindSpec("turbulent", 14.0, 1, "B"), 100.0, tmp_path,
+                      transient=0.0, progress=False, openfast=openfast_exe, turbsim_cache=tmp_path / "turbsim")
+    a, b = results[0].output, results[1].output
+    assert np.array_equal(a["Time"], b["Time"]) and a["Time"][-1] >= 99.9
+    speed = relative_rms(a["GenSpeed"], b["GenSpeed"])
+    pitch = relative_rms(a["BldPitch1"], b["BldPitch1"])
+    assert speed <= 1e-3 and pitch <= 1e-3, (speed, pitch)
+    assert np.ptp(b["BldPitch1"]) > 1.0  # the case exercised the pitch loop (deg)
