@@ -3,9 +3,11 @@
     .venv/bin/python bench/bench_log_variants.py [--repeats R] [--calls N] [--block B] [--work-kb KB]
         [--before REV] [--only VARIANT ...] [--roles ROLE ...] [--write]
 
-Each variant is ``discon/csrc/discon_shim.c`` with one textual change (below), built
-into its own library (``build_library(shim_source=...)``; the shipped source
-is not touched).  Every repeat runs each library once, in alternation, in the
+Each variant is the library's C sources (``discon/csrc/``: the hot path in
+``discon_shim.c``, the ring's size in ``discon_py_internal.h``, the ring's
+allocation in ``log_writer.c``) with one textual change (below), made in the
+one file that holds the text, built into its own library
+(``build_library(sources=...)``; the shipped sources are not touched).  Every repeat runs each library once, in alternation, in the
 C test host: a turbine without a log and one logging every step, called round
 robin with a 20 us busy-wait before each call (as bench/bench_library.py).
 The figure per run is the logged turbine's mean (also the mean of its
@@ -47,7 +49,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 from bench_library import all_features, load_average, publish, timing, turbine_lines  # noqa: E402
 from host_runner import compile_host, run_host  # noqa: E402
 
-from discon_py.discon.build import build_library, shim_source_path  # noqa: E402
+from discon_py.discon.build import SHIM_NAME, build_library, c_sources  # noqa: E402
 from discon_py.params.parameter_file import load  # noqa: E402
 
 STEP = "    int32_t r = t->step(c->avrSWAP, n_records, t->info.params, t->info.state, io, t->last_io);\n"
@@ -109,6 +111,16 @@ def variants(shim: str) -> dict[str, tuple[str, list[tuple[str, str]]]]:
     }
 
 
+def _sources_of(rev: str) -> dict[str, str]:
+    """The library's C sources at git revision ``rev`` (one discon_shim.c before they were split)."""
+    csrc = "src/discon_py/discon/csrc"
+    names = subprocess.run(["git", "-C", str(ROOT), "ls-tree", "--name-only", f"{rev}:{csrc}"],
+                           capture_output=True, text=True, check=True).stdout.split()
+    return {name: subprocess.run(["git", "-C", str(ROOT), "show", f"{rev}:{csrc}/{name}"], capture_output=True,
+                                 text=True, check=True).stdout
+            for name in names if name.endswith((".c", ".h")) and name != "numba_runtime.c"}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=5)
@@ -124,23 +136,25 @@ def main() -> int:
                          "nolog, log1, log10 (bench_library.py runs nolog log1 log10 nolog)")
     ap.add_argument("--write", action="store_true")
     args = ap.parse_args()
-    shim = shim_source_path().read_text()
+    shipped = c_sources()
     work = Path(tempfile.mkdtemp(prefix="bench_log_variants_"))
     libraries = {}
-    table = variants(shim)
+    table = variants(shipped[SHIM_NAME])
     if args.only:
         table = {name: table[name] for name in args.only}
+    sources = {name: shipped for name in table}
     if args.before:
-        before = subprocess.run(["git", "-C", str(ROOT), "show", f"{args.before}:src/discon_py/discon/csrc/discon_shim.c"],
-                                capture_output=True, text=True, check=True).stdout
-        table["before"] = (f"the shim of {args.before}", [(shim, before)])
+        table["before"] = (f"the shim of {args.before}", [])
+        sources["before"] = _sources_of(args.before)
     for name, (_, edits) in table.items():
-        text = shim
+        texts = dict(sources[name])
         for old, new in edits:
-            if text.count(old) != 1:  # a second match would be edited too, silently
-                raise SystemExit(f"variant {name}: the shim contains {old!r} {text.count(old)} times, not once")
-            text = text.replace(old, new)
-        libraries[name] = build_library(target=work / name / "libdiscon_py.so", force=True, shim_source=text)
+            found = [f for f, text in texts.items() if old in text]
+            if len(found) != 1 or texts[found[0]].count(old) != 1:  # a second match would be edited too, silently
+                raise SystemExit(f"variant {name}: the sources contain {old!r} "
+                                 f"{sum(text.count(old) for text in texts.values())} times, not once")
+            texts[found[0]] = texts[found[0]].replace(old, new)
+        libraries[name] = build_library(target=work / name / "libdiscon_py.so", force=True, sources=texts)
     host = compile_host(work)
     base = all_features(load(ROOT / "params" / "usflowt.yaml"))
     files = {"nolog": work / "plain.yaml", "log1": work / "logged.yaml", "log10": work / "logged10.yaml"}

@@ -164,12 +164,13 @@ def test_a_library_built_from_other_sources_falls_back_on_the_jit_step(host, tmp
     """The shim hands the package the source hash its step was built from; a
     stale one (as after an edit of the law) makes the package choose the JIT
     step and say so, or refuse under DISCON_PY_STEP=compiled."""
-    from discon_py.discon.build import shim_source_path
-    shim = shim_source_path().read_text()
+    from discon_py.discon.build import c_sources
+    sources = c_sources()
     marker = "info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;"
-    assert marker in shim
+    assert sum(text.count(marker) for text in sources.values()) == 1
     stale = build_library(target=tmp_path / "stale" / "libdiscon_py.so", force=True,
-                          shim_source=shim.replace(marker, 'info.compiled_step_sources = "0123456789abcdef";'))
+                          sources={name: text.replace(marker, 'info.compiled_step_sources = "0123456789abcdef";')
+                                   for name, text in sources.items()})
     ps = load_params("usflowt")
     path = write_parameters(ps, tmp_path / "p.yaml")
     seq = input_sequence(ps, 20, DT)

@@ -1,6 +1,8 @@
 """Build the DISCON shared library ``libdiscon_py.so`` with cffi's embedding mode.
 
-The library is ``discon/csrc/discon_shim.c`` (the C entry point ``DISCON``) plus two
+The library is the C sources in ``discon/csrc/`` (:func:`c_sources`: the entry point
+``DISCON`` and its hot path in ``discon_shim.c``, which cffi compiles as its module
+source, and the files ``discon_py_internal.h`` lists beside it) plus two
 functions implemented in Python and exported through cffi
 (:func:`discon_py.discon.entry.open_turbine` / ``close_turbine``), which the
 shim calls once per turbine at start-up and at the final call.  The time step
@@ -55,6 +57,7 @@ OBJECT_NAME = "discon_py_step.o"
 OBJECT_STAMP = OBJECT_NAME + ".json"
 SHIM_NAME = "discon_shim.c"
 RUNTIME_NAME = "numba_runtime.c"
+INTERNAL_HEADER = "discon_py_internal.h"
 
 _PACKAGE = Path(__file__).resolve().parents[1]  # the discon_py package
 
@@ -63,10 +66,10 @@ _STRUCT = re.compile(r"^struct discon_py_turbine \{.*?^\};", re.M | re.S)
 
 def struct_cdef(c_source: str) -> str:
     """The struct the Python side fills for the shim, as cffi's cdef: taken
-    from the C source itself, so it is declared once."""
+    from the C source itself (``discon_py_internal.h``), so it is declared once."""
     m = _STRUCT.search(c_source)
     if m is None:
-        raise RuntimeError(f"struct discon_py_turbine not found in {SHIM_NAME}")
+        raise RuntimeError(f"struct discon_py_turbine not found in {INTERNAL_HEADER} or {SHIM_NAME}")
     return m.group(0) + "\n"
 
 
@@ -130,6 +133,15 @@ def c_source_path(name: str = SHIM_NAME) -> Path:
 def shim_source_path() -> Path:
     """``discon/csrc/discon_shim.c``: in the source tree, or shipped inside the package."""
     return c_source_path(SHIM_NAME)
+
+
+def c_sources() -> dict[str, str]:
+    """The text of every C source and header of the library, by file name
+    (``discon/csrc/*.c`` and ``*.h``; ``numba_runtime.c``, linked only with the
+    compiled step, is not among them)."""
+    directory = shim_source_path().parent
+    return {path.name: path.read_text() for path in sorted(directory.iterdir())
+            if path.suffix in (".c", ".h") and path.name != RUNTIME_NAME}
 
 
 def _c_string(text: str) -> str:
@@ -196,14 +208,18 @@ def _compiler_options() -> dict:
     }
 
 
-def _ffi(source: str, include_dir: Path, step_object: Path | None):
+def _ffi(sources: dict[str, str], include_dir: Path, step_object: Path | None):
+    """cffi's builder: ``sources[SHIM_NAME]`` as the module's source, the other
+    ``.c`` files (written to ``include_dir`` with the headers) compiled beside it."""
     import cffi
     ffi = cffi.FFI()
-    ffi.cdef(struct_cdef(source))
+    ffi.cdef(struct_cdef(sources.get(INTERNAL_HEADER, "") + "\n" + sources[SHIM_NAME]))
     ffi.embedding_api(EMBEDDING_API)
-    linked = {"sources": [str(c_source_path(RUNTIME_NAME))], "extra_objects": [str(step_object)]} \
-        if step_object is not None else {}
-    ffi.set_source(MODULE_NAME, source, include_dirs=[str(include_dir)], **linked, **_compiler_options())
+    others = [str(include_dir / name) for name in sorted(sources) if name.endswith(".c") and name != SHIM_NAME]
+    linked = {"sources": [*others, str(c_source_path(RUNTIME_NAME))], "extra_objects": [str(step_object)]} \
+        if step_object is not None else {"sources": others}
+    ffi.set_source(MODULE_NAME, sources[SHIM_NAME], include_dirs=[str(include_dir)], **linked,
+                   **_compiler_options())
     ffi.embedding_init_code(INIT_CODE)
     return ffi
 
@@ -231,7 +247,7 @@ def compiled_step(directory: Path, verbose: bool = False, force: bool = False) -
 
 def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
                   python: str | None = None, warm_cache: bool | None = None,
-                  shim_source: str | None = None) -> Path:
+                  shim_source: str | None = None, sources: dict[str, str] | None = None) -> Path:
     """Build (or keep, if up to date) the DISCON library; returns its path.
 
     ``target``: where to put the library (default :func:`library_path`);
@@ -244,8 +260,11 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     edit of the sources clears that cache again, see
     :mod:`discon_py.discon.numba_cache`).  The compiled step linked into the library
     is emitted in any case (:func:`compiled_step`);
+    ``sources``: the C sources and headers to build instead of the shipped
+    ones (:func:`c_sources`), by file name, ``discon_shim.c`` among them: the
+    complete set (benchmarks and tests of variants of the shim);
     ``shim_source``: the text of a modified ``discon_shim.c`` to build instead
-    of the shipped one (benchmarks of variants of the shim).
+    of the shipped one (or of the one in ``sources``).
     """
     import cffi
     out = Path(target) if target is not None else library_path()
@@ -259,17 +278,19 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     if step is None:
         print(f"discon_py: building the library without a compiled step, every start-up will compile "
               f"the law with Numba: {reason}", file=sys.stderr)
-    c_source = shim_source if shim_source is not None else shim_source_path().read_text()
-    return _build(out, c_source, python, verbose, force, cffi, step, reason)
+    texts = dict(sources) if sources is not None else c_sources()
+    if shim_source is not None:
+        texts[SHIM_NAME] = shim_source
+    return _build(out, texts, python, verbose, force, cffi, step, reason)
 
 
-def _build(out: Path, c_source: str, python: str, verbose: bool, force: bool, cffi, step: dict | None,
+def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: bool, cffi, step: dict | None,
            reason: str) -> Path:
     runtime_source = c_source_path(RUNTIME_NAME).read_text()
     header = header_text(python, step["sources"] if step else "")
     digest = hashlib.sha256(json.dumps(
-        [c_source, runtime_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(), cffi.__version__,
-         sys.version, step]).encode()).hexdigest()
+        [sorted(texts.items()), runtime_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(),
+         cffi.__version__, sys.version, step]).encode()).hexdigest()
     stamp = out.with_name(out.name + ".build.json")
     if not force and out.exists() and stamp.exists():
         try:
@@ -281,7 +302,9 @@ def _build(out: Path, c_source: str, python: str, verbose: bool, force: bool, cf
     work = Path(tempfile.mkdtemp(prefix="discon_py_build_"))
     try:
         (work / HEADER_NAME).write_text(header)
-        ffi = _ffi(c_source, work, Path(step["path"]) if step else None)
+        for name, text in texts.items():
+            (work / name).write_text(text)
+        ffi = _ffi(texts, work, Path(step["path"]) if step else None)
         built = Path(ffi.compile(tmpdir=str(work), target=LIBRARY_NAME, verbose=verbose))
         staged = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         shutil.copyfile(built, staged)

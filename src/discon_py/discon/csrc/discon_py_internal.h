@@ -1,0 +1,252 @@
+/*
+ * discon_py_internal.h -- what the C files of the DISCON library share.
+ *
+ * The library is one shared object built by cffi (discon_py.discon.build)
+ * from these files:
+ *
+ *   discon_shim.c     the DISCON entry point, its record checks and messages,
+ *                     the hot path (the lock-free turbine look-up, the step, the
+ *                     log row handed to the writer) and the slow path of the
+ *                     other iStatus values
+ *   python_start.c    finding the Python to start and starting it (the ELF
+ *                     constructor); the permanent start-up error
+ *   registry.c        the turbines by avcOUTNAME root: registering, opening
+ *                     (through Python) and releasing them
+ *   checkpoint.c      writing and reading checkpoint files (iStatus -8, -9)
+ *   log_writer.c      the log file of a turbine and its writer thread
+ *   numba_runtime.c   (linked with the compiled step only) Numba runtime stand-ins
+ *
+ * Everything declared here is internal: the library exports DISCON and the
+ * functions cffi's embedding defines, nothing else.
+ */
+#ifndef DISCON_PY_INTERNAL_H
+#define DISCON_PY_INTERNAL_H
+
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include <dlfcn.h>
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdatomic.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
+
+#include "discon_py_tables.h" /* generated from discon_py.law.faults and discon_py.law.signals */
+
+#pragma GCC visibility push(hidden)
+
+/* ------------------------------------------------------------------ interface */
+
+/* records read by the shim itself (1-based, as in the Bladed documentation) */
+#define REC_STATUS 1
+#define REC_DT 3
+#define REC_MSG_SIZE 49
+#define REC_INFILE_SIZE 50
+#define REC_OUTNAME_SIZE 51
+#define REC_ARRAY_SIZE 129
+#define REC(k) (avrSWAP[(k) - 1])
+
+#define STATUS_INIT 0
+#define STATUS_STEP 1
+#define STATUS_CLOSE (-1)
+#define STATUS_CHECKPOINT (-8)
+#define STATUS_RESTART (-9)
+
+#define MAX_TURBINES 4096
+#define MAX_STRING (1 << 20)     /* largest string length accepted from records 49-51 */
+#define MAX_RECORDS (1 << 24)    /* largest array size accepted from record 129 */
+#define STARTUP_ERROR_SIZE 2048
+#define LOG_RING_ROWS 4096       /* rows buffered between the step and the writer thread */
+#define LOG_WAIT_MIN_NS 100000L /* the writer's wait between batches adapts between these */
+#define LOG_WAIT_MAX_NS 50000000L
+
+/* the compiled record map, discon_py.discon.record_map.discon_step: io is this call's inputs and outputs
+   (the state's own slots, or the log row of a logged call), last_io the previous call's */
+typedef int32_t (*discon_step_fn)(float *swap, int32_t n_records, double *params, double *state, double *io,
+                                  double *last_io);
+
+#if DISCON_PY_HAS_COMPILED_STEP
+/* the record map compiled ahead of time and linked in (discon_py.discon.compiled_step, csrc/numba_runtime.c) */
+int32_t discon_py_compiled_step(float *swap, int32_t n_records, double *params, double *state, double *io,
+                                double *last_io) __attribute__((visibility("hidden")));
+long discon_py_rt_reached(void) __attribute__((visibility("hidden")));
+#endif
+
+/* filled by discon_py.discon.entry.open_turbine; discon_py.discon.build hands this very declaration to cffi */
+struct discon_py_turbine {
+    /* set by the shim before the call: source hash of the linked compiled step, "" if none */
+    const char *compiled_step_sources;
+    /* set by Python: 1 to step with the linked compiled step, 0 to call `step` (JIT-compiled) */
+    int32_t use_compiled_step;
+    double *params;
+    double *state;
+    int32_t n_params;
+    int32_t n_state;
+    void *step;
+    int32_t step_completed;
+    int32_t io_first;           /* the state slot of the io vector's home: the inputs, then the outputs */
+    int32_t io_size;            /* slots of an io vector (a log row) */
+    int32_t io_outputs;         /* the first output's slot in an io vector */
+    int32_t state_fault_detail;
+    int32_t output_fault_input;
+    int32_t log_decimation;
+    int32_t log_columns_count;
+    const int32_t *log_columns; /* the io slot of each logged column */
+    const char *log_header;
+    const char *log_path;
+    const char *layout_hash;
+    const char *tables_hash;
+    const char *parameter_file;
+};
+
+
+/* ------------------------------------------------------------------ state */
+
+enum { T_EMPTY = 0, T_ACTIVE = 1, T_FAILED = 2, T_CLOSED = 3 };
+
+struct turbine {
+    _Atomic int status;
+    /* immutable once published */
+    char *outname;
+    size_t outname_len;
+    char *root;
+    size_t root_len;
+    /* written under g_lock before status is set to T_ACTIVE */
+    const float *owner;            /* the avrSWAP array it was initialised with */
+    struct discon_py_turbine info;
+    discon_step_fn step;
+    struct log_writer *log;
+    double *io;                    /* the io vector's home in the state (info.io_first) */
+    double *last_io;               /* the last call's io vector: io, or a row of log's ring */
+    char *parameter_file;
+    /* written by the turbine's own calls */
+    int64_t calls;
+    int64_t log_countdown;         /* calls until the next log row (1: this one) */
+    int32_t last_code;
+    char failure[STARTUP_ERROR_SIZE]; /* message of a failed initialisation */
+};
+
+/* the registry of turbines (registry.c): slots [0, g_count) hold a published turbine each; the
+   hot path reads them without a lock, insertions and closes take g_lock */
+extern pthread_mutex_t g_lock;
+extern struct turbine *_Atomic g_turbines[MAX_TURBINES];
+extern _Atomic int g_count;
+
+/* Python (python_start.c) */
+enum { PY_NONE = 0, PY_EMBEDDED = 1, PY_ATTACHED = 2 };
+extern int g_python_mode;
+extern char g_python_program[4096];
+extern const char *g_python_source;
+extern char g_startup_error[STARTUP_ERROR_SIZE]; /* non-empty: permanent failure */
+extern _Atomic int g_startup_failed;
+void startup_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* ------------------------------------------------------------------ one DISCON call */
+
+struct call {
+    float *avrSWAP;
+    int *aviFAIL;
+    char *msg;
+    size_t msg_cap;               /* bytes of avcMSG we may write, NUL included (0: none) */
+    const char *root;             /* for message prefixes (may be NULL) */
+};
+
+/* an integer-valued float in [lo, hi] */
+static inline int is_count(float v, double lo, double hi)
+{
+    return v == v && v >= lo && v <= hi && (double)v == floor((double)v);
+}
+
+/* ------------------------------------------------------------------ the log (log_writer.c) */
+
+struct log_writer {
+    FILE *file;
+    char *path;
+    int size;                     /* slots of a row: the step's io vector; the columns are row[cols[k]], */
+    int stride;                   /* k < ncols; doubles per ring row: size rounded up to a cache line */
+    int ncols;
+    int32_t *cols;
+    int64_t decimation;
+    int prefetchw;                /* the processor has PREFETCHW (cpu_has_prefetchw) */
+    double *ring;                 /* LOG_RING_ROWS x stride */
+    int io_error;
+    pthread_t thread;
+    char *line;                   /* the writer's line buffer: ncols numbers of at most 32 characters */
+    pthread_mutex_t wake_lock;    /* the writer waits on wake between batches; close and a full */
+    pthread_cond_t wake;          /* ring wake it early (never the step's ordinary path) */
+    clockid_t wake_clock;         /* the clock of wake's deadlines */
+    int wake_ready;
+    int stopped;                  /* the writer has been stopped and joined (log_stop) */
+    /* the step's side and the writer's side on their own cache lines */
+    _Alignas(64) _Atomic uint64_t head;  /* rows written by the step, published to the writer */
+    uint64_t written;                    /* the step's copy of head */
+    uint64_t tail_seen;                  /* the step's last look at tail */
+    _Alignas(64) _Atomic uint64_t tail;  /* rows formatted by the writer */
+    _Atomic int stop;
+};
+
+struct log_writer *log_open(const struct discon_py_turbine *info, int append, char *err, size_t err_size);
+void log_stop(struct log_writer *w);
+int log_close(struct log_writer *w);
+void log_writer_wake(struct log_writer *w);
+void sleep_ns(long ns);
+int cpu_has_prefetchw(void);
+
+/* ------------------------------------------------------------------ turbines (registry.c, under g_lock) */
+
+struct turbine *find_root(const char *root, size_t len);
+size_t root_length(const char *outname, size_t len);
+struct turbine *get_or_create(const char *outname, size_t len);
+int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log);
+void release_turbine(struct turbine *t, char *err, size_t err_size);
+
+/* ------------------------------------------------------------------ checkpoints (checkpoint.c) */
+
+struct checkpoint_head {
+    char magic[8];
+    uint32_t n_params;
+    uint32_t n_state;
+    uint32_t layout_hash_len;
+    uint32_t parameter_file_len;
+    int64_t calls;
+    int32_t last_code;
+    int32_t reserved;
+};
+
+struct checkpoint {
+    struct checkpoint_head head;
+    char *layout_hash;
+    char *parameter_file;
+    double *params;
+    double *state;
+    char *buffer;
+};
+
+int ends_with(const char *s, const char *suffix);
+char *checkpoint_path(const struct turbine *t, const char *infile);
+int write_checkpoint(struct turbine *t, const char *path, char *err, size_t err_size);
+int read_checkpoint(const char *path, struct checkpoint *ck, char *err, size_t err_size);
+void free_checkpoint(struct checkpoint *ck);
+
+#pragma GCC visibility pop
+
+/* (outside the hidden block: cffi's embedding defines and exports them) implemented in Python (cffi embedding_api, see library_build.py):
+   1 ok, -1 turbine error (message set), -2 start-up error (message set),
+   0 cffi's embedded start-up failed (it printed the reason on stderr) */
+int discon_py_open(const char *parameter_file, const char *root, struct discon_py_turbine *turbine,
+                   char *message, int message_size);
+int discon_py_close(const char *root);
+
+#endif

@@ -1,0 +1,192 @@
+/*
+ * registry.c -- the turbines of this process, by avcOUTNAME root.
+ *
+ * A turbine is identified by the root of avcOUTNAME (the text before its
+ * extension, as ROSCO does for its .dbg files) and by the avrSWAP array it was
+ * initialised with.  Many turbines (FAST.Farm) share one loaded library; each
+ * has its own state.  The registry of turbines is an append-only array read
+ * without locks by the hot path (discon_shim.c: find_outname); insertions,
+ * initialisations and closes take one process-wide mutex, g_lock.
+ *
+ * Opening a turbine calls discon_py.discon.entry.open_turbine through cffi's
+ * embedding (discon_py_open), which loads the parameter file, allocates the
+ * turbine's state and returns pointers to it and the address of the step.
+ */
+#include "discon_py_internal.h"
+
+pthread_mutex_t g_lock = PTHREAD_MUTEX_INITIALIZER;
+struct turbine *_Atomic g_turbines[MAX_TURBINES];
+_Atomic int g_count;
+
+struct turbine *find_root(const char *root, size_t len)
+{
+    int n = atomic_load_explicit(&g_count, memory_order_acquire);
+    for (int i = 0; i < n; i++) {
+        struct turbine *t = atomic_load_explicit(&g_turbines[i], memory_order_acquire);
+        if (t->root_len == len && memcmp(t->root, root, len) == 0)
+            return t;
+    }
+    return NULL;
+}
+
+/* length of the root of an avcOUTNAME: without the extension after the last '/' */
+size_t root_length(const char *outname, size_t len)
+{
+    for (size_t i = len; i > 0; i--) {
+        char ch = outname[i - 1];
+        if (ch == '/' || ch == '\\')
+            return len;
+        if (ch == '.')
+            return i - 1 > 0 && outname[i - 2] != '/' && outname[i - 2] != '\\' ? i - 1 : len;
+    }
+    return len;
+}
+
+/* under g_lock: the turbine of this root, created (T_EMPTY) if new; NULL if the registry is full */
+struct turbine *get_or_create(const char *outname, size_t len)
+{
+    size_t rlen = root_length(outname, len);
+    struct turbine *t = find_root(outname, rlen);
+    if (t != NULL)
+        return t;
+    int n = atomic_load_explicit(&g_count, memory_order_relaxed);
+    if (n >= MAX_TURBINES)
+        return NULL;
+    t = calloc(1, sizeof *t);
+    if (t == NULL)
+        return NULL;
+    t->outname = malloc(len + 1);
+    t->root = malloc(rlen + 1);
+    if (t->outname == NULL || t->root == NULL) {
+        free(t->outname);
+        free(t->root);
+        free(t);
+        return NULL;
+    }
+    memcpy(t->outname, outname, len);
+    t->outname[len] = '\0';
+    t->outname_len = len;
+    memcpy(t->root, outname, rlen);
+    t->root[rlen] = '\0';
+    t->root_len = rlen;
+    atomic_store_explicit(&g_turbines[n], t, memory_order_release);
+    atomic_store_explicit(&g_count, n + 1, memory_order_release);
+    return t;
+}
+
+/* Flush every log at process exit or library unload (hosts that stop without
+ * the final call). The logs are stopped, not freed: another host thread may
+ * still be stepping a turbine while the process exits, and its rows then go
+ * to a ring that is still there (a host that unloads the library without the
+ * final call leaves the rings allocated, as it leaves the turbines). Under
+ * g_lock, as the final call's close. */
+static void close_logs_at_exit(void)
+{
+    pthread_mutex_lock(&g_lock);
+    int n = atomic_load_explicit(&g_count, memory_order_acquire);
+    for (int i = 0; i < n; i++) {
+        struct turbine *t = atomic_load_explicit(&g_turbines[i], memory_order_acquire);
+        if (atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE && t->log != NULL)
+            log_stop(t->log);
+    }
+    pthread_mutex_unlock(&g_lock);
+}
+
+void release_turbine(struct turbine *t, char *err, size_t err_size)
+{
+    int e = log_close(t->log);
+    t->log = NULL;
+    if (e != 0 && err != NULL)
+        snprintf(err, err_size, "writing the log failed: %s", strerror(e));
+    if (g_python_mode != PY_NONE && !atomic_load(&g_startup_failed))
+        discon_py_close(t->root);
+    free(t->parameter_file);
+    t->parameter_file = NULL;
+    memset(&t->info, 0, sizeof t->info);
+    t->step = NULL;
+    t->io = t->last_io = NULL; /* last_io may point into the ring freed above */
+}
+
+/* initialise a turbine from a parameter file; 0 or -1 with t->failure set */
+int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log)
+{
+    static int at_exit_registered;
+    t->failure[0] = '\0';
+    struct discon_py_turbine info;
+    memset(&info, 0, sizeof info);
+    info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
+    char message[sizeof t->failure];
+    message[0] = '\0';
+    int rc = discon_py_open(parameter_file, t->root, &info, message, (int)sizeof message);
+    if (rc == 0) {
+        startup_error("the embedded Python could not set up discon_py's cffi module (%s from %s; the "
+                      "reason is printed on stderr)", g_python_program[0] ? g_python_program : "the host's Python",
+                      g_python_source[0] ? g_python_source : "the host process");
+        snprintf(t->failure, sizeof t->failure, "%s", g_startup_error);
+        return -1;
+    }
+    if (rc == -2) {
+        startup_error("%s", message);
+        snprintf(t->failure, sizeof t->failure, "%s", message);
+        return -1;
+    }
+    if (rc != 1) {
+        snprintf(t->failure, sizeof t->failure, "%s", message[0] ? message : "initialisation failed");
+        return -1;
+    }
+    if (strcmp(info.tables_hash, DISCON_PY_TABLES_HASH) != 0) {
+        startup_error("the library was built from another version of discon_py's fault and signal tables "
+                      "(%.12s, the package has %.12s): rebuild it with `discon-py build`",
+                      DISCON_PY_TABLES_HASH, info.tables_hash);
+        snprintf(t->failure, sizeof t->failure, "%s", g_startup_error);
+        discon_py_close(t->root);
+        return -1;
+    }
+    if (info.io_first < 0 || info.io_size < 1 || info.io_first > info.n_state - info.io_size
+        || info.io_outputs < 0 || info.io_outputs >= info.io_size) {
+        snprintf(t->failure, sizeof t->failure, "the io vector (state slots %d + %d, outputs from %d) does not fit "
+                 "the state (%d slots)", (int)info.io_first, (int)info.io_size, (int)info.io_outputs,
+                 (int)info.n_state);
+        discon_py_close(t->root);
+        return -1;
+    }
+    t->info = info;
+    t->io = info.state + info.io_first;
+    t->last_io = t->io;
+#if DISCON_PY_HAS_COMPILED_STEP
+    t->step = info.use_compiled_step ? discon_py_compiled_step : (discon_step_fn)info.step;
+#else
+    t->step = (discon_step_fn)info.step;
+#endif
+    if (t->step == NULL) {
+        snprintf(t->failure, sizeof t->failure, "the package chose the linked compiled step, but this library "
+                 "was built without one: rebuild it with `discon-py build`");
+        discon_py_close(t->root);
+        return -1;
+    }
+    t->parameter_file = strdup(info.parameter_file);
+    if (t->parameter_file == NULL) {
+        snprintf(t->failure, sizeof t->failure, "out of memory");
+        release_turbine(t, NULL, 0);
+        return -1;
+    }
+    t->owner = owner;
+    t->calls = 0;
+    t->log_countdown = 1;
+    t->last_code = 0;
+    t->log = NULL;
+    if (info.log_decimation > 0) {
+        char err[512];
+        t->log = log_open(&info, append_log, err, sizeof err);
+        if (t->log == NULL) {
+            snprintf(t->failure, sizeof t->failure, "%s", err);
+            release_turbine(t, NULL, 0);
+            return -1;
+        }
+        if (!at_exit_registered) {
+            atexit(close_logs_at_exit);
+            at_exit_registered = 1;
+        }
+    }
+    return 0;
+}
