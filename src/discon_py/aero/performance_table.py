@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import MAX_TABLE_BYTES, ParameterError, read_text
 
 
 @dataclass(frozen=True)
@@ -53,12 +53,13 @@ def read_performance_table(path: str | os.PathLike) -> RotorPerformance:
     """Read a ROSCO ``Cp_Ct_Cq`` text file.
 
     Raises :class:`ParameterError` naming the file and the section (``pitch``,
-    ``tsr``, ``cp``...) on any malformed content, and ``OSError`` if the file
-    cannot be read.
+    ``tsr``, ``cp``...) on any malformed content, and a ParameterError on the
+    file (key ``<file>``) if it cannot be read, is not a regular file or holds
+    more than :data:`~discon_py.errors.MAX_TABLE_BYTES` bytes.
     """
     path = Path(path)
     source = str(path)
-    text = path.read_text()
+    text = read_text(path, "rotor performance table", limit=MAX_TABLE_BYTES)
     rows: dict[str, list[list[float]]] = {}
     current: str | None = None
     for lineno, line in enumerate(text.splitlines(), 1):
