@@ -485,7 +485,7 @@ def test_a_warning_is_reported_once_when_it_appears(library, host, tmp_path):
     ps = load_params("usflowt")
     path = write_parameters(ps, tmp_path / "w.yaml")
     rated = ps["rated_rotor_speed"] * ps["gearbox_ratio"]
-    lines = ["load", f"turbine 0 {path} {tmp_path}/O1", "watch 45 47",
+    lines = ["load", "check on", f"turbine 0 {path} {tmp_path}/O1", "watch 45 47",
              f"step 0 2=0 3=0.02 4=0.1 20={rated}"]
     lines += [f"step 1 2={0.02 * j} 3=0.02 4=0.1 20={rated * min(1 + 0.05 * j, 1.8)}" for j in range(1, 150)]
     run = run_host(host, library, script(*lines), tmp_path)
@@ -494,6 +494,7 @@ def test_a_warning_is_reported_once_when_it_appears(library, host, tmp_path):
     first = fails.index(1)
     assert "overspeed" in run.calls[first].message
     assert fails[first + 1:] == [0] * (len(fails) - first - 1)
+    assert not run.violations, run.violations  # among them: avcMSG emptied by the calls after the warning
     pitch = np.array([c.values[0] for c in run.calls[first:]])
     assert np.all(np.diff(pitch) > 0)  # feathering at the rate limit
 

@@ -21,8 +21,9 @@
  *   step ISTATUS [REC=VALUE...]  set records, record 1 = ISTATUS, call DISCON
  *                                -> "R ID ISTATUS AVIFAIL SECONDS WATCHED... | MESSAGE"
  *   check on|off                 after each call, verify that only controller-owned
- *                                records changed and none past record 129, and that
- *                                avcMSG stayed within record 49  -> "V ..." lines
+ *                                records changed and none past record 129, that
+ *                                avcMSG stayed within record 49, and that a call
+ *                                answering aviFAIL = 0 left avcMSG empty -> "V ..." lines
  *   signal REC MEAN AMP OMEGA    for `run`/`time`: REC = MEAN + AMP sin(OMEGA t)
  *   feedback FROM TO             for `run`/`time`: copy record FROM to TO before each call
  *   run N DT                     N steps (iStatus 1) of the current turbine with the
@@ -42,6 +43,12 @@
  *                                buffer, as a solver's own work between two controller calls
  *                                evicts the controller's memory from the caches (0: off)
  *   repeat N ... end             repeat a block
+ *   cycle N PREFIX [open]        N turbines opened and closed in turn with the current one's
+ *                                array and accINFILE: avcOUTNAME "PREFIX<k>.SrvD", iStatus 0
+ *                                then -1 (with "open": 0 only, the turbines stay open),
+ *                                k = 0..N-1 -> "C N OK FAILED" (calls answering 0 and not),
+ *                                then "F k MESSAGE" for the first failure, if any; the
+ *                                current turbine's avcOUTNAME is the last one after
  *   rss                          -> "M <VmRSS kB>"
  *   thread SCRIPT OUTPUT         run another script in a new thread (shares the library)
  *   join                         wait for every thread
@@ -200,6 +207,10 @@ static int call(struct interp *in, struct turbine *t, int istatus, double *secon
             fflush(in->out);
             exit(3);
         }
+    }
+    if (in->check && fail == 0 && limit > 0 && t->msg[0] != '\0') {
+        fprintf(in->out, "V avcMSG not cleared on aviFAIL = 0\n");
+        in->violations++;
     }
     if (in->check) {
         int valid = size_at_call == size_at_call && size_at_call >= 1 && size_at_call == floorf(size_at_call);
@@ -514,6 +525,34 @@ static void interp_lines(struct interp *in, int first, int last)
                 }
                 free(lat);
             }
+        } else if (strcmp(cmd, "cycle") == 0) {
+            struct turbine *t = current(in, i);
+            char *ns = strtok_r(NULL, " \t", &save), *prefix = strtok_r(NULL, " \t", &save);
+            char *mode = strtok_r(NULL, " \t", &save);
+            if (ns == NULL || prefix == NULL || g_discon == NULL)
+                die(in, i, "cycle N PREFIX [open] (after load)");
+            int last_status = mode != NULL && strcmp(mode, "open") == 0 ? 0 : -1;
+            long n = strtol(ns, NULL, 10), good = 0, bad = 0, first_bad = -1;
+            char first_msg[MSG_SIZE] = "";
+            size_t cap = strlen(prefix) + 32;
+            free(t->outname);
+            t->outname = malloc(cap);
+            for (long k = 0; k < n; k++) {
+                snprintf(t->outname, cap, "%s%ld.SrvD", prefix, k);
+                t->swap[50] = (float)(strlen(t->outname) + 1);
+                for (int status = 0; status >= last_status; status--) {
+                    int fail = call(in, t, status, NULL);
+                    if (fail == 0) {
+                        good++;
+                    } else if (bad++ == 0) {
+                        first_bad = k;
+                        snprintf(first_msg, sizeof first_msg, "%s", t->msg);
+                    }
+                }
+            }
+            fprintf(in->out, "C %ld %ld %ld\n", n, good, bad);
+            if (bad)
+                fprintf(in->out, "F %ld %s\n", first_bad, first_msg);
         } else if (strcmp(cmd, "repeat") == 0) {
             char *ns = strtok_r(NULL, " \t", &save);
             int end = matching_end(in, i, last);

@@ -78,6 +78,8 @@ EMBEDDING_API = """
 int discon_py_open(const char *parameter_file, const char *root, struct discon_py_turbine *turbine,
                    char *message, int message_size);
 int discon_py_close(const char *root);
+int discon_py_check_checkpoint(const char *root, const char *checkpoint, const double *params, int n_params,
+                               const double *state, int n_state, char *message, int message_size);
 """
 
 #: run once, by cffi, the first time the shim calls into Python
@@ -107,6 +109,13 @@ def discon_py_open(parameter_file, root, turbine, message, message_size):
         _write(message, message_size, _startup_error + " (sys.executable = " + sys.executable + ")")
         return -2
     return _entry.open_turbine(ffi, parameter_file, root, turbine, message, message_size)
+
+
+@ffi.def_extern()
+def discon_py_check_checkpoint(root, checkpoint, params, n_params, state, n_state, message, message_size):
+    if _entry is None:
+        return -2
+    return _entry.check_checkpoint(ffi, root, checkpoint, params, n_params, state, n_state, message, message_size)
 
 
 @ffi.def_extern()

@@ -30,6 +30,7 @@ import hashlib
 import os
 import sys
 import threading
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -54,15 +55,48 @@ def layout_hash() -> str:
     return LAYOUT_HASH + hashlib.sha1(state.encode()).hexdigest()[:16]
 
 
+#: parameter sets loaded by :func:`load_parameters`: (path as given, absolute path) ->
+#: (the files the load read or looked for, with their identities; the ParameterSet)
+_LOADED: OrderedDict = OrderedDict()
+#: how many parameter files' validated sets are kept
+LOADED_MAX = 32
+
+
 def load_parameters(path: str | os.PathLike) -> ParameterSet:
     """The parameters of one turbine from ServoDyn's DLL_InFile.
 
     A discon_py YAML parameter file or a ROSCO ``DISCON.IN`` (recognised by
     its content, read with its optional companion file); see
     :func:`discon_py.discon.controller_input.load_controller_input`.
+
+    A file this process loaded before is not parsed again while every file
+    that load read (the file, its rotor performance table, a companion file)
+    and the companion file it looked for are unchanged
+    (:func:`discon_py.errors.file_identity`: the same inode, size, modification
+    and change times): the turbines of a farm sharing a parameter file, or a
+    host opening case after case, start in a millisecond instead of the YAML
+    parse's quarter second.  Only successful loads are kept, the last
+    :data:`LOADED_MAX` files.
     """
+    from ..errors import file_identity, recorded_reads
+    from ..rosco.convert import default_companion_path
     from .controller_input import load_controller_input
-    return load_controller_input(path)
+    key = (os.fspath(path), os.path.abspath(os.fspath(path)))
+    hit = _LOADED.get(key)
+    if hit is not None and all(file_identity(p) == identity for p, identity in hit[0]):
+        _LOADED.move_to_end(key)
+        return hit[1]
+    with recorded_reads() as reads:
+        ps = load_controller_input(path)
+    companion = os.path.abspath(default_companion_path(key[1]))
+    depends = list(reads)
+    if companion not in (p for p, _ in reads):
+        depends.append((companion, file_identity(companion)))
+    _LOADED[key] = (tuple(depends), ps)
+    _LOADED.move_to_end(key)
+    while len(_LOADED) > LOADED_MAX:
+        _LOADED.popitem(last=False)
+    return ps
 
 
 def log_columns(ps: ParameterSet) -> list[tuple[int, str, str]]:
@@ -129,6 +163,15 @@ class _Registry:
 
 
 TURBINES = _Registry()
+
+
+#: at most this many characters of a root are quoted in a message (as the C side's QUOTE_MAX)
+QUOTE_MAX = 200
+
+
+def quoted(text: str) -> str:
+    """``text``, cut to :data:`QUOTE_MAX` characters and "..." if longer."""
+    return text if len(text) <= QUOTE_MAX else text[:QUOTE_MAX] + "..."
 
 
 def _write_message(ffi, message, size: int, text: str) -> None:
@@ -216,7 +259,7 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
         return TURBINE_ERROR
     if not TURBINES.add(turbine):
         _write_message(ffi, message, message_size,
-                       f"turbine '{key}' is already open in this process (another copy of the library "
+                       f"turbine '{quoted(key)}' is already open in this process (another copy of the library "
                        f"serves it); give each turbine its own output file root")
         return TURBINE_ERROR
 
@@ -237,6 +280,57 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     info.log_columns = ffi.cast("int32_t *", columns.ctypes.data)
     for name, c in strings.items():
         setattr(info, name, c)
+    return OK
+
+
+def record_difference(checkpoint: np.ndarray, record: np.ndarray) -> str | None:
+    """The first parameter whose slots differ (bit for bit) between two packed
+    records, as "<key> = <checkpoint's> (the parameter file has <ours>)"; None if equal."""
+    from ..params.record import DERIVED, PACKED, P
+    if checkpoint.shape != record.shape:
+        return f"{checkpoint.size} parameter slots, this discon_py has {record.size}"
+    differ = checkpoint.view(np.uint64) != record.view(np.uint64)
+    if not differ.any():
+        return None
+    k = int(np.flatnonzero(differ)[0])
+    names = [(int(P[p.name]), p.size, p.key) for p in PACKED] + [(int(P[n]), 1, f"{n} (derived)") for n in DERIVED]
+    first, size, key = next(x for x in names if x[0] <= k < x[0] + x[1])
+    where = "" if size == 1 else f"[{k - first}]"
+    return f"{key}{where} = {float(checkpoint[k])!r} (the parameter file has {float(record[k])!r})"
+
+
+def check_checkpoint(ffi, root, checkpoint, params, n_params: int, state, n_state: int, message,
+                     message_size: int) -> int:
+    """Whether the turbine ``root`` (open, with its validated parameters) may
+    restore the parameter record and state of a checkpoint: the record must be
+    the turbine's own, bit for bit (the checkpoint's parameters are never used:
+    they are those of the parameter file, read again and validated, or the
+    restore is refused), and the state must pass :func:`discon_py.law.state.check_state`.
+    1, or -1 with the message naming the checkpoint and the parameter's key or
+    the state slot."""
+    from ..law.state import check_state
+    key = os.fsdecode(ffi.string(root))
+    path = os.fsdecode(ffi.string(checkpoint))
+    try:
+        turbine = TURBINES.get(key)
+        if turbine is None:
+            raise RuntimeError("the turbine is not open")
+        ck_params = np.frombuffer(ffi.buffer(params, 8 * n_params), dtype=np.float64).copy()
+        ck_state = np.frombuffer(ffi.buffer(state, 8 * n_state), dtype=np.float64).copy()
+        diff = record_difference(ck_params, turbine.record)
+        if diff is not None:
+            _write_message(ffi, message, message_size,
+                           f"{path}: refused: the checkpoint's parameter {diff}: a restart takes the parameters "
+                           f"of {turbine.parameters.source}, validated, and they must be the checkpoint's (the "
+                           f"file changed since the checkpoint was written, or the checkpoint was altered)")
+            return TURBINE_ERROR
+        problem = check_state(ck_state, turbine.record)
+        if problem is not None:
+            _write_message(ffi, message, message_size, f"{path}: refused: {problem}")
+            return TURBINE_ERROR
+    except Exception as e:  # noqa: BLE001 - every failure must reach avcMSG
+        _write_message(ffi, message, message_size, f"{path}: refused: {type(e).__name__}: {e}")
+        return TURBINE_ERROR
     return OK
 
 

@@ -29,7 +29,8 @@ logging copies nothing.  It
    and the outputs of ``last_io`` (the law itself is the paper's Fig. 2: PI pitch
    with eq:pi_gains gains, parallel compensation eq:beta_c / eq:m_tau,
    ballast and cable loops on eq:ptfm);
-4. writes only the records the controller owns: 45 and 42-44 (collective
+4. writes only the records the controller owns, and only values a float32
+   record holds as finite numbers (else :attr:`Fault.NONFINITE_COMMAND`): 45 and 42-44 (collective
    pitch, also as individual commands), 47 (generator torque), the fixed
    flags 35 = 1 (contactor on), 36 = 0 (brake off), 41 = 0, 46 = 0, 48 = 0,
    55 = 0, 56 = 0 (no overrides), 65 = 0 (no logging channels), 79 = 4
@@ -105,6 +106,8 @@ _P_STC_SIZE = int(P.stc_group_size)
 _NONFINITE = int(Fault.NONFINITE_INPUT)
 _UNAVAILABLE = int(Fault.RECORD_UNAVAILABLE)
 _NONFINITE_COMMAND = int(Fault.NONFINITE_COMMAND)
+#: the largest finite float32: a command beyond it (or NaN) is never written (NaN fails the comparison)
+_F32_MAX = float(np.finfo(np.float32).max)
 
 
 def cable_records(first_channel: int, k: int) -> tuple[int, int]:
@@ -180,17 +183,18 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
             state[_S_FAULT_DETAIL] = _INPUT_RECORDS[which]
             return np.int32(_UNAVAILABLE + STEP_COMPLETED)
 
-    # 4. outputs: only records the controller owns, never a non-finite value
+    # 4. outputs: only records the controller owns, never a value a float32 record cannot hold
+    #    (the law checks finiteness in float64, where 1e300 passes; stored as float32 it is inf)
     pitch = outputs[_O_PITCH]
     torque = outputs[_O_TORQUE]
-    finite = math.isfinite(pitch) and math.isfinite(torque)
+    finite = abs(pitch) <= _F32_MAX and abs(torque) <= _F32_MAX
     if use_cable:
         for k in range(n_cables):
-            finite = finite and math.isfinite(outputs[_O_CABLE_1 + k]) and \
-                math.isfinite(outputs[_O_CABLE_RATE_1 + k])
+            finite = finite and abs(outputs[_O_CABLE_1 + k]) <= _F32_MAX and \
+                abs(outputs[_O_CABLE_RATE_1 + k]) <= _F32_MAX
     if use_ballast:
         for k in range(n_columns):
-            finite = finite and math.isfinite(outputs[_O_BALLAST_1 + k])
+            finite = finite and abs(outputs[_O_BALLAST_1 + k]) <= _F32_MAX
     if not finite:
         return np.int32(_NONFINITE_COMMAND + STEP_COMPLETED)
     swap[_PITCH_RECORD - 1] = pitch

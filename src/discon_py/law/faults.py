@@ -28,8 +28,8 @@ class Fault(IntEnum):
     #: (DISCON record map) a record the enabled features read or write lies
     #: beyond the array size in avrSWAP record 129; nothing stepped or written
     RECORD_UNAVAILABLE = -10
-    #: (DISCON record map) the law produced a non-finite command; the records
-    #: keep their previous values
+    #: (DISCON record map) the law produced a non-finite command, or one beyond
+    #: float32 range; the records keep their previous values
     NONFINITE_COMMAND = -11
 
 
@@ -42,5 +42,5 @@ DESCRIPTIONS = {
     Fault.TIME_STEP_CHANGED: "time step differs from the first call's",
     Fault.RECORD_UNAVAILABLE: "the record lies beyond the avrSWAP size given in record 129, "
                               "but the enabled features need it",
-    Fault.NONFINITE_COMMAND: "the law produced a non-finite command; previous commands kept",
+    Fault.NONFINITE_COMMAND: "the law produced a non-finite command (or one beyond float32 range); previous commands kept",
 }

@@ -10,6 +10,7 @@ Filters use a biquad block of :data:`BIQUAD_SIZE` slots laid out as in
 """
 from __future__ import annotations
 
+import math
 from enum import IntEnum
 
 import numpy as np
@@ -77,3 +78,56 @@ assert S.outputs == S.inputs + IO_OUTPUTS, "the state's inputs and outputs must 
 def new_state() -> np.ndarray:
     """A fresh, uninitialised state vector: the law initialises it on its first call."""
     return np.zeros(STATE_SIZE, dtype=np.float64)
+
+
+#: the largest finite float32: every state slot of a restored checkpoint must lie within it
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def slot_name(k: int) -> str:
+    """The name of state slot ``k``: ``block`` or ``block[i]``."""
+    for name, n, _ in BLOCKS:
+        first = _OFF[name]
+        if first <= k < first + n:
+            return name if n == 1 else f"{name}[{k - first}]"
+    return f"slot {k}"
+
+
+def state_bounds(record: np.ndarray) -> list[tuple[int, float, float, str]]:
+    """(slot, lowest, highest, why) of the state slots the law keeps within bounds,
+    given the turbine's packed parameter record: flags and counters always, the
+    last commands (which the rate limits start from and a held call repeats)
+    once the law has initialised them (``initialised`` = 1)."""
+    from ..params.declarations import SCHEDULE_CAPACITY
+    from ..params.record import P
+    from .signals import IO_OUTPUTS, O
+    pitch = (float(record[P.pitch_min]), float(record[P.pitch_max]), "actuators.pitch_min .. pitch_max")
+    torque = (float(record[P.torque_min]), float(record[P.torque_max]),
+              "actuators.torque_min .. torque_max_ratio x rated torque")
+    out = [(int(S.initialised), 0.0, 1.0, "0 or 1"), (int(S.dt), 0.0, math.inf, "a time step >= 0"),
+           (int(S.steps), 0.0, math.inf, "a count >= 0"), (int(S.region3), 0.0, 1.0, "0 or 1"),
+           (int(S.schedule_index), 0.0, float(SCHEDULE_CAPACITY), "an index into the gain schedule"),
+           (int(S.torque_region), 0.0, 3.0, "a torque region 0 .. 3")]
+    out += [(int(S.pitch_command), *pitch), (int(S.torque_command), *torque),
+                (int(S.inputs) + IO_OUTPUTS + int(O.pitch_command), *pitch),
+                (int(S.inputs) + IO_OUTPUTS + int(O.torque_command), *torque)]
+    return out
+
+
+def check_state(state: np.ndarray, record: np.ndarray) -> str | None:
+    """Why ``state`` (say from a checkpoint) cannot be the state of a turbine
+    with the parameter record ``record``, naming the slot; None if it can.
+    Every slot must be finite and within float32 range (the commands are
+    stored as float32), and the slots of :func:`state_bounds` within theirs."""
+    if state.shape != (STATE_SIZE,):
+        return f"{state.size} state slots, expected {STATE_SIZE}"
+    bad = np.flatnonzero(~(np.abs(state) <= FLOAT32_MAX))  # NaN fails the comparison
+    if bad.size:
+        k = int(bad[0])
+        return f"state slot {slot_name(k)} = {float(state[k])!r}: expected a finite number within float32 range"
+    initialised = state[S.initialised] == 1.0
+    bounds = state_bounds(record)
+    for k, lo, hi, why in bounds[:6] + (bounds[6:] if initialised else []):
+        if not lo <= state[k] <= hi:
+            return f"state slot {slot_name(k)} = {float(state[k])!r}: expected {why} ([{lo!r}, {hi!r}])"
+    return None

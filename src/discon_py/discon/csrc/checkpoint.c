@@ -22,6 +22,32 @@ static uint64_t fnv1a(const void *data, size_t n, uint64_t h)
     return h;
 }
 
+/* open(path, flags) of a regular file only, without blocking on a FIFO or a device (O_NONBLOCK,
+   cleared once the file is known to be regular); -1 with the reason in why */
+int open_regular_file(const char *path, int flags, char *why, size_t why_size)
+{
+    int fd = open(path, flags | O_NONBLOCK | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        snprintf(why, why_size, "%s", strerror(errno));
+        return -1;
+    }
+    struct stat st;
+    if (fstat(fd, &st) != 0) {
+        snprintf(why, why_size, "%s", strerror(errno));
+        close(fd);
+        return -1;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        snprintf(why, why_size, "not a regular file (%s)", S_ISDIR(st.st_mode) ? "a directory"
+                 : S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device"
+                 : S_ISBLK(st.st_mode) ? "a block device" : S_ISSOCK(st.st_mode) ? "a socket" : "not a file");
+        close(fd);
+        return -1;
+    }
+    fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    return fd;
+}
+
 int ends_with(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
@@ -62,9 +88,13 @@ int write_checkpoint(struct turbine *t, const char *path, char *err, size_t err_
         return -1;
     }
     snprintf(tmp, tmp_len, "%s.tmp", path);
-    FILE *f = fopen(tmp, "wb");
+    char why[128];
+    int fd = open_regular_file(tmp, O_WRONLY | O_CREAT | O_TRUNC, why, sizeof why);
+    FILE *f = fd >= 0 ? fdopen(fd, "wb") : NULL;
     if (f == NULL) {
-        snprintf(err, err_size, "%s: cannot write the checkpoint: %s", tmp, strerror(errno));
+        snprintf(err, err_size, "%s: cannot write the checkpoint: %s", tmp, fd >= 0 ? strerror(errno) : why);
+        if (fd >= 0)
+            close(fd);
         free(tmp);
         return -1;
     }
@@ -92,29 +122,39 @@ int write_checkpoint(struct turbine *t, const char *path, char *err, size_t err_
 int read_checkpoint(const char *path, struct checkpoint *ck, char *err, size_t err_size)
 {
     memset(ck, 0, sizeof *ck);
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        snprintf(err, err_size, "%s: cannot read the checkpoint: %s", path, strerror(errno));
+    /* a regular file of at most CHECKPOINT_MAX_BYTES: opened without blocking (a FIFO without a
+       writer would block the open), never read past the cap (/dev/zero is endless) */
+    char why[128];
+    int fd = open_regular_file(path, O_RDONLY, why, sizeof why);
+    if (fd < 0) {
+        snprintf(err, err_size, "%s: cannot read the checkpoint: %s", path, why);
         return -1;
     }
-    long size = -1;
-    if (fseek(f, 0, SEEK_END) == 0)
-        size = ftell(f);
-    rewind(f);
-    if (size < (long)(sizeof(struct checkpoint_head) + sizeof(uint64_t)) || size > (64L << 20)) {
-        fclose(f);
-        snprintf(err, err_size, "%s: not a discon_py checkpoint (%ld bytes)", path, size);
+    struct stat st;
+    long size = fstat(fd, &st) == 0 ? (long)st.st_size : -1;
+    if (size < (long)(sizeof(struct checkpoint_head) + sizeof(uint64_t)) || size > CHECKPOINT_MAX_BYTES) {
+        close(fd);
+        snprintf(err, err_size, "%s: not a discon_py checkpoint (%ld bytes; at most %d)", path, size,
+                 CHECKPOINT_MAX_BYTES);
         return -1;
     }
     ck->buffer = malloc((size_t)size);
-    if (ck->buffer == NULL || fread(ck->buffer, 1, (size_t)size, f) != (size_t)size) {
-        fclose(f);
+    size_t got = 0;
+    while (ck->buffer != NULL && got < (size_t)size) {
+        ssize_t n = read(fd, ck->buffer + got, (size_t)size - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        got += (size_t)n;
+    }
+    close(fd);
+    if (ck->buffer == NULL || got != (size_t)size) {
         free(ck->buffer);
         ck->buffer = NULL;
         snprintf(err, err_size, "%s: cannot read the checkpoint", path);
         return -1;
     }
-    fclose(f);
     memcpy(&ck->head, ck->buffer, sizeof ck->head);
     const struct checkpoint_head *h = &ck->head;
     uint64_t need = sizeof *h + (uint64_t)h->layout_hash_len + h->parameter_file_len

@@ -27,6 +27,7 @@
 
 #include <dlfcn.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
 #include <signal.h>
@@ -123,6 +124,7 @@ struct turbine {
     size_t outname_len;
     char *root;
     size_t root_len;
+    int slot;                      /* its slot in g_slots */
     /* written under g_lock before status is set to T_ACTIVE */
     const float *owner;            /* the avrSWAP array it was initialised with */
     struct discon_py_turbine info;
@@ -138,10 +140,15 @@ struct turbine {
     char failure[STARTUP_ERROR_SIZE]; /* message of a failed initialisation */
 };
 
-/* the registry of turbines (registry.c): slots [0, g_count) hold a published turbine each; the
-   hot path reads them without a lock, insertions and closes take g_lock */
+/* the registry of turbines (registry.c): slots [0, g_count) may hold a turbine; the hot path reads
+   them without a lock (a turbine only through a slot whose owner is the call's avrSWAP), every
+   change takes g_lock */
+struct registry_slot {
+    const float *_Atomic owner;          /* the avrSWAP array of the running turbine, NULL if none */
+    struct turbine *_Atomic turbine;     /* NULL: a free slot */
+};
 extern pthread_mutex_t g_lock;
-extern struct turbine *_Atomic g_turbines[MAX_TURBINES];
+extern struct registry_slot g_slots[MAX_TURBINES];
 extern _Atomic int g_count;
 
 /* Python (python_start.c) */
@@ -209,6 +216,18 @@ int cpu_has_prefetchw(void);
 struct turbine *find_root(const char *root, size_t len);
 size_t root_length(const char *outname, size_t len);
 struct turbine *get_or_create(const char *outname, size_t len);
+void activate_turbine(struct turbine *t);
+void deactivate_turbine(struct turbine *t, int status);
+void free_turbine(struct turbine *t);
+void remember_failure(const char *root, const char *message);
+const char *remembered_failure(const char *root, size_t len, const char **stored);
+void forget_failure(const char *root, size_t len);
+
+/* at most this much of a root (or another unbounded host string) is quoted in a message:
+   printf("%.*s%s", QUOTED(s)) */
+#define QUOTE_MAX 200
+#define QUOTED(s) QUOTE_MAX, (s), (strnlen((s), QUOTE_MAX + 1) > QUOTE_MAX ? "..." : "")
+#define QUOTED_N(s, n) (int)((n) < QUOTE_MAX ? (n) : QUOTE_MAX), (s), ((n) > QUOTE_MAX ? "..." : "")
 int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log);
 void release_turbine(struct turbine *t, char *err, size_t err_size);
 
@@ -234,6 +253,9 @@ struct checkpoint {
     char *buffer;
 };
 
+#define CHECKPOINT_MAX_BYTES (1 << 20) /* a checkpoint holds a record and a state: about 7 kB */
+
+int open_regular_file(const char *path, int flags, char *why, size_t why_size);
 int ends_with(const char *s, const char *suffix);
 char *checkpoint_path(const struct turbine *t, const char *infile);
 int write_checkpoint(struct turbine *t, const char *path, char *err, size_t err_size);
@@ -248,5 +270,9 @@ void free_checkpoint(struct checkpoint *ck);
 int discon_py_open(const char *parameter_file, const char *root, struct discon_py_turbine *turbine,
                    char *message, int message_size);
 int discon_py_close(const char *root);
+/* 1: the checkpoint's record is the open turbine's own and its state passes the law's checks;
+   -1 refused (message set, naming the checkpoint and the key or slot) */
+int discon_py_check_checkpoint(const char *root, const char *checkpoint, const double *params, int n_params,
+                               const double *state, int n_state, char *message, int message_size);
 
 #endif

@@ -40,7 +40,7 @@ static void vsay(struct call *c, int fail, const char *fmt, va_list ap)
         return;
     int n = 0;
     if (c->root != NULL)
-        n = snprintf(c->msg, c->msg_cap, "discon_py [%s]: ", c->root);
+        n = snprintf(c->msg, c->msg_cap, "discon_py [%.*s%s]: ", QUOTED(c->root));
     else
         n = snprintf(c->msg, c->msg_cap, "discon_py: ");
     if (n < 0)
@@ -67,9 +67,12 @@ static void warn(struct call *c, const char *fmt, ...)
     va_end(ap);
 }
 
+/* aviFAIL = 0 and an empty avcMSG (a host shows the message of a warning: not the last call's) */
 static void ok(struct call *c)
 {
     *c->aviFAIL = 0;
+    if (c->msg_cap > 0 && c->msg != NULL)
+        c->msg[0] = '\0';
 }
 
 /* ask for a cache line to write it (a hint: nothing is stored); a read prefetch without PREFETCHW */
@@ -123,12 +126,16 @@ static inline void log_publish(struct log_writer *w)
 
 /* ------------------------------------------------------------------ registry look-up (hot path) */
 
-static struct turbine *find_outname(const char *outname, size_t len)
+/* the running turbine of this avrSWAP array and avcOUTNAME, NULL if none: a turbine is looked
+   into only when its slot's owner is this call's array (registry.c) */
+static struct turbine *find_outname(const float *avrSWAP, const char *outname, size_t len)
 {
     int n = atomic_load_explicit(&g_count, memory_order_acquire);
     for (int i = 0; i < n; i++) {
-        struct turbine *t = atomic_load_explicit(&g_turbines[i], memory_order_acquire);
-        if (t->outname_len == len && memcmp(t->outname, outname, len) == 0)
+        if (atomic_load_explicit(&g_slots[i].owner, memory_order_acquire) != avrSWAP)
+            continue;
+        struct turbine *t = atomic_load_explicit(&g_slots[i].turbine, memory_order_acquire);
+        if (t != NULL && t->outname_len == len && memcmp(t->outname, outname, len) == 0)
             return t;
     }
     return NULL;
@@ -231,6 +238,87 @@ static char *host_string(const char *s, float size_record)
     return copy;
 }
 
+/* iStatus -9: restore the turbine t (running, or new: T_EMPTY) from its checkpoint.  The
+ * checkpoint is an input file like the parameter file: its parameters are never taken (the
+ * turbine's are those of the parameter file, read and validated by the Python loader, and the
+ * checkpoint's must be the same, bit for bit), and its state must pass the law's checks
+ * (discon_py_check_checkpoint: finite, within float32 range, the law's bounds).  A refused
+ * restart of a running turbine leaves it running as it was; a turbine this call opened is
+ * closed again and its slot freed, and its later calls answer the reason. */
+static void restart(struct call *c, struct turbine *t, int status, const char *infile, const float *avrSWAP)
+{
+    char err[STARTUP_ERROR_SIZE];
+    char *path = checkpoint_path(t, infile);
+    struct checkpoint ck;
+    int opened = status != T_ACTIVE;
+    if (path == NULL) {
+        fail(c, "out of memory");
+        goto refused;
+    }
+    if (read_checkpoint(path, &ck, err, sizeof err) != 0) {
+        fail(c, "%s", err);
+        free(path);
+        goto refused;
+    }
+    /* the parameter file: accINFILE, unless it names the checkpoint (OpenFAST) */
+    const char *parameter_file = ends_with(infile, ".chkp") ? ck.parameter_file : infile;
+    if (opened && open_turbine(t, parameter_file, avrSWAP, 1) != 0) {
+        char reason[sizeof t->failure];
+        snprintf(reason, sizeof reason, "%s", t->failure);
+        snprintf(t->failure, sizeof t->failure, "restart from %s: %s", path, reason);
+        fail(c, "%s", t->failure);
+        remember_failure(t->root, t->failure);
+        free_checkpoint(&ck);
+        free(path);
+        c->root = NULL;
+        free_turbine(t);
+        return;
+    }
+    int refused = 0;
+    if (strcmp(ck.layout_hash, t->info.layout_hash) != 0 || ck.head.n_params != (uint32_t)t->info.n_params
+        || ck.head.n_state != (uint32_t)t->info.n_state) {
+        snprintf(t->failure, sizeof t->failure, "%s: the checkpoint was written by a discon_py with another "
+                 "state or parameter layout (%s, this one has %s)", path, ck.layout_hash, t->info.layout_hash);
+        refused = 1;
+    } else {
+        int rc = discon_py_check_checkpoint(t->root, path, ck.params, (int)ck.head.n_params, ck.state,
+                                            (int)ck.head.n_state, err, (int)sizeof err);
+        if (rc != 1) {
+            snprintf(t->failure, sizeof t->failure, "%s", rc == -1 ? err : "the checkpoint could not be checked");
+            refused = 1;
+        }
+    }
+    if (refused) {
+        fail(c, "%s", t->failure);
+        if (opened) { /* opened by this call: failed, not running from a cold state */
+            remember_failure(t->root, t->failure);
+            release_turbine(t, NULL, 0);
+            c->root = NULL;
+            free_turbine(t);
+        }
+    } else {
+        /* the parameters are the turbine's own (the same as the checkpoint's): only the state is restored */
+        memcpy(t->info.state, ck.state, sizeof(double) * ck.head.n_state);
+        t->last_io = t->io;
+        t->calls = ck.head.calls;
+        if (t->log != NULL) /* keep the decimation phase: a row on every call with calls % n == 0 */
+            t->log_countdown = (t->log->decimation - t->calls % t->log->decimation) % t->log->decimation + 1;
+        t->last_code = ck.head.last_code;
+        t->owner = avrSWAP;
+        if (opened)
+            activate_turbine(t);
+        ok(c);
+    }
+    free_checkpoint(&ck);
+    free(path);
+    return;
+refused:
+    if (opened) { /* registered by this call, never opened */
+        c->root = NULL;
+        free_turbine(t);
+    }
+}
+
 static void slow_path(struct call *c, int istatus, int32_t n_records, const char *accINFILE,
                       const char *outname, size_t outname_len)
 {
@@ -260,6 +348,7 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
 
     pthread_mutex_lock(&g_lock);
     struct turbine *t = NULL;
+    size_t root_len = root_length(outname, outname_len);
     if (atomic_load_explicit(&g_startup_failed, memory_order_acquire)) { /* while this call waited for the lock */
         fail(c, "%s", g_startup_error);
         goto done;
@@ -267,68 +356,78 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
     if (istatus == STATUS_INIT || istatus == STATUS_RESTART)
         t = get_or_create(outname, outname_len);
     else
-        t = find_root(outname, root_length(outname, outname_len));
+        t = find_root(outname, root_len);
     if (t != NULL)
         c->root = t->root;
     int status = t != NULL ? atomic_load_explicit(&t->status, memory_order_acquire) : T_EMPTY;
 
     if (t == NULL && (istatus == STATUS_INIT || istatus == STATUS_RESTART)) {
-        fail(c, "cannot register turbine '%.*s': at most %d turbines per process", (int)outname_len, outname,
-             MAX_TURBINES);
+        fail(c, "cannot register turbine '%.*s%s': %d turbines are open in this process, the most at once "
+             "(or out of memory); close one (iStatus -1) first", QUOTED_N(outname, root_len), MAX_TURBINES);
         goto done;
     }
     if (status == T_ACTIVE && t->owner != avrSWAP) { /* also a restart: the owner may still be stepping */
-        fail(c, "turbine '%s' is already running with another avrSWAP array: two turbines share this "
-             "avcOUTNAME root; give each turbine its own output file root", t->root);
+        fail(c, "turbine '%.*s%s' is already running with another avrSWAP array: two turbines share this "
+             "avcOUTNAME root; give each turbine its own output file root", QUOTED(t->root));
         goto done;
     }
+    /* a failed start of this root, remembered after its slot was freed */
+    const char *failed_root = NULL;
+    const char *failed = t == NULL ? remembered_failure(outname, root_len, &failed_root) : NULL;
+    if (failed != NULL)
+        c->root = failed_root;
 
     switch (istatus) {
     case STATUS_STEP:
-        if (status == T_FAILED)
-            fail(c, "%s", t->failure);
-        else if (status == T_ACTIVE) /* same turbine, avcOUTNAME with another extension */
+        if (status == T_ACTIVE) /* same turbine, avcOUTNAME with another extension */
             step_turbine(c, t, n_records);
+        else if (failed != NULL)
+            fail(c, "%s", failed);
         else
-            fail(c, "record 1 (iStatus) = 1 before the turbine '%.*s' was initialised (iStatus = 0)",
-                 (int)root_length(outname, outname_len), outname);
+            fail(c, "record 1 (iStatus) = 1 before the turbine '%.*s%s' was initialised (iStatus = 0)",
+                 QUOTED_N(outname, root_len));
         break;
 
     case STATUS_INIT:
         if (status == T_ACTIVE) { /* the same host re-initialises its turbine */
-            atomic_store_explicit(&t->status, T_CLOSED, memory_order_release);
+            deactivate_turbine(t, T_CLOSED);
             release_turbine(t, NULL, 0);
         }
+        forget_failure(t->root, t->root_len);
         if (open_turbine(t, infile, avrSWAP, 0) != 0) {
-            atomic_store_explicit(&t->status, T_FAILED, memory_order_release);
             fail(c, "%s", t->failure);
+            remember_failure(t->root, t->failure);
+            c->root = NULL;
+            free_turbine(t); /* a failed start takes no slot */
             break;
         }
-        atomic_store_explicit(&t->status, T_ACTIVE, memory_order_release);
+        activate_turbine(t);
         step_turbine(c, t, n_records);
         break;
 
     case STATUS_CLOSE:
         if (status == T_ACTIVE) {
             char err[512] = "";
-            atomic_store_explicit(&t->status, T_CLOSED, memory_order_release);
+            deactivate_turbine(t, T_CLOSED);
             release_turbine(t, err, sizeof err);
             if (err[0])
                 fail(c, "%s", err);
             else
                 ok(c);
-        } else if (status == T_FAILED) {
-            atomic_store_explicit(&t->status, T_CLOSED, memory_order_release);
-            fail(c, "%s", t->failure);
+            c->root = NULL;
+            free_turbine(t);
+        } else if (failed != NULL) {
+            fail(c, "%s", failed);
+            forget_failure(outname, root_len);
         } else {
-            fail(c, "record 1 (iStatus) = -1 for turbine '%.*s', which is not running",
-                 (int)root_length(outname, outname_len), outname);
+            fail(c, "record 1 (iStatus) = -1 for turbine '%.*s%s', which is not running",
+                 QUOTED_N(outname, root_len));
         }
         break;
 
     case STATUS_CHECKPOINT: {
         if (status != T_ACTIVE) {
-            fail(c, "%s", status == T_FAILED ? t->failure : "record 1 (iStatus) = -8 (checkpoint) for a turbine "
+            fail(c, "%s", failed != NULL ? failed : "record 1 (iStatus) = -8 (checkpoint) for a turbine "
                  "that is not running");
             break;
         }
@@ -344,61 +443,9 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
         break;
     }
 
-    case STATUS_RESTART: {
-        char err[1024];
-        char *path = checkpoint_path(t, infile);
-        struct checkpoint ck;
-        if (path == NULL) {
-            fail(c, "out of memory");
-            break;
-        }
-        if (read_checkpoint(path, &ck, err, sizeof err) != 0) {
-            fail(c, "%s", err);
-            free(path);
-            break;
-        }
-        /* the parameter file: accINFILE, unless it names the checkpoint (OpenFAST) */
-        const char *parameter_file = ends_with(infile, ".chkp") ? ck.parameter_file : infile;
-        if (status != T_ACTIVE) {
-            if (open_turbine(t, parameter_file, avrSWAP, 1) != 0) {
-                atomic_store_explicit(&t->status, T_FAILED, memory_order_release);
-                fail(c, "restart from %s: %s", path, t->failure);
-                free_checkpoint(&ck);
-                free(path);
-                break;
-            }
-            atomic_store_explicit(&t->status, T_ACTIVE, memory_order_release);
-        }
-        if (strcmp(ck.layout_hash, t->info.layout_hash) != 0 || ck.head.n_params != (uint32_t)t->info.n_params
-            || ck.head.n_state != (uint32_t)t->info.n_state) {
-            snprintf(t->failure, sizeof t->failure, "%s: the checkpoint was written by a discon_py with another "
-                     "state or parameter layout (%s, this one has %s)", path, ck.layout_hash, t->info.layout_hash);
-            fail(c, "%s", t->failure);
-            if (status != T_ACTIVE) { /* opened by this call: failed, not running from a cold state */
-                atomic_store_explicit(&t->status, T_CLOSED, memory_order_release);
-                release_turbine(t, NULL, 0);
-                atomic_store_explicit(&t->status, T_FAILED, memory_order_release);
-            }
-        } else {
-            int same = memcmp(ck.params, t->info.params, sizeof(double) * ck.head.n_params) == 0;
-            memcpy(t->info.params, ck.params, sizeof(double) * ck.head.n_params);
-            memcpy(t->info.state, ck.state, sizeof(double) * ck.head.n_state);
-            t->last_io = t->io;
-            t->calls = ck.head.calls;
-            if (t->log != NULL) /* keep the decimation phase: a row on every call with calls % n == 0 */
-                t->log_countdown = (t->log->decimation - t->calls % t->log->decimation) % t->log->decimation + 1;
-            t->last_code = ck.head.last_code;
-            t->owner = avrSWAP;
-            if (same)
-                ok(c);
-            else
-                warn(c, "restart from %s: the parameters in the checkpoint differ from %s; the checkpoint's "
-                     "are used", path, parameter_file);
-        }
-        free_checkpoint(&ck);
-        free(path);
+    case STATUS_RESTART:
+        restart(c, t, status, infile, avrSWAP);
         break;
-    }
     }
 done:
     pthread_mutex_unlock(&g_lock);
@@ -468,7 +515,7 @@ void DISCON(float *avrSWAP, int *aviFAIL, const char *accINFILE, char *avcOUTNAM
 
     /* hot path: a step of a running turbine */
     if (istatus == STATUS_STEP) {
-        struct turbine *t = find_outname(avcOUTNAME, len);
+        struct turbine *t = find_outname(avrSWAP, avcOUTNAME, len);
         if (t != NULL && atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE
             && t->owner == avrSWAP) {
             c.root = t->root;

@@ -252,9 +252,13 @@ struct log_writer *log_open(const struct discon_py_turbine *info, int append, ch
     }
     struct stat st;
     int header = !(append && stat(w->path, &st) == 0 && st.st_size > 0);
-    w->file = fopen(w->path, append ? "a" : "w");
+    char why[128];
+    int fd = open_regular_file(w->path, O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC), why, sizeof why);
+    w->file = fd >= 0 ? fdopen(fd, append ? "a" : "w") : NULL;
     if (w->file == NULL) {
-        snprintf(err, err_size, "%s: cannot open the log for writing: %s", w->path, strerror(errno));
+        snprintf(err, err_size, "%s: cannot open the log for writing: %s", w->path, fd >= 0 ? strerror(errno) : why);
+        if (fd >= 0)
+            close(fd);
         log_free(w);
         return NULL;
     }

@@ -4,9 +4,22 @@
  * A turbine is identified by the root of avcOUTNAME (the text before its
  * extension, as ROSCO does for its .dbg files) and by the avrSWAP array it was
  * initialised with.  Many turbines (FAST.Farm) share one loaded library; each
- * has its own state.  The registry of turbines is an append-only array read
- * without locks by the hot path (discon_shim.c: find_outname); insertions,
- * initialisations and closes take one process-wide mutex, g_lock.
+ * has its own state.
+ *
+ * The registry is an array of MAX_TURBINES slots, each holding a turbine
+ * (being opened, or running) and, while it runs, the avrSWAP array it runs
+ * with (its owner).  A slot is freed when its turbine closes (iStatus -1) or
+ * fails to start, and taken again by a later turbine: MAX_TURBINES bounds the
+ * turbines open at once, not the roots a process ever sees.  The hot path
+ * (discon_shim.c: find_outname) reads the slots without a lock and looks into
+ * a turbine only when the slot's owner is the array of the call: a host
+ * thread reads only its own turbines, which only its own calls close, so a
+ * turbine another thread closes and frees is never read.  Every other change
+ * takes one process-wide mutex, g_lock.
+ *
+ * The reason of a failed start is remembered after its slot is freed (the
+ * last FAILURE_MEMORY of them, by root): a later call of that root answers it
+ * until the root is initialised again or closed.
  *
  * Opening a turbine calls discon_py.discon.entry.open_turbine through cffi's
  * embedding (discon_py_open), which loads the parameter file, allocates the
@@ -15,15 +28,16 @@
 #include "discon_py_internal.h"
 
 pthread_mutex_t g_lock = PTHREAD_MUTEX_INITIALIZER;
-struct turbine *_Atomic g_turbines[MAX_TURBINES];
+struct registry_slot g_slots[MAX_TURBINES];
 _Atomic int g_count;
 
+/* under g_lock: the turbine (being opened or running) of a root, NULL if none */
 struct turbine *find_root(const char *root, size_t len)
 {
     int n = atomic_load_explicit(&g_count, memory_order_acquire);
     for (int i = 0; i < n; i++) {
-        struct turbine *t = atomic_load_explicit(&g_turbines[i], memory_order_acquire);
-        if (t->root_len == len && memcmp(t->root, root, len) == 0)
+        struct turbine *t = atomic_load_explicit(&g_slots[i].turbine, memory_order_acquire);
+        if (t != NULL && t->root_len == len && memcmp(t->root, root, len) == 0)
             return t;
     }
     return NULL;
@@ -42,7 +56,8 @@ size_t root_length(const char *outname, size_t len)
     return len;
 }
 
-/* under g_lock: the turbine of this root, created (T_EMPTY) if new; NULL if the registry is full */
+/* under g_lock: the turbine of this root, created (T_EMPTY) in a free slot if new; NULL if every
+   slot holds an open turbine (or out of memory) */
 struct turbine *get_or_create(const char *outname, size_t len)
 {
     size_t rlen = root_length(outname, len);
@@ -50,7 +65,10 @@ struct turbine *get_or_create(const char *outname, size_t len)
     if (t != NULL)
         return t;
     int n = atomic_load_explicit(&g_count, memory_order_relaxed);
-    if (n >= MAX_TURBINES)
+    int slot = 0;
+    while (slot < n && atomic_load_explicit(&g_slots[slot].turbine, memory_order_relaxed) != NULL)
+        slot++;
+    if (slot >= MAX_TURBINES)
         return NULL;
     t = calloc(1, sizeof *t);
     if (t == NULL)
@@ -69,9 +87,89 @@ struct turbine *get_or_create(const char *outname, size_t len)
     memcpy(t->root, outname, rlen);
     t->root[rlen] = '\0';
     t->root_len = rlen;
-    atomic_store_explicit(&g_turbines[n], t, memory_order_release);
-    atomic_store_explicit(&g_count, n + 1, memory_order_release);
+    t->slot = slot;
+    atomic_store_explicit(&g_slots[slot].owner, NULL, memory_order_relaxed);
+    atomic_store_explicit(&g_slots[slot].turbine, t, memory_order_release);
+    if (slot == n)
+        atomic_store_explicit(&g_count, n + 1, memory_order_release);
     return t;
+}
+
+/* under g_lock: the turbine runs with the array t->owner (the hot path finds it from now on) */
+void activate_turbine(struct turbine *t)
+{
+    atomic_store_explicit(&t->status, T_ACTIVE, memory_order_release);
+    atomic_store_explicit(&g_slots[t->slot].owner, t->owner, memory_order_release);
+}
+
+/* under g_lock: the turbine no longer runs (the hot path no longer finds it) */
+void deactivate_turbine(struct turbine *t, int status)
+{
+    atomic_store_explicit(&g_slots[t->slot].owner, NULL, memory_order_release);
+    atomic_store_explicit(&t->status, status, memory_order_release);
+}
+
+/* under g_lock: free a turbine that does not run (released, or never opened) and its slot */
+void free_turbine(struct turbine *t)
+{
+    deactivate_turbine(t, T_CLOSED);
+    atomic_store_explicit(&g_slots[t->slot].turbine, NULL, memory_order_release);
+    int n = atomic_load_explicit(&g_count, memory_order_relaxed);
+    while (n > 0 && atomic_load_explicit(&g_slots[n - 1].turbine, memory_order_relaxed) == NULL)
+        n--; /* the hot path scans the slots up to the last one in use */
+    atomic_store_explicit(&g_count, n, memory_order_release);
+    free(t->outname);
+    free(t->root);
+    free(t);
+}
+
+/* ------------------------------------------------------------------ failed starts (under g_lock) */
+
+#define FAILURE_MEMORY 64
+
+static struct failure {
+    char *root;                       /* NULL: unused */
+    char message[STARTUP_ERROR_SIZE];
+} g_failures[FAILURE_MEMORY];
+static unsigned g_failures_next;
+
+static struct failure *failure_of(const char *root, size_t len)
+{
+    for (int i = 0; i < FAILURE_MEMORY; i++)
+        if (g_failures[i].root != NULL && strlen(g_failures[i].root) == len
+            && memcmp(g_failures[i].root, root, len) == 0)
+            return &g_failures[i];
+    return NULL;
+}
+
+void remember_failure(const char *root, const char *message)
+{
+    struct failure *f = failure_of(root, strlen(root));
+    if (f == NULL) {
+        f = &g_failures[g_failures_next++ % FAILURE_MEMORY]; /* the oldest goes */
+        free(f->root);
+        f->root = strdup(root);
+        if (f->root == NULL)
+            return;
+    }
+    snprintf(f->message, sizeof f->message, "%s", message);
+}
+
+/* the message of a remembered failed start of this root, NULL if none; *stored: the root's copy */
+const char *remembered_failure(const char *root, size_t len, const char **stored)
+{
+    struct failure *f = failure_of(root, len);
+    *stored = f != NULL ? f->root : NULL;
+    return f != NULL ? f->message : NULL;
+}
+
+void forget_failure(const char *root, size_t len)
+{
+    struct failure *f = failure_of(root, len);
+    if (f != NULL) {
+        free(f->root);
+        f->root = NULL;
+    }
 }
 
 /* Flush every log at process exit or library unload (hosts that stop without
@@ -85,8 +183,8 @@ static void close_logs_at_exit(void)
     pthread_mutex_lock(&g_lock);
     int n = atomic_load_explicit(&g_count, memory_order_acquire);
     for (int i = 0; i < n; i++) {
-        struct turbine *t = atomic_load_explicit(&g_turbines[i], memory_order_acquire);
-        if (atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE && t->log != NULL)
+        struct turbine *t = atomic_load_explicit(&g_slots[i].turbine, memory_order_acquire);
+        if (t != NULL && atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE && t->log != NULL)
             log_stop(t->log);
     }
     pthread_mutex_unlock(&g_lock);
