@@ -305,3 +305,22 @@ def test_long_roots_are_quoted_short_and_avcmsg_is_cleared_on_success(library, h
         assert len(c.message) < 1000 and "r..." in c.message and "r" * 201 not in c.message, c.message[:300]
     assert run.calls[-1].fail == 0
     assert not run.violations, run.violations  # avcMSG empty after every call answering 0
+
+
+def test_a_parameter_file_is_parsed_again_only_when_a_file_it_read_changed(usflowt, tmp_path):
+    """The reuse that lets a host open thousands of turbines: the same validated set while
+    the file, its rotor table and its (absent) companion are unchanged; a new one otherwise."""
+    from discon_py.discon import entry
+    ps, _ = usflowt
+    path = write_parameters(ps, tmp_path / "p.yaml")
+    first = entry.load_parameters(path)
+    assert entry.load_parameters(path) is first
+    path.write_text(path.read_text().replace("pitch_max: 1.5708", "pitch_max: 1.5"))
+    second = entry.load_parameters(path)
+    assert second is not first and second["pitch_max"] == 1.5
+    companion = Path(str(path) + ".discon_py.yaml")
+    companion.write_text("")
+    assert entry.load_parameters(path) is not second          # a companion appeared: loaded again
+    os.remove(path)
+    with pytest.raises(ParameterError, match="No such file"):
+        entry.load_parameters(path)
