@@ -29,8 +29,11 @@ logging copies nothing.  It
    and the outputs of ``last_io`` (the law itself is the paper's Fig. 2: PI pitch
    with eq:pi_gains gains, parallel compensation eq:beta_c / eq:m_tau,
    ballast and cable loops on eq:ptfm);
-4. writes only the records the controller owns: 45 and 42-44 (collective
-   pitch, also as individual commands), 47 (generator torque), the fixed
+4. writes only the records the controller owns: 42-44 (the blade pitch
+   commands: the collective one, plus each blade's IPC pitch when individual
+   pitch control is on), 45 (blade 1's command, as ROSCO), 47 (generator torque),
+   120-122 (the flap commands, in degrees as ROSCO writes them, only with flap
+   control on), the fixed
    flags 35 = 1 (contactor on), 36 = 0 (brake off), 41 = 0, 46 = 0, 48 = 0,
    55 = 0, 56 = 0 (no overrides), 65 = 0 (no logging channels), 79 = 4
    (power-torque request mode); cable k's DeltaL and DeltaLdot to records
@@ -69,8 +72,13 @@ from ..params.record import RECORD_SIZE, P
 #: records the controller writes with a fixed value: (record, value)
 FIXED_RECORDS = ((35, 1.0), (36, 0.0), (41, 0.0), (46, 0.0), (48, 0.0), (55, 0.0), (56, 0.0),
                  (65, 0.0), (79, 4.0))
-#: individual pitch command records (blade 1, 2, 3): written with the collective command
+#: individual pitch command records (blade 1, 2, 3); record 45 carries blade 1's
 INDIVIDUAL_PITCH_RECORDS = (42, 43, 44)
+#: flap command records (blade 1, 2, 3), in degrees.  Like every record the
+#: controller writes they lie below record 129, which the shim requires of any
+#: host (DISCON_PY_MIN_RECORDS), so they need no availability check
+FLAP_RECORDS = (120, 121, 122)
+_RAD_TO_DEG = 180.0 / math.pi
 #: first record of the cable-control block and its last record
 CABLE_BLOCK_FIRST, CABLE_BLOCK_LAST = 2601, 2800
 #: the structural-control block: groups start at J = STC_BLOCK_BASE + N (g - 1)
@@ -90,6 +98,10 @@ _IPC_REC = np.array(INDIVIDUAL_PITCH_RECORDS, dtype=np.int64)
 
 _S_FAULT_DETAIL = int(S.fault_detail)
 _O_PITCH = int(O.pitch_command)
+_O_BLADE_PITCH_1 = int(O.blade_pitch_command_1)
+_O_FLAP_1 = int(O.flap_command_1)
+_P_FLAP_MODE = int(P.flap_mode)
+_FLAP_REC = np.array(FLAP_RECORDS, dtype=np.int64)
 _O_TORQUE = int(O.torque_command)
 _O_FAULT_INPUT = int(O.fault_input)
 _O_BALLAST_1 = int(O.ballast_force_1)
@@ -184,6 +196,11 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
     pitch = outputs[_O_PITCH]
     torque = outputs[_O_TORQUE]
     finite = math.isfinite(pitch) and math.isfinite(torque)
+    use_flaps = params[_P_FLAP_MODE] != 0.0
+    for j in range(_IPC_REC.size):
+        finite = finite and math.isfinite(outputs[_O_BLADE_PITCH_1 + j])
+        if use_flaps:
+            finite = finite and math.isfinite(outputs[_O_FLAP_1 + j])
     if use_cable:
         for k in range(n_cables):
             finite = finite and math.isfinite(outputs[_O_CABLE_1 + k]) and \
@@ -193,9 +210,12 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
             finite = finite and math.isfinite(outputs[_O_BALLAST_1 + k])
     if not finite:
         return np.int32(_NONFINITE_COMMAND + STEP_COMPLETED)
-    swap[_PITCH_RECORD - 1] = pitch
+    swap[_PITCH_RECORD - 1] = outputs[_O_BLADE_PITCH_1]
     for j in range(_IPC_REC.size):
-        swap[_IPC_REC[j] - 1] = pitch
+        swap[_IPC_REC[j] - 1] = outputs[_O_BLADE_PITCH_1 + j]
+    if use_flaps:
+        for j in range(_FLAP_REC.size):
+            swap[_FLAP_REC[j] - 1] = outputs[_O_FLAP_1 + j] * _RAD_TO_DEG
     swap[_TORQUE_RECORD - 1] = torque
     for j in range(_FIXED_REC.size):
         swap[_FIXED_REC[j] - 1] = _FIXED_VAL[j]

@@ -21,6 +21,7 @@ POWER_LIMIT_RATIO = 5.0
 LIMITS = {
     "time": 1e9, "dt": 10.0, "blade_pitch": 3.2, "platform_pitch": 1.0, "platform_pitch_rate": 2.0,
     "nacelle_pitch_acceleration": 100.0, "tower_top_acceleration": 100.0, "hub_wind_speed": 100.0,
+    "blade_root_moment": 1e10, "azimuth": 1e4,
 }
 _T, _DT, _PITCH = LIMITS["time"], LIMITS["dt"], LIMITS["blade_pitch"]
 _PHI, _PHI_DOT = LIMITS["platform_pitch"], LIMITS["platform_pitch_rate"]
@@ -112,4 +113,24 @@ def check_estimator_inputs(params, inputs):
     f = _bad(inputs[I.hub_wind_speed], _WIND)
     if f != 0:
         return f, _IN_HUB_WIND_SPEED
+    return 0, -1
+
+
+_MOMENT = LIMITS["blade_root_moment"]
+_AZIMUTH = LIMITS["azimuth"]
+_IN_MOMENT_1 = int(I.blade_root_moment_1)
+_IN_AZIMUTH = int(I.azimuth)
+
+
+@per_step
+def check_blade_inputs(params, inputs, needs_azimuth):
+    """(fault, input index) for the blade root moments (IPC, flap control) and the azimuth (IPC)."""
+    for k in range(3):
+        f = _bad(inputs[_IN_MOMENT_1 + k], _MOMENT)
+        if f != 0:
+            return f, _IN_MOMENT_1 + k
+    if needs_azimuth:
+        f = _bad(inputs[_IN_AZIMUTH], _AZIMUTH)
+        if f != 0:
+            return f, _IN_AZIMUTH
     return 0, -1

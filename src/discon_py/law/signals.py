@@ -33,6 +33,10 @@ INPUTS: tuple[Signal, ...] = (
     Signal("nacelle_pitch_acceleration", "rad/s^2", "nacelle nodding angular acceleration", 83),
     Signal("tower_top_acceleration", "m/s^2", "tower-top fore-aft acceleration", 53),
     Signal("generator_power", "W", "measured electrical generator power (read by the setpoint smoother)", 15),
+    Signal("blade_root_moment_1", "N m", "blade 1 root out-of-plane bending moment (read by IPC and flap control)", 30),
+    Signal("blade_root_moment_2", "N m", "blade 2 root out-of-plane bending moment", 31),
+    Signal("blade_root_moment_3", "N m", "blade 3 root out-of-plane bending moment", 32),
+    Signal("azimuth", "rad", "rotor azimuth of blade 1 (read by IPC)", 60),
 )
 
 _N = ACTUATOR_CAPACITY
@@ -40,7 +44,8 @@ _N = ACTUATOR_CAPACITY
 
 def _outputs() -> tuple[Signal, ...]:
     out = [
-        Signal("pitch_command", "rad", "collective blade pitch command", 45),
+        Signal("pitch_command", "rad", "collective blade pitch command: with IPC the mean of the three blade "
+                                       "commands (record 45 carries blade 1's, as ROSCO)", 45),
         Signal("torque_command", "N m", "generator torque command", 47),
         Signal("pitch_pi", "rad", "pitch PI contribution (before compensation and limits)"),
         Signal("pitch_compensation", "rad", "blade pitch compensation beta_c"),
@@ -55,6 +60,10 @@ def _outputs() -> tuple[Signal, ...]:
         Signal("heel_average", "rad", "moving-average heel angle"),
         Signal("cable_moment", "N m", "platform moment produced by the cable commands"),
     ]
+    out += [Signal(f"blade_pitch_command_{k + 1}", "rad", f"pitch command of blade {k + 1} (the collective one "
+                   "plus the IPC contribution)", 42 + k) for k in range(3)]
+    out += [Signal(f"flap_command_{k + 1}", "rad", f"trailing-edge flap command of blade {k + 1} (its record "
+                   "carries degrees, as ROSCO)", 120 + k) for k in range(3)]
     out += [Signal(f"ballast_force_{i + 1}", "N", f"vertical force command of ballast column {i + 1}")
             for i in range(_N)]
     out += [Signal(f"cable_delta_length_{i + 1}", "m", f"length change DeltaL of cable {i + 1}")

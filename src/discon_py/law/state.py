@@ -81,6 +81,20 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("tsr_reference", 1, "TSR tracking: generator speed reference of the last call (rad/s)"),
     ("pitch_actuator_lpf", BIQUAD_SIZE, "pitch actuator model filter"),
     ("pitch_pre_actuator", 1, "last pitch command before the actuator model (rad)"),
+    ("pitch_collective", 1, "IPC: last collective pitch command after its rate limit, before the blades' (rad)"),
+    ("blade_pitch_limited", 3, "IPC: last command of each blade after the first rate limit (rad)"),
+    ("blade_pitch_sent", 3, "IPC: last command sent to each blade, after the floor and the second rate limit (rad)"),
+    ("ipc_moment_filter", 3 * BIQUAD_SIZE, "IPC: moving band-pass on each blade root moment, one biquad each"),
+    ("ipc_integral_1p", 2, "IPC: integral terms on the 1P tilt (d) and yaw (q) axes (rad)"),
+    ("ipc_integral_2p", 2, "IPC: integral terms on the 2P d and q axes (rad)"),
+    ("ipc_actuator_lpf", 3 * BIQUAD_SIZE, "IPC: first-order low-pass on each blade's IPC contribution"),
+    ("ipc_pitch", 3, "IPC: pitch contribution of each blade of the last call (rad)"),
+    ("flap_moment_lpf", 3 * BIQUAD_SIZE, "flap control: second-order low-pass on each blade root moment"),
+    ("flap_moment_hpf", 3 * BIQUAD_SIZE, "flap control: first-order high-pass on each blade root moment"),
+    ("flap_moment_notch", 3 * BIQUAD_SIZE, "flap control: notch on each blade root moment after the high-pass"),
+    ("flap_integral", 3, "flap control: integral of the (negated) filtered moment, per blade (rad)"),
+    ("flap_return_integral", 3, "flap control: integral driving each flap back to zero (rad)"),
+    ("flap_angle", 3, "flap control: flap command of the last call, per blade (rad)"),
 )
 
 

@@ -47,6 +47,8 @@ from .blocks import (
     ballast,
     cable,
     filters,
+    flaps,
+    ipc,
     peak_shaving,
     pitch_actuator,
     platform_rate,
@@ -61,7 +63,7 @@ from .blocks.parallel_compensation import pitch_compensation, torque_compensatio
 from .blocks.pi_control import pi_step
 from .blocks.torque_control import base_torque, update_region
 from .faults import Fault
-from .input_checks import check_estimator_inputs, check_generator_power, check_inputs
+from .input_checks import check_blade_inputs, check_estimator_inputs, check_generator_power, check_inputs
 from .jit import per_step
 from .signals import N_OUTPUTS, I, O
 from .state import BIQUAD_SIZE, S
@@ -77,6 +79,10 @@ _TSR_FROM_WIND = enum_index("tsr_reference", "wind_estimate")
 _TSR_FROM_POWER = enum_index("tsr_reference", "power")
 _NO_ACTUATOR_MODEL = enum_index("pitch_actuator_model", "none")
 _FIRST_CALL_HOLD = enum_index("first_call", "hold")
+_IPC_OFF = enum_index("ipc_mode", "none")
+_FLAPS_OFF = enum_index("flap_mode", "none")
+_IPC_HARD_MINIMUM = enum_index("ipc_saturation", "minimum_pitch")
+_Y1 = filters.Y1
 
 
 @per_step
@@ -94,10 +100,17 @@ def _rosco_features(params):
     tsr = int(params[P.torque_law]) == _TORQUE_TSR
     reference = int(params[P.tsr_reference])
     use_peak_shaving = params[P.peak_shaving] != 0.0
-    use_estimator = use_peak_shaving or (tsr and reference == _TSR_FROM_WIND)
+    use_estimator = use_peak_shaving or (tsr and reference == _TSR_FROM_WIND) or \
+        int(params[P.ipc_mode]) != _IPC_OFF  # IPC ramps its gains in with the estimate
     use_actuator = int(params[P.pitch_actuator_model]) != _NO_ACTUATOR_MODEL
     reads_power = params[P.setpoint_smoother] != 0.0 or (tsr and reference == _TSR_FROM_POWER)
     return use_estimator, use_peak_shaving, use_actuator, reads_power
+
+
+@per_step
+def _blade_features(params):
+    """(individual pitch control, trailing-edge flap control)."""
+    return int(params[P.ipc_mode]) != _IPC_OFF, int(params[P.flap_mode]) != _FLAPS_OFF
 
 
 @per_step
@@ -147,6 +160,12 @@ def initialise(params, state, inputs):
     if use_estimator:
         wind_estimator.initialise(params, state, dt, inputs)
     pitch_actuator.initialise(params, state, dt, pitch)
+    state[S.pitch_collective] = pitch
+    for k in range(3):
+        state[S.blade_pitch_limited + k] = pitch
+        state[S.blade_pitch_sent + k] = pitch
+    ipc.initialise(params, state, dt)
+    flaps.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -179,6 +198,8 @@ def _hold(params, state, inputs, outputs, last_outputs, fault, which):
         measured = inputs[I.blade_pitch]
         pitch = measured if (measured == measured and abs(measured) <= 3.2) else params[P.pitch_max]
         outputs[O.pitch_command] = saturate(pitch, params[P.pitch_min], params[P.pitch_max])
+        for k in range(3):
+            outputs[O.blade_pitch_command_1 + k] = outputs[O.pitch_command]
     outputs[O.fault] = fault
     outputs[O.fault_input] = which
     state[S.fault_detail] = which
@@ -218,6 +239,9 @@ def advance(params, state, inputs, outputs, last_outputs):
         fault, which = check_generator_power(params, inputs)
     if fault == 0 and use_estimator:
         fault, which = check_estimator_inputs(params, inputs)
+    use_ipc, use_flaps = _blade_features(params)
+    if fault == 0 and (use_ipc or use_flaps):
+        fault, which = check_blade_inputs(params, inputs, use_ipc)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault != 0:
@@ -285,6 +309,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
     # blade pitch
     beta_c = 0.0
+    lower = params[P.pitch_min]
     if hold:
         pitch_pi = state[S.pitch_command]
         pitch = pitch_pi
@@ -299,11 +324,44 @@ def advance(params, state, inputs, outputs, last_outputs):
         if use_actuator:
             command = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
             pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command])
+        elif use_ipc:
+            pitch = rate_limit(target, state[S.pitch_collective], params[P.pitch_rate_max], dt)
         else:
             pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
     if hold and use_peak_shaving:
-        peak_shaving.update(params, state, wind_filtered)
+        lower = peak_shaving.update(params, state, wind_filtered)
+    if use_ipc:
+        # the three blades: the collective command plus each blade's IPC pitch, then limited per blade
+        ipc.step(params, state, dt, inputs, state[S.rotor_speed_lpf + _Y1], state[S.wind_estimate],
+                 state[S.pitch_command], pitch_min, first_call)
+        state[S.pitch_collective] = pitch
+        total = 0.0
+        for k in range(3):
+            if hold:
+                blade = pitch
+                state[S.blade_pitch_limited + k] = blade
+            else:
+                blade = saturate(pitch, lower, pitch_max)
+                if not shutdown:
+                    blade += state[S.ipc_pitch + k]
+                if int(params[P.ipc_saturation]) == _IPC_HARD_MINIMUM:
+                    blade = saturate(blade, lower, pitch_max)
+                blade = rate_limit(blade, state[S.blade_pitch_limited + k], params[P.pitch_rate_max], dt)
+                state[S.blade_pitch_limited + k] = blade
+                blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
+                blade = rate_limit(blade, state[S.blade_pitch_sent + k], params[P.pitch_rate_max], dt)
+            state[S.blade_pitch_sent + k] = blade
+            outputs[O.blade_pitch_command_1 + k] = blade
+            total += blade
+        pitch = total / 3.0  # the mean: what the schedule, the estimator and the regions read next call
+    else:
+        for k in range(3):
+            outputs[O.blade_pitch_command_1 + k] = pitch
     state[S.pitch_command] = pitch
+    if use_flaps:
+        flaps.step(params, state, dt, inputs, first_call)
+    for k in range(3):
+        outputs[O.flap_command_1 + k] = state[S.flap_angle + k] if use_flaps else 0.0
 
     # generator torque
     if torque_law == _TORQUE_TRANSITIONS:

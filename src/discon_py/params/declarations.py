@@ -138,7 +138,7 @@ PARAMETERS: tuple[Parameter, ...] = (
        "lowest physical blade pitch (ROSCO PC_MinPit): bounds the wind speed estimator's pitch input and the "
        "output of the pitch actuator model; null = pitch_min (the law reads the derived pitch_floor_value)", None,
        minimum=-0.35, maximum=1.0, nullable=True, packed=False),
-    _pos("actuators", "pitch_rate_max", "rad/s", "blade pitch rate limit", maximum=1.0),
+    _pos("actuators", "pitch_rate_max", "rad/s", "blade pitch rate limit", maximum=5.0),
     _pos("actuators", "pitch_actuator_frequency", "rad/s", "pitch actuator natural frequency (simulator)",
          10.0, packed=False),
     _pos("actuators", "pitch_actuator_damping", "-", "pitch actuator damping ratio (simulator)", 0.7,
@@ -352,6 +352,69 @@ PARAMETERS: tuple[Parameter, ...] = (
          3.14, name_="pitch_actuator_model_frequency"),
     _pos("controller.pitch_actuator", "damping", "-", "second-order actuator model damping (ROSCO PA_Damping)",
          0.707, maximum=5.0, name_="pitch_actuator_model_damping"),
+    # ------------------------------------------------ individual pitch control
+    _p("controller.ipc", "mode", "enum", "-",
+       "individual pitch control on the Coleman-transformed blade root moments: off, the 1P harmonic, or 1P "
+       "and 2P (ROSCO IPC_ControlMode 0, 1, 2)", "none", choices=("none", "1p", "1p_2p"), name_="ipc_mode"),
+    _nonneg("controller.ipc", "ramp_start_wind_speed", "m/s",
+            "estimated wind speed below which the IPC gains are zero (ROSCO IPC_Vramp(1))", 0.0,
+            name_="ipc_ramp_start"),
+    _nonneg("controller.ipc", "ramp_end_wind_speed", "m/s",
+            "estimated wind speed above which the IPC gains are at their full value; between, a cubic "
+            "sigma ramp (ROSCO IPC_Vramp(2))", 0.0, name_="ipc_ramp_end"),
+    _p("controller.ipc", "kp_1p", "float", "rad/(N m)", "proportional gain on the 1P d/q moments (ROSCO IPC_KP(1))",
+       0.0, name_="ipc_kp_1p"),
+    _p("controller.ipc", "kp_2p", "float", "rad/(N m)", "proportional gain on the 2P d/q moments (ROSCO IPC_KP(2))",
+       0.0, name_="ipc_kp_2p"),
+    _p("controller.ipc", "ki_1p", "float", "rad/(N m s)", "integral gain on the 1P d/q moments (ROSCO IPC_KI(1))",
+       0.0, name_="ipc_ki_1p"),
+    _p("controller.ipc", "ki_2p", "float", "rad/(N m s)", "integral gain on the 2P d/q moments (ROSCO IPC_KI(2))",
+       0.0, name_="ipc_ki_2p"),
+    _p("controller.ipc", "azimuth_offset_1p", "float", "rad",
+       "phase added to the azimuth in the inverse 1P transform (ROSCO IPC_aziOffset(1))", 0.0,
+       minimum=-2 * PI, maximum=2 * PI, name_="ipc_azimuth_offset_1p"),
+    _p("controller.ipc", "azimuth_offset_2p", "float", "rad",
+       "phase added to the azimuth in the inverse 2P transform (ROSCO IPC_aziOffset(2))", 0.0,
+       minimum=-2 * PI, maximum=2 * PI, name_="ipc_azimuth_offset_2p"),
+    _nonneg("controller.ipc", "integral_limit", "rad",
+            "limit of each d/q axis command and its integral (ROSCO IPC_IntSat)", 0.0, maximum=1.0,
+            name_="ipc_integral_limit"),
+    _p("controller.ipc", "saturation", "enum", "-",
+       "how the blade commands with IPC are limited (ROSCO IPC_SatMode 0-3): by the physical pitch limits only; "
+       "hard, by the minimum pitch (peak shaving); softly, the axis limit shrunk to the last mean pitch above "
+       "the pitch floor; softly, to the last mean pitch above the last minimum pitch",
+       "none", choices=("none", "minimum_pitch", "soft_pitch_floor", "soft_minimum_pitch"),
+       name_="ipc_saturation"),
+    _nonneg("controller.ipc", "actuator_frequency", "rad/s",
+            "corner of a first-order low-pass on each blade's IPC contribution (ROSCO IPC_CornerFreqAct; 0 = off)",
+            0.0, name_="ipc_actuator_frequency"),
+    _pos("controller.ipc", "moment_filter_damping", "-",
+         "damping of the moving band-pass on the blade root moments, centred on the filtered rotor speed "
+         "(ROSCO: 0.7)", 0.7, maximum=5.0, name_="ipc_moment_filter_damping"),
+    # ------------------------------------------------------- trailing-edge flaps
+    _p("controller.flaps", "mode", "enum", "-",
+       "trailing-edge flap control: off, or proportional-integral on each blade's filtered root moment "
+       "(ROSCO Flp_Mode 0, 2)", "none", choices=("none", "proportional"), name_="flap_mode"),
+    _p("controller.flaps", "kp", "float", "rad/(N m)", "flap gain on the negated filtered root moment (ROSCO Flp_Kp)",
+       0.0, name_="flap_kp"),
+    _p("controller.flaps", "ki", "float", "rad/(N m s)", "flap integral gain on the negated filtered root moment "
+       "(ROSCO Flp_Ki)", 0.0, name_="flap_ki"),
+    _nonneg("controller.flaps", "return_gain", "1/s",
+            "integral gain driving the flap back to zero, on the negated last flap command (ROSCO: 0.05 on the "
+            "angle in degrees, 0.05 x 180/pi on radians)", 0.05 * 180.0 / PI, name_="flap_return_gain"),
+    _nonneg("controller.flaps", "max_angle", "rad", "largest flap deflection either way (ROSCO Flp_MaxPit)", 0.1745,
+            maximum=1.6, name_="flap_max_angle"),
+    _nonneg("controller.flaps", "lowpass_frequency", "rad/s",
+            "natural frequency of the second-order low-pass on the root moments (ROSCO F_FlpCornerFreq(1); 0 = off)",
+            0.0, name_="flap_lowpass_frequency"),
+    _pos("controller.flaps", "lowpass_damping", "-", "damping of that low-pass (ROSCO F_FlpCornerFreq(2))", 1.0,
+         maximum=5.0, name_="flap_lowpass_damping"),
+    _nonneg("controller.flaps", "highpass_frequency", "rad/s",
+            "corner of the first-order high-pass on the root moments after the low-pass (ROSCO: 0.1; 0 = off)", 0.1,
+            name_="flap_highpass_frequency"),
+    _p("controller.flaps", "moment_notch", "bool", "-",
+       "also pass the root moments through the generator speed notch (controller.speed_filter.notch_*), after "
+       "the high-pass, as ROSCO 2.10 does with one generator speed notch", False, name_="flap_moment_notch"),
     # -------------------------------------------------------- initialisation
     _p("controller.initialisation", "first_call", "enum", "-",
        "first call: initialise to steady state and run a full step, or hold: return the measured blade pitch "

@@ -259,6 +259,14 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
         raise ParameterError(source, "turbine.min_rotor_speed",
                              f"a value below turbine.rated_rotor_speed ({v['rated_rotor_speed']})",
                              v["min_rotor_speed"])
+    if v["ipc_mode"] != "none" and v["ipc_ramp_end"] < v["ipc_ramp_start"]:
+        raise ParameterError(source, "controller.ipc.ramp_end_wind_speed",
+                             f"a value >= controller.ipc.ramp_start_wind_speed ({v['ipc_ramp_start']})",
+                             v["ipc_ramp_end"])
+    if v["ipc_mode"] != "none" and v["pitch_actuator_model"] != "none":
+        raise ParameterError(source, "controller.pitch_actuator.model",
+                             "none with controller.ipc.mode on (the actuator model runs on the collective command; "
+                             "one per blade is not implemented)", v["pitch_actuator_model"])
     if v["torque_min"] >= v["rated_generator_torque"]:
         raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
                              v["torque_min"])

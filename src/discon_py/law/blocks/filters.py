@@ -115,6 +115,22 @@ def reset(state, base, x):
 
 
 @per_step
+def set_coefficients(state, base, b0, b1, b2, a1, a2):
+    """Set the discrete coefficients directly (a filter discretised otherwise than by Tustin)."""
+    _set(state, base, b0, b1, b2, a1, a2)
+
+
+@per_step
+def restart(state, base, x):
+    """ROSCO's filter restart: the past inputs *and outputs* all set to ``x``
+    (equal to :func:`reset` for a unit-DC-gain filter, not for a high- or band-pass)."""
+    state[base + X1] = x
+    state[base + X2] = x
+    state[base + Y1] = x
+    state[base + Y2] = x
+
+
+@per_step
 def step(state, base, x):
     """Advance the filter by one sample and return its output."""
     y = (state[base + B0] * x + state[base + B1] * state[base + X1] + state[base + B2] * state[base + X2]
