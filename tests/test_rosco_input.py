@@ -184,7 +184,7 @@ def test_other_unsupported_or_bad_values_name_key_and_value(tmp_path, changes, k
 
 
 @pytest.mark.parametrize("changes,key,mapped", [
-    ({"PC_MaxRat": "2.0", "PC_MinRat": "-2.0"}, "PC_MaxRat", "actuators.pitch_rate_max"),
+    ({"PC_MaxRat": "6.0", "PC_MinRat": "-6.0"}, "PC_MaxRat", "actuators.pitch_rate_max"),
     ({"PC_Switch": "0.9"}, "PC_Switch", "controller.torque.region3_pitch_margin"),
     ({"PC_GS_angles": " ".join(["0.1"] * 30)}, "PC_GS_angles", "controller.schedule.pitch"),
     ({"VS_GenEff": "30"}, "VS_GenEff", "turbine.generator_efficiency"),
@@ -203,16 +203,16 @@ def test_missing_required_key_is_named(tmp_path):
 
 
 def test_all_unsupported_settings_are_listed(tmp_path):
-    e = rejected(tmp_path, {"IPC_ControlMode": "1", "SD_Mode": "1", "VS_ControlMode": "5"})
+    e = rejected(tmp_path, {"IPC_ControlMode": "3", "SD_Mode": "1", "VS_ControlMode": "5"})
     assert e.key == "IPC_ControlMode"                       # the first in file order
     assert "also not supported: VS_ControlMode 5, SD_Mode 1" in str(e)
 
 
-FLAG_VALUES = {"IPC_ControlMode": [0, 1], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],
+FLAG_VALUES = {"IPC_ControlMode": [0, 1, 2, 3], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],
                "SS_Mode": [0, 1, 2], "PS_Mode": [0, 1], "SD_Mode": [0, 1], "Fl_Mode": [0, 1, 2],
                "TD_Mode": [0, 1], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 1, 2],
                "PA_Mode": [0, 1, 2, 3]}
-SUPPORTED_VALUES = {"IPC_ControlMode": {0}, "VS_ControlMode": {0, 1, 2, 3}, "PC_ControlMode": {1},
+SUPPORTED_VALUES = {"IPC_ControlMode": {0, 1, 2}, "VS_ControlMode": {0, 1, 2, 3}, "PC_ControlMode": {1},
                     "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0},
                     "F_LPFType": {1, 2}, "VS_ConstPower": {0, 1}, "WE_Mode": {0, 1, 2}, "PA_Mode": {0, 1, 2}}
 TORQUE_LAWS = {0: "none", 1: "k_omega2_pi_transitions", 2: "tsr_tracking", 3: "tsr_tracking"}
@@ -227,6 +227,8 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
     changes.update({"F_LPFDamping": "0.7", "F_FlCornerFreq": "0.2 1.0"})
     path = write(tmp, changes)
     bad = {k for k, v in flags.items() if v not in SUPPORTED_VALUES[k]}
+    if not bad and flags["IPC_ControlMode"] in (1, 2) and flags["PA_Mode"] in (1, 2):
+        bad.add("PA_Mode")          # no per-blade actuator model with IPC (checked after the flags)
     if not bad:
         ps = convert.read(path)
         assert ps["pitch_compensation"] == (flags["Fl_Mode"] > 0)
@@ -234,6 +236,7 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
         assert ps["torque_law"] == TORQUE_LAWS[flags["VS_ControlMode"]]
         assert ps["wind_estimator"] == ("hub_wind", "immersion_invariance", "extended_kalman")[flags["WE_Mode"]]
         assert ps["peak_shaving"] == (flags["PS_Mode"] == 1)
+        assert ps["ipc_mode"] == ("none", "1p", "1p_2p")[flags["IPC_ControlMode"]]
     else:
         with pytest.raises(ParameterError) as e:
             convert.read(path)

@@ -69,7 +69,6 @@ from .discon_in import DisconIn
 
 #: mode flags that must be 0: key -> the ROSCO feature discon_py does not implement
 UNSUPPORTED_FLAGS = {
-    "IPC_ControlMode": "individual pitch control",
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
     "Y_ControlMode": "yaw control",
     "PRC_Mode": "power reference tracking",
@@ -77,7 +76,6 @@ UNSUPPORTED_FLAGS = {
     "SD_Mode": "the shutdown procedure",
     "TD_Mode": "tower fore-aft damping",
     "TRA_Mode": "tower resonance avoidance",
-    "Flp_Mode": "flap control",
     "PF_Mode": "pitch actuator faults",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
@@ -403,6 +401,58 @@ def map_settings(d: DisconIn) -> Mapping:
     elif n_twr > 0:
         notes.append(f"F_TwrTopNotch_N {n_twr}: accepted, no effect (it filters the Fl_Mode signal, Fl_Mode 0)")
 
+    # ---- individual pitch control
+    ipc_mode = flags["IPC_ControlMode"]
+    put("controller.ipc.mode", ("none", "1p", "1p_2p")[ipc_mode], "IPC_ControlMode")
+    if ipc_mode > 0:
+        if pa > 0:
+            raise d.error("PA_Mode", "0 with IPC_ControlMode > 0 (the pitch actuator model per blade is not "
+                          "implemented by discon_py)", pa)
+        ramp = d.array("IPC_Vramp", 2)
+        if ramp[1] < ramp[0]:
+            raise d.error("IPC_Vramp", "an increasing pair of wind speeds (m/s)", ramp)
+        put("controller.ipc.ramp_start_wind_speed", ramp[0], "IPC_Vramp")
+        put("controller.ipc.ramp_end_wind_speed", ramp[1], "IPC_Vramp")
+        sat = d.integer("IPC_SatMode", 0)
+        if sat not in (0, 1, 2, 3):
+            raise d.error("IPC_SatMode", "0, 1, 2 or 3", sat)
+        put("controller.ipc.saturation", ("none", "minimum_pitch", "soft_pitch_floor", "soft_minimum_pitch")[sat],
+            "IPC_SatMode")
+        put("controller.ipc.integral_limit", d.number("IPC_IntSat", expected="the IPC limit (rad)"), "IPC_IntSat")
+        kp = d.array("IPC_KP", 2)
+        ki = d.array("IPC_KI", 2)
+        offset = d.array("IPC_aziOffset", 2, 0.0)
+        put("controller.ipc.kp_1p", kp[0], "IPC_KP")
+        put("controller.ipc.kp_2p", kp[1], "IPC_KP")
+        put("controller.ipc.ki_1p", ki[0], "IPC_KI")
+        put("controller.ipc.ki_2p", ki[1], "IPC_KI")
+        put("controller.ipc.azimuth_offset_1p", offset[0], "IPC_aziOffset")
+        put("controller.ipc.azimuth_offset_2p", offset[1], "IPC_aziOffset")
+        put("controller.ipc.actuator_frequency", d.number("IPC_CornerFreqAct", 0.0), "IPC_CornerFreqAct")
+
+    # ---- trailing-edge flaps
+    flp = flags["Flp_Mode"]
+    put("controller.flaps.mode", "proportional" if flp == 2 else "none", "Flp_Mode")
+    if flp == 2:
+        if ipc_mode > 0:
+            raise d.error("Flp_Mode", "0 with IPC_ControlMode > 0 (ROSCO refuses the combination)", flp)
+        if n_gen > 1:
+            raise d.error("F_GenSpdNotch_N", "0 or 1 with Flp_Mode 2 (ROSCO filters the root moments with the notch "
+                          "of F_GenSpdNotch_Ind(F_GenSpdNotch_N + 1), past the list: undefined)", n_gen)
+        # with one generator speed notch ROSCO 2.10.6's library applies it to the moments too; with none it
+        # reads past the empty list (its library crashes on BAR_10's own file), discon_py applies none
+        put("controller.flaps.moment_notch", n_gen == 1, "F_GenSpdNotch_N (ROSCO's flap moment filter)")
+        angle = d.number("Flp_Angle", 0.0)
+        if angle != 0.0:
+            raise d.error("Flp_Angle", "0 with Flp_Mode 2 (ROSCO sends it in radians on the first call and "
+                          "degrees after)", angle)
+        put("controller.flaps.kp", d.number("Flp_Kp", expected="the flap gain (rad/(N m))"), "Flp_Kp")
+        put("controller.flaps.ki", d.number("Flp_Ki", expected="the flap integral gain (rad/(N m s))"), "Flp_Ki")
+        put("controller.flaps.max_angle", d.number("Flp_MaxPit", expected="the flap limit (rad)"), "Flp_MaxPit")
+        corner = d.array("F_FlpCornerFreq", 2)
+        put("controller.flaps.lowpass_frequency", corner[0], "F_FlpCornerFreq")
+        put("controller.flaps.lowpass_damping", corner[1], "F_FlpCornerFreq")
+
     put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     jtot = d.number("WE_Jtot", 0.0)
     m["_jtot"] = jtot
@@ -540,4 +590,7 @@ _FLAG_CHOICES = {
     "SS_Mode": ((0, 1), "0 or 1"),
     "Fl_Mode": ((0, 1, 2), "0, 1 or 2 (no floating feedback, nacelle velocity, nacelle pitch rate)"),
     "WE_Mode": ((0, 1, 2), "0, 1 or 2"),
+    "IPC_ControlMode": ((0, 1, 2), "0, 1 or 2 (no individual pitch control, 1P, 1P and 2P)"),
+    "Flp_Mode": ((0, 2), "0 or 2 (no flap control, or proportional-integral flap control on the root moments; "
+                         "the steady (1) and cyclic (3) flap modes are not implemented by discon_py)"),
 }
