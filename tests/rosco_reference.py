@@ -41,6 +41,10 @@ COLUMNS = (
     Column("hub_wind_speed", 27),
     Column("tower_top_acceleration", 53),
     Column("nacelle_pitch_acceleration", 83),
+    Column("blade_root_moment_1", 30),
+    Column("blade_root_moment_2", 31),
+    Column("blade_root_moment_3", 32),
+    Column("azimuth", 60),
 )
 C = {c.name: k for k, c in enumerate(COLUMNS)}
 N_RECORDS = 3300
@@ -93,7 +97,9 @@ def run_discon_py_library(library: Path, discon_in: Path, seq: np.ndarray, workd
 
 
 def _run_library(kind: str, library: Path, discon_in: Path, seq: np.ndarray, workdir: Path) -> dict[str, np.ndarray]:
-    """Returns pitch (record 45), torque (47), aviFAIL per step, the first message and the stdout."""
+    """Returns pitch (record 45), torque (47), aviFAIL, the blade pitch commands (42-44, ``blade_pitch``
+    shaped (steps, 3)) and the flap commands (120-122 converted from degrees to rad, ``flap``) per step,
+    the first message and the stdout."""
     workdir.mkdir(parents=True, exist_ok=True)
     np.save(workdir / "inputs.npy", np.asarray(seq, dtype=np.float64))
     proc = subprocess.run([sys.executable, str(Path(__file__).resolve()), kind, str(library), str(discon_in),
@@ -104,7 +110,8 @@ def _run_library(kind: str, library: Path, discon_in: Path, seq: np.ndarray, wor
                            f"{proc.stderr[-2000:]}")
     out = np.load(workdir / "outputs.npy")
     msg = (workdir / "message.txt").read_text() if (workdir / "message.txt").exists() else ""
-    return {"pitch": out[:, 0], "torque": out[:, 1], "fail": out[:, 2], "message": msg, "stdout": proc.stdout}
+    return {"pitch": out[:, 0], "torque": out[:, 1], "fail": out[:, 2], "blade_pitch": out[:, 3:6],
+            "flap": np.radians(out[:, 6:9]), "message": msg, "stdout": proc.stdout}
 
 
 def _rosco_caller(lib_path: str):
@@ -140,7 +147,8 @@ def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inp
     swap = np.zeros(N_RECORDS, dtype=np.float32)
     swap[129 - 1] = N_RECORDS
     swap[61 - 1] = 3              # number of blades
-    out = np.full((seq.shape[0], 3), np.nan)
+    swap[28 - 1] = 1              # individual pitch control available (ROSCO refuses IPC without it)
+    out = np.full((seq.shape[0], 9), np.nan)
     first_message = ""
     for k in range(seq.shape[0]):
         for c, col in enumerate(COLUMNS):
@@ -148,7 +156,9 @@ def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inp
         for r in BLADE_PITCH_RECORDS:
             swap[r - 1] = seq[k, C["blade_pitch"]]
         fail, msg = call(swap, 0 if k == 0 else 1, discon_in, outname)
-        out[k] = (swap[45 - 1], swap[47 - 1], fail)
+        out[k, :3] = (swap[45 - 1], swap[47 - 1], fail)
+        out[k, 3:6] = swap[42 - 1:45 - 1]
+        out[k, 6:9] = swap[120 - 1:123 - 1]
         if fail != 0 and not first_message:
             first_message = msg
         if fail < 0:
@@ -167,12 +177,15 @@ def run_discon_py(params, seq: np.ndarray) -> dict[str, np.ndarray]:
     record = params.record() if hasattr(params, "record") else params
     state, outputs, inputs = new_state(), np.zeros(N_OUTPUTS), np.zeros(N_INPUTS)
     n = seq.shape[0]
-    res = {"pitch": np.zeros(n), "torque": np.zeros(n), "fault": np.zeros(n, dtype=int), "region": np.zeros(n)}
+    res = {"pitch": np.zeros(n), "torque": np.zeros(n), "fault": np.zeros(n, dtype=int), "region": np.zeros(n),
+           "blade_pitch": np.zeros((n, 3)), "flap": np.zeros((n, 3))}
     idx = [int(I[c.name]) for c in COLUMNS]
     for k in range(n):
         inputs[idx] = seq[k]
         res["fault"][k] = law.step(record, state, inputs, outputs)
-        res["pitch"][k] = outputs[O.pitch_command]
+        res["pitch"][k] = outputs[O.blade_pitch_command_1]   # record 45: blade 1's command, as ROSCO
+        res["blade_pitch"][k] = outputs[O.blade_pitch_command_1:O.blade_pitch_command_1 + 3]
+        res["flap"][k] = outputs[O.flap_command_1:O.flap_command_1 + 3]
         res["torque"][k] = outputs[O.torque_command]
         res["region"][k] = outputs[O.region]
     return res

@@ -67,6 +67,7 @@ from discon_py.rosco import convert  # noqa: E402
 
 TOL_PITCH = 1e-6      # rad
 TOL_TORQUE = 1e-6     # fraction of rated generator torque
+TOL_FLAP = 1e-6       # rad (ROSCO's flap records hold degrees, compared in rad)
 DT = 0.0125
 
 LIBDISCON, EXAMPLES = rosco_paths()
@@ -184,6 +185,24 @@ SEQUENCES = {"steps": steps_sequence, "ramp": ramp_sequence, "turbulence": turbu
              "near_rated": near_rated_sequence}
 
 
+def with_blade_loads(seq: np.ndarray, rotor_moment: float, seed: int = 3) -> np.ndarray:
+    """Blade root out-of-plane moments (records 30-32) and the azimuth (60) added to a sequence: the azimuth
+    integrates the rotor speed; each blade sees a mean moment swinging +-20 % over 40 s, a 1P tilt/yaw
+    moment (0.35 of the mean, phase 0.4 rad), a 2P one (0.12) and noise (0.025), so IPC and flaps act."""
+    rng = np.random.default_rng(seed)
+    seq = seq.copy()
+    n = seq.shape[0]
+    t = seq[:, C["time"]]
+    psi = np.mod(np.cumsum(seq[:, C["rotor_speed"]]) * DT, 2 * np.pi)
+    for k in range(3):
+        a = psi + 2 * np.pi * k / 3
+        seq[:, C[f"blade_root_moment_{k + 1}"]] = rotor_moment * (
+            1.0 + 0.2 * np.sin(2 * np.pi * t / 40.0) + 0.35 * np.cos(a - 0.4) + 0.12 * np.cos(2 * a + 0.3)
+            + 0.025 * rng.standard_normal(n))
+    seq[:, C["azimuth"]] = psi
+    return as_float32(seq)
+
+
 # ---------------------------------------------------------------- comparison
 def assert_agree(ps, ours: dict, theirs: dict, label: str) -> None:
     assert np.all(theirs["fail"] == 0), f"{label}: ROSCO failed: {theirs['message']}"
@@ -195,6 +214,15 @@ def assert_agree(ps, ours: dict, theirs: dict, label: str) -> None:
                                      f"(discon_py {ours['pitch'][k]!r}, ROSCO {theirs['pitch'][k]!r})")
     assert d_torque[j] <= TOL_TORQUE, (f"{label}: torque differs by {d_torque[j]:.3g} x rated at step {j} "
                                        f"(discon_py {ours['torque'][j]!r}, ROSCO {theirs['torque'][j]!r})")
+    # every blade's command (records 42-44) and, with flap control, every flap (120-122)
+    d_blades = np.abs(ours["blade_pitch"] - theirs["blade_pitch"])
+    k, b = np.unravel_index(int(np.argmax(d_blades)), d_blades.shape)
+    assert d_blades[k, b] <= TOL_PITCH, (f"{label}: pitch of blade {b + 1} differs by {d_blades[k, b]:.3g} rad at "
+                                         f"step {k}")
+    if ps["flap_mode"] != "none":
+        d_flap = np.abs(ours["flap"] - theirs["flap"])
+        k, b = np.unravel_index(int(np.argmax(d_flap)), d_flap.shape)
+        assert d_flap[k, b] <= TOL_FLAP, f"{label}: flap of blade {b + 1} differs by {d_flap[k, b]:.3g} rad at step {k}"
 
 
 @pytest.mark.parametrize("sequence", list(SEQUENCES))
@@ -408,21 +436,31 @@ EXAMPLE_FILES = {
     "IEA-15-240-RWT-Monopile_wDTUcontroller": (
         "Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-Monopile_wDTUcontroller/control/DISCON.IN",
         ("file", "DTU Wind Energy's basic controller")),
-    "BAR_10": ("Test_Cases/BAR_10/BAR_10_DISCON.IN", ("Flp_Mode", "flap control is not implemented")),
+    "BAR_10": ("Test_Cases/BAR_10/BAR_10_DISCON.IN", None),
     "MHK_RM1": ("Test_Cases/MHK_RM1/MHK_RM1_DISCON.IN", None),
-    "NREL-2p8-127": ("Test_Cases/NREL_2p8_127/NREL-2p8-127_DISCON.IN",
-                     ("IPC_ControlMode", "individual pitch control is not implemented")),
+    "NREL-2p8-127": ("Test_Cases/NREL_2p8_127/NREL-2p8-127_DISCON.IN", None),
     "DISCON_v2.2.0": ("example_inputs/DISCON_v2.2.0.IN", ("PerfFileName", "an input file not supplied")),
     "minimal_DISCON": ("example_inputs/minimal_DISCON.IN", None),
     "minimal_DISCON_err": ("example_inputs/minimal_DISCON_err.IN", ("StC_Mode", "user code built into ROSCO")),
 }
 
 
+#: a generator speed notch added to BAR_10 so that ROSCO 2.10.6's library runs it (see below)
+ROSCO_RUNNABLE = {"BAR_10": {"F_NumNotchFilts": "1", "F_NotchFreqs": "3.0", "F_NotchBetaNum": "0.1",
+                             "F_NotchBetaDen": "0.25", "F_GenSpdNotch_N": "1", "F_GenSpdNotch_Ind": "1"}}
+#: mean blade root moment of the example sequences (N m)
+BLADE_MOMENT = 8e6
+
+
 @pytest.mark.parametrize("name", list(EXAMPLE_FILES))
 def test_rosco_example_files(tmp_path, name):
     """Each DISCON.IN ROSCO 2.10.6 ships is accepted, by `convert` and by the library's input reader,
-    and agrees with libdiscon.so; or it is refused naming the key and the reason.  (Flap control and
-    IPC, the two refusals that are not an outside program or a missing file, are still to do.)"""
+    and agrees with libdiscon.so; or it is refused naming the key and the reason (an outside program, a
+    missing file).  The sequences carry blade root moments and an azimuth, so IPC (NREL-2p8-127) and the
+    flaps (BAR_10) act.  ROSCO 2.10.6's library crashes (SIGSEGV) on BAR_10's own file: with Flp_Mode 2
+    it filters the root moments with the notch F_GenSpdNotch_Ind(F_GenSpdNotch_N + 1), past the end of
+    the empty list; BAR_10 is compared with one generator speed notch added (:data:`ROSCO_RUNNABLE`),
+    where its library applies that notch to the moments too, as discon_py does."""
     from discon_py.discon.controller_input import load_controller_input
     from discon_py.errors import ParameterError
     relative, refusal = EXAMPLE_FILES[name]
@@ -435,10 +473,10 @@ def test_rosco_example_files(tmp_path, name):
             assert e.value.key == key and reason in str(e.value), str(e.value)
         return
     assert load_controller_input(source).values == convert.read(source).values
-    path = write_discon_in(source, tmp_path / "DISCON.IN")
+    path = write_discon_in(source, tmp_path / "DISCON.IN", ROSCO_RUNNABLE.get(name))
     ps = convert.read(path)
     for sequence in ("steps", "turbulence"):
-        seq = SEQUENCES[sequence](ps)
+        seq = with_blade_loads(SEQUENCES[sequence](ps), BLADE_MOMENT)
         # start within the pitch limits (ROSCO echoes an out-of-range first pitch unsaturated, see above)
         seq[:, C["blade_pitch"]] = np.maximum(seq[:, C["blade_pitch"]], as_float32(np.array([ps["pitch_min"]]))[0])
         seq[:, C["blade_pitch"]] = np.where(seq[:, C["blade_pitch"]] < ps["pitch_min"],
@@ -447,3 +485,74 @@ def test_rosco_example_files(tmp_path, name):
         ours = run_discon_py(ps, seq)
         assert set(ours["fault"]) == {0}
         assert_agree(ps, ours, run_rosco(path, seq, tmp_path / f"rosco_{sequence}"), f"{name}/{sequence}")
+
+
+# ---------------------------------------------------------------- IPC and flaps
+IPC_FILE = EXAMPLES / "NREL_2p8_127" / "NREL-2p8-127_DISCON.IN"
+FLAP_FILE = EXAMPLES / "BAR_10" / "BAR_10_DISCON.IN"
+
+
+@pytest.fixture(scope="module")
+def blade_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("blades")
+    return {"ipc": write_discon_in(IPC_FILE, folder / "ipc" / "DISCON.IN", {"LoggingLevel": "0"}),
+            "ipc_2p_offset": write_discon_in(IPC_FILE, folder / "ipc_2p" / "DISCON.IN", {
+                "LoggingLevel": "0", "IPC_KP": "2.0e-9   0.0", "IPC_aziOffset": "0.1  0.0",
+                "IPC_SatMode": "1", "IPC_CornerFreqAct": "3.0"}),
+            "flaps": write_discon_in(FLAP_FILE, folder / "flaps" / "DISCON.IN",
+                                     {"LoggingLevel": "0", **ROSCO_RUNNABLE["BAR_10"]})}
+
+
+@pytest.mark.parametrize("case,mean_speed", [("ipc", 11.5), ("ipc", 14.0), ("ipc_2p_offset", 14.0),
+                                             ("flaps", 9.0), ("flaps", 11.5)])
+def test_ipc_and_flap_agreement(blade_files, tmp_path, case, mean_speed):
+    """NREL-2p8-127's IPC (1P, integral, ramped in with the estimated wind, soft saturation) and, with a
+    proportional term, an azimuth offset, the hard saturation and the actuator low-pass; BAR_10's flaps:
+    every blade's pitch, the torque and every flap agree with libdiscon.so on closed-loop rotor inputs
+    with 1P/2P blade root moments, and IPC and flaps move by tenths of a radian."""
+    path = blade_files[case]
+    ps = convert.read(path)
+    seq = with_blade_loads(estimator_sequence(ps, mean_speed), BLADE_MOMENT)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, ours, theirs, f"{case}/{mean_speed} m/s")
+    if case.startswith("ipc"):
+        spread = ours["blade_pitch"][:, 0] - ours["blade_pitch"][:, 1]
+        assert np.ptp(spread) > (0.1 if mean_speed > 12 else 0.01)
+    else:
+        assert np.ptp(ours["flap"]) > 0.1 and np.abs(ours["flap"]).max() <= ps["flap_max_angle"] + 1e-12
+
+
+@pytest.mark.parametrize("case,change,what", [("ipc", {"ipc_ki_1p": 1.01}, "pitch .*differs"),
+                                              ("ipc", {"ipc_ramp_end": 1.01}, "pitch .*differs"),
+                                              ("flaps", {"flap_kp": 1.01}, "flap of blade")])
+def test_ipc_and_flap_agreement_fails_beyond_tolerance(blade_files, tmp_path, case, change, what):
+    """A 1 % change of the IPC integral gain, of the end of its wind ramp or of the flap gain is far outside
+    the tolerances."""
+    path = blade_files[case]
+    ps = convert.read(path)
+    (name, factor), = change.items()
+    seq = with_blade_loads(estimator_sequence(ps, 11.5), BLADE_MOMENT)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match=what):
+        assert_agree(ps, run_discon_py(ps.replace(**{name: factor * ps[name]}), seq), theirs, f"changed {name}")
+
+
+@pytest.mark.parametrize("case", ["ipc", "flaps"])
+def test_built_library_ipc_and_flaps_agree_with_rosco(blade_files, tmp_path, case):
+    """The built library, given the DISCON.IN as accINFILE, writes ROSCO's blade pitch (42-45) and flap
+    (120-122, degrees) records."""
+    library = built_library()
+    if library is None:
+        pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
+    path = blade_files[case]
+    ps = convert.read(path)
+    seq = with_blade_loads(estimator_sequence(ps, 11.5), BLADE_MOMENT)
+    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
+    assert np.all(ours["fail"] == 0), ours["message"]
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"library {case}")
+    law = run_discon_py(ps, seq)
+    np.testing.assert_allclose(ours["blade_pitch"], law["blade_pitch"], rtol=0, atol=2e-7)
+    np.testing.assert_allclose(ours["flap"], law["flap"], rtol=0, atol=2e-7)
