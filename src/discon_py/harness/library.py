@@ -39,9 +39,17 @@ _INPUT_RECORDS = {s.name: s.record for s in INPUTS}
 
 def command_records(values: dict) -> list[tuple[str, int]]:
     """(output name, avrSWAP record) of every command the library writes for
-    these parameter values: pitch (45; 42-44 repeat it), torque (47), then the
-    cable DeltaL / DeltaLdot and the ballast column forces when enabled."""
-    out = [("pitch_command", OUTPUTS[O.pitch_command].record), ("torque_command", OUTPUTS[O.torque_command].record)]
+    these parameter values: pitch (45; 42-44 repeat it, or with individual pitch
+    control 45 and 42-44 are the blades' commands), torque (47), then the cable
+    DeltaL / DeltaLdot and the ballast column forces when enabled.  (The flap
+    records 120-122 hold degrees, the flap outputs radians: not listed.)"""
+    if values.get("ipc_mode", "none") != "none":
+        out = [("blade_pitch_command_1", OUTPUTS[O.pitch_command].record)]
+        out += [(f"blade_pitch_command_{k + 1}", OUTPUTS[O.blade_pitch_command_1 + k].record) for k in range(1, 3)]
+        out.append(("torque_command", OUTPUTS[O.torque_command].record))
+    else:
+        out = [("pitch_command", OUTPUTS[O.pitch_command].record),
+               ("torque_command", OUTPUTS[O.torque_command].record)]
     if values["cable_control"]:
         for k in range(values["cable_count"]):
             dl, dldot = cable_records(values["cable_first_channel"], k)
