@@ -59,6 +59,12 @@ def input_sequence(ps: ParameterSet, n: int, dt: float = 0.02, seed: int = 0) ->
         "platform_pitch_rate": 0.0115 * np.cos(0.23 * t), "nacelle_pitch_acceleration": 0.003 * np.sin(0.23 * t),
         "tower_top_acceleration": 0.3 * np.sin(0.23 * t), "generator_power": np.full(n, 0.95 * ps["rated_power"]),
     }
+    # blade root moments with a 1P tilt moment on the azimuth (read by IPC and the flaps)
+    psi = np.mod(np.cumsum(speed / gb) * dt, 2 * np.pi)
+    seq["azimuth"] = psi
+    for k in range(3):
+        seq[f"blade_root_moment_{k + 1}"] = 1e7 * (1 + 0.3 * np.cos(psi + 2 * np.pi * k / 3)) \
+            + 2e5 * rng.standard_normal(n)
     missing = set(INPUT_NAMES) - set(seq)
     assert not missing, f"input_sequence does not cover {missing}"
     return {k: np.asarray(v, dtype=np.float32) for k, v in seq.items()}

@@ -91,19 +91,23 @@ def run_rosco(discon_in: Path, seq: np.ndarray, workdir: Path) -> dict[str, np.n
     return _run_library("rosco", rosco_paths()[0], discon_in, seq, workdir)
 
 
-def run_discon_py_library(library: Path, discon_in: Path, seq: np.ndarray, workdir: Path) -> dict[str, np.ndarray]:
-    """Step the built discon_py DISCON library through ``seq`` in a fresh subprocess."""
-    return _run_library("discon_py", library, discon_in, seq, workdir)
+def run_discon_py_library(library: Path, discon_in: Path, seq: np.ndarray, workdir: Path,
+                          n_records: int = N_RECORDS) -> dict[str, np.ndarray]:
+    """Step the built discon_py DISCON library through ``seq`` in a fresh subprocess, with an avrSWAP
+    of ``n_records`` records (record 129)."""
+    return _run_library("discon_py", library, discon_in, seq, workdir, n_records)
 
 
-def _run_library(kind: str, library: Path, discon_in: Path, seq: np.ndarray, workdir: Path) -> dict[str, np.ndarray]:
+def _run_library(kind: str, library: Path, discon_in: Path, seq: np.ndarray, workdir: Path,
+                 n_records: int = N_RECORDS) -> dict[str, np.ndarray]:
     """Returns pitch (record 45), torque (47), aviFAIL, the blade pitch commands (42-44, ``blade_pitch``
     shaped (steps, 3)) and the flap commands (120-122 converted from degrees to rad, ``flap``) per step,
     the first message and the stdout."""
     workdir.mkdir(parents=True, exist_ok=True)
     np.save(workdir / "inputs.npy", np.asarray(seq, dtype=np.float64))
     proc = subprocess.run([sys.executable, str(Path(__file__).resolve()), kind, str(library), str(discon_in),
-                           str(workdir / "case.SrvD"), str(workdir / "inputs.npy"), str(workdir / "outputs.npy")],
+                           str(workdir / "case.SrvD"), str(workdir / "inputs.npy"), str(workdir / "outputs.npy"),
+                           str(n_records)],
                           cwd=workdir, capture_output=True, text=True, timeout=600)
     if proc.returncode != 0:
         raise RuntimeError(f"{kind} subprocess failed ({proc.returncode}):\n{proc.stdout[-2000:]}\n"
@@ -137,15 +141,15 @@ def _rosco_caller(lib_path: str):
 
 
 def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inputs_path: str,
-                     outputs_path: str) -> None:
+                     outputs_path: str, n_records: str = str(N_RECORDS)) -> None:
     seq = np.load(inputs_path)
     if kind == "rosco":
         call = _rosco_caller(lib_path)
     else:
         from discon_py.harness.library import Library
         call = Library(lib_path).call
-    swap = np.zeros(N_RECORDS, dtype=np.float32)
-    swap[129 - 1] = N_RECORDS
+    swap = np.zeros(int(n_records), dtype=np.float32)
+    swap[129 - 1] = int(n_records)
     swap[61 - 1] = 3              # number of blades
     swap[28 - 1] = 1              # individual pitch control available (ROSCO refuses IPC without it)
     out = np.full((seq.shape[0], 9), np.nan)
@@ -192,4 +196,4 @@ def run_discon_py(params, seq: np.ndarray) -> dict[str, np.ndarray]:
 
 
 if __name__ == "__main__":
-    _subprocess_main(*sys.argv[1:7])
+    _subprocess_main(*sys.argv[1:8])

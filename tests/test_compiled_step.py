@@ -118,7 +118,11 @@ def _run(host, library, ps, path, seq, tmp_path, name, env):
 
 
 def test_compiled_and_jit_steps_give_identical_commands(library, host, tmp_path):
-    ps = full_features(load_params("usflowt"))
+    # every feature, with individual pitch control (1P and 2P) and the flaps: the Coleman transform's
+    # sin/cos pairs become sincos calls in the compiled object
+    ps = full_features(load_params("usflowt"), ipc_mode="1p_2p", ipc_ki_1p=1e-8, ipc_kp_1p=1e-9, ipc_ki_2p=1e-8,
+                       ipc_integral_limit=0.1, flap_mode="proportional", flap_kp=1e-8, flap_ki=1e-9,
+                       flap_lowpass_frequency=5.0)
     path = write_parameters(ps, tmp_path / "full.yaml")
     seq = input_sequence(ps, 300, DT, seed=5)
     got = {}

@@ -52,6 +52,7 @@ pytest.importorskip("rosco", reason=ROSCO_MISSING)
 from conftest import PARAMS  # noqa: E402
 from rosco_reference import (  # noqa: E402
     COLUMNS,
+    N_RECORDS,
     C,
     as_float32,
     rosco_paths,
@@ -540,19 +541,21 @@ def test_ipc_and_flap_agreement_fails_beyond_tolerance(blade_files, tmp_path, ca
         assert_agree(ps, run_discon_py(ps.replace(**{name: factor * ps[name]}), seq), theirs, f"changed {name}")
 
 
+@pytest.mark.parametrize("n_records", [N_RECORDS, 129])
 @pytest.mark.parametrize("case", ["ipc", "flaps"])
-def test_built_library_ipc_and_flaps_agree_with_rosco(blade_files, tmp_path, case):
+def test_built_library_ipc_and_flaps_agree_with_rosco(blade_files, tmp_path, case, n_records):
     """The built library, given the DISCON.IN as accINFILE, writes ROSCO's blade pitch (42-45) and flap
-    (120-122, degrees) records."""
+    (120-122, degrees) records, also for a host whose avrSWAP ends at record 129 (the shortest the library
+    accepts: every record IPC and the flaps read or write lies below it)."""
     library = built_library()
     if library is None:
         pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
     path = blade_files[case]
     ps = convert.read(path)
     seq = with_blade_loads(estimator_sequence(ps, 11.5), BLADE_MOMENT)
-    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
+    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py", n_records)
     assert np.all(ours["fail"] == 0), ours["message"]
-    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"library {case}")
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"library {case}, {n_records} records")
     law = run_discon_py(ps, seq)
     np.testing.assert_allclose(ours["blade_pitch"], law["blade_pitch"], rtol=0, atol=2e-7)
     np.testing.assert_allclose(ours["flap"], law["flap"], rtol=0, atol=2e-7)

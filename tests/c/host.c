@@ -135,7 +135,7 @@ static const float GUARD_VALUE = -123456.75f;
 
 static int owned(int rec)
 {
-    static const int fixed[] = {35, 36, 41, 42, 43, 44, 45, 46, 47, 48, 55, 56, 65, 79};
+    static const int fixed[] = {35, 36, 41, 42, 43, 44, 45, 46, 47, 48, 55, 56, 65, 79, 120, 121, 122};
     for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++)
         if (rec == fixed[i])
             return 1;

@@ -77,6 +77,7 @@ C_LIBRARY = frozenset({
     "memset", "memcpy", "memmove", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
     "tanh", "exp", "expm1", "log", "log1p", "log10", "log2", "pow", "sqrt", "cbrt", "hypot", "fmod",
     "floor", "ceil", "round", "trunc", "rint", "nearbyint", "copysign", "fmin", "fmax", "exp2", "ldexp",
+    "sincos",  # LLVM's code generator fuses sin(x) and cos(x) of one angle (the IPC's Coleman transform)
 })
 
 #: the code-generation target by architecture: (LLVM cpu name, features)
