@@ -113,7 +113,7 @@ def _library_log(case_dir: Path, name: str):
 def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSpec, tmax: float,
              case_dir: str | os.PathLike, transient: float = 100.0, initial: InitialConditions | None = None,
              name: str | None = None, progress: bool = True, openfast: str | os.PathLike | None = None,
-             deck=None) -> CaseResult:
+             deck=None, cable_segments: int | None = None) -> CaseResult:
     """Run one case in ``case_dir`` and write its metrics and figure (see the module docstring)."""
     from ..study import metrics as metrics_module
     from .deck import Deck
@@ -130,7 +130,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
     deck = deck if deck is not None else Deck.read(model)
     if initial is None:
         initial = for_case(model, wind.speed, controller.parameters)
-    deck.configure(controller, tmax, initial)
+    actuator_info = deck.configure(controller, tmax, initial, cable_segments=cable_segments)
     apply_wind(deck, wind)
     fst = deck.write(case_dir, name)
     run = run_openfast(fst, openfast, progress=progress, description=f"OpenFAST {controller.label}", tmax=tmax)
@@ -144,6 +144,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
         values["fault_steps"] = float(np.count_nonzero(log["fault"][kept]))
     else:  # OpenFAST does not output the controller's fault code: unknown without the library's log
         values["fault_steps"] = float("nan")
+    values.update(actuator_metrics(out, transient))
     info = {
         "model": str(model), "case_folder": str(case_dir), "fst": str(fst),
         "controller": controller.label, "library": str(controller.library),
@@ -156,6 +157,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
         "initial_conditions_source": initial.source,
         "wall_seconds": run.wall_seconds, "openfast_log": str(run.log),
         "library_log": str(case_dir / f"{name}.discon_py.tsv") if log is not None else None,
+        "platform_actuators": actuator_info,
     }
     result = CaseResult(name, case_dir, fst, controller, wind, initial, out, ts, values, info)
     write_case_files(result)
@@ -164,10 +166,35 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
     return result
 
 
+#: MoorDyn's fairlead tension channels of the model (N after SI conversion)
+FAIRLEAD_TENSIONS = ("FAIRTEN1", "FAIRTEN2", "FAIRTEN3")
+
+
+def actuator_metrics(out, transient: float) -> dict[str, float]:
+    """Fairlead tension extremes (MoorDyn's FairTen channels) and the ballast StC forces' mean
+    (ServoDyn's SStC<k>_Fzi) over ``t >= transient``, where the output has them."""
+    t = out["Time"]
+    kept = t >= transient - 1e-9
+    values: dict[str, float] = {}
+    tensions = [out.si(c)[kept] for c in FAIRLEAD_TENSIONS if c in out.channels]
+    if tensions:
+        values["fairlead_tension_min"] = float(min(x.min() for x in tensions))
+        values["fairlead_tension_max"] = float(max(x.max() for x in tensions))
+    k = 1
+    while f"SStC{k}_Fzi" in out.channels:
+        values[f"ballast_stc{k}_force_mean"] = float(np.mean(out.si(f"SStC{k}_Fzi")[kept]))
+        k += 1
+    return values
+
+
 def _metric_units() -> dict[str, tuple[str, str]]:
     from ..study.metrics import METRICS
     units = {m.name: (m.unit, m.description) for m in METRICS}
     units["speed_std_rpm"] = ("rpm", "generator speed STD")
+    units["fairlead_tension_min"] = ("N", "smallest MoorDyn fairlead tension")
+    units["fairlead_tension_max"] = ("N", "largest MoorDyn fairlead tension")
+    for k in range(1, 5):
+        units[f"ballast_stc{k}_force_mean"] = ("N", f"mean vertical force of ballast StC {k} (ServoDyn)")
     return units
 
 

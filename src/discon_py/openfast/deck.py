@@ -23,7 +23,10 @@ Settings made (:meth:`Deck.configure`):
 * the output channels the metrics and the figure read (:data:`REQUIRED_CHANNELS`);
 * InflowWind: steady wind (``WindType`` 1 at ``RefHt``), a TurbSim ``.bts``
   (``WindType`` 3) or a uniform wind file (``WindType`` 2);
-* ElastoDyn initial conditions (:class:`~.initial_conditions.InitialConditions`).
+* ElastoDyn initial conditions (:class:`~.initial_conditions.InitialConditions`);
+* the platform actuators a discon_py parameter file switches on: ballast
+  columns as ServoDyn substructure StCs, cables as MoorDyn line control
+  (:mod:`.actuators`).
 """
 from __future__ import annotations
 
@@ -31,6 +34,7 @@ import math
 import os
 from pathlib import Path
 
+from . import actuators
 from .controllers import ControllerSetup
 from .initial_conditions import InitialConditions
 
@@ -100,8 +104,11 @@ class Deck:
         """The DISCON.IN the model's ServoDyn names (absolute)."""
         return Path(self.fst_vt["ServoDyn"]["DLL_InFile"]).resolve()
 
-    def configure(self, controller: ControllerSetup, tmax: float, initial: InitialConditions) -> None:
-        """Controller, run length, outputs and initial conditions (see the module docstring)."""
+    def configure(self, controller: ControllerSetup, tmax: float, initial: InitialConditions,
+                  cable_segments: int | None = None, line_outputs: bool | None = None) -> dict:
+        """Controller, run length, outputs, initial conditions and platform actuators (see the
+        module docstring); returns what :func:`.actuators.configure` set up.  ``line_outputs``
+        (default: when the discon_py library logs) writes MoorDyn's controlled-line files."""
         vt = self.fst_vt
         if int(vt["Fst"]["CompServo"]) != 1:
             raise DeckError(f"{self.source}: CompServo is {vt['Fst']['CompServo']}; a controller needs ServoDyn (1)")
@@ -133,6 +140,13 @@ class Deck:
                 continue
             vt["outlist"][module][channel] = True
         self.set_initial_conditions(initial)
+        ps = controller.parameters
+        if line_outputs is None:
+            line_outputs = ps is not None and bool(ps["log_enabled"])
+        try:
+            return actuators.configure(vt, ps, cable_segments, line_outputs)
+        except actuators.ActuatorSetupError as e:
+            raise DeckError(f"{self.source}: {e}") from None
 
     def set_initial_conditions(self, ic: InitialConditions) -> None:
         """ElastoDyn's BlPitch(1..3) [deg], RotSpeed [rpm], PtfmPitch [deg], PtfmSurge [m]."""
