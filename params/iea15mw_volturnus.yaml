@@ -2,8 +2,9 @@
 # Sources: [IEA] IEA Wind TCP Task 37, NREL/TP-5000-75698 (2020); [ROSCO] rosco 2.10.6
 # Examples/Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi_DISCON.IN (Apache-2.0);
 # [REF] shared/reference/reference_turbines.md (RAFT one-DOF pitch equivalent).
-# The cable and ballast actuators do not exist on VolturnUS-S: their features stay off and
-# their numbers are placeholders (ASSUMPTION) kept only so the file is complete.
+# The cable and ballast actuators do not exist on VolturnUS-S: their features stay off here.
+# Their geometry is the real platform's ([MODEL]: ROSCO 2.10.6's IEA-15-240-RWT-UMaineSemi
+# OpenFAST model, HydroDyn columns and MoorDyn lines); their authority is an ASSUMPTION.
 # The controller.schedule block is produced by `discon-py tune` from the tuning block.
 turbine:
   name: IEA 15 MW on VolturnUS-S
@@ -43,17 +44,20 @@ actuators:
   torque_min: 0.0                  # N m
   torque_rate_max: 4.5e6   # [ROSCO] VS_MaxRat, N m/s
   torque_time_constant: 0.05       # ASSUMPTION s (simulator)
-  ballast_columns: 3               # ASSUMPTION: three buoyancy cans (SpiderFLOAT legs)
-  ballast_column_radius: 50.0      # ASSUMPTION m
-  ballast_first_azimuth: 0.0       # ASSUMPTION: column 1 downwind
-  ballast_moment_max: 1.5e8        # ASSUMPTION N m (about 300 t of water moved over 50 m)
+  ballast_columns: 3               # [MODEL] the three outer columns (ballast water in them: ASSUMPTION)
+  ballast_column_radius: 51.75     # [MODEL] column centres 51.75 m from the tower axis
+  ballast_first_azimuth: 3.141592653589793   # [MODEL] column 1 upwind at (-51.75, 0); 2 and 3 at +-60 deg
+  ballast_moment_max: 1.5e8        # ASSUMPTION N m (1.9 MN, about 200 t of water, in the upwind column)
   ballast_moment_rate_max: 5.0e5   # ASSUMPTION N m/s: full authority in 5 minutes
   ballast_time_constant: 60.0      # ASSUMPTION s (simulator): pumps settle in minutes
-  cable_count: 3                   # ASSUMPTION: one stay cable per leg
-  cable_first_azimuth: 0.0         # ASSUMPTION: cable 1 downwind
-  cable_moment_per_length: 5.0e7   # ASSUMPTION N m per metre of shortening at azimuth 0
-  cable_length_min: -2.0           # ASSUMPTION m
-  cable_length_max: 2.0            # ASSUMPTION m
+  cable_count: 3                   # [MODEL] the three catenary mooring lines, length-controlled at the fairlead
+  cable_first_azimuth: 3.141592653589793   # [MODEL] line 1's fairlead upwind at (-58, 0, -14); lines 2, 3 at +-60 deg
+  # Quasi-static MoorDyn perturbation in OpenFAST v5 (platform held at the 14 m/s mean offset, surge 15 m,
+  # pitch 2.6 deg; each line +-1 m; moment of the fairlead forces about the platform reference point):
+  # line 1 +9.84e5, lines 2 and 3 -2.91e5 N m per metre of lengthening; least-squares fit of c cos(a):
+  cable_moment_per_length: -8.5e5  # [MODEL] N m/m (negative: lengthening a downwind catenary line pitches upwind)
+  cable_length_min: -8.0           # ASSUMPTION m (a fairlead chain jack); MoorDyn allows -L/(2N) = -8.5 m at N = 50
+  cable_length_max: 8.0            # ASSUMPTION m; MoorDyn allows L/N = 17 m at N = 50
   cable_length_rate_max: 0.5       # ASSUMPTION m/s
   cable_time_constant: 2.0         # ASSUMPTION s: the paper asks for actuation faster than 15 s
 controller:
@@ -138,7 +142,7 @@ controller:
     ki: 0.0
     kd: 0.0
     derivative_time_constant: 0.5
-    moment_max: 1.0e8              # ASSUMPTION N m
+    moment_max: 1.0e7              # the cables' authority: 8 m x 1.5 x 8.5e5 N m/m (least-norm allocation)
   safety:
     overspeed_protection: true
     overspeed_ratio: 1.5           # above the study's 20 % threshold so the study sees the peaks

@@ -153,9 +153,10 @@ PARAMETERS: tuple[Parameter, ...] = (
        3, minimum=1, maximum=_A),
     _p("actuators", "cable_first_azimuth", "float", "rad",
        "azimuth of cable 1, 0 = downwind, counter-clockwise seen from above", 0.0, minimum=-PI, maximum=PI),
-    _pos("actuators", "cable_moment_per_length", "N m/m",
-         "platform pitch moment per metre of length change DeltaL of a cable at azimuth 0; a cable at "
-         "azimuth a contributes cos(a) times this", 1.0e8),
+    _p("actuators", "cable_moment_per_length", "float", "N m/m",
+       "platform pitch moment per metre of length change DeltaL (lengthening > 0) of a cable at azimuth 0; "
+       "a cable at azimuth a contributes cos(a) times this; negative where lengthening a downwind line "
+       "pitches the platform upwind (a catenary mooring)", 1.0e8, minimum=-1.0e12, maximum=1.0e12),
     _p("actuators", "cable_length_min", "float", "m", "smallest cable length change DeltaL", -1.0,
        minimum=-100.0, maximum=0.0),
     _p("actuators", "cable_length_max", "float", "m", "largest cable length change DeltaL", 1.0,
