@@ -393,3 +393,116 @@ def test_a_model_openfast_rejects_gives_its_first_error_and_the_log(umaine_model
     assert err.log == fst.with_suffix(".log") and err.log.is_file()
     assert "NumBl" in err.first_error and "ElastoDyn" in err.first_error
     assert str(err.log) in str(err) and err.returncode not in (None, 0)
+
+
+# ------------------------------------------------------- the platform actuators
+BALLAST_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_ballast.yaml"
+CABLE_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_cable.yaml"
+
+
+def _setup_with(params: Path, tmp_path: Path):
+    from discon_py.openfast.controllers import ControllerSetup
+    from discon_py.params.parameter_file import load
+    ps = load(params)
+    return ControllerSetup("discon_py", tmp_path / "libfake.so", params, 0.79, params, ps), ps
+
+
+def test_ballast_deck_has_one_dll_force_stc_per_column(copied_model, tmp_path):
+    from discon_py.discon.record_map import ballast_force_record
+    from discon_py.openfast.deck import Deck
+    from discon_py.openfast.initial_conditions import InitialConditions
+
+    setup, ps = _setup_with(BALLAST_PARAMS, tmp_path)
+    deck = Deck.read(copied_model)
+    info = deck.configure(setup, 10.0, InitialConditions())
+    assert info["ballast_stc_channels"] == ["SStC1_Fzi", "SStC2_Fzi", "SStC3_Fzi"]
+    fst = deck.write(tmp_path / "case", "case")
+    back = Deck.read(fst).fst_vt
+    sd = back["ServoDyn"]
+    assert sd["NumSStC"] == 3 and sd["SStCfiles"] == [f"SStC_column{k}.dat" for k in (1, 2, 3)]
+    assert back["Fst"]["ModCoupling"] == 2 and back["Fst"]["DT_UJac"] <= 0.5
+    xs = []
+    for k, stc in enumerate(back["SStC"]):
+        assert stc["StC_DOF_MODE"] == 7 and stc["StC_CMODE"] == 5 and stc["PrescribedForcesCoord"] == 1
+        assert stc["StC_CChan"] == ps["ballast_first_stc_group"] + k
+        x, y = stc["StC_P_X"], stc["StC_P_Y"]
+        assert math.hypot(x, y) == pytest.approx(51.75) and stc["StC_P_Z"] == 0.0
+        xs.append(x)
+        # the group the StC reads is the one whose z force the library writes (25 records a group)
+        assert ballast_force_record(ps["ballast_first_stc_group"], 25, k) == 2800 + 25 * stc["StC_CChan"] - 7
+    assert xs[0] == pytest.approx(-51.75) and xs[1] == pytest.approx(xs[2]) == pytest.approx(51.75 / 2)
+    assert all(back["outlist"]["ServoDyn"][f"SStC{k}_Fzi"] for k in (1, 2, 3))
+
+
+def test_cable_deck_maps_channels_to_lines_by_fairlead_azimuth(copied_model, tmp_path):
+    from discon_py.openfast.deck import Deck, DeckError
+    from discon_py.openfast.initial_conditions import InitialConditions
+
+    setup, ps = _setup_with(CABLE_PARAMS, tmp_path)
+    deck = Deck.read(copied_model)
+    info = deck.configure(setup, 10.0, InitialConditions(), line_outputs=True)
+    # cable 1 upwind (line 1), cable 2 at 300 deg (line 3's fairlead at y < 0), cable 3 at 60 deg (line 2)
+    assert info["cable_lines"] == {"1": 1, "2": 3, "3": 2}
+    fst = deck.write(tmp_path / "case", "case")
+    back = Deck.read(fst).fst_vt
+    assert back["ServoDyn"]["CCmode"] == 5
+    md = back["MoorDyn"]
+    assert md["ChannelID"] == [1, 2, 3] and md["Lines_Control"] == [["1"], ["3"], ["2"]]
+    assert md["Outputs"] == ["ls"] * 3 and md["NumSegs"] == [50] * 3
+    # MoorDyn stops a run whose DeltaL leaves [-L/(2N), L/N]: 8 m of shortening needs N <= 53
+    with pytest.raises(DeckError, match=r"line 1 .*100 segments.*at most 53 segments"):
+        Deck.read(copied_model).configure(setup, 10.0, InitialConditions(), cable_segments=100)
+    deck = Deck.read(copied_model)
+    deck.configure(setup, 10.0, InitialConditions(), cable_segments=25)
+    assert deck.fst_vt["MoorDyn"]["NumSegs"] == [25] * 3
+
+
+ACTUATOR_TMAX = 15.0
+
+
+def _fly(model, params, wind, out_dir):
+    from discon_py.cli import main
+    code = main(["openfast", str(model), str(params), "--steady", str(wind), "--log", "--tmax", str(ACTUATOR_TMAX),
+                 "--transient", "5", "--no-progress", "-o", str(out_dir)])
+    assert code == 0
+    from discon_py.openfast.output import read_library_log, read_output
+    return read_output(out_dir / "discon_py.outb"), read_library_log(out_dir / "discon_py.discon_py.tsv")
+
+
+def test_openfast_applies_the_library_ballast_forces(umaine_model, openfast_exe, library, tmp_path):
+    """15 s at a steady 16 m/s with the ballast loop: ServoDyn's substructure StCs apply, step by
+    step, the vertical forces the library wrote to their groups' z force records."""
+    out, log = _fly(umaine_model, BALLAST_PARAMS, 16, tmp_path / "ballast")
+    assert len(log.time) == len(out.time) and out.time[-1] == pytest.approx(ACTUATOR_TMAX)
+    forces = [out.si(f"SStC{k}_Fzi") for k in (1, 2, 3)]
+    scale = max(np.max(np.abs(f)) for f in forces)
+    assert scale > 1e5  # the loop moved water: the rate-limited moment reaches 3e7 N m in 15 s
+    for k, f in enumerate(forces):
+        np.testing.assert_allclose(f, log[f"ballast_force_{k + 1}"], rtol=1e-6, atol=1e-6 * scale)
+    np.testing.assert_allclose(sum(forces), 0.0, atol=1e-5 * scale)  # water moved, weight unchanged
+    # the pitch moment of the applied forces is the library's ballast moment (-sum x_k F_k)
+    x = [-51.75, 51.75 / 2, 51.75 / 2]
+    np.testing.assert_allclose(-sum(xk * f for xk, f in zip(x, forces)), log["ballast_moment"], rtol=1e-5,
+                               atol=1e-5 * np.max(np.abs(log["ballast_moment"])))
+    assert np.all(log["ballast_moment"] <= 0.0)  # heeled downwind: the ballast pitches it back
+    assert np.count_nonzero(log["fault"]) == 0
+    assert abs(np.mean(out["PtfmHeave"])) < 1.0  # the platform floats (see actuators.JACOBIAN_INTERVAL)
+
+
+def test_moordyn_applies_the_library_cable_lengths(umaine_model, openfast_exe, library, tmp_path):
+    """15 s at a steady 14 m/s with the cable loop: MoorDyn's fairlead segments take the length
+    changes the library wrote to records 2601..2606 (read back from MoorDyn's own line files)."""
+    from discon_py.openfast.actuators import line_delta_length, line_output_path
+    out, log = _fly(umaine_model, CABLE_PARAMS, 14, tmp_path / "cable")
+    fst = tmp_path / "cable" / "discon_py.fst"
+    commanded = [log[f"cable_delta_length_{k}"] for k in (1, 2, 3)]
+    assert max(np.max(np.abs(c)) for c in commanded) > 0.05  # the start-up transient moves the lines
+    for k, line in ((1, 1), (2, 3), (3, 2)):
+        t, applied = line_delta_length(line_output_path(fst, line), 850.0, 50)
+        command = np.interp(t, log.time, commanded[k - 1])
+        # MoorDyn's inputs are ServoDyn's outputs interpolated within the step: within one step's change
+        step = np.max(np.abs(np.diff(commanded[k - 1])))
+        np.testing.assert_allclose(applied, command, rtol=0, atol=1.5 * step + 1e-4)
+    tension = np.concatenate([out.si(c) for c in ("FAIRTEN1", "FAIRTEN2", "FAIRTEN3")])
+    assert np.all(tension > 0.0)
+    assert np.count_nonzero(log["fault"]) == 0
