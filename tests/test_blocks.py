@@ -126,12 +126,38 @@ def test_torque_region_hysteresis_does_not_chatter(usflowt):
     rng = np.random.default_rng(0)
     for pitch in threshold + rec[P.region3_hysteresis] * 0.45 * np.sin(np.arange(2000) * 0.1) + \
             1e-4 * rng.standard_normal(2000):
-        new = torque_control.update_region(rec, region, pitch)
+        new = torque_control.update_region(rec, region, pitch, rec[P.rated_generator_speed])
         switches += new != region
         region = new
     assert switches <= 1
-    assert torque_control.update_region(rec, 1.0, threshold - 1.01 * rec[P.region3_hysteresis]) == 0.0
-    assert torque_control.update_region(rec, 0.0, threshold) == 1.0
+    rated = rec[P.rated_generator_speed]
+    assert torque_control.update_region(rec, 1.0, threshold - 1.01 * rec[P.region3_hysteresis], rated) == 0.0
+    assert torque_control.update_region(rec, 0.0, threshold, rated) == 1.0
+
+
+def test_torque_region_follows_rotor_speed(usflowt):
+    """A rotor below region3_min_speed_ratio x rated is in region 2 whatever the (compensated) pitch says."""
+    rec = usflowt.record()
+    rated = rec[P.rated_generator_speed]
+    ratio = rec[P.region3_min_speed_ratio]
+    assert 0.0 < ratio < 1.0
+    high_pitch = rec[P.pitch_min] + rec[P.region3_pitch_margin] + 0.2
+    assert torque_control.update_region(rec, 1.0, high_pitch, 0.99 * ratio * rated) == 0.0
+    assert torque_control.update_region(rec, 0.0, high_pitch, 0.99 * ratio * rated) == 0.0
+    assert torque_control.update_region(rec, 1.0, high_pitch, 1.01 * ratio * rated) == 1.0
+
+
+def test_constant_power_does_not_brake_a_slow_rotor(usflowt):
+    """Constant power above rated is P / max(omega, omega_rated): never above rated torque on a slow rotor."""
+    ps = usflowt.replace(region3_mode="constant_power")
+    rec = ps.record()
+    rated_speed, rated_torque = rec[P.rated_generator_speed], rec[P.rated_generator_torque]
+    at_rated = rec[P.rated_mechanical_power] / rated_speed  # = rated torque up to the file's rounding
+    assert at_rated == pytest.approx(rated_torque, rel=1e-3)
+    for ratio in (0.05, 0.3, 0.7, 0.95, 1.0):
+        assert torque_control.base_torque(rec, 1.0, ratio * rated_speed) == pytest.approx(at_rated, rel=1e-12)
+    assert torque_control.base_torque(rec, 1.0, 1.1 * rated_speed) == pytest.approx(
+        rec[P.rated_mechanical_power] / (1.1 * rated_speed))
 
 
 def test_torque_law_regions(usflowt):
@@ -141,7 +167,10 @@ def test_torque_law_regions(usflowt):
     assert torque_control.base_torque(rec, 0.0, 60.0) == rec[P.rated_generator_torque]   # k w^2 capped at rated
     assert torque_control.base_torque(rec, 1.0, 40.0) == rec[P.rated_generator_torque]
     cp = usflowt.replace(region3_mode="constant_power").record()
-    assert torque_control.base_torque(cp, 1.0, 40.0) == pytest.approx(cp[P.rated_mechanical_power] / 40.0)
+    w_r = cp[P.rated_generator_speed]
+    assert torque_control.base_torque(cp, 1.0, 1.1 * w_r) == pytest.approx(cp[P.rated_mechanical_power] / (1.1 * w_r))
+    # below rated speed constant power holds rated torque instead of braking harder (issue 14)
+    assert torque_control.base_torque(cp, 1.0, 0.8 * w_r) == pytest.approx(cp[P.rated_mechanical_power] / w_r)
 
 
 # --------------------------------------------------------------- ballast

@@ -226,3 +226,49 @@ def test_controller_api_names(usflowt):
         c.step(gen_speed=1.0)
     c.reset()
     assert c.state[S.initialised] == 0
+
+
+# ------------------------------------------------------------ rotor stall (issue 14)
+def _stall_run(ps, speeds, pitch=0.2):
+    from discon_py.controller import Controller
+    c = Controller(ps)
+    outs = []
+    for k, w in enumerate(speeds):
+        outs.append(c.step(time=k * 0.01, dt=0.01, generator_speed=float(w), blade_pitch=pitch,
+                           platform_pitch=0.0, platform_pitch_rate=0.0))
+    return outs
+
+
+def test_stalled_or_reversing_rotor_raises_a_fault_and_releases_the_torque(usflowt):
+    """A rotor that stops or turns backwards (issue 14) latches ROTOR_STALLED and the torque goes to its
+    minimum instead of braking it (or, in OpenFAST, driving it backwards) at up to 1.2 x rated."""
+    from discon_py.faults import Fault
+    ps = usflowt.replace(region3_mode="constant_power", overspeed_protection=False)
+    rated = ps.values["rated_rotor_speed"] * ps.values["gearbox_ratio"]
+    speeds = np.concatenate([np.full(500, rated), np.linspace(rated, -0.05 * rated, 3000),
+                             np.full(3000, -0.05 * rated)])
+    outs = _stall_run(ps, speeds)
+    assert all(o["fault"] == Fault.OK for o in outs[:500])
+    assert outs[-1]["fault"] == Fault.ROTOR_STALLED
+    assert outs[-1]["torque_command"] == pytest.approx(ps.values["torque_min"])
+    first = next(k for k, o in enumerate(outs) if o["fault"] == Fault.ROTOR_STALLED)
+    assert speeds[first] < ps.values["stall_speed_ratio"] * rated + 0.02 * rated  # the filter lags a little
+    # the torque never rises as the rotor slows below rated (no constant-power brake)
+    torques = np.array([o["torque_command"] for o in outs])
+    at_rated = ps.values["rated_power"] / ps.values["generator_efficiency"] / rated
+    assert torques[500:].max() <= max(ps.values["rated_generator_torque"], at_rated) * 1.0001
+
+
+def test_a_parked_start_is_not_a_stall(usflowt):
+    """Starting at standstill is not a stall: the rotor must have run first."""
+    from discon_py.faults import Fault
+    outs = _stall_run(usflowt, np.zeros(300))
+    assert all(o["fault"] == Fault.OK for o in outs)
+
+
+def test_stall_detection_can_be_switched_off(usflowt):
+    from discon_py.faults import Fault
+    ps = usflowt.replace(stall_speed_ratio=0.0, overspeed_protection=False)
+    rated = ps.values["rated_rotor_speed"] * ps.values["gearbox_ratio"]
+    outs = _stall_run(ps, np.concatenate([np.full(300, rated), np.zeros(2000)]))
+    assert all(o["fault"] == Fault.OK for o in outs)

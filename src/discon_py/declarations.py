@@ -231,6 +231,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("controller.torque", "region3_hysteresis", "rad",
             "region 3 is left when the pitch command falls this far below the entry threshold",
             0.0087266, maximum=0.5),
+    _p("controller.torque", "region3_min_speed_ratio", "float", "-",
+       "region 3 is left (and not entered) while the filtered generator speed is below this fraction of rated "
+       "speed, whatever the pitch command: a slow rotor gets the region-2 torque (0 = pitch alone decides)",
+       0.9, minimum=0.0, maximum=1.0),
     _p("controller.torque", "law", "enum", "-",
        "below-rated torque law: k omega^2 with the pitch-hysteresis region switch; k omega^2 with "
        "ROSCO's region 1.5 / 2.5 PI transitions and state machine (VS_ControlMode 1); or none "
@@ -289,6 +293,11 @@ PARAMETERS: tuple[Parameter, ...] = (
        "latch a feathering shutdown when filtered generator speed exceeds the threshold", True),
     _p("controller.safety", "overspeed_ratio", "float", "-",
        "overspeed threshold as a multiple of rated generator speed", 1.5, minimum=1.0, maximum=3.0),
+    _p("controller.safety", "stall_speed_ratio", "float", "-",
+       "rotor-stall threshold as a fraction of rated generator speed: once the rotor has run above twice "
+       "this speed, a filtered speed below it (stopped or reversing) latches the ROTOR_STALLED warning and "
+       "releases the generator torque to torque_min until the speed is back above twice the threshold "
+       "(0 = off)", 0.1, minimum=0.0, maximum=0.5),
     # ---------------------------------------------------------------- tuning
     _p("tuning", "pi_mode", "enum", "-", "pitch PI tuning: one (omega, zeta) or a wind-speed schedule",
        "baseline", choices=("baseline", "detuned", "scheduled"), packed=False),
@@ -303,8 +312,9 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("tuning", "zeta_pi_high", "-", "scheduled detuning: zeta_pi at the highest wind", 0.7, packed=False),
     _p("tuning", "compensation", "enum", "-", "parallel compensation tuned", "none",
        choices=("none", "pitch", "torque", "dual"), packed=False),
-    _p("tuning", "m_beta", "float", "-", "blade pitch share of full compensation (pitch-only mode)", 0.5,
-       minimum=-1.0, maximum=1.0, packed=False),
+    _p("tuning", "m_beta", "float", "-", "blade pitch share of full compensation (pitch-only mode); negative: the pitch "
+       "term damps the platform (ROSCO's Fl_Kp sign) instead of cancelling its effect on rotor speed", 0.5,
+       minimum=-4.0, maximum=1.0, packed=False),
     _pos("tuning", "phi_dot_max", "rad/s", "largest expected platform pitch rate (eq:m_tau)", 0.0174533,
          packed=False),
     _pos("tuning", "wind_speed_min", "m/s", "first operating point (default: just above rated)", None,

@@ -17,6 +17,11 @@ class Fault(IntEnum):
     #: filtered generator speed above overspeed_ratio x rated: pitch ramps to
     #: pitch_max at the rate limit, torque holds rated torque; latched
     OVERSPEED = 1
+    #: filtered generator speed fell below stall_speed_ratio x rated after the
+    #: rotor had been running (a stopped or reversing rotor): generator torque
+    #: goes to torque_min until the rotor recovers; latched (reported on every
+    #: later call, like the overspeed); an overspeed shutdown keeps its code
+    ROTOR_STALLED = 2
     #: an input is NaN or infinite: last valid commands held
     NONFINITE_INPUT = -1
     #: an input is outside its physically plausible range: last valid commands held
@@ -36,6 +41,7 @@ class Fault(IntEnum):
 DESCRIPTIONS = {
     Fault.OK: "healthy",
     Fault.OVERSPEED: "generator overspeed: safe shutdown latched (pitch to feather at the rate limit)",
+    Fault.ROTOR_STALLED: "rotor stalled or reversing: generator torque released to its minimum",
     Fault.NONFINITE_INPUT: "input is NaN or infinite; last valid commands held",
     Fault.IMPLAUSIBLE_INPUT: "input outside its plausible range; last valid commands held",
     Fault.BAD_TIME_STEP: "time step must be > 0",

@@ -28,7 +28,12 @@ Per step (the paper's Fig. 2 block diagram):
 8. overspeed protection: above ``overspeed_ratio`` x rated generator speed a
    shutdown latches: pitch runs to pitch_max at the rate limit, torque holds
    rated torque (through its rate limit), compensation stops; the law returns
-   ``Fault.OVERSPEED`` (a warning) on every later call.
+   ``Fault.OVERSPEED`` (a warning) on every later call;
+9. rotor stall: once the rotor has run above twice ``stall_speed_ratio`` x
+   rated speed, a filtered speed below that threshold (a stopped or reversing
+   rotor) releases the generator torque to torque_min until the speed is back
+   above twice the threshold, and latches ``Fault.ROTOR_STALLED`` (a warning,
+   returned on every later call unless an overspeed latched first).
 
 Options that reproduce NREL ROSCO 2.10 (set by :mod:`discon_py.rosco_input`;
 all off by default): the setpoint smoother shifts the pitch and torque speed
@@ -57,6 +62,7 @@ from .state import S
 from .torque_control import base_torque, update_region
 
 _OVERSPEED = int(Fault.OVERSPEED)
+_STALLED = int(Fault.ROTOR_STALLED)
 _DT_CHANGED = int(Fault.TIME_STEP_CHANGED)
 _N_ACT = 8
 _IN_DT = int(I.dt)
@@ -102,7 +108,7 @@ def initialise(params, state, inputs):
     state[S.pi_integral] = pitch
     state[S.pitch_command] = pitch
     state[S.pitch_unlimited] = pitch
-    region = update_region(params, 0.0, pitch)
+    region = update_region(params, 0.0, pitch, speed)
     state[S.region3] = region
     state[S.torque_command] = saturate(base_torque(params, region, speed), params[P.torque_min],
                                        params[P.torque_max])
@@ -116,6 +122,8 @@ def initialise(params, state, inputs):
     state[S.steps] = 0.0
     state[S.fault_latched] = 0.0
     state[S.fault_detail] = -1.0
+    state[S.rotor_running] = 0.0
+    state[S.stalled] = 0.0
     state[S.initialised] = 1.0
 
 
@@ -152,8 +160,8 @@ def step(params, state, inputs, outputs):
     vector, which is then copied there after a completed step."""
     kept = state[S.outputs:S.outputs + N_OUTPUTS]
     result = advance(params, state, inputs, outputs, kept)
-    if result != 0 and result != _OVERSPEED:
-        return result  # a held call (every fault but the overspeed warning): the state is not written
+    if result < 0:
+        return result  # a held call (every error; warnings step): the state is not written
     if kept.ctypes.data != outputs.ctypes.data:
         for j in range(N_OUTPUTS):
             kept[j] = outputs[j]
@@ -202,6 +210,18 @@ def advance(params, state, inputs, outputs, last_outputs):
     if params[P.overspeed_protection] != 0.0 and speed > params[P.overspeed_ratio] * rated_speed:
         state[S.fault_latched] = _OVERSPEED
     shutdown = state[S.fault_latched] == _OVERSPEED
+    # rotor stall / reversal: once the rotor has run, a filtered speed below the
+    # threshold latches the warning and releases the torque until it recovers
+    stall_speed = params[P.stall_speed_ratio] * rated_speed
+    if stall_speed > 0.0:
+        if speed > 2.0 * stall_speed:
+            state[S.rotor_running] = 1.0
+            state[S.stalled] = 0.0
+        elif speed < stall_speed and state[S.rotor_running] != 0.0:
+            state[S.stalled] = 1.0
+            if state[S.fault_latched] == 0.0:
+                state[S.fault_latched] = _STALLED
+    stalled = state[S.stalled] != 0.0
     hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
 
     # speed references (setpoint smoother) and the torque transitions, which
@@ -242,12 +262,14 @@ def advance(params, state, inputs, outputs, last_outputs):
         region = 1.0 if transition_region == torque_transitions.REGION_3 else 0.0
         torque_base = transition_torque
     else:
-        region = update_region(params, state[S.region3], pitch)
+        region = update_region(params, state[S.region3], pitch, speed)
         region_code = 3.0 if region > 0.5 else 2.0
         torque_base = base_torque(params, region, speed) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
     state[S.region3] = region
     tau_c = 0.0
-    if shutdown:
+    if stalled:
+        torque_target = params[P.torque_min]  # never brake (or drive backwards) a stopped rotor
+    elif shutdown:
         torque_target = params[P.rated_generator_torque]
     else:
         if torque_comp:
@@ -275,7 +297,7 @@ def advance(params, state, inputs, outputs, last_outputs):
             outputs[O.cable_delta_length_1 + i] = 0.0
             outputs[O.cable_delta_length_rate_1 + i] = 0.0
 
-    result = _OVERSPEED if shutdown else 0
+    result = int(state[S.fault_latched])
     outputs[O.pitch_command] = pitch
     outputs[O.torque_command] = torque
     outputs[O.pitch_pi] = pitch_pi

@@ -24,7 +24,7 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("initialised", 1, "1 once the first call has initialised the filters"),
     ("dt", 1, "time step fixed by the first call (s)"),
     ("steps", 1, "number of calls since initialisation"),
-    ("fault_latched", 1, "latched fault code (overspeed)"),
+    ("fault_latched", 1, "latched fault code (overspeed, rotor stalled)"),
     ("fault_detail", 1, "extra information for the last fault (e.g. a record number)"),
     ("speed_lpf", BIQUAD_SIZE, "generator speed low-pass"),
     ("speed_notch", BIQUAD_SIZE, "generator speed notch"),
@@ -58,6 +58,8 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("smoother_lpf", BIQUAD_SIZE, "setpoint smoother: low-pass of the reference shift"),
     ("smoother_shift", 1, "setpoint smoother: filtered reference shift of the last call (rad/s)"),
     ("smoother_last_power", 1, "setpoint smoother: generator power of the last call (W)"),
+    ("rotor_running", 1, "1 once the filtered generator speed has exceeded twice the stall threshold"),
+    ("stalled", 1, "1 while the rotor is stalled (filtered speed below the stall threshold, until it recovers)"),
 )
 
 
