@@ -315,6 +315,21 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("tuning", "m_beta", "float", "-", "blade pitch share of full compensation (pitch-only mode); negative: the pitch "
        "term damps the platform (ROSCO's Fl_Kp sign) instead of cancelling its effect on rotor speed", 0.5,
        minimum=-4.0, maximum=1.0, packed=False),
+    _p("tuning", "stability_rule", "enum", "-",
+       "addition to the paper's rules (issue 14): none, or platform_damping: close every loop of the law "
+       "(speed filter, PI, constant-power slope, rate filters, compensation) on eq:ss_model at each operating "
+       "point and, where the platform mode's damping ratio is below tuning.platform_damping_min, (1) with pitch "
+       "compensation re-choose m_beta in [tuning.m_beta_min, the rule's m_beta] for the largest damping, with "
+       "the rate low-pass at the platform's natural frequency (damping 1), then (2) lower omega_pi there until "
+       "the damping is reached (not below tuning.omega_pi_floor)", "none",
+       choices=("none", "platform_damping"), packed=False),
+    _p("tuning", "platform_damping_min", "float", "-",
+       "smallest closed-loop damping ratio the platform_damping rule accepts", 0.05, minimum=-1.0, maximum=1.0,
+       packed=False),
+    _p("tuning", "m_beta_min", "float", "-", "most negative m_beta the platform_damping rule may choose", -3.0,
+       minimum=-8.0, maximum=0.0, packed=False),
+    _pos("tuning", "omega_pi_floor", "rad/s", "lowest omega_pi the platform_damping rule may detune to", 0.03,
+         packed=False),
     _pos("tuning", "phi_dot_max", "rad/s", "largest expected platform pitch rate (eq:m_tau)", 0.0174533,
          packed=False),
     _pos("tuning", "wind_speed_min", "m/s", "first operating point (default: just above rated)", None,

@@ -183,3 +183,91 @@ def pitch_to_speed_zeros(A: np.ndarray, B: np.ndarray) -> list[np.ndarray]:
         num = num[np.argmax(np.abs(num) > 1e-12 * np.max(np.abs(num))):]
         out.append(np.roots(num))
     return out
+
+
+# ------------------------------------------------------------- closed loop with the law's filters
+def closed_loop_matrix(model: LinearModel, i: int, kp: float, ki: float, kc_pitch: float = 0.0,
+                       kc_torque: float = 0.0, *, speed_filter=(1, 0.0, 0.7), rate_highpass: float = 0.0,
+                       rate_lowpass=(0.0, 1.0)) -> np.ndarray:
+    """System matrix of eq:ss_model at operating point ``i`` with the law's loops closed.
+
+    The paper tunes the PI on the rotor alone (eq:pi_gains) and the compensation
+    on A(2,4) alone; this closes everything the law does around the
+    platform mode, so the tuning can check (and :mod:`discon_py.tuning` place)
+    its damping:
+
+    * generator speed low-pass (``speed_filter = (order, frequency, damping)``,
+      frequency 0 = none) feeding the PI ``beta = k_p e + k_i integral(e)``,
+      ``e = -omega_f`` (perturbations);
+    * the constant-power torque slope ``tau_g = -(tau_g,rated / omega_g,rated) omega_f``
+      when the model is constant power (its ``A[1,1]`` term is replaced by
+      this filtered feedback, as in the law);
+    * the platform pitch rate through the first-order high-pass and the
+      second-order low-pass (``rate_lowpass = (frequency, damping)``, 0 = none)
+      of :mod:`discon_py.platform_rate`, then ``beta_c = -k_c,beta r_f`` and
+      ``tau_g,c = -k_c,tau r_f``.
+
+    State: ``[omega_g, phi, phi_dot, speed filter (1 or 2), theta, high-pass, low-pass (2)]``.
+    """
+    A = model.A[i]
+    B = model.B[i]
+    order, wf, zf = int(speed_filter[0]), float(speed_filter[1]), float(speed_filter[2])
+    wl, zl = float(rate_lowpass[0]), float(rate_lowpass[1])
+    nf = 0 if wf <= 0.0 else (1 if order == 1 else 2)
+    n = 3 + nf + 1 + 1 + 2
+    M = np.zeros((n, n))
+    p = [OMEGA_G, PHI, PHI_DOT]
+    M[:3, :3] = A[np.ix_(p, p)]
+    slope = 0.0
+    if model.constant_power:
+        slope = model.points.generator_torque / model.points.generator_speed
+        M[0, 0] -= model.gearbox_ratio ** 2 / model.drivetrain_inertia * slope  # moved onto omega_f below
+    b_pitch = B[p, PITCH]
+    b_torque = B[p, GEN_TORQUE]
+    iw = 3  # filtered speed
+    if nf == 0:
+        w_row = np.zeros(n)
+        w_row[0] = 1.0
+    else:
+        if nf == 1:
+            M[iw, 0] = wf
+            M[iw, iw] = -wf
+        else:  # x'' + 2 z w x' + w^2 x = w^2 omega ; states x, x'
+            M[iw, iw + 1] = 1.0
+            M[iw + 1, 0] = wf * wf
+            M[iw + 1, iw] = -wf * wf
+            M[iw + 1, iw + 1] = -2.0 * zf * wf
+        w_row = np.zeros(n)
+        w_row[iw] = 1.0
+    it = 3 + nf
+    M[it, :] += w_row  # theta' = omega_f
+    ih = it + 1
+    # high-pass s/(s + a): y_h = phi_dot - x_h, x_h' = a (phi_dot - x_h)
+    yh = np.zeros(n)
+    yh[2] = 1.0
+    if rate_highpass > 0.0:
+        M[ih, 2] = rate_highpass
+        M[ih, ih] = -rate_highpass
+        yh[ih] = -1.0
+    il = ih + 1
+    rf = np.zeros(n)
+    if wl > 0.0:
+        M[il, il + 1] = 1.0
+        M[il + 1, :] += wl * wl * yh
+        M[il + 1, il] -= wl * wl
+        M[il + 1, il + 1] -= 2.0 * zl * wl
+        rf[il] = 1.0
+    else:
+        rf = yh.copy()
+    beta = -kp * w_row - ki * np.eye(n)[it] - kc_pitch * rf
+    tau = -slope * w_row - kc_torque * rf
+    M[:3, :] += np.outer(b_pitch, beta) + np.outer(b_torque, tau)
+    return M
+
+
+def smallest_damping(M: np.ndarray) -> float:
+    """The smallest damping ratio -Re/|s| over the eigenvalues of ``M`` (real poles count as
+    +-1; poles within 1e-9 of the origin are skipped)."""
+    ev = np.linalg.eigvals(M)
+    ev = ev[np.abs(ev) > 1e-9]
+    return float(np.min(-ev.real / np.abs(ev))) if ev.size else 1.0

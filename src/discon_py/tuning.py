@@ -42,7 +42,8 @@ import numpy as np
 
 from .declarations import BY_NAME
 from .errors import ParameterError, TuningError
-from .linear_model import LinearModel, PlatformModel, build_linear_model, is_non_minimum_phase, nmpz_margin
+from .linear_model import (LinearModel, PlatformModel, build_linear_model, closed_loop_matrix, is_non_minimum_phase,
+                           nmpz_margin, smallest_damping)
 from .operating_points import DERIVATIVE_METHODS, OperatingPoints, find_operating_points
 from .rotor_surfaces import RotorSurfaces
 
@@ -149,6 +150,99 @@ def compensation_shares(mode: str, m_beta: float, m_tau_rule: np.ndarray) -> tup
     if mode == "dual":
         return 1.0 - m_tau_rule, m_tau_rule.copy()
     raise TuningError(f"compensation must be one of {COMPENSATION_MODES}, found {mode!r}")
+
+
+# ------------------------------------------------- the platform-damping rule (issue 14)
+@dataclass
+class DampingRule:
+    """What :func:`platform_damping_rule` did (``applied`` False: the paper's gains kept)."""
+
+    applied: bool
+    damping_before: np.ndarray  # smallest closed-loop damping ratio per operating point, paper's gains
+    damping: np.ndarray  # the same with the rule's gains
+    m_beta_changed: np.ndarray  # bool per operating point
+    omega_changed: np.ndarray  # bool per operating point
+    rate_lowpass: tuple  # (frequency, damping) of the rate low-pass the gains were designed with
+
+
+def _law_filters(values: Mapping[str, Any]) -> dict:
+    return dict(speed_filter=(int(values["speed_filter_order"]), float(values["speed_filter_frequency"]),
+                              float(values["speed_filter_damping"])),
+                rate_highpass=float(values["platform_rate_hpf_frequency"]),
+                rate_lowpass=(float(values["platform_rate_lpf_frequency"]), float(values["platform_rate_lpf_damping"])))
+
+
+def closed_loop_damping(model: LinearModel, kp, ki, kc_pitch, kc_torque, filters: Mapping[str, Any]) -> np.ndarray:
+    """Smallest damping ratio of the closed loop (:func:`discon_py.linear_model.closed_loop_matrix`) per point."""
+    n = len(model)
+    kc_pitch = np.broadcast_to(np.asarray(kc_pitch, dtype=float), (n,))
+    kc_torque = np.broadcast_to(np.asarray(kc_torque, dtype=float), (n,))
+    return np.array([smallest_damping(closed_loop_matrix(model, i, kp[i], ki[i], kc_pitch[i], kc_torque[i], **filters))
+                     for i in range(n)])
+
+
+def platform_damping_rule(model: LinearModel, values: Mapping[str, Any], omega, zeta, m_beta, m_tau,
+                          gamma_pitch, gamma_torque, pitch_comp: bool):
+    """The ``platform_damping`` stability rule (see the declaration of ``tuning.stability_rule``).
+
+    The paper tunes the PI on the rotor alone and the compensation to zero
+    A(2,4); on a platform whose pitch damping is mostly aerodynamic (VolturnUS-S,
+    OC3) both take that damping away: a PI near the platform frequency pitches
+    to feather as the rotor swings upwind (negative damping), and
+    ``m_beta > 0`` does the same on purpose.  The rule closes all loops on
+    eq:ss_model and, where the platform mode's damping ratio is below
+    ``platform_damping_min``: (1) with pitch compensation it picks
+    ``m_beta`` in ``[m_beta_min, m_beta]`` maximising the damping (negative:
+    ROSCO's Fl_Kp sign), with the rate low-pass at the platform natural
+    frequency and damping 1 (where the filter's 90 deg lag turns the rate
+    feedback into one that adds damping together with the PI); (2) it lowers
+    omega_pi (x 0.95 steps, zeta kept) until the damping is reached or
+    ``omega_pi_floor``.  Returns ``(omega, m_beta, rate_lowpass, DampingRule)``.
+    """
+    target = float(values["platform_damping_min"])
+    filters = _law_filters(values)
+    omega = np.array(omega, dtype=float)
+    zeta = np.asarray(zeta, dtype=float)
+    m_beta = np.array(m_beta, dtype=float)
+    m_tau = np.asarray(m_tau, dtype=float)
+    a, b = model.rotor_a, model.rotor_b_pitch
+
+    def damping_at(i, om, mb, flt):
+        kp, ki = pi_gains(a[i:i + 1], b[i:i + 1], om, zeta[i])
+        M = closed_loop_matrix(model, i, float(kp[0]), float(ki[0]), mb * gamma_pitch[i], m_tau[i] * gamma_torque[i],
+                               **flt)
+        return smallest_damping(M)
+
+    n = len(model)
+    before = np.array([damping_at(i, omega[i], m_beta[i], filters) for i in range(n)])
+    m_changed = np.zeros(n, dtype=bool)
+    w_changed = np.zeros(n, dtype=bool)
+    if np.all(before >= target):
+        return omega, m_beta, filters["rate_lowpass"], DampingRule(False, before, before, m_changed, w_changed,
+                                                                    filters["rate_lowpass"])
+    if pitch_comp:
+        filters = dict(filters, rate_lowpass=(model.platform.natural_frequency, 1.0))
+        m_lo = float(values["m_beta_min"])
+        for i in range(n):
+            if damping_at(i, omega[i], m_beta[i], filters) >= target:
+                continue
+            grid = np.linspace(m_lo, m_beta[i], max(2, int(round((m_beta[i] - m_lo) / 0.05)) + 1))
+            d = [damping_at(i, omega[i], m, filters) for m in grid]
+            k = int(np.argmax(d))
+            if d[k] > damping_at(i, omega[i], m_beta[i], filters):
+                m_beta[i] = grid[k]
+                m_changed[i] = True
+    floor = float(values["omega_pi_floor"])
+    after = np.empty(n)
+    for i in range(n):
+        d = damping_at(i, omega[i], m_beta[i], filters)
+        while d < target and omega[i] * 0.95 >= floor:
+            omega[i] *= 0.95
+            w_changed[i] = True
+            d = damping_at(i, omega[i], m_beta[i], filters)
+        after[i] = d
+    return omega, m_beta, filters["rate_lowpass"], DampingRule(True, before, after, m_changed, w_changed,
+                                                              filters["rate_lowpass"])
 
 
 # ------------------------------------------------------------------------ cable PID
@@ -493,6 +587,7 @@ class TuningResult:
     speed_filter_recommended: float  # ratio x fastest omega_pi
     cable_lag_poles: np.ndarray  # diagnostic, with the simulator's cable lag
     values: dict = field(default_factory=dict)  # the tuned parameter values
+    damping_rule: Any = None  # DampingRule when tuning.stability_rule = platform_damping
     warnings: list = field(default_factory=list)  # findings worth a user's attention
 
     def __len__(self) -> int:
@@ -554,12 +649,17 @@ def tune_parameters(ps, **overrides):
     platform = model.platform
     mode, comp = v["pi_mode"], v["compensation"]
     omega_pi, zeta_pi = pi_targets(mode, points.wind_speed, v)
-    kp, ki = pi_gains(model.rotor_a, model.rotor_b_pitch, omega_pi, zeta_pi)
     gamma_pitch, gamma_torque = full_compensation_gains(points, platform)
     torque_rated = float(v["rated_generator_torque"])
     torque_max = torque_rated * float(v["torque_max_ratio"])
     m_rule = torque_share(gamma_torque, torque_rated, torque_max, float(v["phi_dot_max"]))
     m_beta, m_tau = compensation_shares(comp, v["m_beta"], m_rule)
+    rule = None
+    rate_lowpass = None
+    if v["stability_rule"] == "platform_damping":
+        omega_pi, m_beta, rate_lowpass, rule = platform_damping_rule(
+            model, v, omega_pi, zeta_pi, m_beta, m_tau, gamma_pitch, gamma_torque, comp in ("pitch", "dual"))
+    kp, ki = pi_gains(model.rotor_a, model.rotor_b_pitch, omega_pi, zeta_pi)
     kc_pitch = m_beta * gamma_pitch
     kc_torque = m_tau * gamma_torque
     cable = tune_cable_pid(platform, float(v["cable_bandwidth"]), float(v["cable_damping"]),
@@ -576,6 +676,9 @@ def tune_parameters(ps, **overrides):
         ballast_integral_gain=ballast.integral_gain)
     if options.get("speed_filter", False):
         changes["speed_filter_frequency"] = recommended
+    if rule is not None and rule.applied:
+        changes["platform_rate_lpf_frequency"] = float(rate_lowpass[0])
+        changes["platform_rate_lpf_damping"] = float(rate_lowpass[1])
     for p in BY_NAME.values():  # other per-operating-point arrays must follow the new breakpoints
         if p.kind == "array" and p.same_length_as == "controller.schedule.pitch" and p.name not in changes:
             old = list(v[p.name])
@@ -597,13 +700,23 @@ def tune_parameters(ps, **overrides):
         phi_dot_max=float(v["phi_dot_max"]), cable=cable, ballast=ballast,
         speed_filter_frequency=float(tuned.values["speed_filter_frequency"]), speed_filter_recommended=recommended,
         cable_lag_poles=cable_poles_with_actuator_lag(platform, cable, float(v["cable_time_constant"])),
-        values=dict(tuned.values))
+        values=dict(tuned.values), damping_rule=rule)
     result.warnings.extend(_findings(result))
     return tuned, result
 
 
 def _findings(r: TuningResult) -> list[str]:
     out = []
+    d = r.damping_rule
+    if d is not None and d.applied:
+        out.append(f"platform_damping rule applied: closed-loop damping ratio {d.damping_before.min():.3g} -> "
+                   f"{d.damping.min():.3g} (target {r.values['platform_damping_min']:g}); m_beta re-chosen at "
+                   f"{int(d.m_beta_changed.sum())} and omega_pi lowered at {int(d.omega_changed.sum())} of "
+                   f"{len(d.damping)} operating points; rate low-pass {d.rate_lowpass[0]:.4g} rad/s, "
+                   f"damping {d.rate_lowpass[1]:g}")
+        if np.any(d.damping < r.values["platform_damping_min"]):
+            out.append(f"platform_damping rule: the target is not reached at {int((d.damping < r.values['platform_damping_min']).sum())} "
+                       f"operating points (smallest {d.damping.min():.3g}) with omega_pi at tuning.omega_pi_floor")
     positive = np.flatnonzero(r.kp > 0.0)
     if positive.size:
         out.append(f"k_p > 0 at {positive.size} operating points from {r.wind_speed[positive[0]]:g} m/s: there the "
