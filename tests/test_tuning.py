@@ -593,3 +593,44 @@ def test_speed_filter_option(usflowt):
     assert r.speed_filter_recommended == pytest.approx(usflowt["speed_filter_frequency_ratio"] * 0.5)
     changed, _ = tune_parameters(usflowt, pi_mode="scheduled", speed_filter=True)
     assert changed["speed_filter_frequency"] == pytest.approx(r.speed_filter_recommended, rel=1e-15)
+
+
+# ------------------------------------------------------- the platform_damping rule (issue 14)
+def test_closed_loop_matrix_without_filters_is_the_papers_model():
+    """With no filters, constant torque and no compensation, the closed loop is eq:ss_model with
+    beta = -k_p omega - k_i theta: the same eigenvalues as A + B(:,beta) [-k_i, -k_p, 0, 0]."""
+    import numpy as np
+    from discon_py.linear_model import closed_loop_matrix
+    from discon_py.parameter_file import load
+    from discon_py.tuning import tune_parameters
+    _, r = tune_parameters(load("params/iea15mw_volturnus.yaml").replace(stability_rule="none"))
+    for i in (0, 20, 59):
+        M = closed_loop_matrix(r.model, i, r.kp[i], r.ki[i], speed_filter=(1, 0.0, 0.7))
+        A = r.model.A[i] + np.outer(r.model.B[i][:, 1], [-r.ki[i], -r.kp[i], 0.0, 0.0])
+        ev_paper = np.sort_complex(np.linalg.eigvals(A))
+        ev = np.linalg.eigvals(M)
+        # the extra high-pass / low-pass states are decoupled (zero gains): their poles are at 0
+        ev = np.sort_complex(ev[np.abs(ev) > 1e-12])
+        assert np.allclose(ev, ev_paper, atol=1e-9)
+
+
+def test_platform_damping_rule_stabilises_every_study_controller_on_volturnus():
+    """On VolturnUS-S the paper's rules give a platform mode with negative damping (the issue-14 failures);
+    with tuning.stability_rule = platform_damping every PI mode and compensation reaches the target
+    (or omega_pi_floor) and the pitch compensation takes ROSCO's sign (m_beta < 0)."""
+    import numpy as np
+    from discon_py.parameter_file import load
+    from discon_py.tuning import tune_parameters
+    ps = load("params/iea15mw_volturnus.yaml")
+    for pi_mode in ("baseline", "detuned", "scheduled"):
+        for comp in ("none", "pitch", "torque", "dual"):
+            _, r0 = tune_parameters(ps, pi_mode=pi_mode, compensation=comp, m_beta=0.5, stability_rule="none",
+                                    region3_mode="constant_power")
+            _, r = tune_parameters(ps, pi_mode=pi_mode, compensation=comp, m_beta=0.5)
+            d = r.damping_rule
+            assert d.damping_before.min() < 0.0  # the paper's gains: unstable somewhere
+            assert d.damping.min() >= r.values["platform_damping_min"] - 1e-9 or np.all(
+                r.omega_pi[d.damping < r.values["platform_damping_min"]] <= 1.06 * r.values["omega_pi_floor"])
+            if comp in ("pitch", "dual"):
+                assert np.all(r.m_beta <= 0.0)
+                assert r.values["platform_rate_lpf_frequency"] == pytest.approx(r.model.platform.natural_frequency)

@@ -191,8 +191,9 @@ def platform_damping_rule(model: LinearModel, values: Mapping[str, Any], omega, 
     to feather as the rotor swings upwind (negative damping), and
     ``m_beta > 0`` does the same on purpose.  The rule closes all loops on
     eq:ss_model and, where the platform mode's damping ratio is below
-    ``platform_damping_min``: (1) with pitch compensation it picks
-    ``m_beta`` in ``[m_beta_min, m_beta]`` maximising the damping (negative:
+    ``platform_damping_min`` anywhere: (1) with pitch compensation it picks
+    ``m_beta`` in ``[m_beta_min, m_beta]`` maximising the damping at every point
+    (only where the target is missed when the file's ``m_beta`` is already negative) (negative:
     ROSCO's Fl_Kp sign), with the rate low-pass at the platform natural
     frequency and damping 1 (where the filter's 90 deg lag turns the rate
     feedback into one that adds damping together with the PI); (2) it lowers
@@ -224,7 +225,9 @@ def platform_damping_rule(model: LinearModel, values: Mapping[str, Any], omega, 
         filters = dict(filters, rate_lowpass=(model.platform.natural_frequency, 1.0))
         m_lo = float(values["m_beta_min"])
         for i in range(n):
-            if damping_at(i, omega[i], m_beta[i], filters) >= target:
+            # a designer's m_beta < 0 (platform damping already) is kept where it meets the target; the
+            # paper's m_beta >= 0 is re-chosen at every point, so the schedule keeps one sign
+            if m_beta[i] < 0.0 and damping_at(i, omega[i], m_beta[i], filters) >= target:
                 continue
             grid = np.linspace(m_lo, m_beta[i], max(2, int(round((m_beta[i] - m_lo) / 0.05)) + 1))
             d = [damping_at(i, omega[i], m, filters) for m in grid]
