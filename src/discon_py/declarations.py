@@ -328,6 +328,9 @@ PARAMETERS: tuple[Parameter, ...] = (
        packed=False),
     _p("tuning", "m_beta_min", "float", "-", "most negative m_beta the platform_damping rule may choose", -3.0,
        minimum=-8.0, maximum=0.0, packed=False),
+    _pos("tuning", "rate_lowpass_frequency", "rad/s",
+         "platform_damping rule: natural frequency of the rate low-pass it designs with (damping 1); null: "
+         "the platform model's sqrt(k_t / J_t)", None, nullable=True, packed=False),
     _pos("tuning", "omega_pi_floor", "rad/s", "lowest omega_pi the platform_damping rule may detune to", 0.03,
          packed=False),
     _pos("tuning", "phi_dot_max", "rad/s", "largest expected platform pitch rate (eq:m_tau)", 0.0174533,

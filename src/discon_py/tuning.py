@@ -222,7 +222,8 @@ def platform_damping_rule(model: LinearModel, values: Mapping[str, Any], omega, 
         return omega, m_beta, filters["rate_lowpass"], DampingRule(False, before, before, m_changed, w_changed,
                                                                     filters["rate_lowpass"])
     if pitch_comp:
-        filters = dict(filters, rate_lowpass=(model.platform.natural_frequency, 1.0))
+        lp = values.get("rate_lowpass_frequency")
+        filters = dict(filters, rate_lowpass=(float(lp) if lp is not None else model.platform.natural_frequency, 1.0))
         m_lo = float(values["m_beta_min"])
         for i in range(n):
             # a designer's m_beta < 0 (platform damping already) is kept where it meets the target; the
