@@ -144,6 +144,7 @@ controller:
     region3_mode: constant_torque  # [ROSCO] VS_ConstPower 0 (the shipped constant_power misread it; its -tau/omega slope costs platform damping)
     region3_pitch_margin: 0.0174533
     region3_hysteresis: 0.0087266
+    region3_min_speed_ratio: 0.8   # region 3 left below 80 % of rated speed (at 90 % turbulent dips cost 1 % of mean power at 20 m/s)
   ballast:
     average_time_constant: 120.0
     integral_gain: 0.0

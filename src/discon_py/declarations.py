@@ -234,7 +234,7 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("controller.torque", "region3_min_speed_ratio", "float", "-",
        "region 3 is left (and not entered) while the filtered generator speed is below this fraction of rated "
        "speed, whatever the pitch command: a slow rotor gets the region-2 torque (0 = pitch alone decides)",
-       0.9, minimum=0.0, maximum=1.0),
+       0.8, minimum=0.0, maximum=1.0),
     _p("controller.torque", "law", "enum", "-",
        "below-rated torque law: k omega^2 with the pitch-hysteresis region switch; k omega^2 with "
        "ROSCO's region 1.5 / 2.5 PI transitions and state machine (VS_ControlMode 1); or none "
