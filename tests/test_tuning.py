@@ -624,8 +624,6 @@ def test_platform_damping_rule_stabilises_every_study_controller_on_volturnus():
     ps = load("params/iea15mw_volturnus.yaml")
     for pi_mode in ("baseline", "detuned", "scheduled"):
         for comp in ("none", "pitch", "torque", "dual"):
-            _, r0 = tune_parameters(ps, pi_mode=pi_mode, compensation=comp, m_beta=0.5, stability_rule="none",
-                                    region3_mode="constant_power")
             _, r = tune_parameters(ps, pi_mode=pi_mode, compensation=comp, m_beta=0.5)
             d = r.damping_rule
             assert d.damping_before.min() < 0.0  # the paper's gains: unstable somewhere
@@ -633,4 +631,6 @@ def test_platform_damping_rule_stabilises_every_study_controller_on_volturnus():
                 r.omega_pi[d.damping < r.values["platform_damping_min"]] <= 1.06 * r.values["omega_pi_floor"])
             if comp in ("pitch", "dual"):
                 assert np.all(r.m_beta <= 0.0)
-                assert r.values["platform_rate_lpf_frequency"] == pytest.approx(r.model.platform.natural_frequency)
+                lp = r.values["rate_lowpass_frequency"]
+                assert r.values["platform_rate_lpf_frequency"] == pytest.approx(
+                    r.model.platform.natural_frequency if lp is None else lp)
