@@ -258,6 +258,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("controller.torque", "region3_hysteresis", "rad",
             "region 3 is left when the pitch command falls this far below the entry threshold",
             0.0087266, maximum=0.5),
+    _p("controller.torque", "region3_min_speed_ratio", "float", "-",
+       "region 3 is left (and not entered) while the filtered generator speed is below this fraction of rated "
+       "speed, whatever the pitch command: a slow rotor gets the region-2 torque (0 = pitch alone decides)",
+       0.8, minimum=0.0, maximum=1.0),
     _p("controller.torque", "law", "enum", "-",
        "below-rated torque law: k omega^2 with the pitch-hysteresis region switch; k omega^2 with "
        "ROSCO's region 1.5 / 2.5 PI transitions and state machine (VS_ControlMode 1); or none "
@@ -443,6 +447,11 @@ PARAMETERS: tuple[Parameter, ...] = (
        "latch a feathering shutdown when filtered generator speed exceeds the threshold", True),
     _p("controller.safety", "overspeed_ratio", "float", "-",
        "overspeed threshold as a multiple of rated generator speed", 1.5, minimum=1.0, maximum=3.0),
+    _p("controller.safety", "stall_speed_ratio", "float", "-",
+       "rotor-stall threshold as a fraction of rated generator speed: once the rotor has run above twice "
+       "this speed, a filtered speed below it (stopped or reversing) latches the ROTOR_STALLED warning and "
+       "releases the generator torque to torque_min until the speed is back above twice the threshold "
+       "(0 = off)", 0.1, minimum=0.0, maximum=0.5),
     # ---------------------------------------------------------------- tuning
     _p("tuning", "pi_mode", "enum", "-", "pitch PI tuning: one (omega, zeta) or a wind-speed schedule",
        "baseline", choices=("baseline", "detuned", "scheduled"), packed=False),
@@ -457,8 +466,27 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("tuning", "zeta_pi_high", "-", "scheduled detuning: zeta_pi at the highest wind", 0.7, packed=False),
     _p("tuning", "compensation", "enum", "-", "parallel compensation tuned", "none",
        choices=("none", "pitch", "torque", "dual"), packed=False),
-    _p("tuning", "m_beta", "float", "-", "blade pitch share of full compensation (pitch-only mode)", 0.5,
-       minimum=-1.0, maximum=1.0, packed=False),
+    _p("tuning", "m_beta", "float", "-", "blade pitch share of full compensation (pitch-only mode); negative: the pitch "
+       "term damps the platform (ROSCO's Fl_Kp sign) instead of cancelling its effect on rotor speed", 0.5,
+       minimum=-4.0, maximum=1.0, packed=False),
+    _p("tuning", "stability_rule", "enum", "-",
+       "addition to the paper's rules (issue 14): none, or platform_damping: close every loop of the law "
+       "(speed filter, PI, constant-power slope, rate filters, compensation) on eq:ss_model at each operating "
+       "point and, where the platform mode's damping ratio is below tuning.platform_damping_min, (1) with pitch "
+       "compensation re-choose m_beta in [tuning.m_beta_min, the rule's m_beta] for the largest damping, with "
+       "the rate low-pass at the platform's natural frequency (damping 1), then (2) lower omega_pi there until "
+       "the damping is reached (not below tuning.omega_pi_floor)", "none",
+       choices=("none", "platform_damping"), packed=False),
+    _p("tuning", "platform_damping_min", "float", "-",
+       "smallest closed-loop damping ratio the platform_damping rule accepts", 0.05, minimum=-1.0, maximum=1.0,
+       packed=False),
+    _p("tuning", "m_beta_min", "float", "-", "most negative m_beta the platform_damping rule may choose", -3.0,
+       minimum=-8.0, maximum=0.0, packed=False),
+    _pos("tuning", "rate_lowpass_frequency", "rad/s",
+         "platform_damping rule: natural frequency of the rate low-pass it designs with (damping 1); null: "
+         "the platform model's sqrt(k_t / J_t)", None, nullable=True, packed=False),
+    _pos("tuning", "omega_pi_floor", "rad/s", "lowest omega_pi the platform_damping rule may detune to", 0.03,
+         packed=False),
     _pos("tuning", "phi_dot_max", "rad/s", "largest expected platform pitch rate (eq:m_tau)", 0.0174533,
          packed=False),
     _pos("tuning", "wind_speed_min", "m/s", "first operating point (default: just above rated)", None,
