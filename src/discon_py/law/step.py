@@ -39,6 +39,12 @@ or no torque control; ``first_call = hold`` returns the measured pitch and
 the region's torque on the first call without advancing integrators or rate
 limits; the schedule's input filter may be second order and the platform
 rate integrator backward Euler (:mod:`discon_py.law.blocks.platform_rate`).
+Individual pitch control (:mod:`discon_py.law.blocks.ipc`) adds each blade's
+pitch to the saturated, rate-limited collective command; each blade is then
+limited (minimum pitch with the hard IPC saturation, rate limit, pitch floor,
+rate limit again, as ROSCO), and the mean of the three blade commands is the
+"last pitch command" the next call reads.  Trailing-edge flaps
+(:mod:`discon_py.law.blocks.flaps`) run after the pitch.
 """
 from __future__ import annotations
 

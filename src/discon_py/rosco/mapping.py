@@ -29,6 +29,13 @@ Mapping (ROSCO key -> discon_py parameter)
   -> ``kc_pitch`` (times ``thrust_lever`` for ``Fl_Mode`` 1, whose signal is a
   velocity in m/s);
 * ``SS_Mode / SS_VSGain / SS_PCGain / F_SSCornerFreq`` -> ``controller.setpoint_smoother``;
+* ``IPC_ControlMode`` 1 / 2 -> ``controller.ipc.mode`` 1p / 1p_2p with
+  ``IPC_Vramp``, ``IPC_KP``, ``IPC_KI``, ``IPC_aziOffset``, ``IPC_IntSat``,
+  ``IPC_SatMode``, ``IPC_CornerFreqAct`` (refused with ``PA_Mode`` > 0);
+* ``Flp_Mode`` 2 -> ``controller.flaps`` with ``Flp_Kp``, ``Flp_Ki``,
+  ``Flp_MaxPit``, ``F_FlpCornerFreq`` and, with one generator speed notch,
+  that notch on the moments (ROSCO's behaviour); ``Flp_Mode`` 1 / 3, a
+  non-zero ``Flp_Angle`` and ``F_GenSpdNotch_N`` > 1 are refused;
 * ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
   ``PerfFileName`` (relative to the DISCON.IN) -> rotor radius, gearbox
   ratio, rotor inertia (``WE_Jtot`` minus the generator's share), air density,
