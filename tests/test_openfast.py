@@ -630,3 +630,26 @@ def test_moordyn_applies_the_library_cable_lengths(umaine_model, openfast_exe, l
     tension = np.concatenate([out.si(c) for c in ("FAIRTEN1", "FAIRTEN2", "FAIRTEN3")])
     assert np.all(tension > 0.0)
     assert np.count_nonzero(log["fault"]) == 0
+
+
+# ------------------------------------------------ the shipped IEA 15 MW file in turbulence (issue 14)
+def test_shipped_iea15mw_file_flies_turbulence_within_bounds(umaine_model, openfast_exe, turbsim_exe, library,
+                                                             tmp_path):
+    """params/iea15mw_volturnus.yaml as shipped, 60 s of TurbSim class B turbulence at 17 m/s in the
+    VolturnUS-S model: no controller fault, the generator speed within 15 % of rated (the shipped file's
+    400 s peak in OpenFAST is about 9-11 %; the earlier file reached 44 %), platform pitch between 0 and
+    6 deg (its 400 s STD is about 0.6-0.8 deg around 2-3 deg; the earlier file swung +-10 deg)."""
+    from discon_py import cli
+    from discon_py.openfast.output import read_library_log, read_output
+    code = cli.main(["openfast", str(umaine_model), str(PARAMS), "--wind", "17", "--seed", "7", "--tmax", "60",
+                     "--transient", "20", "--log", "--no-progress", "-o", str(tmp_path)])
+    assert code == 0
+    out = read_output(tmp_path / "discon_py.outb")
+    kept = out["Time"] >= 20.0
+    rated_rpm = 7.56
+    assert np.all(np.abs(out["GenSpeed"][kept] / rated_rpm - 1.0) < 0.15), out["GenSpeed"][kept].max()
+    assert np.all((out["PtfmPitch"][kept] > 0.0) & (out["PtfmPitch"][kept] < 6.0))
+    log = read_library_log(tmp_path / "discon_py.discon_py.tsv")
+    assert np.all(log["fault"] == 0)
+    metrics = json.loads((tmp_path / "metrics.json").read_text())["metrics"]
+    assert metrics["power_mean"] > 0.97 * 15e6 and metrics["fault_steps"] == 0
