@@ -216,11 +216,11 @@ def main() -> int:
     phases_code = (
         "import time; t=[time.perf_counter()]\n"
         "import numpy; t.append(time.perf_counter())\n"
-        "from discon_py import library_entry; t.append(time.perf_counter())\n"
+        "from discon_py.discon import entry as library_entry; t.append(time.perf_counter())\n"
         "p = library_entry.load_parameters(%r); p.record(); t.append(time.perf_counter())\n"
         "import numba; t.append(time.perf_counter())\n"
-        "from discon_py import law; t.append(time.perf_counter())\n"
-        "from discon_py import swap; t.append(time.perf_counter())\n"
+        "from discon_py.law import step as law; t.append(time.perf_counter())\n"
+        "from discon_py.discon import record_map as swap; t.append(time.perf_counter())\n"
         "print(' '.join(f'{b - a:.4f}' for a, b in zip(t, t[1:])))\n" % str(ours))
     phases = []
     for r in range(args.startup):
