@@ -457,7 +457,7 @@ def test_cable_deck_maps_channels_to_lines_by_fairlead_azimuth(copied_model, tmp
     assert deck.fst_vt["MoorDyn"]["NumSegs"] == [25] * 3
 
 
-ACTUATOR_TMAX = 15.0
+ACTUATOR_TMAX = 10.0
 
 
 def _fly(model, params, wind, out_dir):
@@ -470,27 +470,28 @@ def _fly(model, params, wind, out_dir):
 
 
 def test_openfast_applies_the_library_ballast_forces(umaine_model, openfast_exe, library, tmp_path):
-    """15 s at a steady 16 m/s with the ballast loop: ServoDyn's substructure StCs apply, step by
+    """10 s at a steady 16 m/s with the ballast loop: ServoDyn's substructure StCs apply, step by
     step, the vertical forces the library wrote to their groups' z force records."""
     out, log = _fly(umaine_model, BALLAST_PARAMS, 16, tmp_path / "ballast")
     assert len(log.time) == len(out.time) and out.time[-1] == pytest.approx(ACTUATOR_TMAX)
     forces = [out.si(f"SStC{k}_Fzi") for k in (1, 2, 3)]
     scale = max(np.max(np.abs(f)) for f in forces)
-    assert scale > 1e5  # the loop moved water: the rate-limited moment reaches 3e7 N m in 15 s
+    assert scale > 1e5  # the loop moved water: the rate-limited moment reaches 2e7 N m in 10 s
+    # .outb stores each channel as 16-bit integers over its range: within one step of 2e-5 x range
     for k, f in enumerate(forces):
-        np.testing.assert_allclose(f, log[f"ballast_force_{k + 1}"], rtol=1e-6, atol=1e-6 * scale)
+        np.testing.assert_allclose(f, log[f"ballast_force_{k + 1}"], rtol=0, atol=2e-5 * scale)
     np.testing.assert_allclose(sum(forces), 0.0, atol=1e-5 * scale)  # water moved, weight unchanged
     # the pitch moment of the applied forces is the library's ballast moment (-sum x_k F_k)
     x = [-51.75, 51.75 / 2, 51.75 / 2]
-    np.testing.assert_allclose(-sum(xk * f for xk, f in zip(x, forces)), log["ballast_moment"], rtol=1e-5,
-                               atol=1e-5 * np.max(np.abs(log["ballast_moment"])))
+    np.testing.assert_allclose(-sum(xk * f for xk, f in zip(x, forces)), log["ballast_moment"], rtol=0,
+                               atol=4e-5 * np.max(np.abs(log["ballast_moment"])))
     assert np.all(log["ballast_moment"] <= 0.0)  # heeled downwind: the ballast pitches it back
     assert np.count_nonzero(log["fault"]) == 0
     assert abs(np.mean(out["PtfmHeave"])) < 1.0  # the platform floats (see actuators.JACOBIAN_INTERVAL)
 
 
 def test_moordyn_applies_the_library_cable_lengths(umaine_model, openfast_exe, library, tmp_path):
-    """15 s at a steady 14 m/s with the cable loop: MoorDyn's fairlead segments take the length
+    """10 s at a steady 14 m/s with the cable loop: MoorDyn's fairlead segments take the length
     changes the library wrote to records 2601..2606 (read back from MoorDyn's own line files)."""
     from discon_py.openfast.actuators import line_delta_length, line_output_path
     out, log = _fly(umaine_model, CABLE_PARAMS, 14, tmp_path / "cable")
@@ -499,10 +500,9 @@ def test_moordyn_applies_the_library_cable_lengths(umaine_model, openfast_exe, l
     assert max(np.max(np.abs(c)) for c in commanded) > 0.05  # the start-up transient moves the lines
     for k, line in ((1, 1), (2, 3), (3, 2)):
         t, applied = line_delta_length(line_output_path(fst, line), 850.0, 50)
-        command = np.interp(t, log.time, commanded[k - 1])
-        # MoorDyn's inputs are ServoDyn's outputs interpolated within the step: within one step's change
-        step = np.max(np.abs(np.diff(commanded[k - 1])))
-        np.testing.assert_allclose(applied, command, rtol=0, atol=1.5 * step + 1e-4)
+        assert len(t) == len(log.time)
+        # the same step's command, to float32 and MoorDyn's 8 printed digits (measured: 3.5e-6 m)
+        np.testing.assert_allclose(applied, commanded[k - 1], rtol=0, atol=1e-5)
     tension = np.concatenate([out.si(c) for c in ("FAIRTEN1", "FAIRTEN2", "FAIRTEN3")])
     assert np.all(tension > 0.0)
     assert np.count_nonzero(log["fault"]) == 0

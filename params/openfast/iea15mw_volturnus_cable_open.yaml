@@ -13,10 +13,10 @@ actuators: {pitch_min: 0.0, pitch_max: 1.5708, pitch_rate_max: 0.0349, pitch_act
   cable_moment_per_length: -850000.0, cable_length_min: -8.0, cable_length_max: 8.0, cable_length_rate_max: 0.5,
   cable_time_constant: 2.0}
 controller:
-  features: {pitch_compensation: false, torque_compensation: false, ballast_control: false, cable_control: true}
+  features: {pitch_compensation: true, torque_compensation: false, ballast_control: false, cable_control: true}
   speed_filter: {order: 1, frequency: 1.0081, damping: 0.7, notch: false, notch_frequency: 2.0, notch_beta_num: 0.0,
     notch_beta_den: 0.25}
-  platform_rate: {source: platform_motion, highpass_frequency: 0.01042, lowpass_frequency: 1.0, lowpass_damping: 1.0,
+  platform_rate: {source: platform_motion, highpass_frequency: 0.01042, lowpass_frequency: 0.213, lowpass_damping: 1.0,
     integration: trapezoidal}
   schedule:
     pitch: [0.05503885087368212, 0.07066589444553677, 0.0836176046278737, 0.09500293243201526, 0.10532321779168427,
@@ -55,10 +55,12 @@ controller:
       -0.03673044170433439, -0.036207843657666196, -0.035700655074658076, -0.035209024239197494, -0.03473300845442403,
       -0.03427096638611006, -0.03382143589106318, -0.033383733629065174, -0.032958245679284216, -0.03254370094222327,
       -0.03213898808425027, -0.03174346472913098, -0.03135774324585976, -0.030981509095277616, -0.030614299379441684]
-    kc_pitch: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-      0.0, 0.0]
+    kc_pitch: [-9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984]
     kc_torque: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -66,7 +68,7 @@ controller:
     input_filter_frequency: 0.0
     input_filter_order: 1
     input_filter_damping: 0.7
-  torque: {k_omega2: 32805200.0, region3_mode: constant_power, region3_pitch_margin: 0.0174533, region3_hysteresis: 0.0087266,
+  torque: {k_omega2: 32805200.0, region3_mode: constant_torque, region3_pitch_margin: 0.0174533, region3_hysteresis: 0.0087266,
     law: k_omega2, transition_kp: 0.0, transition_ki: 0.0, transition_torque_max_ratio: 1.0}
   setpoint_smoother: {enabled: false, torque_gain: 1.0, pitch_gain: 0.001, frequency: 0.6283, first_call_power: measured}
   initialisation: {first_call: step}

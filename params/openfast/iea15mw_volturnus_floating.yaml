@@ -1,5 +1,11 @@
-# The ballast file params/openfast/iea15mw_volturnus_ballast.yaml with controller.ballast.integral_gain 0: the same
-# ServoDyn StCs in the deck, commanded to zero force (the loop open), for comparisons.
+# IEA 15 MW on VolturnUS-S, the base controller for OpenFAST cases with the platform actuators off.
+# Base controller: params/iea15mw_volturnus.yaml with controller.features.pitch_compensation true and
+# controller.schedule.kc_pitch [-9.1984] s = ROSCO's Fl_Kp for this model (as discon-py convert maps it) (Fl_Mode 2, rotational platform
+# velocity), its platform-rate low-pass controller.platform_rate.lowpass_frequency 0.213 rad/s
+# (F_FlCornerFreq) and constant torque above rated (controller.torque.region3_mode constant_torque,
+# ROSCO's VS_ConstPower 0): the shipped file (no floating feedback, constant power) is unstable in
+# OpenFAST (platform pitch oscillation growing to +-11 deg at a steady 16 m/s; with the feedback but
+# constant power, a growing oscillation near rated in turbulence).
 turbine: {name: IEA 15 MW on VolturnUS-S, rotor_radius: 120.0, hub_height: 150.0, gearbox_ratio: 1.0,
   rotor_inertia: 310600000.0, generator_inertia: 0.0, generator_efficiency: 0.95756, rated_rotor_speed: 0.79168,
   min_rotor_speed: 0.5236, rated_generator_torque: 19786800.0, rated_power: 15000000.0, rated_wind_speed: 10.74,
@@ -9,14 +15,14 @@ platform: {pitch_inertia: 54300000000.0, pitch_damping: 770000000.0, pitch_stiff
 actuators: {pitch_min: 0.0, pitch_max: 1.5708, pitch_rate_max: 0.0349, pitch_actuator_frequency: 10.0,
   pitch_actuator_damping: 0.7, torque_max_ratio: 1.2, torque_min: 0.0, torque_rate_max: 4500000.0, torque_time_constant: 0.05,
   ballast_columns: 3, ballast_column_radius: 51.75, ballast_first_azimuth: 3.141592653589793, ballast_moment_max: 150000000.0,
-  ballast_moment_rate_max: 2000000.0, ballast_time_constant: 60.0, cable_count: 3, cable_first_azimuth: 3.141592653589793,
+  ballast_moment_rate_max: 500000.0, ballast_time_constant: 60.0, cable_count: 3, cable_first_azimuth: 3.141592653589793,
   cable_moment_per_length: -850000.0, cable_length_min: -8.0, cable_length_max: 8.0, cable_length_rate_max: 0.5,
   cable_time_constant: 2.0}
 controller:
-  features: {pitch_compensation: false, torque_compensation: false, ballast_control: true, cable_control: false}
+  features: {pitch_compensation: true, torque_compensation: false, ballast_control: false, cable_control: false}
   speed_filter: {order: 1, frequency: 1.0081, damping: 0.7, notch: false, notch_frequency: 2.0, notch_beta_num: 0.0,
     notch_beta_den: 0.25}
-  platform_rate: {source: platform_motion, highpass_frequency: 0.01042, lowpass_frequency: 1.0, lowpass_damping: 1.0,
+  platform_rate: {source: platform_motion, highpass_frequency: 0.01042, lowpass_frequency: 0.213, lowpass_damping: 1.0,
     integration: trapezoidal}
   schedule:
     pitch: [0.05503885087368212, 0.07066589444553677, 0.0836176046278737, 0.09500293243201526, 0.10532321779168427,
@@ -55,10 +61,12 @@ controller:
       -0.03673044170433439, -0.036207843657666196, -0.035700655074658076, -0.035209024239197494, -0.03473300845442403,
       -0.03427096638611006, -0.03382143589106318, -0.033383733629065174, -0.032958245679284216, -0.03254370094222327,
       -0.03213898808425027, -0.03174346472913098, -0.03135774324585976, -0.030981509095277616, -0.030614299379441684]
-    kc_pitch: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-      0.0, 0.0]
+    kc_pitch: [-9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984, -9.1984,
+      -9.1984]
     kc_torque: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -66,11 +74,11 @@ controller:
     input_filter_frequency: 0.0
     input_filter_order: 1
     input_filter_damping: 0.7
-  torque: {k_omega2: 32805200.0, region3_mode: constant_power, region3_pitch_margin: 0.0174533, region3_hysteresis: 0.0087266,
+  torque: {k_omega2: 32805200.0, region3_mode: constant_torque, region3_pitch_margin: 0.0174533, region3_hysteresis: 0.0087266,
     law: k_omega2, transition_kp: 0.0, transition_ki: 0.0, transition_torque_max_ratio: 1.0}
   setpoint_smoother: {enabled: false, torque_gain: 1.0, pitch_gain: 0.001, frequency: 0.6283, first_call_power: measured}
   initialisation: {first_call: step}
-  ballast: {average_time_constant: 20.0, integral_gain: 0.0, target_pitch: 0.0}
+  ballast: {average_time_constant: 120.0, integral_gain: 0.0, target_pitch: 0.0}
   cable: {kp: 0.0, ki: 0.0, kd: 0.0, derivative_time_constant: 0.5, moment_max: 10000000.0}
   safety: {overspeed_protection: true, overspeed_ratio: 1.5}
 tuning: {pi_mode: baseline, omega_pi: 0.2, zeta_pi: 1.0, omega_pi_detuned: 0.2, zeta_pi_detuned: 1.0,
