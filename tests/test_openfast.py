@@ -480,7 +480,7 @@ def test_openfast_applies_the_library_ballast_forces(umaine_model, openfast_exe,
     # .outb stores each channel as 16-bit integers over its range: within one step of 2e-5 x range
     for k, f in enumerate(forces):
         np.testing.assert_allclose(f, log[f"ballast_force_{k + 1}"], rtol=0, atol=2e-5 * scale)
-    np.testing.assert_allclose(sum(forces), 0.0, atol=1e-5 * scale)  # water moved, weight unchanged
+    np.testing.assert_allclose(sum(forces), 0.0, atol=5e-5 * scale)  # water moved, weight unchanged (16-bit .outb)
     # the pitch moment of the applied forces is the library's ballast moment (-sum x_k F_k)
     x = [-51.75, 51.75 / 2, 51.75 / 2]
     np.testing.assert_allclose(-sum(xk * f for xk, f in zip(x, forces)), log["ballast_moment"], rtol=0,
