@@ -2,11 +2,11 @@
 
 The library is the C sources in ``discon/csrc/`` (:func:`c_sources`: the entry point
 ``DISCON`` and its hot path in ``discon_shim.c``, which cffi compiles as its module
-source, and the files ``discon_py_internal.h`` lists beside it) plus two
+source, and the files ``discon_py_internal.h`` lists beside it) plus three
 functions implemented in Python and exported through cffi
-(:func:`discon_py.discon.entry.open_turbine` / ``close_turbine``), which the
-shim calls once per turbine at start-up and at the final call.  The time step
-itself never enters Python: the shim calls the Numba-compiled record map
+(:func:`discon_py.discon.entry.open_turbine` / ``close_turbine`` / ``check_checkpoint``),
+which the shim calls once per turbine at start-up, at the final call and on
+a restart.  The time step itself never enters Python: the shim calls the Numba-compiled record map
 through a function pointer, either the copy linked into the library ahead of
 time (:mod:`discon_py.discon.compiled_step`, with ``discon/csrc/numba_runtime.c``) or, when
 the package's sources changed since the build, the JIT-compiled

@@ -2,8 +2,10 @@
 
 ``discon/csrc/discon_shim.c`` calls :func:`open_turbine` (through cffi's embedding,
 see :mod:`discon_py.discon.build`) on a turbine's first call (iStatus = 0)
-or on a restart (-9), and :func:`close_turbine` on its final call (-1).
-Nothing here runs on the time step.
+or on a restart (-9), :func:`check_checkpoint` on a restart (the checkpoint's
+parameters must be the turbine's own, its state must pass the law's checks),
+and :func:`close_turbine` on its final call (-1).  Nothing here runs on the
+time step.
 
 :func:`open_turbine` loads the parameter file named by accINFILE, packs its
 record, allocates a fresh state vector (:func:`discon_py.law.state.new_state`),
