@@ -263,7 +263,8 @@ def test_ten_thousand_roots_opened_and_closed_in_turn(library, host, usflowt, tm
     assert cycles[3] == ["C", "10", "20", "0"]
     before, after, last = run.rss_kb
     # 9500 turbines opened and closed after a warm-up of 500: the resident set may move by a
-    # few allocator arenas, not by the ~9 MB the 9500 registered turbines alone took before
+    # few allocator arenas (4 MB), not by the ~22 MB the old registry kept for 9500 roots
+    # (a struct turbine is about 2.3 kB, its failure buffer 2 kB of it)
     assert after - before < 4096, run.rss_kb
     assert last - before < 4096, run.rss_kb
 
