@@ -14,7 +14,6 @@ IEA 15 MW DISCON.IN files restricted to the common feature set (needs the ``rosc
 from __future__ import annotations
 
 import argparse
-import importlib
 import shutil
 import statistics
 import sys
@@ -41,20 +40,10 @@ def runner(law):
     return run
 
 
-#: where each module the benchmark uses lives: the subpackage layout, then the flat one of earlier revisions
-LAYOUTS = ({"law": "law.step", "parameter_file": "params.parameter_file", "signals": "law.signals",
-            "state": "law.state"},
-           {"law": "law", "parameter_file": "parameter_file", "signals": "signals", "state": "state"})
-
-
 def package(name: str):
     """The benchmark's modules of package ``name``, in whichever layout it has."""
-    for layout in LAYOUTS:
-        try:
-            return {m: importlib.import_module(f"{name}.{path}") for m, path in layout.items()}
-        except ModuleNotFoundError:
-            continue
-    raise ModuleNotFoundError(f"{name}: neither the subpackage nor the flat layout of discon_py")
+    from package_layouts import modules
+    return modules(name, ("law", "parameter_file", "signals", "state"))
 
 
 def inputs(signals, ps, n: int, dt: float = 0.01) -> np.ndarray:

@@ -91,19 +91,9 @@ def cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
-#: where the modules of the paired run live: the subpackage layout, then the flat one of earlier revisions
-LAYOUTS = ({"parameter_file": "params.parameter_file", "simulator": "sim.simulator", "plant": "sim.plant"},
-           {"parameter_file": "parameter_file", "simulator": "simulator", "plant": "plant"})
-
-
 def _modules(name: str) -> dict:
-    import importlib
-    for layout in LAYOUTS:
-        try:
-            return {m: importlib.import_module(f"{name}.{path}") for m, path in layout.items()}
-        except ModuleNotFoundError:
-            continue
-    raise ModuleNotFoundError(f"{name}: neither the subpackage nor the flat layout of discon_py")
+    from package_layouts import modules
+    return modules(name, ("parameter_file", "simulator", "plant"))
 
 
 def paired_before(args) -> None:
