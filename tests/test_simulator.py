@@ -13,7 +13,7 @@ from discon_py.harness.controller import Controller
 from discon_py.law.signals import N_OUTPUTS, O
 from discon_py.params.parameter_file import load
 from discon_py.sim import callbacks, wind
-from discon_py.sim.plant import Plant, Q, X
+from discon_py.sim.plant import N_STATES, Plant, Q, X
 from discon_py.sim.simulator import simulate
 from discon_py.sim.timeseries import COLUMNS, TimeSeries
 from discon_py.tuning import variants
@@ -166,7 +166,7 @@ def test_bad_time_steps_are_rejected(detuned):
         simulate(detuned, w, 10.0, 0.01, 0.015)
     with pytest.raises(ValueError, match=r"duration \(10.005 s\) must be a multiple of dt_plant"):
         simulate(detuned, w, 10.005, 0.01)
-    with pytest.raises(ValueError, match="initial state must have 8 values"):
+    with pytest.raises(ValueError, match=rf"initial state must have {N_STATES} values \(rotor_speed, "):
         simulate(detuned, w, 1.0, 0.01, initial=[1.0, 2.0])
 
 

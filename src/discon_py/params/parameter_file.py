@@ -21,6 +21,7 @@ import yaml
 
 from ..errors import ParameterError, read_text
 from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
+from .platform_mass import is_positive_definite
 
 
 class _Loader(yaml.SafeLoader):
@@ -270,6 +271,15 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
     if v["torque_min"] >= v["rated_generator_torque"]:
         raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
                              v["torque_min"])
+    if v["tower_modal_mass"] > 0.0 and not v["tower_frequency"] > 0.0:
+        raise ParameterError(source, "platform.tower_frequency",
+                             "a value > 0 with platform.tower_modal_mass > 0 (the tower mode's frequency)",
+                             v["tower_frequency"])
+    if v["tower_modal_mass"] > 0.0 or v["surge_mass"] > 0.0:
+        if not is_positive_definite(v):
+            key = "platform.surge_pitch_mass" if v["surge_mass"] > 0.0 else "platform.tower_participation_mass"
+            raise ParameterError(source, key, "couplings that keep the mass matrix over surge, pitch and the "
+                                 "tower mode positive definite", v[key.split(".")[1]])
 
 
 def load(path: str | os.PathLike, check_table: bool = True) -> ParameterSet:

@@ -114,12 +114,14 @@ from numba import njit
 from ..aero.cell_polynomials import cell_slopes, cell_value, locate
 from ..aero.surfaces import BicubicSurface
 from ..params.declarations import ACTUATOR_CAPACITY
+from ..params.platform_mass import structure_mass_matrix
 
 GRAVITY = 9.80665
 
 X = IntEnum("X", {name: k for k, name in enumerate((
     "rotor_speed", "platform_pitch", "platform_pitch_rate", "blade_pitch", "blade_pitch_rate",
-    "generator_torque", "ballast_moment", "cable_moment"))})
+    "generator_torque", "ballast_moment", "cable_moment",
+    "platform_surge", "platform_surge_rate", "tower_deflection", "tower_deflection_rate"))})
 N_STATES = len(X)
 
 #: commands held over a plant step
@@ -139,9 +141,25 @@ _Q_NAMES = (
     "pitch_min", "pitch_max", "pitch_rate_max", "pitch_actuator_frequency", "pitch_actuator_damping",
     "torque_time_constant", "ballast_moment_max", "ballast_moment_rate_max", "ballast_time_constant",
     "cable_time_constant", "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
-    "tsr_inverse_step", "pitch_inverse_step", "cable_count", "cable_gain")
-Q = IntEnum("Q", {name: k for k, name in enumerate(_Q_NAMES)})
-Q_SIZE = len(_Q_NAMES) - 1 + ACTUATOR_CAPACITY  # cable_gain holds one g_i per cable
+    "tsr_inverse_step", "pitch_inverse_step", "cable_count",
+    "surge_stiffness", "surge_cubic_stiffness", "surge_pitch_stiffness", "surge_damping", "surge_quadratic_damping",
+    "rna_weight_moment", "tower_stiffness", "tower_damping", "tower_participation", "tower_surge_inertia",
+    "tower_modal_arm", "inverse_mass", "cable_gain")
+#: entries of a block parameter: the structure's inverse mass matrix (3 x 3, row-major over
+#: surge, pitch, tower deflection) and one g_i per cable
+_Q_BLOCKS = {"inverse_mass": 9, "cable_gain": ACTUATOR_CAPACITY}
+
+
+def _offsets(names, blocks):
+    out, k = {}, 0
+    for name in names:
+        out[name] = k
+        k += blocks.get(name, 1)
+    return out, k
+
+
+_Q_OFFSETS, Q_SIZE = _offsets(_Q_NAMES, _Q_BLOCKS)
+Q = IntEnum("Q", _Q_OFFSETS)
 
 _TSR_FLOOR = 0.5
 _WIND_FLOOR = 0.1
@@ -203,13 +221,43 @@ def _sat(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def relative_wind(q, x, v):
+    """v_r = v - (x_dot + h_t phi_dot + d_dot): the wind relative to the moving rotor (module docstring)."""
+    return v - (x[X.platform_surge_rate] + q[Q.thrust_lever] * x[X.platform_pitch_rate]
+                + x[X.tower_deflection_rate])
+
+
+@njit(cache=True, error_model="numpy")
+def structure_accelerations(q, x, thrust):
+    """(x'', phi'', d'') of surge, platform pitch and tower-top deflection: M r'' = f (module docstring).
+
+    ``M`` enters as its inverse over the modelled degrees of freedom (:func:`inverse_mass`; rows
+    and columns of a degree of freedom that is not modelled are zero, so it stays at rest)."""
+    g = GRAVITY
+    x_s = x[X.platform_surge]
+    v_s = x[X.platform_surge_rate]
+    phi = x[X.platform_pitch]
+    phi_dot = x[X.platform_pitch_rate]
+    d = x[X.tower_deflection]
+    p_m = q[Q.tower_participation]
+    k_sp = q[Q.surge_pitch_stiffness]
+    f_s = (thrust - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
+           - q[Q.surge_damping] * v_s - q[Q.surge_quadratic_damping] * v_s * abs(v_s))
+    f_p = (q[Q.thrust_lever] * thrust + x[X.ballast_moment] + x[X.cable_moment] + q[Q.rna_weight_moment]
+           - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
+           - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
+    f_d = thrust - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi
+    m = Q.inverse_mass
+    return (q[m] * f_s + q[m + 1] * f_p + q[m + 2] * f_d,
+            q[m + 3] * f_s + q[m + 4] * f_p + q[m + 5] * f_d,
+            q[m + 6] * f_s + q[m + 7] * f_p + q[m + 8] * f_d)
+
+
 @njit(cache=True, error_model="numpy")
 def platform_acceleration(q, x, thrust):
-    """phi'' from eq:ptfm (with the quadratic damping) at state ``x`` and thrust F_a."""
-    phi_dot = x[X.platform_pitch_rate]
-    return (q[Q.thrust_lever] * thrust + x[X.ballast_moment] + x[X.cable_moment]
-            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
-            - q[Q.pitch_stiffness] * x[X.platform_pitch]) / q[Q.pitch_inertia]
+    """phi'' from eq:ptfm (with the quadratic damping and the surge and tower couplings) at ``x`` and F_a."""
+    return structure_accelerations(q, x, thrust)[1]
 
 
 @njit(cache=True, error_model="numpy")
@@ -217,10 +265,14 @@ def rates(q, x, u, tau_a, thrust, dx):
     """dx/dt given the aerodynamic torque and thrust at ``x``; returns phi''."""
     # eq:rotor (low-speed shaft)
     dx[X.rotor_speed] = (tau_a - q[Q.gearbox_ratio] * x[X.generator_torque]) / q[Q.drivetrain_inertia]
-    # eq:ptfm with the simulator's quadratic damping
-    phi_ddot = platform_acceleration(q, x, thrust)
+    # eq:ptfm with the simulator's quadratic damping, coupled to surge and the tower mode
+    surge_ddot, phi_ddot, d_ddot = structure_accelerations(q, x, thrust)
     dx[X.platform_pitch] = x[X.platform_pitch_rate]
     dx[X.platform_pitch_rate] = phi_ddot
+    dx[X.platform_surge] = x[X.platform_surge_rate]
+    dx[X.platform_surge_rate] = surge_ddot
+    dx[X.tower_deflection] = x[X.tower_deflection_rate]
+    dx[X.tower_deflection_rate] = d_ddot
     # pitch actuator: second order, rate limited
     rate_max = q[Q.pitch_rate_max]
     w = q[Q.pitch_actuator_frequency]
@@ -243,8 +295,8 @@ def rates(q, x, u, tau_a, thrust, dx):
 @njit(cache=True, error_model="numpy")
 def derivatives(q, tsr_grid, pitch_grid, coef, x, v, u, dx):
     """dx/dt of the plant (module docstring) at state ``x``, wind ``v`` and commands ``u``; returns phi''."""
-    tau_a, thrust, _ = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed],
-                            v - q[Q.thrust_lever] * x[X.platform_pitch_rate], x[X.blade_pitch])
+    tau_a, thrust, _ = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed], relative_wind(q, x, v),
+                            x[X.blade_pitch])
     return rates(q, x, u, tau_a, thrust, dx)
 
 
@@ -338,9 +390,12 @@ def rk4_step(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_
 
 @njit(cache=True, error_model="numpy")
 def tower_base_moment(q, x, thrust, phi_ddot):
-    """M_tb of the rigid tower (module docstring), N m, positive downwind."""
+    """M_tb by force summation over the tower and RNA (module docstring), N m, positive downwind."""
+    surge_ddot, _, d_ddot = structure_accelerations(q, x, thrust)
     return (thrust * q[Q.tower_thrust_arm] + q[Q.tower_gravity_moment] * x[X.platform_pitch]
-            - q[Q.tower_inertia_moment] * phi_ddot)
+            + GRAVITY * q[Q.tower_participation] * x[X.tower_deflection] + q[Q.rna_weight_moment]
+            - q[Q.tower_inertia_moment] * phi_ddot - q[Q.tower_surge_inertia] * surge_ddot
+            - q[Q.tower_modal_arm] * d_ddot)
 
 
 @njit(cache=True, error_model="numpy")
@@ -349,7 +404,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
 
     ``scratch`` is an N_STATES work vector (receives dx/dt)."""
     h_t = q[Q.thrust_lever]
-    v_r = v - h_t * x[X.platform_pitch_rate]
+    v_r = relative_wind(q, x, v)
     tau_a, thrust, lam = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed], v_r,
                               x[X.blade_pitch])
     phi_ddot = rates(q, x, u, tau_a, thrust, scratch)
@@ -361,7 +416,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     y[Y.generator_speed] = omega_g
     y[Y.electrical_power] = q[Q.generator_efficiency] * x[X.generator_torque] * omega_g
     y[Y.platform_pitch_acceleration] = phi_ddot
-    y[Y.tower_top_acceleration] = h_t * phi_ddot
+    y[Y.tower_top_acceleration] = scratch[X.platform_surge_rate] + h_t * phi_ddot + scratch[X.tower_deflection_rate]
     y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, phi_ddot)
 
 
@@ -375,6 +430,23 @@ def cable_moment(q, delta_lengths):
 
 
 # ------------------------------------------------------------ Python side
+def inverse_mass(values: dict) -> np.ndarray:
+    """The inverse of :func:`~discon_py.params.platform_mass.structure_mass_matrix` over its modelled degrees of freedom (zeros elsewhere).
+
+    Raises ValueError when that mass matrix is not positive definite (a coupling mass too large
+    for the diagonal ones)."""
+    m = structure_mass_matrix(values)
+    active = [k for k in range(3) if m[k, k] > 0.0]
+    sub = m[np.ix_(active, active)]
+    if np.any(np.linalg.eigvalsh(sub) <= 0.0):
+        raise ValueError("platform: the mass matrix over surge, pitch and the tower mode is not positive definite "
+                         "(surge_pitch_mass or tower_participation_mass too large for surge_mass, pitch_inertia "
+                         "and tower_modal_mass)")
+    out = np.zeros((3, 3))
+    out[np.ix_(active, active)] = np.linalg.inv(sub)
+    return out
+
+
 def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     """The plant parameter vector (offsets :data:`Q`) from ParameterSet values and the table grids."""
     v = values
@@ -411,6 +483,22 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.tower_gravity_moment] = GRAVITY * (m_rna * L + 0.5 * m_t * L)
     per_metre = m_t / L if L > 0.0 else 0.0
     q[Q.tower_inertia_moment] = m_rna * (z_h - z_rc) * L + per_metre * (L ** 3 / 3.0 + (z_b - z_rc) * L ** 2 / 2.0)
+    q[Q.tower_surge_inertia] = q[Q.tower_gravity_moment] / GRAVITY
+    q[Q.rna_weight_moment] = v.get("rna_weight_moment", 0.0)
+    q[Q.surge_stiffness] = v.get("surge_stiffness", 0.0)
+    q[Q.surge_cubic_stiffness] = v.get("surge_cubic_stiffness", 0.0)
+    q[Q.surge_pitch_stiffness] = v.get("surge_pitch_stiffness", 0.0)
+    q[Q.surge_damping] = v.get("surge_damping", 0.0)
+    q[Q.surge_quadratic_damping] = v.get("surge_quadratic_damping", 0.0)
+    m_modal = v.get("tower_modal_mass", 0.0)
+    if m_modal > 0.0:
+        p_m = v.get("tower_participation_mass", 0.0) or m_modal
+        k_modal = m_modal * v["tower_frequency"] ** 2
+        q[Q.tower_participation] = p_m
+        q[Q.tower_stiffness] = k_modal
+        q[Q.tower_damping] = 2.0 * v.get("tower_damping_ratio", 0.01) * math.sqrt(k_modal * m_modal)
+        q[Q.tower_modal_arm] = p_m * L
+    q[Q.inverse_mass:Q.inverse_mass + 9] = inverse_mass(v).ravel()
     n = int(v["cable_count"])
     q[Q.cable_count] = n
     for i in range(n):
@@ -430,11 +518,15 @@ class Steady:
     aero_torque: float
     thrust: float
     region: int  # 2 or 3
+    platform_surge: float = 0.0
+    tower_deflection: float = 0.0
 
     def state(self) -> np.ndarray:
         x = np.zeros(N_STATES)
         x[X.rotor_speed] = self.rotor_speed
         x[X.platform_pitch] = self.platform_pitch
+        x[X.platform_surge] = self.platform_surge
+        x[X.tower_deflection] = self.tower_deflection
         x[X.blade_pitch] = self.blade_pitch
         x[X.generator_torque] = self.generator_torque
         return x
@@ -546,8 +638,8 @@ class Plant:
         bisection on [pitch at maximum torque, pitch_max + 30 deg].
         Region 2 (when even fine pitch cannot absorb rated torque):
         beta = pitch_min and the rotor speed at which tau_a = N_g k omega_g^2,
-        by bisection from the table's lowest tip-speed ratio.  Platform pitch from eq:ptfm at rest with tau_p = 0:
-        phi = h_t F_a / k_t.
+        by bisection from the table's lowest tip-speed ratio.  The structure at rest with tau_p = 0
+        (:meth:`static_offsets`): phi = (h_t F_a + M_rna) / k_t without surge and tower mode.
         """
         v = self.values
         n_g = v["gearbox_ratio"]
@@ -582,5 +674,34 @@ class Plant:
             omega = self._bisect(gap2, lo, omega_rated)
             tau_g = min(k_omega2 * (n_g * omega) ** 2, tau_rated)
         tau_a, thrust = self.aero(omega, W, beta)
-        phi = v["thrust_lever"] * thrust / v["pitch_stiffness"]
-        return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region)
+        surge, phi, deflection = self.static_offsets(thrust)
+        return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region, surge, deflection)
+
+    def static_offsets(self, thrust: float, platform_moment: float = 0.0) -> tuple[float, float, float]:
+        """(surge, platform pitch, tower deflection) at rest under a steady thrust and platform moment.
+
+        Solves the structure's stiffness equations of :func:`structure_accelerations` with the
+        rates zero (Newton's method for the cubic surge restoring), over the modelled degrees of
+        freedom."""
+        q = self.q
+        minv = q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+        active = [k for k in range(3) if minv[k, k] != 0.0]
+        g = GRAVITY
+        p_m = q[Q.tower_participation]
+        force = np.array([thrust, q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment] + platform_moment, thrust])
+        r = np.zeros(3)
+        for _ in range(50):
+            k = np.array([[q[Q.surge_stiffness] + 3.0 * q[Q.surge_cubic_stiffness] * r[0] ** 2,
+                           q[Q.surge_pitch_stiffness], 0.0],
+                          [q[Q.surge_pitch_stiffness], q[Q.pitch_stiffness], -g * p_m],
+                          [0.0, -g * p_m, q[Q.tower_stiffness]]])
+            restoring = np.array([q[Q.surge_stiffness] * r[0] + q[Q.surge_cubic_stiffness] * r[0] ** 3
+                                  + q[Q.surge_pitch_stiffness] * r[1],
+                                  q[Q.surge_pitch_stiffness] * r[0] + q[Q.pitch_stiffness] * r[1] - g * p_m * r[2],
+                                  q[Q.tower_stiffness] * r[2] - g * p_m * r[1]])
+            residual = (force - restoring)[active]
+            step = np.linalg.solve(k[np.ix_(active, active)], residual)
+            r[active] += step
+            if np.max(np.abs(step)) < 1e-12 * (1.0 + np.max(np.abs(r))):
+                break
+        return float(r[0]), float(r[1]), float(r[2])

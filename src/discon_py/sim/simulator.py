@@ -93,7 +93,7 @@ SCHEME = "classical RK4, fixed step, controller commands held (zero-order hold)"
 
 # ---------------------------------------------------------- shared kernels
 @njit(cache=True)
-def _measure(q, x, t, dt_controller, v, phi_ddot, inputs):
+def _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs):
     inputs[I.time] = t
     inputs[I.dt] = dt_controller
     inputs[I.generator_speed] = q[Q.gearbox_ratio] * x[X.rotor_speed]
@@ -104,13 +104,13 @@ def _measure(q, x, t, dt_controller, v, phi_ddot, inputs):
     inputs[I.platform_pitch] = x[X.platform_pitch]
     inputs[I.platform_pitch_rate] = x[X.platform_pitch_rate]
     inputs[I.nacelle_pitch_acceleration] = phi_ddot
-    inputs[I.tower_top_acceleration] = q[Q.thrust_lever] * phi_ddot
+    inputs[I.tower_top_acceleration] = surge_ddot + q[Q.thrust_lever] * phi_ddot + d_ddot
     inputs[I.generator_power] = q[Q.generator_efficiency] * x[X.generator_torque] * q[Q.gearbox_ratio] * x[X.rotor_speed]
 
 
 @njit(cache=True)
 def _aero_now(q, tsr, pit, coef, x, v):
-    return plant_model.aero(q, tsr, pit, coef, x[X.rotor_speed], v - q[Q.thrust_lever] * x[X.platform_pitch_rate],
+    return plant_model.aero(q, tsr, pit, coef, x[X.rotor_speed], plant_model.relative_wind(q, x, v),
                             x[X.blade_pitch])
 
 
@@ -119,7 +119,8 @@ def measure(q, tsr, pit, coef, x, t, dt_controller, wt, wv, inv_dt, inputs):
     """Write the controller inputs (:data:`I`) for the plant state at time ``t``."""
     v = plant_model.wind_at(wt, wv, inv_dt, t)
     _, thrust, _ = _aero_now(q, tsr, pit, coef, x, v)
-    _measure(q, x, t, dt_controller, v, plant_model.platform_acceleration(q, x, thrust), inputs)
+    surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust)
+    _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs)
 
 
 @njit(cache=True)
@@ -144,7 +145,7 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
     omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
     r[C.time] = t
     r[C.wind] = v
-    r[C.relative_wind] = v - q[Q.thrust_lever] * x[X.platform_pitch_rate]
+    r[C.relative_wind] = plant_model.relative_wind(q, x, v)
     r[C.generator_speed] = omega_g
     r[C.rotor_speed] = x[X.rotor_speed]
     r[C.blade_pitch] = x[X.blade_pitch]
@@ -158,6 +159,8 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
     r[C.platform_pitch] = x[X.platform_pitch]
     r[C.platform_pitch_rate] = x[X.platform_pitch_rate]
     r[C.platform_pitch_acceleration] = phi_ddot
+    r[C.platform_surge] = x[X.platform_surge]
+    r[C.tower_deflection] = x[X.tower_deflection]
     r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, phi_ddot)
     r[C.ballast_moment] = x[X.ballast_moment]
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
@@ -223,7 +226,8 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, x, u, n_steps, n
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
         if k % n_sub == 0:
-            _measure(q, x, t, dt_c, v, plant_model.platform_acceleration(q, x, thrust), inputs)
+            surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust)
+            _measure(q, x, t, dt_c, v, surge_ddot, phi_ddot, d_ddot, inputs)
             law.step(record, cstate, inputs, outputs)
             apply(q, outputs, u, reported)
         _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,

@@ -1,0 +1,42 @@
+"""The mass matrix of the built-in plant's structure, from the declared platform parameters.
+
+Generalised coordinates (surge x of the pitch centre, platform pitch phi, tower-top
+deflection d of the tower's first fore-aft mode).  The kinetic energy
+
+    T = 1/2 m_s x'^2 + m_sp x' phi' + 1/2 J_t phi'^2 + p_m (x' + h_t phi') d' + 1/2 m_m d'^2
+
+(m_s = surge_mass, m_sp = surge_pitch_mass, J_t = pitch_inertia, m_m = tower_modal_mass,
+p_m = tower_participation_mass, lumped at the hub, h_t = thrust_lever) gives the symmetric
+matrix below.  Kept here, at the parameters' stage, so that a parameter file's couplings can be
+checked when it is read (:func:`discon_py.params.parameter_file.load`) as well as used by the
+plant (:mod:`discon_py.sim.plant`).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def structure_mass_matrix(values: dict) -> np.ndarray:
+    """The structure's 3 x 3 mass matrix over (surge, pitch, tower-top deflection) (module docstring);
+    the rows and columns of a degree of freedom that is not modelled are zero."""
+    v = values
+    m = np.zeros((3, 3))
+    m[1, 1] = v["pitch_inertia"]
+    if v.get("surge_mass", 0.0) > 0.0:
+        m[0, 0] = v["surge_mass"]
+        m[0, 1] = m[1, 0] = v.get("surge_pitch_mass", 0.0)
+    m_modal = v.get("tower_modal_mass", 0.0)
+    if m_modal > 0.0:
+        p_m = v.get("tower_participation_mass", 0.0) or m_modal
+        m[2, 2] = m_modal
+        m[1, 2] = m[2, 1] = p_m * v["thrust_lever"]
+        if m[0, 0] > 0.0:
+            m[0, 2] = m[2, 0] = p_m
+    return m
+
+
+def is_positive_definite(values: dict) -> bool:
+    """True when the mass matrix over its modelled degrees of freedom is positive definite."""
+    m = structure_mass_matrix(values)
+    active = [k for k in range(3) if m[k, k] > 0.0]
+    return bool(np.all(np.linalg.eigvalsh(m[np.ix_(active, active)]) > 0.0))

@@ -1,0 +1,155 @@
+"""The plant's structure beyond eq:ptfm: surge coupled to pitch, the tower's first fore-aft mode,
+the mooring's surge restoring and the RNA weight moment (issue 16)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from discon_py.errors import ParameterError
+from discon_py.params.parameter_file import load
+from discon_py.params.platform_mass import structure_mass_matrix
+from discon_py.sim import plant as pm
+from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, X
+
+#: the structure of the IEA 15 MW VolturnUS-S (bench/openfast_plant_properties.py), no damping
+COUPLED = dict(surge_mass=3.289e7, surge_pitch_mass=4.681e7, surge_stiffness=7.568e4, surge_cubic_stiffness=0.0,
+               surge_pitch_stiffness=-1.622e6, surge_damping=0.0, surge_quadratic_damping=0.0,
+               tower_modal_mass=1.05e6, tower_participation_mass=1.192e6, tower_frequency=2.403,
+               tower_damping_ratio=0.0, pitch_damping=0.0, pitch_quadratic_damping=0.0, rna_weight_moment=0.0)
+POSITIONS = (X.platform_surge, X.platform_pitch, X.tower_deflection)
+RATES = (X.platform_surge_rate, X.platform_pitch_rate, X.tower_deflection_rate)
+
+
+@pytest.fixture(scope="module")
+def iea():
+    return load("params/iea15mw_volturnus.yaml")
+
+
+def _coupled(iea, **changes) -> Plant:
+    p = Plant.from_parameters(iea.replace(**(COUPLED | changes)))
+    p.q[Q.air_density] = 0.0  # no aerodynamic loads: the structure alone
+    return p
+
+
+def _stiffness(p: Plant) -> np.ndarray:
+    q, g = p.q, pm.GRAVITY
+    return np.array([[q[Q.surge_stiffness], q[Q.surge_pitch_stiffness], 0.0],
+                     [q[Q.surge_pitch_stiffness], q[Q.pitch_stiffness], -g * q[Q.tower_participation]],
+                     [0.0, -g * q[Q.tower_participation], q[Q.tower_stiffness]]])
+
+
+def test_without_surge_and_tower_mode_the_plant_is_eq_ptfm():
+    p = Plant.from_parameters(load("params/usflowt.yaml"))
+    minv = p.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+    expected = np.zeros((3, 3))
+    expected[1, 1] = 1.0 / p.q[Q.pitch_inertia]
+    np.testing.assert_array_equal(minv, expected)
+    x = p.equilibrium(16.0).state()
+    x[X.platform_pitch_rate] = 0.01
+    dx = p.derivatives(x, 16.0, np.zeros(N_COMMANDS))
+    assert dx[X.platform_surge] == dx[X.platform_surge_rate] == dx[X.tower_deflection_rate] == 0.0
+    assert dx[X.platform_pitch_rate] != 0.0
+
+
+def test_linearised_structure_is_minus_inverse_mass_times_stiffness(iea):
+    """Finite differences of the accelerations give -M^-1 K (positions) and -M^-1 C (rates)."""
+    p = _coupled(iea, tower_damping_ratio=0.02, surge_damping=3e5, pitch_damping=7e8)
+    m = structure_mass_matrix(p.values)
+    k = _stiffness(p)
+    c = np.diag([3e5, 7e8, p.q[Q.tower_damping]])
+    x0 = np.zeros(N_STATES)
+    u = np.zeros(N_COMMANDS)
+
+    def acc(x):
+        dx = p.derivatives(x, 0.0, u)
+        return np.array([dx[r] for r in RATES])
+
+    for cols, matrix, step in ((POSITIONS, k, (1e-3, 1e-5, 1e-4)), (RATES, c, (1e-3, 1e-5, 1e-4))):
+        jac = np.zeros((3, 3))
+        for j, (col, h) in enumerate(zip(cols, step)):
+            xp, xm = x0.copy(), x0.copy()
+            xp[col] += h
+            xm[col] -= h
+            jac[:, j] = (acc(xp) - acc(xm)) / (2 * h)
+        np.testing.assert_allclose(jac, -np.linalg.solve(m, matrix), rtol=1e-7, atol=1e-12)
+
+
+def test_undamped_coupled_structure_conserves_energy(iea):
+    p = _coupled(iea)
+    m, k = structure_mass_matrix(p.values), _stiffness(p)
+    x = np.zeros(N_STATES)
+    x[X.platform_pitch] = math.radians(2.0)
+    x[X.platform_surge] = 3.0
+    x[X.tower_deflection] = 0.2
+    u = np.zeros(N_COMMANDS)
+    wt, wv = np.array([0.0, 1e9]), np.zeros(2)
+    work = np.zeros((5, N_STATES))
+
+    def energy(x):
+        r = np.array([x[i] for i in POSITIONS])
+        v = np.array([x[i] for i in RATES])
+        return 0.5 * v @ m @ v + 0.5 * r @ k @ r
+
+    e0 = energy(x)
+    for step in range(6000):  # 60 s at 0.01 s: many tower cycles, two pitch cycles
+        pm.rk4_step(p.q, *p.surfaces, x, step * 0.01, 0.01, wt, wv, 100.0, u, work)
+    assert abs(energy(x) / e0 - 1.0) < 1e-4
+    assert abs(x[X.tower_deflection]) > 1e-3  # it moved
+
+
+def test_thrust_loads_surge_pitch_and_tower_through_the_mass_matrix(iea):
+    p = _coupled(iea)
+    x = np.zeros(N_STATES)
+    acc = np.array(pm.structure_accelerations(p.q, x, 1.0e6))
+    h_t = p.q[Q.thrust_lever]
+    np.testing.assert_allclose(acc, np.linalg.solve(structure_mass_matrix(p.values), [1e6, h_t * 1e6, 1e6]),
+                               rtol=1e-12)
+
+
+def test_relative_wind_sees_surge_pitch_and_tower_velocities(iea):
+    p = _coupled(iea)
+    x = np.zeros(N_STATES)
+    x[X.platform_surge_rate], x[X.platform_pitch_rate], x[X.tower_deflection_rate] = 0.3, 0.01, 0.2
+    assert pm.relative_wind(p.q, x, 12.0) == pytest.approx(12.0 - 0.3 - p.q[Q.thrust_lever] * 0.01 - 0.2)
+
+
+def test_static_offsets_solve_the_stiffness_equations(iea):
+    p = Plant.from_parameters(iea.replace(**(COUPLED | {"surge_cubic_stiffness": 62.0, "rna_weight_moment": -6.5e7})))
+    thrust = 1.4e6
+    s, phi, d = p.static_offsets(thrust)
+    x = np.zeros(N_STATES)
+    x[X.platform_surge], x[X.platform_pitch], x[X.tower_deflection] = s, phi, d
+    acc = pm.structure_accelerations(p.q, x, thrust)
+    assert max(abs(a) for a in acc) < 1e-12
+    assert 10.0 < s < 25.0 and 0.0 < phi < 0.1 and d > 0.0
+    # the equilibrium of the whole plant is a fixed point of every state
+    steady = p.equilibrium(14.0)
+    dx = p.derivatives(steady.state(), 14.0, steady.commands())
+    for i in (X.rotor_speed, *POSITIONS, *RATES):
+        assert abs(dx[i]) < 1e-9
+
+
+def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
+    p = _coupled(iea, rna_weight_moment=-6.5e7)
+    x = np.zeros(N_STATES)
+    x[X.tower_deflection] = 0.1
+    thrust = 1.0e6
+    sx, phi_dd, d_dd = pm.structure_accelerations(p.q, x, thrust)
+    q = p.q
+    expected = (thrust * q[Q.tower_thrust_arm] + pm.GRAVITY * q[Q.tower_participation] * 0.1 - 6.5e7
+                - q[Q.tower_inertia_moment] * phi_dd - q[Q.tower_surge_inertia] * sx - q[Q.tower_modal_arm] * d_dd)
+    assert pm.tower_base_moment(q, x, thrust, phi_dd) == pytest.approx(expected, rel=1e-12)
+    assert q[Q.tower_modal_arm] == pytest.approx(1.192e6 * q[Q.tower_thrust_arm])
+
+
+@pytest.mark.parametrize("changes, key", [
+    ({"surge_mass": 1e6, "surge_pitch_mass": 1e9}, "platform.surge_pitch_mass"),
+    ({"tower_modal_mass": 1e6, "tower_participation_mass": 1e8, "tower_frequency": 2.0},
+     "platform.tower_participation_mass"),
+    ({"tower_modal_mass": 1e6, "tower_frequency": 0.0}, "platform.tower_frequency"),
+])
+def test_inconsistent_structure_is_refused_naming_the_key(iea, changes, key):
+    with pytest.raises(ParameterError, match=key.replace(".", r"\.")):
+        iea.replace(**changes)
