@@ -393,6 +393,12 @@ def test_shipped_schedules_equal_what_tuning_produces(name):
     tuned_ps, _ = tune_parameters(ps)
     for key in ("schedule_pitch", "kp", "ki", "kc_pitch", "kc_torque"):
         np.testing.assert_allclose(ps[key], tuned_ps[key], rtol=1e-9, atol=0, err_msg=f"{name}: {key}")
+    if ps["peak_shaving"]:
+        for key in ("peak_shaving_wind_speeds", "peak_shaving_pitch_min"):
+            np.testing.assert_allclose(ps[key], tuned_ps[key], rtol=1e-9, atol=1e-12, err_msg=f"{name}: {key}")
+    if ps["wind_estimator"] == "extended_kalman":
+        for key in ("pole_wind_speeds", "poles"):
+            np.testing.assert_allclose(ps[key], tuned_ps[key], rtol=1e-9, atol=0, err_msg=f"{name}: {key}")
 
 
 def test_update_schedule_in_place_keeps_every_other_line(tmp_path):
@@ -606,9 +612,10 @@ def test_closed_loop_matrix_without_filters_is_the_papers_model():
     """With no filters, constant torque and no compensation, the closed loop is eq:ss_model with
     beta = -k_p omega - k_i theta: the same eigenvalues as A + B(:,beta) [-k_i, -k_p, 0, 0]."""
     import numpy as np
-    from discon_py.tuning.linear_model import closed_loop_matrix
+
     from discon_py.params.parameter_file import load
     from discon_py.tuning.gains import tune_parameters
+    from discon_py.tuning.linear_model import closed_loop_matrix
     _, r = tune_parameters(load("params/iea15mw_volturnus.yaml").replace(stability_rule="none"))
     for i in (0, 20, 59):
         M = closed_loop_matrix(r.model, i, r.kp[i], r.ki[i], speed_filter=(1, 0.0, 0.7))
@@ -625,6 +632,7 @@ def test_platform_damping_rule_stabilises_every_study_controller_on_volturnus():
     with tuning.stability_rule = platform_damping every PI mode and compensation reaches the target
     (or omega_pi_floor) and the pitch compensation takes ROSCO's sign (m_beta < 0)."""
     import numpy as np
+
     from discon_py.params.parameter_file import load
     from discon_py.tuning.gains import tune_parameters
     ps = load("params/iea15mw_volturnus.yaml")

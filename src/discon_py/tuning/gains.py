@@ -48,9 +48,17 @@ from .actuator_gains import (
     tune_ballast,
     tune_cable_pid,
 )
-from .linear_model import (LinearModel, PlatformModel, build_linear_model, closed_loop_matrix, is_non_minimum_phase,
-                           nmpz_margin, smallest_damping)
+from .linear_model import (
+    LinearModel,
+    PlatformModel,
+    build_linear_model,
+    closed_loop_matrix,
+    is_non_minimum_phase,
+    nmpz_margin,
+    smallest_damping,
+)
 from .operating_points import DERIVATIVE_METHODS, OperatingPoints, find_operating_points
+from .peak_shaving import estimator_poles, peak_shaving_table, peak_shaving_wind_speeds
 
 PI_MODES = ("baseline", "detuned", "scheduled")
 COMPENSATION_MODES = ("none", "pitch", "torque", "dual")
@@ -280,6 +288,7 @@ class TuningResult:
     values: dict = field(default_factory=dict)  # the tuned parameter values
     damping_rule: Any = None  # DampingRule when tuning.stability_rule = platform_damping
     warnings: list = field(default_factory=list)  # findings worth a user's attention
+    peak_shaving_thrust_limit: float | None = None  # N, when peak shaving is tuned
 
     def __len__(self) -> int:
         return len(self.points)
@@ -367,6 +376,16 @@ def tune_parameters(ps, **overrides):
         ballast_integral_gain=ballast.integral_gain)
     if options.get("speed_filter", False):
         changes["speed_filter_frequency"] = recommended
+    grid = peak_shaving_wind_speeds(v, v["peak_shaving_points"])
+    thrust_limit = None
+    if v["peak_shaving"]:
+        speeds, pitch_min, thrust_limit = peak_shaving_table(v, surfaces, float(v["peak_shaving_thrust_ratio"]), grid)
+        changes["peak_shaving_wind_speeds"] = speeds.tolist()
+        changes["peak_shaving_pitch_min"] = pitch_min.tolist()
+    if v["wind_estimator"] == "extended_kalman":
+        speeds, poles = estimator_poles(v, surfaces, grid)
+        changes["pole_wind_speeds"] = speeds.tolist()
+        changes["poles"] = poles.tolist()
     if rule is not None and rule.applied:
         changes["platform_rate_lpf_frequency"] = float(rate_lowpass[0])
         changes["platform_rate_lpf_damping"] = float(rate_lowpass[1])
@@ -391,7 +410,7 @@ def tune_parameters(ps, **overrides):
         phi_dot_max=float(v["phi_dot_max"]), cable=cable, ballast=ballast,
         speed_filter_frequency=float(tuned.values["speed_filter_frequency"]), speed_filter_recommended=recommended,
         cable_lag_poles=cable_poles_with_actuator_lag(platform, cable, float(v["cable_time_constant"])),
-        values=dict(tuned.values), damping_rule=rule)
+        values=dict(tuned.values), damping_rule=rule, peak_shaving_thrust_limit=thrust_limit)
     result.warnings.extend(_findings(result))
     return tuned, result
 

@@ -35,10 +35,20 @@ def _flow_list(values, indent: str, width: int = 100) -> list[str]:
     return lines
 
 
-def schedule_block_text(values: Mapping[str, Any], indent: str, note: str) -> list[str]:
+#: the other tuned tables: (block under controller, ((key, parameter name), ...), when the tuner writes them)
+TUNED_TABLES = (
+    ("peak_shaving", (("wind_speeds", "peak_shaving_wind_speeds"), ("pitch_min", "peak_shaving_pitch_min")),
+     lambda v: bool(v["peak_shaving"])),
+    ("wind_estimator", (("pole_wind_speeds", "pole_wind_speeds"), ("poles", "poles")),
+     lambda v: v["wind_estimator"] == "extended_kalman"),
+)
+
+
+def schedule_block_text(values: Mapping[str, Any], indent: str, note: str,
+                        arrays=_SCHEDULE_ARRAYS) -> list[str]:
     """YAML lines of the schedule arrays in flow style, preceded by a marker comment."""
     out = [f"{indent}# {SCHEDULE_MARKER}: {note}"]
-    for key, name in _SCHEDULE_ARRAYS:
+    for key, name in arrays:
         body = _flow_list(values[name], indent)
         out.append(f"{indent}{key}: {body[0]}")
         out.extend(f"{indent}  {b}" for b in body[1:])
@@ -47,7 +57,16 @@ def schedule_block_text(values: Mapping[str, Any], indent: str, note: str) -> li
 
 def write_schedule_in_place(path, tuned_values: Mapping[str, Any], note: str) -> None:
     """Replace the values of ``controller.schedule`` pitch/kp/ki/kc_pitch/kc_torque in a
-    parameter file, keeping every other line (comments included) as it is."""
+    parameter file, and of the other tuned tables (:data:`TUNED_TABLES`) the file uses, keeping
+    every other line (comments included) as it is."""
+    write_block_in_place(path, "schedule", _SCHEDULE_ARRAYS, tuned_values, note)
+    for block, arrays, used in TUNED_TABLES:
+        if used(tuned_values):
+            write_block_in_place(path, block, arrays, tuned_values, note)
+
+
+def write_block_in_place(path, block_name: str, arrays, tuned_values: Mapping[str, Any], note: str) -> None:
+    """Replace the arrays ``arrays`` ((key, parameter name), ...) of ``controller.<block_name>``."""
     path = Path(path)
     lines = path.read_text().splitlines()
     top = next((i for i, s in enumerate(lines) if re.match(r"^controller:\s*(#.*)?$", s)), None)
@@ -58,11 +77,11 @@ def write_schedule_in_place(path, tuned_values: Mapping[str, Any], note: str) ->
         s = lines[i]
         if s.strip() and not s.startswith(" ") and not s.lstrip().startswith("#"):
             break
-        if re.match(r"^\s+schedule:\s*(#.*)?$", s):
+        if re.match(rf"^\s+{block_name}:\s*(#.*)?$", s):
             sched = i
             break
     if sched is None:
-        raise TuningError(f"{path}: no controller.schedule block to update")
+        raise TuningError(f"{path}: no controller.{block_name} block to update")
     base = len(lines[sched]) - len(lines[sched].lstrip())
     end = sched + 1
     while end < len(lines):
@@ -73,7 +92,7 @@ def write_schedule_in_place(path, tuned_values: Mapping[str, Any], note: str) ->
     block = lines[sched + 1:end]
     indent = None
     keep: list[str] = []
-    names = {k for k, _ in _SCHEDULE_ARRAYS}
+    names = {k for k, _ in arrays}
     i = 0
     while i < len(block):
         s = block[i]
@@ -94,5 +113,5 @@ def write_schedule_in_place(path, tuned_values: Mapping[str, Any], note: str) ->
         i += 1
     if indent is None:
         indent = " " * (base + 2)
-    new = lines[:sched + 1] + schedule_block_text(tuned_values, indent, note) + keep + lines[end:]
+    new = lines[:sched + 1] + schedule_block_text(tuned_values, indent, note, arrays) + keep + lines[end:]
     path.write_text("\n".join(new) + "\n")
