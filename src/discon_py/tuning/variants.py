@@ -59,6 +59,12 @@ class ControllerVariant:
         """The tuned parameter set of this variant."""
 
         tuned, _ = tune_parameters(ps, pi_mode=self.pi_mode, compensation=self.compensation)
+        return self.switch_features(tuned)
+
+    def switch_features(self, tuned):
+        """``tuned`` (a parameter set tuned with this variant's ``pi_mode`` and ``compensation``)
+        with the variant's compensation and platform-actuator features switched on or off: variants
+        sharing a tuning (Baseline, Ballast and Cable share one) differ only here."""
         return tuned.replace(pitch_compensation=self.compensation in ("pitch", "dual"),
                              torque_compensation=self.compensation in ("torque", "dual"),
                              ballast_control=self.ballast, cable_control=self.cable)
