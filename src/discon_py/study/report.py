@@ -22,9 +22,19 @@ summary table does the same over all of a controller's cases.
 The paper's findings (study.md) are checked by :func:`evaluate_findings`
 against explicit criteria computed from the metrics (the criteria are
 printed with their evidence); nothing in the verdicts is written in advance.
-Bands: "just above rated" / "lower above-rated winds" are the study's speeds
-up to :data:`LOW_BAND_MAX` (14 m/s), "high winds" those from
-:data:`HIGH_BAND_MIN` (20 m/s).
+The claims keep the paper's wording (written for its DTU 10 MW turbine); the
+criteria are generic: "just above rated" / "lower above-rated winds" are the
+study's speeds up to the turbine's ``bands.low_max``, "high winds" those from
+its ``bands.high_min`` (:mod:`discon_py.study.grid`: the paper's 14 and 20 m/s,
+:data:`PAPER_BANDS`, on the paper's turbine), and the tower metrics are
+normalised at the turbine's reference speed (the paper's 12 m/s).  A
+controller the turbine's file cannot support (skipped, with its reason) leaves
+the criteria that need it untested, and says so.
+
+Metrics are read by name from :data:`discon_py.sim.metrics.METRICS`; a metric
+added there later is written to ``cases.csv`` and aggregated (maximum for a
+``*_max`` name, mean otherwise) without a change here, and a row lacking a
+metric gives NaN for it.
 """
 from __future__ import annotations
 
@@ -39,9 +49,10 @@ import numpy as np
 
 from ..sim import metrics as metrics_module
 from ..sim.metrics import METRICS
+from .grid import PAPER_BANDS, Bands
 
-LOW_BAND_MAX = 14.0
-HIGH_BAND_MIN = 20.0
+LOW_BAND_MAX = PAPER_BANDS.low_max  # the paper's, 14 m/s; a study uses its turbine's (grid.turbine_grid)
+HIGH_BAND_MIN = PAPER_BANDS.high_min  # the paper's, 20 m/s
 OVERSPEED_THRESHOLD = 0.20  # the paper's safety threshold
 ABOUT_30_PERCENT = (0.20, 0.40)  # "overspeed reaching about 30 %"
 CLEAR_IMPROVEMENT = 0.10  # "clearly improves": at least 10 % lower
@@ -89,16 +100,37 @@ AGGREGATE: dict[str, Callable] = {
 }
 
 
+def aggregator(name: str) -> Callable:
+    """How a metric combines over cases: :data:`AGGREGATE`'s rule, else the maximum for a
+    ``*_max`` / ``max_*`` name and the mean for any other (metrics added to METRICS later)."""
+    rule = AGGREGATE.get(name)
+    if rule is not None:
+        return rule
+    return _max if name.endswith("_max") or name.startswith("max_") else _mean
+
+
+def _metric_names() -> list[str]:
+    return list(dict.fromkeys(list(AGGREGATE) + [m.name for m in METRICS]))
+
+
+def _value(r: dict, name: str) -> float:
+    x = r.get(name, float("nan"))
+    return float(x) if isinstance(x, (int, float)) else float("nan")
+
+
 def aggregate(rows: Sequence[dict], controller: str, speed: float | None = None,
               speeds: Iterable[float] | None = None) -> dict[str, float]:
     """Aggregated metrics of one controller over its cases at ``speed`` (or in ``speeds``, or all)."""
+    band = None if speeds is None else set(speeds)
     sel = [r for r in rows if r["controller"] == controller and
-           (speed is None or r["wind_speed"] == speed) and (speeds is None or r["wind_speed"] in set(speeds))]
-    out = {name: (AGGREGATE[name]([r[name] for r in sel]) if sel else float("nan")) for name in AGGREGATE}
+           (speed is None or r["wind_speed"] == speed) and (band is None or r["wind_speed"] in band)]
+    out = {name: (aggregator(name)([_value(r, name) for r in sel]) if sel else float("nan"))
+           for name in _metric_names()}
     out["cases"] = len(sel)
     out["diverged"] = sum(1 for r in sel if r["status"] != "ok")
-    out["over_threshold"] = sum(1 for r in sel if math.isfinite(r["overspeed"]) and r["overspeed"] > OVERSPEED_THRESHOLD)
-    out["faulted"] = sum(1 for r in sel if math.isfinite(r["fault_steps"]) and r["fault_steps"] > 0)
+    out["over_threshold"] = sum(1 for r in sel if math.isfinite(_value(r, "overspeed"))
+                                and _value(r, "overspeed") > OVERSPEED_THRESHOLD)
+    out["faulted"] = sum(1 for r in sel if math.isfinite(_value(r, "fault_steps")) and _value(r, "fault_steps") > 0)
     return out
 
 
@@ -122,8 +154,9 @@ def label_of(rows: Sequence[dict], controller: str) -> str:
 @dataclass
 class Check:
     criterion: str
-    passed: bool | None  # None: not testable with this grid
+    passed: bool | None  # None: not testable with this grid (or a controller it needs was not run)
     evidence: str
+    name: str = ""  # a short, turbine-independent name of the criterion (CHECK_NAMES)
 
 
 @dataclass
@@ -147,6 +180,15 @@ class Finding:
         return "partly confirmed" + where
 
 
+#: a few words per finding, for the cross-turbine table (the claim itself is CLAIMS)
+SHORT_CLAIMS = {
+    1: "detuning helps just above rated; PI-only overspeed about 30 % at high winds",
+    2: "pitch / torque / dual compensation as the paper ranks them",
+    3: "Detune + Comp never above the 20 % overspeed threshold",
+    4: "platform control lowers the tower-base load, most with Detune + Comp",
+    5: "mean power differs by several percent",
+}
+
 CLAIMS = {
     1: "Both detuned controllers slightly improve speed tracking at the lower above-rated winds; at high winds "
        "all PI-only controllers let transient overspeed reach about 30 %.",
@@ -160,16 +202,36 @@ CLAIMS = {
 }
 
 
+#: short names of each finding's criteria, in the order evaluate_findings checks them (the
+#: cross-turbine table's rows; the criteria themselves name the turbine's bands and numbers)
+CHECK_NAMES = {
+    1: ("Detuned: lower speed STD just above rated", "Scheduled detuned: lower speed STD just above rated",
+        "PI-only controllers: peak overspeed about 30 % at high winds"),
+    2: ("Pitch comp: lower speed STD", "Pitch comp: worse peak just above rated",
+        "Torque comp: clearly better just above rated", "Torque comp: smaller gain at high winds",
+        "Dual comp: matches Torque comp just above rated", "Dual comp: beats both at high winds"),
+    3: ("Detune + Comp: no case above 20 % overspeed",),
+    4: ("Ballast: lower tower STD and max", "Cable: lower tower STD and max",
+        "Detune + Comp + Ptfm: lower tower STD and max", "Detune + Comp + Ptfm: below Ballast and Cable"),
+    5: ("some controller's mean power differs by >= 2 %",),
+}
+
+
 def _pct(x: float) -> str:
     return f"{100.0 * x:.1f} %" if math.isfinite(x) else "n/a"
 
 
-def evaluate_findings(rows: Sequence[dict]) -> list[Finding]:
-    """The paper's five findings checked against the metrics (see the module docstring)."""
+def evaluate_findings(rows: Sequence[dict], bands: Bands | None = None,
+                      skipped: dict[str, str] | None = None) -> list[Finding]:
+    """The paper's five findings checked against the metrics (see the module docstring), with the
+    turbine's ``bands`` (default: the paper's, :data:`PAPER_BANDS`); ``skipped`` {controller:
+    reason} names the controllers the turbine could not run (their criteria: not tested)."""
+    bands = PAPER_BANDS if bands is None else bands
+    skipped = skipped or {}
     present = set(controllers_in(rows))
     speeds = speeds_in(rows)
-    low = [v for v in speeds if v <= LOW_BAND_MAX]
-    high = [v for v in speeds if v >= HIGH_BAND_MIN]
+    low = bands.low(speeds)
+    high = bands.high(speeds)
 
     def have(*names):
         return all(n in present for n in names)
@@ -181,8 +243,8 @@ def evaluate_findings(rows: Sequence[dict]) -> list[Finding]:
         return label_of(rows, c)
 
     def missing(criterion, *names, band=None, band_name=""):
-        lacking = [lab(n) for n in names if n not in present]
-        why = []
+        lacking = [lab(n) for n in names if n not in present and n not in skipped]
+        why = [f"skipped on this turbine: {lab(n)} ({skipped[n]})" for n in names if n not in present and n in skipped]
         if lacking:
             why.append("not run: " + ", ".join(lacking))
         if band is not None and not band:
@@ -307,6 +369,9 @@ def evaluate_findings(rows: Sequence[dict]) -> list[Finding]:
                     + ", ".join(f"{lab(c)} {d:+.2%}" for c, d in diffs.items()))
     f.checks.append(chk)
     findings.append(f)
+    for f in findings:
+        for c, name in zip(f.checks, CHECK_NAMES[f.number]):
+            c.name = name
     return findings
 
 
@@ -321,15 +386,21 @@ def _rel(x: float, ref: float) -> str:
 
 
 # ------------------------------------------------------------------------ files
-def write_cases_csv(rows: Sequence[dict], path: Path) -> Path:
+TEXT_COLUMNS = ("turbine", "controller", "label", "ballast_mode", "status")
+
+
+def write_cases_csv(rows: Sequence[dict], path: Path, leading: Sequence[str] = ()) -> Path:
+    """One row per case: ``leading`` text columns (e.g. ``turbine``), then the case's keys and
+    every metric of METRICS (header ``name [unit]``; a metric a row lacks is written as nan)."""
     units = {m.name: m.unit for m in METRICS}
-    keys = ["controller", "label", "wind_speed", "seed", "ballast_mode", "status"] + [m.name for m in METRICS]
+    keys = list(leading) + ["controller", "label", "wind_speed", "seed", "ballast_mode", "status"] + \
+        [m.name for m in METRICS]
     header = [k if k not in units and k != "wind_speed" else f"{k} [{units.get(k, 'm/s')}]" for k in keys]
     with path.open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(header)
         for r in rows:
-            w.writerow([_cell(r[k]) for k in keys])
+            w.writerow([_cell(r.get(k, float("nan"))) for k in keys])
     return path
 
 
@@ -342,7 +413,7 @@ def read_cases_csv(path) -> list[dict]:
         for line in rd:
             row = {}
             for k, cell in zip(header, line):
-                if k in ("controller", "label", "ballast_mode", "status"):
+                if k in TEXT_COLUMNS:
                     row[k] = cell
                 elif k == "seed":
                     row[k] = int(cell)
@@ -408,8 +479,9 @@ def per_speed_table(rows: Sequence[dict], metric: str, spec: str, scale: float =
     return lines
 
 
-def plot_figures(rows: Sequence[dict], outdir: Path) -> list[Path]:
-    """The paper's Figs. 4, 6, 7 and 8 from the metrics (only figures with a controller to show)."""
+def plot_figures(rows: Sequence[dict], outdir: Path, reference_speed: float = 12.0, title: str = "") -> list[Path]:
+    """The paper's Figs. 4, 6, 7 and 8 from the metrics (only figures with a controller to show);
+    ``reference_speed`` [m/s] is the tower normaliser's, ``title`` prefixes the figures' titles."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -443,11 +515,13 @@ def plot_figures(rows: Sequence[dict], outdir: Path) -> list[Path]:
             ax.set_ylabel("generator speed deviation / rated [-]")
             ax.set_title(f"{title}: speed STD (solid), max (dashed)")
         elif kind == "tower":
-            ax.set_ylabel("tower-base moment / Baseline mean at 12 m/s [-]")
+            ax.set_ylabel(f"tower-base moment / Baseline mean at {reference_speed:g} m/s [-]")
             ax.set_title(f"{title}: tower-base moment STD (solid), max (dashed)")
         else:
             ax.set_ylabel("mean electrical power [MW]")
             ax.set_title(title)
+        if title:
+            ax.set_title(f"{title}\n{ax.get_title()}", fontsize=9)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7, loc="best")
         fig.tight_layout()
@@ -460,18 +534,50 @@ def plot_figures(rows: Sequence[dict], outdir: Path) -> list[Path]:
 
 def _controller_table(result) -> list[str]:
     from ..tuning import variants
-    lines = ["| controller | pitch PI tuning | parallel compensation | platform actuators |", "|---|---|---|---|"]
-    for c in result.spec.controllers:
+    skipped = getattr(result, "skipped", {}) or {}
+    lines = ["| controller | pitch PI tuning | parallel compensation | platform actuators | run |",
+             "|---|---|---|---|---|"]
+    for c in list(result.spec.controllers) + [c for c in skipped if c not in result.spec.controllers]:
         v = variants.VARIANTS[c]
         ptfm = " and ".join(x for x, on in (("ballast", v.ballast), ("cable", v.cable)) if on) or "none"
         if v.ballast:
             ptfm += f" (ballast {result.spec.ballast_mode.replace('_', ' ')})"
-        lines.append(f"| {v.label} | {v.pi_mode} | {v.compensation} | {ptfm} |")
+        run = "skipped (see below)" if c in skipped else "yes"
+        lines.append(f"| {v.label} | {v.pi_mode} | {v.compensation} | {ptfm} | {run} |")
     return lines
 
 
+def result_bands(result) -> Bands:
+    """The bands of a study result (the paper's for a result without any)."""
+    return getattr(result.spec, "bands", None) or PAPER_BANDS
+
+
+def result_reference_speed(result) -> float:
+    """The tower normaliser's reference speed of a study result [m/s] (the paper's 12 without one)."""
+    v = getattr(result.spec, "reference_speed", None)
+    return 12.0 if v is None else float(v)
+
+
+def result_findings(result) -> list[Finding]:
+    """The findings of a study result, with its turbine's bands and skipped controllers."""
+    return evaluate_findings(result.rows, result_bands(result), getattr(result, "skipped", {}))
+
+
 def findings_digest(result) -> list[str]:
-    return [f"finding {f.number}: {f.verdict}" for f in evaluate_findings(result.rows)]
+    return [f"finding {f.number}: {f.verdict}" for f in result_findings(result)]
+
+
+def skipped_section(result) -> list[str]:
+    """The controllers the turbine's file could not support, each with its reason."""
+    skipped = getattr(result, "skipped", {}) or {}
+    if not skipped:
+        return []
+    from ..tuning.variants import label
+    lines = ["## Skipped controllers", "",
+             "Requested but not run, because the turbine's parameter file cannot support them "
+             "(discon_py.study.support); the findings' criteria that need them are not tested:", ""]
+    lines += [f"- {label(c)}: {why}" for c, why in skipped.items()]
+    return lines + [""]
 
 
 def write_report(result, outdir) -> list[Path]:
@@ -481,24 +587,35 @@ def write_report(result, outdir) -> list[Path]:
     rows = result.rows
     files = [write_cases_csv(rows, outdir / "cases.csv")]
     choices = result.del_choices.describe()
+    ref = result_reference_speed(result)
     summary = ["# Summary", "",
                f"{result.spec.describe()}; parameters {result.params_source}.", "",
                "Per controller over all its cases: speed STD = mean of the cases' STD of the generator speed / "
                "rated; speed max = largest |speed - rated| / rated of any case; tower STD / max = the tower-base "
                f"fore-aft moment's STD (mean over cases) / maximum (of any case) over the Baseline's mean moment at "
-               f"12 m/s ({result.tower_normaliser / 1e6:.2f} MN m); mean power over all cases; pitch travel = "
+               f"{ref:g} m/s ({result.tower_normaliser / 1e6:.2f} MN m); mean power over all cases; pitch travel = "
                f"sum |d beta| per case (mean); tower DEL combined over the cases as (mean DEL^m)^(1/m); cases "
                f"with a fault code: the law reported a fault in the kept window (e.g. its overspeed shutdown, after "
                f"which the rotor stops and the speed deviation reaches 1).", "",
                f"DEL choices: {choices}.", ""] + summary_table(rows)
+    if getattr(result, "skipped", None):
+        summary += [""] + skipped_section(result)
     path = outdir / "summary.md"
     path.write_text("\n".join(summary) + "\n")
     files.append(path)
-    figures = plot_figures(rows, outdir)
+    turbine = getattr(result, "turbine", None)
+    figures = plot_figures(rows, outdir, ref, turbine.name if turbine is not None else "")
     files += figures
-    findings = evaluate_findings(rows)
+    findings = result_findings(result)
+    bands = result_bands(result)
     facts = {
         "parameters": result.params_source, "grid": result.spec.describe(),
+        "turbine": None if turbine is None else {
+            "name": turbine.name, "rated_wind_speed": turbine.rated_wind_speed,
+            "cut_out_wind_speed": turbine.cut_out_wind_speed, "own_speeds": list(turbine.speeds)},
+        "reference_speed": ref, "bands": {"low_max": bands.low_max, "high_min": bands.high_min},
+        "skipped": dict(getattr(result, "skipped", {}) or {}),
+        "normaliser_note": getattr(result, "normaliser_note", ""),
         "speeds": list(result.spec.speeds), "seeds": list(result.spec.seeds),
         "controllers": list(result.spec.controllers), "duration": result.spec.duration,
         "discard": result.spec.discard, "dt_plant": result.spec.dt_plant,
@@ -507,9 +624,9 @@ def write_report(result, outdir) -> list[Path]:
         "tuning_seconds": result.tuning_seconds, "tower_normaliser": result.tower_normaliser,
         "plant": result.plant_facts,
         "del_choices": choices,
-        "findings": [{"number": f.number, "verdict": f.verdict,
-                      "checks": [{"criterion": c.criterion, "passed": c.passed, "evidence": c.evidence}
-                                 for c in f.checks]} for f in findings],
+        "findings": [{"number": f.number, "verdict": f.verdict, "claim": f.claim,
+                      "checks": [{"name": c.name, "criterion": c.criterion, "passed": c.passed,
+                                  "evidence": c.evidence} for c in f.checks]} for f in findings],
     }
     path = outdir / "study.json"
     path.write_text(json.dumps(facts, indent=1) + "\n")
@@ -571,18 +688,34 @@ def _write_report_md(result, outdir: Path, findings: list[Finding], figures: lis
                 "rotor eq:rotor with the Cp/Ct surfaces, actuator models; no waves) instead of OpenFAST.", ""]
         wind_line = (f"- wind: IEC 61400-1 NTM class {spec.turbulence_class}, Kaimal spectrum, rotor-effective, one "
                      f"series per (speed, seed) shared by all controllers")
+    ref = result_reference_speed(result)
+    turbine = getattr(result, "turbine", None)
+    shared = getattr(result, "turbines_in_run", 1)
+    normaliser = (f"- tower-base moment normaliser (Baseline mean at {ref:g} m/s): "
+                  f"{result.tower_normaliser / 1e6:.3f} MN m"
+                  + (" (from reference cases run for it)" if result.reference_rows else ""))
+    if getattr(result, "normaliser_note", ""):
+        normaliser += f"; {result.normaliser_note}"
     lines = head + ["## Set-up", "",
-             f"- parameters: `{result.params_source}`",
+             f"- parameters: `{result.params_source}`"
+             + (f" ({turbine.name})" if turbine is not None else ""),
+             ]
+    if turbine is not None:
+        lines.append(f"- the turbine's own study grid (discon_py.study.grid): {turbine.describe()}")
+    lines += [
              f"- grid: {spec.describe()}",
              wind_line,
              f"- engine: {result.engine}; machine: {result.machine}",
-             f"- run time: {result.wall_seconds:.1f} s wall clock ({result.tuning_seconds:.1f} s tuning the "
-             f"controllers, {result.case_seconds:.1f} s of case time summed over workers)",
-             f"- tower-base moment normaliser (Baseline mean at 12 m/s): {result.tower_normaliser / 1e6:.3f} MN m"
-             + (" (from reference cases run for it)" if result.reference_rows else ""),
+             f"- run time: {result.wall_seconds:.1f} s wall clock"
+             + (f" for the whole run of {shared} turbines" if shared > 1 else "")
+             + f" ({result.tuning_seconds:.1f} s tuning this turbine's "
+             f"controllers, {result.case_seconds:.1f} s of its case time summed over workers)",
+             normaliser,
              f"- diverged cases: {len(bad)}" + (" (" + ", ".join(f"{r['label']} {r['wind_speed']:g} m/s seed "
                                                                f"{r['seed']}" for r in bad[:10]) + ")" if bad else ""),
              "", "## Controllers", ""] + _controller_table(result)
+    if getattr(result, "skipped", None):
+        lines += [""] + skipped_section(result)[:-1]
     if spec.ballast_mode == "closed_loop":
         lines += ["", "Ballast closed loop: the law's ballast integrator moves the simulator's ballast actuator from "
                       "the unballasted equilibrium; the kept window sees the end of its settling."]
@@ -591,16 +724,17 @@ def _write_report_md(result, outdir: Path, findings: list[Finding], figures: lis
                       "the platform at the mean wind; the ballast integrator is off."]
     lines += ["", "## Summary", "",
               "Over all cases of each controller; speed and tower metrics normalised as in the paper (speed by "
-              "rated generator speed, tower-base moment by the Baseline's mean moment at 12 m/s). "
+              f"rated generator speed, tower-base moment by the Baseline's mean moment at {ref:g} m/s). "
               f"DEL: {choices}; the cases' DELs combined as (mean DEL^m)^(1/m).", ""] + summary_table(rows)
     lines += ["", "## Figures", ""]
     for f in figures:
         lines += [f"![{f.stem}]({f.name})", ""]
     lines += _health_section(result)
+    bands = result_bands(result)
     lines += ["## The paper's findings", "",
-              "Each finding is checked against explicit criteria computed from the metrics above (seeds pooled "
-              "per wind speed: STDs averaged, maxima maximised; bands: just above rated = up to "
-              f"{LOW_BAND_MAX:g} m/s, high winds = from {HIGH_BAND_MIN:g} m/s).", ""]
+              "Each finding is the paper's claim (its wording, for its DTU 10 MW turbine), checked against explicit "
+              "criteria computed from the metrics above (seeds pooled per wind speed: STDs averaged, maxima "
+              f"maximised; this turbine's bands: {bands.describe()}).", ""]
     for f in findings:
         lines += [f"### Finding {f.number}: {f.verdict}", "", f"> {f.claim}", ""]
         for c in f.checks:
@@ -611,9 +745,9 @@ def _write_report_md(result, outdir: Path, findings: list[Finding], figures: lis
     lines += per_speed_table(rows, "speed_std", "{:.4f}")
     lines += ["", "Generator speed max |deviation| / rated (max over seeds):", ""]
     lines += per_speed_table(rows, "speed_max", "{:.3f}")
-    lines += ["", "Tower-base moment STD / Baseline mean at 12 m/s (mean over seeds):", ""]
+    lines += ["", f"Tower-base moment STD / Baseline mean at {ref:g} m/s (mean over seeds):", ""]
     lines += per_speed_table(rows, "tower_std", "{:.4f}")
-    lines += ["", "Tower-base moment max / Baseline mean at 12 m/s (max over seeds):", ""]
+    lines += ["", f"Tower-base moment max / Baseline mean at {ref:g} m/s (max over seeds):", ""]
     lines += per_speed_table(rows, "tower_max", "{:.3f}")
     lines += ["", f"Tower-base DEL [MN m] ({choices}; combined over seeds):", ""]
     lines += per_speed_table(rows, "tower_del", "{:.2f}", 1e-6)
