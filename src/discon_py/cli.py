@@ -140,11 +140,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True)
     p.set_defaults(func=_cmd_sim)
 
-    p = sub.add_parser("study", help="run the paper's controller study and write a report")
-    p.add_argument("params")
+    p = sub.add_parser("study", help="run the paper's controller study on one or more turbines and write a report")
+    p.add_argument("params", nargs="+",
+                   help="parameter file(s); with several, DIR gets the cross-turbine report and DIR/<stem>/ each "
+                        "turbine's own")
     p.add_argument("-o", "--output", required=True)
     p.add_argument("--speeds", default=None,
-                   help="mean wind speeds: comma list and/or start:stop[:step] ranges (default 12:24)")
+                   help="mean wind speeds for every turbine: comma list and/or start:stop[:step] ranges (default: "
+                        "each turbine's own, every integer speed between its rated and cut-out wind speed)")
+    p.add_argument("--speed-step", type=int, default=1,
+                   help="keep every N-th m/s of each turbine's own wind speeds, from its first (default 1)")
     p.add_argument("--seeds", default="6", help="number of seeds N (seeds 1..N) or a comma list (default 6)")
     p.add_argument("--duration", type=float, default=800.0)
     p.add_argument("--transient", type=float, default=200.0, help="seconds discarded at the start (default 200)")

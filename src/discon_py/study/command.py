@@ -1,5 +1,12 @@
 """`discon-py study`: parse the grid and the engine from the command line, run the study,
 write the report.
+
+``discon-py study PARAMS.yaml -o DIR`` writes one turbine's report into DIR
+(:mod:`discon_py.study.report`); ``discon-py study A.yaml B.yaml ... -o DIR``
+runs the study on every file, each turbine on its own wind speeds
+(:mod:`discon_py.study.grid`) unless ``--speeds`` gives the same ones to all,
+and writes the cross-turbine report into DIR and each turbine's own report
+into ``DIR/<file stem>/`` (:mod:`discon_py.study.cross_turbine`).
 """
 from __future__ import annotations
 
@@ -11,16 +18,18 @@ from pathlib import Path
 from ..errors import StudyError
 from ..params import parameter_file
 from ..tuning import variants
-from . import report
+from . import cross_turbine, report
+from .grid import turbine_grid
 from .executors import EngineError
-from .runner import DISCARD, DT, DURATION, SEEDS, SPEEDS, STUDY_CONTROLLERS, StudySpec, run_study
+from .runner import DISCARD, DT, DURATION, SEEDS, STUDY_CONTROLLERS, StudySpec, run_studies
 
 
 # ---------------------------------------------------------------------- CLI
-def parse_speeds(text: str | None) -> tuple[float, ...]:
-    """"12,16,20" or "12:24" (inclusive, step 1) or "12:24:2"; None -> 12..24."""
+def parse_speeds(text: str | None) -> tuple[float, ...] | None:
+    """"12,16,20" or "12:24" (inclusive, step 1) or "12:24:2"; None -> None (each turbine's own
+    grid, :func:`discon_py.study.grid.turbine_grid`)."""
     if text is None or not str(text).strip():
-        return SPEEDS
+        return None
     out: list[float] = []
     for part in str(text).split(","):
         part = part.strip()
@@ -79,6 +88,7 @@ def spec_from_args(args: argparse.Namespace) -> StudySpec:
         duration=float(getattr(args, "duration", None) or DURATION),
         discard=float(DISCARD if getattr(args, "transient", None) is None else args.transient),
         controllers=parse_controllers(getattr(args, "controllers", None)),
+        speed_step=int(getattr(args, "speed_step", None) or 1),
         dt_plant=float(getattr(args, "dt", None) or DT),
         dt_controller=getattr(args, "dt_controller", None),
         turbulence_class=getattr(args, "turbulence_class", None) or "B",
@@ -88,29 +98,68 @@ def spec_from_args(args: argparse.Namespace) -> StudySpec:
         workdir=str(Path(args.output).resolve() / "openfast_cases") if getattr(args, "output", None) else None)
 
 
+def output_folders(params: list[str], output) -> list[Path]:
+    """Where each turbine's own report goes: ``output`` for one file, ``output/<file stem>`` for
+    several (a ValueError names the files whose stems collide)."""
+    if len(params) == 1:
+        return [Path(output)]
+    stems: dict[str, list[str]] = {}
+    for p in params:
+        stems.setdefault(Path(p).stem, []).append(p)
+    clash = {k: v for k, v in stems.items() if len(v) > 1}
+    if clash:
+        raise ValueError("the turbines' reports go to -o DIR/<file stem>: these files share a stem: "
+                         + "; ".join(", ".join(v) for v in clash.values()))
+    return [Path(output) / Path(p).stem for p in params]
+
+
 def cli_study(args: argparse.Namespace) -> int:
-    """``discon-py study PARAMS.yaml -o DIR [--speeds 12,16] [--seeds 2] [--duration 300]
-    [--controllers ...] [--engine process|serial|dask|mpi] [--workers N] [--scheduler ADDR]``."""
+    """``discon-py study PARAMS.yaml [MORE.yaml ...] -o DIR [--speeds 12,16 | --speed-step 4] [--seeds 2]
+    [--duration 300] [--controllers ...] [--engine process|serial|dask|mpi] [--workers N] [--scheduler ADDR]``."""
+    params = list(args.params) if isinstance(args.params, (list, tuple)) else [args.params]
     try:
         spec = spec_from_args(args)
+        folders = output_folders(params, args.output)
+        if spec.simulator == "openfast" and len(params) > 1:
+            raise ValueError(f"--simulator openfast flies one model ({spec.model}): give one parameter file, "
+                             f"not {len(params)}")
     except ValueError as e:
         print(f"discon-py: error: {e}", file=sys.stderr)
         return 2
-    ps = parameter_file.load(args.params)
-    print(f"study: {spec.describe()}", file=sys.stderr)
+    turbines = [parameter_file.load(p) for p in params]
+    studies = []
+    for p, ps in zip(params, turbines):
+        try:
+            resolved = spec.on_turbine(turbine_grid(ps))
+        except ValueError as e:
+            print(f"discon-py: error: {e}", file=sys.stderr)
+            return 2
+        print(f"study: {p}: {resolved.describe()}", file=sys.stderr)
+        studies.append((ps, spec))
     try:
-        result = run_study(ps, spec, engine=getattr(args, "engine", None) or "process",
-                           workers=getattr(args, "workers", None), scheduler=getattr(args, "scheduler", None),
-                           progress=not getattr(args, "no_progress", False))
+        results = run_studies(studies, engine=getattr(args, "engine", None) or "process",
+                              workers=getattr(args, "workers", None), scheduler=getattr(args, "scheduler", None),
+                              progress=not getattr(args, "no_progress", False))
     except (EngineError, StudyError) as e:
         print(f"discon-py: error: {e}", file=sys.stderr)
         return 2
-    files = report.write_report(result, args.output)
-    bad = sum(1 for r in result.rows if r["status"] != "ok")
-    print(f"ran {len(result.rows)} cases in {result.wall_seconds:.1f} s on {result.engine} "
-          f"({result.case_seconds:.1f} s of case time); {bad} diverged")
+    files = []
+    for result, folder in zip(results, folders):
+        files += report.write_report(result, folder)
+    if len(results) > 1:
+        files += cross_turbine.write_report(results, args.output, folders)
+    wall = results[0].wall_seconds
+    for p, result in zip(params, results):
+        bad = sum(1 for r in result.rows if r["status"] != "ok")
+        print(f"{p}: ran {len(result.rows)} cases ({result.case_seconds:.1f} s of case time); {bad} diverged"
+              + (f"; skipped {', '.join(variants.label(c) for c in result.skipped)}" if result.skipped else ""))
+    print(f"ran {sum(len(r.rows) for r in results)} cases in {wall:.1f} s on {results[0].engine}")
     for f in files:
         print(f"wrote {f}")
-    for line in report.findings_digest(result):
-        print(line)
+    for p, result in zip(params, results):
+        prefix = f"{Path(p).stem}: " if len(results) > 1 else ""
+        for line in report.findings_digest(result):
+            print(prefix + line)
+        for c, why in result.skipped.items():
+            print(f"{prefix}skipped {variants.label(c)}: {why}")
     return 0
