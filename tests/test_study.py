@@ -155,13 +155,15 @@ def test_engine_errors_are_clear():
 
 # ------------------------------------------------------------------ the grid
 def test_grid_options_and_their_errors():
-    assert parse_speeds(None) == tuple(float(v) for v in range(12, 25)) and len(parse_speeds(None)) == 13
+    assert parse_speeds(None) is None  # each turbine's own grid (tests/test_study_turbines.py)
     assert parse_speeds("12,16") == (12.0, 16.0)
     assert parse_speeds("12:16:2,23") == (12.0, 14.0, 16.0, 23.0)
     assert parse_seeds("2") == (1, 2) and parse_seeds("3,5") == (3, 5) and parse_seeds(None) == (1, 2, 3, 4, 5, 6)
     assert parse_controllers("Detune + Comp + Ptfm, cable") == ("detune_comp_ptfm", "cable")
     assert len(parse_controllers(None)) == 10
-    assert StudySpec().n_cases == 780
+    assert StudySpec(speeds=study.SPEEDS).n_cases == 780 and len(study.SPEEDS) == 13
+    with pytest.raises(ValueError, match="the wind speeds are the turbine's"):
+        StudySpec().n_cases  # noqa: B018
     with pytest.raises(ValueError, match="unknown controller"):
         parse_controllers("fuzzy")
     with pytest.raises(ValueError, match="--seeds must be >= 1"):
