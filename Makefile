@@ -1,11 +1,12 @@
-# discon_py: `make demo` runs the paper's study, `make test` runs the tests.
+# discon_py: `make demo` runs the paper's study, `make study-all` the same study on the three shipped
+# turbines, `make test` runs the tests.
 # Both create the virtual environment .venv on first use (Debian + Python 3.11).
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv lib test demo bench docs clean
+.PHONY: venv lib test demo study-all bench docs clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +25,11 @@ test: lib
 
 demo: lib
 	$(BIN)/discon-py study params/usflowt.yaml -o reports/usflowt
+
+# each turbine on its own wind speeds; reports/all/report.md has the cross-turbine verdicts
+TURBINES := params/usflowt.yaml params/iea15mw_volturnus.yaml params/nrel5mw_oc3.yaml
+study-all: lib
+	$(BIN)/discon-py study $(TURBINES) -o reports/all
 
 bench: lib
 	$(BIN)/python bench/bench_law.py
