@@ -93,6 +93,11 @@ def test_controllers_without_their_actuator_are_skipped_with_the_reason(turbines
     assert "actuators.cable_length_rate_max = 0 (> 0 needed)" in c.skipped["cable"]
     with pytest.raises(StudyError, match="Cable: " + re.escape(f"{ps.source}: no cable actuator")):
         study.resolve_controllers(ps, names)
+    # a turbine on which no requested controller can run is refused before any case runs
+    with pytest.raises(StudyError, match=re.escape(f"{ps.source}: none of the requested controllers can run on "
+                                                   f"this turbine: Cable: {ps.source}: no cable actuator")):
+        study.run_studies([(turbines["usflowt"], StudySpec(controllers=("baseline",), **TINY)),
+                           (ps, StudySpec(controllers=("cable",), **TINY))], engine="serial", progress=False)
 
 
 def test_a_shared_tuning_gives_the_variants_own_parameters(turbines):

@@ -448,6 +448,10 @@ def _prepare(ps: ParameterSet, spec: StudySpec) -> _Prepared:
     if REFERENCE_CONTROLLER not in names:
         names.append(REFERENCE_CONTROLLER)
     controllers = tune_controllers(ps, names)
+    if not any(c in controllers.resolved for c in spec.controllers):
+        from ..errors import StudyError
+        raise StudyError(f"{ps.source}: none of the requested controllers can run on this turbine: "
+                         + "; ".join(f"{variants.label(c)}: {controllers.skipped[c]}" for c in spec.controllers))
     if spec.simulator == "openfast":
         from .openfast_cases import check_controllers
         check_controllers(controllers.resolved)
