@@ -13,15 +13,14 @@ discon_py is no worse than ROSCO on each (power: at least 99 % of ROSCO's), with
     .venv/bin/python bench/openfast_vs_rosco.py $M params/iea15mw_volturnus.yaml \\
         --speeds 14 17 20 --seeds 1001 1002 1003 --tmax 400 -o out/vs_rosco
 
-A controller's run is kept per case and reused (ROSCO's always, discon_py's while the parameter
-file is unchanged; delete a folder to rerun it);
+A controller's run is kept per case and reused (ROSCO's always, discon_py's while the file's
+controller record is unchanged; delete a folder to rerun it);
 ``--report-only`` only writes the table.  Needs ``$OPENFAST`` and ``$TURBSIM`` (or both on PATH)
 and the ``rosco`` package.
 """
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import math
 from concurrent.futures import ThreadPoolExecutor
@@ -42,12 +41,18 @@ def case_dir(out: Path, speed: float, seed: int) -> Path:
     return out / f"v{speed:g}_seed{seed}"
 
 
+def controller_digest(params: str) -> str:
+    from discon_py.openfast.controllers import controller_digest as digest_of
+    from discon_py.params.parameter_file import load
+    return digest_of(load(params))
+
+
 def run_case(model: str, params: str, speed: float, seed: int, tmax: float, out: Path) -> Path:
     """Both controllers on one TurbSim field from the same initial conditions (as ``--compare``).
 
     Each controller's run is kept in ``CASE/<controller>/``: ROSCO's is reused whenever its
-    ``metrics.json`` exists; discon_py's while the parameter file's content is the one it
-    flew (its SHA-256 is stored beside it), so changing the file reruns only discon_py."""
+    ``metrics.json`` exists; discon_py's while the file's controller is the one it flew
+    (:func:`controller_digest` is stored beside it), so a new controller reruns only discon_py."""
     from discon_py.openfast import case as case_module
     from discon_py.openfast.controllers import discon_py_controller, rosco_controller
     from discon_py.openfast.deck import Deck
@@ -55,7 +60,7 @@ def run_case(model: str, params: str, speed: float, seed: int, tmax: float, out:
     from discon_py.openfast.initial_conditions import for_case
 
     folder = case_dir(out, speed, seed)
-    digest = hashlib.sha256(Path(params).read_bytes()).hexdigest()
+    digest = controller_digest(params)
     ours_dir, rosco_dir = folder / "discon_py", folder / "rosco"
     stamp = ours_dir / "parameters.sha256"
     fresh = (ours_dir / "metrics.json").is_file() and stamp.is_file() and stamp.read_text().strip() == digest

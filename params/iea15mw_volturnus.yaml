@@ -24,16 +24,35 @@ turbine:
   air_density: 1.225               # standard air, kg/m^3
   performance_table: ../src/discon_py/data/Cp_Ct_Cq.IEA15MW.txt   # [ROSCO] surfaces
 platform:
-  # ASSUMPTION: a NAUTILUS-class semi-submersible ([REF]): restoring 2.2e9 N m/rad keeps the
-  # rated-thrust heel near 5 deg; inertia chosen for a 27 s pitch period; 3 % critical damping.
+  # The tuning's eq:ptfm values (pitch_inertia, pitch_damping, pitch_stiffness, thrust_lever) are the
+  # [REF] one-DOF equivalent the shipped gains were tuned and flown in OpenFAST with.  OpenFAST's own
+  # model gives J_t 5.55e10 and k_t 2.80e9 about z_rc (bench/openfast_plant_properties.py) and a free
+  # decay of 28.9 s with damping ratio 0.024-0.015 from 5 deg (bench/openfast_free_decay.py); with the
+  # [REF] values and this D_t the built-in simulator is closer to OpenFAST in turbulence (README,
+  # "The built-in simulator against OpenFAST"): D_t stands for damping the plant does not model.
   pitch_inertia: 5.43e10   # [REF] I_eff incl. added mass, kg m^2
-  pitch_damping: 7.70e8   # ASSUMPTION 3 % of critical: 2 (0.03) sqrt(k_t J_t), N m s/rad
+  pitch_damping: 7.70e8   # [REF]-based effective linear damping, 3 % of critical, N m s/rad (see above)
   pitch_stiffness: 3.03e9   # [REF] C_eff, N m/rad
   thrust_lever: 156.0   # [REF] hub 150 m minus z_rc -6 m
-  pitch_quadratic_damping: 1.68e10  # [REF] HydroDyn AddBQuad of VolturnUS-S
-  tower_base_height: 15.0   # [IEA] VolturnUS-S tower base 15 m above still water
-  rna_mass: 1.017e6   # [IEA] rotor-nacelle assembly mass (check)
-  tower_mass: 1.263e6   # [IEA] tower mass (check)
+  pitch_quadratic_damping: 1.68e10  # [MODEL] HydroDyn AddBQuad(5,5) of VolturnUS-S
+  tower_base_height: 15.0   # [MODEL] ElastoDyn TowerBsHt
+  rna_mass: 9.478e5   # [MODEL] ElastoDyn tower-top mass (rotor, nacelle, yaw bearing)
+  tower_mass: 1.467e6   # [MODEL] ElastoDyn tower mass density integrated
+  # simulator-only structure ([MODEL]: bench/openfast_plant_properties.py on ROSCO 2.10.6's
+  # IEA-15-240-RWT-UMaineSemi, and bench/openfast_free_decay.py):
+  rna_weight_moment: -7.5e7   # N m: RNA overhang weight -6.5e7 (ElastoDyn) plus mooring; fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002 (the still-air rest, -1.65 deg, gives -8.7e7)
+  surge_mass: 3.289e7   # kg: structure 2.025e7 + WAMIT zero-frequency A11 1.26e7
+  surge_pitch_mass: 4.681e7   # kg m about z_rc (structure's first moment and WAMIT A15)
+  surge_stiffness: 7.568e4   # N/m: MoorDyn held-platform surge restoring k1 s + k3 s^3, 0-25 m
+  surge_cubic_stiffness: 62.34   # N/m^3 (OpenFAST free decay from 10 m: 136 s; the plant 131 s)
+  surge_pitch_stiffness: 0.0   # the held-platform MoorDyn derivative at the 14 m/s offset is asymmetric (-5.4e6 N m/m,
+  #                              7.9e5 N/rad); its symmetric part softened the static pitch 13 % below OpenFAST's: left out
+  surge_damping: 0.0   # N s/m: the quadratic term gives the free decay's 0.054-0.04 (OpenFAST 0.061)
+  surge_quadratic_damping: 9.23e5   # [MODEL] HydroDyn AddBQuad(1,1)
+  tower_modal_mass: 1.050e6   # kg: m_top + int mu psi^2 with ElastoDyn's TwFAM1Sh
+  tower_participation_mass: 1.192e6   # kg: m_top + int mu psi
+  tower_frequency: 2.403   # rad/s: fixed-base first fore-aft mode, Rayleigh quotient with gravity softening
+  tower_damping_ratio: 0.01   # [MODEL] ElastoDyn TwrFADmp(1) 1 %
 actuators:
   pitch_min: 0.0                   # [ROSCO] rad
   pitch_max: 1.5708                # [DTU] rad (90 deg)

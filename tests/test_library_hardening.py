@@ -234,8 +234,9 @@ def test_the_python_readers_refuse_what_is_not_a_regular_file(tmp_path):
 
 def test_a_companion_file_that_is_a_fifo_is_refused(tmp_path):
     pytest.importorskip("rosco")
-    from rosco_reference import write_discon_in
     import rosco
+    from rosco_reference import write_discon_in
+
     from discon_py.rosco import convert
     source = Path(rosco.__file__).resolve().parent.parent / "Examples" / "Test_Cases" / "NREL-5MW" / "DISCON.IN"
     discon = write_discon_in(source, tmp_path / "DISCON.IN", {"VS_ControlMode": "1", "WE_Mode": "0",

@@ -486,6 +486,20 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     # both loops ran the same controller near rated speed (7.56 rpm) on the same wind
     assert 6.5 < speed["mean_openfast"] < 8.5 and 6.5 < speed["mean_builtin"] < 8.5
     assert (tmp_path / "14ms_seed1" / "overlay.png").stat().st_size > 10_000
+    # the same controller on the same wind again: OpenFAST's run is reused, the built-in one is rerun
+    outb = tmp_path / "14ms_seed1" / "openfast" / "discon_py.outb"
+    before = outb.stat().st_mtime_ns
+    rigid = tmp_path / "rigid.yaml"
+    rigid.write_text(PARAMS.read_text().replace("performance_table: ../", f"performance_table: {PARAMS.parent}/../")
+                     .replace("tower_modal_mass: 1.050e6", "tower_modal_mass: 0.0"))
+    assert cli.main(["validate", str(rigid), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
+                     "--seeds", "1", "--tmax", "20", "--transient", "5", "--no-progress"]) == 0
+    assert outb.stat().st_mtime_ns == before
+    again = json.loads((tmp_path / "validation.json").read_text())["rows"]
+    row = next(r for r in again if r["quantity"] == "generator_speed")
+    assert row["mean_openfast"] == speed["mean_openfast"]
+    tower = [next(r for r in rs if r["quantity"] == "tower_base_moment")["std_builtin"] for rs in (rows, again)]
+    assert tower[0] != tower[1]  # the built-in plant did change (rigid tower)
 
 
 # ------------------------------------------------ ROSCO's own model, closed loop, both libraries

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import rosco_root
 
 from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
 from discon_py.errors import TuningError
@@ -12,8 +13,6 @@ from discon_py.params.parameter_file import load
 from discon_py.tuning.gains import tune_parameters
 from discon_py.tuning.operating_points import find_operating_points
 from discon_py.tuning.peak_shaving import estimator_poles, peak_shaving_table, steady_curve
-
-from conftest import rosco_root
 
 
 @pytest.fixture(scope="module")

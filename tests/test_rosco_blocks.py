@@ -10,7 +10,7 @@ import pytest
 
 from discon_py.harness.controller import Controller
 from discon_py.law.blocks import filters, wind_estimator
-from discon_py.law.signals import I, N_INPUTS
+from discon_py.law.signals import N_INPUTS, I
 from discon_py.law.state import S, new_state
 from discon_py.params.record import P
 from discon_py.rosco import convert
@@ -120,6 +120,7 @@ def test_pitch_actuator_model_lags_the_command(nrel):
 
 def test_platform_rate_notch_removes_its_frequency():
     from conftest import PARAMS
+
     from discon_py.params.parameter_file import load
     w_n = 2.0
     ps = load(PARAMS / "nrel5mw_oc3.yaml").replace(

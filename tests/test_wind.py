@@ -339,3 +339,35 @@ def test_read_uniform_wind_errors(tmp_path):
         wind.read_wind_file(p)
     with pytest.raises(ParameterError, match=r"missing.wnd: <file>: expected a readable uniform wind file"):
         wind.read_wind_file(tmp_path / "missing.wnd")
+
+
+# ------------------------------------------------------------ TurbSim full fields
+def _write_bts(path, u_of_yz, y, z, t, z_ref, u_ref):
+    turbsim_file = pytest.importorskip("openfast_io.turbsim_file", reason="openfast-io (the openfast extra) reads .bts")
+    f = turbsim_file.TurbSimFile()
+    u = np.zeros((3, t.size, y.size, z.size))
+    u[0] = u_of_yz(t[:, None, None], y[None, :, None], z[None, None, :])
+    f["u"], f["y"], f["z"], f["t"], f["zRef"], f["uRef"], f["zTwr"] = u, y, z, t, z_ref, u_ref, np.array([])
+    f.write(str(path))
+    return u[0]
+
+
+def test_turbsim_field_reduces_to_the_rotor_equivalent_or_the_disc_mean(tmp_path):
+    """A sheared, time-varying field: the default is (mean of u^3 over the disc)^(1/3), above the plain mean."""
+    y = np.linspace(-140.0, 140.0, 15)
+    z = np.linspace(10.0, 290.0, 15)
+    t = np.arange(0.0, 10.0, 0.5)
+    u = _write_bts(tmp_path / "shear.bts", lambda t, y, z: 12.0 * (z / 150.0) ** 0.14 * (1.0 + 0.05 * np.sin(t)) + 0 * y,
+                   y, z, t, 150.0, 12.0)
+    inside = (y[:, None] ** 2 + (z[None, :] - 150.0) ** 2) <= 120.0 ** 2
+    equivalent = wind.read_turbsim(tmp_path / "shear.bts", 120.0, 150.0)
+    mean = wind.read_turbsim(tmp_path / "shear.bts", 120.0, 150.0, average="mean")
+    # the file holds 16-bit integers: compare at its resolution
+    np.testing.assert_allclose(equivalent.speed, np.cbrt((u[:, inside] ** 3).mean(axis=1)), rtol=2e-4)
+    np.testing.assert_allclose(mean.speed, u[:, inside].mean(axis=1), rtol=2e-4)
+    assert np.all(equivalent.speed > mean.speed * 1.001)
+    assert equivalent.mean_speed == 12.0 and "rotor-equivalent" in equivalent.description
+    with pytest.raises(ValueError, match="average must be one of"):
+        wind.read_turbsim(tmp_path / "shear.bts", 120.0, 150.0, average="median")
+    with pytest.raises(ParameterError, match="grid points inside the rotor disc"):
+        wind.read_turbsim(tmp_path / "shear.bts", 120.0, 900.0)

@@ -177,6 +177,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tmax", type=float, default=400.0)
     p.add_argument("--transient", type=float, default=100.0)
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--no-reuse", action="store_true",
+                   help="run OpenFAST again even where OUTPUT holds a run of the same controller and wind")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_validate)
 

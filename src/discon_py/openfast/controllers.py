@@ -73,6 +73,14 @@ def discon_py_controller(controller_file: str | os.PathLike, case_dir: str | os.
     return ControllerSetup(DISCON_PY, discon_py_library(), copy.resolve(), rated, source, ps)
 
 
+def controller_digest(ps) -> str:
+    """SHA-256 of the controller a parameter set gives the library: its packed record (the
+    simulator's own parameters, e.g. the platform's surge and tower mode, do not enter it).
+    Used to reuse an OpenFAST run of the same controller on the same wind."""
+    import hashlib
+    return hashlib.sha256(ps.record().tobytes()).hexdigest()
+
+
 def rosco_controller(discon_in: str | os.PathLike, library: str | os.PathLike | None = None) -> ControllerSetup:
     """ROSCO's library (default: the installed ``rosco`` package's) with ``discon_in``."""
     from ..discon.controller_input import is_rosco_input

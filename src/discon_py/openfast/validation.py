@@ -61,9 +61,14 @@ class ValidationCase:
 
 def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, speeds: Sequence[float],
                    seeds: Sequence[int], tmax: float, transient: float, out: str | os.PathLike,
-                   turbulence_class: str = "B", progress: bool = True) -> list[ValidationCase]:
+                   turbulence_class: str = "B", progress: bool = True, reuse: bool = True,
+                   turbsim_cache=None) -> list[ValidationCase]:
     """Run the grid in both simulators and write ``validation.md``, ``validation.json`` and one
-    overlay figure per case into ``out``."""
+    overlay figure per case into ``out``.
+
+    With ``reuse``, a case's OpenFAST run already in ``out`` is read instead of run again when it
+    flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
+    the same time: the built-in plant's own parameters can then be changed and compared in seconds."""
     from ..harness.library import Library
     from ..sim import callbacks, simulator, wind as wind_module
     from .case import WindSpec, resolve_wind, run_case
@@ -85,10 +90,14 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
             setup = discon_py_controller(params_path, folder / "openfast")
             ps = setup.parameters
             wind = resolve_wind(WindSpec("turbulent", float(v), int(s), turbulence_class), deck, tmax,
-                                out / "turbsim")
+                                turbsim_cache)  # the runner's cache: the same seed is the same field
             initial = for_case(model, float(v), ps)
-            result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient, initial=initial,
-                              name="discon_py", progress=progress, openfast=openfast)
+            series = _reused_openfast(folder / "openfast", ps, wind.path, tmax) if reuse else None
+            if series is None:
+                result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient,
+                                  initial=initial, name="discon_py", progress=progress, openfast=openfast)
+                series = result.series
+                (folder / "openfast" / REUSE_STAMP).write_text(_stamp(ps, wind.path, tmax))
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]))
             x0 = _initial_state(ps, initial, w)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
@@ -97,21 +106,41 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                                              initial=x0, controller_name="discon_py library")
             finally:
                 turbine.close()
-            case = ValidationCase(float(v), int(s), result.series, builtin, transient)
+            case = ValidationCase(float(v), int(s), series, builtin, transient)
             cases.append(case)
-            plot_cases([("OpenFAST", result.series), ("built-in", builtin)], folder / "overlay.png", transient,
+            plot_cases([("OpenFAST", series), ("built-in", builtin)], folder / "overlay.png", transient,
                        title=f"{Path(model).stem}: built-in against OpenFAST, {wind.describe()}")
     write_tables(cases, out, model, params_path, tmax, transient)
     return cases
 
 
+REUSE_STAMP = "controller.sha256"
+
+
+def _stamp(ps, wind_path, tmax: float) -> str:
+    from .controllers import controller_digest
+    return f"{controller_digest(ps)} {Path(wind_path).name} {tmax:g}\n"
+
+
+def _reused_openfast(folder: Path, ps, wind_path, tmax: float):
+    """The time series of an earlier OpenFAST run in ``folder`` of this controller and wind, or None."""
+    from .output import read_output, to_time_series
+    stamp, outb = folder / REUSE_STAMP, folder / "discon_py.outb"
+    if not (stamp.is_file() and outb.is_file()) or stamp.read_text() != _stamp(ps, wind_path, tmax):
+        return None
+    return to_time_series(read_output(outb), meta={"controller": "discon_py library (reused run)"})
+
+
 def _initial_state(ps, initial, w):
     """The built-in plant's state at OpenFAST's initial conditions (the rest at the plant's steady state)."""
-    from ..sim.plant import Plant, X
-    x0 = Plant.from_parameters(ps).equilibrium(float(w.speed[0])).state()
+    from ..sim.plant import Plant, Q, X
+    plant = Plant.from_parameters(ps)
+    x0 = plant.equilibrium(float(w.speed[0])).state()
     x0[X.rotor_speed] = initial.rotor_speed
     x0[X.blade_pitch] = initial.blade_pitch
     x0[X.platform_pitch] = initial.platform_pitch
+    if initial.platform_surge is not None and plant.q[Q.inverse_mass] != 0.0:  # surge is modelled
+        x0[X.platform_surge] = initial.platform_surge
     return x0
 
 
@@ -159,7 +188,8 @@ def cli_validate(args) -> int:
         speeds = [float(x) for x in str(args.speeds).split(",") if x.strip()]
         seeds = [int(x) for x in str(args.seeds).split(",") if x.strip()]
         cases = run_validation(args.model, args.params, speeds, seeds, float(args.tmax), float(args.transient),
-                               args.output, args.turbulence_class, progress=not args.no_progress)
+                               args.output, args.turbulence_class, progress=not args.no_progress,
+                               reuse=not getattr(args, "no_reuse", False))
     except _errors() as e:
         print(f"discon-py validate: error: {e}", file=sys.stderr)
         return 2

@@ -277,7 +277,8 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
                              v["tower_frequency"])
     if v["tower_modal_mass"] > 0.0 or v["surge_mass"] > 0.0:
         if not is_positive_definite(v):
-            key = "platform.surge_pitch_mass" if v["surge_mass"] > 0.0 else "platform.tower_participation_mass"
+            rigid_tower_ok = is_positive_definite(dict(v, tower_modal_mass=0.0))
+            key = "platform.tower_participation_mass" if rigid_tower_ok else "platform.surge_pitch_mass"
             raise ParameterError(source, key, "couplings that keep the mass matrix over surge, pitch and the "
                                  "tower mode positive definite", v[key.split(".")[1]])
 

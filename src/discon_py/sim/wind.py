@@ -468,11 +468,18 @@ def read_uniform_wind(path: str | os.PathLike, project_direction: bool = True) -
                       meta={"direction": np.array(direction)})
 
 
-def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float | None = None) -> WindSeries:
-    """The rotor-effective wind of a TurbSim full-field file (``.bts``): at each time, the mean of the
-    longitudinal component ``u`` over the grid points inside the rotor disc of radius ``rotor_radius``
-    centred at ``(y = 0, z = hub_height)`` (the file's reference height when None), the disc average
-    ``v(t) = (1/A) int_A u dA`` of the module docstring on TurbSim's grid.  The time axis is the
+#: how :func:`read_turbsim` reduces the disc to one speed
+DISC_AVERAGES = ("equivalent", "mean")
+
+
+def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float | None = None,
+                 average: str = "equivalent") -> WindSeries:
+    """The rotor-effective wind of a TurbSim full-field file (``.bts``) over the grid points inside the
+    rotor disc of radius ``rotor_radius`` centred at ``(y = 0, z = hub_height)`` (the file's reference
+    height when None), at each time: with ``average="equivalent"`` (the default) the rotor-equivalent
+    wind speed ``v(t) = ((1/A) int_A u^3 dA)^(1/3)`` (IEC 61400-12-1's REWS, the speed of a uniform wind
+    with the disc's kinetic-energy flux: the rotor's power follows it, and in shear it is above the
+    plain mean); with ``"mean"`` the disc average ``(1/A) int_A u dA`` of the module docstring.  The time axis is the
     file's, which is the time at which OpenFAST's InflowWind presents each plane at the rotor
     (Taylor's frozen turbulence at the mean speed).  Read with openfast-io's reader (the ``openfast``
     extra)."""
@@ -494,11 +501,15 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     if not inside.any():
         raise ParameterError(str(path), "wind file", f"grid points inside the rotor disc (radius {rotor_radius:g} m "
                              f"at {z_hub:g} m)", f"a grid y {y[0]:g}..{y[-1]:g} m, z {z[0]:g}..{z[-1]:g} m")
+    if average not in DISC_AVERAGES:
+        raise ValueError(f"average must be one of {DISC_AVERAGES}, got {average!r}")
     u = np.asarray(field["u"][0], dtype=float)  # (nt, ny, nz)
-    speed = u[:, inside].mean(axis=1)
+    disc = u[:, inside]
+    speed = np.cbrt(np.mean(disc ** 3, axis=1)) if average == "equivalent" else disc.mean(axis=1)
     t = np.asarray(field["t"], dtype=float)
     return WindSeries(t, speed, mean_speed=float(field["uRef"]),
-                      description=f"TurbSim {Path(path).name}: disc average over {int(inside.sum())} grid points",
+                      description=f"TurbSim {Path(path).name}: {'rotor-equivalent' if average == 'equivalent' else 'disc'} "
+                                  f"average over {int(inside.sum())} grid points",
                       meta={"grid_points": int(inside.sum()), "hub_height": z_hub})
 
 

@@ -19,8 +19,8 @@ from ..errors import StudyError
 from ..params import parameter_file
 from ..tuning import variants
 from . import cross_turbine, report
-from .grid import turbine_grid
 from .executors import EngineError
+from .grid import turbine_grid
 from .runner import DISCARD, DT, DURATION, SEEDS, STUDY_CONTROLLERS, StudySpec, run_studies
 
 
