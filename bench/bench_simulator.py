@@ -96,6 +96,34 @@ def _modules(name: str) -> dict:
     return modules(name, ("parameter_file", "simulator", "plant"))
 
 
+def _known_keys_only(path: Path, package: str, ps) -> Path:
+    """The case file for ``package``: without the keys its declarations do not know, which must hold
+    their defaults here (a parameter added since leaves the case unchanged only then)."""
+    import importlib
+
+    import yaml
+    try:
+        declarations = importlib.import_module(f"{package}.params.declarations")
+    except ImportError:
+        declarations = importlib.import_module(f"{package}.declarations")
+    from discon_py.params.declarations import BY_KEY
+    known = set(declarations.BY_KEY)
+    data = yaml.safe_load(path.read_text())
+    for key, p in BY_KEY.items():
+        if key in known:
+            continue
+        if ps[p.name] != p.default:
+            raise SystemExit(f"{key} = {ps[p.name]!r} is not its default {p.default!r}: {package} cannot fly this case")
+        node = data
+        *parents, leaf = key.split(".")
+        for part in parents:
+            node = node.get(part, {})
+        node.pop(leaf, None)
+    out = path.with_name(f"case_{package}.yaml")
+    out.write_text(yaml.safe_dump(data, sort_keys=False))
+    return out
+
+
 def paired_before(args) -> None:
     """The compiled loop of this case, alternating between the package in ``args.before`` and this one."""
     import shutil
@@ -111,13 +139,17 @@ def paired_before(args) -> None:
     cases = {}
     for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
         m = _modules(name)
-        ps = m["parameter_file"].load(path)
+        ps = m["parameter_file"].load(_known_keys_only(path, name, p))
         plant, record = m["plant"].Plant.from_parameters(ps), ps.record()
         sim = m["simulator"]
         cases[label] = (lambda sim=sim, ps=ps, plant=plant, record=record:
                         sim.simulate(ps, w, args.duration, args.dt, plant=plant, record=record))
     results = {label: run() for label, run in cases.items()}  # compile or load the caches
-    same = np.array_equal(results["before"].data, results["after"].data, equal_nan=True)
+    names = {label: [c.name for c in r.columns] for label, r in results.items()}
+    common = [c for c in names["after"] if c in names["before"]]
+    same = all(np.array_equal(results["before"][c], results["after"][c], equal_nan=True) for c in common)
+    worst = max(float(np.nanmax(np.abs(results["before"][c] - results["after"][c]))
+                      / max(float(np.nanmax(np.abs(results["before"][c]))), 1e-300)) for c in common)
     times = {label: [] for label in cases}
     for _ in range(args.repeats):
         for label, run in cases.items():
@@ -130,7 +162,7 @@ def paired_before(args) -> None:
     for label, v in times.items():
         print(f"  {label:6s} compiled loop: best {min(v) * 1e3:.1f} ms, median {statistics.median(v) * 1e3:.1f} ms")
     print(f"  after / before (median): {statistics.median(times['after']) / statistics.median(times['before']):.3f}; "
-          f"time series {'identical' if same else 'DIFFERENT'}")
+          "time series " + ("identical" if same else f"differ (largest difference {worst:.2g} of a column's largest value)"))
     shutil.rmtree(tmp, ignore_errors=True)
 
 
