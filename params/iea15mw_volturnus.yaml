@@ -28,7 +28,8 @@ platform:
   # rated-thrust heel near 5 deg; inertia chosen for a 27 s pitch period; 3 % critical damping.
   pitch_inertia: 5.43e10   # [REF] I_eff incl. added mass, kg m^2
   pitch_damping: 7.70e8   # ASSUMPTION 3 % of critical: 2 (0.03) sqrt(k_t J_t), N m s/rad
-  pitch_stiffness: 3.03e9   # [REF] C_eff, N m/rad
+  pitch_stiffness: 3.03e9   # [REF] C_eff, N m/rad (hydrostatic and mooring)
+  pitch_stiffness_includes_lines: true   # the mooring lines are the cable line model: C_eff holds them
   thrust_lever: 156.0   # [REF] hub 150 m minus z_rc -6 m
   pitch_quadratic_damping: 1.68e10  # [REF] HydroDyn AddBQuad of VolturnUS-S
   tower_base_height: 15.0   # [IEA] VolturnUS-S tower base 15 m above still water
@@ -50,12 +51,22 @@ actuators:
   ballast_moment_max: 1.5e8        # ASSUMPTION N m (1.9 MN, about 200 t of water, in the upwind column)
   ballast_moment_rate_max: 5.0e5   # ASSUMPTION N m/s: full authority in 5 minutes
   ballast_time_constant: 60.0      # ASSUMPTION s (simulator): pumps settle in minutes
+  ballast_water_max: 1.97e5        # ASSUMPTION kg: ballast_moment_max / (g 77.6 m), the ballast lever 1.5 x 51.75 m
+  ballast_pump_rate_max: 657.0     # ASSUMPTION kg/s: ballast_moment_rate_max / (g 77.6 m)
   cable_count: 3                   # [MODEL] the three catenary mooring lines, length-controlled at the fairlead
   cable_first_azimuth: 3.141592653589793   # [MODEL] line 1's fairlead upwind at (-58, 0, -14); lines 2, 3 at +-60 deg
   # Quasi-static MoorDyn perturbation in OpenFAST v5 (platform held at the 14 m/s mean offset, surge 15 m,
   # pitch 2.6 deg; each line +-1 m; moment of the fairlead forces about the platform reference point):
   # line 1 +9.84e5, lines 2 and 3 -2.91e5 N m per metre of lengthening; least-squares fit of c cos(a):
   cable_moment_per_length: -8.5e5  # [MODEL] N m/m (negative: lengthening a downwind catenary line pitches upwind)
+  # The simulator's line model: an equivalent straight line along each catenary's fairlead-anchor chord.
+  cable_fairlead_radius: 58.0      # [MODEL] m
+  cable_fairlead_height: -14.0     # [MODEL] m
+  cable_anchor_radius: 837.6       # [MODEL] m
+  cable_anchor_depth: 200.0        # [MODEL] m
+  cable_axial_stiffness: null      # derived from cable_moment_per_length: EA 1.15e8 N (the chain's 3.27e9 N is not the catenary's)
+  cable_pretension: 2.46e6         # [MODEL] N: fairlead tension of the MoorDyn line at rest (static catenary, 5842 N/m wet, 850 m)
+  cable_tension_max: 1.3e7         # ASSUMPTION N: the 185 mm R3 chain's break load / 1.67, the fairlead jack slips beyond
   cable_length_min: -8.0           # ASSUMPTION m (a fairlead chain jack); MoorDyn allows -L/(2N) = -8.5 m at N = 50
   cable_length_max: 8.0            # ASSUMPTION m; MoorDyn allows L/N = 17 m at N = 50
   cable_length_rate_max: 0.5       # ASSUMPTION m/s

@@ -26,7 +26,8 @@ platform:
   # rated-thrust heel near 5 deg; inertia chosen for a 27 s pitch period; 3 % critical damping.
   pitch_inertia: 2.88e10   # [REF] I_eff incl. added mass, kg m^2
   pitch_damping: 3.67e8   # ASSUMPTION 3 % of critical: 2 (0.03) sqrt(k_t J_t), N m s/rad
-  pitch_stiffness: 1.30e9   # [REF] C_eff, N m/rad
+  pitch_stiffness: 1.30e9   # [REF] C_eff, N m/rad (hydrostatic and mooring)
+  pitch_stiffness_includes_lines: true   # the OC3 mooring lines are the cable line model: C_eff holds them
   thrust_lever: 160.1   # [REF] hub 90 m minus z_rc -70.1 m
   pitch_quadratic_damping: 0.0     # ASSUMPTION: none (linear damping only for the spar)
   tower_base_height: 10.0   # [NREL] OC3 tower base 10 m above still water
@@ -48,9 +49,19 @@ actuators:
   ballast_moment_max: 1.5e8        # ASSUMPTION N m (about 300 t of water moved over 50 m)
   ballast_moment_rate_max: 5.0e5   # ASSUMPTION N m/s: full authority in 5 minutes
   ballast_time_constant: 60.0      # ASSUMPTION s (simulator): pumps settle in minutes
-  cable_count: 3                   # ASSUMPTION: one stay cable per leg
-  cable_first_azimuth: 0.0         # ASSUMPTION: cable 1 downwind
-  cable_moment_per_length: 5.0e7   # ASSUMPTION N m per metre of shortening at azimuth 0
+  ballast_water_max: 2.04e5        # ASSUMPTION kg: ballast_moment_max / (g 75 m)
+  ballast_pump_rate_max: 680.0     # ASSUMPTION kg/s: ballast_moment_rate_max / (g 75 m)
+  cable_count: 3                   # [NREL] the three OC3 catenary mooring lines (as if length-controlled)
+  cable_first_azimuth: 3.141592653589793   # [NREL] line 1 upwind
+  # The simulator's line model: an equivalent straight line along each catenary's fairlead-anchor chord.
+  cable_fairlead_radius: 5.2       # [NREL] m
+  cable_fairlead_height: -70.0     # [NREL] m (0.1 m above the pitch centre: the lines hardly pitch a spar)
+  cable_anchor_radius: 853.87      # [NREL] m
+  cable_anchor_depth: 320.0        # [NREL] m
+  cable_axial_stiffness: 2.99e7    # N: the OC3 catenary's chord stiffness at rest (3.48e4 N/m) x l_0 - T_0 (static catenary, 698 N/m wet)
+  cable_pretension: 9.7e5          # [NREL] N: fairlead tension at rest (static catenary)
+  cable_tension_max: 1.0e7         # ASSUMPTION N
+  cable_moment_per_length: -5.64e4 # N m per metre of DeltaL of a cable at azimuth 0: the line model at rest (was an assumed +5e7)
   cable_length_min: -2.0           # ASSUMPTION m
   cable_length_max: 2.0            # ASSUMPTION m
   cable_length_rate_max: 0.5       # ASSUMPTION m/s

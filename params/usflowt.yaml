@@ -26,7 +26,8 @@ platform:
   # rated-thrust heel near 5 deg; inertia chosen for a 27 s pitch period; 3 % critical damping.
   pitch_inertia: 4.06e10           # ASSUMPTION kg m^2 incl. added mass: k_t (27 s / 2 pi)^2
   pitch_damping: 5.67e8            # ASSUMPTION N m s/rad: 2 (0.03) sqrt(k_t J_t)
-  pitch_stiffness: 2.2e9           # ASSUMPTION N m/rad
+  pitch_stiffness: 2.2e9           # ASSUMPTION N m/rad: the total at rest, the cable lines' 1.35e9 included
+  pitch_stiffness_includes_lines: true   # hydrostatic part 0.85e9 N m/rad (the lines are the taut mooring)
   thrust_lever: 129.0              # ASSUMPTION m: hub height 119 m above a pitch centre at -10 m
   pitch_quadratic_damping: 3.0e10   # ASSUMPTION N m s^2/rad^2: viscous drag of a semi, between OC4 (3.7e10) and VolturnUS-S (1.68e10) [REF]
   tower_base_height: 15.0          # ASSUMPTION m above still water
@@ -45,12 +46,22 @@ actuators:
   ballast_columns: 3               # ASSUMPTION: three buoyancy cans (SpiderFLOAT legs)
   ballast_column_radius: 50.0      # ASSUMPTION m
   ballast_first_azimuth: 0.0       # ASSUMPTION: column 1 downwind
-  ballast_moment_max: 1.5e8        # ASSUMPTION N m (about 300 t of water moved over 50 m)
+  ballast_moment_max: 1.5e8        # ASSUMPTION N m: the water below moved over the ballast lever 1.5 x 50 m
   ballast_moment_rate_max: 5.0e5   # ASSUMPTION N m/s: full authority in 5 minutes
   ballast_time_constant: 60.0      # ASSUMPTION s (simulator): pumps settle in minutes
-  cable_count: 3                   # ASSUMPTION: one stay cable per leg
+  ballast_water_max: 2.04e5        # ASSUMPTION kg: 204 t out of one column into the other two (ballast_moment_max / (g 75 m))
+  ballast_pump_rate_max: 680.0     # ASSUMPTION kg/s (0.66 m^3/s): ballast_moment_rate_max / (g 75 m)
+  cable_count: 3                   # ASSUMPTION: one taut mooring line per leg, length-controlled by a winch
   cable_first_azimuth: 0.0         # ASSUMPTION: cable 1 downwind
-  cable_moment_per_length: 5.0e8   # ASSUMPTION N m per metre of DeltaL of a cable at azimuth 0
+  # ASSUMPTION taut polyester lines at 41 deg: fairleads at the column bases, anchors in 150 m of water.
+  cable_fairlead_radius: 50.0      # ASSUMPTION m (the columns, as ballast_column_radius)
+  cable_fairlead_height: -20.0     # ASSUMPTION m (10 m below the pitch centre)
+  cable_anchor_radius: 200.0       # ASSUMPTION m
+  cable_anchor_depth: 150.0        # ASSUMPTION m
+  cable_axial_stiffness: 2.0e8     # ASSUMPTION N (a 0.25 m polyester rope)
+  cable_pretension: 4.0e6          # ASSUMPTION N (400 t)
+  cable_tension_max: 1.5e7         # ASSUMPTION N (1500 t, the winch brake slips beyond)
+  cable_moment_per_length: -2.64e7 # N m per metre of DeltaL of a cable at azimuth 0: the line model at rest (-EA g_0 / L_0^2; was an assumed +5e8)
   cable_length_min: -2.0           # ASSUMPTION m
   cable_length_max: 2.0            # ASSUMPTION m
   cable_length_rate_max: 2.0       # ASSUMPTION m/s
@@ -140,7 +151,7 @@ controller:
     ki: 0.0
     kd: 0.0
     derivative_time_constant: 0.5
-    moment_max: 1.0e9              # ASSUMPTION N m: about 2000 t of cable tension change at 50 m ("kilotons")
+    moment_max: 7.9e7              # the lines' authority at rest: +-2 m of DeltaL, about 2100 kN of tension change
   safety:
     overspeed_protection: true
     overspeed_ratio: 1.5           # above the study's 20 % threshold so the study sees the peaks

@@ -10,14 +10,15 @@ turbine: {name: IEA 15 MW on VolturnUS-S, rotor_radius: 120.0, hub_height: 150.0
   rotor_inertia: 310600000.0, generator_inertia: 0.0, generator_efficiency: 0.95756, rated_rotor_speed: 0.79168,
   min_rotor_speed: 0.5236, rated_generator_torque: 19786800.0, rated_power: 15000000.0, rated_wind_speed: 10.74,
   cut_in_wind_speed: 3.0, cut_out_wind_speed: 25.0, air_density: 1.225, performance_table: ../../src/discon_py/data/Cp_Ct_Cq.IEA15MW.txt}
-platform: {pitch_inertia: 54300000000.0, pitch_damping: 770000000.0, pitch_stiffness: 3030000000.0, thrust_lever: 156.0,
+platform: {pitch_inertia: 54300000000.0, pitch_damping: 770000000.0, pitch_stiffness: 3030000000.0, thrust_lever: 156.0, pitch_stiffness_includes_lines: true,
   pitch_quadratic_damping: 16800000000.0, tower_base_height: 15.0, rna_mass: 1017000.0, tower_mass: 1263000.0}
 actuators: {pitch_min: 0.0, pitch_max: 1.5708, pitch_rate_max: 0.0349, pitch_actuator_frequency: 10.0,
   pitch_actuator_damping: 0.7, torque_max_ratio: 1.2, torque_min: 0.0, torque_rate_max: 4500000.0, torque_time_constant: 0.05,
   ballast_columns: 3, ballast_column_radius: 51.75, ballast_first_azimuth: 3.141592653589793, ballast_moment_max: 150000000.0,
   ballast_moment_rate_max: 500000.0, ballast_time_constant: 60.0, cable_count: 3, cable_first_azimuth: 3.141592653589793,
   cable_moment_per_length: -850000.0, cable_length_min: -8.0, cable_length_max: 8.0, cable_length_rate_max: 0.5,
-  cable_time_constant: 2.0}
+  cable_time_constant: 2.0, cable_fairlead_radius: 58.0, cable_fairlead_height: -14.0, cable_anchor_radius: 837.6,
+  cable_anchor_depth: 200.0, cable_axial_stiffness: null, cable_pretension: 2460000.0, cable_tension_max: 13000000.0}
 controller:
   features: {pitch_compensation: true, torque_compensation: false, ballast_control: false, cable_control: false}
   speed_filter: {order: 1, frequency: 1.0081, damping: 0.7, notch: false, notch_frequency: 2.0, notch_beta_num: 0.0,

@@ -25,9 +25,15 @@ def _cmd_check(args: argparse.Namespace) -> int:
     print(f"  turbine            {v['name']}")
     print(f"  rated              {v['rated_power'] / 1e6:g} MW at {v['rated_wind_speed']:g} m/s, "
           f"{v['rated_rotor_speed']:g} rad/s rotor, {v['rated_generator_torque']:g} N m generator")
-    print(f"  platform           J_t {v['pitch_inertia']:.3g} kg m^2, k_t {v['pitch_stiffness']:.3g} N m/rad, "
-          f"h_t {v['thrust_lever']:g} m, period "
-          f"{2 * 3.141592653589793 / (v['pitch_stiffness'] / v['pitch_inertia']) ** 0.5:.1f} s")
+    from .params.actuator_geometry import CableLines, total_pitch_stiffness
+    k_t = total_pitch_stiffness(v)
+    lines = CableLines.from_values(v)
+    print(f"  platform           J_t {v['pitch_inertia']:.3g} kg m^2, k_t {k_t:.3g} N m/rad "
+          f"(cable lines {lines.pitch_stiffness:.3g}), h_t {v['thrust_lever']:g} m, period "
+          f"{2 * 3.141592653589793 / (k_t / v['pitch_inertia']) ** 0.5:.1f} s")
+    print(f"  cable lines        EA {lines.axial_stiffness:.3g} N{' (derived)' if lines.axial_stiffness_derived else ''}, "
+          f"pretension {lines.pretension:.3g} N, moment per metre {lines.moment_per_length:.3g} N m/m "
+          f"(law: {v['cable_moment_per_length']:.3g}), authority {lines.moment_authority():.3g} N m")
     print(f"  schedule           {len(v['schedule_pitch'])} operating points, pitch "
           f"{v['schedule_pitch'][0]:.4f} to {v['schedule_pitch'][-1]:.4f} rad")
     print(f"  features on        {', '.join(on) if on else 'none (PI pitch and k-omega^2 torque only)'}")

@@ -123,7 +123,15 @@ PARAMETERS: tuple[Parameter, ...] = (
     # --------------------------------------------------------------- platform
     _pos("platform", "pitch_inertia", "kg m^2", "J_t: total pitch inertia incl. added mass (eq:ptfm)"),
     _nonneg("platform", "pitch_damping", "N m s/rad", "D_t: linear pitch damping, aerodynamics excluded (eq:ptfm)"),
-    _pos("platform", "pitch_stiffness", "N m/rad", "k_t: hydrostatic and mooring pitch restoring (eq:ptfm)"),
+    _pos("platform", "pitch_stiffness", "N m/rad",
+         "k_t: linear pitch restoring of eq:ptfm at rest; with pitch_stiffness_includes_lines true the total "
+         "(hydrostatic and the cable lines' at DeltaL = 0), else the hydrostatic part only"),
+    _p("platform", "pitch_stiffness_includes_lines", "bool", "-",
+       "true: platform.pitch_stiffness already holds the passive pitch stiffness of the cable line model "
+       "(actuators.cable_*, at rest and DeltaL = 0; e.g. an OpenFAST or RAFT k_t with the mooring), and the "
+       "simulator applies pitch_stiffness minus that as hydrostatic restoring beside the nonlinear lines (it must "
+       "stay positive); false: pitch_stiffness is the hydrostatic part and the lines add theirs (tuning and "
+       "simulator use k_t = hydrostatic + lines either way)", True, packed=False),
     _pos("platform", "thrust_lever", "m", "h_t: height of the rotor above the pitch centre (eq:ptfm)", maximum=500.0),
     _nonneg("platform", "pitch_quadratic_damping", "N m s^2/rad^2",
             "quadratic pitch damping used by the simulator", 0.0, packed=False),
@@ -153,9 +161,18 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("actuators", "ballast_column_radius", "m", "column centre distance from the platform axis", 50.0),
     _p("actuators", "ballast_first_azimuth", "float", "rad",
        "azimuth of column 1, 0 = downwind, counter-clockwise seen from above", 0.0, minimum=-PI, maximum=PI),
-    _nonneg("actuators", "ballast_moment_max", "N m", "largest restoring moment the ballast can produce", 0.0),
-    _nonneg("actuators", "ballast_moment_rate_max", "N m/s", "ballast moment rate limit", 0.0),
+    _nonneg("actuators", "ballast_moment_max", "N m", "largest restoring moment the law asks of the ballast "
+            "(its command limit; the simulator's water limit is ballast_water_max)", 0.0),
+    _nonneg("actuators", "ballast_moment_rate_max", "N m/s", "ballast moment rate limit of the law's command "
+            "(the simulator's pump limit is ballast_pump_rate_max)", 0.0),
     _pos("actuators", "ballast_time_constant", "s", "ballast actuator lag (simulator)", 60.0, packed=False),
+    _nonneg("actuators", "ballast_water_max", "kg",
+            "water the ballast can move (simulator: the largest |m_b| of M_b = g l_b m_b, l_b the columns' "
+            "ballast lever, see discon_py.params.actuator_geometry); null = ballast_moment_max / (g l_b)", None,
+            nullable=True, packed=False),
+    _nonneg("actuators", "ballast_pump_rate_max", "kg/s",
+            "pump rate limit |dm_b/dt| of the water moved (simulator); null = ballast_moment_rate_max / (g l_b)",
+            None, nullable=True, packed=False),
     _p("actuators", "cable_count", "int", "-", "number of controlled cables (equally spaced in azimuth)",
        3, minimum=1, maximum=_A),
     _p("actuators", "cable_first_azimuth", "float", "rad",
@@ -163,7 +180,9 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("actuators", "cable_moment_per_length", "float", "N m/m",
        "platform pitch moment per metre of length change DeltaL (lengthening > 0) of a cable at azimuth 0; "
        "a cable at azimuth a contributes cos(a) times this; negative where lengthening a downwind line "
-       "pitches the platform upwind (a catenary mooring)", 1.0e8, minimum=-1.0e12, maximum=1.0e12),
+       "pitches the platform upwind (a catenary mooring); the law's allocation model, which should be the "
+       "simulator's line model at rest, -EA (z_f r_a - r_f z_a) / L_0^2 (discon_py.params.actuator_geometry)",
+       1.0e8, minimum=-1.0e12, maximum=1.0e12),
     _p("actuators", "cable_length_min", "float", "m", "smallest cable length change DeltaL", -1.0,
        minimum=-100.0, maximum=0.0),
     _p("actuators", "cable_length_max", "float", "m", "largest cable length change DeltaL", 1.0,
@@ -171,6 +190,22 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("actuators", "cable_length_rate_max", "m/s", "cable length rate limit |DeltaLdot|", 0.5),
     _pos("actuators", "cable_time_constant", "s", "cable actuator lag (simulator); the paper asks < 15 s",
          1.0, maximum=15.0, packed=False),
+    _pos("actuators", "cable_fairlead_radius", "m", "line model: fairlead distance from the platform axis",
+         58.0, maximum=1000.0, packed=False),
+    _p("actuators", "cable_fairlead_height", "float", "m", "line model: fairlead height above still water "
+       "(negative below)", -14.0, minimum=-500.0, maximum=200.0, packed=False),
+    _pos("actuators", "cable_anchor_radius", "m", "line model: anchor distance from the platform axis (at rest)",
+         837.6, maximum=10000.0, packed=False),
+    _pos("actuators", "cable_anchor_depth", "m", "line model: anchor depth below still water", 200.0,
+         maximum=5000.0, packed=False),
+    _pos("actuators", "cable_axial_stiffness", "N",
+         "line model: axial stiffness EA of each (straight, elastic) cable line; null = derived so that the "
+         "model's moment per metre at rest equals cable_moment_per_length (an equivalent taut line, e.g. for "
+         "a catenary)", 1.0e8, nullable=True, packed=False),
+    _pos("actuators", "cable_pretension", "N", "line model: tension of each line at rest (DeltaL = 0), which "
+         "fixes the unstretched length", 1.0e6, packed=False),
+    _pos("actuators", "cable_tension_max", "N", "line model: largest line tension, held by a slipping winch "
+         "brake beyond (the tension range is [0, this]: lines go slack, never push)", 1.0e7, packed=False),
     # ------------------------------------------------------ controller features
     _p("controller.features", "pitch_compensation", "bool", "-",
        "blade pitch parallel compensation beta_c = -kc_pitch phi_dot (eq:beta_c)", False),

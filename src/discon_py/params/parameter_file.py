@@ -270,6 +270,8 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
     if v["torque_min"] >= v["rated_generator_torque"]:
         raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
                              v["torque_min"])
+    from .actuator_geometry import check as check_actuators
+    check_actuators(v, source)
 
 
 def load(path: str | os.PathLike, check_table: bool = True) -> ParameterSet:

@@ -30,6 +30,12 @@ Modelling decisions (documented deviations or readings of the paper):
   ``-h_t^2 dF_a/dv phi_dot``, which is also what makes eq:nmpz (with its
   ``h_t^2``) the condition for a right-half-plane zero of this model (see
   :func:`pitch_to_speed_zeros`).  The ``A[1,3]`` term has one ``h_t`` as printed.
+* ``k_t`` is the platform's whole linear pitch restoring at rest: hydrostatic plus the
+  passive stiffness of the cable lines at DeltaL = 0
+  (:func:`discon_py.params.actuator_geometry.total_pitch_stiffness`, whatever
+  platform.pitch_stiffness_includes_lines says about the file's number), which is the
+  simulator's nonlinear restoring linearised at phi = 0.  At a heeled operating point the
+  lines' geometry changes it slightly (tests/test_plant.py bounds the difference).
 * With ``controller.torque.region3_mode = constant_power`` the generator
   torque above rated is ``tau_g = P / omega_g``, whose slope
   ``-tau_g,rated / omega_g,rated`` feeds back into ``A[1,1]``; the paper's
@@ -43,6 +49,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..errors import TuningError
+from ..params.actuator_geometry import total_pitch_stiffness
 from .operating_points import OperatingPoints
 
 #: indices of the state and input vectors of eq:ss_model
@@ -67,8 +74,11 @@ class PlatformModel:
 
     @classmethod
     def from_values(cls, values: Mapping[str, Any]) -> "PlatformModel":
+        """``k_t`` = hydrostatic + the cable lines' passive stiffness at rest and DeltaL = 0
+        (:func:`discon_py.params.actuator_geometry.total_pitch_stiffness`): the simulator's
+        restoring linearised at rest."""
         return cls(float(values["pitch_inertia"]), float(values["pitch_damping"]),
-                   float(values["pitch_stiffness"]), float(values["thrust_lever"]))
+                   total_pitch_stiffness(values), float(values["thrust_lever"]))
 
     @property
     def natural_frequency(self) -> float:

@@ -1,0 +1,349 @@
+"""The platform actuators' physical model, derived from the declared parameters: the cable
+lines (eq:line) and the ballast water (eq:ballast).
+
+One implementation serves everyone: the built-in simulator's plant compiles :func:`line_load`
+with Numba (:mod:`discon_py.sim.plant`), the tuning takes the lines' passive pitch stiffness
+into k_t and the cables' moment authority from here, and the parameter-file checks reject
+geometries the model cannot use.
+
+Frame
+-----
+x downwind, y to port (azimuth a counter-clockwise seen from above, a = 0 downwind), z up;
+heights are measured from the platform's pitch centre ``z_rc = hub_height - thrust_lever``
+(above still water).  Platform pitch phi is the rotation about +y (phi > 0 tilts the tower
+downwind, as eq:ptfm); surge s is a rigid translation along x (0 in a pitch-only plant: the
+argument is there so that a surge state can be plugged in).
+
+Cable line i (eq:line), all SI
+------------------------------
+A straight, massless, elastic line from the fairlead F_i to the anchor A_i.  In the platform
+frame the fairlead sits at radius r_f and height z_f (actuators.cable_fairlead_radius,
+cable_fairlead_height - z_rc); the anchor is fixed on the sea bed at radius r_a and height
+z_a (actuators.cable_anchor_radius, -cable_anchor_depth - z_rc); a_i = cable_first_azimuth +
+2 pi (i - 1) / n.  With the platform pitched by phi and surged by s::
+
+    r_i   = (r_f cos a_i cos phi + z_f sin phi,  r_f sin a_i,  -r_f cos a_i sin phi + z_f cos phi)
+    d_i   = A_i - (r_i + s e_x),      l_i = |d_i|                       (fairlead -> anchor)
+    L_i   = L_0 + DeltaL_i                                              (unstretched length)
+    T_i   = min(max(EA (l_i - L_i) / L_i, 0), T_max)                     (no compression, cap)
+    f_i   = T_i d_i / l_i                                                (force on the platform)
+    M_i   = r_i,z f_i,x - r_i,x f_i,z  = -T_i dl_i/dphi                  (pitch moment, N m)
+
+``L_0 = l_0 EA / (EA + T_0)`` makes the line carry its pretension T_0
+(actuators.cable_pretension) at rest (phi = s = DeltaL = 0, length l_0).  The moment is exact
+in the geometry (no small-angle approximation); only the line's own weight, drag and
+dynamics are left out.  For a catenary mooring (VolturnUS-S) the line is an *equivalent*
+taut line along the fairlead-anchor chord whose EA reproduces the measured moment per metre
+(see :attr:`CableLines.axial_stiffness`).
+
+**Tension cap (decision).**  ``cable_tension_max`` is a slipping winch brake: while the
+elastic tension would exceed it, the brake pays out just enough line to hold T_max (the
+platform feels T_max) and takes it back as soon as the load drops; the slipped length is not
+remembered.  A line at the cap or slack (T = 0) is what the simulator's recorded tension
+range shows.
+
+Linearised at rest (for line i; ``g_i = z_f r_a cos a_i - r_f z_a cos a_i`` is l_0 times the
+moment per newton of tension, ``g_i / l_0``)::
+
+    dM/dDeltaL_i = -EA g_i / L_0^2                                       (moment per metre)
+    k_i = -dM_i/dphi = (EA / L_0) (g_i / l_0)^2                          (elastic)
+          + T_0 ((r_f r_a cos^2 a_i + z_f z_a) / l_0 - g_i^2 / l_0^3)     (pretension)
+
+so every cable's moment per metre is ``cos a_i`` times that of a cable at azimuth 0,
+``-EA (z_f r_a - r_f z_a) / L_0^2``: the form the law's allocation assumes
+(actuators.cable_moment_per_length).  The lines' passive stiffness ``k_lines = sum_i k_i`` is
+part of every controller's plant; whether platform.pitch_stiffness already holds it is
+platform.pitch_stiffness_includes_lines (:func:`total_pitch_stiffness`).
+
+Ballast (eq:ballast)
+--------------------
+The law shares its moment M_b between the columns as the least-norm column loads (x_i =
+r_b cos a_i, :mod:`discon_py.law.blocks.ballast`): column i gains the water mass
+``M_b x_i / (g sum_j x_j^2)``.  The water moved (pumped) is the larger of the mass gained and
+the mass lost, ``m_b = |M_b| max(sum x_i^+, sum x_i^-) / (g sum x_j^2)``, so
+
+    M_b = g l_b m_b,    l_b = sum_j x_j^2 / max(sum_j x_j^+, sum_j x_j^-)     (the ballast lever)
+
+(1.5 r_b for three columns: the water leaves one column and is shared by the other two, or
+the reverse).  The simulator's ballast state is the signed m_b (kg), moved at most
+actuators.ballast_pump_rate_max (kg/s) and never beyond actuators.ballast_water_max (kg).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from ..errors import ParameterError
+
+#: standard gravity [m/s^2]
+GRAVITY = 9.80665
+
+
+def line_load(fairlead_radius, fairlead_height, anchor_radius, anchor_height, axial_stiffness,
+              unstretched_length, tension_max, cos_azimuth, sin_azimuth, pitch, surge):
+    """(T [N], pitch moment M [N m], surge force f_x [N]) of one line at platform pitch ``pitch``
+    [rad] and surge ``surge`` [m] (eq:line in the module docstring; heights from the pitch centre).
+
+    Plain ``math`` only, so :mod:`discon_py.sim.plant` compiles it with Numba unchanged."""
+    c = math.cos(pitch)
+    s = math.sin(pitch)
+    bx = fairlead_radius * cos_azimuth
+    rx = bx * c + fairlead_height * s
+    rz = -bx * s + fairlead_height * c
+    dx = anchor_radius * cos_azimuth - rx - surge
+    dy = (anchor_radius - fairlead_radius) * sin_azimuth
+    dz = anchor_height - rz
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    tension = axial_stiffness * (length - unstretched_length) / unstretched_length
+    if tension < 0.0:
+        tension = 0.0  # slack: a line does not push
+    elif tension > tension_max:
+        tension = tension_max  # the winch brake slips
+    fx = tension * dx / length
+    fz = tension * dz / length
+    return tension, rz * fx - rx * fz, fx
+
+
+def pitch_centre_height(values: Mapping[str, Any]) -> float:
+    """z_rc = hub_height - thrust_lever [m above still water]."""
+    return float(values["hub_height"]) - float(values["thrust_lever"])
+
+
+def cable_azimuths(values: Mapping[str, Any]) -> tuple[float, ...]:
+    n = int(values["cable_count"])
+    return tuple(float(values["cable_first_azimuth"]) + 2.0 * math.pi * i / n for i in range(n))
+
+
+@dataclass(frozen=True)
+class CableLines:
+    """The cable lines of eq:line (module docstring) for one parameter set."""
+
+    azimuths: tuple[float, ...]  # a_i [rad]
+    fairlead_radius: float  # r_f [m]
+    fairlead_height: float  # z_f [m], from the pitch centre
+    anchor_radius: float  # r_a [m]
+    anchor_height: float  # z_a [m], from the pitch centre (negative: below it)
+    axial_stiffness: float  # EA [N] (declared, or derived from cable_moment_per_length)
+    axial_stiffness_derived: bool
+    pretension: float  # T_0 [N]
+    tension_max: float  # T_max [N]
+    length_min: float  # DeltaL range of the winch [m]
+    length_max: float
+    declared_moment_per_length: float  # actuators.cable_moment_per_length [N m/m]
+
+    # ---------------------------------------------------------------- construction
+    @classmethod
+    def from_values(cls, values: Mapping[str, Any], source: str = "<values>") -> "CableLines":
+        """Build (and check) the lines; a :class:`ParameterError` names ``source`` and the key."""
+        z_rc = pitch_centre_height(values)
+        r_f = float(values["cable_fairlead_radius"])
+        z_f = float(values["cable_fairlead_height"]) - z_rc
+        r_a = float(values["cable_anchor_radius"])
+        z_a = -float(values["cable_anchor_depth"]) - z_rc
+        t0 = float(values["cable_pretension"])
+        t_max = float(values["cable_tension_max"])
+        c = float(values["cable_moment_per_length"])
+        if not t_max > t0:
+            raise ParameterError(source, "actuators.cable_tension_max",
+                                 f"a tension above actuators.cable_pretension ({t0:g} N)", t_max)
+        l0 = math.hypot(r_a - r_f, z_a - z_f)
+        if not l0 > 1.0:
+            raise ParameterError(source, "actuators.cable_anchor_radius",
+                                 "an anchor at least 1 m from the fairlead (actuators.cable_anchor_radius, "
+                                 "cable_anchor_depth against cable_fairlead_radius, cable_fairlead_height)",
+                                 values["cable_anchor_radius"])
+        g0 = z_f * r_a - r_f * z_a
+        ea = values.get("cable_axial_stiffness")
+        derived = ea is None
+        if derived:
+            # c = -EA g0 / L0^2 with L0 = l0 EA / (EA + T0):  (EA + T0)^2 / EA = K = -c l0^2 / g0
+            big_k = -c * l0 * l0 / g0 if g0 != 0.0 else -1.0
+            least = 4.0 * t0 * abs(g0) / (l0 * l0)
+            if not big_k >= 4.0 * t0:
+                sign = "negative" if g0 > 0.0 else "positive"
+                raise ParameterError(
+                    source, "actuators.cable_moment_per_length",
+                    f"a {sign} value of magnitude >= {least:.4g} N m/m for the line model to derive "
+                    f"actuators.cable_axial_stiffness from (with this geometry a line of pretension {t0:g} N gives at "
+                    f"least that), or declare actuators.cable_axial_stiffness", c)
+            ea = 0.5 * ((big_k - 2.0 * t0) + math.sqrt(big_k * (big_k - 4.0 * t0)))
+        return cls(cable_azimuths(values), r_f, z_f, r_a, z_a, float(ea), derived, t0, t_max,
+                   float(values["cable_length_min"]), float(values["cable_length_max"]), c)
+
+    # ---------------------------------------------------------------- geometry at rest
+    @property
+    def count(self) -> int:
+        return len(self.azimuths)
+
+    @property
+    def rest_length(self) -> float:
+        """l_0: fairlead-anchor distance at rest [m]."""
+        return math.hypot(self.anchor_radius - self.fairlead_radius, self.anchor_height - self.fairlead_height)
+
+    @property
+    def unstretched_length(self) -> float:
+        """L_0 = l_0 EA / (EA + T_0) [m]."""
+        ea = self.axial_stiffness
+        return self.rest_length * ea / (ea + self.pretension)
+
+    @property
+    def lever(self) -> float:
+        """g_0 / l_0: pitch moment per newton of tension of a line at azimuth 0, at rest [m]."""
+        return (self.fairlead_height * self.anchor_radius - self.fairlead_radius * self.anchor_height) / self.rest_length
+
+    @property
+    def tension_per_length(self) -> float:
+        """-dT/dDeltaL at rest = EA l_0 / L_0^2 [N/m] (shortening by 1 m adds this tension)."""
+        return self.axial_stiffness * self.rest_length / self.unstretched_length ** 2
+
+    @property
+    def moment_per_length(self) -> float:
+        """dM/dDeltaL of a cable at azimuth 0, at rest: -EA g_0 / L_0^2 [N m/m] (the model's
+        cable_moment_per_length)."""
+        return -self.tension_per_length * self.lever
+
+    @property
+    def pitch_stiffness(self) -> float:
+        """k_lines = -dM/dphi summed over the lines at rest [N m/rad] (module docstring)."""
+        l0 = self.rest_length
+        ea_l = self.axial_stiffness / self.unstretched_length
+        g0 = self.fairlead_height * self.anchor_radius - self.fairlead_radius * self.anchor_height
+        zz = self.fairlead_height * self.anchor_height
+        k = 0.0
+        for a in self.azimuths:
+            c2 = math.cos(a) ** 2
+            k += ea_l * g0 * g0 * c2 / (l0 * l0)
+            k += self.pretension * ((self.fairlead_radius * self.anchor_radius * c2 + zz) / l0
+                                    - g0 * g0 * c2 / l0 ** 3)
+        return k
+
+    # ---------------------------------------------------------------- the nonlinear line model
+    def load(self, i: int, pitch: float, surge: float = 0.0, delta_length: float = 0.0) -> tuple[float, float, float]:
+        """(T, M, f_x) of line ``i`` (eq:line)."""
+        a = self.azimuths[i]
+        return line_load(self.fairlead_radius, self.fairlead_height, self.anchor_radius, self.anchor_height,
+                         self.axial_stiffness, self.unstretched_length + delta_length, self.tension_max,
+                         math.cos(a), math.sin(a), pitch, surge)
+
+    def pitch_moment(self, pitch: float, delta_lengths=None, surge: float = 0.0) -> float:
+        """sum_i M_i [N m] at ``pitch`` with the length changes ``delta_lengths`` (default 0)."""
+        return sum(self.load(i, pitch, surge, 0.0 if delta_lengths is None else float(delta_lengths[i]))[1]
+                   for i in range(self.count))
+
+    @property
+    def rest_moment(self) -> float:
+        """sum_i M_i at rest (0 for two or more equally spaced lines)."""
+        return self.pitch_moment(0.0)
+
+    def stiffness_at(self, pitch: float, step: float = 1e-6) -> float:
+        """-d(sum M_i)/dphi at ``pitch`` with DeltaL = 0 (central difference) [N m/rad]."""
+        return -(self.pitch_moment(pitch + step) - self.pitch_moment(pitch - step)) / (2.0 * step)
+
+    def moment_per_length_at(self, i: int, pitch: float, step: float = 1e-4) -> float:
+        """dM/dDeltaL_i at ``pitch`` (central difference) [N m/m]."""
+        return (self.load(i, pitch, 0.0, step)[1] - self.load(i, pitch, 0.0, -step)[1]) / (2.0 * step)
+
+    # ---------------------------------------------------------------- authority
+    def length_range(self) -> tuple[float, float]:
+        """The DeltaL a line can take at rest without going slack or slipping, within the winch's
+        [cable_length_min, cable_length_max]: slack at ``l_0 - L_0`` (lengthening), T_max at
+        ``l_0 EA / (EA + T_max) - L_0`` (shortening)."""
+        l0, ea, L0 = self.rest_length, self.axial_stiffness, self.unstretched_length
+        slack = l0 - L0
+        slip = l0 * ea / (ea + self.tension_max) - L0
+        return max(self.length_min, slip), min(self.length_max, slack)
+
+    def allocation(self) -> tuple[float, ...]:
+        """The law's least-norm DeltaL per newton metre commanded, g_i / sum_j g_j^2 with
+        g_i = cable_moment_per_length cos a_i (:mod:`discon_py.law.blocks.cable`)."""
+        g = [self.declared_moment_per_length * math.cos(a) for a in self.azimuths]
+        total = sum(x * x for x in g)
+        return tuple(x / total if total > 0.0 else 0.0 for x in g)
+
+    def moment_authority(self) -> float:
+        """The largest moment (either sign) the lines deliver at rest, to first order, when the law's
+        allocation (:meth:`allocation`) drives them within :meth:`length_range` [N m]: the length and
+        the tension limits (no slack, no slip) together."""
+        lo, hi = self.length_range()
+        p = self.allocation()
+        produced = sum(self.moment_per_length * math.cos(a) * pi for a, pi in zip(self.azimuths, p))
+        best = math.inf
+        for sign in (1.0, -1.0):
+            t = math.inf
+            for pi in p:
+                x = sign * pi
+                if x > 0.0:
+                    t = min(t, hi / x)
+                elif x < 0.0:
+                    t = min(t, lo / x)
+            best = min(best, t)
+        return abs(produced) * best if math.isfinite(best) else 0.0
+
+
+# -------------------------------------------------------------------- platform stiffness
+def total_pitch_stiffness(values: Mapping[str, Any]) -> float:
+    """k_t of eq:ptfm at DeltaL = 0 and rest, hydrostatic + the lines' [N m/rad]: platform.pitch_stiffness
+    itself when platform.pitch_stiffness_includes_lines, else pitch_stiffness + k_lines."""
+    k = float(values["pitch_stiffness"])
+    if values.get("pitch_stiffness_includes_lines", True):
+        return k
+    return k + CableLines.from_values(values).pitch_stiffness
+
+
+def hydrostatic_pitch_stiffness(values: Mapping[str, Any]) -> float:
+    """The restoring the plant applies besides the line model: k_t - k_lines [N m/rad]."""
+    k = float(values["pitch_stiffness"])
+    if values.get("pitch_stiffness_includes_lines", True):
+        return k - CableLines.from_values(values).pitch_stiffness
+    return k
+
+
+# -------------------------------------------------------------------- ballast
+def ballast_arms(values: Mapping[str, Any]) -> tuple[float, ...]:
+    """x_i = r_b cos a_i: each column's downwind arm [m]."""
+    n = int(values["ballast_columns"])
+    r = float(values["ballast_column_radius"])
+    return tuple(r * math.cos(float(values["ballast_first_azimuth"]) + 2.0 * math.pi * i / n) for i in range(n))
+
+
+def ballast_lever(values: Mapping[str, Any]) -> float:
+    """l_b = sum x_i^2 / max(sum x_i^+, sum x_i^-) [m]: M_b = g l_b m_b (eq:ballast)."""
+    x = ballast_arms(values)
+    positive = sum(v for v in x if v > 0.0)
+    negative = -sum(v for v in x if v < 0.0)
+    moved = max(positive, negative)
+    return sum(v * v for v in x) / moved if moved > 0.0 else 0.0
+
+
+def ballast_water_max(values: Mapping[str, Any]) -> float:
+    """actuators.ballast_water_max, or (null) ballast_moment_max / (g l_b) [kg]."""
+    w = values.get("ballast_water_max")
+    if w is not None:
+        return float(w)
+    lever = ballast_lever(values)
+    return float(values["ballast_moment_max"]) / (GRAVITY * lever) if lever > 0.0 else 0.0
+
+
+def ballast_pump_rate_max(values: Mapping[str, Any]) -> float:
+    """actuators.ballast_pump_rate_max, or (null) ballast_moment_rate_max / (g l_b) [kg/s]."""
+    w = values.get("ballast_pump_rate_max")
+    if w is not None:
+        return float(w)
+    lever = ballast_lever(values)
+    return float(values["ballast_moment_rate_max"]) / (GRAVITY * lever) if lever > 0.0 else 0.0
+
+
+# -------------------------------------------------------------------- checks at load
+def check(values: Mapping[str, Any], source: str) -> None:
+    """The parameter-file checks of the actuator model (called by
+    :func:`discon_py.params.parameter_file.from_dict`)."""
+    lines = CableLines.from_values(values, source)
+    if values.get("pitch_stiffness_includes_lines", True):
+        k_lines = lines.pitch_stiffness
+        if not float(values["pitch_stiffness"]) > k_lines:
+            raise ParameterError(
+                source, "platform.pitch_stiffness",
+                f"a value above the cable lines' own pitch stiffness {k_lines:.4g} N m/rad (with "
+                f"platform.pitch_stiffness_includes_lines true it holds them; the rest is hydrostatic and must be "
+                f"positive), or platform.pitch_stiffness_includes_lines false", values["pitch_stiffness"])
