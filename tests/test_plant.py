@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
+from discon_py.params.actuator_geometry import GRAVITY, CableLines, ballast_lever
 from discon_py.params.parameter_file import load
 from discon_py.sim import plant as pm
 from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, U, X
@@ -29,6 +30,28 @@ def _without_aero(p: Plant) -> Plant:
     return other
 
 
+def _linear_lines(p: Plant) -> Plant:
+    """The cable lines replaced by their linear stiffness at rest (EA = 0: the lines carry no tension;
+    the hydrostatic term takes the total k_t): eq:ptfm as a linear oscillator."""
+    other = p.copy()
+    other.q[Q.pitch_stiffness] = p.pitch_stiffness_at(0.0)
+    other.q[Q.cable_axial_stiffness] = 0.0
+    other.q[Q.cable_rest_moment] = 0.0
+    return other
+
+
+def _line_energy(p: Plant, x) -> float:
+    """Elastic energy of the taut lines, sum_i EA (l_i - L_i)^2 / (2 L_i) [J] (no line at its cap)."""
+    lines = CableLines.from_values(p.values)
+    e = 0.0
+    for i in range(lines.count):
+        tension = lines.load(i, x[X.platform_pitch], 0.0, x[X.cable_length_1 + i])[0]
+        assert tension < lines.tension_max
+        length = lines.unstretched_length + x[X.cable_length_1 + i]
+        e += 0.5 * length * tension ** 2 / lines.axial_stiffness  # EA (l - L)^2 / (2 L) = L T^2 / (2 EA)
+    return e
+
+
 def _run(p, x, u, h, n, wind_time=None, wind_speed=None, t0=0.0, record=None):
     wt = np.array([0.0, 1e9]) if wind_time is None else wind_time
     wv = np.array([0.0, 0.0]) if wind_speed is None else wind_speed
@@ -46,9 +69,10 @@ def _run(p, x, u, h, n, wind_time=None, wind_speed=None, t0=0.0, record=None):
 def test_free_decay_at_configured_frequency_and_damping(ps, usflowt):
     """Aerodynamics and quadratic damping off: eq:ptfm is a linear oscillator with
     omega_n = sqrt(k_t/J_t), zeta = D_t/(2 sqrt(k_t J_t))."""
-    p = _without_aero(usflowt)
+    p = _linear_lines(_without_aero(usflowt))
     p.q[Q.pitch_quadratic_damping] = 0.0
     J, D, k = ps["pitch_inertia"], ps["pitch_damping"], ps["pitch_stiffness"]
+    assert p.q[Q.pitch_stiffness] == pytest.approx(k, rel=1e-8)  # the file's k_t holds the lines (includes_lines)
     omega_n = math.sqrt(k / J)
     zeta = D / (2.0 * math.sqrt(k * J))
     assert 2 * math.pi / omega_n == pytest.approx(27.0, rel=0.01) and zeta == pytest.approx(0.03, rel=0.01)
@@ -71,7 +95,7 @@ def test_free_decay_at_configured_frequency_and_damping(ps, usflowt):
 
 
 def test_undamped_oscillator_conserves_energy(usflowt):
-    p = _without_aero(usflowt)
+    p = _linear_lines(_without_aero(usflowt))
     p.q[Q.pitch_damping] = 0.0
     p.q[Q.pitch_quadratic_damping] = 0.0
     J, k = p.q[Q.pitch_inertia], p.q[Q.pitch_stiffness]
@@ -81,6 +105,31 @@ def test_undamped_oscillator_conserves_energy(usflowt):
     x = _run(p, x, np.zeros(N_COMMANDS), 0.05, 6000)
     e1 = 0.5 * J * x[X.platform_pitch_rate] ** 2 + 0.5 * k * x[X.platform_pitch] ** 2
     assert abs(e1 - e0) / e0 < 1e-6
+
+
+@pytest.mark.parametrize("delta", [0.0, 0.8])
+def test_the_line_moment_is_the_gradient_of_the_lines_elastic_energy(usflowt, delta):
+    """Undamped, aero off, the nonlinear lines (cable 1 shortened by ``delta`` or not): kinetic +
+    hydrostatic + the lines' elastic energy sum EA (l - L)^2 / (2 L) is conserved over a 0.1 rad swing,
+    which holds only if M_i = -T_i dl_i/dphi exactly (eq:line)."""
+    p = _without_aero(usflowt)
+    p.q[Q.pitch_damping] = 0.0
+    p.q[Q.pitch_quadratic_damping] = 0.0
+    J, k_h = p.q[Q.pitch_inertia], p.q[Q.pitch_stiffness]
+    x = np.zeros(N_STATES)
+    x[X.platform_pitch] = 0.1
+    x[X.cable_length_1] = -delta
+    u = np.zeros(N_COMMANDS)
+    u[U.cable_length_command_1] = -delta  # held: no actuator motion
+    energy = []
+    for _ in range(30):  # 300 s, about 11 periods
+        energy.append(0.5 * J * x[X.platform_pitch_rate] ** 2 + 0.5 * k_h * x[X.platform_pitch] ** 2
+                      + _line_energy(p, x))
+        x = _run(p, x, u, 0.05, 200)
+    assert x[X.cable_length_1] == -delta
+    swing = 0.5 * p.pitch_stiffness_at(0.0) * 0.1 ** 2
+    assert np.ptp(energy) < 1e-7 * swing
+    assert np.ptp(energy) > 0.0 or delta == 0.0  # the test sees the energy at all
 
 
 def test_quadratic_damping_dissipates_more_at_large_amplitude(usflowt):
@@ -183,29 +232,144 @@ def test_torque_lag_time_constant(ps, usflowt):
     assert x[X.generator_torque] == pytest.approx(1.0 - math.exp(-1.0), rel=1e-8)
 
 
-def test_ballast_rate_limit_and_authority(ps, usflowt):
+def test_ballast_pump_rate_and_water_limits(ps, usflowt):
+    """eq:ballast: the water moved follows the command's mass at the pump rate, stops at the water
+    available, and makes M_b = g l_b m_b (l_b = 1.5 r_b for three columns)."""
+    lever = ballast_lever(ps.values)
+    assert lever == pytest.approx(1.5 * ps["ballast_column_radius"], rel=1e-12)
     x = np.zeros(N_STATES)
     u = np.zeros(N_COMMANDS)
     u[U.ballast_moment_command] = -10 * ps["ballast_moment_max"]
-    m = _run(_without_aero(usflowt), x, u, 1.0, 1000, record=X.ballast_moment)
+    p = _without_aero(usflowt)
+    m = _run(p, x, u, 1.0, 1000, record=X.ballast_mass)
     rate = np.diff(m)
-    assert rate.min() == pytest.approx(-ps["ballast_moment_rate_max"], rel=1e-9)
-    assert m.min() >= -ps["ballast_moment_max"]  # the lag approaches the authority from inside
-    assert m.min() == pytest.approx(-ps["ballast_moment_max"], rel=1e-5)
+    assert rate.min() == pytest.approx(-ps["ballast_pump_rate_max"], rel=1e-9)
+    assert m.min() >= -ps["ballast_water_max"]  # the lag approaches the water available from inside
+    assert m.min() == pytest.approx(-ps["ballast_water_max"], rel=1e-5)
+    assert x[X.ballast_mass] == m[-1]
+    assert p.outputs(x, 0.0, u)["ballast_moment"] == pytest.approx(GRAVITY * lever * m[-1], rel=1e-12)
+    # a command within the water: the first-order lag
+    x = np.zeros(N_STATES)
+    u[U.ballast_moment_command] = 1.0e6  # 1.4 t: far from the pump limit
+    T = ps["ballast_time_constant"]
+    x = _run(p, x, u, T / 100, 100)
+    assert x[X.ballast_mass] == pytest.approx(1.0e6 / (GRAVITY * lever) * (1.0 - math.exp(-1.0)), rel=1e-8)
 
 
-def test_cable_moment_of_length_changes_and_lag(ps, usflowt):
+def test_cable_lengths_follow_the_commands_with_lag_rate_and_range(ps, usflowt):
     c = ps["cable_moment_per_length"]
     n = ps["cable_count"]
     az = ps["cable_first_azimuth"] + 2 * math.pi * np.arange(n) / n
     dl = np.array([0.3, -0.2, 0.1])
     assert usflowt.cable_moment(dl) == pytest.approx(float(np.sum(c * np.cos(az) * dl)), rel=1e-14)
+    p = _without_aero(usflowt)
+    p.q[Q.pitch_inertia] *= 1e6  # the platform stays where it is
+    T = ps["cable_time_constant"]
     x = np.zeros(N_STATES)
     u = np.zeros(N_COMMANDS)
-    u[U.cable_moment_command] = 1.0e7
-    T = ps["cable_time_constant"]
-    x = _run(_without_aero(usflowt), x, u, T / 100, 100)
-    assert x[X.cable_moment] == pytest.approx(1.0e7 * (1.0 - math.exp(-1.0)), rel=1e-8)
+    u[U.cable_length_command_1] = 0.01  # small: the rate limit stays inactive
+    x = _run(p, x, u, T / 100, 100)
+    assert x[X.cable_length_1] == pytest.approx(0.01 * (1.0 - math.exp(-1.0)), rel=1e-6)
+    assert x[X.cable_length_2] == 0.0 and x[X.cable_length_1 + n] == 0.0
+    u[U.cable_length_command_1] = 10 * ps["cable_length_max"]  # far beyond the range
+    u[U.cable_length_command_2] = 10 * ps["cable_length_min"]
+    u[U.cable_length_command_1 + n] = 1.0  # no cable there
+    x = np.zeros(N_STATES)
+    length = _run(p, x, u, 0.01, 500, record=slice(X.cable_length_1, X.cable_length_1 + n + 1))
+    rate = np.diff(length, axis=0) / 0.01
+    assert rate[:, 0].max() == pytest.approx(ps["cable_length_rate_max"], rel=1e-9)
+    assert rate[:, 1].min() == pytest.approx(-ps["cable_length_rate_max"], rel=1e-9)
+    assert length[:, 0].max() <= ps["cable_length_max"] and length[:, 1].min() >= ps["cable_length_min"]
+    assert length[-1, 0] == pytest.approx(ps["cable_length_max"], rel=1e-3)
+    assert length[-1, 1] == pytest.approx(ps["cable_length_min"], rel=1e-3)
+    assert np.all(length[:, n] == 0.0)
+
+
+def test_cable_tensions_pretension_no_compression_and_the_slipping_cap(ps, usflowt):
+    """eq:line: every line carries its pretension at rest; shortening cable 1 adds EA l_0 / L_0^2 per
+    metre; lengthening it beyond l_0 - L_0 leaves it slack (T = 0, no push); a tension beyond
+    cable_tension_max is held at the cap."""
+    lines = usflowt.cable_lines
+    np.testing.assert_allclose(usflowt.line_tensions(0.0), ps["cable_pretension"], rtol=1e-12)
+    t = usflowt.line_tensions(0.0, [-0.01, 0.0, 0.0])
+    assert t[0] - ps["cable_pretension"] == pytest.approx(0.01 * lines.tension_per_length, rel=1e-3)
+    slack = lines.rest_length - lines.unstretched_length
+    assert slack == pytest.approx(lines.rest_length * ps["cable_pretension"]
+                                  / (lines.axial_stiffness + ps["cable_pretension"]), rel=1e-12)
+    t = usflowt.line_tensions(0.0, [slack + 1e-6, 0.0, 0.0])
+    assert t[0] == 0.0 and t[1] == pytest.approx(ps["cable_pretension"], rel=1e-12)
+    # the slack line's moment is gone: the others' is what remains
+    m_slack = usflowt.line_moment(0.0, [slack + 0.5, 0.0, 0.0])
+    assert m_slack == pytest.approx(-lines.load(0, 0.0)[1], rel=1e-12)
+    capped = usflowt.copy()
+    capped.q[Q.cable_tension_max] = ps["cable_pretension"] + 1.0e5
+    t = capped.line_tensions(0.0, [-1.0, 0.0, 0.0])
+    assert t[0] == ps["cable_pretension"] + 1.0e5
+
+
+@pytest.mark.parametrize("name", ["usflowt", "iea15mw_volturnus", "nrel5mw_oc3"])
+def test_the_lines_keep_each_files_linear_pitch_stiffness(name):
+    """At rest and DeltaL = 0 the plant's restoring (hydrostatic + the nonlinear lines) has the shipped
+    k_t (unchanged by the line model: the files' pitch_stiffness holds the lines), which is the
+    tuning's k_t of eq:ss_model."""
+    from discon_py.tuning.linear_model import PlatformModel
+    before = {"usflowt": 2.2e9, "iea15mw_volturnus": 3.03e9, "nrel5mw_oc3": 1.30e9}[name]
+    ps = load(f"params/{name}.yaml")
+    p = Plant.from_parameters(ps)
+    assert ps["pitch_stiffness_includes_lines"]
+    assert p.pitch_stiffness_at(0.0) == pytest.approx(before, rel=1e-8)
+    assert PlatformModel.from_values(ps.values).pitch_stiffness == pytest.approx(before, rel=1e-12)
+    k_lines = p.cable_lines.pitch_stiffness
+    assert 0.0 < k_lines < before and p.q[Q.pitch_stiffness] == pytest.approx(before - k_lines, rel=1e-12)
+    # the same lines with pitch_stiffness as the hydrostatic part add theirs
+    alone = ps.replace(pitch_stiffness_includes_lines=False, pitch_stiffness=before - k_lines)
+    assert Plant.from_parameters(alone).pitch_stiffness_at(0.0) == pytest.approx(before, rel=1e-8)
+    assert PlatformModel.from_values(alone.values).pitch_stiffness == pytest.approx(before, rel=1e-12)
+
+
+#: the law's allocation model g_i = c cos a_i against the lines: exact at rest (the files give the model's
+#: value to 3 digits, or derive EA from it) and, at the steady heel between 12 and 24 m/s, the moment the
+#: lines deliver per newton metre the law's least-norm allocation commands is in this range (the lines'
+#: geometry: VolturnUS-S's upwind line doubles its lever at a 5 deg heel)
+ALLOCATION_GAIN_AT_HEEL = {"usflowt": (0.9, 1.0), "iea15mw_volturnus": (1.0, 1.5), "nrel5mw_oc3": (1.0, 1.15)}
+
+
+@pytest.mark.parametrize("name", ["usflowt", "iea15mw_volturnus", "nrel5mw_oc3"])
+def test_declared_cable_moment_per_length_is_the_line_models(name):
+    """d(moment)/d(DeltaL_i) of the plant at rest equals cable_moment_per_length cos(a_i) to 0.5 %
+    (IEA 15 MW: EA derived from the OpenFAST-measured value, so to 1e-6); at the steady heel between
+    12 and 24 m/s the allocation's gain is within ALLOCATION_GAIN_AT_HEEL; for VolturnUS-S at the heel
+    of the OpenFAST perturbation (2.6 deg, bench/openfast_mooring_perturbation.py) the per-line moments
+    per metre are near MoorDyn's (+9.84e5, -2.91e5, -2.91e5 N m/m; the plant has no surge, OpenFAST had
+    15 m)."""
+    ps = load(f"params/{name}.yaml")
+    p = Plant.from_parameters(ps)
+    c = ps["cable_moment_per_length"]
+    n = ps["cable_count"]
+    az = ps["cable_first_azimuth"] + 2 * math.pi * np.arange(n) / n
+    g = c * np.cos(az)
+    allocation = g / np.sum(g ** 2)
+
+    def slopes(phi, step=1e-3):
+        out = []
+        for i in range(n):
+            d = np.zeros(n)
+            d[i] = step
+            out.append((p.line_moment(phi, d) - p.line_moment(phi, -d)) / (2 * step))
+        return np.array(out)
+
+    rest = slopes(0.0)
+    tol = 1e-6 if p.cable_lines.axial_stiffness_derived else 5e-3
+    np.testing.assert_allclose(rest, g, rtol=tol, atol=tol * abs(c))
+    assert p.cable_lines.moment_per_length == pytest.approx(c, rel=tol)
+    lo, hi = ALLOCATION_GAIN_AT_HEEL[name]
+    for v in (12.0, 18.0, 24.0):
+        heel = p.equilibrium(v).platform_pitch
+        assert lo <= float(slopes(heel) @ allocation) <= hi, v
+    if name == "iea15mw_volturnus":
+        at = slopes(math.radians(2.6))
+        assert at[0] == pytest.approx(9.84e5, rel=0.3)
+        np.testing.assert_allclose(at[1:], -2.91e5, rtol=0.1)
 
 
 # ------------------------------------------------------------ tower-base moment
@@ -223,10 +387,12 @@ def test_tower_base_moment_formula(ps, usflowt):
     assert y["platform_pitch_acceleration"] == pytest.approx(0.0, abs=1e-12)
     assert y["tower_base_moment"] == pytest.approx(static, rel=1e-12)
     # out of equilibrium: inertia of the RNA and of the tower stations accelerating about z_rc
+    restoring = usflowt.q[Q.pitch_stiffness] * 0.02 - (usflowt.line_moment(phi + 0.02) - usflowt.line_moment(phi))
     x[X.platform_pitch] += 0.02
     y = usflowt.outputs(x, 16.0, u)
     a = y["platform_pitch_acceleration"]
-    assert a == pytest.approx(-ps["pitch_stiffness"] * 0.02 / ps["pitch_inertia"], rel=1e-9)
+    assert a == pytest.approx(-restoring / ps["pitch_inertia"], rel=1e-9)
+    assert a == pytest.approx(-ps["pitch_stiffness"] * 0.02 / ps["pitch_inertia"], rel=0.1)  # the lines soften
     z = np.linspace(z_b, z_h, 20001)
     per_m = ps["tower_mass"] / L
     inertia = ps["rna_mass"] * (z_h - z_rc) * a * L + np.trapezoid(per_m * (z - z_rc) * a * (z - z_b), z)
@@ -269,7 +435,8 @@ def _open_loop_final(usflowt, h, t_end=40.0):
     u = s.commands()
     u[U.pitch_command] += 0.01
     u[U.ballast_moment_command] = -2.0e7
-    u[U.cable_moment_command] = 1.0e7
+    u[U.cable_length_command_1] = -0.3
+    u[U.cable_length_command_2] = 0.2
     wt = np.arange(0.0, t_end + 1.0, 0.2)
     wv = 16.0 + 1.5 * np.sin(2 * math.pi * 0.05 * wt) + 0.5 * np.sin(2 * math.pi * 0.31 * wt)
     return _run(usflowt, x, u, h, int(round(t_end / h)), wt, wv)
@@ -288,14 +455,30 @@ def test_rk4_step_halving_is_fourth_order(usflowt):
 
 
 def test_platform_actuator_moments_enter_eq_ptfm_as_tau_p(ps, usflowt):
-    """Aero off, constant ballast and cable moments: the platform settles at phi = (M_b + M_c) / k_t."""
+    """Aero off, a constant ballast command and cable 1 shortened: the platform settles where the
+    hydrostatic restoring balances the ballast moment g l_b m_b and the lines' moment (eq:line, solved
+    here in Python from discon_py.params.actuator_geometry), about phi = (M_b + M_c) / k_t."""
     p = _without_aero(usflowt)
     x = np.zeros(N_STATES)
     u = np.zeros(N_COMMANDS)
     u[U.ballast_moment_command] = 4.0e7
-    u[U.cable_moment_command] = -1.0e7
+    u[U.cable_length_command_1] = -0.5
     x = _run(p, x, u, 0.5, 8000)  # 4000 s: ballast lag and platform decay long settled
-    assert x[X.platform_pitch] == pytest.approx(3.0e7 / ps["pitch_stiffness"], rel=1e-6)
+    assert x[X.cable_length_1] == -0.5 and x[X.ballast_mass] == pytest.approx(4.0e7 / (GRAVITY * 75.0), rel=1e-9)
+    lines = CableLines.from_values(ps.values)
+    k_h = ps["pitch_stiffness"] - lines.pitch_stiffness
+
+    def residual(phi):
+        return 4.0e7 + lines.pitch_moment(phi, [-0.5, 0.0, 0.0]) - lines.rest_moment - k_h * phi
+
+    lo, hi = -0.2, 0.2
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if residual(mid) > 0.0 else (lo, mid)
+    assert x[X.platform_pitch] == pytest.approx(0.5 * (lo + hi), rel=1e-6)
+    m_c = -0.5 * lines.moment_per_length  # shortening cable 1 (azimuth 0) by 0.5 m
+    assert x[X.platform_pitch] == pytest.approx((4.0e7 + m_c) / ps["pitch_stiffness"], rel=0.05)
+    assert p.outputs(x, 0.0, u)["cable_moment"] == pytest.approx(m_c, rel=0.1)
 
 
 def test_small_motion_follows_the_linear_model_of_eq_ss_model(ps, usflowt):
@@ -308,7 +491,11 @@ def test_small_motion_follows_the_linear_model_of_eq_ss_model(ps, usflowt):
     aero = RotorAerodynamics(RotorSurfaces(ps.rotor_performance()), ps["rotor_radius"], ps["air_density"])
     d = aero.partials(s.rotor_speed, v, s.blade_pitch)
     J = ps["rotor_inertia"] + ps["gearbox_ratio"] ** 2 * ps["generator_inertia"]
-    Jt, Dt, kt, ht = ps["pitch_inertia"], ps["pitch_damping"], ps["pitch_stiffness"], ps["thrust_lever"]
+    Jt, Dt, ht = ps["pitch_inertia"], ps["pitch_damping"], ps["thrust_lever"]
+    # k_t at the operating point's heel: eq:ss_model's (at rest) changed by the lines' geometry
+    from discon_py.tuning.linear_model import PlatformModel
+    kt = usflowt.pitch_stiffness_at(s.platform_pitch)
+    assert kt == pytest.approx(PlatformModel.from_values(ps.values).pitch_stiffness, rel=0.1)
     A = np.array([
         [float(d.dtorque_domega) / J, 0.0, -ht * float(d.dtorque_dv) / J],
         [0.0, 0.0, 1.0],

@@ -13,7 +13,7 @@ from discon_py.harness.controller import Controller
 from discon_py.law.signals import N_OUTPUTS, O
 from discon_py.params.parameter_file import load
 from discon_py.sim import callbacks, wind
-from discon_py.sim.plant import Plant, Q, X
+from discon_py.sim.plant import N_STATES, Plant, Q, X
 from discon_py.sim.simulator import simulate
 from discon_py.sim.timeseries import COLUMNS, TimeSeries
 from discon_py.tuning import variants
@@ -58,8 +58,11 @@ def test_closed_loop_settles_to_rated_speed_and_the_operating_point_pitch(ps, na
                               ps["pitch_min"], ps["pitch_max"])[0])
     assert last["blade_pitch"].mean() == pytest.approx(beta, abs=math.radians(0.01))
     thrust = float(aero.thrust(ps["rated_rotor_speed"], v, beta))
+    # eq:ptfm at rest with the nonlinear cable lines; about h_t F_a / k_t (the taut lines soften with the heel)
+    assert last["platform_pitch"].mean() == pytest.approx(plant.platform_pitch_at(ps["thrust_lever"] * thrust),
+                                                          abs=1e-5)
     assert last["platform_pitch"].mean() == pytest.approx(ps["thrust_lever"] * thrust / ps["pitch_stiffness"],
-                                                          abs=1e-4)
+                                                          rel=0.05)
     # energy balance at the steady state: aerodynamic power = shaft power = electrical power / eta
     power = ps["rated_generator_torque"] * rated * ps["generator_efficiency"]
     assert last["electrical_power"].mean() == pytest.approx(power, rel=1e-3)
@@ -82,6 +85,10 @@ def test_ballast_drives_the_mean_heel_to_its_target(ps, detuned):
     assert abs(last["platform_pitch"].mean() - ps["ballast_target_pitch"]) < math.radians(0.05)
     assert last["ballast_moment"].mean() == pytest.approx(-ps["thrust_lever"] * last["thrust"].mean(), rel=0.02)
     assert np.abs(ts["ballast_moment"]).max() <= ps["ballast_moment_max"]
+    # the water moved: M_b = g l_b m_b, within the water available, at most the pump rate
+    np.testing.assert_allclose(ts["ballast_moment"], 9.80665 * 75.0 * ts["ballast_mass"], rtol=1e-12)
+    assert np.abs(ts["ballast_mass"]).max() <= ps["ballast_water_max"]
+    assert np.abs(np.diff(ts["ballast_mass"])).max() <= ps["ballast_pump_rate_max"] * 20 * 0.05 * (1 + 1e-9)
 
 
 # ------------------------------------------------------------ integrator
@@ -124,8 +131,10 @@ def test_fast_path_and_callback_paths_are_bit_identical(ps):
 
 
 def test_commands_follow_the_controller_outputs(ps):
-    """The plant receives pitch, torque, ballast moment and sum_i g_i DeltaL_i of what the law sent;
-    the law's own cable moment report agrees with the plant's cable gains."""
+    """The plant receives pitch, torque, ballast moment and the DeltaL_i the law sent; the recorded
+    commanded cable moment sum_i g_i DeltaL_i is the law's own report; the lines' delivered moment
+    follows it (the law's allocation model is the lines' at rest, the lines lag by T_c and soften
+    with the heel)."""
     params = variants.resolve(ps, "detune_comp_ptfm")
     w = wind.for_turbine(params, 17.0, 2, 20.0)
     sent = []
@@ -148,6 +157,12 @@ def test_commands_follow_the_controller_outputs(ps):
     g = params["cable_moment_per_length"] * np.cos(az)
     np.testing.assert_allclose(ts["cable_moment_command"], sent[:, O.cable_delta_length_1:O.cable_delta_length_1 + n] @ g,
                                rtol=1e-12, atol=1e-3)
+    scale = np.abs(ts["cable_moment_command"]).max()
+    assert scale > 1e5
+    lag = int(round(params["cable_time_constant"] / 0.05))
+    late = slice(lag + 20, None)
+    assert np.corrcoef(ts["cable_moment"][late], ts["cable_moment_command"][:-lag][20:])[0, 1] > 0.9
+    assert np.abs(ts["cable_moment"]).max() == pytest.approx(scale, rel=0.3)
     # the controller saw the plant: its input generator speed is the recorded one
     assert np.all(ts["fault"] == 0)
 
@@ -166,7 +181,7 @@ def test_bad_time_steps_are_rejected(detuned):
         simulate(detuned, w, 10.0, 0.01, 0.015)
     with pytest.raises(ValueError, match=r"duration \(10.005 s\) must be a multiple of dt_plant"):
         simulate(detuned, w, 10.005, 0.01)
-    with pytest.raises(ValueError, match="initial state must have 8 values"):
+    with pytest.raises(ValueError, match=f"initial state must have {N_STATES} values"):
         simulate(detuned, w, 1.0, 0.01, initial=[1.0, 2.0])
 
 

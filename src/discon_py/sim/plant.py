@@ -4,8 +4,9 @@ States (:data:`X`), all SI with radians
 ---------------------------------------
 ``rotor_speed`` omega_r, ``platform_pitch`` phi, ``platform_pitch_rate``
 phi_dot, ``blade_pitch`` beta and ``blade_pitch_rate`` beta_dot,
-``generator_torque`` tau_g (high-speed shaft), ``ballast_moment`` M_b and
-``cable_moment`` M_c (platform pitch moments).
+``generator_torque`` tau_g (high-speed shaft), ``ballast_mass`` m_b (water
+moved, kg) and ``cable_length_1 .. cable_length_8`` DeltaL_i (each cable's
+change of unstretched length, m; those beyond ``cable_count`` stay 0).
 
 Equations
 ---------
@@ -15,8 +16,17 @@ Rotor (eq:rotor, on the low-speed shaft, rigid drivetrain, omega_g = N_g omega_r
 
 Platform pitch (eq:ptfm, plus the simulator's quadratic damping)::
 
-    J_t phi'' + D_t phi' + B_q phi'|phi'| + k_t phi = h_t F_a(omega_r, v_r, beta) + tau_p,
-    tau_p = M_b + M_c
+    J_t phi'' + D_t phi' + B_q phi'|phi'| + k_h phi = h_t F_a(omega_r, v_r, beta) + tau_p,
+    tau_p = M_b + sum_i M_i(phi, DeltaL_i) - M_rest
+
+with the hydrostatic restoring ``k_h`` and the cable lines' moments ``M_i`` of eq:line
+(:mod:`discon_py.params.actuator_geometry`: straight elastic lines from the fairleads to the
+anchors, tension ``max(0, EA (l_i - L_i)/L_i)`` capped at cable_tension_max, moment exact
+in the pitch geometry; ``M_rest`` their moment at rest, 0 for two or more lines).  The
+lines act in every controller's plant: at DeltaL = 0 their passive stiffness
+``k_lines = -d(sum M_i)/dphi`` at rest and ``k_h`` add up to the k_t of eq:ptfm and of the
+tuning, ``k_h = pitch_stiffness - k_lines`` when platform.pitch_stiffness_includes_lines
+(the shipped files) and ``k_h = pitch_stiffness`` otherwise.
 
 Aerodynamics at the relative wind ``v_r = v - h_t phi'`` (v the rotor-effective
 wind) and tip-speed ratio ``lambda = omega_r R / v_r``::
@@ -44,19 +54,25 @@ Actuators:
   state is clamped to the rate limit and the angle to [pitch_min, pitch_max]
   (the rate is zeroed when it pushes into a position limit);
 * generator torque, first-order lag: ``tau_g' = (tau_g,c - tau_g) / T_tau``;
-* ballast, first-order lag with the moment rate limit and the moment authority:
-  ``M_b' = sat((sat(M_b,c, +-M_max) - M_b) / T_b, +-ballast_moment_rate_max)``;
-* cables, first-order lag on the cable moment:
-  ``M_c' = (M_c,c - M_c) / T_c`` with ``M_c,c = sum_i g_i DeltaL_i`` for the
-  commanded length changes DeltaL_i, ``g_i = cable_moment_per_length
-  cos(cable_first_azimuth + 2 pi (i - 1) / n)`` (:meth:`Plant.cable_moment`).
+* ballast (eq:ballast), the water moved m_b with the ballast lever l_b, ``M_b = g l_b m_b``:
+  ``m_b' = sat((sat(M_b,c / (g l_b), +-m_max) - m_b) / T_b, +-pump_rate_max)``
+  (m_max = actuators.ballast_water_max, the pump rate actuators.ballast_pump_rate_max;
+  the projection keeps |m_b| <= m_max);
+* cables, the winches' length changes with a first-order lag, the rate limit and the
+  length range: ``DeltaL_i' = sat((sat(DeltaL_c,i, L_min, L_max) - DeltaL_i) / T_c,
+  +-cable_length_rate_max)`` (the projection keeps DeltaL_i in [L_min, L_max]); the
+  moment is the lines' (above), not the law's allocation model ``sum_i g_i DeltaL_i``,
+  ``g_i = cable_moment_per_length cos(cable_first_azimuth + 2 pi (i - 1) / n)``
+  (:meth:`Plant.cable_moment`), which the shipped files make agree with the lines at
+  rest (tests/test_plant.py).
 
 The rotor does not turn backwards: the projection after each step holds
 ``omega_r >= 0`` (a parked rotor whose generator torque exceeds the
 aerodynamic torque stays parked instead of being motored in reverse).
 
 Linearised at an operating point with the actuators held, these are the
-rotor and platform rows of eq:ss_model, with the aerodynamic damping
+rotor and platform rows of eq:ss_model (k_t = k_h + the lines' stiffness at the
+operating point's heel), with the aerodynamic damping
 ``-(D_t + h_t^2 dF_a/dv) / J_t`` (the relative wind acts through the moment arm
 h_t, hence h_t^2; the paper prints h_t there, see :mod:`discon_py.tuning.linear_model`);
 tests/test_plant.py checks the nonlinear plant against that linearisation.
@@ -80,7 +96,8 @@ small angles::
 
 (the last term is the integral of (m_t/L)(z - z_rc)(z - z_b) phi'' dz over the
 tower).  RNA rotary inertia, tower flexibility, the shaft tilt and the
-aerodynamic loads on the tower are neglected.  **Not modelled**: a tower
+aerodynamic loads on the tower are neglected; the cable lines pull on the
+platform, not on the tower.  **Not modelled**: a tower
 fore-aft mode and wave excitation (the paper found waves unimportant for
 USFLOWT); the platform has the single pitch degree of freedom of eq:ptfm.
 
@@ -113,33 +130,42 @@ from numba import njit
 
 from ..aero.cell_polynomials import cell_slopes, cell_value, locate
 from ..aero.surfaces import BicubicSurface
+from ..params import actuator_geometry
+from ..params.actuator_geometry import GRAVITY, CableLines
 from ..params.declarations import ACTUATOR_CAPACITY
 
-GRAVITY = 9.80665
-
+#: one DeltaL_i per cable, as many as the actuator capacity (``X.cable_length_1 + i`` is cable i + 1)
+_CABLE_LENGTHS = tuple(f"cable_length_{i + 1}" for i in range(ACTUATOR_CAPACITY))
 X = IntEnum("X", {name: k for k, name in enumerate((
     "rotor_speed", "platform_pitch", "platform_pitch_rate", "blade_pitch", "blade_pitch_rate",
-    "generator_torque", "ballast_moment", "cable_moment"))})
+    "generator_torque", "ballast_mass") + _CABLE_LENGTHS)})
 N_STATES = len(X)
 
-#: commands held over a plant step
+#: commands held over a plant step (``U.cable_length_command_1 + i`` is the law's DeltaL of cable i + 1)
 U = IntEnum("U", {name: k for k, name in enumerate((
-    "pitch_command", "torque_command", "ballast_moment_command", "cable_moment_command"))})
+    "pitch_command", "torque_command", "ballast_moment_command")
+    + tuple(f"cable_length_command_{i + 1}" for i in range(ACTUATOR_CAPACITY)))})
 N_COMMANDS = len(U)
 
 #: algebraic outputs of :func:`outputs`
 Y = IntEnum("Y", {name: k for k, name in enumerate((
     "aero_torque", "thrust", "relative_wind", "tip_speed_ratio", "generator_speed", "electrical_power",
-    "platform_pitch_acceleration", "tower_top_acceleration", "tower_base_moment"))})
+    "platform_pitch_acceleration", "tower_top_acceleration", "tower_base_moment",
+    "ballast_moment", "cable_moment", "cable_tension_min", "cable_tension_max"))})
 N_OUTPUTS = len(Y)
 
 _Q_NAMES = (
     "rotor_radius", "air_density", "gearbox_ratio", "drivetrain_inertia", "generator_efficiency",
     "pitch_inertia", "pitch_damping", "pitch_quadratic_damping", "pitch_stiffness", "thrust_lever",
     "pitch_min", "pitch_max", "pitch_rate_max", "pitch_actuator_frequency", "pitch_actuator_damping",
-    "torque_time_constant", "ballast_moment_max", "ballast_moment_rate_max", "ballast_time_constant",
+    "torque_time_constant", "ballast_time_constant",
     "cable_time_constant", "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
-    "tsr_inverse_step", "pitch_inverse_step", "cable_count", "cable_gain")
+    "tsr_inverse_step", "pitch_inverse_step",
+    "ballast_moment_per_mass", "ballast_water_max", "ballast_pump_rate_max",
+    "cable_first_azimuth", "cable_fairlead_radius", "cable_fairlead_height", "cable_anchor_radius",
+    "cable_anchor_height", "cable_axial_stiffness", "cable_unstretched_length", "cable_tension_max",
+    "cable_length_min", "cable_length_max", "cable_length_rate_max", "cable_rest_moment",
+    "cable_count", "cable_gain")
 Q = IntEnum("Q", {name: k for k, name in enumerate(_Q_NAMES)})
 Q_SIZE = len(_Q_NAMES) - 1 + ACTUATOR_CAPACITY  # cable_gain holds one g_i per cable
 
@@ -203,11 +229,91 @@ def _sat(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
 
 
+# ------------------------------------------------------------ platform actuators
+#: eq:line of one cable (discon_py.params.actuator_geometry.line_load), compiled
+line_load = njit(cache=True, inline="always", error_model="numpy")(actuator_geometry.line_load)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def cable_line(q, i, pitch, surge, delta_length):
+    """(T_i [N], M_i [N m], f_x,i [N]) of cable ``i`` (0-based) at pitch, surge and length change DeltaL_i."""
+    a = q[Q.cable_first_azimuth] + 2.0 * math.pi * i / q[Q.cable_count]
+    return line_load(q[Q.cable_fairlead_radius], q[Q.cable_fairlead_height], q[Q.cable_anchor_radius],
+                     q[Q.cable_anchor_height], q[Q.cable_axial_stiffness],
+                     q[Q.cable_unstretched_length] + delta_length, q[Q.cable_tension_max],
+                     math.cos(a), math.sin(a), pitch, surge)
+
+
+@njit(cache=True, error_model="numpy")
+def cable_pitch_moment(q, x, surge=0.0):
+    """sum_i M_i(phi, s, DeltaL_i) - M_rest: the lines' pitch moment on the platform [N m], passive
+    stiffness and actuation together (eq:line; M_rest, the lines' moment at rest, is 0 for two or more
+    lines and is trimmed out for one)."""
+    pitch = x[X.platform_pitch]
+    m = -q[Q.cable_rest_moment]
+    for i in range(int(q[Q.cable_count])):
+        m += cable_line(q, i, pitch, surge, x[X.cable_length_1 + i])[1]
+    return m
+
+
+@njit(cache=True, error_model="numpy")
+def cable_active_moment(q, x, surge=0.0):
+    """sum_i [M_i(DeltaL_i) - M_i(0)] at the current pitch: the part of the lines' moment the length
+    changes make (the recorded ``cable_moment``) [N m]."""
+    pitch = x[X.platform_pitch]
+    m = 0.0
+    for i in range(int(q[Q.cable_count])):
+        m += cable_line(q, i, pitch, surge, x[X.cable_length_1 + i])[1] - cable_line(q, i, pitch, surge, 0.0)[1]
+    return m
+
+
+@njit(cache=True, error_model="numpy")
+def cable_tension_range(q, x, surge=0.0):
+    """(smallest, largest) line tension T_i [N] at state ``x`` (0: a slack line; cable_tension_max: a
+    slipping brake)."""
+    lo = math.inf
+    hi = -math.inf
+    pitch = x[X.platform_pitch]
+    for i in range(int(q[Q.cable_count])):
+        t = cable_line(q, i, pitch, surge, x[X.cable_length_1 + i])[0]
+        lo = min(lo, t)
+        hi = max(hi, t)
+    return lo, hi
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def ballast_moment(q, x):
+    """M_b = g l_b m_b (eq:ballast) [N m]."""
+    return q[Q.ballast_moment_per_mass] * x[X.ballast_mass]
+
+
+@njit(cache=True, error_model="numpy")
+def actuator_rates(q, x, u, dx):
+    """dm_b/dt and dDeltaL_i/dt of the ballast and cable actuators (module docstring)."""
+    per_mass = q[Q.ballast_moment_per_mass]
+    water = q[Q.ballast_water_max]
+    pump = q[Q.ballast_pump_rate_max]
+    target = _sat(u[U.ballast_moment_command] / per_mass, -water, water) if per_mass > 0.0 else 0.0
+    dx[X.ballast_mass] = _sat((target - x[X.ballast_mass]) / q[Q.ballast_time_constant], -pump, pump)
+    n = int(q[Q.cable_count])
+    lo = q[Q.cable_length_min]
+    hi = q[Q.cable_length_max]
+    rate = q[Q.cable_length_rate_max]
+    for i in range(ACTUATOR_CAPACITY):
+        if i < n:
+            target = _sat(u[U.cable_length_command_1 + i], lo, hi)
+            dx[X.cable_length_1 + i] = _sat((target - x[X.cable_length_1 + i]) / q[Q.cable_time_constant],
+                                            -rate, rate)
+        else:
+            dx[X.cable_length_1 + i] = 0.0
+
+
 @njit(cache=True, error_model="numpy")
 def platform_acceleration(q, x, thrust):
-    """phi'' from eq:ptfm (with the quadratic damping) at state ``x`` and thrust F_a."""
+    """phi'' from eq:ptfm (with the quadratic damping) at state ``x`` and thrust F_a; tau_p is the
+    ballast's moment plus the cable lines' (whose passive stiffness acts whatever the controller)."""
     phi_dot = x[X.platform_pitch_rate]
-    return (q[Q.thrust_lever] * thrust + x[X.ballast_moment] + x[X.cable_moment]
+    return (q[Q.thrust_lever] * thrust + ballast_moment(q, x) + cable_pitch_moment(q, x)
             - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
             - q[Q.pitch_stiffness] * x[X.platform_pitch]) / q[Q.pitch_inertia]
 
@@ -230,13 +336,8 @@ def rates(q, x, u, tau_a, thrust, dx):
     dx[X.blade_pitch_rate] = w * w * (target - x[X.blade_pitch]) - 2.0 * q[Q.pitch_actuator_damping] * w * beta_rate
     # generator torque lag
     dx[X.generator_torque] = (u[U.torque_command] - x[X.generator_torque]) / q[Q.torque_time_constant]
-    # ballast: lag, rate limit, authority
-    m_max = q[Q.ballast_moment_max]
-    m_rate = q[Q.ballast_moment_rate_max]
-    dx[X.ballast_moment] = _sat((_sat(u[U.ballast_moment_command], -m_max, m_max) - x[X.ballast_moment])
-                                / q[Q.ballast_time_constant], -m_rate, m_rate)
-    # cables: lag on the moment
-    dx[X.cable_moment] = (u[U.cable_moment_command] - x[X.cable_moment]) / q[Q.cable_time_constant]
+    # ballast water and cable lengths: lag, rate limit, authority
+    actuator_rates(q, x, u, dx)
     return phi_ddot
 
 
@@ -270,8 +371,12 @@ def project(q, x):
     x[X.blade_pitch_rate] = r
     if x[X.rotor_speed] < 0.0:
         x[X.rotor_speed] = 0.0  # the rotor does not turn backwards (see the module docstring)
-    m_max = q[Q.ballast_moment_max]
-    x[X.ballast_moment] = _sat(x[X.ballast_moment], -m_max, m_max)
+    water = q[Q.ballast_water_max]
+    x[X.ballast_mass] = _sat(x[X.ballast_mass], -water, water)
+    lo = q[Q.cable_length_min]
+    hi = q[Q.cable_length_max]
+    for i in range(int(q[Q.cable_count])):
+        x[X.cable_length_1 + i] = _sat(x[X.cable_length_1 + i], lo, hi)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -363,11 +468,15 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     y[Y.platform_pitch_acceleration] = phi_ddot
     y[Y.tower_top_acceleration] = h_t * phi_ddot
     y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, phi_ddot)
+    y[Y.ballast_moment] = ballast_moment(q, x)
+    y[Y.cable_moment] = cable_active_moment(q, x)
+    y[Y.cable_tension_min], y[Y.cable_tension_max] = cable_tension_range(q, x)
 
 
 @njit(cache=True, error_model="numpy")
 def cable_moment(q, delta_lengths):
-    """M_c,c = sum_i g_i DeltaL_i for the commanded cable length changes."""
+    """M_c,c = sum_i g_i DeltaL_i: the moment the law's allocation model (cable_moment_per_length)
+    expects of the length changes (the plant's lines give :func:`cable_pitch_moment`)."""
     m = 0.0
     for i in range(int(q[Q.cable_count])):
         m += q[Q.cable_gain + i] * delta_lengths[i]
@@ -389,7 +498,7 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.pitch_inertia] = v["pitch_inertia"]
     q[Q.pitch_damping] = v["pitch_damping"]
     q[Q.pitch_quadratic_damping] = v["pitch_quadratic_damping"]
-    q[Q.pitch_stiffness] = v["pitch_stiffness"]
+    q[Q.pitch_stiffness] = actuator_geometry.hydrostatic_pitch_stiffness(v)  # k_t without the lines
     q[Q.thrust_lever] = v["thrust_lever"]
     q[Q.pitch_min] = v["pitch_min"]
     q[Q.pitch_max] = v["pitch_max"]
@@ -397,9 +506,10 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.pitch_actuator_frequency] = v["pitch_actuator_frequency"]
     q[Q.pitch_actuator_damping] = v["pitch_actuator_damping"]
     q[Q.torque_time_constant] = v["torque_time_constant"]
-    q[Q.ballast_moment_max] = v["ballast_moment_max"]
-    q[Q.ballast_moment_rate_max] = v["ballast_moment_rate_max"]
     q[Q.ballast_time_constant] = v["ballast_time_constant"]
+    q[Q.ballast_moment_per_mass] = GRAVITY * actuator_geometry.ballast_lever(v)
+    q[Q.ballast_water_max] = actuator_geometry.ballast_water_max(v)
+    q[Q.ballast_pump_rate_max] = actuator_geometry.ballast_pump_rate_max(v)
     q[Q.cable_time_constant] = v["cable_time_constant"]
     z_h = v["hub_height"]
     z_b = v["tower_base_height"]
@@ -411,6 +521,19 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.tower_gravity_moment] = GRAVITY * (m_rna * L + 0.5 * m_t * L)
     per_metre = m_t / L if L > 0.0 else 0.0
     q[Q.tower_inertia_moment] = m_rna * (z_h - z_rc) * L + per_metre * (L ** 3 / 3.0 + (z_b - z_rc) * L ** 2 / 2.0)
+    lines = CableLines.from_values(v)
+    q[Q.cable_first_azimuth] = v["cable_first_azimuth"]
+    q[Q.cable_fairlead_radius] = lines.fairlead_radius
+    q[Q.cable_fairlead_height] = lines.fairlead_height
+    q[Q.cable_anchor_radius] = lines.anchor_radius
+    q[Q.cable_anchor_height] = lines.anchor_height
+    q[Q.cable_axial_stiffness] = lines.axial_stiffness
+    q[Q.cable_unstretched_length] = lines.unstretched_length
+    q[Q.cable_tension_max] = lines.tension_max
+    q[Q.cable_length_min] = v["cable_length_min"]
+    q[Q.cable_length_max] = v["cable_length_max"]
+    q[Q.cable_length_rate_max] = v["cable_length_rate_max"]
+    q[Q.cable_rest_moment] = lines.rest_moment
     n = int(v["cable_count"])
     q[Q.cable_count] = n
     for i in range(n):
@@ -444,6 +567,12 @@ class Steady:
         u[U.pitch_command] = self.blade_pitch
         u[U.torque_command] = self.generator_torque
         return u
+
+
+def _pitched(x: np.ndarray, phi: float) -> np.ndarray:
+    y = x.copy()
+    y[X.platform_pitch] = phi
+    return y
 
 
 def _fit_surfaces(table) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -512,9 +641,39 @@ class Plant:
         return {name: float(y[k]) for name, k in Y.__members__.items()}
 
     def cable_moment(self, delta_lengths) -> float:
+        """sum_i g_i DeltaL_i: the law's allocation model of the cables' moment (see :func:`cable_moment`)."""
         d = np.zeros(ACTUATOR_CAPACITY)
         d[:len(delta_lengths)] = delta_lengths
         return float(cable_moment(self.q, d))
+
+    @property
+    def cable_lines(self) -> CableLines:
+        """The cable line model of the parameters (eq:line; :mod:`discon_py.params.actuator_geometry`)."""
+        return CableLines.from_values(self.values)
+
+    def line_state(self, pitch: float, delta_lengths=(), surge: float = 0.0) -> np.ndarray:
+        """A plant state at rest with platform pitch ``pitch`` and the cables at ``delta_lengths``."""
+        x = np.zeros(N_STATES)
+        x[X.platform_pitch] = pitch
+        x[X.cable_length_1:X.cable_length_1 + len(delta_lengths)] = delta_lengths
+        return x
+
+    def line_moment(self, pitch: float, delta_lengths=(), surge: float = 0.0) -> float:
+        """The plant's cable-line pitch moment :func:`cable_pitch_moment` [N m]."""
+        return float(cable_pitch_moment(self.q, self.line_state(pitch, delta_lengths), float(surge)))
+
+    def line_tensions(self, pitch: float, delta_lengths=(), surge: float = 0.0) -> np.ndarray:
+        """T_i of every cable [N] (eq:line)."""
+        x = self.line_state(pitch, delta_lengths)
+        return np.array([cable_line(self.q, i, pitch, float(surge), x[X.cable_length_1 + i])[0]
+                         for i in range(int(self.q[Q.cable_count]))])
+
+    def pitch_stiffness_at(self, pitch: float = 0.0, step: float = 1e-6) -> float:
+        """The plant's total restoring stiffness -d(platform moment)/dphi at ``pitch`` with DeltaL = 0
+        [N m/rad]: k_h plus the lines' (central difference)."""
+        def restoring(phi):
+            return self.q[Q.pitch_stiffness] * phi - self.line_moment(phi)
+        return (restoring(pitch + step) - restoring(pitch - step)) / (2.0 * step)
 
     # -------------------------------------------------------- steady states
     def _bisect(self, fun, lo: float, hi: float, tol: float = 1e-12, iterations: int = 200) -> float:
@@ -546,8 +705,9 @@ class Plant:
         bisection on [pitch at maximum torque, pitch_max + 30 deg].
         Region 2 (when even fine pitch cannot absorb rated torque):
         beta = pitch_min and the rotor speed at which tau_a = N_g k omega_g^2,
-        by bisection from the table's lowest tip-speed ratio.  Platform pitch from eq:ptfm at rest with tau_p = 0:
-        phi = h_t F_a / k_t.
+        by bisection from the table's lowest tip-speed ratio.  Platform pitch from eq:ptfm at rest with
+        the ballast empty and the cables at DeltaL = 0 (:meth:`platform_pitch_at` of h_t F_a: h_t F_a / k_t
+        to first order, the lines' geometry beyond).
         """
         v = self.values
         n_g = v["gearbox_ratio"]
@@ -582,5 +742,32 @@ class Plant:
             omega = self._bisect(gap2, lo, omega_rated)
             tau_g = min(k_omega2 * (n_g * omega) ** 2, tau_rated)
         tau_a, thrust = self.aero(omega, W, beta)
-        phi = v["thrust_lever"] * thrust / v["pitch_stiffness"]
+        phi = self.platform_pitch_at(v["thrust_lever"] * thrust)
         return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region)
+
+    def platform_pitch_at(self, moment: float, ballast_mass: float = 0.0) -> float:
+        """The platform pitch at rest [rad] under a steady pitch moment [N m] (h_t F_a) with the ballast
+        water ``ballast_mass`` [kg] moved and the cables at DeltaL = 0: the root of eq:ptfm at rest,
+        ``moment + g l_b m_b + M_lines(phi) - k_h phi = 0`` (:func:`platform_acceleration` itself, so the
+        plant stays where it is put), by the secant method from ``moment / k_t``."""
+        q = self.q
+        x = np.zeros(N_STATES)
+        x[X.ballast_mass] = ballast_mass
+        thrust = float(moment) / q[Q.thrust_lever]
+
+        def residual(phi):
+            x[X.platform_pitch] = phi
+            return platform_acceleration(q, x, thrust)
+
+        k_total = q[Q.pitch_stiffness] + (cable_pitch_moment(q, x) - cable_pitch_moment(q, _pitched(x, 1e-6))) / 1e-6
+        a = 0.0
+        b = (float(moment) + q[Q.ballast_moment_per_mass] * ballast_mass) / k_total if k_total != 0.0 else 0.0
+        fa, fb = residual(a), residual(b)
+        for _ in range(100):
+            if fb == 0.0 or fb == fa:
+                break
+            a, b = b, b - fb * (b - a) / (fb - fa)
+            fa, fb = fb, residual(b)
+            if abs(b - a) <= 1e-15 * max(1.0, abs(b)):
+                break
+        return float(b)

@@ -45,8 +45,9 @@ speed, platform pitch and rate, nacelle pitch acceleration phi'' and
 tower-top fore-aft acceleration h_t phi'' (rigid tower; phi'' from eq:ptfm at
 the current state, which does not depend on the commands being replaced).  Commands taken: ``pitch_command``,
 ``torque_command``, ``ballast_moment`` (tau_p share, N m) and the per-cable
-``cable_delta_length_i``, turned into the commanded cable moment
-``sum_i g_i DeltaL_i`` (:func:`discon_py.sim.plant.cable_moment`).
+``cable_delta_length_i`` (the length commands of the plant's cable winches; the
+``cable_moment_command`` column is the law's model of their moment, ``sum_i g_i DeltaL_i``,
+:func:`discon_py.sim.plant.cable_moment`, and ``cable_moment`` what the lines deliver).
 
 Output: :class:`TimeSeries`
 ---------------------------
@@ -82,6 +83,7 @@ from numba import njit
 from ..law import step as law
 from ..law.signals import N_INPUTS, N_OUTPUTS, I, O
 from ..law.state import new_state
+from ..params.declarations import ACTUATOR_CAPACITY
 from ..params.parameter_file import ParameterSet
 from . import plant as plant_model
 from .plant import N_COMMANDS, N_STATES, Plant, Q, U, X
@@ -130,10 +132,9 @@ def apply(q, outputs, u, reported):
     u[U.pitch_command] = outputs[O.pitch_command]
     u[U.torque_command] = outputs[O.torque_command]
     u[U.ballast_moment_command] = outputs[O.ballast_moment]
-    m = 0.0
-    for i in range(int(q[Q.cable_count])):
-        m += q[Q.cable_gain + i] * outputs[O.cable_delta_length_1 + i]
-    u[U.cable_moment_command] = m
+    n = int(q[Q.cable_count])
+    for i in range(ACTUATOR_CAPACITY):
+        u[U.cable_length_command_1 + i] = outputs[O.cable_delta_length_1 + i] if i < n else 0.0
     reported[0] = outputs[O.pitch_compensation]
     reported[1] = outputs[O.torque_compensation]
     reported[2] = outputs[O.fault]
@@ -159,13 +160,18 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
     r[C.platform_pitch_rate] = x[X.platform_pitch_rate]
     r[C.platform_pitch_acceleration] = phi_ddot
     r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, phi_ddot)
-    r[C.ballast_moment] = x[X.ballast_moment]
+    r[C.ballast_moment] = plant_model.ballast_moment(q, x)
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
-    r[C.cable_moment] = x[X.cable_moment]
-    r[C.cable_moment_command] = u[U.cable_moment_command]
+    r[C.cable_moment] = plant_model.cable_active_moment(q, x)
+    m = 0.0
+    for i in range(int(q[Q.cable_count])):
+        m += q[Q.cable_gain + i] * u[U.cable_length_command_1 + i]
+    r[C.cable_moment_command] = m
     r[C.pitch_compensation] = reported[0]
     r[C.torque_compensation] = reported[1]
     r[C.fault] = reported[2]
+    r[C.ballast_mass] = x[X.ballast_mass]
+    r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_tension_range(q, x)
 
 
 @njit(cache=True)

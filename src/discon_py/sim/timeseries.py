@@ -35,13 +35,17 @@ COLUMNS: tuple[Column, ...] = (
     Column("platform_pitch_rate", "rad/s", "platform pitch rate phi_dot"),
     Column("platform_pitch_acceleration", "rad/s^2", "platform pitch acceleration phi_ddot"),
     Column("tower_base_moment", "N m", "tower-base fore-aft bending moment M_yt (rigid tower, see plant)"),
-    Column("ballast_moment", "N m", "ballast platform moment M_b (actuator output)"),
+    Column("ballast_moment", "N m", "ballast platform moment M_b = g l_b m_b (actuator output)"),
     Column("ballast_moment_command", "N m", "ballast moment command"),
-    Column("cable_moment", "N m", "cable platform moment M_c (actuator output)"),
-    Column("cable_moment_command", "N m", "cable moment commanded, sum_i g_i DeltaL_i"),
+    Column("cable_moment", "N m", "cable platform moment M_c made by the length changes, "
+           "sum_i [M_i(DeltaL_i) - M_i(0)] at the current pitch (the lines' passive moment excluded)"),
+    Column("cable_moment_command", "N m", "cable moment commanded in the law's model, sum_i g_i DeltaL_i"),
     Column("pitch_compensation", "rad", "blade pitch compensation beta_c reported by the controller"),
     Column("torque_compensation", "N m", "generator torque compensation tau_g,c reported by the controller"),
     Column("fault", "-", "controller fault code (0 healthy, see discon_py.law.faults)"),
+    Column("ballast_mass", "kg", "ballast water moved m_b (signed, see discon_py.params.actuator_geometry)"),
+    Column("cable_tension_min", "N", "smallest cable line tension (0: a slack line)"),
+    Column("cable_tension_max", "N", "largest cable line tension (actuators.cable_tension_max: a slipping brake)"),
 )
 
 

@@ -203,17 +203,20 @@ class StudyResult:
 
 # ---------------------------------------------------------------- one task
 def _a_priori_ballast(plant, params: ParameterSet, wind_speed: float):
-    """(plant with the ballast frozen, initial state with the levelling ballast moment)."""
+    """(plant with the ballast frozen, initial state with the levelling ballast water)."""
     from ..sim.plant import Q, X
     steady = plant.equilibrium(float(wind_speed))
     v = params.values
     limit = float(v["ballast_moment_max"])
     moment = min(max(-v["thrust_lever"] * steady.thrust, -limit), limit)
+    per_mass = plant.q[Q.ballast_moment_per_mass]
+    water = plant.q[Q.ballast_water_max]
+    mass = min(max(moment / per_mass, -water), water) if per_mass > 0.0 else 0.0
     x0 = steady.state()
-    x0[X.ballast_moment] = moment
-    x0[X.platform_pitch] = (v["thrust_lever"] * steady.thrust + moment) / v["pitch_stiffness"]
+    x0[X.ballast_mass] = mass
+    x0[X.platform_pitch] = plant.platform_pitch_at(v["thrust_lever"] * steady.thrust, mass)
     frozen = plant.copy()
-    frozen.q[Q.ballast_moment_rate_max] = 0.0
+    frozen.q[Q.ballast_pump_rate_max] = 0.0
     return frozen, x0
 
 
@@ -297,7 +300,8 @@ def plant_facts(ps: ParameterSet) -> dict:
     """The platform pitch mode of eq:ptfm as simulated: natural frequency, linear damping ratio,
     quadratic damping coefficient, and the slowest and fastest omega_pi of the study's PI modes."""
     v = ps.values
-    J, D, k = float(v["pitch_inertia"]), float(v["pitch_damping"]), float(v["pitch_stiffness"])
+    from ..params.actuator_geometry import total_pitch_stiffness
+    J, D, k = float(v["pitch_inertia"]), float(v["pitch_damping"]), total_pitch_stiffness(v)
     return {"platform_natural_frequency": math.sqrt(k / J), "platform_damping_ratio": D / (2.0 * math.sqrt(k * J)),
             "platform_quadratic_damping": float(v["pitch_quadratic_damping"]),
             "omega_pi_baseline": float(v["omega_pi"]), "omega_pi_detuned": float(v["omega_pi_detuned"])}
