@@ -134,7 +134,10 @@ def test_case_metrics_of_synthetic_series_over_the_kept_window():
         electrical_power=lambda t: 1.0e7 - 1e5 * np.cos(2 * np.pi * f * t),
         blade_pitch=lambda t: 0.2 + pitch_amp * np.cos(2 * np.pi * f * t),
         generator_torque=2.0e5, cable_moment=lambda t: -4e7 * np.ones_like(t),
-        ballast_moment=lambda t: -1e6 * (t - 200.0), platform_pitch=0.01, wind=16.0)
+        ballast_moment=lambda t: -1e6 * (t - 200.0), platform_pitch=0.01, wind=16.0,
+        ballast_mass=lambda t: 500.0 * np.sin(2 * np.pi * f * t) + np.where(t < 100, 1e6, 0.0),
+        cable_tension_min=lambda t: 2.0e6 + 1.0e6 * np.cos(2 * np.pi * f * t) + np.where(t < 100, -2e6, 0.0),
+        cable_tension_max=lambda t: 4.0e6 + 2.0e6 * np.sin(2 * np.pi * f * t) + np.where(t < 100, 1e8, 0.0))
     m = case_metrics(ts, RATED, discard=200.0)
     assert set(m) == set(metrics.METRIC_NAMES)
     assert m["kept_seconds"] == pytest.approx(600.0)
@@ -154,6 +157,9 @@ def test_case_metrics_of_synthetic_series_over_the_kept_window():
     assert m["cable_travel"] == 0.0
     assert m["ballast_travel"] == pytest.approx(1e6 * 600.0, rel=1e-9)
     assert m["ballast_max"] == pytest.approx(6e8, rel=1e-9)
+    assert m["ballast_mass_moved"] == pytest.approx(4 * 500.0 * 60, rel=1e-6)  # 60 periods of +-500 kg
+    assert m["cable_tension_min"] == pytest.approx(1.0e6, rel=1e-9)  # over the kept window only
+    assert m["cable_tension_max"] == pytest.approx(6.0e6, rel=1e-9)
     assert m["platform_pitch_mean"] == pytest.approx(0.01) and m["platform_pitch_std"] == pytest.approx(0.0, abs=1e-15)
     assert m["wind_mean"] == pytest.approx(16.0) and m["fault_steps"] == 0.0
     assert math.isnan(m["tower_std"]) and math.isnan(m["tower_max"])  # until normalised by the study

@@ -140,6 +140,51 @@ def test_relation_pitch_limits(tmp_path):
     assert e.key == "actuators.pitch_max"
 
 
+def test_relation_cable_tension_range(tmp_path):
+    e = bad(tmp_path, lambda d: d["actuators"].update(cable_pretension=2.0e7, cable_tension_max=1.5e7))
+    assert e.key == "actuators.cable_tension_max" and "above actuators.cable_pretension (2e+07 N)" in str(e)
+
+
+def test_relation_cable_lines_stiffer_than_the_platform(tmp_path):
+    """With pitch_stiffness_includes_lines the file's k_t must exceed the lines' own stiffness (1.35e9 for
+    USFLOWT): the hydrostatic rest must stay positive."""
+    e = bad(tmp_path, lambda d: d["platform"].update(pitch_stiffness=1.0e9))
+    assert e.key == "platform.pitch_stiffness" and "1.346e+09 N m/rad" in str(e) and "includes_lines" in str(e)
+    ok = raw()
+    ok["turbine"]["performance_table"] = table_path()
+    ok["platform"].update(pitch_stiffness=1.0e9, pitch_stiffness_includes_lines=False)
+    parameter_file.load(write(tmp_path, ok, "ok.yaml"))
+
+
+def test_relation_derived_cable_axial_stiffness(tmp_path):
+    """EA null: derived from cable_moment_per_length, which must have the line geometry's sign (negative
+    for anchors below and beyond the fairleads) and at least the magnitude a pretensioned line gives."""
+    e = bad(tmp_path, lambda d: d["actuators"].update(cable_axial_stiffness=None, cable_moment_per_length=2.64e7))
+    assert e.key == "actuators.cable_moment_per_length" and "a negative value of magnitude >=" in str(e)
+    e = bad(tmp_path, lambda d: d["actuators"].update(cable_axial_stiffness=None, cable_moment_per_length=-1.0e5))
+    assert e.key == "actuators.cable_moment_per_length"
+    ok = raw()
+    ok["turbine"]["performance_table"] = table_path()
+    ok["actuators"].update(cable_axial_stiffness=None)
+    from discon_py.params.actuator_geometry import CableLines
+    lines = CableLines.from_values(parameter_file.load(write(tmp_path, ok, "ok.yaml")).values)
+    assert lines.axial_stiffness_derived and lines.axial_stiffness == pytest.approx(2.0e8, rel=0.01)
+
+
+def test_ballast_water_and_pump_rate_default_to_the_moment_limits(tmp_path):
+    data = raw()
+    data["turbine"]["performance_table"] = table_path()
+    for key in ("ballast_water_max", "ballast_pump_rate_max"):
+        del data["actuators"][key]
+    from discon_py.params.actuator_geometry import ballast_pump_rate_max, ballast_water_max
+    v = parameter_file.load(write(tmp_path, data, "defaults.yaml")).values
+    assert v["ballast_water_max"] is None
+    assert ballast_water_max(v) == pytest.approx(1.5e8 / (9.80665 * 75.0), rel=1e-12)
+    assert ballast_pump_rate_max(v) == pytest.approx(5.0e5 / (9.80665 * 75.0), rel=1e-12)
+    e = bad(tmp_path, lambda d: d["actuators"].update(ballast_pump_rate_max=-1.0))
+    assert e.key == "actuators.ballast_pump_rate_max" and "[0, inf) or null" in str(e)
+
+
 def test_missing_performance_table(tmp_path):
     e = bad(tmp_path, lambda d: d["turbine"].update(performance_table="nowhere.txt"))
     assert e.key == "turbine.performance_table" and "nowhere.txt" in str(e)

@@ -518,3 +518,28 @@ def test_small_motion_follows_the_linear_model_of_eq_ss_model(ps, usflowt):
     # the aerodynamic damping at held pitch is positive and larger than the structural one
     zeta_total = -np.real(lam[np.argmax(np.abs(np.imag(lam)))]) / np.abs(lam[np.argmax(np.abs(np.imag(lam)))])
     assert zeta_total > 2 * Dt / (2 * math.sqrt(kt * Jt))
+
+
+def test_line_loads_take_a_surge_displacement_for_a_surge_state(usflowt):
+    """eq:line with surge s: each line's surge force f_x is -dU/ds and its pitch moment -dU/dphi of its
+    elastic energy U = L T^2 / (2 EA); surging downwind slackens the downwind line and loads the others,
+    and the compiled plant function takes the same surge argument."""
+    lines = usflowt.cable_lines
+
+    def energy(i, phi, s):
+        t = lines.load(i, phi, s)[0]
+        return 0.5 * lines.unstretched_length * t * t / lines.axial_stiffness
+
+    h = 1e-4
+    for i in range(lines.count):
+        for phi, s in ((0.0, 0.0), (0.05, 3.0), (-0.03, -5.0)):
+            t, m, fx = lines.load(i, phi, s)
+            assert fx == pytest.approx(-(energy(i, phi, s + h) - energy(i, phi, s - h)) / (2 * h), rel=1e-6)
+            assert m == pytest.approx(-(energy(i, phi + h, s) - energy(i, phi - h, s)) / (2 * h), rel=1e-6)
+    t0 = [lines.load(i, 0.0, 0.0)[0] for i in range(3)]
+    t5 = [lines.load(i, 0.0, 5.0)[0] for i in range(3)]
+    assert t5[0] < t0[0] and t5[1] > t0[1] and t5[2] > t0[2]  # cable 1 is downwind
+    x = usflowt.line_state(0.02)
+    assert float(pm.cable_pitch_moment(usflowt.q, x, 5.0)) == pytest.approx(
+        sum(lines.load(i, 0.02, 5.0)[1] for i in range(3)) - lines.rest_moment, rel=1e-12)
+    assert float(pm.cable_pitch_moment(usflowt.q, x)) == pytest.approx(usflowt.line_moment(0.02), rel=1e-15)

@@ -22,7 +22,12 @@ Metrics (names are the per-case CSV columns, see :data:`METRICS`)
   the kept window (the actuator's angle), torque travel ``torque_travel`` =
   sum |Delta tau_g| [N m], cable and ballast effort: the mean absolute
   delivered moment (``cable_effort``, ``ballast_effort``), its absolute
-  maximum and its travel (sum |Delta M|);
+  maximum and its travel (sum |Delta M|); the cable lines' tension range,
+  ``cable_tension_min`` and ``cable_tension_max`` [N] over every line and the
+  kept window (0: a line went slack; actuators.cable_tension_max: a winch brake
+  slipped), and the ballast water moved ``ballast_mass_moved`` = sum |Delta m_b|
+  [kg] (the pumps' throughput; NaN where the simulator does not record them, as
+  OpenFAST cases);
 * platform pitch mean and STD, the count of controller steps with a fault
   code, and the case status (a diverged case gives NaN metrics).
 
@@ -99,9 +104,12 @@ METRICS: tuple[Metric, ...] = (
     Metric("ballast_effort", "N m", "mean |ballast moment| delivered"),
     Metric("ballast_max", "N m", "max |ballast moment| delivered"),
     Metric("ballast_travel", "N m", "ballast moment travel sum |d M_b|"),
+    Metric("ballast_mass_moved", "kg", "ballast water moved sum |d m_b|"),
     Metric("cable_effort", "N m", "mean |cable moment| delivered"),
     Metric("cable_max", "N m", "max |cable moment| delivered"),
     Metric("cable_travel", "N m", "cable moment travel sum |d M_c|"),
+    Metric("cable_tension_min", "N", "smallest cable line tension (0: slack)"),
+    Metric("cable_tension_max", "N", "largest cable line tension (actuators.cable_tension_max: the brake slipped)"),
     Metric("platform_pitch_mean", "rad", "mean platform pitch"),
     Metric("platform_pitch_std", "rad", "platform pitch STD"),
     Metric("wind_mean", "m/s", "mean rotor-effective wind"),
@@ -215,6 +223,10 @@ def case_metrics(ts, rated_generator_speed: float, discard: float = DISCARD,
         out[f"{name}_effort"] = float(np.mean(np.abs(x)))
         out[f"{name}_max"] = absolute_max(x)
         out[f"{name}_travel"] = travel(x)
+    out["ballast_mass_moved"] = travel(kept["ballast_mass"]) if "ballast_mass" in kept else float("nan")
+    if "cable_tension_min" in kept and "cable_tension_max" in kept:
+        out["cable_tension_min"] = float(np.min(kept["cable_tension_min"]))
+        out["cable_tension_max"] = float(np.max(kept["cable_tension_max"]))
     out["platform_pitch_mean"] = float(np.mean(kept["platform_pitch"]))
     out["platform_pitch_std"] = standard_deviation(kept["platform_pitch"])
     out["wind_mean"] = float(np.mean(kept["wind"]))

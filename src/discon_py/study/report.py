@@ -77,13 +77,19 @@ def _max(values) -> float:
     return float(np.max(a)) if a.size else float("nan")
 
 
+def _min(values) -> float:
+    a = _finite(values)
+    return float(np.min(a)) if a.size else float("nan")
+
+
 AGGREGATE: dict[str, Callable] = {
     "speed_std": _mean, "speed_max": _max, "overspeed": _max, "speed_mean": _mean,
     "tower_mean_moment": _mean, "tower_std_moment": _mean, "tower_max_moment": _max,
     "tower_std": _mean, "tower_max": _max, "tower_del": metrics_module.combined_del,
     "power_mean": _mean, "pitch_travel": _mean, "torque_travel": _mean,
-    "ballast_effort": _mean, "ballast_max": _max, "ballast_travel": _mean,
+    "ballast_effort": _mean, "ballast_max": _max, "ballast_travel": _mean, "ballast_mass_moved": _mean,
     "cable_effort": _mean, "cable_max": _max, "cable_travel": _mean,
+    "cable_tension_min": _min, "cable_tension_max": _max,
     "platform_pitch_mean": _mean, "platform_pitch_std": _mean, "wind_mean": _mean,
     "fault_steps": lambda v: float(np.sum(_finite(v))), "kept_seconds": _mean,
 }
@@ -94,7 +100,8 @@ def aggregate(rows: Sequence[dict], controller: str, speed: float | None = None,
     """Aggregated metrics of one controller over its cases at ``speed`` (or in ``speeds``, or all)."""
     sel = [r for r in rows if r["controller"] == controller and
            (speed is None or r["wind_speed"] == speed) and (speeds is None or r["wind_speed"] in set(speeds))]
-    out = {name: (AGGREGATE[name]([r[name] for r in sel]) if sel else float("nan")) for name in AGGREGATE}
+    out = {name: (AGGREGATE[name]([r.get(name, float("nan")) for r in sel]) if sel else float("nan"))
+           for name in AGGREGATE}
     out["cases"] = len(sel)
     out["diverged"] = sum(1 for r in sel if r["status"] != "ok")
     out["over_threshold"] = sum(1 for r in sel if math.isfinite(r["overspeed"]) and r["overspeed"] > OVERSPEED_THRESHOLD)
@@ -369,8 +376,11 @@ SUMMARY_COLUMNS = (
     ("pitch travel [deg]", "pitch_travel", "{:.0f}", 180.0 / math.pi),
     ("torque travel [MN m]", "torque_travel", "{:.2f}", 1e-6),
     ("ballast effort [MN m]", "ballast_effort", "{:.1f}", 1e-6),
+    ("ballast water moved [t]", "ballast_mass_moved", "{:.0f}", 1e-3),
     ("cable effort [MN m]", "cable_effort", "{:.1f}", 1e-6),
     ("cable travel [MN m]", "cable_travel", "{:.0f}", 1e-6),
+    ("cable tension min [kN]", "cable_tension_min", "{:.0f}", 1e-3),
+    ("cable tension max [kN]", "cable_tension_max", "{:.0f}", 1e-3),
     ("platform pitch STD [deg]", "platform_pitch_std", "{:.2f}", 180.0 / math.pi),
     ("cases with a fault code", "faulted", "{:d}"),
     ("diverged", "diverged", "{:d}"),
@@ -489,7 +499,9 @@ def write_report(result, outdir) -> list[Path]:
                f"12 m/s ({result.tower_normaliser / 1e6:.2f} MN m); mean power over all cases; pitch travel = "
                f"sum |d beta| per case (mean); tower DEL combined over the cases as (mean DEL^m)^(1/m); cases "
                f"with a fault code: the law reported a fault in the kept window (e.g. its overspeed shutdown, after "
-               f"which the rotor stops and the speed deviation reaches 1).", "",
+               f"which the rotor stops and the speed deviation reaches 1); ballast water moved = sum |d m_b| per "
+               f"case (mean); cable tension min / max = the smallest / largest line tension of any case (0: a line "
+               f"went slack; actuators.cable_tension_max: a winch brake slipped).", "",
                f"DEL choices: {choices}.", ""] + summary_table(rows)
     path = outdir / "summary.md"
     path.write_text("\n".join(summary) + "\n")
