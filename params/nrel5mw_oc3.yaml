@@ -155,7 +155,7 @@ controller:
     ki: 0.0
     kd: 0.0
     derivative_time_constant: 0.5
-    moment_max: 1.0e8              # ASSUMPTION N m
+    moment_max: 2.2e5              # the cable lines' authority at rest (a spar's lines meet it at its pitch centre; was 1e8)
   safety:
     overspeed_protection: true
     overspeed_ratio: 1.5           # above the study's 20 % threshold so the study sees the peaks

@@ -151,7 +151,7 @@ controller:
     ki: 0.0
     kd: 0.0
     derivative_time_constant: 0.5
-    moment_max: 7.9e7              # the lines' authority at rest: +-2 m of DeltaL, about 2100 kN of tension change
+    moment_max: 1.05e8             # the cable lines' authority at rest (+-2 m of DeltaL each, 2100 kN of tension change; was 1e9)
   safety:
     overspeed_protection: true
     overspeed_ratio: 1.5           # above the study's 20 % threshold so the study sees the peaks

@@ -198,3 +198,29 @@ def test_steady_pitch_rejects_a_non_positive_rotor_speed(usflowt):
     for omega in (0.0, -1.0):
         with pytest.raises(TuningError, match="rotor speed omega must be finite and > 0"):
             steady_pitch(aero, omega, [15.0], 1e7, 0.0, 1.5)
+
+
+@pytest.mark.parametrize("includes", [True, False])
+def test_the_cable_lines_passive_stiffness_is_in_eq_ss_model(usflowt, includes):
+    """A[3,2] = -k_t / J_t with k_t = hydrostatic + the cable lines' stiffness at rest, whichever way the
+    file states pitch_stiffness (platform.pitch_stiffness_includes_lines), and it equals the simulator's
+    restoring linearised at rest (the plant's d phi''/d phi by central differences, aero off)."""
+    from discon_py.params.actuator_geometry import CableLines
+    from discon_py.sim.plant import N_COMMANDS, Plant, Q, X
+
+    k_lines = CableLines.from_values(usflowt.values).pitch_stiffness
+    ps = usflowt if includes else usflowt.replace(pitch_stiffness_includes_lines=False,
+                                                   pitch_stiffness=usflowt["pitch_stiffness"] - k_lines)
+    points = find_operating_points(ps.values, RotorSurfaces(ps.rotor_performance()), wind_speeds=[16.0])
+    A = build_linear_model(points, ps.values).A[0]
+    J_t = ps["pitch_inertia"]
+    assert A[PHI_DOT, PHI] == pytest.approx(-2.2e9 / J_t, rel=1e-12)
+    assert k_lines > 0.5e9  # the lines are a large share: leaving them out would show
+    plant = Plant.from_parameters(ps)
+    plant.q[Q.air_density] = 0.0
+    h = 1e-6
+    up, down = plant.line_state(h), plant.line_state(-h)
+    u = np.zeros(N_COMMANDS)
+    slope = (plant.derivatives(up, 0.0, u)[X.platform_pitch_rate]
+             - plant.derivatives(down, 0.0, u)[X.platform_pitch_rate]) / (2 * h)
+    assert slope == pytest.approx(A[PHI_DOT, PHI], rel=1e-6)

@@ -201,15 +201,23 @@ def test_cable_controllers_are_stable_and_the_ballast_levels_the_platform(usflow
         assert r["platform_pitch_std"] < math.radians(0.1)
         assert r["cable_max"] < 0.9 * usflowt["cable_moment_max"]  # not saturated
         assert r["tower_std_moment"] < base["tower_std_moment"]
+        # the physical lines: taut and below the brake's slip load throughout
+        assert 0.0 < r["cable_tension_min"] < usflowt["cable_pretension"] < r["cable_tension_max"]
+        assert r["cable_tension_max"] < usflowt["cable_tension_max"]
     thrust_moment = usflowt["pitch_stiffness"] * base["platform_pitch_mean"]
     ballast = by["ballast"]
     assert ballast["ballast_effort"] > 0.5 * thrust_moment
     assert ballast["platform_pitch_mean"] < 0.5 * base["platform_pitch_mean"] and ballast["ballast_mode"] == "closed_loop"
     assert by["detune_comp_ptfm"]["ballast_effort"] > 0.1 * thrust_moment  # shares the mean moment with the cable
+    # the water the pumps moved: at least the water now held (M_b / (g l_b)), at most the pump rate x the window
+    lever = 9.80665 * 1.5 * usflowt["ballast_column_radius"]
+    assert ballast["ballast_mass_moved"] > 0.5 * thrust_moment / lever
+    assert ballast["ballast_mass_moved"] < usflowt["ballast_pump_rate_max"] * ballast["kept_seconds"]
+    assert base["ballast_mass_moved"] == 0.0 and by["cable"]["ballast_mass_moved"] == 0.0
     spec = StudySpec(speeds=(24.0,), seeds=(3,), controllers=("ballast",), ballast_mode="a_priori")
     task = study.plan_tasks(usflowt, spec, resolved)[0]
     (prior, *_), _ = study.run_task(task)
-    assert prior["ballast_mode"] == "a_priori" and prior["ballast_travel"] == 0.0
+    assert prior["ballast_mode"] == "a_priori" and prior["ballast_travel"] == 0.0 and prior["ballast_mass_moved"] == 0.0
     from discon_py.sim.plant import Plant
     steady = Plant.from_parameters(usflowt).equilibrium(24.0)
     assert prior["ballast_effort"] == pytest.approx(usflowt["thrust_lever"] * steady.thrust, rel=1e-12)

@@ -332,6 +332,53 @@ def test_cable_pid_needs_a_bandwidth_above_the_platform_mode(usflowt):
         tune_cable_pid(pf, 0.0, 0.7)
 
 
+def test_cable_authority_is_what_the_lines_deliver(usflowt):
+    """CableLines.moment_authority: every cable at the end of its range that helps (the length limits,
+    here +-2 m, inside the tension range), linearised at rest; the plant's nonlinear lines at that corner
+    deliver it to 2 %; a narrower tension range (the slack limit of a small pretension) lowers it."""
+    from discon_py.params.actuator_geometry import CableLines
+    from discon_py.sim.plant import Plant
+    lines = CableLines.from_values(usflowt.values)
+    c = lines.moment_per_length
+    assert lines.length_range() == (-2.0, 2.0)
+    assert lines.moment_authority() == pytest.approx(2.0 * abs(c) * 2.0, rel=1e-12)  # sum |cos a_i| = 2, 2 m each
+    plant = Plant.from_parameters(usflowt)
+    corner = [2.0 if g > 0 else -2.0 for g in (c * math.cos(a) for a in lines.azimuths)]  # each cable helps
+    assert plant.line_moment(0.0, corner) == pytest.approx(lines.moment_authority(), rel=0.02)
+    assert -plant.line_moment(0.0, [-x for x in corner]) == pytest.approx(lines.moment_authority(), rel=0.02)
+    soft = CableLines.from_values(usflowt.replace(cable_pretension=1.0e6).values)
+    assert soft.length_range()[1] == pytest.approx(soft.rest_length - soft.unstretched_length, rel=1e-12)
+    assert soft.length_range()[1] < 2.0  # a line of 1e6 N pretension goes slack before the winch's end
+    assert soft.moment_authority() < 0.8 * lines.moment_authority()
+
+
+def test_tuning_holds_the_cable_moment_limit_to_the_lines_authority(usflowt):
+    """A file asking the cables for more than the lines deliver (the old USFLOWT 1e9 N m) is tuned to the
+    authority, with a warning; a smaller limit is kept.  In the simulator the capped limit matters: the
+    uncapped integral winds up and the Cable controller's platform pitch STD at 18 m/s is several times
+    the capped one's (and, with the lines slack much of the time, above the Baseline's)."""
+    import math as m
+
+    from discon_py.sim import simulator
+    from discon_py.tuning import variants
+    asked = usflowt.replace(cable_moment_max=1.0e9)
+    tuned, r = tune_parameters(asked)
+    assert tuned["cable_moment_max"] == r.cable_authority == pytest.approx(1.056e8, rel=1e-3)
+    assert any("exceeds what the cable lines deliver" in w for w in r.warnings)
+    assert any("saturate on the mean heel" in w for w in r.warnings)
+    kept, r2 = tune_parameters(usflowt.replace(cable_moment_max=5.0e7))
+    assert kept["cable_moment_max"] == 5.0e7 and not any("exceeds what the cable" in w for w in r2.warnings)
+    cable_on = variants.resolve(asked, "cable")
+    assert cable_on["cable_moment_max"] == r.cable_authority
+    std = {}
+    for name, params in (("capped", cable_on), ("wound up", cable_on.replace(cable_moment_max=1.0e9)),
+                         ("baseline", variants.resolve(usflowt, "baseline"))):
+        ts = simulator.simulate_case(params, 18.0, 1, 500.0, 0.01, output_every=10)
+        std[name] = float(np.std(ts.window(200.0)["platform_pitch"]))
+    assert std["capped"] < 0.2 * std["wound up"], std
+    assert std["wound up"] > std["baseline"] > m.radians(1.0)
+
+
 # ------------------------------------------------------------------------ ballast
 def test_ballast_settling_time_met_on_its_model(usflowt):
     """The law's ballast block closed around the quasi-static heel phi = phi_d + M_b / k_t:

@@ -254,31 +254,19 @@ class CableLines:
         slip = l0 * ea / (ea + self.tension_max) - L0
         return max(self.length_min, slip), min(self.length_max, slack)
 
-    def allocation(self) -> tuple[float, ...]:
-        """The law's least-norm DeltaL per newton metre commanded, g_i / sum_j g_j^2 with
-        g_i = cable_moment_per_length cos a_i (:mod:`discon_py.law.blocks.cable`)."""
-        g = [self.declared_moment_per_length * math.cos(a) for a in self.azimuths]
-        total = sum(x * x for x in g)
-        return tuple(x / total if total > 0.0 else 0.0 for x in g)
-
     def moment_authority(self) -> float:
-        """The largest moment (either sign) the lines deliver at rest, to first order, when the law's
-        allocation (:meth:`allocation`) drives them within :meth:`length_range` [N m]: the length and
-        the tension limits (no slack, no slip) together."""
+        """The largest pitch moment (either sign) the lines deliver at rest, to first order, with every
+        DeltaL_i within :meth:`length_range` (the winch's length limits and the tension range [0, T_max]
+        together): ``min over the sign of sum_i |dM/dDeltaL_i| x (the limit on the side that helps)``
+        [N m].  The law's least-norm allocation reaches it with its per-cable length clamps (the
+        cables nearest the wind axis saturate first); beyond it a command only winds up."""
         lo, hi = self.length_range()
-        p = self.allocation()
-        produced = sum(self.moment_per_length * math.cos(a) * pi for a, pi in zip(self.azimuths, p))
-        best = math.inf
-        for sign in (1.0, -1.0):
-            t = math.inf
-            for pi in p:
-                x = sign * pi
-                if x > 0.0:
-                    t = min(t, hi / x)
-                elif x < 0.0:
-                    t = min(t, lo / x)
-            best = min(best, t)
-        return abs(produced) * best if math.isfinite(best) else 0.0
+        plus = minus = 0.0
+        for a in self.azimuths:
+            g = self.moment_per_length * math.cos(a)
+            plus += max(g * hi, g * lo)
+            minus += min(g * hi, g * lo)
+        return min(plus, -minus)
 
 
 # -------------------------------------------------------------------- platform stiffness

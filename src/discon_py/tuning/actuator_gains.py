@@ -177,6 +177,17 @@ def tune_cable_pid(platform: PlatformModel, bandwidth: float, damping: float,
 
     Both models omit the aerodynamic damping of the platform (conservative)
     and the actuator's rate and authority limits (checked in the simulator).
+    The authority is the cable lines' (their length limits and tension range,
+    :meth:`discon_py.params.actuator_geometry.CableLines.moment_authority`):
+    :func:`discon_py.tuning.gains.tune_parameters` holds the law's moment limit
+    ``controller.cable.moment_max`` to it, which is what keeps the PID's
+    integral from winding up beyond what the lines deliver (on USFLOWT a
+    limit of 1e9 N m against the lines' 1.06e8 made the Cable controller's
+    platform pitch STD at 18 m/s about 7.6 deg instead of 0.2-0.3 deg, worse
+    than the Baseline's; tests/test_tuning.py).  The gains themselves are not
+    lowered to the authority: the same PID with its gains divided by ten did
+    worse in the simulator, while the high-bandwidth loop, saturated most of
+    the time near rated, acts as a bang-bang damper.
     """
     _check_cable_request(bandwidth, damping)
     J, D, k = platform.pitch_inertia, platform.pitch_damping, platform.pitch_stiffness

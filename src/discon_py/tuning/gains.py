@@ -21,8 +21,12 @@ linear model (:mod:`discon_py.tuning.linear_model`) of a parameter set and produ
   rule); ``dual`` (m_tau from the rule, m_beta = 1 - m_tau);
 * the non-minimum-phase test eq:nmpz and its compensated form eq:nmpz_comp;
 * the cable PID for a requested closed-loop bandwidth on eq:ptfm
-  (:func:`tune_cable_pid`) and the ballast integrator for a requested
-  settling time (:func:`tune_ballast`);
+  (:func:`tune_cable_pid`), with the law's moment limit
+  ``controller.cable.moment_max`` held to what the cable lines can deliver
+  (:meth:`discon_py.params.actuator_geometry.CableLines.moment_authority`:
+  the length limits and the tension range [0, T_max] at rest; the file's
+  value if smaller), and the ballast integrator for a requested settling
+  time (:func:`tune_ballast`);
 * optionally the generator speed low-pass corner.
 
 The tuned parameter set is complete: the schedule arrays share the pitch
@@ -39,6 +43,7 @@ import numpy as np
 
 from ..aero.surfaces import RotorSurfaces
 from ..errors import ParameterError, TuningError
+from ..params.actuator_geometry import CableLines
 from ..params.declarations import BY_NAME
 from .actuator_gains import (
     CABLE_MIN_DAMPING,
@@ -278,6 +283,8 @@ class TuningResult:
     speed_filter_recommended: float  # ratio x fastest omega_pi
     cable_lag_poles: np.ndarray  # diagnostic, with the simulator's cable lag
     values: dict = field(default_factory=dict)  # the tuned parameter values
+    cable_authority: float = float("nan")  # N m: the largest moment the cable lines deliver (CableLines)
+    cable_moment_max_requested: float = float("nan")  # N m: the file's controller.cable.moment_max
     damping_rule: Any = None  # DampingRule when tuning.stability_rule = platform_damping
     warnings: list = field(default_factory=list)  # findings worth a user's attention
 
@@ -355,6 +362,8 @@ def tune_parameters(ps, **overrides):
     kc_torque = m_tau * gamma_torque
     cable = tune_cable_pid(platform, float(v["cable_bandwidth"]), float(v["cable_damping"]),
                            actuator_time_constant=float(v["cable_time_constant"]), lower_bandwidth=True)
+    lines = CableLines.from_values(v, ps.source)
+    authority = lines.moment_authority()
     ballast = tune_ballast(platform.pitch_stiffness, float(v["ballast_average_time_constant"]),
                            float(v["ballast_settling_time"]))
     recommended = float(v["speed_filter_frequency_ratio"]) * float(np.max(omega_pi))
@@ -364,6 +373,7 @@ def tune_parameters(ps, **overrides):
         pitch_compensation=comp in ("pitch", "dual"), torque_compensation=comp in ("torque", "dual"),
         cable_kp=cable.kp, cable_ki=cable.ki, cable_kd=cable.kd,
         cable_derivative_time_constant=cable.derivative_time_constant,
+        cable_moment_max=min(float(v["cable_moment_max"]), authority),
         ballast_integral_gain=ballast.integral_gain)
     if options.get("speed_filter", False):
         changes["speed_filter_frequency"] = recommended
@@ -391,9 +401,41 @@ def tune_parameters(ps, **overrides):
         phi_dot_max=float(v["phi_dot_max"]), cable=cable, ballast=ballast,
         speed_filter_frequency=float(tuned.values["speed_filter_frequency"]), speed_filter_recommended=recommended,
         cable_lag_poles=cable_poles_with_actuator_lag(platform, cable, float(v["cable_time_constant"])),
-        values=dict(tuned.values), damping_rule=rule)
+        values=dict(tuned.values), damping_rule=rule, cable_authority=authority,
+        cable_moment_max_requested=float(v["cable_moment_max"]))
     result.warnings.extend(_findings(result))
     return tuned, result
+
+
+def _cable_findings(r: TuningResult) -> list[str]:
+    """What the cable lines' authority means for the cable PID."""
+    v = r.values
+    out = []
+    authority = r.cable_authority
+    if not math.isfinite(authority):
+        return out
+    if r.cable_moment_max_requested > authority:
+        out.append(f"controller.cable.moment_max {r.cable_moment_max_requested:.3g} N m exceeds what the cable lines "
+                   f"deliver, {authority:.3g} N m (lengths [{v['cable_length_min']:g}, {v['cable_length_max']:g}] m, "
+                   f"tensions [0, {v['cable_tension_max']:.3g}] N at rest): tuned to the lines' authority, so the PID's "
+                   f"integral does not wind up beyond it")
+    lines = CableLines.from_values(v)
+    c, model = float(v["cable_moment_per_length"]), lines.moment_per_length
+    if abs(model - c) > 0.05 * abs(model):
+        out.append(f"actuators.cable_moment_per_length {c:.4g} N m/m differs from the cable line model's "
+                   f"{model:.4g} N m/m at rest: the law allocates the lengths with the wrong gain")
+    limit = float(v["cable_moment_max"])
+    if r.cable.kp > 0.0 and limit > 0.0:
+        heel = r.model.platform.thrust_lever * r.points.aero.thrust
+        above = np.flatnonzero(heel > limit)
+        note = (f"the cable PID's proportional term alone reaches its limit {limit:.3g} N m at a platform pitch of "
+                f"{math.degrees(limit / r.cable.kp):.3g} deg")
+        if above.size:
+            note += (f"; the mean thrust moment h_t F_a exceeds it from {r.wind_speed[above[0]]:g} to "
+                     f"{r.wind_speed[above[-1]]:g} m/s, where the cables saturate on the mean heel (leave that to the "
+                     f"ballast)")
+        out.append(note)
+    return out
 
 
 def _findings(r: TuningResult) -> list[str]:
@@ -426,6 +468,7 @@ def _findings(r: TuningResult) -> list[str]:
                    f"cable loop at {r.cable.bandwidth:g} rad/s a damping of {r.cable.damping:.3g} (repeated pair) "
                    f"instead of the requested {r.cable.requested_damping:g}; a lower tuning.cable_bandwidth "
                    f"keeps more damping")
+    out.extend(_cable_findings(r))
     if r.compensation != "none" and np.any(r.nmpz_compensated):
         k = np.flatnonzero(r.nmpz_compensated)
         out.append(f"with {r.compensation} compensation NMPZs remain (eq:nmpz_comp) at {k.size} operating points, "

@@ -67,6 +67,10 @@ def report_text(r: TuningResult, figures=()) -> str:
               f" N m/(rad s), k_d {_fmt(c.kd)} N m s/rad, derivative filter T_d {_fmt(c.derivative_time_constant)} s",
               f"- with the simulator's cable lag 1/({_fmt(v['cable_time_constant'])} s + 1) the closed-loop poles "
               "are " + ", ".join(f"{p.real:.3g}{p.imag:+.3g}j" for p in r.cable_lag_poles),
+              f"- cable lines' authority {_fmt(r.cable_authority)} N m (lengths and tension range at rest): the law's "
+              f"moment limit controller.cable.moment_max {_fmt(v['cable_moment_max'])} N m (file "
+              f"{_fmt(r.cable_moment_max_requested)} N m); k_t {_fmt(r.model.platform.pitch_stiffness)} N m/rad holds the "
+              f"lines' passive stiffness",
               f"- ballast integrator: k_b {_fmt(b.integral_gain)} N m/(rad s), 2 % settling {b.settling_time:.1f} s "
               f"(damping {_fmt(b.damping)}; fastest attainable {b.fastest_settling_time:.1f} s with the "
               f"{_fmt(v['ballast_average_time_constant'])} s average)",
