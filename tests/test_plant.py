@@ -543,3 +543,10 @@ def test_line_loads_take_a_surge_displacement_for_a_surge_state(usflowt):
     assert float(pm.cable_pitch_moment(usflowt.q, x, 5.0)) == pytest.approx(
         sum(lines.load(i, 0.02, 5.0)[1] for i in range(3)) - lines.rest_moment, rel=1e-12)
     assert float(pm.cable_pitch_moment(usflowt.q, x)) == pytest.approx(usflowt.line_moment(0.02), rel=1e-15)
+
+
+def test_the_plants_cos_sin_is_the_library_ones_to_rounding():
+    """The line geometry's (cos, sin) of the pitch (Taylor series for |phi| <= 0.5 rad, math beyond)."""
+    for phi in np.concatenate([np.linspace(-0.7, 0.7, 2801), [0.5, -0.5, 0.5 + 1e-12]]):
+        c, s = pm.cos_sin(float(phi))
+        assert abs(c - math.cos(phi)) <= 2.3e-16 and abs(s - math.sin(phi)) <= 2.3e-16, phi

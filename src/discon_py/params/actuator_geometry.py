@@ -80,29 +80,56 @@ from ..errors import ParameterError
 GRAVITY = 9.80665
 
 
-def line_load(fairlead_radius, fairlead_height, anchor_radius, anchor_height, axial_stiffness,
-              unstretched_length, tension_max, cos_azimuth, sin_azimuth, pitch, surge):
-    """(T [N], pitch moment M [N m], surge force f_x [N]) of one line at platform pitch ``pitch``
-    [rad] and surge ``surge`` [m] (eq:line in the module docstring; heights from the pitch centre).
-
-    Plain ``math`` only, so :mod:`discon_py.sim.plant` compiles it with Numba unchanged."""
-    c = math.cos(pitch)
-    s = math.sin(pitch)
+def line_geometry(fairlead_radius, fairlead_height, anchor_radius, anchor_height, cos_azimuth, sin_azimuth,
+                  cos_pitch, sin_pitch, surge):
+    """(l [m], r_z d_x - r_x d_z [m^2], d_x [m]) of one line at the platform pitch phi given by
+    ``cos_pitch``, ``sin_pitch`` and surge ``surge`` [m] (eq:line; heights from the pitch centre): the
+    fairlead-anchor distance and what, divided by l and times T, gives the pitch moment and surge force."""
     bx = fairlead_radius * cos_azimuth
-    rx = bx * c + fairlead_height * s
-    rz = -bx * s + fairlead_height * c
+    rx = bx * cos_pitch + fairlead_height * sin_pitch
+    rz = -bx * sin_pitch + fairlead_height * cos_pitch
     dx = anchor_radius * cos_azimuth - rx - surge
     dy = (anchor_radius - fairlead_radius) * sin_azimuth
     dz = anchor_height - rz
-    length = math.sqrt(dx * dx + dy * dy + dz * dz)
-    tension = axial_stiffness * (length - unstretched_length) / unstretched_length
+    return math.sqrt(dx * dx + dy * dy + dz * dz), rz * dx - rx * dz, dx
+
+
+def line_tension(axial_stiffness, unstretched_length, tension_max, length):
+    """T = min(max(EA (l - L) / L, 0), T_max) [N] (eq:line: slack lines do not push; the brake slips at T_max)."""
+    tension = axial_stiffness * (length / unstretched_length - 1.0)
     if tension < 0.0:
-        tension = 0.0  # slack: a line does not push
-    elif tension > tension_max:
-        tension = tension_max  # the winch brake slips
-    fx = tension * dx / length
-    fz = tension * dz / length
-    return tension, rz * fx - rx * fz, fx
+        return 0.0
+    if tension > tension_max:
+        return tension_max
+    return tension
+
+
+def line_load(fairlead_radius, fairlead_height, anchor_radius, anchor_height, axial_stiffness,
+              unstretched_length, tension_max, cos_azimuth, sin_azimuth, cos_pitch, sin_pitch, surge):
+    """(T [N], pitch moment M [N m], surge force f_x [N]) of one line at the platform pitch phi given by
+    ``cos_pitch``, ``sin_pitch`` and surge ``surge`` [m] (eq:line in the module docstring; heights from
+    the pitch centre).
+
+    Plain ``math`` only: :mod:`discon_py.sim.plant` compiles line_geometry and line_tension with Numba."""
+    length, arm, dx = line_geometry(fairlead_radius, fairlead_height, anchor_radius, anchor_height, cos_azimuth,
+                                    sin_azimuth, cos_pitch, sin_pitch, surge)
+    tension = line_tension(axial_stiffness, unstretched_length, tension_max, length)
+    per_length = tension / length
+    return tension, per_length * arm, per_length * dx
+
+
+def cos_sin(angle):
+    """(cos, sin) of ``angle`` [rad]: their Taylor series to the 14th / 13th power for |angle| <= 0.5 rad
+    (truncation below 3e-17, so to rounding), ``math.cos`` / ``math.sin`` beyond; a few multiplications
+    instead of two library calls for the plant's per-step line geometry."""
+    if abs(angle) > 0.5:
+        return math.cos(angle), math.sin(angle)
+    a2 = angle * angle
+    c = 1.0 + a2 * (-1.0 / 2 + a2 * (1.0 / 24 + a2 * (-1.0 / 720 + a2 * (1.0 / 40320 + a2 * (
+        -1.0 / 3628800 + a2 * (1.0 / 479001600 + a2 * (-1.0 / 87178291200)))))))
+    s = angle * (1.0 + a2 * (-1.0 / 6 + a2 * (1.0 / 120 + a2 * (-1.0 / 5040 + a2 * (1.0 / 362880 + a2 * (
+        -1.0 / 39916800 + a2 * (1.0 / 6227020800)))))))
+    return c, s
 
 
 def pitch_centre_height(values: Mapping[str, Any]) -> float:
@@ -224,7 +251,7 @@ class CableLines:
         a = self.azimuths[i]
         return line_load(self.fairlead_radius, self.fairlead_height, self.anchor_radius, self.anchor_height,
                          self.axial_stiffness, self.unstretched_length + delta_length, self.tension_max,
-                         math.cos(a), math.sin(a), pitch, surge)
+                         math.cos(a), math.sin(a), math.cos(pitch), math.sin(pitch), surge)
 
     def pitch_moment(self, pitch: float, delta_lengths=None, surge: float = 0.0) -> float:
         """sum_i M_i [N m] at ``pitch`` with the length changes ``delta_lengths`` (default 0)."""

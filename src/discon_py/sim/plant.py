@@ -158,13 +158,16 @@ _Q_NAMES = (
     "rotor_radius", "air_density", "gearbox_ratio", "drivetrain_inertia", "generator_efficiency",
     "pitch_inertia", "pitch_damping", "pitch_quadratic_damping", "pitch_stiffness", "thrust_lever",
     "pitch_min", "pitch_max", "pitch_rate_max", "pitch_actuator_frequency", "pitch_actuator_damping",
-    "torque_time_constant", "ballast_time_constant",
-    "cable_time_constant", "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
+    "torque_time_constant",
+    "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
     "tsr_inverse_step", "pitch_inverse_step",
-    "ballast_moment_per_mass", "ballast_water_max", "ballast_pump_rate_max",
-    "cable_first_azimuth", "cable_fairlead_radius", "cable_fairlead_height", "cable_anchor_radius",
+    "ballast_moment_per_mass", "ballast_mass_per_moment", "ballast_water_max", "ballast_pump_rate_max",
+    "ballast_inverse_lag", "cable_inverse_lag",
+    "cable_fairlead_radius", "cable_fairlead_height", "cable_anchor_radius",
     "cable_anchor_height", "cable_axial_stiffness", "cable_unstretched_length", "cable_tension_max",
     "cable_length_min", "cable_length_max", "cable_length_rate_max", "cable_rest_moment",
+    *(f"cable_cos_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
+    *(f"cable_sin_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
     "cable_count", "cable_gain")
 Q = IntEnum("Q", {name: k for k, name in enumerate(_Q_NAMES)})
 Q_SIZE = len(_Q_NAMES) - 1 + ACTUATOR_CAPACITY  # cable_gain holds one g_i per cable
@@ -230,54 +233,77 @@ def _sat(x, lo, hi):
 
 
 # ------------------------------------------------------------ platform actuators
-#: eq:line of one cable (discon_py.params.actuator_geometry.line_load), compiled
-line_load = njit(cache=True, inline="always", error_model="numpy")(actuator_geometry.line_load)
+#: eq:line of one cable (discon_py.params.actuator_geometry.line_geometry and line_tension), compiled
+line_geometry = njit(cache=True, inline="always", error_model="numpy")(actuator_geometry.line_geometry)
+line_tension = njit(cache=True, inline="always", error_model="numpy")(actuator_geometry.line_tension)
+cos_sin = njit(cache=True, inline="always", error_model="numpy")(actuator_geometry.cos_sin)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def cable_line(q, i, pitch, surge, delta_length):
-    """(T_i [N], M_i [N m], f_x,i [N]) of cable ``i`` (0-based) at pitch, surge and length change DeltaL_i."""
-    a = q[Q.cable_first_azimuth] + 2.0 * math.pi * i / q[Q.cable_count]
-    return line_load(q[Q.cable_fairlead_radius], q[Q.cable_fairlead_height], q[Q.cable_anchor_radius],
-                     q[Q.cable_anchor_height], q[Q.cable_axial_stiffness],
-                     q[Q.cable_unstretched_length] + delta_length, q[Q.cable_tension_max],
-                     math.cos(a), math.sin(a), pitch, surge)
+def _cable_geometry(q, i, cos_pitch, sin_pitch, surge):
+    return line_geometry(q[Q.cable_fairlead_radius], q[Q.cable_fairlead_height], q[Q.cable_anchor_radius],
+                         q[Q.cable_anchor_height], q[Q.cable_cos_azimuth_1 + i], q[Q.cable_sin_azimuth_1 + i],
+                         cos_pitch, sin_pitch, surge)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
+def cable_line(q, i, cos_pitch, sin_pitch, surge, delta_length):
+    """(T_i [N], M_i [N m], f_x,i [N]) of cable ``i`` (0-based) at the pitch (its cosine and sine),
+    surge and length change DeltaL_i (as discon_py.params.actuator_geometry.line_load)."""
+    length, arm, dx = _cable_geometry(q, i, cos_pitch, sin_pitch, surge)
+    tension = line_tension(q[Q.cable_axial_stiffness], q[Q.cable_unstretched_length] + delta_length,
+                           q[Q.cable_tension_max], length)
+    per_length = tension / length
+    return tension, per_length * arm, per_length * dx
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def cable_pitch_moment(q, x, surge=0.0):
     """sum_i M_i(phi, s, DeltaL_i) - M_rest: the lines' pitch moment on the platform [N m], passive
     stiffness and actuation together (eq:line; M_rest, the lines' moment at rest, is 0 for two or more
     lines and is trimmed out for one)."""
-    pitch = x[X.platform_pitch]
+    c, s = cos_sin(x[X.platform_pitch])
     m = -q[Q.cable_rest_moment]
+    ea = q[Q.cable_axial_stiffness]
+    t_max = q[Q.cable_tension_max]
     for i in range(int(q[Q.cable_count])):
-        m += cable_line(q, i, pitch, surge, x[X.cable_length_1 + i])[1]
+        length, arm, _ = _cable_geometry(q, i, c, s, surge)
+        m += line_tension(ea, q[Q.cable_unstretched_length] + x[X.cable_length_1 + i], t_max, length) * arm / length
     return m
+
+
+@njit(cache=True, error_model="numpy")
+def cable_record(q, x, surge=0.0):
+    """(active moment [N m], smallest and largest line tension [N]) at state ``x``: the active moment
+    sum_i [M_i(DeltaL_i) - M_i(0)] is the part of the lines' moment the length changes make at the
+    current pitch (the recorded ``cable_moment``); a tension of 0 is a slack line, cable_tension_max a
+    slipping brake."""
+    c, s = cos_sin(x[X.platform_pitch])
+    m = 0.0
+    lo = math.inf
+    hi = -math.inf
+    ea = q[Q.cable_axial_stiffness]
+    t_max = q[Q.cable_tension_max]
+    rest = q[Q.cable_unstretched_length]
+    for i in range(int(q[Q.cable_count])):
+        length, arm, _ = _cable_geometry(q, i, c, s, surge)
+        t = line_tension(ea, rest + x[X.cable_length_1 + i], t_max, length)
+        lo = min(lo, t)
+        hi = max(hi, t)
+        m += (t - line_tension(ea, rest, t_max, length)) * arm / length
+    return m, lo, hi
 
 
 @njit(cache=True, error_model="numpy")
 def cable_active_moment(q, x, surge=0.0):
-    """sum_i [M_i(DeltaL_i) - M_i(0)] at the current pitch: the part of the lines' moment the length
-    changes make (the recorded ``cable_moment``) [N m]."""
-    pitch = x[X.platform_pitch]
-    m = 0.0
-    for i in range(int(q[Q.cable_count])):
-        m += cable_line(q, i, pitch, surge, x[X.cable_length_1 + i])[1] - cable_line(q, i, pitch, surge, 0.0)[1]
-    return m
+    """sum_i [M_i(DeltaL_i) - M_i(0)] at the current pitch [N m] (see :func:`cable_record`)."""
+    return cable_record(q, x, surge)[0]
 
 
 @njit(cache=True, error_model="numpy")
 def cable_tension_range(q, x, surge=0.0):
-    """(smallest, largest) line tension T_i [N] at state ``x`` (0: a slack line; cable_tension_max: a
-    slipping brake)."""
-    lo = math.inf
-    hi = -math.inf
-    pitch = x[X.platform_pitch]
-    for i in range(int(q[Q.cable_count])):
-        t = cable_line(q, i, pitch, surge, x[X.cable_length_1 + i])[0]
-        lo = min(lo, t)
-        hi = max(hi, t)
+    """(smallest, largest) line tension T_i [N] at state ``x`` (see :func:`cable_record`)."""
+    _, lo, hi = cable_record(q, x, surge)
     return lo, hi
 
 
@@ -290,22 +316,20 @@ def ballast_moment(q, x):
 @njit(cache=True, error_model="numpy")
 def actuator_rates(q, x, u, dx):
     """dm_b/dt and dDeltaL_i/dt of the ballast and cable actuators (module docstring)."""
-    per_mass = q[Q.ballast_moment_per_mass]
     water = q[Q.ballast_water_max]
     pump = q[Q.ballast_pump_rate_max]
-    target = _sat(u[U.ballast_moment_command] / per_mass, -water, water) if per_mass > 0.0 else 0.0
-    dx[X.ballast_mass] = _sat((target - x[X.ballast_mass]) / q[Q.ballast_time_constant], -pump, pump)
+    target = _sat(u[U.ballast_moment_command] * q[Q.ballast_mass_per_moment], -water, water)
+    dx[X.ballast_mass] = _sat((target - x[X.ballast_mass]) * q[Q.ballast_inverse_lag], -pump, pump)
     n = int(q[Q.cable_count])
     lo = q[Q.cable_length_min]
     hi = q[Q.cable_length_max]
     rate = q[Q.cable_length_rate_max]
-    for i in range(ACTUATOR_CAPACITY):
-        if i < n:
-            target = _sat(u[U.cable_length_command_1 + i], lo, hi)
-            dx[X.cable_length_1 + i] = _sat((target - x[X.cable_length_1 + i]) / q[Q.cable_time_constant],
-                                            -rate, rate)
-        else:
-            dx[X.cable_length_1 + i] = 0.0
+    inverse_lag = q[Q.cable_inverse_lag]
+    for i in range(n):
+        target = _sat(u[U.cable_length_command_1 + i], lo, hi)
+        dx[X.cable_length_1 + i] = _sat((target - x[X.cable_length_1 + i]) * inverse_lag, -rate, rate)
+    for i in range(n, ACTUATOR_CAPACITY):
+        dx[X.cable_length_1 + i] = 0.0
 
 
 @njit(cache=True, error_model="numpy")
@@ -469,8 +493,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     y[Y.tower_top_acceleration] = h_t * phi_ddot
     y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, phi_ddot)
     y[Y.ballast_moment] = ballast_moment(q, x)
-    y[Y.cable_moment] = cable_active_moment(q, x)
-    y[Y.cable_tension_min], y[Y.cable_tension_max] = cable_tension_range(q, x)
+    y[Y.cable_moment], y[Y.cable_tension_min], y[Y.cable_tension_max] = cable_record(q, x)
 
 
 @njit(cache=True, error_model="numpy")
@@ -506,11 +529,12 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.pitch_actuator_frequency] = v["pitch_actuator_frequency"]
     q[Q.pitch_actuator_damping] = v["pitch_actuator_damping"]
     q[Q.torque_time_constant] = v["torque_time_constant"]
-    q[Q.ballast_time_constant] = v["ballast_time_constant"]
     q[Q.ballast_moment_per_mass] = GRAVITY * actuator_geometry.ballast_lever(v)
+    q[Q.ballast_mass_per_moment] = 1.0 / q[Q.ballast_moment_per_mass] if q[Q.ballast_moment_per_mass] > 0.0 else 0.0
+    q[Q.ballast_inverse_lag] = 1.0 / v["ballast_time_constant"]
+    q[Q.cable_inverse_lag] = 1.0 / v["cable_time_constant"]
     q[Q.ballast_water_max] = actuator_geometry.ballast_water_max(v)
     q[Q.ballast_pump_rate_max] = actuator_geometry.ballast_pump_rate_max(v)
-    q[Q.cable_time_constant] = v["cable_time_constant"]
     z_h = v["hub_height"]
     z_b = v["tower_base_height"]
     z_rc = z_h - v["thrust_lever"]
@@ -522,7 +546,6 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     per_metre = m_t / L if L > 0.0 else 0.0
     q[Q.tower_inertia_moment] = m_rna * (z_h - z_rc) * L + per_metre * (L ** 3 / 3.0 + (z_b - z_rc) * L ** 2 / 2.0)
     lines = CableLines.from_values(v)
-    q[Q.cable_first_azimuth] = v["cable_first_azimuth"]
     q[Q.cable_fairlead_radius] = lines.fairlead_radius
     q[Q.cable_fairlead_height] = lines.fairlead_height
     q[Q.cable_anchor_radius] = lines.anchor_radius
@@ -534,6 +557,9 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.cable_length_max] = v["cable_length_max"]
     q[Q.cable_length_rate_max] = v["cable_length_rate_max"]
     q[Q.cable_rest_moment] = lines.rest_moment
+    for i, a in enumerate(lines.azimuths):
+        q[Q.cable_cos_azimuth_1 + i] = math.cos(a)
+        q[Q.cable_sin_azimuth_1 + i] = math.sin(a)
     n = int(v["cable_count"])
     q[Q.cable_count] = n
     for i in range(n):
@@ -665,7 +691,8 @@ class Plant:
     def line_tensions(self, pitch: float, delta_lengths=(), surge: float = 0.0) -> np.ndarray:
         """T_i of every cable [N] (eq:line)."""
         x = self.line_state(pitch, delta_lengths)
-        return np.array([cable_line(self.q, i, pitch, float(surge), x[X.cable_length_1 + i])[0]
+        c, s = math.cos(pitch), math.sin(pitch)
+        return np.array([cable_line(self.q, i, c, s, float(surge), x[X.cable_length_1 + i])[0]
                          for i in range(int(self.q[Q.cable_count]))])
 
     def pitch_stiffness_at(self, pitch: float = 0.0, step: float = 1e-6) -> float:

@@ -162,7 +162,7 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
     r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, phi_ddot)
     r[C.ballast_moment] = plant_model.ballast_moment(q, x)
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
-    r[C.cable_moment] = plant_model.cable_active_moment(q, x)
+    r[C.cable_moment], r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_record(q, x)
     m = 0.0
     for i in range(int(q[Q.cable_count])):
         m += q[Q.cable_gain + i] * u[U.cable_length_command_1 + i]
@@ -171,7 +171,6 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
     r[C.torque_compensation] = reported[1]
     r[C.fault] = reported[2]
     r[C.ballast_mass] = x[X.ballast_mass]
-    r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_tension_range(q, x)
 
 
 @njit(cache=True)
