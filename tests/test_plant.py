@@ -543,6 +543,9 @@ def test_line_loads_take_a_surge_displacement_for_a_surge_state(usflowt):
     assert float(pm.cable_pitch_moment(usflowt.q, x, 5.0)) == pytest.approx(
         sum(lines.load(i, 0.02, 5.0)[1] for i in range(3)) - lines.rest_moment, rel=1e-12)
     assert float(pm.cable_pitch_moment(usflowt.q, x)) == pytest.approx(usflowt.line_moment(0.02), rel=1e-15)
+    force = float(pm.cable_surge_force(usflowt.q, x, 5.0))
+    assert force == pytest.approx(sum(lines.load(i, 0.02, 5.0)[2] for i in range(3)), rel=1e-12)
+    assert force < 0.0 < float(pm.cable_surge_force(usflowt.q, x, -5.0))  # the lines pull the platform back
 
 
 def test_the_plants_cos_sin_is_the_library_ones_to_rounding():

@@ -273,6 +273,17 @@ def cable_pitch_moment(q, x, surge=0.0):
 
 
 @njit(cache=True, error_model="numpy")
+def cable_surge_force(q, x, surge=0.0):
+    """sum_i f_x,i: the lines' horizontal (surge) force on the platform [N], for a surge state to use
+    (eq:line; the pitch-only plant does not)."""
+    c, s = cos_sin(x[X.platform_pitch])
+    f = 0.0
+    for i in range(int(q[Q.cable_count])):
+        f += cable_line(q, i, c, s, surge, x[X.cable_length_1 + i])[2]
+    return f
+
+
+@njit(cache=True, error_model="numpy")
 def cable_record(q, x, surge=0.0):
     """(active moment [N m], smallest and largest line tension [N]) at state ``x``: the active moment
     sum_i [M_i(DeltaL_i) - M_i(0)] is the part of the lines' moment the length changes make at the
