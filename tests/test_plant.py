@@ -533,7 +533,7 @@ def test_line_loads_take_a_surge_displacement_for_a_surge_state(usflowt):
     h = 1e-4
     for i in range(lines.count):
         for phi, s in ((0.0, 0.0), (0.05, 3.0), (-0.03, -5.0)):
-            t, m, fx = lines.load(i, phi, s)
+            _, m, fx = lines.load(i, phi, s)
             assert fx == pytest.approx(-(energy(i, phi, s + h) - energy(i, phi, s - h)) / (2 * h), rel=1e-6)
             assert m == pytest.approx(-(energy(i, phi + h, s) - energy(i, phi - h, s)) / (2 * h), rel=1e-6)
     t0 = [lines.load(i, 0.0, 0.0)[0] for i in range(3)]

@@ -159,7 +159,7 @@ def test_commands_follow_the_controller_outputs(ps):
                                rtol=1e-12, atol=1e-3)
     scale = np.abs(ts["cable_moment_command"]).max()
     assert scale > 1e5
-    lag = int(round(params["cable_time_constant"] / 0.05))
+    lag = round(params["cable_time_constant"] / 0.05)
     late = slice(lag + 20, None)
     assert np.corrcoef(ts["cable_moment"][late], ts["cable_moment_command"][:-lag][20:])[0, 1] > 0.9
     assert np.abs(ts["cable_moment"]).max() == pytest.approx(scale, rel=0.3)

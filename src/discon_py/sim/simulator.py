@@ -67,7 +67,7 @@ NTM wind (:func:`discon_py.sim.wind.for_turbine`) and runs one case.  To run
 many cases of one controller, build the plant once
 (``Plant.from_parameters(params)``, about 15 ms) and the record once
 (``params.record()``) and pass ``plant=`` and ``record=``; ``output_every``
-thins the stored rows (an 800 s case at 0.01 s is 80 001 rows x 24 columns,
+thins the stored rows (an 800 s case at 0.01 s is 80 001 rows x 27 columns,
 15 MB).  Results depend only on (parameters, wind, time steps, initial
 state): they are bit-identical across processes on one machine (Numba
 compiles for the host CPU, so another CPU model may round differently).
