@@ -34,9 +34,11 @@ def _coupled(iea, **changes) -> Plant:
 
 
 def _stiffness(p: Plant) -> np.ndarray:
+    """The structure's linear stiffness; in pitch the file's k_t, the cable lines' passive part included."""
     q, g = p.q, pm.GRAVITY
+    k_t = p.values["pitch_stiffness"]
     return np.array([[q[Q.surge_stiffness], q[Q.surge_pitch_stiffness], 0.0],
-                     [q[Q.surge_pitch_stiffness], q[Q.pitch_stiffness], -g * q[Q.tower_participation]],
+                     [q[Q.surge_pitch_stiffness], k_t, -g * q[Q.tower_participation]],
                      [0.0, -g * q[Q.tower_participation], q[Q.tower_stiffness]]])
 
 
@@ -79,6 +81,16 @@ def test_linearised_structure_is_minus_inverse_mass_times_stiffness(iea):
 def test_undamped_coupled_structure_conserves_energy(iea):
     p = _coupled(iea)
     m, k = structure_mass_matrix(p.values), _stiffness(p)
+    k[1, 1] = p.q[Q.pitch_stiffness]  # the hydrostatic part: the cable lines' nonlinear moment is integrated below
+    probe = np.zeros(N_STATES)
+
+    def line_potential(phi):  # -int_0^phi M_lines dphi (Gauss-Legendre, 16 points)
+        nodes, weights = np.polynomial.legendre.leggauss(16)
+        total = 0.0
+        for a, w in zip(0.5 * phi * (nodes + 1.0), weights):
+            probe[X.platform_pitch] = a
+            total -= 0.5 * phi * w * pm.cable_pitch_moment(p.q, probe)
+        return total
     x = np.zeros(N_STATES)
     x[X.platform_pitch] = math.radians(2.0)
     x[X.platform_surge] = 3.0
@@ -90,7 +102,7 @@ def test_undamped_coupled_structure_conserves_energy(iea):
     def energy(x):
         r = np.array([x[i] for i in POSITIONS])
         v = np.array([x[i] for i in RATES])
-        return 0.5 * v @ m @ v + 0.5 * r @ k @ r
+        return 0.5 * v @ m @ v + 0.5 * r @ k @ r + line_potential(x[X.platform_pitch])
 
     e0 = energy(x)
     for step in range(6000):  # 60 s at 0.01 s: many tower cycles, two pitch cycles

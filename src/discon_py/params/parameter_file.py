@@ -281,6 +281,8 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
             key = "platform.tower_participation_mass" if rigid_tower_ok else "platform.surge_pitch_mass"
             raise ParameterError(source, key, "couplings that keep the mass matrix over surge, pitch and the "
                                  "tower mode positive definite", v[key.split(".")[1]])
+    from .actuator_geometry import check as check_actuators
+    check_actuators(v, source)
 
 
 def load(path: str | os.PathLike, check_table: bool = True) -> ParameterSet:

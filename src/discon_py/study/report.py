@@ -88,13 +88,19 @@ def _max(values) -> float:
     return float(np.max(a)) if a.size else float("nan")
 
 
+def _min(values) -> float:
+    a = _finite(values)
+    return float(np.min(a)) if a.size else float("nan")
+
+
 AGGREGATE: dict[str, Callable] = {
     "speed_std": _mean, "speed_max": _max, "overspeed": _max, "speed_mean": _mean,
     "tower_mean_moment": _mean, "tower_std_moment": _mean, "tower_max_moment": _max,
     "tower_std": _mean, "tower_max": _max, "tower_del": metrics_module.combined_del,
     "power_mean": _mean, "pitch_travel": _mean, "torque_travel": _mean,
-    "ballast_effort": _mean, "ballast_max": _max, "ballast_travel": _mean,
+    "ballast_effort": _mean, "ballast_max": _max, "ballast_travel": _mean, "ballast_mass_moved": _mean,
     "cable_effort": _mean, "cable_max": _max, "cable_travel": _mean,
+    "cable_tension_min": _min, "cable_tension_max": _max,
     "platform_pitch_mean": _mean, "platform_pitch_std": _mean, "wind_mean": _mean,
     "fault_steps": lambda v: float(np.sum(_finite(v))), "kept_seconds": _mean,
 }
@@ -440,8 +446,11 @@ SUMMARY_COLUMNS = (
     ("pitch travel [deg]", "pitch_travel", "{:.0f}", 180.0 / math.pi),
     ("torque travel [MN m]", "torque_travel", "{:.2f}", 1e-6),
     ("ballast effort [MN m]", "ballast_effort", "{:.1f}", 1e-6),
+    ("ballast water moved [t]", "ballast_mass_moved", "{:.0f}", 1e-3),
     ("cable effort [MN m]", "cable_effort", "{:.1f}", 1e-6),
     ("cable travel [MN m]", "cable_travel", "{:.0f}", 1e-6),
+    ("cable tension min [kN]", "cable_tension_min", "{:.0f}", 1e-3),
+    ("cable tension max [kN]", "cable_tension_max", "{:.0f}", 1e-3),
     ("platform pitch STD [deg]", "platform_pitch_std", "{:.2f}", 180.0 / math.pi),
     ("cases with a fault code", "faulted", "{:d}"),
     ("diverged", "diverged", "{:d}"),
@@ -596,7 +605,9 @@ def write_report(result, outdir) -> list[Path]:
                f"{ref:g} m/s ({result.tower_normaliser / 1e6:.2f} MN m); mean power over all cases; pitch travel = "
                f"sum |d beta| per case (mean); tower DEL combined over the cases as (mean DEL^m)^(1/m); cases "
                f"with a fault code: the law reported a fault in the kept window (e.g. its overspeed shutdown, after "
-               f"which the rotor stops and the speed deviation reaches 1).", "",
+               f"which the rotor stops and the speed deviation reaches 1); ballast water moved = sum |d m_b| per "
+               f"case (mean); cable tension min / max = the smallest / largest line tension of any case (0: a line "
+               f"went slack; actuators.cable_tension_max: a winch brake slipped).", "",
                f"DEL choices: {choices}.", ""] + summary_table(rows)
     if getattr(result, "skipped", None):
         summary += [""] + skipped_section(result)
