@@ -15,7 +15,7 @@ discon_py is no worse than ROSCO on each (power: at least 99 % of ROSCO's), with
 
 A controller's run is kept per case and reused (ROSCO's always, discon_py's while the file's
 controller record is unchanged; delete a folder to rerun it);
-``--report-only`` only writes the table.  Needs ``$OPENFAST`` and ``$TURBSIM`` (or both on PATH)
+``--report-only`` only writes the table, ``--figures`` an overlay figure per case as well.  Needs ``$OPENFAST`` and ``$TURBSIM`` (or both on PATH)
 and the ``rosco`` package.
 """
 from __future__ import annotations
@@ -87,6 +87,17 @@ def run_case(model: str, params: str, speed: float, seed: int, tmax: float, out:
     return folder
 
 
+def write_figure(folder: Path, title: str) -> Path:
+    """``CASE/compare.png``: generator speed, blade pitch and platform pitch of both runs overlaid."""
+    from discon_py.openfast.figure import plot_cases
+    from discon_py.openfast.output import read_output, to_time_series
+    series = [(label, to_time_series(read_output(folder / kind / f"{kind}.outb")))
+              for label, kind in (("discon_py", "discon_py"), ("ROSCO", "rosco"))]
+    path = folder / "compare.png"
+    plot_cases(series, path, 100.0, title=title)
+    return path
+
+
 def margins(ours: dict, rosco: dict) -> dict[str, float]:
     """Relative margin per criterion: > 0 means discon_py is better than the bound."""
     out = {}
@@ -137,6 +148,7 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("-o", "--output", default="out/vs_rosco")
     ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--figures", action="store_true", help="also write CASE/compare.png for every case")
     args = ap.parse_args(argv)
     out = Path(args.output).resolve()
     if not args.report_only:
@@ -145,6 +157,10 @@ def main(argv=None) -> int:
             for folder in pool.map(lambda c: run_case(args.model, args.params, c[0], c[1], args.tmax, out),
                                    cases):
                 print(f"done {folder.name}", flush=True)
+    if args.figures:
+        for v in args.speeds:
+            for seed in args.seeds:
+                write_figure(case_dir(out, v, seed), f"{Path(args.model).stem}: {v:g} m/s, TurbSim seed {seed}")
     text, met = verdict_table(out, args.speeds, args.seeds)
     header = (f"# discon_py (`{args.params}`) against ROSCO in OpenFAST\n\n"
               f"Model `{Path(args.model).name}`; TurbSim IEC class B NTM; TMax {args.tmax:g} s, metrics after "

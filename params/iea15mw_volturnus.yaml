@@ -27,11 +27,11 @@ platform:
   # The tuning's eq:ptfm values (pitch_inertia, pitch_damping, pitch_stiffness, thrust_lever) are the
   # [REF] one-DOF equivalent the shipped gains were tuned and flown in OpenFAST with.  OpenFAST's own
   # model gives J_t 5.55e10 and k_t 2.80e9 about z_rc (bench/openfast_plant_properties.py) and a free
-  # decay of 28.9 s with damping ratio 0.024-0.015 from 5 deg (bench/openfast_free_decay.py); with the
-  # [REF] values and this D_t the built-in simulator is closer to OpenFAST in turbulence (README,
-  # "The built-in simulator against OpenFAST"): D_t stands for damping the plant does not model.
+  # decay of 28.9 s with damping ratio 0.024-0.015 from 5 deg (bench/openfast_free_decay.py), i.e.
+  # D_t about 2e8; the built-in simulator agrees with OpenFAST as well with either D_t (README, "The
+  # built-in simulator against OpenFAST"), and D_t stays at the value the gains were flown with.
   pitch_inertia: 5.43e10   # [REF] I_eff incl. added mass, kg m^2
-  pitch_damping: 7.70e8   # [REF]-based effective linear damping, 3 % of critical, N m s/rad (see above)
+  pitch_damping: 7.70e8   # [REF] 3 % of critical, N m s/rad (see above)
   pitch_stiffness: 3.03e9   # [REF] C_eff, N m/rad
   pitch_stiffness_includes_lines: true   # the mooring lines are the cable line model: C_eff holds them
   thrust_lever: 156.0   # [REF] hub 150 m minus z_rc -6 m

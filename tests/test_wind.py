@@ -356,15 +356,19 @@ def test_turbsim_field_reduces_to_the_rotor_equivalent_or_the_disc_mean(tmp_path
     """A sheared, time-varying field: the default is (mean of u^3 over the disc)^(1/3), above the plain mean."""
     y = np.linspace(-140.0, 140.0, 15)
     z = np.linspace(10.0, 290.0, 15)
-    t = np.arange(0.0, 10.0, 0.5)
+    t = np.arange(0.0, 30.0, 0.5)
     u = _write_bts(tmp_path / "shear.bts", lambda t, y, z: 12.0 * (z / 150.0) ** 0.14 * (1.0 + 0.05 * np.sin(t)) + 0 * y,
                    y, z, t, 150.0, 12.0)
     inside = (y[:, None] ** 2 + (z[None, :] - 150.0) ** 2) <= 120.0 ** 2
     equivalent = wind.read_turbsim(tmp_path / "shear.bts", 120.0, 150.0)
     mean = wind.read_turbsim(tmp_path / "shear.bts", 120.0, 150.0, average="mean")
+    # OpenFAST's time: the plane of file time t reaches the rotor (140 m) / (12 m/s) later
+    lead = 140.0 / 12.0
+    kept = t >= lead
+    np.testing.assert_allclose(equivalent.time, t[kept] - lead, atol=1e-5)
     # the file holds 16-bit integers: compare at its resolution
-    np.testing.assert_allclose(equivalent.speed, np.cbrt((u[:, inside] ** 3).mean(axis=1)), rtol=2e-4)
-    np.testing.assert_allclose(mean.speed, u[:, inside].mean(axis=1), rtol=2e-4)
+    np.testing.assert_allclose(equivalent.speed, np.cbrt((u[kept][:, inside] ** 3).mean(axis=1)), rtol=2e-4)
+    np.testing.assert_allclose(mean.speed, u[kept][:, inside].mean(axis=1), rtol=2e-4)
     assert np.all(equivalent.speed > mean.speed * 1.001)
     assert equivalent.mean_speed == 12.0 and "rotor-equivalent" in equivalent.description
     with pytest.raises(ValueError, match="average must be one of"):

@@ -35,6 +35,7 @@ def plot_cases(cases: Sequence[tuple[str, object]], path: str | os.PathLike, tra
             ax.axvspan(0.0, transient, color="0.9", zorder=0)
         ax.set_ylabel(label)
         ax.grid(True, lw=0.3)
+        ax.ticklabel_format(axis="y", useOffset=False)  # a constant signal reads as its value, not as an offset
     axes[0].legend(loc="upper right", fontsize="small")
     axes[-1].set_xlabel("time [s] (shaded: transient not in the metrics)")
     if title:

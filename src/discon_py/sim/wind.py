@@ -479,9 +479,11 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     height when None), at each time: with ``average="equivalent"`` (the default) the rotor-equivalent
     wind speed ``v(t) = ((1/A) int_A u^3 dA)^(1/3)`` (IEC 61400-12-1's REWS, the speed of a uniform wind
     with the disc's kinetic-energy flux: the rotor's power follows it, and in shear it is above the
-    plain mean); with ``"mean"`` the disc average ``(1/A) int_A u dA`` of the module docstring.  The time axis is the
-    file's, which is the time at which OpenFAST's InflowWind presents each plane at the rotor
-    (Taylor's frozen turbulence at the mean speed).  Read with openfast-io's reader (the ``openfast``
+    plain mean); with ``"mean"`` the disc average ``(1/A) int_A u dA`` of the module docstring.  The time axis is OpenFAST's: InflowWind starts a
+    non-periodic full field half its grid width upstream, so the plane of file time t reaches the
+    rotor at ``t - (W / 2) / U`` (W the grid width, U the mean speed; Taylor's frozen turbulence), and
+    the samples before time 0 are dropped (measured: OpenFAST's hub wind equals the file's hub point
+    10 s later for a 280 m grid at 14 m/s).  Read with openfast-io's reader (the ``openfast``
     extra)."""
     try:
         from openfast_io.turbsim_file import TurbSimFile
@@ -506,7 +508,12 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     u = np.asarray(field["u"][0], dtype=float)  # (nt, ny, nz)
     disc = u[:, inside]
     speed = np.cbrt(np.mean(disc ** 3, axis=1)) if average == "equivalent" else disc.mean(axis=1)
-    t = np.asarray(field["t"], dtype=float)
+    # InflowWind advects a (non-periodic) full field so that its plane at file time t reaches the
+    # rotor at t - (half the grid width) / (mean speed): shift to the rotor's time, drop t < 0
+    lead = 0.5 * (y[-1] - y[0]) / float(field["uRef"]) if float(field["uRef"]) > 0.0 else 0.0
+    t = np.asarray(field["t"], dtype=float) - lead
+    keep = t >= -1e-9
+    t, speed = np.maximum(t[keep], 0.0), speed[keep]
     return WindSeries(t, speed, mean_speed=float(field["uRef"]),
                       description=f"TurbSim {Path(path).name}: {'rotor-equivalent' if average == 'equivalent' else 'disc'} "
                                   f"average over {int(inside.sum())} grid points",
