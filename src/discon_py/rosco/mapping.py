@@ -115,6 +115,9 @@ DEFAULT_NOTES = {
     "platform": "a generic floating platform scaled to the rotor (ASSUMPTION): thrust lever = hub height, "
                 "rated thrust heels it 5 deg, pitch period 30 s, 5 % of critical damping",
     "controller.safety.overspeed_protection": "false, as ROSCO with SD_Mode 0",
+    "platform.pitch_stiffness_includes_lines": "false: a DISCON.IN knows no cable lines, so the generic "
+                                               "platform's k_t is its own and the simulator's default lines "
+                                               "(ASSUMPTION) add to it",
 }
 
 
@@ -566,6 +569,7 @@ def mapping_to_data(d: DisconIn, mp: Mapping, companion: dict[str, Any], compani
         default("controller.torque.k_omega2", 0.5 * rho * area * radius ** 3 * cp_max / (tsr ** 3 * gearbox ** 3))
     # platform placeholders (ASSUMPTION, see DEFAULT_NOTES)
     default("platform.thrust_lever", float(m["turbine.hub_height"]))
+    default("platform.pitch_stiffness_includes_lines", False)
     if est is not None and "turbine.rated_wind_speed" in m:
         v = float(m["turbine.rated_wind_speed"])
         thrust = 0.5 * rho * area * v * v * est[1]
