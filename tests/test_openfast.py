@@ -429,7 +429,10 @@ def test_the_study_in_openfast_on_dask_and_mpi(umaine_model, openfast_exe, turbs
     assert row["status"] == "ok" and row["fault_steps"] == 0.0
     assert 0.9 < row["speed_mean"] < 1.1 and row["overspeed"] < 0.2
     assert 5e6 < row["power_mean"] < 1.6e7
-    assert {k: v for k, v in row.items()} == {k: v for k, v in mpi[0].items()}  # OpenFAST is deterministic
+    assert row.keys() == mpi[0].keys()
+    for k, v in row.items():  # OpenFAST is deterministic; a metric OpenFAST has no channel for is NaN in both
+        other = mpi[0][k]
+        assert v == other or (isinstance(v, float) and math.isnan(v) and math.isnan(other)), k
     facts = json.loads((tmp_path / "dask" / "study.json").read_text())
     assert "Dask" in facts["engine"]
     assert (tmp_path / "dask" / "report.md").read_text().startswith("# Controller study in OpenFAST")
