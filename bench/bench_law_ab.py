@@ -7,7 +7,7 @@ On a shared machine the load changes between two runs of ``bench_law.py``; here 
 timed in alternating repeats within one process on the same inputs (best and median of R
 repeats), so a difference of a few ns/step is visible.  The ``before`` package is copied into a
 temporary folder as ``discon_py_before`` (the package uses relative imports only; its Numba
-cache goes there too).  Both read params/usflowt.yaml, so the older copy must know its keys.  Cases: the full USFLOWT law and the PI-and-torque-only law (as ``bench_law.py``)
+cache goes there too).  Both read params/usflowt.yaml; keys the older copy does not know are left out of its copy (and named when they do not hold their defaults).  Cases: the full USFLOWT law and the PI-and-torque-only law (as ``bench_law.py``)
 for both, and, for the working tree, the ROSCO-compatible law read from ROSCO's NREL 5 MW and
 IEA 15 MW DISCON.IN files restricted to the common feature set (needs the ``rosco`` wheel).
 """
@@ -91,13 +91,18 @@ def main() -> None:
     shutil.copytree(args.before, tmp / "discon_py_before", ignore=shutil.ignore_patterns("__pycache__"))
     sys.path.insert(0, str(tmp))
     import bench_law
+    from package_layouts import known_keys_only
 
+    from discon_py.params.parameter_file import load
     from discon_py.rosco import convert
 
+    current = load(ROOT / "params" / "usflowt.yaml")
+    case_file = tmp / "usflowt.yaml"
+    current.write(case_file, header="bench_law_ab: params/usflowt.yaml")  # the table path made absolute-safe
     cases = {}
     for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
         m = package(name)
-        ps = m["parameter_file"].load(ROOT / "params" / "usflowt.yaml")
+        ps = m["parameter_file"].load(known_keys_only(case_file, name, current))
         run = runner(m["law"])
         seq = inputs(m["signals"], ps, args.steps)
         for variant, p in (("full USFLOWT law", bench_law.all_features(ps)), ("PI + k omega^2 only", ps)):

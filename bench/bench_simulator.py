@@ -96,32 +96,9 @@ def _modules(name: str) -> dict:
     return modules(name, ("parameter_file", "simulator", "plant"))
 
 
-def _known_keys_only(path: Path, package: str, ps) -> Path:
-    """The case file for ``package``: without the keys its declarations do not know, which must hold
-    their defaults here (a parameter added since leaves the case unchanged only then)."""
-    import importlib
-
-    import yaml
-    try:
-        declarations = importlib.import_module(f"{package}.params.declarations")
-    except ImportError:
-        declarations = importlib.import_module(f"{package}.declarations")
-    from discon_py.params.declarations import BY_KEY
-    known = set(declarations.BY_KEY)
-    data = yaml.safe_load(path.read_text())
-    for key, p in BY_KEY.items():
-        if key in known:
-            continue
-        if ps[p.name] != p.default:
-            raise SystemExit(f"{key} = {ps[p.name]!r} is not its default {p.default!r}: {package} cannot fly this case")
-        node = data
-        *parents, leaf = key.split(".")
-        for part in parents:
-            node = node.get(part, {})
-        node.pop(leaf, None)
-    out = path.with_name(f"case_{package}.yaml")
-    out.write_text(yaml.safe_dump(data, sort_keys=False))
-    return out
+def known_keys_only(path, package, ps):
+    from package_layouts import known_keys_only as prune
+    return prune(path, package, ps)
 
 
 def paired_before(args) -> None:
@@ -139,7 +116,7 @@ def paired_before(args) -> None:
     cases = {}
     for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
         m = _modules(name)
-        ps = m["parameter_file"].load(_known_keys_only(path, name, p))
+        ps = m["parameter_file"].load(known_keys_only(path, name, p))
         plant, record = m["plant"].Plant.from_parameters(ps), ps.record()
         sim = m["simulator"]
         cases[label] = (lambda sim=sim, ps=ps, plant=plant, record=record:

@@ -3,6 +3,7 @@ subpackage layout (from 2026-12-17), else the flat one of earlier revisions."""
 from __future__ import annotations
 
 import importlib
+from pathlib import Path
 
 #: module -> its place in the subpackage layout (the flat layout names it by itself)
 SUBPACKAGE_PATHS = {"law": "law.step", "parameter_file": "params.parameter_file", "signals": "law.signals",
@@ -17,3 +18,32 @@ def modules(package: str, names) -> dict:
         except ModuleNotFoundError:
             continue
     raise ModuleNotFoundError(f"{package}: neither the subpackage nor the flat layout of discon_py")
+
+
+def known_keys_only(path: Path, package: str, ps) -> Path:
+    """The case file for ``package``: without the keys its declarations do not know.  A key that
+    holds its default leaves the case unchanged; one that does not is reported, and the earlier
+    package flies the case with its own model of what that key describes (the series then differ)."""
+    import importlib
+
+    import yaml
+    try:
+        declarations = importlib.import_module(f"{package}.params.declarations")
+    except ImportError:
+        declarations = importlib.import_module(f"{package}.declarations")
+    from discon_py.params.declarations import BY_KEY
+    known = set(declarations.BY_KEY)
+    data = yaml.safe_load(path.read_text())
+    for key, p in BY_KEY.items():
+        if key in known:
+            continue
+        if ps[p.name] != p.default:
+            print(f"note: {key} = {ps[p.name]!r} (default {p.default!r}) is unknown to {package}: left out there")
+        node = data
+        *parents, leaf = key.split(".")
+        for part in parents:
+            node = node.get(part, {})
+        node.pop(leaf, None)
+    out = path.with_name(f"case_{package}.yaml")
+    out.write_text(yaml.safe_dump(data, sort_keys=False))
+    return out
