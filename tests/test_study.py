@@ -168,6 +168,12 @@ def test_grid_options_and_their_errors():
         parse_controllers("fuzzy")
     with pytest.raises(ValueError, match="--seeds must be >= 1"):
         parse_seeds("0")
+    assert parse_seeds("1001,") == (1001,) and parse_seeds("1001:1003") == (1001, 1002, 1003)
+    assert len(parse_seeds("100")) == 100
+    with pytest.raises(ValueError, match=r"--seeds 1001 would be 1001 seeds .*write '1001,'"):
+        parse_seeds("1001")
+    with pytest.raises(ValueError, match="end is below its start"):
+        parse_seeds("5:3")
     with pytest.raises(ValueError, match="must exceed the discarded transient"):
         StudySpec(duration=150.0)
     with pytest.raises(ValueError, match="ballast mode must be one of"):

@@ -156,7 +156,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "each turbine's own, every integer speed between its rated and cut-out wind speed)")
     p.add_argument("--speed-step", type=int, default=1,
                    help="keep every N-th m/s of each turbine's own wind speeds, from its first (default 1)")
-    p.add_argument("--seeds", default="6", help="number of seeds N (seeds 1..N) or a comma list (default 6)")
+    p.add_argument("--seeds", default="6", help="number of seeds N (seeds 1..N, at most 100), a comma list ('1001,' is the one seed 1001) or a range a:b (default 6)")
     p.add_argument("--duration", type=float, default=800.0)
     p.add_argument("--transient", type=float, default=200.0, help="seconds discarded at the start (default 200)")
     p.add_argument("--controllers", default=None,

@@ -49,17 +49,32 @@ def parse_speeds(text: str | None) -> tuple[float, ...] | None:
     return tuple(dict.fromkeys(out))
 
 
+#: the largest seed count ``--seeds N`` takes; more is refused as a likely seed number
+MAX_SEED_COUNT = 100
+
+
 def parse_seeds(text) -> tuple[int, ...]:
-    """"6" -> seeds 1..6; "1,4,5" -> those seeds."""
+    """"6" -> seeds 1..6; "1,4,5" or "1001," -> those seeds; "1001:1003" -> seeds 1001..1003.
+
+    A bare count above :data:`MAX_SEED_COUNT` is refused: "1001" is far more often meant as the
+    seed 1001 (a TurbSim seed) than as 1001 seeds, and the study would run for days."""
     if text is None:
         return SEEDS
     text = str(text).strip()
     if "," in text:
         seeds = tuple(dict.fromkeys(int(s) for s in text.split(",") if s.strip()))
+    elif ":" in text:
+        first, last = (int(x) for x in text.split(":", 1))
+        if last < first:
+            raise ValueError(f"--seeds {text}: the range's end is below its start")
+        seeds = tuple(range(first, last + 1))
     else:
         n = int(text)
         if n < 1:
             raise ValueError(f"--seeds must be >= 1, found {n}")
+        if n > MAX_SEED_COUNT:
+            raise ValueError(f"--seeds {n} would be {n} seeds (1..{n}); for the one seed {n} write '{n},', for a "
+                             f"range 'a:b'; a count is at most {MAX_SEED_COUNT}")
         seeds = tuple(range(1, n + 1))
     if not seeds:
         raise ValueError(f"no seed in {text!r}")
