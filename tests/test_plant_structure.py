@@ -152,7 +152,11 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
     q = p.q
     expected = (thrust * q[Q.tower_thrust_arm] + pm.GRAVITY * q[Q.tower_participation] * 0.1 - 6.5e7
                 - q[Q.tower_inertia_moment] * phi_dd - q[Q.tower_surge_inertia] * sx - q[Q.tower_modal_arm] * d_dd)
-    assert pm.tower_base_moment(q, x, thrust, phi_dd) == pytest.approx(expected, rel=1e-12)
+    dx = np.zeros(N_STATES)
+    pm.rates(q, x, np.zeros(N_COMMANDS), 0.0, thrust, dx)  # its rate entries are (x'', phi'', d'')
+    np.testing.assert_allclose([dx[X.platform_surge_rate], dx[X.platform_pitch_rate], dx[X.tower_deflection_rate]],
+                               [sx, phi_dd, d_dd], rtol=1e-12)
+    assert pm.tower_base_moment(q, x, thrust, dx) == pytest.approx(expected, rel=1e-12)
     assert q[Q.tower_modal_arm] == pytest.approx(1.192e6 * q[Q.tower_thrust_arm])
 
 

@@ -16,18 +16,23 @@ from __future__ import annotations
 import numpy as np
 
 
+def tower_participation(values: dict) -> float:
+    """p_m: ``platform.tower_participation_mass``, or the modal mass where that is 0 (kg)."""
+    return values["tower_participation_mass"] or values["tower_modal_mass"]
+
+
 def structure_mass_matrix(values: dict) -> np.ndarray:
     """The structure's 3 x 3 mass matrix over (surge, pitch, tower-top deflection) (module docstring);
     the rows and columns of a degree of freedom that is not modelled are zero."""
     v = values
     m = np.zeros((3, 3))
     m[1, 1] = v["pitch_inertia"]
-    if v.get("surge_mass", 0.0) > 0.0:
+    if v["surge_mass"] > 0.0:
         m[0, 0] = v["surge_mass"]
-        m[0, 1] = m[1, 0] = v.get("surge_pitch_mass", 0.0)
-    m_modal = v.get("tower_modal_mass", 0.0)
+        m[0, 1] = m[1, 0] = v["surge_pitch_mass"]
+    m_modal = v["tower_modal_mass"]
     if m_modal > 0.0:
-        p_m = v.get("tower_participation_mass", 0.0) or m_modal
+        p_m = tower_participation(v)
         m[2, 2] = m_modal
         m[1, 2] = m[2, 1] = p_m * v["thrust_lever"]
         if m[0, 0] > 0.0:
@@ -35,8 +40,28 @@ def structure_mass_matrix(values: dict) -> np.ndarray:
     return m
 
 
+def _modelled(values: dict) -> tuple[np.ndarray, list[int]]:
+    """(the mass matrix, the indices of the degrees of freedom it models)."""
+    m = structure_mass_matrix(values)
+    return m, [k for k in range(3) if m[k, k] > 0.0]
+
+
 def is_positive_definite(values: dict) -> bool:
     """True when the mass matrix over its modelled degrees of freedom is positive definite."""
-    m = structure_mass_matrix(values)
-    active = [k for k in range(3) if m[k, k] > 0.0]
+    m, active = _modelled(values)
     return bool(np.all(np.linalg.eigvalsh(m[np.ix_(active, active)]) > 0.0))
+
+
+def inverse_mass(values: dict) -> np.ndarray:
+    """The inverse of :func:`structure_mass_matrix` over its modelled degrees of freedom (zeros elsewhere).
+
+    Raises ValueError when that mass matrix is not positive definite (a coupling mass too large
+    for the diagonal ones)."""
+    if not is_positive_definite(values):
+        raise ValueError("platform: the mass matrix over surge, pitch and the tower mode is not positive definite "
+                         "(surge_pitch_mass or tower_participation_mass too large for surge_mass, pitch_inertia "
+                         "and tower_modal_mass)")
+    m, active = _modelled(values)
+    out = np.zeros((3, 3))
+    out[np.ix_(active, active)] = np.linalg.inv(m[np.ix_(active, active)])
+    return out

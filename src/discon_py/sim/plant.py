@@ -133,7 +133,7 @@ from ..aero.surfaces import BicubicSurface
 from ..params import actuator_geometry
 from ..params.actuator_geometry import GRAVITY, CableLines
 from ..params.declarations import ACTUATOR_CAPACITY
-from ..params.platform_mass import structure_mass_matrix
+from ..params.platform_mass import inverse_mass, tower_participation
 
 #: one DeltaL_i per cable, as many as the actuator capacity (``X.cable_length_1 + i`` is cable i + 1)
 _CABLE_LENGTHS = tuple(f"cable_length_{i + 1}" for i in range(ACTUATOR_CAPACITY))
@@ -530,13 +530,16 @@ def rk4_step(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_
 
 
 @njit(cache=True, error_model="numpy")
-def tower_base_moment(q, x, thrust, phi_ddot):
-    """M_tb by force summation over the tower and RNA (module docstring), N m, positive downwind."""
-    surge_ddot, _, d_ddot = structure_accelerations(q, x, thrust)
+def tower_base_moment(q, x, thrust, dx):
+    """M_tb by force summation over the tower and RNA (module docstring), N m, positive downwind.
+
+    ``dx`` is dx/dt at ``x`` (:func:`rates`), whose rate entries hold the structure's accelerations:
+    they are read, not computed again."""
     return (thrust * q[Q.tower_thrust_arm] + q[Q.tower_gravity_moment] * x[X.platform_pitch]
             + GRAVITY * q[Q.tower_participation] * x[X.tower_deflection] + q[Q.rna_weight_moment]
-            - q[Q.tower_inertia_moment] * phi_ddot - q[Q.tower_surge_inertia] * surge_ddot
-            - q[Q.tower_modal_arm] * d_ddot)
+            - q[Q.tower_inertia_moment] * dx[X.platform_pitch_rate]
+            - q[Q.tower_surge_inertia] * dx[X.platform_surge_rate]
+            - q[Q.tower_modal_arm] * dx[X.tower_deflection_rate])
 
 
 @njit(cache=True, error_model="numpy")
@@ -558,7 +561,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     y[Y.electrical_power] = q[Q.generator_efficiency] * x[X.generator_torque] * omega_g
     y[Y.platform_pitch_acceleration] = phi_ddot
     y[Y.tower_top_acceleration] = scratch[X.platform_surge_rate] + h_t * phi_ddot + scratch[X.tower_deflection_rate]
-    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, phi_ddot)
+    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, scratch)
     y[Y.ballast_moment] = ballast_moment(q, x)
     y[Y.cable_moment], y[Y.cable_tension_min], y[Y.cable_tension_max] = cable_record(q, x)
 
@@ -574,23 +577,6 @@ def cable_moment(q, delta_lengths):
 
 
 # ------------------------------------------------------------ Python side
-def inverse_mass(values: dict) -> np.ndarray:
-    """The inverse of :func:`~discon_py.params.platform_mass.structure_mass_matrix` over its modelled degrees of freedom (zeros elsewhere).
-
-    Raises ValueError when that mass matrix is not positive definite (a coupling mass too large
-    for the diagonal ones)."""
-    m = structure_mass_matrix(values)
-    active = [k for k in range(3) if m[k, k] > 0.0]
-    sub = m[np.ix_(active, active)]
-    if np.any(np.linalg.eigvalsh(sub) <= 0.0):
-        raise ValueError("platform: the mass matrix over surge, pitch and the tower mode is not positive definite "
-                         "(surge_pitch_mass or tower_participation_mass too large for surge_mass, pitch_inertia "
-                         "and tower_modal_mass)")
-    out = np.zeros((3, 3))
-    out[np.ix_(active, active)] = np.linalg.inv(sub)
-    return out
-
-
 def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     """The plant parameter vector (offsets :data:`Q`) from ParameterSet values and the table grids."""
     v = values
@@ -645,19 +631,19 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
         q[Q.cable_cos_azimuth_1 + i] = math.cos(a)
         q[Q.cable_sin_azimuth_1 + i] = math.sin(a)
     q[Q.tower_surge_inertia] = q[Q.tower_gravity_moment] / GRAVITY
-    q[Q.rna_weight_moment] = v.get("rna_weight_moment", 0.0)
-    q[Q.surge_stiffness] = v.get("surge_stiffness", 0.0)
-    q[Q.surge_cubic_stiffness] = v.get("surge_cubic_stiffness", 0.0)
-    q[Q.surge_pitch_stiffness] = v.get("surge_pitch_stiffness", 0.0)
-    q[Q.surge_damping] = v.get("surge_damping", 0.0)
-    q[Q.surge_quadratic_damping] = v.get("surge_quadratic_damping", 0.0)
-    m_modal = v.get("tower_modal_mass", 0.0)
+    q[Q.rna_weight_moment] = v["rna_weight_moment"]
+    q[Q.surge_stiffness] = v["surge_stiffness"]
+    q[Q.surge_cubic_stiffness] = v["surge_cubic_stiffness"]
+    q[Q.surge_pitch_stiffness] = v["surge_pitch_stiffness"]
+    q[Q.surge_damping] = v["surge_damping"]
+    q[Q.surge_quadratic_damping] = v["surge_quadratic_damping"]
+    m_modal = v["tower_modal_mass"]
     if m_modal > 0.0:
-        p_m = v.get("tower_participation_mass", 0.0) or m_modal
+        p_m = tower_participation(v)
         k_modal = m_modal * v["tower_frequency"] ** 2
         q[Q.tower_participation] = p_m
         q[Q.tower_stiffness] = k_modal
-        q[Q.tower_damping] = 2.0 * v.get("tower_damping_ratio", 0.01) * math.sqrt(k_modal * m_modal)
+        q[Q.tower_damping] = 2.0 * v["tower_damping_ratio"] * math.sqrt(k_modal * m_modal)
         q[Q.tower_modal_arm] = p_m * L
     q[Q.inverse_mass:Q.inverse_mass + 9] = inverse_mass(v).ravel()
     n = int(v["cable_count"])

@@ -142,7 +142,7 @@ def apply(q, outputs, u, reported):
 
 
 @njit(cache=True)
-def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
+def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
     r[C.time] = t
     r[C.wind] = v
@@ -159,10 +159,10 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, r):
     r[C.tip_speed_ratio] = lam
     r[C.platform_pitch] = x[X.platform_pitch]
     r[C.platform_pitch_rate] = x[X.platform_pitch_rate]
-    r[C.platform_pitch_acceleration] = phi_ddot
+    r[C.platform_pitch_acceleration] = dx[X.platform_pitch_rate]
     r[C.platform_surge] = x[X.platform_surge]
     r[C.tower_deflection] = x[X.tower_deflection]
-    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, phi_ddot)
+    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, dx)
     r[C.ballast_moment] = plant_model.ballast_moment(q, x)
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
     r[C.cable_moment], r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_record(q, x)
@@ -189,9 +189,9 @@ def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_
                 v, tau_a, thrust, lam):
     """Record row (if due) and advance one RK4 step, given the aerodynamics at the current state."""
     t = k * h
-    phi_ddot = plant_model.rates(q, x, u, tau_a, thrust, work[0])  # RK4 stage 1
+    plant_model.rates(q, x, u, tau_a, thrust, work[0])  # RK4 stage 1
     if k % output_every == 0:
-        _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, out[k // output_every])
+        _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
     plant_model.rk4_rest(q, tsr, pit, coef, x, t, h, wt, wv, inv_dt, u, work)
 
 
@@ -217,8 +217,8 @@ def record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        phi_ddot = plant_model.rates(q, x, u, tau_a, thrust, work[0])
-        _record(q, x, u, t, v, tau_a, thrust, lam, phi_ddot, reported, out[k // output_every])
+        plant_model.rates(q, x, u, tau_a, thrust, work[0])
+        _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
 
 
 @njit(cache=True)
