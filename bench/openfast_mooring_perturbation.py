@@ -26,13 +26,20 @@ from discon_py.openfast.deck import Deck
 from discon_py.openfast.discovery import find_openfast
 from discon_py.openfast.output import read_output
 
+#: ElastoDyn DOFs switched off to hold the platform where it is put
+PLATFORM_DOFS = ("PtfmSgDOF", "PtfmSwDOF", "PtfmHvDOF", "PtfmRDOF", "PtfmPDOF", "PtfmYDOF")
 
-def fairlead_moment(model: Path, surge: float, pitch_deg: float, line: int, dl: float, case: Path, exe) -> float:
+
+def fairlead_loads(model: Path, surge: float, pitch_deg: float, case: Path, exe, held=PLATFORM_DOFS,
+                   tmax: float = 2.0, line: int = 0, dl: float = 0.0) -> dict[int, tuple[float, float, float, float]]:
+    """{vessel point: (F_x, F_z, x, z)} of MoorDyn's fairlead forces on the platform, held (the DOFs
+    ``held`` off, aero, inflow and servo off) at ``surge`` [m] and ``pitch_deg``, at the end of a
+    ``tmax`` run; ``line`` > 0 has its unstretched length changed by ``dl`` [m]."""
     d = Deck.read(model)
     vt = d.fst_vt
-    vt["Fst"].update(CompAero=0, CompInflow=0, CompServo=0, TMax=2.0, OutFileFmt=1)
+    vt["Fst"].update(CompAero=0, CompInflow=0, CompServo=0, TMax=tmax, OutFileFmt=1)
     ed = vt["ElastoDyn"]
-    for k in ("PtfmSgDOF", "PtfmSwDOF", "PtfmHvDOF", "PtfmRDOF", "PtfmPDOF", "PtfmYDOF"):
+    for k in held:
         ed[k] = False
     ed["PtfmSurge"], ed["PtfmPitch"] = surge, pitch_deg
     md = vt["MoorDyn"]
@@ -48,8 +55,13 @@ def fairlead_moment(model: Path, surge: float, pitch_deg: float, line: int, dl: 
     fst = d.write(case, "p")
     subprocess.run([str(exe), str(fst)], cwd=case, check=True, capture_output=True)
     o = read_output(fst.with_suffix(".out"))
-    v = {n: float(o[n.upper()][-1]) for n in names}
-    return sum(v[f"Con{p}pz"] * v[f"Con{p}fx"] - (v[f"Con{p}px"] - surge) * v[f"Con{p}fz"] for p in points)
+    return {p: tuple(float(o[f"CON{p}{q}".upper()][-1]) for q in ("fx", "fz", "px", "pz")) for p in points}
+
+
+def fairlead_moment(model: Path, surge: float, pitch_deg: float, line: int, dl: float, case: Path, exe) -> float:
+    """M_y of the fairlead forces about the platform reference point (at the surge offset)."""
+    loads = fairlead_loads(model, surge, pitch_deg, case, exe, line=line, dl=dl)
+    return sum(pz * fx - (px - surge) * fz for fx, fz, px, pz in loads.values())
 
 
 def main() -> None:

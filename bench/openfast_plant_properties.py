@@ -30,7 +30,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -38,7 +37,6 @@ import numpy as np
 from discon_py.openfast import rosco_files
 from discon_py.openfast.deck import Deck
 from discon_py.openfast.discovery import find_openfast
-from discon_py.openfast.output import read_output
 
 GRAVITY = 9.80665
 WATER_DENSITY = 1025.0
@@ -90,30 +88,14 @@ def tower_mode(ed: dict, tower: dict, top_mass: float) -> dict[str, float]:
 
 
 def mooring_load(model: Path, surge: float, pitch_deg: float, case: Path, exe) -> tuple[float, float]:
-    """(surge force [N], pitch moment about the origin [N m]) of the mooring on the held platform."""
-    d = Deck.read(model)
-    vt = d.fst_vt
-    vt["Fst"].update(CompAero=0, CompInflow=0, CompServo=0, TMax=1.0, OutFileFmt=1)
-    ed = vt["ElastoDyn"]
-    for k in ("PtfmSgDOF", "PtfmSwDOF", "PtfmHvDOF", "PtfmRDOF", "PtfmPDOF", "PtfmYDOF", "TwFADOF1",
-              "TwFADOF2", "TwSSDOF1", "TwSSDOF2", "GenDOF", "FlapDOF1", "FlapDOF2", "EdgeDOF"):
-        ed[k] = False
-    ed["PtfmSurge"], ed["PtfmPitch"] = surge, pitch_deg
-    md = vt["MoorDyn"]
-    points = [int(p) for p, a in zip(md["Point_ID"], md["Attachment"]) if a.lower() == "vessel"]
-    out = vt["outlist"]["MoorDyn"]
-    for k in list(out):
-        out[k] = False
-    names = [f"Con{p}{q}" for p in points for q in ("fx", "fz", "px", "pz")]
-    for n in names:
-        out[n] = True
-    fst = d.write(case, "p")
-    subprocess.run([str(exe), str(fst)], cwd=case, check=True, capture_output=True)
-    o = read_output(fst.with_suffix(".out"))
-    v = {n: float(o[n.upper()][-1]) for n in names}
-    fx = sum(v[f"Con{p}fx"] for p in points)
-    my = sum(v[f"Con{p}pz"] * v[f"Con{p}fx"] - v[f"Con{p}px"] * v[f"Con{p}fz"] for p in points)
-    return fx, my
+    """(surge force [N], pitch moment about the origin [N m]) of the mooring on the held platform
+    (the tower, generator and blade DOFs held as well)."""
+    from openfast_mooring_perturbation import PLATFORM_DOFS, fairlead_loads
+    held = PLATFORM_DOFS + ("TwFADOF1", "TwFADOF2", "TwSSDOF1", "TwSSDOF2", "GenDOF", "FlapDOF1", "FlapDOF2",
+                            "EdgeDOF")
+    loads = fairlead_loads(model, surge, pitch_deg, case, exe, held=held, tmax=1.0)
+    return (sum(fx for fx, _, _, _ in loads.values()),
+            sum(pz * fx - px * fz for fx, fz, px, pz in loads.values()))
 
 
 def rigid_body(ed: dict, tower: dict, tm: dict) -> dict[str, float]:
