@@ -160,7 +160,7 @@ _Q_NAMES = (
     "rotor_radius", "air_density", "gearbox_ratio", "drivetrain_inertia", "generator_efficiency",
     "pitch_inertia", "pitch_damping", "pitch_quadratic_damping", "pitch_stiffness", "thrust_lever",
     "pitch_min", "pitch_max", "pitch_rate_max", "pitch_actuator_frequency", "pitch_actuator_damping",
-    "torque_time_constant",
+    "torque_inverse_lag", "inverse_drivetrain_inertia",
     "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
     "tsr_inverse_step", "pitch_inverse_step",
     "ballast_moment_per_mass", "ballast_mass_per_moment", "ballast_water_max", "ballast_pump_rate_max",
@@ -197,26 +197,27 @@ PITCH_EXTENSION = math.radians(10.0)
 
 
 # ------------------------------------------------------------ surfaces
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def surface_pair(q, tsr_grid, pitch_grid, coef, tsr, pitch):
     """(Cp, Ct) at (tsr, pitch) from the bicubic cells; bounded linear extension outside the table.
 
-    ``coef[i, j, 0:16]`` are the Cp cell polynomial's coefficients (index 4 p + q
-    of t^p u^q), ``coef[i, j, 16:32]`` the Ct ones (:func:`pack_coefficients`)."""
+    ``coef`` is the flat vector of :func:`pack_coefficients`: cell (i, j) from offset
+    32 (i (ny - 1) + j), its Cp polynomial's coefficients first (index 4 p + q of t^p u^q),
+    then the Ct ones (indexed in place: no per-call array view)."""
     tsr = min(max(tsr, tsr_grid[0] - TSR_EXTENSION), tsr_grid[-1] + TSR_EXTENSION)
     pitch = min(max(pitch, pitch_grid[0] - PITCH_EXTENSION), pitch_grid[-1] + PITCH_EXTENSION)
     xc = min(max(tsr, tsr_grid[0]), tsr_grid[-1])
     yc = min(max(pitch, pitch_grid[0]), pitch_grid[-1])
     i, t = locate(tsr_grid, q[Q.tsr_inverse_step], xc)
     j, u = locate(pitch_grid, q[Q.pitch_inverse_step], yc)
-    c = coef[i, j]
-    cp = cell_value(c, 0, t, u)
-    ct = cell_value(c, 16, t, u)
+    o = 32 * (i * (pitch_grid.size - 1) + j)
+    cp = cell_value(coef, o, t, u)
+    ct = cell_value(coef, o + 16, t, u)
     if xc != tsr or yc != pitch:
         hx = tsr_grid[i + 1] - tsr_grid[i]
         hy = pitch_grid[j + 1] - pitch_grid[j]
-        pt, pu = cell_slopes(c, 0, t, u)
-        tt, tu = cell_slopes(c, 16, t, u)
+        pt, pu = cell_slopes(coef, o, t, u)
+        tt, tu = cell_slopes(coef, o + 16, t, u)
         cp += pt / hx * (tsr - xc) + pu / hy * (pitch - yc)
         ct += tt / hx * (tsr - xc) + tu / hy * (pitch - yc)
     return cp, ct
@@ -224,13 +225,15 @@ def surface_pair(q, tsr_grid, pitch_grid, coef, tsr, pitch):
 
 def pack_coefficients(cp_coefficients: np.ndarray, ct_coefficients: np.ndarray) -> np.ndarray:
     """Cp and Ct cell polynomials (each shaped (nx-1, ny-1, 4, 4), from BicubicSurface) as one
-    contiguous (nx-1, ny-1, 32) array: both surfaces of a cell in adjacent memory."""
+    flat vector of (nx-1) (ny-1) 32 values, cell by cell (pitch fastest), both surfaces of a cell
+    in adjacent memory (:func:`surface_pair`)."""
     a = np.asarray(cp_coefficients, dtype=np.float64)
     b = np.asarray(ct_coefficients, dtype=np.float64)
-    return np.ascontiguousarray(np.concatenate([a.reshape(*a.shape[:2], 16), b.reshape(*b.shape[:2], 16)], axis=2))
+    cells = np.concatenate([a.reshape(*a.shape[:2], 16), b.reshape(*b.shape[:2], 16)], axis=2)
+    return np.ascontiguousarray(cells.ravel())
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def aero(q, tsr_grid, pitch_grid, coef, omega_r, v_r, beta):
     """(tau_a [N m, low-speed shaft], F_a [N], lambda) at rotor speed, relative wind and pitch."""
     R = q[Q.rotor_radius]
@@ -341,7 +344,7 @@ def ballast_moment(q, x):
     return q[Q.ballast_moment_per_mass] * x[X.ballast_mass]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def actuator_rates(q, x, u, dx):
     """dm_b/dt and dDeltaL_i/dt of the ballast and cable actuators (module docstring)."""
     water = q[Q.ballast_water_max]
@@ -367,7 +370,7 @@ def relative_wind(q, x, v):
                 + x[X.tower_deflection_rate])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def structure_accelerations(q, x, thrust):
     """(x'', phi'', d'') of surge, platform pitch and tower-top deflection: M r'' = f (module docstring).
 
@@ -402,11 +405,12 @@ def platform_acceleration(q, x, thrust):
     return structure_accelerations(q, x, thrust)[1]
 
 
-@njit(cache=True, error_model="numpy")
-def rates(q, x, u, tau_a, thrust, dx):
-    """dx/dt given the aerodynamic torque and thrust at ``x``; returns phi''."""
+@njit(cache=True, inline="always", error_model="numpy")
+def body_rates(q, x, tau_a, thrust, dx):
+    """The rotor's and the structure's entries of dx/dt given the aerodynamic torque and thrust at
+    ``x`` (they do not depend on the commands); returns phi''."""
     # eq:rotor (low-speed shaft)
-    dx[X.rotor_speed] = (tau_a - q[Q.gearbox_ratio] * x[X.generator_torque]) / q[Q.drivetrain_inertia]
+    dx[X.rotor_speed] = (tau_a - q[Q.gearbox_ratio] * x[X.generator_torque]) * q[Q.inverse_drivetrain_inertia]
     # eq:ptfm with the simulator's quadratic damping, coupled to surge and the tower mode
     surge_ddot, phi_ddot, d_ddot = structure_accelerations(q, x, thrust)
     dx[X.platform_pitch] = x[X.platform_pitch_rate]
@@ -415,6 +419,13 @@ def rates(q, x, u, tau_a, thrust, dx):
     dx[X.platform_surge_rate] = surge_ddot
     dx[X.tower_deflection] = x[X.tower_deflection_rate]
     dx[X.tower_deflection_rate] = d_ddot
+    return phi_ddot
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def command_rates(q, x, u, dx):
+    """The actuators' entries of dx/dt under the commands ``u``: blade pitch, generator torque,
+    ballast water and cable lengths (module docstring)."""
     # pitch actuator: second order, rate limited
     rate_max = q[Q.pitch_rate_max]
     w = q[Q.pitch_actuator_frequency]
@@ -423,13 +434,21 @@ def rates(q, x, u, tau_a, thrust, dx):
     dx[X.blade_pitch] = _sat(beta_rate, -rate_max, rate_max)
     dx[X.blade_pitch_rate] = w * w * (target - x[X.blade_pitch]) - 2.0 * q[Q.pitch_actuator_damping] * w * beta_rate
     # generator torque lag
-    dx[X.generator_torque] = (u[U.torque_command] - x[X.generator_torque]) / q[Q.torque_time_constant]
+    dx[X.generator_torque] = (u[U.torque_command] - x[X.generator_torque]) * q[Q.torque_inverse_lag]
     # ballast water and cable lengths: lag, rate limit, authority
     actuator_rates(q, x, u, dx)
-    return phi_ddot
 
 
 @njit(cache=True, error_model="numpy")
+def rates(q, x, u, tau_a, thrust, dx):
+    """dx/dt given the aerodynamic torque and thrust at ``x`` (:func:`body_rates` and
+    :func:`command_rates`); returns phi''."""
+    phi_ddot = body_rates(q, x, tau_a, thrust, dx)
+    command_rates(q, x, u, dx)
+    return phi_ddot
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def derivatives(q, tsr_grid, pitch_grid, coef, x, v, u, dx):
     """dx/dt of the plant (module docstring) at state ``x``, wind ``v`` and commands ``u``; returns phi''."""
     tau_a, thrust, _ = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed], relative_wind(q, x, v),
@@ -499,23 +518,20 @@ def rk4_rest(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_
     """Finish an RK4 step from t to t + h whose first stage is already in ``work[0]``, then :func:`project`.
 
     ``work`` is a (5, N_STATES) scratch array (no allocation per step)."""
+    n = x.size
+    xt = work[4]
+    vm = wind_at(wind_time, wind_speed, inv_dt, t + 0.5 * h)
+    v1 = wind_at(wind_time, wind_speed, inv_dt, t + h)
+    for stage in range(1, 4):  # one call site of the (inlined) derivatives for stages 2, 3 and 4
+        previous = work[stage - 1]
+        fraction = 0.5 * h if stage < 3 else h
+        for i in range(n):
+            xt[i] = x[i] + fraction * previous[i]
+        derivatives(q, tsr_grid, pitch_grid, coef, xt, vm if stage < 3 else v1, u, work[stage])
     k1 = work[0]
     k2 = work[1]
     k3 = work[2]
     k4 = work[3]
-    xt = work[4]
-    n = x.size
-    vm = wind_at(wind_time, wind_speed, inv_dt, t + 0.5 * h)
-    v1 = wind_at(wind_time, wind_speed, inv_dt, t + h)
-    for i in range(n):
-        xt[i] = x[i] + 0.5 * h * k1[i]
-    derivatives(q, tsr_grid, pitch_grid, coef, xt, vm, u, k2)
-    for i in range(n):
-        xt[i] = x[i] + 0.5 * h * k2[i]
-    derivatives(q, tsr_grid, pitch_grid, coef, xt, vm, u, k3)
-    for i in range(n):
-        xt[i] = x[i] + h * k3[i]
-    derivatives(q, tsr_grid, pitch_grid, coef, xt, v1, u, k4)
     for i in range(n):
         x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     project(q, x)
@@ -587,6 +603,7 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.air_density] = v["air_density"]
     q[Q.gearbox_ratio] = v["gearbox_ratio"]
     q[Q.drivetrain_inertia] = v["rotor_inertia"] + v["gearbox_ratio"] ** 2 * v["generator_inertia"]
+    q[Q.inverse_drivetrain_inertia] = 1.0 / q[Q.drivetrain_inertia]
     q[Q.generator_efficiency] = v["generator_efficiency"]
     q[Q.pitch_inertia] = v["pitch_inertia"]
     q[Q.pitch_damping] = v["pitch_damping"]
@@ -598,7 +615,7 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.pitch_rate_max] = v["pitch_rate_max"]
     q[Q.pitch_actuator_frequency] = v["pitch_actuator_frequency"]
     q[Q.pitch_actuator_damping] = v["pitch_actuator_damping"]
-    q[Q.torque_time_constant] = v["torque_time_constant"]
+    q[Q.torque_inverse_lag] = 1.0 / v["torque_time_constant"]
     q[Q.ballast_moment_per_mass] = GRAVITY * actuator_geometry.ballast_lever(v)
     q[Q.ballast_mass_per_moment] = 1.0 / q[Q.ballast_moment_per_mass] if q[Q.ballast_moment_per_mass] > 0.0 else 0.0
     q[Q.ballast_inverse_lag] = 1.0 / v["ballast_time_constant"]

@@ -94,7 +94,7 @@ SCHEME = "classical RK4, fixed step, controller commands held (zero-order hold)"
 
 
 # ---------------------------------------------------------- shared kernels
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs):
     inputs[I.time] = t
     inputs[I.dt] = dt_controller
@@ -110,13 +110,13 @@ def _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs):
     inputs[I.generator_power] = q[Q.generator_efficiency] * x[X.generator_torque] * q[Q.gearbox_ratio] * x[X.rotor_speed]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _aero_now(q, tsr, pit, coef, x, v):
     return plant_model.aero(q, tsr, pit, coef, x[X.rotor_speed], plant_model.relative_wind(q, x, v),
                             x[X.blade_pitch])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def measure(q, tsr, pit, coef, x, t, dt_controller, wt, wv, inv_dt, inputs):
     """Write the controller inputs (:data:`I`) for the plant state at time ``t``."""
     v = plant_model.wind_at(wt, wv, inv_dt, t)
@@ -125,7 +125,7 @@ def measure(q, tsr, pit, coef, x, t, dt_controller, wt, wv, inv_dt, inputs):
     _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def apply(q, outputs, u, reported):
     """Take the commands from the controller outputs (:data:`O`) into ``u``.
 
@@ -141,7 +141,7 @@ def apply(q, outputs, u, reported):
     reported[2] = outputs[O.fault]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
     r[C.time] = t
@@ -176,7 +176,7 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     r[C.ballast_mass] = x[X.ballast_mass]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _finite(x):
     for i in range(x.size):
         if not math.isfinite(x[i]):
@@ -184,18 +184,19 @@ def _finite(x):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
                 v, tau_a, thrust, lam):
-    """Record row (if due) and advance one RK4 step, given the aerodynamics at the current state."""
+    """Record row (if due) and advance one RK4 step, given the aerodynamics at the current state
+    and the rotor's and structure's rates (:func:`~discon_py.sim.plant.body_rates`) in ``work[0]``."""
     t = k * h
-    plant_model.rates(q, x, u, tau_a, thrust, work[0])  # RK4 stage 1
+    plant_model.command_rates(q, x, u, work[0])  # RK4 stage 1, under the commands now in force
     if k % output_every == 0:
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
     plant_model.rk4_rest(q, tsr, pit, coef, x, t, h, wt, wv, inv_dt, u, work)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def advance(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k0, k1, h, output_every, out, work):
     """Plant steps k0 .. k1-1 (t = k h) with commands held, recording rows at k % output_every == 0.
 
@@ -203,6 +204,7 @@ def advance(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k0, k1, h, output
     for k in range(k0, k1):
         v = plant_model.wind_at(wt, wv, inv_dt, k * h)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
+        plant_model.body_rates(q, x, tau_a, thrust, work[0])
         _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
                     v, tau_a, thrust, lam)
         if not _finite(x):
@@ -210,7 +212,7 @@ def advance(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k0, k1, h, output
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work):
     """Record the row of the last instant (no step follows)."""
     if k % output_every == 0:
@@ -221,18 +223,23 @@ def record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, x, u, n_steps, n_sub, h, output_every,
              out, inputs, outputs, reported, work):
-    """Fast path: the whole closed loop with discon_py.law.step.step (see the module docstring)."""
+    """Fast path: the whole closed loop with discon_py.law.step.step (see the module docstring).
+
+    The rotor's and structure's rates of RK4 stage 1 do not depend on the commands: computed once,
+    they give the controller its accelerations and the step its first stage."""
     dt_c = n_sub * h
+    k1 = work[0]
     for k in range(n_steps):
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
+        plant_model.body_rates(q, x, tau_a, thrust, k1)
         if k % n_sub == 0:
-            surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust)
-            _measure(q, x, t, dt_c, v, surge_ddot, phi_ddot, d_ddot, inputs)
+            _measure(q, x, t, dt_c, v, k1[X.platform_surge_rate], k1[X.platform_pitch_rate],
+                     k1[X.tower_deflection_rate], inputs)
             law.step(record, cstate, inputs, outputs)
             apply(q, outputs, u, reported)
         _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
