@@ -176,7 +176,7 @@ def main():
 
     def plant_alone():
         x, u = steady.state(), steady.commands()
-        simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, x, u, np.zeros(3), 0, n_steps,
+        simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, np.zeros(1), np.zeros((1, 2)), 0.0, x, u, np.zeros(3), 0, n_steps,
                           args.dt, 1, rows, np.zeros((5, x.size)))
 
     plant_only = timed(plant_alone, args.repeats)

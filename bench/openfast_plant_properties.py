@@ -122,6 +122,20 @@ def rigid_body(ed: dict, tower: dict, tm: dict) -> dict[str, float]:
             "top_mass": top_mass, "top_height": top_z, "hub_height": hub_z}
 
 
+def tower_drag(aerodyn: dict, hub_height: float, shear_exponent: float = 0.14) -> tuple[float, float]:
+    """(drag area int C_d D (z / z_hub)^(2 alpha) dz [m^2], its centre of pressure [m above still water]) of
+    AeroDyn's tower table (TwrElev, TwrDiam, TwrCd; 0 when TwrAero is off) under power-law shear alpha
+    (the TurbSim fields' 0.14): platform.tower_drag_area and tower_drag_height."""
+    if not aerodyn.get("TwrAero"):
+        return 0.0, 0.0
+    z_nodes = np.asarray(aerodyn["TwrElev"], float)
+    z = np.linspace(z_nodes[0], z_nodes[-1], 4001)
+    weight = (np.interp(z, z_nodes, np.asarray(aerodyn["TwrCd"], float))
+              * np.interp(z, z_nodes, np.asarray(aerodyn["TwrDiam"], float)) * (z / hub_height) ** (2.0 * shear_exponent))
+    area = float(np.trapezoid(weight, z))
+    return area, float(np.trapezoid(weight * z, z)) / area
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default=None, help="OpenFAST model (default: ROSCO's IEA-15-240-RWT-UMaineSemi)")
@@ -181,6 +195,7 @@ def main() -> None:
         "mooring_surge_curve": curve, "mooring_k1": k1, "mooring_k3": k3, "mooring_stiffness_at_offset": k_moor.tolist(),
         "mass_matrix_rc": m_total.tolist(), "stiffness_matrix_rc_at_offset": k_total.tolist(),
         "stiffness_matrix_rc_linear": k_linear_surge.tolist(),
+        "tower_drag_area_and_height": list(tower_drag(vt["AeroDyn"], rb["hub_height"])),
     }
     (out / "plant_properties.json").write_text(json.dumps(result, indent=2) + "\n")
     w_p = math.sqrt(k_total[1, 1] / m_total[1, 1])
@@ -198,6 +213,9 @@ def main() -> None:
     print(f"  tower_participation_mass: {tm['tower_participation_mass']:.4g}   # kg, m_top + int mu psi")
     print(f"  tower_frequency: {tm['tower_frequency']:.4g}   # rad/s fixed-base first fore-aft, with gravity")
     print(f"  tower_mass: {tm['tower_mass']:.4g}   rna_mass: {rb['top_mass']:.4g}")
+    area, centre = tower_drag(vt["AeroDyn"], rb["hub_height"])
+    print(f"  tower_drag_area: {area:.4g}   # m^2, AeroDyn's tower table (TwrAero) under the TurbSim shear 0.14")
+    print(f"  tower_drag_height: {centre:.4g}   # m above still water, its centre of pressure")
     print(f"# uncoupled pitch {w_p:.4f} rad/s ({2 * math.pi / w_p:.1f} s), surge at the offset {w_s:.4f} rad/s "
           f"({2 * math.pi / w_s:.1f} s); surge slope at the offset {k_moor[0, 0]:.4g} N/m")
 

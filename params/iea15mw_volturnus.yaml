@@ -41,7 +41,7 @@ platform:
   tower_mass: 1.467e6   # [MODEL] ElastoDyn tower mass density integrated
   # simulator-only structure ([MODEL]: bench/openfast_plant_properties.py on ROSCO 2.10.6's
   # IEA-15-240-RWT-UMaineSemi, and bench/openfast_free_decay.py):
-  rna_weight_moment: -7.5e7   # N m: RNA overhang weight -6.5e7 (ElastoDyn) plus mooring; fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002 (the still-air rest, -1.65 deg, gives -8.7e7)
+  rna_weight_moment: -8.1e7   # N m: RNA overhang weight -6.5e7 (ElastoDyn) plus mooring; fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002, with the tower drag below (the still-air rest, -1.65 deg, gives -8.7e7)
   surge_mass: 3.289e7   # kg: structure 2.025e7 + WAMIT zero-frequency A11 1.26e7
   surge_pitch_mass: 4.681e7   # kg m about z_rc (structure's first moment and WAMIT A15)
   surge_stiffness: 7.568e4   # N/m: MoorDyn held-platform surge restoring k1 s + k3 s^3, 0-25 m
@@ -54,6 +54,16 @@ platform:
   tower_participation_mass: 1.192e6   # kg: m_top + int mu psi
   tower_frequency: 2.403   # rad/s: fixed-base first fore-aft mode, Rayleigh quotient with gravity softening
   tower_damping_ratio: 0.01   # [MODEL] ElastoDyn TwrFADmp(1) 1 %
+  tower_drag_area: 516.6   # m^2: AeroDyn's tower table (TwrAero true; TwrDiam, TwrCd 0.5) under the TurbSim shear 0.14
+  tower_drag_height: 84.16   # m above still water: its centre of pressure
+  # the model's sea state ([MODEL] SeaState: JONSWAP, WaveHs 1.1 m, WaveTp 8.52 s, WavePkShp DEFAULT, heading 0)
+  # and its WAMIT first-order excitation (HydroData/IEA-15-240-RWT-UMaineSemi.3, the heading-0 surge and pitch rows)
+  wave_height: 1.1
+  wave_peak_period: 8.52
+  wave_peak_shape: 0.0
+  wave_excitation_file: ../src/discon_py/data/IEA-15-240-RWT-UMaineSemi.heading0.3
+  wave_length_scale: 1.0   # [MODEL] HydroDyn WAMITULEN
+  water_density: 1025.0   # [MODEL] WtrDens
 actuators:
   pitch_min: 0.0                   # [ROSCO] rad
   pitch_max: 1.5708                # [DTU] rad (90 deg)

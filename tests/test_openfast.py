@@ -355,6 +355,23 @@ def test_openfast_received_the_library_commands(steady_compare):
     assert math.degrees(np.mean(pitch[kept])) == pytest.approx(9.7, abs=1.5)
 
 
+def test_wave_excitation_of_openfasts_elevation_is_hydrodyns(steady_compare):
+    """The shipped WAMIT table through :func:`waves.from_elevation` gives HydroDyn's own first-order
+    excitation of the same run (its Wave1Elev; the model's JONSWAP sea).  Over the whole 400 s runs of
+    the README the agreement is 0.9999 in correlation; a 20 s record is cut by the transform's
+    periodic ends, so only its middle half is compared, loosely."""
+    from discon_py.openfast.output import read_output
+    from discon_py.sim import waves
+    out = read_output(steady_compare / "discon_py" / "discon_py.outb")
+    table = waves.ExcitationTable.from_wamit(ROOT / "src" / "discon_py" / "data" / "IEA-15-240-RWT-UMaineSemi.heading0.3")
+    sea = waves.from_elevation(table, out["Time"], out["Wave1Elev"], 0.0)  # moments about still-water level
+    middle = (out.time >= 0.25 * STEADY_TMAX) & (out.time <= 0.75 * STEADY_TMAX)
+    for ours, channel in ((sea.surge_force, "B1WvsF1xi"), (sea.pitch_moment, "B1WvsM1yi")):
+        theirs = out.si(channel)[middle]
+        assert np.corrcoef(ours[middle], theirs)[0, 1] > 0.85, channel
+        assert 0.8 < ours[middle].std() / theirs.std() < 1.25, channel
+
+
 def test_compare_writes_one_table_with_both_controllers(steady_compare):
     text = (steady_compare / "compare.md").read_text()
     rows = [line for line in text.splitlines() if line.startswith("| ") and "---" not in line]
@@ -493,7 +510,7 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     outb = tmp_path / "14ms_seed1" / "openfast" / "discon_py.outb"
     before = outb.stat().st_mtime_ns
     rigid = tmp_path / "rigid.yaml"
-    rigid.write_text(PARAMS.read_text().replace("performance_table: ../", f"performance_table: {PARAMS.parent}/../")
+    rigid.write_text(PARAMS.read_text().replace("../src/discon_py/data/", f"{PARAMS.parent}/../src/discon_py/data/")
                      .replace("tower_modal_mass: 1.050e6", "tower_modal_mass: 0.0"))
     assert cli.main(["validate", str(rigid), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
                      "--seeds", "1", "--tmax", "20", "--transient", "5", "--no-progress"]) == 0

@@ -17,7 +17,8 @@ from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, X
 COUPLED = dict(surge_mass=3.289e7, surge_pitch_mass=4.681e7, surge_stiffness=7.568e4, surge_cubic_stiffness=0.0,
                surge_pitch_stiffness=-1.622e6, surge_damping=0.0, surge_quadratic_damping=0.0,
                tower_modal_mass=1.05e6, tower_participation_mass=1.192e6, tower_frequency=2.403,
-               tower_damping_ratio=0.0, pitch_damping=0.0, pitch_quadratic_damping=0.0, rna_weight_moment=0.0)
+               tower_damping_ratio=0.0, pitch_damping=0.0, pitch_quadratic_damping=0.0, rna_weight_moment=0.0,
+               tower_drag_area=0.0)
 POSITIONS = (X.platform_surge, X.platform_pitch, X.tower_deflection)
 RATES = (X.platform_surge_rate, X.platform_pitch_rate, X.tower_deflection_rate)
 
@@ -153,7 +154,7 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
     expected = (thrust * q[Q.tower_thrust_arm] + pm.GRAVITY * q[Q.tower_participation] * 0.1 - 6.5e7
                 - q[Q.tower_inertia_moment] * phi_dd - q[Q.tower_surge_inertia] * sx - q[Q.tower_modal_arm] * d_dd)
     dx = np.zeros(N_STATES)
-    pm.rates(q, x, np.zeros(N_COMMANDS), 0.0, thrust, dx)  # its rate entries are (x'', phi'', d'')
+    pm.rates(q, x, np.zeros(N_COMMANDS), 0.0, 0.0, thrust, dx)  # its rate entries are (x'', phi'', d'')
     np.testing.assert_allclose([dx[X.platform_surge_rate], dx[X.platform_pitch_rate], dx[X.tower_deflection_rate]],
                                [sx, phi_dd, d_dd], rtol=1e-12)
     assert pm.tower_base_moment(q, x, thrust, dx) == pytest.approx(expected, rel=1e-12)

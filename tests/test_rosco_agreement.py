@@ -347,7 +347,10 @@ def test_shipped_agreement_fails_beyond_tolerance(shipped_files, tmp_path, chang
 def companion_from(shipped: str, path: Path) -> dict:
     """Write a companion file with the platform and turbine data of a shipped discon_py file."""
     data = yaml.load((PARAMS / shipped).read_text(), Loader=parameter_file._Loader)
-    keep = {"platform": data["platform"],
+    platform = dict(data["platform"])
+    if platform.get("wave_excitation_file"):  # a path relative to the shipped file's folder
+        platform["wave_excitation_file"] = str((PARAMS / platform["wave_excitation_file"]).resolve())
+    keep = {"platform": platform,
             "turbine": {k: data["turbine"][k] for k in ("hub_height", "generator_inertia", "rated_wind_speed",
                                                          "cut_in_wind_speed", "cut_out_wind_speed")}}
     path.write_text(yaml.safe_dump(keep))

@@ -139,6 +139,9 @@ class Deck:
             if module == "AeroDyn" and int(fst["CompAero"]) != 2:
                 continue
             vt["outlist"][module][channel] = True
+        sea = vt.get("SeaState", {})
+        if int(fst.get("CompSeaSt", 0)) == 1 and int(sea.get("NWaveElev", 0) or 0) >= 1:
+            vt["outlist"]["SeaState"]["Wave1Elev"] = True  # the waves the built-in simulator can replay
         self.set_initial_conditions(initial)
         ps = controller.parameters
         if line_outputs is None:

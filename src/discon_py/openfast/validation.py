@@ -100,10 +100,11 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                 (folder / "openfast" / REUSE_STAMP).write_text(_stamp(ps, wind.path, tmax))
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]))
             x0 = _initial_state(ps, initial, w)
+            sea = openfast_waves(deck, folder / "openfast" / "discon_py.outb", ps)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
             try:
                 builtin = simulator.simulate(ps, w, tmax, 0.01, step_fn=callbacks.library_step_fn(turbine, ps),
-                                             initial=x0, controller_name="discon_py library")
+                                             initial=x0, controller_name="discon_py library", waves=sea)
             finally:
                 turbine.close()
             case = ValidationCase(float(v), int(s), series, builtin, transient)
@@ -131,6 +132,29 @@ def _reused_openfast(folder: Path, ps, wind_path, tmax: float):
     return to_time_series(read_output(outb), meta={"controller": "discon_py library (reused run)"})
 
 
+def openfast_waves(deck, outb: Path, ps):
+    """The waves of an OpenFAST run for the built-in plant: the run's ``Wave1Elev`` at the platform's
+    reference point through the parameter file's WAMIT excitation (:func:`discon_py.sim.waves.from_elevation`),
+    or None (still water) when the model has no waves, the run did not output them there or the
+    parameter file has no excitation table."""
+    from ..params.actuator_geometry import pitch_centre_height
+    from ..sim import waves
+    from .output import read_output
+    sea = deck.fst_vt.get("SeaState", {})
+    at_origin = [float(sea.get(k, [0.0])[0]) for k in ("WaveElevxi", "WaveElevyi")] == [0.0, 0.0]
+    if int(deck.fst_vt["Fst"].get("CompSeaSt", 0)) != 1 or int(sea.get("WaveMod", 0)) == 0 or not at_origin:
+        return None
+    table = waves.excitation_table(ps)
+    if table is None or not outb.is_file():
+        return None
+    out = read_output(outb)
+    if "Wave1Elev" not in out:
+        return None
+    return waves.from_elevation(table, out["Time"], out["Wave1Elev"], pitch_centre_height(ps.values),
+                                f"OpenFAST's Wave1Elev of {outb.name} (WaveMod {sea.get('WaveMod')}, Hs "
+                                f"{sea.get('WaveHs')} m, Tp {sea.get('WaveTp')} s) through {Path(table.source).name}")
+
+
 def _initial_state(ps, initial, w):
     """The built-in plant's state at OpenFAST's initial conditions (the rest at the plant's steady state)."""
     from ..sim.plant import Plant, Q, X
@@ -150,7 +174,9 @@ def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path,
     lines = ["# The built-in simulator against OpenFAST", "",
              f"Model `{model}`, parameters `{params_path}`, the discon_py library in both loops; {tmax:g} s per "
              f"case, statistics after {transient:g} s.  Ratio = built-in / OpenFAST; the target is every STD "
-             f"within {TARGETS['std']:.0%} and every mean within {TARGETS['mean']:.0%}.", ""]
+             f"within {TARGETS['std']:.0%} and every mean within {TARGETS['mean']:.0%}.", "",
+             "Waves in the built-in plant: " + "; ".join(sorted({str(c.builtin.meta.get("waves", "still water"))
+                                                                  for c in cases})) + ".", ""]
     records = []
     missed = 0
     for column, label, _, unit in QUANTITIES:

@@ -128,7 +128,13 @@ class ParameterSet:
 
     @property
     def performance_table_path(self) -> Path:
-        p = Path(self.values["performance_table"])
+        return self.path_of("performance_table")
+
+    def path_of(self, name: str) -> Path | None:
+        """A path parameter resolved against the parameter file's folder (None when unset)."""
+        if self.values[name] is None:
+            return None
+        p = Path(self.values[name])
         return p if p.is_absolute() else (self.base_dir / p).resolve()
 
     def rotor_performance(self):
@@ -163,16 +169,22 @@ class ParameterSet:
         return out
 
     def write(self, path: str | os.PathLike, header: str = "") -> None:
-        """Write a complete parameter file; the performance table path is made
-        relative to the new file's folder when possible."""
+        """Write a complete parameter file; its file paths (the performance table, the wave
+        excitation) are made relative to the new file's folder when possible."""
         path = Path(path)
         data = self.to_dict()
-        table = self.performance_table_path.resolve()
-        try:
-            rel = os.path.relpath(table, path.resolve().parent)
-        except ValueError:
-            rel = str(table)
-        data["turbine"]["performance_table"] = rel
+        for p in PARAMETERS:
+            if p.kind != "path" or self.values[p.name] is None:
+                continue
+            target = self.path_of(p.name).resolve()
+            try:
+                rel = os.path.relpath(target, path.resolve().parent)
+            except ValueError:
+                rel = str(target)
+            node = data
+            for part in p.section.split("."):
+                node = node[part]
+            node[p.field] = rel
         text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
         if header:
             text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
@@ -233,6 +245,10 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: str | os.PathLike | 
         except OSError as e:
             raise ParameterError(source, "turbine.performance_table", "a readable rotor performance file",
                                  f"{path} ({e.strerror or e})") from None
+        waves = ps.path_of("wave_excitation_file")
+        if waves is not None and not waves.is_file():
+            raise ParameterError(source, "platform.wave_excitation_file", "an existing WAMIT .3 file",
+                                 f"{waves} (no such file)")
     return ps
 
 
@@ -281,6 +297,9 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
             key = "platform.tower_participation_mass" if rigid_tower_ok else "platform.surge_pitch_mass"
             raise ParameterError(source, key, "couplings that keep the mass matrix over surge, pitch and the "
                                  "tower mode positive definite", v[key.split(".")[1]])
+    if v["wave_height"] > 0.0 and v["wave_excitation_file"] is None:
+        raise ParameterError(source, "platform.wave_excitation_file",
+                             "a WAMIT .3 file with platform.wave_height > 0 (the waves' excitation)", "null")
     from .actuator_geometry import check as check_actuators
     check_actuators(v, source)
 

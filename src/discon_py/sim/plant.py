@@ -89,17 +89,23 @@ centre ``z_rc = z_h - h_t``.  Moments about the tower base, positive downwind,
 small angles::
 
     M_tb = F_a L                                    (thrust at the hub)
+         + F_t (z_c - z_b)                          (the tower's drag, tower_drag, at its centre z_c)
          + g phi (m_RNA L + m_t L / 2)              (gravity of the tilted RNA and tower)
          - phi'' [m_RNA (z_h - z_rc) L
                   + (m_t / L) (L^3 / 3 + (z_b - z_rc) L^2 / 2)]   (d'Alembert inertia of the
                                                      RNA and tower accelerating about z_rc)
 
 (the last term is the integral of (m_t/L)(z - z_rc)(z - z_b) phi'' dz over the
-tower).  RNA rotary inertia, tower flexibility, the shaft tilt and the
-aerodynamic loads on the tower are neglected; the cable lines pull on the
-platform, not on the tower.  **Not modelled**: a tower
-fore-aft mode and wave excitation (the paper found waves unimportant for
-USFLOWT); the platform has the single pitch degree of freedom of eq:ptfm.
+tower).  RNA rotary inertia, the shaft tilt and the distribution of the tower's drag over
+its mode shape are neglected (the drag F_t also pushes the platform: surge and, through
+z_c - z_rc, pitch); the cable lines pull on the
+platform, not on the tower.  With platform.surge_mass and platform.tower_modal_mass the
+structure adds surge and the tower's first fore-aft mode to eq:ptfm
+(:func:`structure_accelerations`, :func:`tower_base_moment` adds their inertia); with
+platform.wave_height > 0 the first-order wave excitation of :mod:`discon_py.sim.waves` drives
+surge and pitch (held over each plant step in ``u``).  Both default to "not modelled": the
+single pitch degree of freedom of eq:ptfm in still water (the paper found waves unimportant for
+USFLOWT).  Heave, second-order wave loads and frequency-dependent radiation are not modelled.
 
 Integration (:func:`rk4_step`)
 ------------------------------
@@ -143,10 +149,13 @@ X = IntEnum("X", {name: k for k, name in enumerate((
     + ("platform_surge", "platform_surge_rate", "tower_deflection", "tower_deflection_rate"))})
 N_STATES = len(X)
 
-#: commands held over a plant step (``U.cable_length_command_1 + i`` is the law's DeltaL of cable i + 1)
+#: inputs held over a plant step: the controller's commands (``U.cable_length_command_1 + i`` is the
+#: law's DeltaL of cable i + 1) and the wave excitation (surge force [N], pitch moment about the pitch
+#: centre [N m]; :mod:`discon_py.sim.waves`, sampled at the middle of the step)
 U = IntEnum("U", {name: k for k, name in enumerate((
     "pitch_command", "torque_command", "ballast_moment_command")
-    + tuple(f"cable_length_command_{i + 1}" for i in range(ACTUATOR_CAPACITY)))})
+    + tuple(f"cable_length_command_{i + 1}" for i in range(ACTUATOR_CAPACITY))
+    + ("wave_surge_force", "wave_pitch_moment"))})
 N_COMMANDS = len(U)
 
 #: algebraic outputs of :func:`outputs`
@@ -172,7 +181,8 @@ _Q_NAMES = (
     *(f"cable_sin_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
     "surge_stiffness", "surge_cubic_stiffness", "surge_pitch_stiffness", "surge_damping", "surge_quadratic_damping",
     "rna_weight_moment", "tower_stiffness", "tower_damping", "tower_participation", "tower_surge_inertia",
-    "tower_modal_arm", "inverse_mass", "cable_count", "cable_gain")
+    "tower_modal_arm", "tower_drag", "tower_drag_pitch_arm", "tower_drag_base_arm",
+    "inverse_mass", "cable_count", "cable_gain")
 #: entries of a block parameter: the structure's inverse mass matrix (3 x 3, row-major over
 #: surge, pitch, tower deflection) and one g_i per cable
 _Q_BLOCKS = {"inverse_mass": 9, "cable_gain": ACTUATOR_CAPACITY}
@@ -364,6 +374,15 @@ def actuator_rates(q, x, u, dx):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
+def tower_drag(q, x, v):
+    """The wind's drag on the tower [N]: 0.5 rho A_t w |w| with the drag area A_t
+    (platform.tower_drag_area) and w = v - (x_dot + (z_c - z_rc) phi_dot) the wind relative to the
+    tower's centre of pressure z_c (platform.tower_drag_height); 0 when A_t is 0."""
+    w = v - (x[X.platform_surge_rate] + q[Q.tower_drag_pitch_arm] * x[X.platform_pitch_rate])
+    return q[Q.tower_drag] * w * abs(w)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
 def relative_wind(q, x, v):
     """v_r = v - (x_dot + h_t phi_dot + d_dot): the wind relative to the moving rotor (module docstring)."""
     return v - (x[X.platform_surge_rate] + q[Q.thrust_lever] * x[X.platform_pitch_rate]
@@ -371,11 +390,14 @@ def relative_wind(q, x, v):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def structure_accelerations(q, x, thrust):
+def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=0.0):
     """(x'', phi'', d'') of surge, platform pitch and tower-top deflection: M r'' = f (module docstring).
 
     tau_p is the ballast's moment plus the cable lines' (whose passive stiffness acts whatever the
     controller); the lines' surge force is taken as part of ``surge_stiffness`` (the mooring's).
+    ``wave_force`` and ``wave_moment`` are the first-order wave excitation of surge and pitch
+    (:mod:`discon_py.sim.waves`), on the platform only; ``wind`` the free wind that drags on the
+    tower (:func:`tower_drag`).
 
     ``M`` enters as its inverse over the modelled degrees of freedom (:func:`inverse_mass`; rows
     and columns of a degree of freedom that is not modelled are zero, so it stays at rest)."""
@@ -387,9 +409,10 @@ def structure_accelerations(q, x, thrust):
     d = x[X.tower_deflection]
     p_m = q[Q.tower_participation]
     k_sp = q[Q.surge_pitch_stiffness]
-    f_s = (thrust - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
+    drag = tower_drag(q, x, wind)
+    f_s = (thrust + drag + wave_force - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
            - q[Q.surge_damping] * v_s - q[Q.surge_quadratic_damping] * v_s * abs(v_s))
-    f_p = (q[Q.thrust_lever] * thrust + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment]
+    f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment]
            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
            - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
     f_d = thrust - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi
@@ -406,13 +429,15 @@ def platform_acceleration(q, x, thrust):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def body_rates(q, x, tau_a, thrust, dx):
+def body_rates(q, x, u, v, tau_a, thrust, dx):
     """The rotor's and the structure's entries of dx/dt given the aerodynamic torque and thrust at
-    ``x`` (they do not depend on the commands); returns phi''."""
+    ``x``, the wind ``v`` and the wave excitation in ``u`` (they do not depend on the commands);
+    returns phi''."""
     # eq:rotor (low-speed shaft)
     dx[X.rotor_speed] = (tau_a - q[Q.gearbox_ratio] * x[X.generator_torque]) * q[Q.inverse_drivetrain_inertia]
     # eq:ptfm with the simulator's quadratic damping, coupled to surge and the tower mode
-    surge_ddot, phi_ddot, d_ddot = structure_accelerations(q, x, thrust)
+    surge_ddot, phi_ddot, d_ddot = structure_accelerations(q, x, thrust, u[U.wave_surge_force],
+                                                           u[U.wave_pitch_moment], v)
     dx[X.platform_pitch] = x[X.platform_pitch_rate]
     dx[X.platform_pitch_rate] = phi_ddot
     dx[X.platform_surge] = x[X.platform_surge_rate]
@@ -440,10 +465,10 @@ def command_rates(q, x, u, dx):
 
 
 @njit(cache=True, error_model="numpy")
-def rates(q, x, u, tau_a, thrust, dx):
+def rates(q, x, u, v, tau_a, thrust, dx):
     """dx/dt given the aerodynamic torque and thrust at ``x`` (:func:`body_rates` and
     :func:`command_rates`); returns phi''."""
-    phi_ddot = body_rates(q, x, tau_a, thrust, dx)
+    phi_ddot = body_rates(q, x, u, v, tau_a, thrust, dx)
     command_rates(q, x, u, dx)
     return phi_ddot
 
@@ -453,7 +478,7 @@ def derivatives(q, tsr_grid, pitch_grid, coef, x, v, u, dx):
     """dx/dt of the plant (module docstring) at state ``x``, wind ``v`` and commands ``u``; returns phi''."""
     tau_a, thrust, _ = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed], relative_wind(q, x, v),
                             x[X.blade_pitch])
-    return rates(q, x, u, tau_a, thrust, dx)
+    return rates(q, x, u, v, tau_a, thrust, dx)
 
 
 @njit(cache=True, error_model="numpy")
@@ -546,12 +571,13 @@ def rk4_step(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_
 
 
 @njit(cache=True, error_model="numpy")
-def tower_base_moment(q, x, thrust, dx):
+def tower_base_moment(q, x, thrust, dx, wind=0.0):
     """M_tb by force summation over the tower and RNA (module docstring), N m, positive downwind.
 
     ``dx`` is dx/dt at ``x`` (:func:`rates`), whose rate entries hold the structure's accelerations:
     they are read, not computed again."""
-    return (thrust * q[Q.tower_thrust_arm] + q[Q.tower_gravity_moment] * x[X.platform_pitch]
+    return (thrust * q[Q.tower_thrust_arm] + q[Q.tower_drag_base_arm] * tower_drag(q, x, wind)
+            + q[Q.tower_gravity_moment] * x[X.platform_pitch]
             + GRAVITY * q[Q.tower_participation] * x[X.tower_deflection] + q[Q.rna_weight_moment]
             - q[Q.tower_inertia_moment] * dx[X.platform_pitch_rate]
             - q[Q.tower_surge_inertia] * dx[X.platform_surge_rate]
@@ -567,7 +593,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     v_r = relative_wind(q, x, v)
     tau_a, thrust, lam = aero(q, tsr_grid, pitch_grid, coef, x[X.rotor_speed], v_r,
                               x[X.blade_pitch])
-    phi_ddot = rates(q, x, u, tau_a, thrust, scratch)
+    phi_ddot = rates(q, x, u, v, tau_a, thrust, scratch)
     omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
     y[Y.aero_torque] = tau_a
     y[Y.thrust] = thrust
@@ -577,7 +603,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     y[Y.electrical_power] = q[Q.generator_efficiency] * x[X.generator_torque] * omega_g
     y[Y.platform_pitch_acceleration] = phi_ddot
     y[Y.tower_top_acceleration] = scratch[X.platform_surge_rate] + h_t * phi_ddot + scratch[X.tower_deflection_rate]
-    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, scratch)
+    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, scratch, v)
     y[Y.ballast_moment] = ballast_moment(q, x)
     y[Y.cable_moment], y[Y.cable_tension_min], y[Y.cable_tension_max] = cable_record(q, x)
 
@@ -648,6 +674,9 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
         q[Q.cable_cos_azimuth_1 + i] = math.cos(a)
         q[Q.cable_sin_azimuth_1 + i] = math.sin(a)
     q[Q.tower_surge_inertia] = q[Q.tower_gravity_moment] / GRAVITY
+    q[Q.tower_drag] = 0.5 * v["air_density"] * v["tower_drag_area"]
+    q[Q.tower_drag_pitch_arm] = v["tower_drag_height"] - z_rc
+    q[Q.tower_drag_base_arm] = v["tower_drag_height"] - z_b
     q[Q.rna_weight_moment] = v["rna_weight_moment"]
     q[Q.surge_stiffness] = v["surge_stiffness"]
     q[Q.surge_cubic_stiffness] = v["surge_cubic_stiffness"]
@@ -876,10 +905,11 @@ class Plant:
             omega = self._bisect(gap2, lo, omega_rated)
             tau_g = min(k_omega2 * (n_g * omega) ** 2, tau_rated)
         tau_a, thrust = self.aero(omega, W, beta)
-        surge, phi, deflection = self.static_offsets(thrust)
+        surge, phi, deflection = self.static_offsets(thrust, wind_speed=W)
         return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region, surge, deflection)
 
-    def static_offsets(self, thrust: float, ballast_mass: float = 0.0) -> tuple[float, float, float]:
+    def static_offsets(self, thrust: float, ballast_mass: float = 0.0,
+                       wind_speed: float = 0.0) -> tuple[float, float, float]:
         """(surge, platform pitch, tower deflection) at rest under a steady thrust, with the ballast
         water ``ballast_mass`` [kg] moved and the cables at DeltaL = 0.
 
@@ -896,7 +926,7 @@ class Plant:
         def residual(r):
             for k, idx in enumerate(positions):
                 x[idx] = r[k]
-            return np.array(structure_accelerations(q, x, float(thrust)))[active]
+            return np.array(structure_accelerations(q, x, float(thrust), 0.0, 0.0, float(wind_speed)))[active]
 
         r = np.zeros(3)
         r[1] = (q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment]) / q[Q.pitch_stiffness]

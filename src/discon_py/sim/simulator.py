@@ -85,9 +85,10 @@ from ..law.signals import N_INPUTS, N_OUTPUTS, I, O
 from ..law.state import new_state
 from ..params.declarations import ACTUATOR_CAPACITY
 from ..params.parameter_file import ParameterSet
-from . import plant as plant_model
+from . import plant as plant_model, waves as wave_model
 from .plant import N_COMMANDS, N_STATES, Plant, Q, U, X
 from .timeseries import COLUMNS, N_COLUMNS, C, TimeSeries
+from .waves import WaveSeries
 from .wind import WindSeries
 
 SCHEME = "classical RK4, fixed step, controller commands held (zero-order hold)"
@@ -117,11 +118,13 @@ def _aero_now(q, tsr, pit, coef, x, v):
 
 
 @njit(cache=True, error_model="numpy")
-def measure(q, tsr, pit, coef, x, t, dt_controller, wt, wv, inv_dt, inputs):
-    """Write the controller inputs (:data:`I`) for the plant state at time ``t``."""
+def measure(q, tsr, pit, coef, x, u, t, dt_controller, wt, wv, inv_dt, inputs):
+    """Write the controller inputs (:data:`I`) for the plant state at time ``t`` (the wave loads
+    of the step from ``t`` already in ``u``)."""
     v = plant_model.wind_at(wt, wv, inv_dt, t)
     _, thrust, _ = _aero_now(q, tsr, pit, coef, x, v)
-    surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust)
+    surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust, u[U.wave_surge_force],
+                                                                       u[U.wave_pitch_moment], v)
     _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs)
 
 
@@ -162,7 +165,9 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     r[C.platform_pitch_acceleration] = dx[X.platform_pitch_rate]
     r[C.platform_surge] = x[X.platform_surge]
     r[C.tower_deflection] = x[X.tower_deflection]
-    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, dx)
+    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, dx, v)
+    r[C.wave_surge_force] = u[U.wave_surge_force]
+    r[C.wave_pitch_moment] = u[U.wave_pitch_moment]
     r[C.ballast_moment] = plant_model.ballast_moment(q, x)
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
     r[C.cable_moment], r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_record(q, x)
@@ -174,6 +179,13 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     r[C.torque_compensation] = reported[1]
     r[C.fault] = reported[2]
     r[C.ballast_mass] = x[X.ballast_mass]
+
+
+@njit(cache=True, error_model="numpy")
+def wave_loads(wave_time, wave_loads, wave_inv_dt, k, h, u):
+    """Hold the wave excitation at the middle of plant step k (t = k h .. (k + 1) h) in ``u``."""
+    u[U.wave_surge_force] = plant_model.wind_at(wave_time, wave_loads[:, 0], wave_inv_dt, (k + 0.5) * h)
+    u[U.wave_pitch_moment] = plant_model.wind_at(wave_time, wave_loads[:, 1], wave_inv_dt, (k + 0.5) * h)
 
 
 @njit(cache=True, error_model="numpy")
@@ -197,14 +209,17 @@ def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_
 
 
 @njit(cache=True, error_model="numpy")
-def advance(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k0, k1, h, output_every, out, work):
+def advance(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k0, k1, h,
+            output_every, out, work):
     """Plant steps k0 .. k1-1 (t = k h) with commands held, recording rows at k % output_every == 0.
 
     Returns the number of the step at which the state became non-finite, or -1."""
     for k in range(k0, k1):
         v = plant_model.wind_at(wt, wv, inv_dt, k * h)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        plant_model.body_rates(q, x, tau_a, thrust, work[0])
+        if k > k0:  # the caller set step k0's waves before measuring
+            wave_loads(wave_t, wave_f, wave_inv_dt, k, h, u)
+        plant_model.body_rates(q, x, u, v, tau_a, thrust, work[0])
         _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
                     v, tau_a, thrust, lam)
         if not _finite(x):
@@ -213,19 +228,21 @@ def advance(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k0, k1, h, output
 
 
 @njit(cache=True, error_model="numpy")
-def record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work):
-    """Record the row of the last instant (no step follows)."""
+def record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+                 output_every, out, work):
+    """Record the row of the last instant (no step follows; the waves of its half step)."""
     if k % output_every == 0:
+        wave_loads(wave_t, wave_f, wave_inv_dt, k, h, u)
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        plant_model.rates(q, x, u, tau_a, thrust, work[0])
+        plant_model.rates(q, x, u, v, tau_a, thrust, work[0])
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
 
 
 @njit(cache=True, error_model="numpy")
-def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, x, u, n_steps, n_sub, h, output_every,
-             out, inputs, outputs, reported, work):
+def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, n_steps,
+             n_sub, h, output_every, out, inputs, outputs, reported, work):
     """Fast path: the whole closed loop with discon_py.law.step.step (see the module docstring).
 
     The rotor's and structure's rates of RK4 stage 1 do not depend on the commands: computed once,
@@ -236,7 +253,8 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, x, u, n_steps, n
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        plant_model.body_rates(q, x, tau_a, thrust, k1)
+        wave_loads(wave_t, wave_f, wave_inv_dt, k, h, u)
+        plant_model.body_rates(q, x, u, v, tau_a, thrust, k1)
         if k % n_sub == 0:
             _measure(q, x, t, dt_c, v, k1[X.platform_surge_rate], k1[X.platform_pitch_rate],
                      k1[X.tower_deflection_rate], inputs)
@@ -247,10 +265,12 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, x, u, n_steps, n
         if not _finite(x):
             return k + 1
     if n_steps % n_sub == 0:
-        measure(q, tsr, pit, coef, x, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
+        wave_loads(wave_t, wave_f, wave_inv_dt, n_steps, h, u)
+        measure(q, tsr, pit, coef, x, u, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
         law.step(record, cstate, inputs, outputs)
         apply(q, outputs, u, reported)
-    record_final(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, n_steps, h, output_every, out, work)
+    record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, n_steps, h,
+                 output_every, out, work)
     return -1
 
 
@@ -286,7 +306,7 @@ def initial_state(plant: Plant, wind: WindSeries, initial=None) -> np.ndarray:
 def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: float = 0.01,
              dt_controller: float | None = None, *, step_fn: Callable | None = None, initial=None,
              output_every: int = 1, plant: Plant | None = None, controller_name: str = "",
-             record: np.ndarray | None = None) -> TimeSeries:
+             record: np.ndarray | None = None, waves: WaveSeries | None | str = "parameters") -> TimeSeries:
     """Run one closed-loop case and return its :class:`TimeSeries`.
 
     ``params``: the (already resolved) controller and turbine parameters;
@@ -297,7 +317,10 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
     ``output_every``: record every n-th plant step; ``plant``: a prebuilt
     :class:`~discon_py.sim.plant.Plant` (saves rebuilding the spline surfaces in
     studies); ``record``: a packed parameter record to use instead of
-    ``params.record()`` (fast path only).
+    ``params.record()`` (fast path only); ``waves``: the wave excitation
+    (:class:`~discon_py.sim.waves.WaveSeries`), ``None`` for still water, or ``"parameters"``
+    (the default): the parameters' sea state for the wind's seed
+    (:func:`discon_py.sim.waves.for_turbine`, still water when platform.wave_height is 0).
     """
     dt_controller = dt_plant if dt_controller is None else float(dt_controller)
     n_steps, n_sub = _steps(float(duration), float(dt_plant), dt_controller)
@@ -318,27 +341,40 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
     surf = plant.surfaces
     wt, wv = wind.time, wind.speed
     inv_dt = plant_model.uniform_inverse_step(wt)
+    if isinstance(waves, str):
+        if waves != "parameters":
+            raise ValueError(f"waves must be a WaveSeries, None or 'parameters', found {waves!r}")
+        waves = wave_model.for_turbine(params, 0 if wind.seed is None else int(wind.seed), float(duration))
+    if waves is None:
+        wave_t, wave_f = np.zeros(1), np.zeros((1, 2))
+    else:
+        wave_t, wave_f = np.ascontiguousarray(waves.time, dtype=np.float64), waves.loads
+    wave_inv = plant_model.uniform_inverse_step(wave_t) if wave_t.size > 1 else 0.0
+    wave_args = (wave_t, wave_f, wave_inv)
     if step_fn is None:
         rec = params.record() if record is None else np.ascontiguousarray(record, dtype=np.float64)
         outputs = np.zeros(N_OUTPUTS)
-        bad = _run_law(rec, new_state(), plant.q, *surf, wt, wv, inv_dt, x, u, n_steps, n_sub, h, output_every,
-                       out, inputs, outputs, reported, work)
+        bad = _run_law(rec, new_state(), plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, n_steps, n_sub, h,
+                       output_every, out, inputs, outputs, reported, work)
         path = "numba law (compiled loop)"
     else:
         bad = -1
         dt_c = n_sub * h
         for k in range(0, n_steps, n_sub):
-            measure(plant.q, *surf, x, k * h, dt_c, wt, wv, inv_dt, inputs)
+            wave_loads(*wave_args, k, h, u)
+            measure(plant.q, *surf, x, u, k * h, dt_c, wt, wv, inv_dt, inputs)
             apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
-            bad = advance(plant.q, *surf, wt, wv, inv_dt, x, u, reported, k, min(k + n_sub, n_steps), h,
+            bad = advance(plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, reported, k, min(k + n_sub, n_steps), h,
                           output_every, out, work)
             if bad >= 0:
                 break
         if bad < 0:
             if n_steps % n_sub == 0:
-                measure(plant.q, *surf, x, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
+                wave_loads(*wave_args, n_steps, h, u)
+                measure(plant.q, *surf, x, u, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
                 apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
-            record_final(plant.q, *surf, wt, wv, inv_dt, x, u, reported, n_steps, h, output_every, out, work)
+            record_final(plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, reported, n_steps, h, output_every, out,
+                         work)
         path = "callback step_fn (Python loop)"
     status = "ok" if bad < 0 else f"diverged: non-finite plant state at t = {bad * h:.6g} s"
     meta = {
@@ -346,6 +382,7 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
         "controller": controller_name,
         "controller_path": path,
         "wind": wind.description,
+        "waves": "still water" if waves is None else waves.description,
         "wind_mean_speed": float(wind.mean_speed),
         "wind_seed": wind.seed,
         "duration": float(duration),
