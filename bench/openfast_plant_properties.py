@@ -87,15 +87,20 @@ def tower_mode(ed: dict, tower: dict, top_mass: float) -> dict[str, float]:
             "tower_frequency_no_gravity": math.sqrt(k_elastic / m_modal), "tower_length": length}
 
 
-def mooring_load(model: Path, surge: float, pitch_deg: float, case: Path, exe) -> tuple[float, float]:
-    """(surge force [N], pitch moment about the origin [N m]) of the mooring on the held platform
-    (the tower, generator and blade DOFs held as well)."""
+def mooring_load(model: Path, surge: float, pitch_deg: float, case: Path, exe,
+                 pivot_height: float = 0.0) -> tuple[float, float]:
+    """(surge force [N], pitch moment [N m]) of the mooring on the held platform (the tower, generator
+    and blade DOFs held as well), the moment about the platform's point at ``pivot_height`` above its
+    reference point, displaced with it (surge, then pitch about the reference point): a moment about
+    a point fixed in space would add the lines' vertical pull times the surge."""
     from openfast_mooring_perturbation import PLATFORM_DOFS, fairlead_loads
     held = PLATFORM_DOFS + ("TwFADOF1", "TwFADOF2", "TwSSDOF1", "TwSSDOF2", "GenDOF", "FlapDOF1", "FlapDOF2",
                             "EdgeDOF")
     loads = fairlead_loads(model, surge, pitch_deg, case, exe, held=held, tmax=1.0)
+    phi = math.radians(pitch_deg)
+    x_c, z_c = surge + pivot_height * math.sin(phi), pivot_height * math.cos(phi)
     return (sum(fx for fx, _, _, _ in loads.values()),
-            sum(pz * fx - px * fz for fx, fz, px, pz in loads.values()))
+            sum((pz - z_c) * fx - (px - x_c) * fz for fx, fz, px, pz in loads.values()))
 
 
 def rigid_body(ed: dict, tower: dict, tm: dict) -> dict[str, float]:
@@ -207,12 +212,15 @@ def main() -> None:
     print(f"  surge_pitch_mass: {m_total[0, 1]:.4g}   # kg m, coupling about z_rc")
     print(f"  surge_stiffness: {k1:.4g}   # N/m, mooring k1 (restoring k1 s + k3 s^3)")
     print(f"  surge_cubic_stiffness: {k3:.4g}   # N/m^3")
-    print(f"  surge_pitch_stiffness: {k_total[0, 1]:.4g}   # N/rad about z_rc, at the offset")
-    print(f"  pitch_moment_offset: {rb['overhang_moment']:.4g}   # N m, weight of the overhanging RNA")
+    print(f"  surge_pitch_stiffness: {k_total[0, 1]:.4g}   # N/rad about z_rc, at the offset (surge force per pitch "
+          f"{(T.T @ k_moor @ T)[0, 1]:.4g}, pitch moment per surge {(T.T @ k_moor @ T)[1, 0]:.4g} N m/m)")
+    print(f"  rna_weight_moment: {rb['overhang_moment']:.4g}   # N m, weight of the overhanging RNA")
     print(f"  tower_modal_mass: {tm['tower_modal_mass']:.4g}   # kg")
     print(f"  tower_participation_mass: {tm['tower_participation_mass']:.4g}   # kg, m_top + int mu psi")
     print(f"  tower_frequency: {tm['tower_frequency']:.4g}   # rad/s fixed-base first fore-aft, with gravity")
     print(f"  tower_mass: {tm['tower_mass']:.4g}   rna_mass: {rb['top_mass']:.4g}")
+    print(f"  tower_centre_height: {tm['tower_centre_height']:.4g}   # m above still water")
+    print(f"  tower_second_moment: {tm['tower_second_moment_about_base']:.4g}   # kg m^2 about the tower base")
     area, centre = tower_drag(vt["AeroDyn"], rb["hub_height"])
     print(f"  tower_drag_area: {area:.4g}   # m^2, AeroDyn's tower table (TwrAero) under the TurbSim shear 0.14")
     print(f"  tower_drag_height: {centre:.4g}   # m above still water, its centre of pressure")

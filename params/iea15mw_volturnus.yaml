@@ -39,15 +39,18 @@ platform:
   tower_base_height: 15.0   # [MODEL] ElastoDyn TowerBsHt
   rna_mass: 9.478e5   # [MODEL] ElastoDyn tower-top mass (rotor, nacelle, yaw bearing)
   tower_mass: 1.467e6   # [MODEL] ElastoDyn tower mass density integrated
+  tower_centre_height: 58.19   # [MODEL] m above still water: ElastoDyn's tower mass distribution
+  tower_second_moment: 4.16e9   # [MODEL] kg m^2 about the tower base
   # simulator-only structure ([MODEL]: bench/openfast_plant_properties.py on ROSCO 2.10.6's
   # IEA-15-240-RWT-UMaineSemi, and bench/openfast_free_decay.py):
-  rna_weight_moment: -8.1e7   # N m: RNA overhang weight -6.5e7 (ElastoDyn) plus mooring; fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002, with the tower drag below (the still-air rest, -1.65 deg, gives -8.7e7)
+  rna_weight_moment: -6.5e7   # N m: weight of the overhanging RNA (ElastoDyn), on the platform and the tower base
+  pitch_moment_offset: 1.0e7   # N m on the platform alone: fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
   surge_mass: 3.289e7   # kg: structure 2.025e7 + WAMIT zero-frequency A11 1.26e7
   surge_pitch_mass: 4.681e7   # kg m about z_rc (structure's first moment and WAMIT A15)
   surge_stiffness: 7.568e4   # N/m: MoorDyn held-platform surge restoring k1 s + k3 s^3, 0-25 m
   surge_cubic_stiffness: 62.34   # N/m^3 (OpenFAST free decay from 10 m: 136 s; the plant 131 s)
-  surge_pitch_stiffness: 0.0   # the held-platform MoorDyn derivative at the 14 m/s offset is asymmetric (-5.4e6 N m/m,
-  #                              7.9e5 N/rad); its symmetric part softened the static pitch 13 % below OpenFAST's: left out
+  surge_pitch_stiffness: 1.645e6   # N/rad about z_rc: MoorDyn at the 15 m, 2.6 deg offset (force per pitch 1.48e6,
+  #                                  moment per surge 1.81e6 N m/m, moments about the displaced platform)
   surge_damping: 0.0   # N s/m: the quadratic term gives the free decay's 0.054-0.04 (OpenFAST 0.061)
   surge_quadratic_damping: 9.23e5   # [MODEL] HydroDyn AddBQuad(1,1)
   tower_modal_mass: 1.050e6   # kg: m_top + int mu psi^2 with ElastoDyn's TwFAM1Sh

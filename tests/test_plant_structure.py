@@ -18,7 +18,7 @@ COUPLED = dict(surge_mass=3.289e7, surge_pitch_mass=4.681e7, surge_stiffness=7.5
                surge_pitch_stiffness=-1.622e6, surge_damping=0.0, surge_quadratic_damping=0.0,
                tower_modal_mass=1.05e6, tower_participation_mass=1.192e6, tower_frequency=2.403,
                tower_damping_ratio=0.0, pitch_damping=0.0, pitch_quadratic_damping=0.0, rna_weight_moment=0.0,
-               tower_drag_area=0.0)
+               tower_drag_area=0.0, pitch_moment_offset=0.0)
 POSITIONS = (X.platform_surge, X.platform_pitch, X.tower_deflection)
 RATES = (X.platform_surge_rate, X.platform_pitch_rate, X.tower_deflection_rate)
 
@@ -170,3 +170,24 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
 def test_inconsistent_structure_is_refused_naming_the_key(iea, changes, key):
     with pytest.raises(ParameterError, match=key.replace(".", r"\.")):
         iea.replace(**changes)
+
+
+def test_tower_mass_moments_and_the_platform_offset_enter_where_they_act(iea):
+    """The tower's own first and second moments of mass about its base (else a uniform tower to the hub),
+    and a static moment on the platform alone that the tower base does not carry."""
+    v = iea.values
+    L = v["hub_height"] - v["tower_base_height"]
+    z_rc = v["hub_height"] - v["thrust_lever"]
+    uniform = Plant.from_parameters(iea.replace(tower_centre_height=None, tower_second_moment=None))
+    assert uniform.q[Q.tower_gravity_moment] == pytest.approx(9.80665 * (v["rna_mass"] + 0.5 * v["tower_mass"]) * L)
+    first = v["tower_mass"] * (v["tower_centre_height"] - v["tower_base_height"])
+    p = Plant.from_parameters(iea)
+    assert p.q[Q.tower_gravity_moment] == pytest.approx(9.80665 * (v["rna_mass"] * L + first))
+    assert p.q[Q.tower_inertia_moment] == pytest.approx(
+        v["rna_mass"] * (v["hub_height"] - z_rc) * L + v["tower_second_moment"] + (v["tower_base_height"] - z_rc) * first)
+    x = np.zeros(N_STATES)
+    at_rest = np.zeros(N_STATES)
+    shifted = Plant.from_parameters(iea.replace(pitch_moment_offset=v["pitch_moment_offset"] + 1.0e7))
+    assert pm.tower_base_moment(shifted.q, x, 1e6, at_rest) == pm.tower_base_moment(p.q, x, 1e6, at_rest)
+    heel = shifted.static_offsets(1.0e6)[1] - p.static_offsets(1.0e6)[1]
+    assert heel * v["pitch_stiffness"] / 1.0e7 == pytest.approx(1.0, abs=0.15)  # the platform heels, about 1e7 / k_t

@@ -144,8 +144,10 @@ def test_tower_drag_heels_the_platform_and_loads_the_tower_base():
     drag = 0.5 * ps["air_density"] * ps["tower_drag_area"] * v * v
     z_rc = ps["hub_height"] - ps["thrust_lever"]
     heel = plant.equilibrium(v).platform_pitch - bare.equilibrium(v).platform_pitch
-    # the drag's moment about the pitch centre over the static pitch stiffness (surge and lines couple a little)
-    assert heel == pytest.approx(drag * (ps["tower_drag_height"] - z_rc) / ps["pitch_stiffness"], rel=0.15)
+    # the drag's moment about the pitch centre over the static pitch stiffness, less what the mooring's
+    # surge-pitch coupling takes back as the drag also pushes the platform downwind
+    assert heel == pytest.approx(drag * (ps["tower_drag_height"] - z_rc) / ps["pitch_stiffness"], rel=0.25)
+    assert heel < drag * (ps["tower_drag_height"] - z_rc) / ps["pitch_stiffness"]
     x = plant.equilibrium(v).state()
     at_rest = np.zeros_like(x)  # the same accelerations in both: only the drag's own moment differs
     moments = [pm.tower_base_moment(p.q, x, 1.0e6, at_rest, v) for p in (plant, bare)]

@@ -132,6 +132,10 @@ PARAMETERS: tuple[Parameter, ...] = (
        "simulator applies pitch_stiffness minus that as hydrostatic restoring beside the nonlinear lines (it must "
        "stay positive); false: pitch_stiffness is the hydrostatic part and the lines add theirs (tuning and "
        "simulator use k_t = hydrostatic + lines either way)", True, packed=False),
+    _p("platform", "plant_pitch_stiffness", "float", "N m/rad",
+       "the built-in plant's own k_t where it differs from the tuning's pitch_stiffness (e.g. the tuning's "
+       "one-DOF equivalent against the structure's restoring about z_rc), with the same convention for the lines "
+       "(simulator); null: pitch_stiffness", None, minimum=0.0, exclusive_minimum=True, nullable=True, packed=False),
     _pos("platform", "thrust_lever", "m", "h_t: height of the rotor above the pitch centre (eq:ptfm)", maximum=500.0),
     _nonneg("platform", "pitch_quadratic_damping", "N m s^2/rad^2",
             "quadratic pitch damping used by the simulator", 0.0, packed=False),
@@ -143,6 +147,16 @@ PARAMETERS: tuple[Parameter, ...] = (
        "static pitch moment of the rotor-nacelle assembly's weight about the tower axis (overhang; negative when "
        "its centre of mass is upwind), on the platform and the tower base (simulator)", 0.0,
        minimum=-1e12, maximum=1e12, packed=False),
+    _p("platform", "tower_centre_height", "float", "m",
+       "height above still water of the tower's centre of mass (tower-base moment, simulator); null: a uniform tower "
+       "from tower_base_height to the hub", None, minimum=-200.0, maximum=400.0, nullable=True, packed=False),
+    _p("platform", "tower_second_moment", "float", "kg m^2",
+       "the tower's second moment of mass about its base, int mu (z - z_b)^2 dz (tower-base moment, simulator); "
+       "null: a uniform tower", None, minimum=0.0, nullable=True, packed=False),
+    _p("platform", "pitch_moment_offset", "float", "N m",
+       "a static pitch moment on the platform alone besides the RNA's weight (simulator): what the plant's surge-"
+       "pitch model misses of the model's static balance (heave, the mooring's vertical pull), fitted; 0: none",
+       0.0, minimum=-1e12, maximum=1e12, packed=False),
     _nonneg("platform", "surge_mass", "kg",
             "surge inertia incl. added mass (simulator); 0: surge is not modelled (eq:ptfm alone)", 0.0, packed=False),
     _p("platform", "surge_pitch_mass", "float", "kg m",

@@ -90,13 +90,14 @@ small angles::
 
     M_tb = F_a L                                    (thrust at the hub)
          + F_t (z_c - z_b)                          (the tower's drag, tower_drag, at its centre z_c)
-         + g phi (m_RNA L + m_t L / 2)              (gravity of the tilted RNA and tower)
-         - phi'' [m_RNA (z_h - z_rc) L
-                  + (m_t / L) (L^3 / 3 + (z_b - z_rc) L^2 / 2)]   (d'Alembert inertia of the
+         + g phi (m_RNA L + S_b)                    (gravity of the tilted RNA and tower)
+         - phi'' [m_RNA (z_h - z_rc) L + I_b + (z_b - z_rc) S_b]   (d'Alembert inertia of the
                                                      RNA and tower accelerating about z_rc)
 
-(the last term is the integral of (m_t/L)(z - z_rc)(z - z_b) phi'' dz over the
-tower).  RNA rotary inertia, the shaft tilt and the distribution of the tower's drag over
+with S_b and I_b the tower's first and second moments of mass about its base (the
+integral of mu (z - z_rc)(z - z_b) phi'' dz is the last term): platform.tower_centre_height
+and tower_second_moment, else those of a uniform tower of mass m_t from z_b to the hub
+(S_b = m_t L / 2, I_b = m_t L^2 / 3).  RNA rotary inertia, the shaft tilt and the distribution of the tower's drag over
 its mode shape are neglected (the drag F_t also pushes the platform: surge and, through
 z_c - z_rc, pitch); the cable lines pull on the
 platform, not on the tower.  With platform.surge_mass and platform.tower_modal_mass the
@@ -180,7 +181,7 @@ _Q_NAMES = (
     *(f"cable_cos_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
     *(f"cable_sin_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
     "surge_stiffness", "surge_cubic_stiffness", "surge_pitch_stiffness", "surge_damping", "surge_quadratic_damping",
-    "rna_weight_moment", "tower_stiffness", "tower_damping", "tower_participation", "tower_surge_inertia",
+    "rna_weight_moment", "pitch_moment_offset", "tower_stiffness", "tower_damping", "tower_participation", "tower_surge_inertia",
     "tower_modal_arm", "tower_drag", "tower_drag_pitch_arm", "tower_drag_base_arm",
     "inverse_mass", "cable_count", "cable_gain")
 #: entries of a block parameter: the structure's inverse mass matrix (3 x 3, row-major over
@@ -413,6 +414,7 @@ def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=
     f_s = (thrust + drag + wave_force - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
            - q[Q.surge_damping] * v_s - q[Q.surge_quadratic_damping] * v_s * abs(v_s))
     f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment]
+           + q[Q.pitch_moment_offset]
            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
            - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
     f_d = thrust - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi
@@ -655,9 +657,12 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     m_rna = v["rna_mass"]
     m_t = v["tower_mass"]
     q[Q.tower_thrust_arm] = L
-    q[Q.tower_gravity_moment] = GRAVITY * (m_rna * L + 0.5 * m_t * L)
-    per_metre = m_t / L if L > 0.0 else 0.0
-    q[Q.tower_inertia_moment] = m_rna * (z_h - z_rc) * L + per_metre * (L ** 3 / 3.0 + (z_b - z_rc) * L ** 2 / 2.0)
+    # the tower's first and second moments of mass about its base: the file's, else a uniform tower to the hub
+    z_t = v["tower_centre_height"]
+    first = m_t * (0.5 * L if z_t is None else z_t - z_b)
+    second = m_t * L * L / 3.0 if v["tower_second_moment"] is None else v["tower_second_moment"]
+    q[Q.tower_gravity_moment] = GRAVITY * (m_rna * L + first)
+    q[Q.tower_inertia_moment] = m_rna * (z_h - z_rc) * L + second + (z_b - z_rc) * first
     lines = CableLines.from_values(v)
     q[Q.cable_fairlead_radius] = lines.fairlead_radius
     q[Q.cable_fairlead_height] = lines.fairlead_height
@@ -678,6 +683,7 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     q[Q.tower_drag_pitch_arm] = v["tower_drag_height"] - z_rc
     q[Q.tower_drag_base_arm] = v["tower_drag_height"] - z_b
     q[Q.rna_weight_moment] = v["rna_weight_moment"]
+    q[Q.pitch_moment_offset] = v["pitch_moment_offset"]
     q[Q.surge_stiffness] = v["surge_stiffness"]
     q[Q.surge_cubic_stiffness] = v["surge_cubic_stiffness"]
     q[Q.surge_pitch_stiffness] = v["surge_pitch_stiffness"]
@@ -929,7 +935,7 @@ class Plant:
             return np.array(structure_accelerations(q, x, float(thrust), 0.0, 0.0, float(wind_speed)))[active]
 
         r = np.zeros(3)
-        r[1] = (q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment]) / q[Q.pitch_stiffness]
+        r[1] = (q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]) / q[Q.pitch_stiffness]
         steps = np.array([1e-4, 1e-7, 1e-5])
         f = residual(r)
         for _ in range(60):

@@ -183,7 +183,10 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
 
 @njit(cache=True, error_model="numpy")
 def wave_loads(wave_time, wave_loads, wave_inv_dt, k, h, u):
-    """Hold the wave excitation at the middle of plant step k (t = k h .. (k + 1) h) in ``u``."""
+    """Hold the wave excitation at the middle of plant step k (t = k h .. (k + 1) h) in ``u``
+    (still water: a one-sample series, left at 0)."""
+    if wave_time.size < 2:
+        return
     u[U.wave_surge_force] = plant_model.wind_at(wave_time, wave_loads[:, 0], wave_inv_dt, (k + 0.5) * h)
     u[U.wave_pitch_moment] = plant_model.wind_at(wave_time, wave_loads[:, 1], wave_inv_dt, (k + 0.5) * h)
 
