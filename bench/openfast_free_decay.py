@@ -9,6 +9,7 @@ ratio at that amplitude), the figures the built-in plant's platform section is c
 against (README, "The built-in simulator against OpenFAST").
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_free_decay.py -o out/decay
+    .venv/bin/python bench/openfast_free_decay.py -o out/decay --builtin params/iea15mw_volturnus.yaml --builtin-only
 
 (three OpenFAST runs, 400 s, 400 s and 60 s of simulated time; a few minutes).
 """
@@ -50,6 +51,16 @@ def run_decay(model: Path, test: str, case: Path, exe) -> dict:
     o = read_output(fst.with_suffix(".outb"))
     t = np.asarray(o["Time"], float)
     y = np.asarray(o[channel.upper()] if channel.upper() in o.channels else o[channel], float)
+    res = analyse(t, y, tmax)
+    res.update(channel=channel, offset=offset,
+               rest_other={c: float(np.mean(np.asarray(o[c.upper()] if c.upper() in o.channels else o[c])[t >= t[-1] - 50]))
+                           for c in ("PtfmPitch", "PtfmSurge", "TwrBsMyt")})
+    return res
+
+
+def analyse(t: np.ndarray, y: np.ndarray, tmax: float) -> dict:
+    """Rest (mean of the last 100 s or third), periods between up-crossings of the rest, and the damping
+    ratio of each cycle's peak-to-peak logarithmic decrement."""
     rest = float(np.mean(y[t >= t[-1] - min(100.0, tmax / 3)]))
     z = y - rest
     up = np.where((z[:-1] < 0.0) & (z[1:] >= 0.0))[0]
@@ -60,10 +71,34 @@ def run_decay(model: Path, test: str, case: Path, exe) -> dict:
         peaks.append(float(np.max(z[a:b]) - np.min(z[a:b])))
     decrement = [math.log(p0 / p1) for p0, p1 in zip(peaks[:-1], peaks[1:]) if p1 > 0]
     zeta = [dl / math.sqrt(4 * math.pi ** 2 + dl ** 2) for dl in decrement]
-    res = {"channel": channel, "offset": offset, "rest": rest, "periods": periods[:6].tolist(),
-           "peak_to_peak": peaks[:6], "damping_ratios": zeta[:5],
-           "rest_other": {c: float(np.mean(np.asarray(o[c.upper()] if c.upper() in o.channels else o[c])[t >= t[-1] - 50]))
-                          for c in ("PtfmPitch", "PtfmSurge", "TwrBsMyt")}}
+    return {"rest": rest, "periods": periods[:6].tolist(), "peak_to_peak": peaks[:6], "damping_ratios": zeta[:5]}
+
+
+def builtin_decay(params: Path, test: str) -> dict:
+    """The same test on the built-in plant of a parameter file: still air (the wind at 0, the rotor
+    parked and feathered, so neither the rotor nor the tower drag works), still water, the platform
+    released from the offset about its rest."""
+    from discon_py.params.parameter_file import load
+    from discon_py.sim import simulator
+    from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, U, X
+    from discon_py.sim.timeseries import N_COLUMNS, C
+    channel, offset, tmax = TESTS[test]
+    plant = Plant.from_parameters(load(params))
+    x = np.zeros(N_STATES)
+    x[X.platform_surge], x[X.platform_pitch], x[X.tower_deflection] = plant.static_offsets(0.0)
+    state, column, scale = {"pitch": (X.platform_pitch, C.platform_pitch, math.radians(1.0)),
+                            "surge": (X.platform_surge, C.platform_surge, 1.0),
+                            "tower": (X.tower_deflection, C.tower_deflection, 1.0)}[test]
+    x[state] += offset * scale
+    u = np.zeros(N_COMMANDS)
+    u[U.pitch_command] = x[X.blade_pitch] = math.radians(90.0)
+    n = int(round(tmax / 0.01))
+    rows = np.zeros((n + 1, N_COLUMNS))
+    simulator.advance(plant.q, *plant.surfaces, np.array([0.0, 1e9]), np.zeros(2), 0.0, np.zeros(1), np.zeros((1, 2)),
+                      0.0, x, u, np.zeros(3), 0, n, 0.01, 1, rows, np.zeros((5, N_STATES)))
+    y = rows[:n, column] / scale
+    res = analyse(np.arange(n) * 0.01, y, tmax)
+    res.update(channel=f"built-in {test}", offset=offset)
     return res
 
 
@@ -72,7 +107,18 @@ def main() -> None:
     ap.add_argument("--model", default=None, help="OpenFAST model (default: ROSCO's IEA-15-240-RWT-UMaineSemi)")
     ap.add_argument("--tests", nargs="+", default=list(TESTS), choices=list(TESTS))
     ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--builtin", type=Path, default=None,
+                    help="also run the tests on this parameter file's built-in plant (pitch and surge)")
+    ap.add_argument("--builtin-only", action="store_true", help="only the built-in plant's tests")
     args = ap.parse_args()
+    if args.builtin:
+        for test in ("pitch", "surge"):
+            r = builtin_decay(args.builtin, test)
+            print(f"built-in {test}: from {r['offset']:g}, rest {r['rest']:.4g}; periods "
+                  + ", ".join(f"{p:.2f}" for p in r["periods"]) + " s; damping ratios "
+                  + ", ".join(f"{z:.3f}" for z in r["damping_ratios"]), flush=True)
+        if args.builtin_only:
+            return
     model = Path(args.model) if args.model else rosco_files.umaine_semi_model()
     exe = find_openfast()
     out = Path(args.output).resolve()
