@@ -506,6 +506,9 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     # both loops ran the same controller near rated speed (7.56 rpm) on the same wind
     assert 6.5 < speed["mean_openfast"] < 8.5 and 6.5 < speed["mean_builtin"] < 8.5
     assert (tmp_path / "14ms_seed1" / "overlay.png").stat().st_size > 10_000
+    # the built-in plant flew OpenFAST's own sea: the run's Wave1Elev through the file's WAMIT table
+    assert "Waves in the built-in plant: OpenFAST's Wave1Elev of discon_py.outb (WaveMod 2" in \
+        (tmp_path / "validation.md").read_text()
     # the same controller on the same wind again: OpenFAST's run is reused, the built-in one is rerun
     outb = tmp_path / "14ms_seed1" / "openfast" / "discon_py.outb"
     before = outb.stat().st_mtime_ns

@@ -307,10 +307,8 @@ def total_pitch_stiffness(values: Mapping[str, Any]) -> float:
 
 
 def hydrostatic_pitch_stiffness(values: Mapping[str, Any]) -> float:
-    """The restoring the plant applies besides the line model: k_t - k_lines [N m/rad], with the
-    simulator's own k_t (platform.plant_pitch_stiffness) where the file gives one."""
-    plant_k = values.get("plant_pitch_stiffness")
-    k = float(values["pitch_stiffness"] if plant_k is None else plant_k)
+    """The restoring the plant applies besides the line model: k_t - k_lines [N m/rad]."""
+    k = float(values["pitch_stiffness"])
     if values.get("pitch_stiffness_includes_lines", True):
         return k - CableLines.from_values(values).pitch_stiffness
     return k
@@ -364,7 +362,3 @@ def check(values: Mapping[str, Any], source: str) -> None:
                 f"a value above the cable lines' own pitch stiffness {k_lines:.4g} N m/rad (with "
                 f"platform.pitch_stiffness_includes_lines true it holds them; the rest is hydrostatic and must be "
                 f"positive), or platform.pitch_stiffness_includes_lines false", values["pitch_stiffness"])
-        plant_k = values.get("plant_pitch_stiffness")
-        if plant_k is not None and not float(plant_k) > k_lines:
-            raise ParameterError(source, "platform.plant_pitch_stiffness",
-                                 f"a value above the cable lines' own pitch stiffness {k_lines:.4g} N m/rad", plant_k)

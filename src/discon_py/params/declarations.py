@@ -132,10 +132,6 @@ PARAMETERS: tuple[Parameter, ...] = (
        "simulator applies pitch_stiffness minus that as hydrostatic restoring beside the nonlinear lines (it must "
        "stay positive); false: pitch_stiffness is the hydrostatic part and the lines add theirs (tuning and "
        "simulator use k_t = hydrostatic + lines either way)", True, packed=False),
-    _p("platform", "plant_pitch_stiffness", "float", "N m/rad",
-       "the built-in plant's own k_t where it differs from the tuning's pitch_stiffness (e.g. the tuning's "
-       "one-DOF equivalent against the structure's restoring about z_rc), with the same convention for the lines "
-       "(simulator); null: pitch_stiffness", None, minimum=0.0, exclusive_minimum=True, nullable=True, packed=False),
     _pos("platform", "thrust_lever", "m", "h_t: height of the rotor above the pitch centre (eq:ptfm)", maximum=500.0),
     _nonneg("platform", "pitch_quadratic_damping", "N m s^2/rad^2",
             "quadratic pitch damping used by the simulator", 0.0, packed=False),
