@@ -153,3 +153,15 @@ def test_tower_drag_heels_the_platform_and_loads_the_tower_base():
     moments = [pm.tower_base_moment(p.q, x, 1.0e6, at_rest, v) for p in (plant, bare)]
     assert moments[0] - moments[1] == pytest.approx(drag * (ps["tower_drag_height"] - ps["tower_base_height"]),
                                                     rel=1e-9)
+
+
+def test_sim_command_flies_the_files_sea_unless_still_water(tmp_path):
+    import json
+
+    from discon_py import cli
+    for flags, expected in (([], "JONSWAP Hs 1.1 m"), (["--still-water"], "still water")):
+        out = tmp_path / f"case{len(flags)}.csv"
+        assert cli.main(["sim", str(IEA), "--wind", "14", "--seed", "4", "--duration", "20", *flags,
+                         "-o", str(out)]) == 0
+        meta = json.loads(out.with_suffix(".json").read_text())
+        assert meta["meta"]["waves"].startswith(expected)

@@ -143,6 +143,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dt-controller", type=float, default=None,
                    help="controller time step, a multiple of --dt (default: --dt)")
     p.add_argument("--output-every", type=int, default=1, help="write every n-th plant step")
+    p.add_argument("--still-water", action="store_true",
+                   help="no waves, whatever the file's platform.wave_height (default: the file's sea, seeded by --seed)")
     p.add_argument("-o", "--output", required=True)
     p.set_defaults(func=_cmd_sim)
 

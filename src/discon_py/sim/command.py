@@ -68,9 +68,11 @@ def cli_sim(args: argparse.Namespace) -> int:
         scratch = tempfile.TemporaryDirectory(prefix="discon_py_sim_")
         turbine = open_library_turbine(resolved, scratch.name)
         step_fn = library_step_fn(turbine, resolved)
+    from . import waves as wave_module
+    sea = None if getattr(args, "still_water", False) else wave_module.for_turbine(resolved, int(args.seed), duration)
     try:
         ts = simulate(resolved, w, duration, dt_plant, dt_controller, step_fn=step_fn,
-                      output_every=int(getattr(args, "output_every", 1) or 1), controller_name=name)
+                      output_every=int(getattr(args, "output_every", 1) or 1), controller_name=name, waves=sea)
     finally:
         if turbine is not None:
             turbine.close()
