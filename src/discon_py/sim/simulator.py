@@ -193,10 +193,12 @@ def wave_loads(wave_time, wave_loads, wave_inv_dt, k, h, u):
 
 @njit(cache=True, error_model="numpy")
 def _finite(x):
+    """Every state finite: their sum is (a NaN or an infinity anywhere makes it non-finite; finite states
+    of the plant are far below the 1e308 at which the sum itself could overflow)."""
+    total = 0.0
     for i in range(x.size):
-        if not math.isfinite(x[i]):
-            return False
-    return True
+        total += x[i]
+    return math.isfinite(total)
 
 
 @njit(cache=True, error_model="numpy")
