@@ -181,7 +181,7 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     r[C.ballast_mass] = x[X.ballast_mass]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def wave_loads(wave_time, wave_loads, wave_inv_dt, k, h, u):
     """Hold the wave excitation at the middle of plant step k (t = k h .. (k + 1) h) in ``u``
     (still water: a one-sample series, left at 0)."""
