@@ -77,6 +77,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     from .discovery import find_openfast
     from .figure import plot_cases
     from .initial_conditions import for_case
+    from .output import to_time_series
 
     openfast = find_openfast()
     out = Path(out).resolve()
@@ -92,15 +93,17 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
             wind = resolve_wind(WindSpec("turbulent", float(v), int(s), turbulence_class), deck, tmax,
                                 turbsim_cache)  # the runner's cache: the same seed is the same field
             initial = for_case(model, float(v), ps)
-            series = _reused_openfast(folder / "openfast", ps, wind.path, tmax) if reuse else None
-            if series is None:
+            output = _reused_openfast(folder / "openfast", ps, wind.path, tmax) if reuse else None
+            if output is None:
                 result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient,
                                   initial=initial, name="discon_py", progress=progress, openfast=openfast)
-                series = result.series
+                output, series = result.output, result.series
                 (folder / "openfast" / REUSE_STAMP).write_text(_stamp(ps, wind.path, tmax))
+            else:
+                series = to_time_series(output, meta={"controller": "discon_py library (reused run)"})
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]))
             x0 = _initial_state(ps, initial, w)
-            sea = openfast_waves(deck, folder / "openfast" / "discon_py.outb", ps)
+            sea = openfast_waves(deck, output, ps)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
             try:
                 builtin = simulator.simulate(ps, w, tmax, 0.01, step_fn=callbacks.library_step_fn(turbine, ps),
@@ -124,34 +127,30 @@ def _stamp(ps, wind_path, tmax: float) -> str:
 
 
 def _reused_openfast(folder: Path, ps, wind_path, tmax: float):
-    """The time series of an earlier OpenFAST run in ``folder`` of this controller and wind, or None."""
-    from .output import read_output, to_time_series
+    """The output of an earlier OpenFAST run in ``folder`` of this controller and wind, or None."""
+    from .output import read_output
     stamp, outb = folder / REUSE_STAMP, folder / "discon_py.outb"
     if not (stamp.is_file() and outb.is_file()) or stamp.read_text() != _stamp(ps, wind_path, tmax):
         return None
-    return to_time_series(read_output(outb), meta={"controller": "discon_py library (reused run)"})
+    return read_output(outb)
 
 
-def openfast_waves(deck, outb: Path, ps):
-    """The waves of an OpenFAST run for the built-in plant: the run's ``Wave1Elev`` at the platform's
+def openfast_waves(deck, out, ps):
+    """The waves of an OpenFAST run (its output ``out``) for the built-in plant: the run's ``Wave1Elev`` at the platform's
     reference point through the parameter file's WAMIT excitation (:func:`discon_py.sim.waves.from_elevation`),
     or None (still water) when the model has no waves, the run did not output them there or the
     parameter file has no excitation table."""
     from ..params.actuator_geometry import pitch_centre_height
     from ..sim import waves
-    from .output import read_output
     sea = deck.fst_vt.get("SeaState", {})
     at_origin = [float(sea.get(k, [0.0])[0]) for k in ("WaveElevxi", "WaveElevyi")] == [0.0, 0.0]
     if int(deck.fst_vt["Fst"].get("CompSeaSt", 0)) != 1 or int(sea.get("WaveMod", 0)) == 0 or not at_origin:
         return None
     table = waves.excitation_table(ps)
-    if table is None or not outb.is_file():
-        return None
-    out = read_output(outb)
-    if "Wave1Elev" not in out:
+    if table is None or "Wave1Elev" not in out:
         return None
     return waves.from_elevation(table, out["Time"], out["Wave1Elev"], pitch_centre_height(ps.values),
-                                f"OpenFAST's Wave1Elev of {outb.name} (WaveMod {sea.get('WaveMod')}, Hs "
+                                f"OpenFAST's Wave1Elev of {Path(out.path).name} (WaveMod {sea.get('WaveMod')}, Hs "
                                 f"{sea.get('WaveHs')} m, Tp {sea.get('WaveTp')} s) through {Path(table.source).name}")
 
 
