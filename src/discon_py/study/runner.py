@@ -289,12 +289,13 @@ def run_task(task: CaseTask) -> tuple[list[dict], float]:
     if task.simulator == "openfast":
         from .openfast_cases import run_openfast_task
         return run_openfast_task(task)
-    from ..sim import simulator, wind
+    from ..sim import simulator, waves, wind
     from ..sim.plant import Plant
 
     start = time.perf_counter()
     w = wind.for_turbine(task.base, task.wind_speed, task.seed, task.duration, dt=task.wind_dt,
                          turbulence_class=task.turbulence_class)
+    sea = waves.for_turbine(task.base, task.seed, task.duration)  # every controller flies the same sea
     rated = float(task.base["rated_rotor_speed"]) * float(task.base["gearbox_ratio"])
     rows = []
     for (name, params), role, a_priori in zip(task.controllers, task.roles, task.a_priori):
@@ -304,7 +305,7 @@ def run_task(task: CaseTask) -> tuple[list[dict], float]:
         if a_priori:
             plant, initial = _a_priori_ballast(plant, params, task.wind_speed)
         ts = simulator.simulate(params, w, task.duration, task.dt_plant, task.dt_controller, initial=initial,
-                                plant=plant, controller_name=name)
+                                plant=plant, controller_name=name, waves=sea)
         row = {"controller": name, "label": variants.label(name), "wind_speed": float(task.wind_speed),
                "seed": int(task.seed), "role": role, "ballast_mode": mode, "status": ts.meta["status"]}
         row.update(metrics_module.case_metrics(ts, rated, task.discard))
