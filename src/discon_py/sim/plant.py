@@ -424,12 +424,6 @@ def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=
             q[m + 6] * f_s + q[m + 7] * f_p + q[m + 8] * f_d)
 
 
-@njit(cache=True, error_model="numpy")
-def platform_acceleration(q, x, thrust):
-    """phi'' from eq:ptfm (with the quadratic damping and the surge and tower couplings) at ``x`` and F_a."""
-    return structure_accelerations(q, x, thrust)[1]
-
-
 @njit(cache=True, inline="always", error_model="numpy")
 def body_rates(q, x, u, v, tau_a, thrust, dx):
     """The rotor's and the structure's entries of dx/dt given the aerodynamic torque and thrust at
