@@ -176,8 +176,9 @@ def main():
 
     def plant_alone():
         x, u = steady.state(), steady.commands()
-        simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, np.zeros(1), np.zeros((1, 2)), 0.0, x, u, np.zeros(3), 0, n_steps,
-                          args.dt, 1, rows, np.zeros((5, x.size)))
+        still_water = (np.zeros(1), np.zeros((1, 2)), 0.0)
+        simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, *still_water, x, u, np.zeros(3), 0,
+                          n_steps, args.dt, 1, rows, np.zeros((5, x.size)))
 
     plant_only = timed(plant_alone, args.repeats)
     whole = timed(lambda: (wind.for_turbine(p, 16.0, 1, args.duration),

@@ -52,9 +52,9 @@ def run_decay(model: Path, test: str, case: Path, exe) -> dict:
     t = np.asarray(o["Time"], float)
     y = np.asarray(o[channel.upper()] if channel.upper() in o.channels else o[channel], float)
     res = analyse(t, y, tmax)
-    res.update(channel=channel, offset=offset,
-               rest_other={c: float(np.mean(np.asarray(o[c.upper()] if c.upper() in o.channels else o[c])[t >= t[-1] - 50]))
-                           for c in ("PtfmPitch", "PtfmSurge", "TwrBsMyt")})
+    def tail_mean(c):
+        return float(np.mean(np.asarray(o[c.upper()] if c.upper() in o.channels else o[c])[t >= t[-1] - 50]))
+    res.update(channel=channel, offset=offset, rest_other={c: tail_mean(c) for c in ("PtfmPitch", "PtfmSurge", "TwrBsMyt")})
     return res
 
 

@@ -135,8 +135,9 @@ def tower_drag(aerodyn: dict, hub_height: float, shear_exponent: float = 0.14) -
         return 0.0, 0.0
     z_nodes = np.asarray(aerodyn["TwrElev"], float)
     z = np.linspace(z_nodes[0], z_nodes[-1], 4001)
-    weight = (np.interp(z, z_nodes, np.asarray(aerodyn["TwrCd"], float))
-              * np.interp(z, z_nodes, np.asarray(aerodyn["TwrDiam"], float)) * (z / hub_height) ** (2.0 * shear_exponent))
+    drag_coefficient = np.interp(z, z_nodes, np.asarray(aerodyn["TwrCd"], float))
+    diameter = np.interp(z, z_nodes, np.asarray(aerodyn["TwrDiam"], float))
+    weight = drag_coefficient * diameter * (z / hub_height) ** (2.0 * shear_exponent)
     area = float(np.trapezoid(weight, z))
     return area, float(np.trapezoid(weight * z, z)) / area
 

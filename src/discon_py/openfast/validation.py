@@ -136,10 +136,10 @@ def _reused_openfast(folder: Path, ps, wind_path, tmax: float):
 
 
 def openfast_waves(deck, out, ps):
-    """The waves of an OpenFAST run (its output ``out``) for the built-in plant: the run's ``Wave1Elev`` at the platform's
-    reference point through the parameter file's WAMIT excitation (:func:`discon_py.sim.waves.from_elevation`),
-    or None (still water) when the model has no waves, the run did not output them there or the
-    parameter file has no excitation table."""
+    """The waves of an OpenFAST run (its output ``out``) for the built-in plant: the run's ``Wave1Elev``
+    at the platform's reference point through the parameter file's WAMIT excitation
+    (:func:`discon_py.sim.waves.from_elevation`), or None (still water) when the model has no waves,
+    the run did not output them there or the parameter file has no excitation table."""
     from ..params.actuator_geometry import pitch_centre_height
     from ..sim import waves
     sea = deck.fst_vt.get("SeaState", {})

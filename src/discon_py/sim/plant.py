@@ -181,7 +181,8 @@ _Q_NAMES = (
     *(f"cable_cos_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
     *(f"cable_sin_azimuth_{i + 1}" for i in range(ACTUATOR_CAPACITY)),
     "surge_stiffness", "surge_cubic_stiffness", "surge_pitch_stiffness", "surge_damping", "surge_quadratic_damping",
-    "rna_weight_moment", "pitch_moment_offset", "tower_stiffness", "tower_damping", "tower_participation", "tower_surge_inertia",
+    "rna_weight_moment", "pitch_moment_offset", "tower_stiffness", "tower_damping", "tower_participation",
+    "tower_surge_inertia",
     "tower_modal_arm", "tower_drag", "tower_drag_pitch_arm", "tower_drag_base_arm",
     "inverse_mass", "cable_count", "cable_gain")
 #: entries of a block parameter: the structure's inverse mass matrix (3 x 3, row-major over
@@ -411,10 +412,11 @@ def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=
     p_m = q[Q.tower_participation]
     k_sp = q[Q.surge_pitch_stiffness]
     drag = tower_drag(q, x, wind)
-    f_s = (thrust + drag + wave_force - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
+    f_s = (thrust + drag + wave_force
+           - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
            - q[Q.surge_damping] * v_s - q[Q.surge_quadratic_damping] * v_s * abs(v_s))
-    f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment]
-           + q[Q.pitch_moment_offset]
+    f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment
+           + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]
            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
            - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
     f_d = thrust - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi

@@ -38,7 +38,8 @@ COLUMNS: tuple[Column, ...] = (
     Column("tower_deflection", "m", "tower-top fore-aft deflection d of the first mode (0 for a rigid tower)"),
     Column("tower_base_moment", "N m", "tower-base fore-aft bending moment M_yt (force summation, see plant)"),
     Column("wave_surge_force", "N", "first-order wave excitation of surge held over the step (0 in still water)"),
-    Column("wave_pitch_moment", "N m", "first-order wave excitation of pitch about the pitch centre, held over the step"),
+    Column("wave_pitch_moment", "N m",
+           "first-order wave excitation of pitch about the pitch centre, held over the step"),
     Column("ballast_moment", "N m", "ballast platform moment M_b = g l_b m_b (actuator output)"),
     Column("ballast_moment_command", "N m", "ballast moment command"),
     Column("cable_moment", "N m", "cable platform moment M_c made by the length changes, "
