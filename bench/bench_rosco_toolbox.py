@@ -16,7 +16,7 @@ ramp 11 -> 20 m/s sampled at dt = 0.025 s, ``Sim.sim_ws_series``; the time
 is the wall clock of that call divided by its steps.  Our side: the same
 wind ramp on params/nrel5mw_oc3.yaml (rotor and platform, as-is gains) with
 the compiled closed loop of ``discon_py.sim.simulator`` at the same dt.  Note that
-ROSCO's model is a rigid rotor only, ours adds the platform pitch DOF and RK4.
+ROSCO's model is a rigid rotor only, ours adds the platform and its actuators (ABM4/RK4).
 """
 from __future__ import annotations
 
@@ -114,7 +114,7 @@ def main() -> int:
           f"median of {args.repeats} runs")
     print(f"ROSCO 2.10.6 toolbox Sim.sim_ws_series + libdiscon.so (NREL 5 MW, LoggingLevel 0): "
           f"{r_us:.2f} us per step")
-    print(f"discon_py simulate() compiled closed loop (NREL 5 MW on OC3, RK4, law every step): "
+    print(f"discon_py simulate() compiled closed loop (NREL 5 MW on OC3, law every step): "
           f"{o_us:.3f} us per step")
     print(f"ratio ROSCO toolbox / discon_py: {r_us / o_us:.0f} x")
     return 0

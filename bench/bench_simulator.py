@@ -20,7 +20,7 @@ Reported, all in the same run:
 
 * compiled loop (``simulate`` with a prebuilt plant and record; the Numba law
   called from the Numba loop): best and median of ``--repeats``;
-* the plant alone (the same RK4 steps and rows with the commands held);
+* the plant alone (the same plant steps and rows with the commands held);
 * the whole ``simulate`` call including the plant (its table fit is cached per
   process after the first build), the steady initial state and the parameter
   record, plus the wind synthesis;
@@ -169,7 +169,7 @@ def main():
     best, median, ts = timed(lambda: simulator.simulate(p, w, args.duration, args.dt, plant=plant, record=record),
                              args.repeats)
     assert np.array_equal(ts.data, first.data, equal_nan=True)  # deterministic
-    # the plant alone: the same 80 000 RK4 steps and rows with the commands held (no controller)
+    # the plant alone: the same 80 000 plant steps and rows with the commands held (no controller)
     steady = plant.equilibrium(16.0)
     rows = np.zeros_like(ts.data)
     inv_dt = plant_model.uniform_inverse_step(w.time)
@@ -178,7 +178,7 @@ def main():
         x, u = steady.state(), steady.commands()
         still_water = (np.zeros(1), np.zeros((1, 2)), 0.0)
         simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, *still_water, x, u, np.zeros(3), 0,
-                          n_steps, args.dt, 1, rows, np.zeros((5, x.size)))
+                          n_steps, args.dt, plant.multistep_from(args.dt, n_steps), 1, rows, plant_model.new_work())
 
     plant_only = timed(plant_alone, args.repeats)
     whole = timed(lambda: (wind.for_turbine(p, 16.0, 1, args.duration),
@@ -208,7 +208,7 @@ def main():
           f"{'all' if args.no_pin else 'one'} core; python {platform.python_version()}; "
           f"load average {load1:.2f} (1 min), {load5:.2f} (5 min) at the end")
     print(f"case: USFLOWT detune_comp_ptfm + notch/schedule/rate filters ({', '.join(features)}), "
-          f"NTM B 16 m/s seed 1, {args.duration:g} s, dt {args.dt:g} s ({n_steps} RK4 steps, {n_steps} law calls)")
+          f"NTM B 16 m/s seed 1, {args.duration:g} s, dt {args.dt:g} s ({n_steps} plant steps, {n_steps} law calls)")
     print(f"  run status {ts.meta['status']}; generator speed std {win['generator_speed'].std() / rated:.4f}, "
           f"max {win['generator_speed'].max() / rated:.4f} x rated; faults {int(np.count_nonzero(ts['fault']))}")
     print(f"  cable PID (tuned) k_p {p['cable_kp']:.3g}, k_i {p['cable_ki']:.3g}, k_d {p['cable_kd']:.3g}; "
@@ -216,7 +216,7 @@ def main():
     print(f"first call (compile or load cache + run): {warm:.2f} s")
     print(f"compiled loop (Numba law in the Numba loop): best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms "
           f"({median / n_steps * 1e9:.0f} ns per plant+controller step)")
-    print(f"  of which the plant alone (RK4 + rows, commands held): best {plant_only[0] * 1e3:.1f} ms, "
+    print(f"  of which the plant alone (integration + rows, commands held): best {plant_only[0] * 1e3:.1f} ms, "
           f"median {plant_only[1] * 1e3:.1f} ms")
     print(f"whole simulate() incl. plant build (table fit cached per process), steady start, record + wind "
           f"synthesis: median {whole[1] * 1e3:.1f} ms (wind alone {wind_only[1] * 1e3:.1f} ms)")

@@ -3,7 +3,7 @@
     .venv/bin/python bench/bench_study.py [--skip-full] [--out DIR]
 
 All in one run, on params/usflowt.yaml at the simulator's dt = 0.01 s (plant
-RK4 and controller every step), 800 s cases, first 200 s discarded:
+ABM4/RK4 and controller every step), 800 s cases, first 200 s discarded:
 
 1. **scaling on cut grids**: 10 controllers x 3 wind speeds (12, 18, 24) x
    2 seeds = 60 cases, serial (in this process), process pool with 1 worker
@@ -28,7 +28,7 @@ RK4 and controller every step), 800 s cases, first 200 s discarded:
    ``libdiscon.so`` (rosco 2.10.6 wheel, NREL-5MW DISCON.IN, LoggingLevel 0 and as shipped) called
    through ctypes.  Measured in a subprocess (ROSCO keeps Fortran SAVE state
    and prints banners).  Compared with, in the same run: (a) discon_py's
-   compiled closed loop (RK4 plant + full USFLOWT law ``detune_comp_ptfm``
+   compiled closed loop (plant + full USFLOWT law ``detune_comp_ptfm``
    every step, per plant step), (b) the same Python loop calling discon_py's
    Numba law, (c) the same Python loop calling discon_py's built DISCON
    library through cffi.
@@ -403,7 +403,7 @@ def main() -> None:
           f"{1e6 * c['ours_python_loop_law_per_step']:8.2f}")
     print(f"  ours: same Python loop + discon_py DISCON library via cffi                            "
           f"{1e6 * c['ours_python_loop_library_per_step']:8.2f}")
-    print(f"  ours: compiled closed loop (RK4 plant + law every step, study's path)                 "
+    print(f"  ours: compiled closed loop (plant + law every step, study's path)                      "
           f"{1e6 * c['ours_compiled_per_step']:8.2f}")
     print(f"  ratio ROSCO equivalent / ours compiled loop: {c['rosco_loop_per_step'] / c['ours_compiled_per_step']:.0f}x;"
           f" ROSCO equivalent / ours in the same Python loop: "

@@ -80,7 +80,7 @@ def builtin_decay(params: Path, test: str) -> dict:
     released from the offset about its rest."""
     from discon_py.params.parameter_file import load
     from discon_py.sim import simulator
-    from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, U, X
+    from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, U, X, new_work
     from discon_py.sim.timeseries import N_COLUMNS, C
     channel, offset, tmax = TESTS[test]
     plant = Plant.from_parameters(load(params))
@@ -95,7 +95,7 @@ def builtin_decay(params: Path, test: str) -> dict:
     n = int(round(tmax / 0.01))
     rows = np.zeros((n + 1, N_COLUMNS))
     simulator.advance(plant.q, *plant.surfaces, np.array([0.0, 1e9]), np.zeros(2), 0.0, np.zeros(1), np.zeros((1, 2)),
-                      0.0, x, u, np.zeros(3), 0, n, 0.01, 1, rows, np.zeros((5, N_STATES)))
+                      0.0, x, u, np.zeros(3), 0, n, 0.01, plant.multistep_from(0.01, n), 1, rows, new_work())
     y = rows[:n, column] / scale
     res = analyse(np.arange(n) * 0.01, y, tmax)
     res.update(channel=f"built-in {test}", offset=offset)

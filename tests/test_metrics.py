@@ -22,7 +22,7 @@ from discon_py.sim.metrics import (
     travel,
     turning_points,
 )
-from discon_py.sim.timeseries import COLUMNS, TimeSeries
+from discon_py.sim.timeseries import COLUMNS, N_COLUMNS, C, TimeSeries
 
 RATED = 50.0 * 1.005  # USFLOWT rated generator speed [rad/s]
 
@@ -194,3 +194,20 @@ def test_tower_normalisation_by_the_baseline_mean_at_12():
     assert [r["tower_max"] for r in rows] == pytest.approx([1.5, 2.5, 5.0, 1.0])
     with pytest.raises(ValueError, match="no healthy 'baseline' case at 12 m/s"):
         tower_normaliser(rows[2:])
+
+
+def test_window_is_a_view_of_increasing_rows_and_a_copy_of_a_diverged_run():
+    data = np.zeros((101, N_COLUMNS))
+    data[:, C.time] = np.arange(101) * 0.5
+    data[:, C.generator_speed] = np.arange(101.0)
+    ts = TimeSeries(data, COLUMNS, {})
+    kept = ts.window(10.0, 20.0)
+    assert kept["time"][0] == 10.0 and kept["time"][-1] == 20.0 and len(kept) == 21
+    assert np.shares_memory(kept.data, ts.data)
+    assert len(ts.window(10.2)) == 80 and ts.window(10.2)["time"][0] == 10.5
+    assert len(ts.window(60.0)) == 0
+    diverged = data.copy()
+    diverged[60:] = np.nan  # the rows after a divergence
+    bad = TimeSeries(diverged, COLUMNS, {"status": "diverged"})
+    kept = bad.window(10.0)
+    assert len(kept) == 40 and kept["time"][-1] == 29.5 and not np.shares_memory(kept.data, bad.data)

@@ -56,7 +56,7 @@ def _run(p, x, u, h, n, wind_time=None, wind_speed=None, t0=0.0, record=None):
     wt = np.array([0.0, 1e9]) if wind_time is None else wind_time
     wv = np.array([0.0, 0.0]) if wind_speed is None else wind_speed
     inv = pm.uniform_inverse_step(wt)
-    work = np.zeros((5, N_STATES))
+    work = pm.new_work()
     out = [] if record is not None else None
     for k in range(n):
         pm.rk4_step(p.q, *p.surfaces, x, t0 + k * h, h, wt, wv, inv, u, work)
@@ -452,6 +452,80 @@ def test_rk4_step_halving_is_fourth_order(usflowt):
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert np.all((orders > 3.6) & (orders < 4.4)), orders
     assert errors[-1] < 1e-7
+
+
+def _abm4_open_loop_final(usflowt, h, wind_sampled=True, t_end=40.0):
+    """As :func:`_open_loop_final` (or at a constant 16 m/s), integrated by step_rest: three RK4 steps,
+    then ABM4; the RK4 reference of the same inputs."""
+    usflowt = usflowt.copy()
+    usflowt.q[Q.pitch_quadratic_damping] = 0.0
+    s = usflowt.equilibrium(16.0)
+    x = s.state()
+    x[X.rotor_speed] *= 1.05
+    x[X.platform_pitch] += 0.02
+    u = s.commands()
+    u[U.pitch_command] += 0.01
+    u[U.ballast_moment_command] = -2.0e7
+    u[U.cable_length_command_1] = -0.3
+    u[U.cable_length_command_2] = 0.2
+    if wind_sampled:
+        wt = np.arange(0.0, t_end + 1.0, 0.2)
+        wv = 16.0 + 1.5 * np.sin(2 * math.pi * 0.05 * wt) + 0.5 * np.sin(2 * math.pi * 0.31 * wt)
+    else:
+        wt, wv = np.array([0.0, 1e9]), np.full(2, 16.0)
+    reference = _run(usflowt, x.copy(), u, 0.2 / 64, int(round(t_end / (0.2 / 64))), wt, wv)
+    inv = pm.uniform_inverse_step(wt)
+    work = pm.new_work()
+    for k in range(int(round(t_end / h))):
+        pm.derivatives(usflowt.q, *usflowt.surfaces, x, pm.wind_at(wt, wv, inv, k * h), u, work[0])
+        pm.step_rest(usflowt.q, *usflowt.surfaces, x, k * h, k, h, pm.ABM4_START, wt, wv, inv, u, work)
+    return (abs(x[X.rotor_speed] - reference[X.rotor_speed]) / reference[X.rotor_speed]
+            + abs(x[X.platform_pitch] - reference[X.platform_pitch]))
+
+
+def test_abm4_step_halving_is_fourth_order_with_smooth_inputs(usflowt):
+    """The simulator's integrator (ABM4 after three RK4 steps) converges at fourth order to RK4's
+    solution when the inputs are smooth (constant wind, held commands)."""
+    errors = [_abm4_open_loop_final(usflowt, h, wind_sampled=False) for h in (0.025, 0.0125, 0.00625)]
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all((orders > 3.5) & (orders < 4.6)), (errors, orders)
+    assert errors[-1] < 1e-10
+
+
+def test_abm4_error_across_wind_sample_kinks_is_second_order_and_small(usflowt):
+    """A sampled wind is piecewise linear: its kinks fall inside ABM4's four-step history, so the
+    order drops to two (RK4 steps that end on the samples do not see them); the error stays far below
+    anything the validation resolves."""
+    errors = [_abm4_open_loop_final(usflowt, h) for h in (0.05, 0.025, 0.0125)]
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all((orders > 1.8) & (orders < 2.4)), (errors, orders)
+    assert errors[-1] < 1e-6
+
+
+def test_abm4_steps_the_actuators_through_a_command_change_as_rk4_does(usflowt):
+    """A step of the commands between two plant steps: the actuators are integrated by RK4 under the
+    held commands, so after the step they are RK4's to rounding (a multistep history would carry the
+    old commands' rates across the jump); the body's multistep state moves with them."""
+    p = _without_aero(usflowt)
+    x = np.zeros(N_STATES)
+    u = np.zeros(N_COMMANDS)
+    wt, wv = np.array([0.0, 1e9]), np.zeros(2)
+    work = pm.new_work()
+    h = 0.01
+    for k in range(6):
+        pm.derivatives(p.q, *p.surfaces, x, 0.0, u, work[0])
+        pm.step_rest(p.q, *p.surfaces, x, k * h, k, h, pm.ABM4_START, wt, wv, 0.0, u, work)
+    u[U.torque_command] = 1.0e6
+    u[U.pitch_command] = 0.05
+    u[U.cable_length_command_1] = -0.2
+    x_rk4 = x.copy()
+    pm.rk4_step(p.q, *p.surfaces, x_rk4, 6 * h, h, wt, wv, 0.0, u, pm.new_work())
+    pm.derivatives(p.q, *p.surfaces, x, 0.0, u, work[0])
+    pm.step_rest(p.q, *p.surfaces, x, 6 * h, 6, h, pm.ABM4_START, wt, wv, 0.0, u, work)
+    for i in pm.ACTUATOR_STATES:
+        assert x[i] == pytest.approx(x_rk4[i], rel=1e-12, abs=1e-300), X(i).name
+    assert x[X.generator_torque] == pytest.approx(1.0e6 * (1.0 - math.exp(-h / 0.05)), rel=1e-4)
+    assert x[X.cable_length_1] < 0.0 and x[X.platform_pitch_rate] != 0.0  # the lines moved the platform
 
 
 def test_platform_actuator_moments_enter_eq_ptfm_as_tau_p(ps, usflowt):

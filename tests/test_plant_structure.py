@@ -98,7 +98,7 @@ def test_undamped_coupled_structure_conserves_energy(iea):
     x[X.tower_deflection] = 0.2
     u = np.zeros(N_COMMANDS)
     wt, wv = np.array([0.0, 1e9]), np.zeros(2)
-    work = np.zeros((5, N_STATES))
+    work = pm.new_work()
 
     def energy(x):
         r = np.array([x[i] for i in POSITIONS])

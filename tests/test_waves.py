@@ -109,9 +109,10 @@ def test_simulator_takes_the_parameters_sea_state_by_default():
     sea = waves.for_turbine(ps, 3, 120.0)
     ts = simulator.simulate(ps, w, 120.0, 0.01)
     assert ts.meta["waves"] == sea.description
-    # each step holds the excitation at its middle
-    t_mid = ts.time[:-1] + 0.005
-    np.testing.assert_allclose(ts["wave_pitch_moment"][:-1], np.interp(t_mid, sea.time, sea.pitch_moment),
+    # each row records the excitation at its own time (the plant evaluates it at the step ends)
+    np.testing.assert_allclose(ts["wave_pitch_moment"], np.interp(ts.time, sea.time, sea.pitch_moment),
+                               rtol=1e-12, atol=1e-6)
+    np.testing.assert_allclose(ts["wave_surge_force"], np.interp(ts.time, sea.time, sea.surge_force),
                                rtol=1e-12, atol=1e-6)
     calm = simulator.simulate(ps, w, 120.0, 0.01, waves=None)
     assert calm.meta["waves"] == "still water" and np.all(calm["wave_surge_force"] == 0.0)

@@ -139,7 +139,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--library", action="store_true", help="step the built DISCON library instead of the Numba law")
     p.add_argument("--steady", action="store_true", help="constant wind at --wind instead of turbulence")
-    p.add_argument("--dt", type=float, default=0.01, help="plant (RK4) time step (s)")
+    p.add_argument("--dt", type=float, default=0.01, help="plant time step (s)")
     p.add_argument("--dt-controller", type=float, default=None,
                    help="controller time step, a multiple of --dt (default: --dt)")
     p.add_argument("--output-every", type=int, default=1, help="write every n-th plant step")
@@ -168,7 +168,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a local cluster)")
     p.add_argument("--ballast-mode", default="closed_loop", choices=("closed_loop", "a_priori"),
                    help="closed-loop ballast integrator (default) or the paper's a-priori fixed ballast")
-    p.add_argument("--dt", type=float, default=0.01, help="plant (RK4) and controller time step (s)")
+    p.add_argument("--dt", type=float, default=0.01, help="plant and controller time step (s)")
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--simulator", default="builtin", choices=("builtin", "openfast"),
                    help="the built-in simulator (default) or OpenFAST ($OPENFAST or PATH; TurbSim for the wind)")

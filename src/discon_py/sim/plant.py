@@ -104,17 +104,22 @@ platform, not on the tower.  With platform.surge_mass and platform.tower_modal_m
 structure adds surge and the tower's first fore-aft mode to eq:ptfm
 (:func:`structure_accelerations`, :func:`tower_base_moment` adds their inertia); with
 platform.wave_height > 0 the first-order wave excitation of :mod:`discon_py.sim.waves` drives
-surge and pitch (held over each plant step in ``u``).  Both default to "not modelled": the
+surge and pitch (in ``u``, at the time of each evaluation).  Both default to "not modelled": the
 single pitch degree of freedom of eq:ptfm in still water (the paper found waves unimportant for
 USFLOWT).  Heave, second-order wave loads and frequency-dependent radiation are not modelled.
 
-Integration (:func:`rk4_step`)
-------------------------------
-Classical 4th-order Runge-Kutta at a fixed step ``h`` with the commands held
-over the step (zero-order hold) and the wind interpolated linearly at t,
-t + h/2 and t + h, followed by the limit projection above.  With smooth inputs
-the global error is O(h^4) (tests/test_plant.py checks the step-halving
-ratio); limits and wind-sample kinks lower the order locally.
+Integration (:func:`step_rest`)
+-------------------------------
+Fixed step ``h`` with the commands held over each step (zero-order hold), the wind
+interpolated linearly and the wave loads sampled at the evaluation times, each step
+followed by the limit projection above.  The fourth-order Adams-Bashforth-Moulton
+predictor-corrector (PECE, the integrator of OpenFAST's ElastoDyn): two derivative
+evaluations a step, one at the predicted state and one at the new state that serves
+the next step and the controller's measurement; classical RK4 (four evaluations) for
+the first :data:`ABM4_START` steps, and for every step where ``h`` is too coarse for
+ABM4's stability region (:meth:`Plant.multistep_from`).  With smooth inputs the global
+error is O(h^4) either way (tests/test_plant.py checks the step-halving ratios); limits,
+wind-sample kinks and the controller's command changes lower the order locally.
 
 API
 ---
@@ -122,8 +127,8 @@ API
 into the float64 vector :attr:`Plant.q` (offsets :data:`Q`) and the spline
 coefficients; :meth:`Plant.aero`, :meth:`Plant.derivatives`,
 :meth:`Plant.outputs` and :meth:`Plant.equilibrium` are Python conveniences
-over the Numba kernels :func:`aero`, :func:`derivatives`, :func:`rk4_step`
-and :func:`outputs`, which the simulator calls in its compiled loop.
+over the Numba kernels :func:`aero`, :func:`derivatives`, :func:`step_rest`
+(:func:`rk4_step` for one RK4 step) and :func:`outputs`, which the simulator calls in its compiled loop.
 """
 from __future__ import annotations
 
@@ -152,7 +157,7 @@ N_STATES = len(X)
 
 #: inputs held over a plant step: the controller's commands (``U.cable_length_command_1 + i`` is the
 #: law's DeltaL of cable i + 1) and the wave excitation (surge force [N], pitch moment about the pitch
-#: centre [N m]; :mod:`discon_py.sim.waves`, sampled at the middle of the step)
+#: centre [N m]; :mod:`discon_py.sim.waves`, at the time of the rates being evaluated)
 U = IntEnum("U", {name: k for k, name in enumerate((
     "pitch_command", "torque_command", "ballast_moment_command")
     + tuple(f"cable_length_command_{i + 1}" for i in range(ACTUATOR_CAPACITY))
@@ -536,36 +541,115 @@ def uniform_inverse_step(grid: np.ndarray) -> float:
     return 0.0
 
 
-@njit(cache=True, error_model="numpy")
-def rk4_rest(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_dt, u, work):
-    """Finish an RK4 step from t to t + h whose first stage is already in ``work[0]``, then :func:`project`.
+#: the states whose rates depend on the commands (the actuators, :func:`command_rates`, which read
+#: only these) and the rotor's and the structure's (:func:`body_rates`)
+ACTUATOR_STATES = tuple(int(i) for i in (X.blade_pitch, X.blade_pitch_rate, X.generator_torque, X.ballast_mass)
+                        + tuple(X.cable_length_1 + i for i in range(ACTUATOR_CAPACITY)))
+BODY_STATES = tuple(int(i) for i in (X.rotor_speed, X.platform_pitch, X.platform_pitch_rate, X.platform_surge,
+                                     X.platform_surge_rate, X.tower_deflection, X.tower_deflection_rate))
+assert sorted(ACTUATOR_STATES + BODY_STATES) == list(range(N_STATES))
+#: rows of the integrator's scratch array (:func:`new_work`): the derivative at the current state, the
+#: derivatives of RK4's stages 2-4, the trial state, ABM4's predicted derivative, and the ring of the
+#: last four derivatives at the step starts (step k's in row WORK_HISTORY + k % 4)
+WORK_TRIAL = 4
+WORK_PREDICTED = 5
+WORK_HISTORY = 6
+WORK_ROWS = WORK_HISTORY + 4
+#: the first steps, before ABM4 has the derivatives of three earlier steps, are classical RK4
+ABM4_START = 3
+#: ABM4 is used where h times the plant's fastest body rate (:meth:`Plant.fastest_rate`) is at most
+#: this (its stability region holds a real eigenvalue to h |lambda| 1.3 and a damping-0.7 pair to about
+#: 0.9); beyond it every step is RK4 (stable to 2.8)
+ABM4_STEP_LIMIT = 0.75
 
-    ``work`` is a (5, N_STATES) scratch array (no allocation per step)."""
+
+def new_work() -> np.ndarray:
+    """The integrator's scratch array (:data:`WORK_ROWS` x N_STATES), allocated once per run."""
+    return np.zeros((WORK_ROWS, N_STATES))
+
+
+@njit(cache=True, error_model="numpy")
+def step_rest(q, tsr_grid, pitch_grid, coef, x, t, k, h, multistep_from, wind_time, wind_speed, inv_dt, u, work):
+    """Finish plant step ``k`` of a run (from time t to t + h, commands held) whose derivative at the
+    current state is already in ``work[0]``, then :func:`project`.
+
+    The actuators' states (:data:`ACTUATOR_STATES`, whose rates depend on the commands and on
+    themselves only) by classical RK4 under the held commands, exact for a zero-order hold whose
+    changes fall between steps.  The rotor and the structure (:data:`BODY_STATES`, whose rates hold the
+    aerodynamics) from step ``multistep_from`` on (at least :data:`ABM4_START`) by the fourth-order
+    Adams-Bashforth-Moulton predictor-corrector, as OpenFAST's ElastoDyn integrates, with their rates
+    f_k .. f_k-3 at the step starts::
+
+        x_p     = x_k + h/24 (55 f_k - 59 f_k-1 + 37 f_k-2 - 9 f_k-3)
+        x_k+1   = x_k + h/24 (9 f(t + h, x_p) + 19 f_k - 5 f_k-1 + f_k-2)
+
+    (one aerodynamic evaluation here, at x_p with the actuators' RK4 state at t + h; the caller's at
+    x_k+1 is the next step's f_k+1); before it, classical RK4 for every state (three more evaluations,
+    the wind at t + h/2 and t + h, the waves at t + h).  The wave loads in ``u`` are those of t + h
+    (the caller's).
+    ``work``: :func:`new_work` (no allocation per step); the history ring must hold steps
+    k-3 .. k-1 of this run."""
     n = x.size
-    xt = work[4]
-    vm = wind_at(wind_time, wind_speed, inv_dt, t + 0.5 * h)
+    f0 = work[0]
+    ring = work[WORK_HISTORY + k % 4]
+    for i in range(n):
+        ring[i] = f0[i]
+    xt = work[WORK_TRIAL]
+    fp = work[WORK_PREDICTED]
+    multistep = k >= multistep_from and k >= ABM4_START
+    f1 = work[WORK_HISTORY + (k + 3) % 4]
+    f2 = work[WORK_HISTORY + (k + 2) % 4]
+    f3 = work[WORK_HISTORY + (k + 1) % 4]
     v1 = wind_at(wind_time, wind_speed, inv_dt, t + h)
-    for stage in range(1, 4):  # one call site of the (inlined) derivatives for stages 2, 3 and 4
-        previous = work[stage - 1]
-        fraction = 0.5 * h if stage < 3 else h
-        for i in range(n):
-            xt[i] = x[i] + fraction * previous[i]
-        derivatives(q, tsr_grid, pitch_grid, coef, xt, vm if stage < 3 else v1, u, work[stage])
-    k1 = work[0]
+    vm = v1 if multistep else wind_at(wind_time, wind_speed, inv_dt, t + 0.5 * h)
     k2 = work[1]
     k3 = work[2]
     k4 = work[3]
-    for i in range(n):
-        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    sixth = h / 6.0
+    c = h / 24.0
+    for stage in range(1, 5):  # one (inlined) call site of each of the rates
+        if stage < 4:  # RK4 stage `stage + 1`: the actuators always, the body unless multistep
+            previous = work[stage - 1]
+            fraction = 0.5 * h if stage < 3 else h
+            for i in ACTUATOR_STATES:
+                xt[i] = x[i] + fraction * previous[i]
+            command_rates(q, xt, u, work[stage])
+            if multistep:
+                continue
+            for i in BODY_STATES:
+                xt[i] = x[i] + fraction * previous[i]
+            target = work[stage]
+            v = vm if stage < 3 else v1
+        else:  # ABM4's prediction at t + h: the actuators' RK4 state and the body's AB4 one
+            if not multistep:
+                break
+            for i in ACTUATOR_STATES:
+                xt[i] = x[i] + sixth * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            for i in BODY_STATES:
+                xt[i] = x[i] + c * (55.0 * f0[i] - 59.0 * f1[i] + 37.0 * f2[i] - 9.0 * f3[i])
+            target = fp
+            v = v1
+        tau_a, thrust, _ = aero(q, tsr_grid, pitch_grid, coef, xt[X.rotor_speed], relative_wind(q, xt, v),
+                                xt[X.blade_pitch])
+        body_rates(q, xt, u, v, tau_a, thrust, target)
+    if multistep:
+        for i in ACTUATOR_STATES:
+            x[i] = xt[i]
+        for i in BODY_STATES:
+            x[i] += c * (9.0 * fp[i] + 19.0 * f0[i] - 5.0 * f1[i] + f2[i])
+    else:
+        for i in range(n):
+            x[i] += sixth * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     project(q, x)
 
 
 @njit(cache=True, error_model="numpy")
 def rk4_step(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_dt, u, work):
-    """Advance ``x`` in place from t to t + h (classical RK4, commands held, then :func:`project`)."""
+    """Advance ``x`` in place from t to t + h by one classical RK4 step (commands held, then
+    :func:`project`); ``work``: :func:`new_work`."""
     derivatives(q, tsr_grid, pitch_grid, coef, x, wind_at(wind_time, wind_speed, inv_dt, t), u,
                 work[0])
-    rk4_rest(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_dt, u, work)
+    step_rest(q, tsr_grid, pitch_grid, coef, x, t, 0, h, ABM4_START, wind_time, wind_speed, inv_dt, u, work)
 
 
 @njit(cache=True, error_model="numpy")
@@ -777,6 +861,21 @@ class Plant:
         else:
             tsr, pitch, coefficients = _fit_surfaces(performance)
         return cls(pack(ps.values, tsr, pitch), tsr, pitch, coefficients, ps.values)
+
+    def fastest_rate(self) -> float:
+        """The fastest rate of the dynamics that ABM4 integrates, the rotor's and the structure's
+        [1/s]: the larger of the platform pitch's and the tower mode's undamped natural frequencies
+        (what bounds the integrator's stable step, :data:`ABM4_STEP_LIMIT`; the actuators are
+        integrated by RK4, and the rotor's aerodynamic rate is far slower)."""
+        q = self.q
+        pitch = self.pitch_stiffness_at(0.0) * q[Q.inverse_mass + 4]
+        tower = q[Q.tower_stiffness] * q[Q.inverse_mass + 8]
+        return float(math.sqrt(max(pitch, tower, 0.0)))
+
+    def multistep_from(self, h: float, n_steps: int) -> int:
+        """The first step that :func:`step_rest` integrates by ABM4 at step ``h``: :data:`ABM4_START`
+        where h times :meth:`fastest_rate` is within :data:`ABM4_STEP_LIMIT`, else none (every step RK4)."""
+        return ABM4_START if h * self.fastest_rate() <= ABM4_STEP_LIMIT else int(n_steps) + 1
 
     def copy(self) -> "Plant":
         """An independent copy (its parameter vector can be changed without touching this one)."""

@@ -11,8 +11,9 @@ Usage
 
 Scheme
 ------
-Fixed-step classical RK4 at ``dt_plant`` (:func:`discon_py.sim.plant.rk4_step`);
-the controller runs every ``n = dt_controller / dt_plant`` plant steps (``n``
+Fixed step ``dt_plant``: the fourth-order Adams-Bashforth-Moulton predictor-corrector,
+two plant evaluations a step, after three RK4 steps, or classical RK4 throughout where
+``dt_plant`` is too coarse for it (:func:`discon_py.sim.plant.step_rest`); the controller runs every ``n = dt_controller / dt_plant`` plant steps (``n``
 must be a positive integer) at ``t_k = k dt_controller``, sees the plant's
 state at ``t_k`` (:func:`measure`) and its commands are held over the next
 ``n`` plant steps (zero-order hold, no extra delay).  Row ``j`` of the output
@@ -91,7 +92,9 @@ from .timeseries import COLUMNS, N_COLUMNS, C, TimeSeries
 from .waves import WaveSeries
 from .wind import WindSeries
 
-SCHEME = "classical RK4, fixed step, controller commands held (zero-order hold)"
+SCHEMES = ("fourth-order Adams-Bashforth-Moulton (PECE; RK4 for the first 3 steps), fixed step, "
+           "controller commands held (zero-order hold)",
+           "classical RK4, fixed step, controller commands held (zero-order hold)")
 
 
 # ---------------------------------------------------------- shared kernels
@@ -183,12 +186,11 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
 
 @njit(cache=True, inline="always", error_model="numpy")
 def wave_loads(wave_time, wave_loads, wave_inv_dt, k, h, u):
-    """Hold the wave excitation at the middle of plant step k (t = k h .. (k + 1) h) in ``u``
-    (still water: a one-sample series, left at 0)."""
+    """Put the wave excitation at t = k h in ``u`` (still water: a one-sample series, left at 0)."""
     if wave_time.size < 2:
         return
-    u[U.wave_surge_force] = plant_model.wind_at(wave_time, wave_loads[:, 0], wave_inv_dt, (k + 0.5) * h)
-    u[U.wave_pitch_moment] = plant_model.wind_at(wave_time, wave_loads[:, 1], wave_inv_dt, (k + 0.5) * h)
+    u[U.wave_surge_force] = plant_model.wind_at(wave_time, wave_loads[:, 0], wave_inv_dt, k * h)
+    u[U.wave_pitch_moment] = plant_model.wind_at(wave_time, wave_loads[:, 1], wave_inv_dt, k * h)
 
 
 @njit(cache=True, error_model="numpy")
@@ -202,31 +204,32 @@ def _finite(x):
 
 
 @njit(cache=True, error_model="numpy")
-def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
-                v, tau_a, thrust, lam):
-    """Record row (if due) and advance one RK4 step, given the aerodynamics at the current state
-    and the rotor's and structure's rates (:func:`~discon_py.sim.plant.body_rates`) in ``work[0]``."""
+def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+                multistep_from, output_every, out, work, v, tau_a, thrust, lam):
+    """Record row (if due) and advance one plant step (:func:`~discon_py.sim.plant.step_rest`),
+    given the aerodynamics at the current state and the rotor's and structure's rates
+    (:func:`~discon_py.sim.plant.body_rates`) in ``work[0]``; leaves the waves of t + h in ``u``."""
     t = k * h
-    plant_model.command_rates(q, x, u, work[0])  # RK4 stage 1, under the commands now in force
+    plant_model.command_rates(q, x, u, work[0])  # the derivative at x, under the commands now in force
     if k % output_every == 0:
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
-    plant_model.rk4_rest(q, tsr, pit, coef, x, t, h, wt, wv, inv_dt, u, work)
+    wave_loads(wave_t, wave_f, wave_inv_dt, k + 1, h, u)
+    plant_model.step_rest(q, tsr, pit, coef, x, t, k, h, multistep_from, wt, wv, inv_dt, u, work)
 
 
 @njit(cache=True, error_model="numpy")
 def advance(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k0, k1, h,
-            output_every, out, work):
-    """Plant steps k0 .. k1-1 (t = k h) with commands held, recording rows at k % output_every == 0.
+            multistep_from, output_every, out, work):
+    """Plant steps k0 .. k1-1 (t = k h) with commands held, recording rows at k % output_every == 0
+    (``u`` holds the waves of t = k0 h; ``work`` the integrator's history of the steps before k0).
 
     Returns the number of the step at which the state became non-finite, or -1."""
     for k in range(k0, k1):
         v = plant_model.wind_at(wt, wv, inv_dt, k * h)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        if k > k0:  # the caller set step k0's waves before measuring
-            wave_loads(wave_t, wave_f, wave_inv_dt, k, h, u)
         plant_model.body_rates(q, x, u, v, tau_a, thrust, work[0])
-        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
-                    v, tau_a, thrust, lam)
+        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+                    multistep_from, output_every, out, work, v, tau_a, thrust, lam)
         if not _finite(x):
             return k + 1
     return -1
@@ -235,9 +238,8 @@ def advance(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u
 @njit(cache=True, error_model="numpy")
 def record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
                  output_every, out, work):
-    """Record the row of the last instant (no step follows; the waves of its half step)."""
+    """Record the row of the last instant (no step follows)."""
     if k % output_every == 0:
-        wave_loads(wave_t, wave_f, wave_inv_dt, k, h, u)
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
@@ -247,30 +249,29 @@ def record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt,
 
 @njit(cache=True, error_model="numpy")
 def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, n_steps,
-             n_sub, h, output_every, out, inputs, outputs, reported, work):
+             n_sub, h, multistep_from, output_every, out, inputs, outputs, reported, work):
     """Fast path: the whole closed loop with discon_py.law.step.step (see the module docstring).
 
-    The rotor's and structure's rates of RK4 stage 1 do not depend on the commands: computed once,
-    they give the controller its accelerations and the step its first stage."""
+    The rotor's and structure's rates at the current state do not depend on the commands: computed
+    once, they give the controller its accelerations and the step its derivative at the start."""
     dt_c = n_sub * h
     k1 = work[0]
+    wave_loads(wave_t, wave_f, wave_inv_dt, 0, h, u)  # each step leaves the next one's
     for k in range(n_steps):
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        wave_loads(wave_t, wave_f, wave_inv_dt, k, h, u)
         plant_model.body_rates(q, x, u, v, tau_a, thrust, k1)
         if k % n_sub == 0:
             _measure(q, x, t, dt_c, v, k1[X.platform_surge_rate], k1[X.platform_pitch_rate],
                      k1[X.tower_deflection_rate], inputs)
             law.step(record, cstate, inputs, outputs)
             apply(q, outputs, u, reported)
-        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, x, u, reported, k, h, output_every, out, work,
-                    v, tau_a, thrust, lam)
+        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+                    multistep_from, output_every, out, work, v, tau_a, thrust, lam)
         if not _finite(x):
             return k + 1
     if n_steps % n_sub == 0:
-        wave_loads(wave_t, wave_f, wave_inv_dt, n_steps, h, u)
         measure(q, tsr, pit, coef, x, u, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
         law.step(record, cstate, inputs, outputs)
         apply(q, outputs, u, reported)
@@ -341,8 +342,9 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
     out = np.full((n_rows, N_COLUMNS), np.nan)
     inputs = np.zeros(N_INPUTS)
     reported = np.zeros(3)
-    work = np.zeros((5, N_STATES))
+    work = plant_model.new_work()
     h = float(dt_plant)
+    multistep_from = plant.multistep_from(h, n_steps)
     surf = plant.surfaces
     wt, wv = wind.time, wind.speed
     inv_dt = plant_model.uniform_inverse_step(wt)
@@ -360,22 +362,21 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
         rec = params.record() if record is None else np.ascontiguousarray(record, dtype=np.float64)
         outputs = np.zeros(N_OUTPUTS)
         bad = _run_law(rec, new_state(), plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, n_steps, n_sub, h,
-                       output_every, out, inputs, outputs, reported, work)
+                       multistep_from, output_every, out, inputs, outputs, reported, work)
         path = "numba law (compiled loop)"
     else:
         bad = -1
         dt_c = n_sub * h
+        wave_loads(*wave_args, 0, h, u)  # each step leaves the next one's
         for k in range(0, n_steps, n_sub):
-            wave_loads(*wave_args, k, h, u)
             measure(plant.q, *surf, x, u, k * h, dt_c, wt, wv, inv_dt, inputs)
             apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
             bad = advance(plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, reported, k, min(k + n_sub, n_steps), h,
-                          output_every, out, work)
+                          multistep_from, output_every, out, work)
             if bad >= 0:
                 break
         if bad < 0:
             if n_steps % n_sub == 0:
-                wave_loads(*wave_args, n_steps, h, u)
                 measure(plant.q, *surf, x, u, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
                 apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
             record_final(plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, reported, n_steps, h, output_every, out,
@@ -394,7 +395,7 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
         "dt_plant": h,
         "dt_controller": dt_controller,
         "output_every": output_every,
-        "scheme": SCHEME,
+        "scheme": SCHEMES[0] if multistep_from <= n_steps else SCHEMES[1],
         "status": status,
     }
     return TimeSeries(out, COLUMNS, meta)

@@ -106,10 +106,18 @@ class TimeSeries:
         return self.meta.get("status", "ok") == "ok"
 
     def window(self, start: float, stop: float | None = None) -> "TimeSeries":
-        """Rows with start <= time <= stop (the study discards the first 200 s this way)."""
+        """Rows with start <= time <= stop (the study discards the first 200 s this way): a view of
+        those rows where the time column increases (a run that did not diverge; copy it to change
+        it), else a copy of the rows that qualify."""
         t = self.time
-        keep = (t >= start - 1e-9) & (t <= (np.inf if stop is None else stop + 1e-9))
-        return TimeSeries(self.data[keep], self.columns, dict(self.meta, window=(start, stop)))
+        high = np.inf if stop is None else stop + 1e-9
+        if t.size and np.isfinite(t[-1]) and (t.size < 2 or np.all(t[1:] > t[:-1])):
+            first = int(np.searchsorted(t, start - 1e-9, side="left"))
+            last = int(np.searchsorted(t, high, side="right"))
+            rows = self.data[first:last]
+        else:
+            rows = self.data[(t >= start - 1e-9) & (t <= high)]
+        return TimeSeries(rows, self.columns, dict(self.meta, window=(start, stop)))
 
     def header(self) -> list[str]:
         return [f"{c.name} [{c.unit}]" for c in self.columns]

@@ -25,8 +25,8 @@ amplitudes (OpenFAST's ``WaveNDAmp = TRUE``): ``A_k = sqrt(S(omega_k) d_omega) (
 wind's).  :func:`from_elevation`: the loads of a recorded elevation at (0, 0), e.g. OpenFAST's
 ``Wave1Elev``, by its discrete Fourier transform (the record is taken as periodic).
 
-The series are sampled uniformly (default 0.05 s) and read by the plant at the middle of each
-plant step and held over it (:mod:`discon_py.sim.simulator`).
+The series are sampled uniformly (default 0.05 s) and read by the plant at the times it evaluates
+its rates, the ends of each plant step (:mod:`discon_py.sim.simulator`).
 """
 from __future__ import annotations
 

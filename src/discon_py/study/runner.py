@@ -10,7 +10,7 @@ of 800 s, the first 200 s discarded (78 cases per controller on the paper's
 turbine).  ``discon-py study A.yaml B.yaml ... -o DIR`` runs the same study on
 several turbines (:func:`run_studies`, one executor for all their cases),
 each on its own grid.  Each case is one closed-loop simulation
-(:func:`discon_py.sim.simulator.simulate`, RK4 plant and the Numba law at
+(:func:`discon_py.sim.simulator.simulate`, ABM4/RK4 plant and the Numba law at
 ``dt`` = 0.01 s) reduced to the metrics of :mod:`discon_py.study.metrics`; the
 report (:mod:`discon_py.study.report`) compares the controllers and checks the
 paper's five findings.
@@ -200,7 +200,7 @@ class StudySpec:
                     f"on {Path(self.model).name}, TurbSim NTM class {self.turbulence_class}")
         return (f"{len(self.controllers)} controllers x {self._speeds_text()} x {len(self.seeds)} seeds"
                 f"{n} cases of {self.duration:g} s (first {self.discard:g} s discarded), "
-                f"NTM class {self.turbulence_class}, plant RK4 dt {self.dt_plant:g} s, controller dt "
+                f"NTM class {self.turbulence_class}, plant dt {self.dt_plant:g} s, controller dt "
                 f"{self.dt_controller or self.dt_plant:g} s, ballast {self.ballast_mode.replace('_', ' ')}")
 
 
