@@ -108,11 +108,11 @@ def main() -> None:
     ap.add_argument("--tests", nargs="+", default=list(TESTS), choices=list(TESTS))
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--builtin", type=Path, default=None,
-                    help="also run the tests on this parameter file's built-in plant (pitch and surge)")
+                    help="also run the tests on this parameter file's built-in plant")
     ap.add_argument("--builtin-only", action="store_true", help="only the built-in plant's tests")
     args = ap.parse_args()
     if args.builtin:
-        for test in ("pitch", "surge"):
+        for test in args.tests:
             r = builtin_decay(args.builtin, test)
             print(f"built-in {test}: from {r['offset']:g}, rest {r['rest']:.4g}; periods "
                   + ", ".join(f"{p:.2f}" for p in r["periods"]) + " s; damping ratios "

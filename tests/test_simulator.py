@@ -255,6 +255,27 @@ def test_cli_sim_with_a_wind_file_and_steady_wind(tmp_path, capsys):
     assert np.all(TimeSeries.read_csv(out2)["wind"] == 18.0)
 
 
+def test_cli_sim_samples_a_turbsim_field_at_the_steady_rotor_speed(tmp_path):
+    turbsim_file = pytest.importorskip("openfast_io.turbsim_file", reason="openfast-io (the openfast extra) reads .bts")
+    ps = load("params/usflowt.yaml")
+    y = np.linspace(-100.0, 100.0, 21)
+    z = np.linspace(19.0, 219.0, 21)
+    t = np.arange(0.0, 40.0, 0.05)
+    f = turbsim_file.TurbSimFile()
+    u = np.zeros((3, t.size, y.size, z.size))
+    u[0] = 16.0 + 2.0 * np.tanh(y[None, :, None] / 20.0) + 0.0 * z[None, None, :]  # faster on one side
+    f["u"], f["y"], f["z"], f["t"], f["zRef"], f["uRef"], f["zTwr"] = u, y, z, t, 119.0, 16.0, np.array([])
+    f.write(str(tmp_path / "side.bts"))
+    out = tmp_path / "bts.csv"
+    assert main(["sim", "params/usflowt.yaml", "--wind-file", str(tmp_path / "side.bts"), "--duration", "20",
+                 "--controller", "as-is", "-o", str(out)]) == 0
+    ts = TimeSeries.read_csv(out)
+    omega = Plant.from_parameters(ps).equilibrium(16.0).rotor_speed
+    v = ts["wind"] - ts["wind"].mean()
+    spectrum = np.abs(np.fft.rfft(v)) ** 2
+    assert np.fft.rfftfreq(v.size, 0.01)[np.argmax(spectrum)] == pytest.approx(3.0 * omega / (2.0 * math.pi), abs=0.06)
+
+
 def test_cli_sim_rejects_an_unknown_controller(tmp_path, capsys):
     rc = main(["sim", "params/usflowt.yaml", "--controller", "turbo", "-o", str(tmp_path / "x.csv")])
     assert rc == 2

@@ -375,3 +375,34 @@ def test_turbsim_field_reduces_to_the_rotor_equivalent_or_the_disc_mean(tmp_path
         wind.read_turbsim(tmp_path / "shear.bts", 120.0, 150.0, average="median")
     with pytest.raises(ParameterError, match="grid points inside the rotor disc"):
         wind.read_turbsim(tmp_path / "shear.bts", 120.0, 900.0)
+
+
+def test_turbsim_field_sampled_by_three_blades(tmp_path):
+    """The rotationally sampled reduction: a linear vertical shear cancels over three blades 120 deg
+    apart (the blades' disc mean is the hub speed at every instant); a field faster on one side loads
+    the rotor at 3P; over whole turns the blades' mean is the disc mean."""
+    y = np.linspace(-140.0, 140.0, 29)
+    z = np.linspace(10.0, 290.0, 29)
+    t = np.arange(0.0, 80.0, 0.05)
+    omega = 0.8
+    _write_bts(tmp_path / "linear.bts", lambda t, y, z: 12.0 + 0.01 * (z - 150.0) + 0 * t + 0 * y, y, z, t, 150.0, 12.0)
+    linear = wind.read_turbsim(tmp_path / "linear.bts", 120.0, 150.0, average="mean", rotor_speed=omega)
+    np.testing.assert_allclose(linear.speed, 12.0, rtol=3e-4)
+    assert "3 blades sampled at 7.639 rpm" in linear.description and linear.meta["rotor_speed"] == omega
+    _write_bts(tmp_path / "side.bts", lambda t, y, z: 12.0 + 2.0 * np.tanh(y / 20.0) ** 3 + 0 * t + 0 * z, y, z, t,
+               150.0, 12.0)
+    sampled = wind.read_turbsim(tmp_path / "side.bts", 120.0, 150.0, average="mean", rotor_speed=omega)
+    disc = wind.read_turbsim(tmp_path / "side.bts", 120.0, 150.0, average="mean")
+    v = sampled.speed - sampled.speed.mean()
+    spectrum = np.abs(np.fft.rfft(v)) ** 2
+    f = np.fft.rfftfreq(v.size, 0.05)
+    assert f[np.argmax(spectrum)] == pytest.approx(3.0 * omega / (2.0 * math.pi), abs=0.02)  # 3P
+    assert v.std() > 0.05
+    turns = sampled.time <= sampled.time[0] + 10 * 2.0 * math.pi / omega  # a whole number of turns
+    assert sampled.speed[turns].mean() == pytest.approx(disc.speed.mean(), rel=2e-3)
+    # the disc average of a constant field does not move
+    assert disc.speed.std() < 1e-3
+    with pytest.raises(ValueError, match="rotor_speed must be finite and >= 0"):
+        wind.read_turbsim(tmp_path / "side.bts", 120.0, 150.0, rotor_speed=-1.0)
+    with pytest.raises(ParameterError, match="side.bts: wind file: expected a grid covering the rotor"):
+        wind.read_turbsim(tmp_path / "side.bts", 139.0, 130.0, rotor_speed=omega)

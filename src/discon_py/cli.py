@@ -131,7 +131,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sim", help="simulate one case on the built-in floating-turbine model")
     p.add_argument("params")
     p.add_argument("--wind", type=float, default=16.0, help="mean wind speed (m/s)")
-    p.add_argument("--wind-file", default=None, help="hub-height wind series (.csv, .wnd or .hh)")
+    p.add_argument("--wind-file", default=None, help="wind file: a hub-height series (.csv, .wnd or .hh) or a TurbSim field (.bts, sampled by "
+                   "three blades at the steady rotor speed)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--duration", type=float, default=800.0)
     p.add_argument("--controller", default="baseline",

@@ -4,8 +4,10 @@ For each (wind speed, seed) of a small grid, one TurbSim field drives both:
 OpenFAST flies the model with the discon_py library (:func:`.case.run_case`),
 and the built-in simulator flies the parameter file's own plant with the same
 library in the loop (:func:`discon_py.sim.callbacks.library_step_fn`), on the
-field's rotor-effective wind (:func:`discon_py.sim.wind.read_turbsim`, the disc
-average of ``u``).  Both start from the same initial conditions, and the
+field's rotor-effective wind (:func:`discon_py.sim.wind.read_turbsim`: the
+rotor-equivalent average of ``u`` over three blades sampling the field at the
+case's initial rotor speed, so the built-in rotor feels the 3P that OpenFAST's
+blades do), and in OpenFAST's sea (:func:`openfast_waves`).  Both start from the same initial conditions, and the
 statistics are taken over the same window after the transient.
 
 The table gives, per case and quantity (generator speed, blade pitch, platform
@@ -101,7 +103,9 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                 (folder / "openfast" / REUSE_STAMP).write_text(_stamp(ps, wind.path, tmax))
             else:
                 series = to_time_series(output, meta={"controller": "discon_py library (reused run)"})
-            w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]))
+            # the blades sample the field at the case's initial rotor speed: the 3P of OpenFAST's rotor
+            w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]),
+                                         rotor_speed=float(initial.rotor_speed))
             x0 = _initial_state(ps, initial, w)
             sea = openfast_waves(deck, output, ps)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)

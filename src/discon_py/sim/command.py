@@ -55,6 +55,11 @@ def cli_sim(args: argparse.Namespace) -> int:
     wind_file = getattr(args, "wind_file", None)
     if wind_file:
         w = wind_module.read_wind_file(wind_file, resolved["rotor_radius"], resolved["hub_height"])
+        if str(wind_file).lower().endswith(".bts"):  # sampled by the blades at the steady rotor speed (3P)
+            from .plant import Plant
+            speed = Plant.from_parameters(resolved).equilibrium(float(w.mean_speed)).rotor_speed
+            w = wind_module.read_wind_file(wind_file, resolved["rotor_radius"], resolved["hub_height"],
+                                           rotor_speed=float(speed))
     elif getattr(args, "steady", False):
         w = wind_module.steady(float(args.wind), duration)
     else:

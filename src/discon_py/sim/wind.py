@@ -472,8 +472,36 @@ def read_uniform_wind(path: str | os.PathLike, project_direction: bool = True) -
 DISC_AVERAGES = ("equivalent", "mean")
 
 
+#: radial stations per blade of the rotationally sampled reduction (:func:`read_turbsim`)
+BLADE_STATIONS = 24
+
+
+def _blade_samples(u, y, z, t, z_hub, rotor_radius, rotor_speed, blade_count, azimuth, path):
+    """u at ``BLADE_STATIONS`` radial stations on each blade at each time: (nt, blade_count * stations),
+    with the weights r_j of the disc's area (bilinear in the grid, as InflowWind interpolates)."""
+    stations = (np.arange(BLADE_STATIONS) + 0.5) * rotor_radius / BLADE_STATIONS
+    psi = (azimuth + rotor_speed * t[:, None, None]
+           + 2.0 * math.pi * np.arange(blade_count)[None, :, None] / blade_count)
+    # azimuth 0: blade 1 up; positive rotation clockwise seen from upwind (OpenFAST's)
+    py = np.broadcast_to(stations * np.sin(psi), (t.size, blade_count, stations.size)).reshape(t.size, -1)
+    pz = np.broadcast_to(z_hub + stations * np.cos(psi), (t.size, blade_count, stations.size)).reshape(t.size, -1)
+    if y[0] > -rotor_radius or y[-1] < rotor_radius or z[0] > z_hub - rotor_radius or z[-1] < z_hub + rotor_radius:
+        raise ParameterError(str(path), "wind file", f"a grid covering the rotor (radius {rotor_radius:g} m at "
+                             f"{z_hub:g} m) to sample the blades", f"a grid y {y[0]:g}..{y[-1]:g} m, z {z[0]:g}..{z[-1]:g} m")
+    iy = np.clip(np.searchsorted(y, py, side="right") - 1, 0, y.size - 2)
+    iz = np.clip(np.searchsorted(z, pz, side="right") - 1, 0, z.size - 2)
+    fy = (py - y[iy]) / (y[iy + 1] - y[iy])
+    fz = (pz - z[iz]) / (z[iz + 1] - z[iz])
+    k = np.arange(t.size)[:, None]
+    samples = ((1.0 - fy) * (1.0 - fz) * u[k, iy, iz] + fy * (1.0 - fz) * u[k, iy + 1, iz]
+               + (1.0 - fy) * fz * u[k, iy, iz + 1] + fy * fz * u[k, iy + 1, iz + 1])
+    weights = np.tile(stations, blade_count)
+    return samples, weights / weights.sum()
+
+
 def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float | None = None,
-                 average: str = "equivalent") -> WindSeries:
+                 average: str = "equivalent", rotor_speed: float | None = None, blade_count: int = 3,
+                 azimuth: float = 0.0) -> WindSeries:
     """The rotor-effective wind of a TurbSim full-field file (``.bts``) over the grid points inside the
     rotor disc of radius ``rotor_radius`` centred at ``(y = 0, z = hub_height)`` (the file's reference
     height when None), at each time: with ``average="equivalent"`` (the default) the rotor-equivalent
@@ -484,7 +512,14 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     rotor at ``t - (W / 2) / U`` (W the grid width, U the mean speed; Taylor's frozen turbulence), and
     the samples before time 0 are dropped (measured: OpenFAST's hub wind equals the file's hub point
     10 s later for a 280 m grid at 14 m/s).  Read with openfast-io's reader (the ``openfast``
-    extra)."""
+    extra).
+
+    With ``rotor_speed`` [rad/s], the rotationally sampled reduction instead: the same average (u^3
+    or u, area-weighted) over :data:`BLADE_STATIONS` stations on each of ``blade_count`` blades,
+    interpolated bilinearly in the grid at the blades' azimuths ``azimuth + rotor_speed t + 2 pi b /
+    blade_count`` at each time.  Three blades sweeping the field's eddies load the rotor at 3P and
+    its multiples, which the disc average leaves out (a rotor speed held at that value: the blades'
+    phase drifts from a real rotor's, their spectrum does not)."""
     try:
         from openfast_io.turbsim_file import TurbSimFile
     except ImportError:
@@ -506,29 +541,42 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     if average not in DISC_AVERAGES:
         raise ValueError(f"average must be one of {DISC_AVERAGES}, got {average!r}")
     u = np.asarray(field["u"][0], dtype=float)  # (nt, ny, nz)
-    disc = u[:, inside]
-    speed = np.cbrt(np.mean(disc ** 3, axis=1)) if average == "equivalent" else disc.mean(axis=1)
     # InflowWind advects a (non-periodic) full field so that its plane at file time t reaches the
     # rotor at t - (half the grid width) / (mean speed): shift to the rotor's time, drop t < 0
     lead = 0.5 * (y[-1] - y[0]) / float(field["uRef"]) if float(field["uRef"]) > 0.0 else 0.0
     t = np.asarray(field["t"], dtype=float) - lead
     keep = t >= -1e-9
-    t, speed = np.maximum(t[keep], 0.0), speed[keep]
-    return WindSeries(t, speed, mean_speed=float(field["uRef"]),
-                      description=f"TurbSim {Path(path).name}: {'rotor-equivalent' if average == 'equivalent' else 'disc'} "
-                                  f"average over {int(inside.sum())} grid points",
-                      meta={"grid_points": int(inside.sum()), "hub_height": z_hub})
+    t, u = np.maximum(t[keep], 0.0), u[keep]
+    kind = "rotor-equivalent" if average == "equivalent" else "disc"
+    if rotor_speed is None:
+        disc = u[:, inside]
+        speed = np.cbrt(np.mean(disc ** 3, axis=1)) if average == "equivalent" else disc.mean(axis=1)
+        description = f"TurbSim {Path(path).name}: {kind} average over {int(inside.sum())} grid points"
+    else:
+        if not (math.isfinite(rotor_speed) and rotor_speed >= 0.0):
+            raise ValueError(f"rotor_speed must be finite and >= 0, got {rotor_speed!r}")
+        if int(blade_count) < 1:
+            raise ValueError(f"blade_count must be >= 1, got {blade_count!r}")
+        samples, weights = _blade_samples(u, y, z, t, z_hub, rotor_radius, float(rotor_speed), int(blade_count),
+                                          float(azimuth), path)
+        speed = np.cbrt((samples ** 3) @ weights) if average == "equivalent" else samples @ weights
+        description = (f"TurbSim {Path(path).name}: {kind} average over {int(blade_count)} blades sampled at "
+                       f"{rotor_speed * 30.0 / math.pi:.4g} rpm")
+    return WindSeries(t, speed, mean_speed=float(field["uRef"]), description=description,
+                      meta={"grid_points": int(inside.sum()), "hub_height": z_hub,
+                            "rotor_speed": None if rotor_speed is None else float(rotor_speed)})
 
 
 def read_wind_file(path: str | os.PathLike, rotor_radius: float | None = None,
-                   hub_height: float | None = None) -> WindSeries:
+                   hub_height: float | None = None, rotor_speed: float | None = None) -> WindSeries:
     """Read ``.csv`` with :func:`read_csv`, ``.bts`` with :func:`read_turbsim` (which needs the rotor
-    radius), anything else (``.wnd``, ``.hh``) with :func:`read_uniform_wind`."""
+    radius; sampled by the blades at ``rotor_speed`` when given), anything else (``.wnd``, ``.hh``)
+    with :func:`read_uniform_wind`."""
     suffix = Path(path).suffix.lower()
     if suffix == ".csv":
         return read_csv(path)
     if suffix == ".bts":
         if rotor_radius is None:
             raise ValueError(f"{path}: a TurbSim .bts file is reduced to the rotor-effective wind: give the rotor radius")
-        return read_turbsim(path, rotor_radius, hub_height)
+        return read_turbsim(path, rotor_radius, hub_height, rotor_speed=rotor_speed)
     return read_uniform_wind(path)
