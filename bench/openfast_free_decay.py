@@ -1,7 +1,9 @@
 """Free-decay tests of an OpenFAST floating model (still air, still water, rotor held).
 
 Each test starts the platform from an offset (pitch, surge, or a tower-top deflection)
-with aero, servo and waves off and the generator DOF off, and records PtfmPitch,
+with aero, servo and waves off and the generator DOF off ("tower-rigid": the blades rigid and
+the tower's second mode off, the built-in plant's flexibility; "tower-fixed": the platform held
+as well, the fixed-base mode), and records PtfmPitch,
 PtfmSurge, TTDspFA and TwrBsMyt.  For each it prints the rest position (the mean of the
 last 100 s), the period of the first cycles from the zero crossings of the motion about
 that rest position, and the peak-to-peak logarithmic decrement per cycle (linear damping
@@ -28,7 +30,12 @@ from discon_py.openfast.deck import Deck
 from discon_py.openfast.discovery import find_openfast
 from discon_py.openfast.output import read_output
 
-TESTS = {"pitch": ("PtfmPitch", 5.0, 400.0), "surge": ("PtfmSurge", 10.0, 500.0), "tower": ("TTDspFA", 0.5, 60.0)}
+TESTS = {"pitch": ("PtfmPitch", 5.0, 400.0), "surge": ("PtfmSurge", 10.0, 500.0), "tower": ("TTDspFA", 0.5, 60.0),
+         "tower-rigid": ("TTDspFA", 0.5, 120.0), "tower-fixed": ("TTDspFA", 0.5, 40.0)}
+#: the tower tests that keep only the tower's first fore-aft mode of the structure's flexibility (the built-in
+#: plant's): rigid blades, no second mode; "tower-fixed" holds the platform as well (the fixed-base mode)
+_RIGID = ("FlapDOF1", "FlapDOF2", "EdgeDOF", "TwFADOF2")
+_PLATFORM = ("PtfmSgDOF", "PtfmSwDOF", "PtfmHvDOF", "PtfmRDOF", "PtfmPDOF", "PtfmYDOF")
 
 
 def run_decay(model: Path, test: str, case: Path, exe) -> dict:
@@ -42,7 +49,9 @@ def run_decay(model: Path, test: str, case: Path, exe) -> dict:
     ed["RotSpeed"] = 0.0
     ed["PtfmPitch"] = offset if test == "pitch" else 0.0
     ed["PtfmSurge"] = offset if test == "surge" else 0.0
-    ed["TTDspFA"] = offset if test == "tower" else 0.0
+    ed["TTDspFA"] = offset if test.startswith("tower") else 0.0
+    for dof in (_RIGID if test in ("tower-rigid", "tower-fixed") else ()) + (_PLATFORM if test == "tower-fixed" else ()):
+        ed[dof] = False
     out = vt["outlist"]["ElastoDyn"]
     for c in ("PtfmPitch", "PtfmSurge", "TTDspFA", "TwrBsMyt"):
         out[c] = True
@@ -84,11 +93,17 @@ def builtin_decay(params: Path, test: str) -> dict:
     from discon_py.sim.timeseries import N_COLUMNS, C
     channel, offset, tmax = TESTS[test]
     plant = Plant.from_parameters(load(params))
+    if test == "tower-fixed":  # the platform held: the mass matrix of the tower mode alone
+        from discon_py.sim.plant import Q
+        plant.q[Q.inverse_mass:Q.inverse_mass + 9] = 0.0
+        plant.q[Q.inverse_mass + 8] = 1.0 / float(plant.values["tower_modal_mass"])
     x = np.zeros(N_STATES)
     x[X.platform_surge], x[X.platform_pitch], x[X.tower_deflection] = plant.static_offsets(0.0)
     state, column, scale = {"pitch": (X.platform_pitch, C.platform_pitch, math.radians(1.0)),
                             "surge": (X.platform_surge, C.platform_surge, 1.0),
-                            "tower": (X.tower_deflection, C.tower_deflection, 1.0)}[test]
+                            "tower": (X.tower_deflection, C.tower_deflection, 1.0),
+                            "tower-rigid": (X.tower_deflection, C.tower_deflection, 1.0),
+                            "tower-fixed": (X.tower_deflection, C.tower_deflection, 1.0)}[test]
     x[state] += offset * scale
     u = np.zeros(N_COMMANDS)
     u[U.pitch_command] = x[X.blade_pitch] = math.radians(90.0)

@@ -14,14 +14,17 @@ as a tower-top deflection d):
   k1 s + k3 s^3) and, at the operating offset, the derivatives of the surge force
   and pitch moment with respect to surge and pitch;
 * the static pitch moment of the rotor-nacelle overhang's weight;
-* the tower's first fore-aft mode (ElastoDyn's TwFAM1Sh polynomial psi, psi(top) = 1):
-  modal mass m_top + int mu psi^2 and the fixed-base frequency from Rayleigh's
-  quotient with the geometric (gravity) softening, sqrt((int EI psi''^2 - int N psi'^2) / m).
+* the tower's first fore-aft mode (ElastoDyn's TwFAM1Sh polynomial psi, psi(top) = 1) with
+  the RNA a rigid body above the tower top (its centre e above it, its pitch inertia J about
+  that centre, the rotor's half its blades' polar moment; :func:`tower_mode`): the modal mass,
+  the participation mass and its first moment about z_rc, and the fixed-base frequency from
+  Rayleigh's quotient with the geometric (gravity) softening.
 
 All are printed as YAML lines for the parameter file's ``platform`` section and
 written to OUT/plant_properties.json.
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_plant_properties.py -o out/plant_properties
+    .venv/bin/python bench/openfast_plant_properties.py -o out/plant_properties --tower-only
 
 (about 15 short OpenFAST runs, a minute or two).
 """
@@ -57,8 +60,17 @@ def wamit_matrices(root: Path) -> tuple[np.ndarray, np.ndarray]:
     return added, hst
 
 
-def tower_mode(ed: dict, tower: dict, top_mass: float) -> dict[str, float]:
-    """Modal mass, fixed-base frequency and mass integrals of the first fore-aft tower mode."""
+def tower_mode(ed: dict, tower: dict, top_mass: float, top_offset: float = 0.0, top_inertia: float = 0.0,
+               pitch_centre: float = 0.0) -> dict[str, float]:
+    """Modal mass, fixed-base frequency and mass integrals of the first fore-aft tower mode.
+
+    The RNA is a rigid body of mass ``top_mass`` whose centre of mass is ``top_offset`` above the tower
+    top and whose pitch inertia about that centre is ``top_inertia``: the mode's slope s at the top
+    turns it, so its centre moves by (1 + e s) d and it rotates by s d.  Hence the modal mass
+    m_top (1 + e s)^2 + J s^2 + int mu psi^2, the participation m_top (1 + e s) + int mu psi, its
+    first moment about the pitch centre ``pitch_centre`` (the mass matrix's pitch-tower coupling)
+    m_top (1 + e s)(z_top + e - z_rc) + J s + int mu psi (z - z_rc), and the RNA's tilt in gravity
+    softening the stiffness by g m_top e s^2."""
     z_b, z_t = float(ed["TowerBsHt"]), float(ed["TowerHt"])
     length = z_t - z_b
     eta = np.linspace(0.0, 1.0, 2001)
@@ -76,12 +88,17 @@ def tower_mode(ed: dict, tower: dict, top_mass: float) -> dict[str, float]:
         return float(np.trapezoid(f, dx=dz))
 
     mass_above = top_mass + np.array([integral(mu[k:]) for k in range(eta.size)])
+    slope = float(dpsi[-1])
+    moved = 1.0 + top_offset * slope  # the RNA's centre per unit tower-top deflection
     k_elastic = integral(ei * ddpsi ** 2)
-    k_geometric = GRAVITY * integral(mass_above * dpsi ** 2)
-    m_modal = top_mass + integral(mu * psi ** 2)
+    k_geometric = GRAVITY * (integral(mass_above * dpsi ** 2) + top_mass * top_offset * slope ** 2)
+    m_modal = top_mass * moved ** 2 + top_inertia * slope ** 2 + integral(mu * psi ** 2)
     return {"tower_mass": integral(mu), "tower_centre_height": integral(mu * z) / integral(mu),
             "tower_second_moment_about_base": integral(mu * (z - z_b) ** 2),
-            "tower_modal_mass": m_modal, "tower_participation_mass": top_mass + integral(mu * psi),
+            "tower_modal_mass": m_modal, "tower_participation_mass": top_mass * moved + integral(mu * psi),
+            "tower_participation_moment": (top_mass * moved * (z_t + top_offset - pitch_centre) + top_inertia * slope
+                                           + integral(mu * psi * (z - pitch_centre))),
+            "tower_top_slope": slope,
             "tower_modal_stiffness": k_elastic - k_geometric,
             "tower_frequency": math.sqrt((k_elastic - k_geometric) / m_modal),
             "tower_frequency_no_gravity": math.sqrt(k_elastic / m_modal), "tower_length": length}
@@ -103,8 +120,22 @@ def mooring_load(model: Path, surge: float, pitch_deg: float, case: Path, exe,
             sum((pz - z_c) * fx - (px - x_c) * fz for fx, fz, px, pz in loads.values()))
 
 
-def rigid_body(ed: dict, tower: dict, tm: dict) -> dict[str, float]:
-    """Mass, centre-of-mass height and pitch inertia about the origin (SWL) of the whole structure."""
+def rotor_transverse_inertia(ed: dict, blade: dict) -> float:
+    """The rotor's pitch (transverse) inertia about the hub centre [kg m^2]: for three or more blades
+    evenly spaced, half their polar second moment int mu r^2 dr (r from the rotor axis), plus half
+    the hub's inertia about the shaft."""
+    frac = np.asarray(blade["BlFract"], float)
+    hub, tip = float(ed["HubRad"]), float(ed["TipRad"])
+    r = hub + frac * (tip - hub)
+    mu = np.asarray(blade["BMassDen"], float) * float(blade.get("AdjBlMs", 1.0))
+    n = int(ed.get("NumBl", 3))
+    return 0.5 * n * float(np.trapezoid(mu * r ** 2, r)) + 0.5 * float(ed.get("HubIner", 0.0) or 0.0)
+
+
+def rigid_body(ed: dict, tower: dict, tm: dict, rotor_inertia: float = 0.0) -> dict[str, float]:
+    """Mass, centre-of-mass height and pitch inertia about the origin (SWL) of the whole structure,
+    and the RNA's (mass, centre and pitch inertia about that centre, the rotor's ``rotor_inertia``
+    about the hub included)."""
     z_t = float(ed["TowerHt"])
     hub_z = z_t + float(ed["Twr2Shft"]) + abs(float(ed["OverHang"])) * math.sin(math.radians(-float(ed["ShftTilt"])))
     parts = [  # (mass, x, z, own pitch inertia)
@@ -123,8 +154,10 @@ def rigid_body(ed: dict, tower: dict, tm: dict) -> dict[str, float]:
     overhang_moment = GRAVITY * sum(p[0] * p[1] for p in parts)  # weight of parts upwind (x < 0) pitches upwind (< 0)
     top_mass = sum(p[0] for p in parts[2:])
     top_z = sum(p[0] * p[2] for p in parts[2:]) / top_mass
-    return {"mass": mass, "z_g": z_g, "pitch_inertia_origin": inertia, "overhang_moment": overhang_moment,
-            "top_mass": top_mass, "top_height": top_z, "hub_height": hub_z}
+    top_x = sum(p[0] * p[1] for p in parts[2:]) / top_mass
+    top_inertia = sum(p[0] * ((p[1] - top_x) ** 2 + (p[2] - top_z) ** 2) + p[3] for p in parts[2:]) + rotor_inertia
+    return {"mass": mass, "z_g": z_g, "pitch_inertia_origin": inertia + rotor_inertia, "overhang_moment": overhang_moment,
+            "top_mass": top_mass, "top_height": top_z, "top_inertia": top_inertia, "hub_height": hub_z}
 
 
 def tower_drag(aerodyn: dict, hub_height: float, shear_exponent: float = 0.14) -> tuple[float, float]:
@@ -142,6 +175,17 @@ def tower_drag(aerodyn: dict, hub_height: float, shear_exponent: float = 0.14) -
     return area, float(np.trapezoid(weight * z, z)) / area
 
 
+def _print_tower(tm: dict, rb: dict) -> None:
+    print(f"  tower_modal_mass: {tm['tower_modal_mass']:.4g}   # kg: m_top (1 + e s)^2 + J_rna s^2 + int mu psi^2")
+    print(f"  tower_participation_mass: {tm['tower_participation_mass']:.4g}   # kg, m_top (1 + e s) + int mu psi")
+    print(f"  tower_participation_moment: {tm['tower_participation_moment']:.4g}   # kg m about z_rc")
+    print(f"  tower_frequency: {tm['tower_frequency']:.4g}   # rad/s fixed-base first fore-aft, with gravity")
+    print(f"  tower_mass: {tm['tower_mass']:.4g}   rna_mass: {rb['top_mass']:.4g}   RNA centre {rb['top_height']:.4g} m, "
+          f"pitch inertia {rb['top_inertia']:.4g} kg m^2, mode slope at the top {tm['tower_top_slope']:.4g} /m")
+    print(f"  tower_centre_height: {tm['tower_centre_height']:.4g}   # m above still water")
+    print(f"  tower_second_moment: {tm['tower_second_moment_about_base']:.4g}   # kg m^2 about the tower base")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default=None, help="OpenFAST model (default: ROSCO's IEA-15-240-RWT-UMaineSemi)")
@@ -149,6 +193,7 @@ def main() -> None:
     ap.add_argument("--surge", type=float, default=15.0, help="operating surge offset (m)")
     ap.add_argument("--pitch", type=float, default=2.6, help="operating pitch offset (deg)")
     ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--tower-only", action="store_true", help="only the tower mode and the RNA (no OpenFAST runs)")
     args = ap.parse_args()
     model = Path(args.model) if args.model else rosco_files.umaine_semi_model()
     deck = Deck.read(model)
@@ -159,10 +204,15 @@ def main() -> None:
         frac = np.asarray(blade["BlFract"], float)
         ed["BladeMass"] = float(np.trapezoid(np.asarray(blade["BMassDen"], float) * float(blade.get("AdjBlMs", 1.0)),
                                              frac * (float(ed["TipRad"]) - float(ed["HubRad"]))))
+    rotor_inertia = rotor_transverse_inertia(ed, blade)
     rough = rigid_body(ed, tower, {"tower_mass": 0.0, "tower_centre_height": 0.0,
-                                   "tower_second_moment_about_base": 0.0})
-    tm = tower_mode(ed, tower, rough["top_mass"])
-    rb = rigid_body(ed, tower, tm)
+                                   "tower_second_moment_about_base": 0.0}, rotor_inertia)
+    z_rc = rough["hub_height"] - args.thrust_lever
+    tm = tower_mode(ed, tower, rough["top_mass"], rough["top_height"] - float(ed["TowerHt"]), rough["top_inertia"], z_rc)
+    rb = rigid_body(ed, tower, tm, rotor_inertia)
+    if args.tower_only:
+        _print_tower(tm, rb)
+        return
     hd = vt["HydroDyn"]
     pot = hd["PotFile"][0] if isinstance(hd["PotFile"], list) else hd["PotFile"]
     root = Path(model.parent, str(pot).strip('"'))  # openfast-io gives it absolute
@@ -187,7 +237,6 @@ def main() -> None:
     k_moor = -np.array([[(f_sp - f_sm) / (2 * ds), (f_pp - f_pm) / (2 * rad)],
                         [(m_sp - m_sm) / (2 * ds), (m_pp - m_pm) / (2 * rad)]])  # about the origin (SWL)
     # coordinates (x of the origin, phi) -> (x of z_rc, phi): x_origin = x_rc - z_rc phi
-    z_rc = rb["hub_height"] - args.thrust_lever
     T = np.array([[1.0, -z_rc], [0.0, 1.0]])
     m_struct = np.array([[rb["mass"], rb["mass"] * rb["z_g"]], [rb["mass"] * rb["z_g"], rb["pitch_inertia_origin"]]])
     m_total = T.T @ (m_struct + added[np.ix_([0, 4], [0, 4])]) @ T
@@ -216,12 +265,7 @@ def main() -> None:
     print(f"  surge_pitch_stiffness: {k_total[0, 1]:.4g}   # N/rad about z_rc, at the offset (surge force per pitch "
           f"{(T.T @ k_moor @ T)[0, 1]:.4g}, pitch moment per surge {(T.T @ k_moor @ T)[1, 0]:.4g} N m/m)")
     print(f"  rna_weight_moment: {rb['overhang_moment']:.4g}   # N m, weight of the overhanging RNA")
-    print(f"  tower_modal_mass: {tm['tower_modal_mass']:.4g}   # kg")
-    print(f"  tower_participation_mass: {tm['tower_participation_mass']:.4g}   # kg, m_top + int mu psi")
-    print(f"  tower_frequency: {tm['tower_frequency']:.4g}   # rad/s fixed-base first fore-aft, with gravity")
-    print(f"  tower_mass: {tm['tower_mass']:.4g}   rna_mass: {rb['top_mass']:.4g}")
-    print(f"  tower_centre_height: {tm['tower_centre_height']:.4g}   # m above still water")
-    print(f"  tower_second_moment: {tm['tower_second_moment_about_base']:.4g}   # kg m^2 about the tower base")
+    _print_tower(tm, rb)
     area, centre = tower_drag(vt["AeroDyn"], rb["hub_height"])
     print(f"  tower_drag_area: {area:.4g}   # m^2, AeroDyn's tower table (TwrAero) under the TurbSim shear 0.14")
     print(f"  tower_drag_height: {centre:.4g}   # m above still water, its centre of pressure")

@@ -53,10 +53,16 @@ platform:
   #                                  moment per surge 1.81e6 N m/m, moments about the displaced platform)
   surge_damping: 0.0   # N s/m: the quadratic term gives the free decay's 0.054-0.04 (OpenFAST 0.061)
   surge_quadratic_damping: 9.23e5   # [MODEL] HydroDyn AddBQuad(1,1)
-  tower_modal_mass: 1.050e6   # kg: m_top + int mu psi^2 with ElastoDyn's TwFAM1Sh
-  tower_participation_mass: 1.192e6   # kg: m_top + int mu psi
-  tower_frequency: 2.403   # rad/s: fixed-base first fore-aft mode, Rayleigh quotient with gravity softening
-  tower_damping_ratio: 0.01   # [MODEL] ElastoDyn TwrFADmp(1) 1 %
+  # the tower's first fore-aft mode with ElastoDyn's TwFAM1Sh and the RNA a rigid body 4.5 m above the tower
+  # top (pitch inertia 2.21e8 kg m^2 about its centre): fixed-base 2.205 rad/s, where OpenFAST's free decay
+  # with the platform held and the blades rigid gives 2.199 (bench/openfast_free_decay.py --tests tower-fixed)
+  tower_modal_mass: 1.246e6   # kg: m_top (1 + e s)^2 + J_rna s^2 + int mu psi^2
+  tower_participation_mass: 1.26e6   # kg: m_top (1 + e s) + int mu psi
+  tower_participation_moment: 1.855e8   # kg m about z_rc (p_m h_t would be 1.966e8)
+  tower_frequency: 2.205   # rad/s: fixed-base, Rayleigh quotient with gravity softening
+  tower_damping_ratio: 0.01   # [MODEL] ElastoDyn TwrFADmp(1) 1 % (ElastoDyn applies it to the tower's own modal
+  #                             mass: its fixed-base decay gives 0.3 %; the coupled decay with rigid blades 2-3 %, the
+  #                             plant's 1.7 %, which has no radiation damping at 0.5 Hz)
   tower_drag_area: 516.6   # m^2: AeroDyn's tower table (TwrAero true; TwrDiam, TwrCd 0.5) under the TurbSim shear 0.14
   tower_drag_height: 84.16   # m above still water: its centre of pressure
   # the model's sea state ([MODEL] SeaState: JONSWAP, WaveHs 1.1 m, WaveTp 8.52 s, WavePkShp DEFAULT, heading 0)

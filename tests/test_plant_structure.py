@@ -16,7 +16,8 @@ from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, X
 #: the structure of the IEA 15 MW VolturnUS-S (bench/openfast_plant_properties.py), no damping
 COUPLED = dict(surge_mass=3.289e7, surge_pitch_mass=4.681e7, surge_stiffness=7.568e4, surge_cubic_stiffness=0.0,
                surge_pitch_stiffness=-1.622e6, surge_damping=0.0, surge_quadratic_damping=0.0,
-               tower_modal_mass=1.05e6, tower_participation_mass=1.192e6, tower_frequency=2.403,
+               tower_modal_mass=1.246e6, tower_participation_mass=1.26e6, tower_participation_moment=1.855e8,
+               tower_frequency=2.205,
                tower_damping_ratio=0.0, pitch_damping=0.0, pitch_quadratic_damping=0.0, rna_weight_moment=0.0,
                tower_drag_area=0.0, pitch_moment_offset=0.0)
 POSITIONS = (X.platform_surge, X.platform_pitch, X.tower_deflection)
@@ -118,7 +119,7 @@ def test_thrust_loads_surge_pitch_and_tower_through_the_mass_matrix(iea):
     acc = np.array(pm.structure_accelerations(p.q, x, 1.0e6))
     h_t = p.q[Q.thrust_lever]
     np.testing.assert_allclose(acc, np.linalg.solve(structure_mass_matrix(p.values), [1e6, h_t * 1e6, 1e6]),
-                               rtol=1e-12)
+                               rtol=1e-10)  # the inverse's rounding (the matrix is far from diagonal)
 
 
 def test_relative_wind_sees_surge_pitch_and_tower_velocities(iea):
@@ -158,7 +159,28 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
     np.testing.assert_allclose([dx[X.platform_surge_rate], dx[X.platform_pitch_rate], dx[X.tower_deflection_rate]],
                                [sx, phi_dd, d_dd], rtol=1e-12)
     assert pm.tower_base_moment(q, x, thrust, dx) == pytest.approx(expected, rel=1e-12)
-    assert q[Q.tower_modal_arm] == pytest.approx(1.192e6 * q[Q.tower_thrust_arm])
+    # the modal inertia's moment about the tower base: S_m about z_rc moved to the base (15 m; z_rc -6 m)
+    assert q[Q.tower_modal_arm] == pytest.approx(1.855e8 - (15.0 + 6.0) * 1.26e6)
+    at_hub = Plant.from_parameters(iea.replace(**(COUPLED | {"tower_participation_moment": 0.0})))
+    assert at_hub.q[Q.tower_modal_arm] == pytest.approx(1.26e6 * q[Q.tower_thrust_arm])
+
+
+def test_tower_participation_moment_is_the_pitch_tower_mass_coupling(iea):
+    """S_m enters the mass matrix between pitch and the tower mode; 0 puts all of p_m at the hub
+    (p_m h_t); it lowers the coupled tower mode from the rigid-hub value (OpenFAST's free decay with
+    rigid blades: 1.96-2.04 s; bench/openfast_free_decay.py)."""
+    m = structure_mass_matrix(iea.replace(**COUPLED).values)
+    assert m[1, 2] == m[2, 1] == 1.855e8 and m[0, 2] == 1.26e6
+    m_hub = structure_mass_matrix(iea.replace(**(COUPLED | {"tower_participation_moment": 0.0})).values)
+    assert m_hub[1, 2] == pytest.approx(1.26e6 * 156.0)
+
+    def tower_period(p):
+        k = _stiffness(p)
+        minv = p.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+        return 2.0 * math.pi / math.sqrt(max(np.linalg.eigvals(minv @ k).real))
+
+    assert tower_period(_coupled(iea)) == pytest.approx(1.92, abs=0.02)
+    assert tower_period(_coupled(iea, tower_participation_moment=0.0)) < 1.80
 
 
 @pytest.mark.parametrize("changes, key", [
@@ -166,6 +188,7 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
     ({"tower_modal_mass": 1e6, "tower_participation_mass": 1e8, "tower_frequency": 2.0},
      "platform.tower_participation_mass"),
     ({"tower_modal_mass": 1e6, "tower_frequency": 0.0}, "platform.tower_frequency"),
+    ({"tower_participation_moment": 1e10}, "platform.tower_participation_moment"),
 ])
 def test_inconsistent_structure_is_refused_naming_the_key(iea, changes, key):
     with pytest.raises(ParameterError, match=key.replace(".", r"\.")):

@@ -174,6 +174,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("platform", "tower_participation_mass", "kg",
             "mass coupling of that mode to the rigid-body motion, m_top + int mu psi dz (simulator); 0: the modal mass",
             0.0, packed=False),
+    _nonneg("platform", "tower_participation_moment", "kg m",
+            "first moment of that coupling about the pitch centre, the pitch-tower entry of the mass matrix: "
+            "int mu psi (z - z_rc) dz and the RNA's (simulator); 0: tower_participation_mass x thrust_lever "
+            "(all of it at the hub)", 0.0, maximum=1e12, packed=False),
     _nonneg("platform", "tower_frequency", "rad/s",
             "fixed-base natural frequency of that mode, gravity included (simulator)", 0.0, maximum=100.0,
             packed=False),

@@ -294,7 +294,10 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
     if v["tower_modal_mass"] > 0.0 or v["surge_mass"] > 0.0:
         if not is_positive_definite(v):
             rigid_tower_ok = is_positive_definite(dict(v, tower_modal_mass=0.0))
-            key = "platform.tower_participation_mass" if rigid_tower_ok else "platform.surge_pitch_mass"
+            at_hub_ok = v["tower_participation_moment"] > 0.0 and is_positive_definite(
+                dict(v, tower_participation_moment=0.0))
+            key = ("platform.surge_pitch_mass" if not rigid_tower_ok else
+                   "platform.tower_participation_moment" if at_hub_ok else "platform.tower_participation_mass")
             raise ParameterError(source, key, "couplings that keep the mass matrix over surge, pitch and the "
                                  "tower mode positive definite", v[key.split(".")[1]])
     if v["wave_height"] > 0.0 and v["wave_excitation_file"] is None:

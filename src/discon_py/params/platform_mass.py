@@ -3,11 +3,12 @@
 Generalised coordinates (surge x of the pitch centre, platform pitch phi, tower-top
 deflection d of the tower's first fore-aft mode).  The kinetic energy
 
-    T = 1/2 m_s x'^2 + m_sp x' phi' + 1/2 J_t phi'^2 + p_m (x' + h_t phi') d' + 1/2 m_m d'^2
+    T = 1/2 m_s x'^2 + m_sp x' phi' + 1/2 J_t phi'^2 + (p_m x' + S_m phi') d' + 1/2 m_m d'^2
 
 (m_s = surge_mass, m_sp = surge_pitch_mass, J_t = pitch_inertia, m_m = tower_modal_mass,
-p_m = tower_participation_mass, lumped at the hub, h_t = thrust_lever) gives the symmetric
-matrix below.  Kept here, at the parameters' stage, so that a parameter file's couplings can be
+p_m = tower_participation_mass and S_m = tower_participation_moment, its first moment about the
+pitch centre, or p_m h_t with h_t = thrust_lever when that is 0: all of it at the hub) gives the
+symmetric matrix below.  Kept here, at the parameters' stage, so that a parameter file's couplings can be
 checked when it is read (:func:`discon_py.params.parameter_file.load`) as well as used by the
 plant (:mod:`discon_py.sim.plant`).
 """
@@ -19,6 +20,11 @@ import numpy as np
 def tower_participation(values: dict) -> float:
     """p_m: ``platform.tower_participation_mass``, or the modal mass where that is 0 (kg)."""
     return values["tower_participation_mass"] or values["tower_modal_mass"]
+
+
+def tower_participation_moment(values: dict) -> float:
+    """S_m: ``platform.tower_participation_moment``, or p_m h_t where that is 0 (kg m)."""
+    return values["tower_participation_moment"] or tower_participation(values) * values["thrust_lever"]
 
 
 def structure_mass_matrix(values: dict) -> np.ndarray:
@@ -34,7 +40,7 @@ def structure_mass_matrix(values: dict) -> np.ndarray:
     if m_modal > 0.0:
         p_m = tower_participation(v)
         m[2, 2] = m_modal
-        m[1, 2] = m[2, 1] = p_m * v["thrust_lever"]
+        m[1, 2] = m[2, 1] = tower_participation_moment(v)
         if m[0, 0] > 0.0:
             m[0, 2] = m[2, 0] = p_m
     return m
@@ -59,7 +65,8 @@ def inverse_mass(values: dict) -> np.ndarray:
     for the diagonal ones)."""
     if not is_positive_definite(values):
         raise ValueError("platform: the mass matrix over surge, pitch and the tower mode is not positive definite "
-                         "(surge_pitch_mass or tower_participation_mass too large for surge_mass, pitch_inertia "
+                         "(surge_pitch_mass, tower_participation_mass or tower_participation_moment too large for surge_mass, "
+                         "pitch_inertia "
                          "and tower_modal_mass)")
     m, active = _modelled(values)
     out = np.zeros((3, 3))

@@ -145,7 +145,7 @@ from ..aero.surfaces import BicubicSurface
 from ..params import actuator_geometry
 from ..params.actuator_geometry import GRAVITY, CableLines
 from ..params.declarations import ACTUATOR_CAPACITY
-from ..params.platform_mass import inverse_mass, tower_participation
+from ..params.platform_mass import inverse_mass, tower_participation, tower_participation_moment
 
 #: one DeltaL_i per cable, as many as the actuator capacity (``X.cable_length_1 + i`` is cable i + 1)
 _CABLE_LENGTHS = tuple(f"cable_length_{i + 1}" for i in range(ACTUATOR_CAPACITY))
@@ -776,7 +776,8 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
         q[Q.tower_participation] = p_m
         q[Q.tower_stiffness] = k_modal
         q[Q.tower_damping] = 2.0 * v["tower_damping_ratio"] * math.sqrt(k_modal * m_modal)
-        q[Q.tower_modal_arm] = p_m * L
+        # the modal inertia's moment about the tower base: S_m about z_rc, moved to z_b
+        q[Q.tower_modal_arm] = tower_participation_moment(v) - (z_b - z_rc) * p_m
     q[Q.inverse_mass:Q.inverse_mass + 9] = inverse_mass(v).ravel()
     n = int(v["cable_count"])
     q[Q.cable_count] = n
