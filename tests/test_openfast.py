@@ -16,6 +16,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -513,8 +514,9 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     outb = tmp_path / "14ms_seed1" / "openfast" / "discon_py.outb"
     before = outb.stat().st_mtime_ns
     rigid = tmp_path / "rigid.yaml"
-    rigid.write_text(PARAMS.read_text().replace("../src/discon_py/data/", f"{PARAMS.parent}/../src/discon_py/data/")
-                     .replace("tower_modal_mass: 1.050e6", "tower_modal_mass: 0.0"))
+    text, replaced = re.subn(r"tower_modal_mass: [0-9.e+]+", "tower_modal_mass: 0.0", PARAMS.read_text())
+    assert replaced == 1
+    rigid.write_text(text.replace("../src/discon_py/data/", f"{PARAMS.parent}/../src/discon_py/data/"))
     assert cli.main(["validate", str(rigid), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
                      "--seeds", "1", "--tmax", "20", "--transient", "5", "--no-progress"]) == 0
     assert outb.stat().st_mtime_ns == before
