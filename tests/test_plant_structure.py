@@ -214,3 +214,15 @@ def test_tower_mass_moments_and_the_platform_offset_enter_where_they_act(iea):
     assert pm.tower_base_moment(shifted.q, x, 1e6, at_rest) == pm.tower_base_moment(p.q, x, 1e6, at_rest)
     heel = shifted.static_offsets(1.0e6)[1] - p.static_offsets(1.0e6)[1]
     assert heel * v["pitch_stiffness"] / 1.0e7 == pytest.approx(1.0, abs=0.15)  # the platform heels, about 1e7 / k_t
+
+
+def test_abm4_where_the_structure_allows_it(iea):
+    """ABM4 integrates the rotor and structure where h times the fastest structural rate (here the
+    coupled tower mode, 3.2 rad/s) is within its stability limit; beyond, every step is RK4."""
+    from discon_py.sim import simulator, wind
+    p = Plant.from_parameters(iea)
+    assert p.fastest_rate() == pytest.approx(3.24, abs=0.02)
+    assert p.multistep_from(0.01, 100) == pm.ABM4_START
+    assert p.multistep_from(0.3, 100) == 101  # none: 0.3 x 3.24 > ABM4_STEP_LIMIT
+    ts = simulator.simulate(iea, wind.steady(14.0, 2.0), 2.0, 0.01, plant=p, waves=None)
+    assert ts.meta["scheme"].startswith("rotor and structure by fourth-order Adams-Bashforth-Moulton")

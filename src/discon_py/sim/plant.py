@@ -112,14 +112,17 @@ Integration (:func:`step_rest`)
 -------------------------------
 Fixed step ``h`` with the commands held over each step (zero-order hold), the wind
 interpolated linearly and the wave loads sampled at the evaluation times, each step
-followed by the limit projection above.  The fourth-order Adams-Bashforth-Moulton
-predictor-corrector (PECE, the integrator of OpenFAST's ElastoDyn): two derivative
-evaluations a step, one at the predicted state and one at the new state that serves
-the next step and the controller's measurement; classical RK4 (four evaluations) for
-the first :data:`ABM4_START` steps, and for every step where ``h`` is too coarse for
-ABM4's stability region (:meth:`Plant.multistep_from`).  With smooth inputs the global
-error is O(h^4) either way (tests/test_plant.py checks the step-halving ratios); limits,
-wind-sample kinks and the controller's command changes lower the order locally.
+followed by the limit projection above.  The rotor and the structure
+(:data:`BODY_STATES`) by the fourth-order Adams-Bashforth-Moulton predictor-corrector
+(PECE, the integrator of OpenFAST's ElastoDyn): two aerodynamic evaluations a step, one
+at the predicted state and one at the new state, which serves the next step and the
+controller's measurement.  The actuators (:data:`ACTUATOR_STATES`, whose rates depend on
+themselves and the commands only) by classical RK4 under the held commands, so a command
+change between steps is integrated exactly as RK4 would.  Every state by RK4 for the first
+:data:`ABM4_START` steps, and for every step where ``h`` is too coarse for ABM4's stability
+region (:meth:`Plant.multistep_from`).  With smooth inputs the global error is O(h^4)
+(tests/test_plant.py checks the step-halving ratios); limits and the kinks of a sampled
+wind lower the order locally (to two for ABM4, whose four-step history spans a kink).
 
 API
 ---

@@ -11,9 +11,10 @@ Usage
 
 Scheme
 ------
-Fixed step ``dt_plant``: the fourth-order Adams-Bashforth-Moulton predictor-corrector,
-two plant evaluations a step, after three RK4 steps, or classical RK4 throughout where
-``dt_plant`` is too coarse for it (:func:`discon_py.sim.plant.step_rest`); the controller runs every ``n = dt_controller / dt_plant`` plant steps (``n``
+Fixed step ``dt_plant`` (:func:`discon_py.sim.plant.step_rest`): the rotor and structure by the
+fourth-order Adams-Bashforth-Moulton predictor-corrector (two aerodynamic evaluations a step), the
+actuators by RK4, after three RK4 steps of everything, or RK4 throughout where ``dt_plant`` is too
+coarse for ABM4; the controller runs every ``n = dt_controller / dt_plant`` plant steps (``n``
 must be a positive integer) at ``t_k = k dt_controller``, sees the plant's
 state at ``t_k`` (:func:`measure`) and its commands are held over the next
 ``n`` plant steps (zero-order hold, no extra delay).  Row ``j`` of the output
@@ -92,8 +93,8 @@ from .timeseries import COLUMNS, N_COLUMNS, C, TimeSeries
 from .waves import WaveSeries
 from .wind import WindSeries
 
-SCHEMES = ("fourth-order Adams-Bashforth-Moulton (PECE; RK4 for the first 3 steps), fixed step, "
-           "controller commands held (zero-order hold)",
+SCHEMES = ("rotor and structure by fourth-order Adams-Bashforth-Moulton (PECE), actuators by classical RK4 "
+           "(everything by RK4 for the first 3 steps), fixed step, controller commands held (zero-order hold)",
            "classical RK4, fixed step, controller commands held (zero-order hold)")
 
 
