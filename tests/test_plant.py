@@ -422,8 +422,8 @@ def test_equilibrium_pitch_matches_operating_points(ps, usflowt):
 
 
 # ------------------------------------------------------------ RK4 accuracy
-def _open_loop_final(usflowt, h, t_end=40.0):
-    """Open loop from a perturbed 16 m/s equilibrium, smooth wind sampled every 0.2 s.
+def _perturbed(usflowt):
+    """A perturbed 16 m/s equilibrium with commands away from it: (plant, state, commands).
     The quadratic damping phi'|phi'| is switched off: its kink at phi' = 0 is not smooth enough
     for a clean fourth-order error ratio."""
     usflowt = usflowt.copy()
@@ -437,8 +437,19 @@ def _open_loop_final(usflowt, h, t_end=40.0):
     u[U.ballast_moment_command] = -2.0e7
     u[U.cable_length_command_1] = -0.3
     u[U.cable_length_command_2] = 0.2
+    return usflowt, x, u
+
+
+def _smooth_wind(t_end):
+    """A smooth wind sampled every 0.2 s (piecewise linear between the samples)."""
     wt = np.arange(0.0, t_end + 1.0, 0.2)
-    wv = 16.0 + 1.5 * np.sin(2 * math.pi * 0.05 * wt) + 0.5 * np.sin(2 * math.pi * 0.31 * wt)
+    return wt, 16.0 + 1.5 * np.sin(2 * math.pi * 0.05 * wt) + 0.5 * np.sin(2 * math.pi * 0.31 * wt)
+
+
+def _open_loop_final(usflowt, h, t_end=40.0):
+    """RK4 in open loop from :func:`_perturbed`, in :func:`_smooth_wind`."""
+    usflowt, x, u = _perturbed(usflowt)
+    wt, wv = _smooth_wind(t_end)
     return _run(usflowt, x, u, h, int(round(t_end / h)), wt, wv)
 
 
@@ -454,25 +465,11 @@ def test_rk4_step_halving_is_fourth_order(usflowt):
     assert errors[-1] < 1e-7
 
 
-def _abm4_open_loop_final(usflowt, h, wind_sampled=True, t_end=40.0):
+def _abm4_open_loop_error(usflowt, h, wind_sampled=True, t_end=40.0):
     """As :func:`_open_loop_final` (or at a constant 16 m/s), integrated by step_rest: three RK4 steps,
-    then ABM4; the RK4 reference of the same inputs."""
-    usflowt = usflowt.copy()
-    usflowt.q[Q.pitch_quadratic_damping] = 0.0
-    s = usflowt.equilibrium(16.0)
-    x = s.state()
-    x[X.rotor_speed] *= 1.05
-    x[X.platform_pitch] += 0.02
-    u = s.commands()
-    u[U.pitch_command] += 0.01
-    u[U.ballast_moment_command] = -2.0e7
-    u[U.cable_length_command_1] = -0.3
-    u[U.cable_length_command_2] = 0.2
-    if wind_sampled:
-        wt = np.arange(0.0, t_end + 1.0, 0.2)
-        wv = 16.0 + 1.5 * np.sin(2 * math.pi * 0.05 * wt) + 0.5 * np.sin(2 * math.pi * 0.31 * wt)
-    else:
-        wt, wv = np.array([0.0, 1e9]), np.full(2, 16.0)
+    then ABM4; its error against the RK4 reference of the same inputs."""
+    usflowt, x, u = _perturbed(usflowt)
+    wt, wv = _smooth_wind(t_end) if wind_sampled else (np.array([0.0, 1e9]), np.full(2, 16.0))
     reference = _run(usflowt, x.copy(), u, 0.2 / 64, int(round(t_end / (0.2 / 64))), wt, wv)
     inv = pm.uniform_inverse_step(wt)
     work = pm.new_work()
@@ -486,7 +483,7 @@ def _abm4_open_loop_final(usflowt, h, wind_sampled=True, t_end=40.0):
 def test_abm4_step_halving_is_fourth_order_with_smooth_inputs(usflowt):
     """The simulator's integrator (ABM4 after three RK4 steps) converges at fourth order to RK4's
     solution when the inputs are smooth (constant wind, held commands)."""
-    errors = [_abm4_open_loop_final(usflowt, h, wind_sampled=False) for h in (0.025, 0.0125, 0.00625)]
+    errors = [_abm4_open_loop_error(usflowt, h, wind_sampled=False) for h in (0.025, 0.0125, 0.00625)]
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert np.all((orders > 3.5) & (orders < 4.6)), (errors, orders)
     assert errors[-1] < 1e-10
@@ -496,7 +493,7 @@ def test_abm4_error_across_wind_sample_kinks_is_second_order_and_small(usflowt):
     """A sampled wind is piecewise linear: its kinks fall inside ABM4's four-step history, so the
     order drops to two (RK4 steps that end on the samples do not see them); the error stays far below
     anything the validation resolves."""
-    errors = [_abm4_open_loop_final(usflowt, h) for h in (0.05, 0.025, 0.0125)]
+    errors = [_abm4_open_loop_error(usflowt, h) for h in (0.05, 0.025, 0.0125)]
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert np.all((orders > 1.8) & (orders < 2.4)), (errors, orders)
     assert errors[-1] < 1e-6
