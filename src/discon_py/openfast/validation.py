@@ -104,8 +104,9 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
             else:
                 series = to_time_series(output, meta={"controller": "discon_py library (reused run)"})
             # the blades sample the field at the case's initial rotor speed: the 3P of OpenFAST's rotor
+            omega = initial.rotor_speed if initial.rotor_speed is not None else ps["rated_rotor_speed"]
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]),
-                                         rotor_speed=float(initial.rotor_speed))
+                                         rotor_speed=float(omega))
             x0 = _initial_state(ps, initial, w)
             sea = openfast_waves(deck, output, ps)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
