@@ -389,6 +389,12 @@ def test_turbsim_field_sampled_by_three_blades(tmp_path):
     linear = wind.read_turbsim(tmp_path / "linear.bts", 120.0, 150.0, average="mean", rotor_speed=omega)
     np.testing.assert_allclose(linear.speed, 12.0, rtol=3e-4)
     assert "3 blades sampled at 7.639 rpm" in linear.description and linear.meta["rotor_speed"] == omega
+    # the speed as a function of the field's mean speed (uRef, 12 m/s): one read of the file
+    seen = []
+    by_mean = wind.read_turbsim(tmp_path / "linear.bts", 120.0, 150.0, average="mean",
+                                rotor_speed=lambda mean: seen.append(mean) or omega)
+    assert seen == [12.0] and by_mean.meta["rotor_speed"] == omega
+    np.testing.assert_array_equal(by_mean.speed, linear.speed)
     _write_bts(tmp_path / "side.bts", lambda t, y, z: 12.0 + 2.0 * np.tanh(y / 20.0) ** 3 + 0 * t + 0 * z, y, z, t,
                150.0, 12.0)
     sampled = wind.read_turbsim(tmp_path / "side.bts", 120.0, 150.0, average="mean", rotor_speed=omega)

@@ -54,12 +54,13 @@ def cli_sim(args: argparse.Namespace) -> int:
     turbulence_class = getattr(args, "turbulence_class", "B") or "B"
     wind_file = getattr(args, "wind_file", None)
     if wind_file:
-        w = wind_module.read_wind_file(wind_file, resolved["rotor_radius"], resolved["hub_height"])
-        if str(wind_file).lower().endswith(".bts"):  # sampled by the blades at the steady rotor speed (3P)
-            from .plant import Plant
-            speed = Plant.from_parameters(resolved).equilibrium(float(w.mean_speed)).rotor_speed
-            w = wind_module.read_wind_file(wind_file, resolved["rotor_radius"], resolved["hub_height"],
-                                           rotor_speed=float(speed))
+        from .plant import Plant
+
+        def steady_rotor_speed(mean_speed: float) -> float:  # a TurbSim field's blades turn at it (3P)
+            return float(Plant.from_parameters(resolved).equilibrium(mean_speed).rotor_speed)
+
+        w = wind_module.read_wind_file(wind_file, resolved["rotor_radius"], resolved["hub_height"],
+                                       rotor_speed=steady_rotor_speed)
     elif getattr(args, "steady", False):
         w = wind_module.steady(float(args.wind), duration)
     else:

@@ -99,6 +99,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -500,8 +501,8 @@ def _blade_samples(u, y, z, t, z_hub, rotor_radius, rotor_speed, blade_count, az
 
 
 def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float | None = None,
-                 average: str = "equivalent", rotor_speed: float | None = None, blade_count: int = 3,
-                 azimuth: float = 0.0) -> WindSeries:
+                 average: str = "equivalent", rotor_speed: float | Callable[[float], float] | None = None,
+                 blade_count: int = 3, azimuth: float = 0.0) -> WindSeries:
     """The rotor-effective wind of a TurbSim full-field file (``.bts``) over the grid points inside the
     rotor disc of radius ``rotor_radius`` centred at ``(y = 0, z = hub_height)`` (the file's reference
     height when None), at each time: with ``average="equivalent"`` (the default) the rotor-equivalent
@@ -519,7 +520,9 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     interpolated bilinearly in the grid at the blades' azimuths ``azimuth + rotor_speed t + 2 pi b /
     blade_count`` at each time.  Three blades sweeping the field's eddies load the rotor at 3P and
     its multiples, which the disc average leaves out (a rotor speed held at that value: the blades'
-    phase drifts from a real rotor's, their spectrum does not)."""
+    phase drifts from a real rotor's, their spectrum does not).  ``rotor_speed`` may also be a function
+    of the field's mean speed (its ``uRef``) giving that rotor speed, so that a caller that needs the
+    mean to choose the speed reads the file once."""
     try:
         from openfast_io.turbsim_file import TurbSimFile
     except ImportError:
@@ -553,6 +556,8 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
         speed = np.cbrt(np.mean(disc ** 3, axis=1)) if average == "equivalent" else disc.mean(axis=1)
         description = f"TurbSim {Path(path).name}: {kind} average over {int(inside.sum())} grid points"
     else:
+        if callable(rotor_speed):
+            rotor_speed = rotor_speed(float(field["uRef"]))
         if not (math.isfinite(rotor_speed) and rotor_speed >= 0.0):
             raise ValueError(f"rotor_speed must be finite and >= 0, got {rotor_speed!r}")
         if int(blade_count) < 1:
@@ -568,7 +573,8 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
 
 
 def read_wind_file(path: str | os.PathLike, rotor_radius: float | None = None,
-                   hub_height: float | None = None, rotor_speed: float | None = None) -> WindSeries:
+                   hub_height: float | None = None,
+                   rotor_speed: float | Callable[[float], float] | None = None) -> WindSeries:
     """Read ``.csv`` with :func:`read_csv`, ``.bts`` with :func:`read_turbsim` (which needs the rotor
     radius; sampled by the blades at ``rotor_speed`` when given), anything else (``.wnd``, ``.hh``)
     with :func:`read_uniform_wind`."""
