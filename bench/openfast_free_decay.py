@@ -101,9 +101,7 @@ def builtin_decay(params: Path, test: str) -> dict:
     x[X.platform_surge], x[X.platform_pitch], x[X.tower_deflection] = plant.static_offsets(0.0)
     state, column, scale = {"pitch": (X.platform_pitch, C.platform_pitch, math.radians(1.0)),
                             "surge": (X.platform_surge, C.platform_surge, 1.0),
-                            "tower": (X.tower_deflection, C.tower_deflection, 1.0),
-                            "tower-rigid": (X.tower_deflection, C.tower_deflection, 1.0),
-                            "tower-fixed": (X.tower_deflection, C.tower_deflection, 1.0)}[test]
+                            "tower": (X.tower_deflection, C.tower_deflection, 1.0)}[test.split("-")[0]]
     x[state] += offset * scale
     u = np.zeros(N_COMMANDS)
     u[U.pitch_command] = x[X.blade_pitch] = math.radians(90.0)
