@@ -22,12 +22,14 @@ import subprocess
 import sys
 import zipfile
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from discon_py.openfast import discovery
 from discon_py.openfast.run import OpenFASTError, first_error
+from discon_py.params.parameter_file import load
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "params" / "iea15mw_volturnus.yaml"
@@ -267,6 +269,8 @@ def test_deck_rewrites_a_copy_and_leaves_the_model_alone(copied_model, tmp_path)
     setup = ControllerSetup("discon_py", lib, infile, 0.79, infile)
     deck = Deck.read(copied_model)
     assert deck.hub_height == 150.0 and deck.rotor_diameter == pytest.approx(241.94)
+    for channel in ("B1WvsF1xi", "B1WvsM1yi"):
+        deck.fst_vt["outlist"]["HydroDyn"][channel] = False  # a model that does not output them
     deck.configure(setup, 123.0, InitialConditions(math.radians(9.7), 7.56 * 2 * math.pi / 60,
                                                    math.radians(2.6), 15.0))
     deck.set_steady_wind(14.0)
@@ -286,8 +290,9 @@ def test_deck_rewrites_a_copy_and_leaves_the_model_alone(copied_model, tmp_path)
     assert back["InflowWind"]["WindType"] == 1 and back["InflowWind"]["HWindSpeed"] == 14.0
     moordyn = back["outlist"]["MoorDyn"]
     assert not any(moordyn.get(k) for k in ("fx", "fy", "fz")) and moordyn.get("FairTen1")
-    for module, channel in (("ElastoDyn", "TwrBsMyt"), ("ServoDyn", "GenTq"), ("InflowWind", "Wind1VelX")):
-        assert back["outlist"][module][channel]
+    for module, channel in (("ElastoDyn", "TwrBsMyt"), ("ServoDyn", "GenTq"), ("InflowWind", "Wind1VelX"),
+                            ("SeaState", "Wave1Elev"), ("HydroDyn", "B1WvsF1xi"), ("HydroDyn", "B1WvsM1yi")):
+        assert back["outlist"][module][channel], channel
     # every file the case reads is in the case folder or an absolute path to a read-only input
     shared = [p for p in fst.parent.iterdir() if p.suffix == ".dat"]
     assert any("InflowWind" in p.name for p in shared) and (fst.parent / "Airfoils").is_dir()
@@ -371,6 +376,82 @@ def test_wave_excitation_of_openfasts_elevation_is_hydrodyns(steady_compare):
         theirs = out.si(channel)[middle]
         assert np.corrcoef(ours[middle], theirs)[0, 1] > 0.85, channel
         assert 0.8 < ours[middle].std() / theirs.std() < 1.25, channel
+
+
+def test_validation_replays_hydrodyns_own_excitation(steady_compare, umaine_model):
+    """The built-in plant of ``validate`` flies HydroDyn's first-order excitation of the run, moved to
+    the pitch centre, from its first sample: the transform of the run's Wave1Elev, which takes the
+    record as periodic where SeaState's sea repeats only every WaveTMax, is wrong at the start."""
+    from discon_py.openfast.deck import Deck
+    from discon_py.openfast.output import read_output
+    from discon_py.openfast.validation import openfast_waves
+    from discon_py.params.actuator_geometry import pitch_centre_height
+    from discon_py.sim import waves
+    out = read_output(steady_compare / "discon_py" / "discon_py.outb")
+    ps = load(PARAMS)
+    z_rc = pitch_centre_height(ps.values)
+    sea = openfast_waves(Deck.read(umaine_model), out, ps)
+    assert sea.description.startswith("HydroDyn's first-order excitation in discon_py.outb (B1WvsF1xi, B1WvsM1yi")
+    force, moment = out.si("B1WvsF1xi"), out.si("B1WvsM1yi")
+    np.testing.assert_array_equal(sea.surge_force, force)
+    np.testing.assert_allclose(sea.pitch_moment, moment - z_rc * force, rtol=1e-12)
+    np.testing.assert_array_equal(sea.time, out.si("Time"))
+    table = waves.ExcitationTable.from_wamit(ROOT / "src" / "discon_py" / "data" / "IEA-15-240-RWT-UMaineSemi.heading0.3")
+    transformed = waves.from_elevation(table, out["Time"], out["Wave1Elev"], z_rc)
+    start = out.time <= 1.0
+    assert np.max(np.abs(transformed.surge_force[start] - force[start])) > 0.1 * force.std()
+
+
+class _FakeOutput:
+    def __init__(self, channels: dict):
+        self.channels, self.path = channels, Path("case.outb")
+
+    def __contains__(self, name):
+        return name in self.channels
+
+    def __getitem__(self, name):
+        return self.channels[name]
+
+    def si(self, name):
+        return self.channels[name]
+
+
+def test_validation_waves_fall_back_on_the_elevation_then_still_water():
+    from discon_py.openfast.validation import openfast_waves
+    ps = load(PARAMS)
+    t = np.arange(0.0, 100.0, 0.05)
+    eta = 0.5 * np.sin(2 * math.pi * t / 10.0)
+    deck = SimpleNamespace(fst_vt={"Fst": {"CompSeaSt": 1}, "SeaState": {"WaveMod": 2, "WaveElevxi": [0.0],
+                                                                        "WaveElevyi": [0.0]}})
+    sea = openfast_waves(deck, _FakeOutput({"Time": t, "Wave1Elev": eta}), ps)  # no excitation channels
+    assert "Wave1Elev of case.outb" in sea.description and "through IEA-15-240-RWT-UMaineSemi.heading0.3" in sea.description
+    assert sea.surge_force.std() > 1e5  # a 1 m, 10 s wave pushes the semi by MN
+    force = np.cos(t)
+    sea = openfast_waves(deck, _FakeOutput({"Time": t, "B1WvsF1xi": force, "B1WvsM1yi": 0 * t}), ps)
+    np.testing.assert_array_equal(sea.surge_force, force)
+    np.testing.assert_array_equal(sea.elevation, 0 * t)  # no elevation output: zeros, for the record only
+    assert openfast_waves(deck, _FakeOutput({"Time": t}), ps) is None
+    deck.fst_vt["SeaState"]["WaveMod"] = 0
+    assert openfast_waves(deck, _FakeOutput({"Time": t, "Wave1Elev": eta}), ps) is None
+
+
+def test_validation_starts_the_plant_where_openfast_starts():
+    """OpenFAST's initial surge is the reference point's at still-water level, the plant's the pitch
+    centre's; the tower starts at ElastoDyn's TTDspFA."""
+    from discon_py.openfast.initial_conditions import InitialConditions
+    from discon_py.openfast.validation import _initial_state
+    from discon_py.params.actuator_geometry import pitch_centre_height
+    from discon_py.sim import wind
+    from discon_py.sim.plant import X
+    ps = load(PARAMS)
+    initial = InitialConditions(math.radians(17.5), 0.79, math.radians(1.55), 11.7)
+    x0 = _initial_state(ps, initial, wind.steady(20.0), 0.0)
+    z_rc = pitch_centre_height(ps.values)
+    assert z_rc == pytest.approx(-6.0)
+    assert x0[X.platform_surge] == pytest.approx(11.7 + z_rc * math.sin(math.radians(1.55)), abs=1e-12)
+    assert x0[X.tower_deflection] == 0.0 and x0[X.platform_pitch] == pytest.approx(math.radians(1.55))
+    steady = _initial_state(ps, initial, wind.steady(20.0))
+    assert steady[X.tower_deflection] > 0.1  # the plant's own steady deflection under 20 m/s thrust
 
 
 def test_compare_writes_one_table_with_both_controllers(steady_compare):
@@ -493,6 +574,10 @@ def test_validation_table_states_ratios_and_missed_targets(tmp_path):
     text = write_tables([case], tmp_path, "m.fst", "p.yaml", 50.0, 10.0).read_text()
     assert "| 14 m/s, seed 1 | 7.5 | 7.5 | 1.000 |" in text
     assert "1.250 (missed)" in text  # a 25 % STD difference misses the 15 % target
+    # surge is reported beside the targets: its rows are marked, not counted (all-zero surge: no ratio)
+    assert "## platform surge [m] (reported beside the targets)" in text and "nan (beyond)" in text
+    # of the five quantities' ten comparisons only the speed's and the power's means have a ratio of 1 here
+    assert "Targets met: 2 of 10 comparisons.  Reported beside them (platform surge): 0 of 2 within" in text
     rows = json.loads((tmp_path / "validation.json").read_text())["rows"]
     assert {r["quantity"] for r in rows} >= {"generator_speed", "platform_pitch", "tower_base_moment"}
 
@@ -507,8 +592,8 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     # both loops ran the same controller near rated speed (7.56 rpm) on the same wind
     assert 6.5 < speed["mean_openfast"] < 8.5 and 6.5 < speed["mean_builtin"] < 8.5
     assert (tmp_path / "14ms_seed1" / "overlay.png").stat().st_size > 10_000
-    # the built-in plant flew OpenFAST's own sea: the run's Wave1Elev through the file's WAMIT table
-    assert "Waves in the built-in plant: OpenFAST's Wave1Elev of discon_py.outb (WaveMod 2" in \
+    # the built-in plant flew OpenFAST's own sea: HydroDyn's first-order excitation of the run
+    assert "Waves in the built-in plant: HydroDyn's first-order excitation in discon_py.outb (B1WvsF1xi" in \
         (tmp_path / "validation.md").read_text()
     # the same controller on the same wind again: OpenFAST's run is reused, the built-in one is rerun
     outb = tmp_path / "14ms_seed1" / "openfast" / "discon_py.outb"

@@ -20,7 +20,9 @@ Settings made (:meth:`Deck.configure`):
   step), ``TStart`` 0, ``SttsTime`` (progress lines) a fraction of ``TMax``;
 * ``BldNd_BladesOut`` 0 in ElastoDyn and AeroDyn (about 750 per-node channels);
 * MoorDyn's ``fx``/``fy``/``fz`` outputs removed (MoorDyn 2.3 rejects them);
-* the output channels the metrics and the figure read (:data:`REQUIRED_CHANNELS`);
+* the output channels the metrics and the figure read (:data:`REQUIRED_CHANNELS`), and with waves
+  SeaState's ``Wave1Elev`` and HydroDyn's first-order excitation (:data:`WAVE_EXCITATION_CHANNELS`,
+  with a WAMIT model), the sea the built-in simulator replays;
 * InflowWind: steady wind (``WindType`` 1 at ``RefHt``), a TurbSim ``.bts``
   (``WindType`` 3) or a uniform wind file (``WindType`` 2);
 * ElastoDyn initial conditions (:class:`~.initial_conditions.InitialConditions`);
@@ -39,6 +41,9 @@ from .controllers import ControllerSetup
 from .initial_conditions import InitialConditions
 
 #: output channels every case needs: (module, channel)
+#: HydroDyn's first-order wave excitation of the platform (body 1, global axes, about the reference point
+#: at still-water level): the wave loads the built-in simulator replays (:func:`.validation.openfast_waves`)
+WAVE_EXCITATION_CHANNELS: tuple[str, ...] = ("B1WvsF1xi", "B1WvsM1yi")
 REQUIRED_CHANNELS: tuple[tuple[str, str], ...] = (
     ("InflowWind", "Wind1VelX"),
     ("ElastoDyn", "GenSpeed"), ("ElastoDyn", "RotSpeed"), ("ElastoDyn", "BldPitch1"),
@@ -142,6 +147,11 @@ class Deck:
         sea = vt.get("SeaState", {})
         if int(fst.get("CompSeaSt", 0)) == 1 and int(sea.get("NWaveElev", 0) or 0) >= 1:
             vt["outlist"]["SeaState"]["Wave1Elev"] = True  # the waves the built-in simulator can replay
+            hydro = vt.get("HydroDyn", {})
+            if int(fst.get("CompHydro", 0)) == 1 and int(hydro.get("PotMod", 0) or 0) == 1 \
+                    and int(hydro.get("ExctnMod", 0) or 0) != 0:
+                for channel in WAVE_EXCITATION_CHANNELS:  # and the first-order excitation it applied
+                    vt["outlist"]["HydroDyn"][channel] = True
         self.set_initial_conditions(initial)
         ps = controller.parameters
         if line_outputs is None:

@@ -46,6 +46,7 @@ STUDY_COLUMNS: dict[str, str] = {
     "thrust": "RtAeroFxh",
     "tip_speed_ratio": "RtTSR",
     "platform_pitch": "PtfmPitch",
+    "platform_surge": "PtfmSurge",
     "platform_pitch_rate": "PtfmRVyt",
     "platform_pitch_acceleration": "PtfmRAyt",
     "tower_base_moment": "TwrBsMyt",

@@ -35,8 +35,14 @@ QUANTITIES: tuple[tuple[str, str, float, str], ...] = (
     ("tower_base_moment", "tower-base fore-aft moment", 1e-6, "MN m"),
     ("electrical_power", "electrical power", 1e-6, "MW"),
 )
-#: the agreement aimed at: |ratio - 1| of every STD and of every mean
+#: the agreement aimed at: |ratio - 1| of every STD and of every mean of :data:`QUANTITIES`
 TARGETS = {"std": 0.15, "mean": 0.05}
+#: quantities compared and reported beside :data:`QUANTITIES`, outside the targets' count: the surge of
+#: the platform's reference point at still-water level (OpenFAST's PtfmSurge; the built-in plant's
+#: pitch-centre surge moved there, :meth:`ValidationCase.series`)
+REPORTED: tuple[tuple[str, str, float, str], ...] = (
+    ("platform_surge", "platform surge", 1.0, "m"),
+)
 
 
 @dataclass
@@ -46,14 +52,24 @@ class ValidationCase:
     openfast: object  # TimeSeries
     builtin: object  # TimeSeries
     transient: float
+    pitch_centre_height: float = 0.0  # z_rc [m]: where the built-in plant's surge is taken
+
+    def series(self, label: str, column: str) -> np.ndarray:
+        """``column`` of the ``"builtin"`` or ``"openfast"`` run after the transient; the built-in surge
+        at the reference point at still-water level, x_rc - z_rc sin(phi), as OpenFAST's PtfmSurge is."""
+        window = (self.builtin if label == "builtin" else self.openfast).window(self.transient)
+        if label == "builtin" and column == "platform_surge":
+            return window[column] - self.pitch_centre_height * np.sin(window["platform_pitch"])
+        return window[column]
 
     def statistics(self) -> dict[str, dict[str, float]]:
-        """{quantity: {mean_builtin, mean_openfast, std_builtin, std_openfast}} after the transient."""
+        """{quantity: {mean_builtin, mean_openfast, std_builtin, std_openfast}} after the transient, for
+        :data:`QUANTITIES` and :data:`REPORTED`."""
         out = {}
-        for column, _, scale, _ in QUANTITIES:
+        for column, _, scale, _ in QUANTITIES + REPORTED:
             row = {}
-            for label, ts in (("builtin", self.builtin), ("openfast", self.openfast)):
-                kept = ts.window(self.transient)[column] * scale
+            for label in ("builtin", "openfast"):
+                kept = self.series(label, column) * scale
                 kept = kept[np.isfinite(kept)]
                 row[f"mean_{label}"] = float(kept.mean()) if kept.size else float("nan")
                 row[f"std_{label}"] = float(kept.std()) if kept.size else float("nan")
@@ -72,6 +88,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
     the same time: the built-in plant's own parameters can then be changed and compared in seconds."""
     from ..harness.library import Library
+    from ..params.actuator_geometry import pitch_centre_height
     from ..sim import callbacks, simulator, wind as wind_module
     from .case import WindSpec, resolve_wind, run_case
     from .controllers import discon_py_controller
@@ -107,7 +124,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
             omega = initial.rotor_speed if initial.rotor_speed is not None else ps["rated_rotor_speed"]
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]),
                                          rotor_speed=float(omega))
-            x0 = _initial_state(ps, initial, w)
+            x0 = _initial_state(ps, initial, w, float(deck.fst_vt["ElastoDyn"].get("TTDspFA", 0.0) or 0.0))
             sea = openfast_waves(deck, output, ps)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
             try:
@@ -115,7 +132,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                                              initial=x0, controller_name="discon_py library", waves=sea)
             finally:
                 turbine.close()
-            case = ValidationCase(float(v), int(s), series, builtin, transient)
+            case = ValidationCase(float(v), int(s), series, builtin, transient, pitch_centre_height(ps.values))
             cases.append(case)
             plot_cases([("OpenFAST", series), ("built-in", builtin)], folder / "overlay.png", transient,
                        title=f"{Path(model).stem}: built-in against OpenFAST, {wind.describe()}")
@@ -141,26 +158,48 @@ def _reused_openfast(folder: Path, ps, wind_path, tmax: float):
 
 
 def openfast_waves(deck, out, ps):
-    """The waves of an OpenFAST run (its output ``out``) for the built-in plant: the run's ``Wave1Elev``
-    at the platform's reference point through the parameter file's WAMIT excitation
-    (:func:`discon_py.sim.waves.from_elevation`), or None (still water) when the model has no waves,
-    the run did not output them there or the parameter file has no excitation table."""
+    """The waves of an OpenFAST run (its output ``out``) for the built-in plant, or None (still water)
+    when the model has no waves at the platform's reference point.
+
+    HydroDyn's own first-order excitation where the run output it (``B1WvsF1xi``, ``B1WvsM1yi``:
+    :data:`.deck.WAVE_EXCITATION_CHANNELS`, which :meth:`.deck.Deck.configure` switches on), the pitch
+    moment moved from the still-water reference point to the pitch centre z_rc; otherwise the run's
+    ``Wave1Elev`` through the parameter file's WAMIT table (:func:`discon_py.sim.waves.from_elevation`),
+    or None without such a table.  The excitation is the better source: SeaState's sea repeats every
+    ``WaveTMax`` (850 s in the VolturnUS-S model), so the transform of a shorter record, which takes
+    that record as periodic, is wrong near its ends (at t = 0 of a 400 s case it gave +0.28 MN of surge
+    force where HydroDyn applied -0.65 MN), and that start kicks the platform's lightly damped surge
+    mode for the whole run."""
     from ..params.actuator_geometry import pitch_centre_height
     from ..sim import waves
+    from .deck import WAVE_EXCITATION_CHANNELS
     sea = deck.fst_vt.get("SeaState", {})
     at_origin = [float(sea.get(k, [0.0])[0]) for k in ("WaveElevxi", "WaveElevyi")] == [0.0, 0.0]
-    if int(deck.fst_vt["Fst"].get("CompSeaSt", 0)) != 1 or int(sea.get("WaveMod", 0)) == 0 or not at_origin:
+    if int(deck.fst_vt["Fst"].get("CompSeaSt", 0)) != 1 or int(sea.get("WaveMod", 0)) == 0:
         return None
+    z_rc = pitch_centre_height(ps.values)
+    state = f"WaveMod {sea.get('WaveMod')}, Hs {sea.get('WaveHs')} m, Tp {sea.get('WaveTp')} s"
+    if all(c in out for c in WAVE_EXCITATION_CHANNELS):
+        force, moment = (np.asarray(out.si(c), dtype=float) for c in WAVE_EXCITATION_CHANNELS)
+        time = np.asarray(out.si("Time"), dtype=float)
+        elevation = np.asarray(out.si("Wave1Elev"), dtype=float) if "Wave1Elev" in out else np.zeros_like(time)
+        return waves.WaveSeries(time, elevation, force, moment - z_rc * force,
+                                f"HydroDyn's first-order excitation in {Path(out.path).name} "
+                                f"({', '.join(WAVE_EXCITATION_CHANNELS)}; {state})")
     table = waves.excitation_table(ps)
-    if table is None or "Wave1Elev" not in out:
+    if table is None or "Wave1Elev" not in out or not at_origin:
         return None
-    return waves.from_elevation(table, out["Time"], out["Wave1Elev"], pitch_centre_height(ps.values),
-                                f"OpenFAST's Wave1Elev of {Path(out.path).name} (WaveMod {sea.get('WaveMod')}, Hs "
-                                f"{sea.get('WaveHs')} m, Tp {sea.get('WaveTp')} s) through {Path(table.source).name}")
+    return waves.from_elevation(table, out["Time"], out["Wave1Elev"], z_rc,
+                                f"OpenFAST's Wave1Elev of {Path(out.path).name} ({state}) through "
+                                f"{Path(table.source).name}")
 
 
-def _initial_state(ps, initial, w):
-    """The built-in plant's state at OpenFAST's initial conditions (the rest at the plant's steady state)."""
+def _initial_state(ps, initial, w, tower_top_deflection=None):
+    """The built-in plant's state at OpenFAST's initial conditions (the rest at the plant's steady state);
+    OpenFAST's initial surge is the reference point's at still-water level, the plant's the pitch
+    centre's: x_rc = x_ref + z_rc sin(phi).  ``tower_top_deflection``: ElastoDyn's ``TTDspFA`` [m]
+    (None keeps the plant's steady deflection)."""
+    from ..params.actuator_geometry import pitch_centre_height
     from ..sim.plant import Plant, Q, X
     plant = Plant.from_parameters(ps)
     x0 = plant.equilibrium(float(w.speed[0])).state()
@@ -168,7 +207,9 @@ def _initial_state(ps, initial, w):
     x0[X.blade_pitch] = initial.blade_pitch
     x0[X.platform_pitch] = initial.platform_pitch
     if initial.platform_surge is not None and plant.q[Q.inverse_mass] != 0.0:  # surge is modelled
-        x0[X.platform_surge] = initial.platform_surge
+        x0[X.platform_surge] = initial.platform_surge + pitch_centre_height(ps.values) * math.sin(x0[X.platform_pitch])
+    if tower_top_deflection is not None and plant.q[Q.inverse_mass + 8] != 0.0:  # the tower mode is modelled
+        x0[X.tower_deflection] = float(tower_top_deflection)
     return x0
 
 
@@ -182,25 +223,32 @@ def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path,
              "Waves in the built-in plant: " + "; ".join(sorted({str(c.builtin.meta.get("waves", "still water"))
                                                                   for c in cases})) + ".", ""]
     records = []
-    missed = 0
-    for column, label, _, unit in QUANTITIES:
-        lines += [f"## {label} [{unit}]", "", "| case | mean built-in | mean OpenFAST | ratio | STD built-in | "
-                  "STD OpenFAST | ratio |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
-        for c in cases:
-            st = c.statistics()[column]
+    missed = {True: 0, False: 0}  # by "counted in the targets"
+    statistics = [c.statistics() for c in cases]
+    for column, label, _, unit in QUANTITIES + REPORTED:
+        counted = (column, label, _, unit) in QUANTITIES
+        lines += [f"## {label} [{unit}]" + ("" if counted else " (reported beside the targets)"), "",
+                  "| case | mean built-in | mean OpenFAST | ratio | STD built-in | STD OpenFAST | ratio |",
+                  "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+        mark = " (missed)" if counted else " (beyond)"
+        for c, st_case in zip(cases, statistics):
+            st = st_case[column]
             rm = st["mean_builtin"] / st["mean_openfast"] if st["mean_openfast"] else float("nan")
             rs = st["std_builtin"] / st["std_openfast"] if st["std_openfast"] else float("nan")
             ok_m = abs(rm - 1.0) <= TARGETS["mean"]
             ok_s = abs(rs - 1.0) <= TARGETS["std"]
-            missed += (not ok_m) + (not ok_s)
+            missed[counted] += (not ok_m) + (not ok_s)
             lines.append(f"| {c.wind_speed:g} m/s, seed {c.seed} | {st['mean_builtin']:.4g} | "
-                         f"{st['mean_openfast']:.4g} | {rm:.3f}{'' if ok_m else ' (missed)'} | "
-                         f"{st['std_builtin']:.4g} | {st['std_openfast']:.4g} | {rs:.3f}{'' if ok_s else ' (missed)'} |")
+                         f"{st['mean_openfast']:.4g} | {rm:.3f}{'' if ok_m else mark} | "
+                         f"{st['std_builtin']:.4g} | {st['std_openfast']:.4g} | {rs:.3f}{'' if ok_s else mark} |")
             records.append({"quantity": column, "unit": unit, "wind_speed": c.wind_speed, "seed": c.seed, **st,
-                            "mean_ratio": rm, "std_ratio": rs})
+                            "mean_ratio": rm, "std_ratio": rs, "in_targets": counted})
         lines.append("")
     total = 2 * len(QUANTITIES) * len(cases)
-    lines += [f"Targets met: {total - missed} of {total} comparisons.", ""]
+    beside = 2 * len(REPORTED) * len(cases)
+    lines += [f"Targets met: {total - missed[True]} of {total} comparisons.  Reported beside them ("
+              f"{', '.join(label for _, label, _, _ in REPORTED)}): {beside - missed[False]} of {beside} within "
+              "the same bounds.", ""]
     path = out / "validation.md"
     path.write_text("\n".join(lines))
     (out / "validation.json").write_text(json.dumps({"model": str(model), "parameters": str(params_path),
