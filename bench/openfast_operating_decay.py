@@ -1,0 +1,93 @@
+"""Surge decay in operation: OpenFAST and the built-in plant released from a surge offset in steady wind.
+
+Each case flies the discon_py library on a parameter file in steady wind (14 and 20 m/s by default),
+in the model's own sea, from the measured operating point with the platform's surge moved downwind by
+``--offset`` metres, for ``--tmax`` seconds; the built-in plant flies the same controller record in the
+same wind and the run's own wave excitation (:func:`discon_py.openfast.validation.openfast_waves`)
+from the same start.  For each it prints the surge's rest (the mean of the last 150 s), the periods
+between up-crossings and the damping ratio of each cycle's peak-to-peak decrement, of the surge
+averaged over 20 s (which takes the waves out): the operating damping, aerodynamic and controlled,
+that a parked free decay (``bench/openfast_free_decay.py``) does not see.
+
+    OPENFAST=.../openfast .venv/bin/python bench/openfast_operating_decay.py params/iea15mw_volturnus.yaml -o out/opdecay
+
+(two OpenFAST runs of 600 s, about 5 minutes each on this machine; ``--reuse`` reads runs already in
+the output folder.)
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+
+def decay(t: np.ndarray, y: np.ndarray, average: float = 20.0) -> dict:
+    """Rest, periods and per-cycle damping ratios of ``y`` averaged over ``average`` seconds."""
+    dt = float(t[1] - t[0])
+    n = max(1, int(round(average / dt)))
+    smooth = np.convolve(y, np.ones(n) / n, mode="same")
+    keep = (t > t[0] + average) & (t < t[-1] - average)
+    t, smooth = t[keep], smooth[keep]
+    rest = float(smooth[t > t[-1] - 150.0].mean())
+    z = smooth - rest
+    up = np.where((z[:-1] < 0.0) & (z[1:] >= 0.0))[0]
+    peaks = [float(z[a:b].max() - z[a:b].min()) for a, b in zip(up[:-1], up[1:])]
+    zeta = [math.log(p0 / p1) / math.sqrt(4 * math.pi ** 2 + math.log(p0 / p1) ** 2)
+            for p0, p1 in zip(peaks[:-1], peaks[1:]) if p1 > 0]
+    return {"rest": rest, "periods": np.diff(t[up]).round(1).tolist(), "peak_to_peak": np.round(peaks, 2).tolist(),
+            "damping_ratios": np.round(zeta, 3).tolist()}
+
+
+def main() -> None:
+    from discon_py.openfast import rosco_files
+    from discon_py.openfast.case import WindSpec, run_case
+    from discon_py.openfast.controllers import discon_py_controller
+    from discon_py.openfast.deck import Deck
+    from discon_py.openfast.initial_conditions import for_case
+    from discon_py.openfast.output import read_output
+    from discon_py.openfast.validation import _initial_state, openfast_waves
+    from discon_py.params.actuator_geometry import pitch_centre_height
+    from discon_py.params.parameter_file import load
+    from discon_py.sim import simulator, wind
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("params", type=Path)
+    ap.add_argument("--model", default=None, help="OpenFAST model (default: ROSCO's IEA-15-240-RWT-UMaineSemi)")
+    ap.add_argument("--speeds", default="14,20")
+    ap.add_argument("--offset", type=float, default=4.0, help="surge offset from the operating point [m]")
+    ap.add_argument("--tmax", type=float, default=600.0)
+    ap.add_argument("--reuse", action="store_true", help="read OpenFAST runs already in the output folder")
+    ap.add_argument("-o", "--output", type=Path, required=True)
+    args = ap.parse_args()
+    model = Path(args.model) if args.model else rosco_files.umaine_semi_model()
+    ps = load(args.params)
+    deck = Deck.read(model)
+    for v in (float(x) for x in args.speeds.split(",")):
+        folder = args.output / f"{v:g}ms"
+        outb = folder / "discon_py.outb"
+        start = for_case(model, v, ps)
+        start = replace(start, platform_surge=start.platform_surge + args.offset)
+        if not (args.reuse and outb.is_file()):
+            setup = discon_py_controller(args.params, folder)
+            run_case(model, setup, WindSpec("steady", v), args.tmax, folder, transient=min(100.0, args.tmax / 2),
+                     initial=start, name="discon_py", progress=False)
+        out = read_output(outb)
+        t = np.asarray(out.si("Time"))
+        of = decay(t, np.asarray(out.si("PtfmSurge")))
+        print(f"{v:g} m/s OpenFAST: surge from {out.si('PtfmSurge')[0]:.2f} m, rest {of['rest']:.2f} m; periods "
+              f"{of['periods']} s; peak-to-peak {of['peak_to_peak']} m; damping ratios {of['damping_ratios']}")
+        steady = wind.steady(v, 1e5)
+        x0 = _initial_state(ps, start, steady, float(deck.fst_vt["ElastoDyn"].get("TTDspFA", 0.0) or 0.0))
+        bi = simulator.simulate(ps, steady, args.tmax, 0.01, initial=x0, waves=openfast_waves(deck, out, ps))
+        z_rc = pitch_centre_height(ps.values)
+        surge = bi["platform_surge"] - z_rc * np.sin(bi["platform_pitch"])  # at the reference point, as PtfmSurge
+        b = decay(bi["time"], surge)
+        print(f"{v:g} m/s built-in: rest {b['rest']:.2f} m; periods {b['periods']} s; peak-to-peak "
+              f"{b['peak_to_peak']} m; damping ratios {b['damping_ratios']}")
+
+
+if __name__ == "__main__":
+    main()
