@@ -23,7 +23,10 @@ Hs and Tp when 0, as OpenFAST's ``WavePkShp = DEFAULT``) on the frequency grid
 amplitudes (OpenFAST's ``WaveNDAmp = TRUE``): ``A_k = sqrt(S(omega_k) d_omega) (n_1 + i n_2)``,
 ``n`` standard normal from a generator seeded by the case seed (a stream separate from the
 wind's).  :func:`from_elevation`: the loads of a recorded elevation at (0, 0), e.g. OpenFAST's
-``Wave1Elev``, by its discrete Fourier transform (the record is taken as periodic).
+``Wave1Elev``, by its discrete Fourier transform (the record is taken as periodic, so the loads are
+wrong near its ends unless it is a whole period of the sea: OpenFAST's SeaState repeats every
+``WaveTMax``; where a run outputs HydroDyn's own excitation, :func:`discon_py.openfast.validation.
+openfast_waves` replays that instead).
 
 The series are sampled uniformly (default 0.05 s) and read by the plant at the times it evaluates
 its rates, the ends of each plant step (:mod:`discon_py.sim.simulator`).
@@ -169,7 +172,8 @@ def realise(table: ExcitationTable, hs: float, tp: float, gamma: float, seed: in
 
 
 def from_elevation(table: ExcitationTable, time, elevation, z_rc: float, description: str = "") -> WaveSeries:
-    """The loads of a recorded elevation at (0, 0) on a uniform time grid (module docstring)."""
+    """The loads of a recorded elevation at (0, 0) on a uniform time grid (module docstring: the record
+    is taken as periodic, and the loads near its ends are wrong unless it is a whole period of the sea)."""
     time = np.asarray(time, dtype=float)
     eta = np.asarray(elevation, dtype=float)
     n = eta.size
