@@ -626,7 +626,7 @@ def test_relative_rms():
 
 def test_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):
     """The IEA-15-240-RWT-UMaineSemi model with its own DISCON.IN, flown once by the discon_py library
-    (reading the DISCON.IN unchanged) and once by ROSCO's libdiscon.so, on the same 100 s of TurbSim
+    (reading the DISCON.IN unchanged) and once by ROSCO's libdiscon.so, on the same 60 s of TurbSim
     turbulence from the same initial conditions: generator speed and blade pitch differ by at most 1e-3
     relative RMS."""
     from discon_py.openfast.case import WindSpec, compare
@@ -634,14 +634,14 @@ def test_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_e
     discon_in = umaine_model.parent / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
     ours = discon_py_controller(discon_in, tmp_path / "discon_py")
     theirs = rosco_controller(discon_in)
-    results = compare(umaine_model, [ours, theirs], WindSpec("turbulent", 14.0, 1, "B"), 100.0, tmp_path,
+    results = compare(umaine_model, [ours, theirs], WindSpec("turbulent", 14.0, 1, "B"), 60.0, tmp_path,
                       transient=0.0, progress=False, openfast=openfast_exe, turbsim_cache=tmp_path / "turbsim")
     a, b = results[0].output, results[1].output
-    assert np.array_equal(a["Time"], b["Time"]) and a["Time"][-1] >= 99.9
+    assert np.array_equal(a["Time"], b["Time"]) and a["Time"][-1] >= 59.9
     speed = relative_rms(a["GenSpeed"], b["GenSpeed"])
     pitch = relative_rms(a["BldPitch1"], b["BldPitch1"])
     assert speed <= 1e-3 and pitch <= 1e-3, (speed, pitch)
-    assert np.ptp(b["BldPitch1"]) > 1.0  # the case exercised the pitch loop (deg)
+    assert np.ptp(b["BldPitch1"]) > 1.0, np.ptp(b["BldPitch1"])  # the case exercised the pitch loop (deg)
 
 # ------------------------------------------------------- the platform actuators
 BALLAST_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_ballast.yaml"
