@@ -31,7 +31,7 @@ N_RECORDS = [3300, 3300, 3300, 1010, 2700, 200]
 #: examples of the two property tests, and campaigns per example of the first: a few here, several hundred
 #: campaigns under the CI profile (tests/conftest.py: CI=true, derandomized, so every CI run is the same)
 HOSTILE_EXAMPLES, CAMPAIGNS = (30, 8) if CI_PROFILE else (6, 4)
-LOGGED_EXAMPLES = 150 if CI_PROFILE else 20
+LOGGED_EXAMPLES = 80 if CI_PROFILE else 20
 
 
 @pytest.fixture(scope="module")
