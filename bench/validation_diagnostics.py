@@ -12,7 +12,7 @@ again, which takes about a minute) it prints
   the loads' feedback gives each simulator, so only their order is telling.
 
     OPENFAST=.../openfast .venv/bin/python bench/validation_diagnostics.py params/iea15mw_volturnus.yaml \\
-        --model $M --speeds 14,17,20 --seeds 1001,1002 -o out/validate
+        --model $M --speeds 14,17,20 --seeds 1001,1002 -o out/validate [--set tower_drag_area=0 ...]
 """
 from __future__ import annotations
 
@@ -75,13 +75,18 @@ def main() -> None:
     ap.add_argument("--tmax", type=float, default=400.0)
     ap.add_argument("--transient", type=float, default=100.0)
     ap.add_argument("-o", "--output", type=Path, required=True, help="the validation folder")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a plant parameter of the open-loop structure changed (repeatable), e.g. tower_drag_area=0")
     args = ap.parse_args()
     speeds = [float(v) for v in args.speeds.split(",")]
     seeds = [int(s) for s in args.seeds.split(",")]
     cases = run_validation(args.model, args.params, speeds, seeds, args.tmax, args.transient, args.output,
                            progress=False)
     ps = load(args.params)
-    plant = Plant.from_parameters(ps)
+    changes = {name: float(value) for name, _, value in (item.partition("=") for item in args.set)}
+    plant = Plant.from_parameters(ps.replace(**changes) if changes else ps)
+    if changes:
+        print(f"open-loop structure with {changes}")
     z_rc = pitch_centre_height(ps.values)
     print("| case | thrust built-in [MN] | RtFldFxh [MN] | ratio | open-loop surge mean / OpenFAST [m] | "
           "STD [m] | open-loop pitch mean / OpenFAST [deg] | STD [deg] |")
