@@ -3,7 +3,9 @@
 For each case of a validation folder (its OpenFAST runs are reused; the built-in runs are flown
 again, which takes about a minute) it prints
 
-* the rotor: the built-in thrust's mean against OpenFAST's aerodynamic rotor thrust ``RtFldFxh``;
+* the rotor: the built-in thrust's mean against OpenFAST's aerodynamic rotor thrust ``RtFldFxh``, and
+  OpenFAST's mean non-rotating shaft-tip tilt moment ``LSSTipMys`` (the rotor's weight and its
+  aerodynamic tilt moment from the field's shear, which the plant's one rotor-equivalent wind lacks);
 * the structure alone: the built-in plant's surge, pitch and tower equations driven open loop by
   OpenFAST's own rotor thrust (``RtFldFxh``), wave excitation (``B1WvsF1xi``, ``B1WvsM1yi``) and hub
   wind (for the tower's drag), from OpenFAST's start, by Heun's method on OpenFAST's output steps;
@@ -88,9 +90,9 @@ def main() -> None:
     if changes:
         print(f"open-loop structure with {changes}")
     z_rc = pitch_centre_height(ps.values)
-    print("| case | thrust built-in [MN] | RtFldFxh [MN] | ratio | open-loop surge mean / OpenFAST [m] | "
-          "STD [m] | open-loop pitch mean / OpenFAST [deg] | STD [deg] |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    print("| case | thrust built-in [MN] | RtFldFxh [MN] | ratio | LSSTipMys [MN m] | open-loop surge mean / "
+          "OpenFAST [m] | STD [m] | open-loop pitch mean / OpenFAST [deg] | STD [deg] |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for c in cases:
         out = read_output(args.output / f"{c.wind_speed:g}ms_seed{c.seed}" / "openfast" / "discon_py.outb")
         kept = out.si("Time") >= args.transient
@@ -98,7 +100,9 @@ def main() -> None:
         thrust = float(c.builtin.window(args.transient)["thrust"].mean())
         surge, pitch = open_loop(plant, out, z_rc, c.wind_speed)
         s_of, p_of = out.si("PtfmSurge")[kept], out.si("PtfmPitch")[kept]
+        tilt = float(out.si("LSSTipMys")[kept].mean()) if "LSSTipMys" in out else float("nan")
         print(f"| {c.wind_speed:g} m/s, seed {c.seed} | {thrust / 1e6:.4f} | {fx / 1e6:.4f} | {thrust / fx:.3f} | "
+              f"{tilt / 1e6:.2f} | "
               f"{surge[kept].mean():.2f} / {s_of.mean():.2f} | {surge[kept].std():.2f} / {s_of.std():.2f} | "
               f"{math.degrees(pitch[kept].mean()):.3f} / {math.degrees(p_of.mean()):.3f} | "
               f"{math.degrees(pitch[kept].std()):.3f} / {math.degrees(p_of.std()):.3f} |")
