@@ -28,6 +28,7 @@ import numpy as np
 def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndarray, np.ndarray]:
     """(surge at the still-water reference point [m], pitch [rad]) of the built-in structure under
     OpenFAST's loads in ``out``."""
+    from discon_py.openfast.validation import pitch_centre_surge, reference_point_surge
     from discon_py.sim.plant import X, structure_accelerations
     t = out.si("Time")
     thrust, force = out.si("RtFldFxh"), out.si("B1WvsF1xi")
@@ -36,7 +37,7 @@ def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndar
     x = plant.equilibrium(equilibrium_wind).state()
     phi0 = float(out.si("PtfmPitch")[0])
     x[X.platform_pitch] = phi0
-    x[X.platform_surge] = float(out.si("PtfmSurge")[0]) + z_rc * math.sin(phi0)
+    x[X.platform_surge] = pitch_centre_surge(float(out.si("PtfmSurge")[0]), phi0, z_rc)
     x[X.tower_deflection] = 0.0
     body = [X.platform_surge, X.platform_surge_rate, X.platform_pitch, X.platform_pitch_rate, X.tower_deflection,
             X.tower_deflection_rate]
@@ -51,15 +52,15 @@ def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndar
 
     state = x[body].copy()
     surge, pitch = np.empty(t.size), np.empty(t.size)
-    surge[0], pitch[0] = out.si("PtfmSurge")[0], phi0
+    surge[0], pitch[0] = state[0], phi0
     for k in range(t.size - 1):
         dt = t[k + 1] - t[k]
         k1 = rate(state, k)
         k2 = rate(state + dt * k1, k + 1)
         state = state + 0.5 * dt * (k1 + k2)
-        surge[k + 1] = state[0] - z_rc * math.sin(state[2])
+        surge[k + 1] = state[0]
         pitch[k + 1] = state[2]
-    return surge, pitch
+    return reference_point_surge(surge, pitch, z_rc), pitch
 
 
 def main() -> None:

@@ -439,18 +439,19 @@ def test_validation_starts_the_plant_where_openfast_starts():
     """OpenFAST's initial surge is the reference point's at still-water level, the plant's the pitch
     centre's; the tower starts at ElastoDyn's TTDspFA."""
     from discon_py.openfast.initial_conditions import InitialConditions
-    from discon_py.openfast.validation import _initial_state
+    from discon_py.openfast.validation import initial_state
     from discon_py.params.actuator_geometry import pitch_centre_height
     from discon_py.sim import wind
     from discon_py.sim.plant import X
     ps = load(PARAMS)
     initial = InitialConditions(math.radians(17.5), 0.79, math.radians(1.55), 11.7)
-    x0 = _initial_state(ps, initial, wind.steady(20.0), 0.0)
+    deck = SimpleNamespace(fst_vt={"ElastoDyn": {"TTDspFA": 0.0}})
+    x0 = initial_state(ps, initial, wind.steady(20.0), deck)
     z_rc = pitch_centre_height(ps.values)
     assert z_rc == pytest.approx(-6.0)
     assert x0[X.platform_surge] == pytest.approx(11.7 + z_rc * math.sin(math.radians(1.55)), abs=1e-12)
     assert x0[X.tower_deflection] == 0.0 and x0[X.platform_pitch] == pytest.approx(math.radians(1.55))
-    steady = _initial_state(ps, initial, wind.steady(20.0))
+    steady = initial_state(ps, initial, wind.steady(20.0))
     assert steady[X.tower_deflection] > 0.1  # the plant's own steady deflection under 20 m/s thrust
 
 

@@ -40,10 +40,10 @@ from . import actuators
 from .controllers import ControllerSetup
 from .initial_conditions import InitialConditions
 
-#: output channels every case needs: (module, channel)
 #: HydroDyn's first-order wave excitation of the platform (body 1, global axes, about the reference point
 #: at still-water level): the wave loads the built-in simulator replays (:func:`.validation.openfast_waves`)
 WAVE_EXCITATION_CHANNELS: tuple[str, ...] = ("B1WvsF1xi", "B1WvsM1yi")
+#: output channels every case needs: (module, channel)
 REQUIRED_CHANNELS: tuple[tuple[str, str], ...] = (
     ("InflowWind", "Wind1VelX"),
     ("ElastoDyn", "GenSpeed"), ("ElastoDyn", "RotSpeed"), ("ElastoDyn", "BldPitch1"),

@@ -45,6 +45,17 @@ REPORTED: tuple[tuple[str, str, float, str], ...] = (
 )
 
 
+def reference_point_surge(surge, pitch, z_rc: float):
+    """The surge of the still-water reference point (OpenFAST's PtfmSurge) from the plant's pitch-centre
+    surge at platform pitch ``pitch``: x_ref = x_rc - z_rc sin(phi) (rigid platform)."""
+    return surge - z_rc * np.sin(pitch)
+
+
+def pitch_centre_surge(surge, pitch, z_rc: float):
+    """The plant's pitch-centre surge from the reference point's: x_rc = x_ref + z_rc sin(phi)."""
+    return surge + z_rc * np.sin(pitch)
+
+
 @dataclass
 class ValidationCase:
     wind_speed: float
@@ -59,7 +70,7 @@ class ValidationCase:
         at the reference point at still-water level, x_rc - z_rc sin(phi), as OpenFAST's PtfmSurge is."""
         window = (self.builtin if label == "builtin" else self.openfast).window(self.transient)
         if label == "builtin" and column == "platform_surge":
-            return window[column] - self.pitch_centre_height * np.sin(window["platform_pitch"])
+            return reference_point_surge(window[column], window["platform_pitch"], self.pitch_centre_height)
         return window[column]
 
     def statistics(self) -> dict[str, dict[str, float]]:
@@ -124,7 +135,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
             omega = initial.rotor_speed if initial.rotor_speed is not None else ps["rated_rotor_speed"]
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]),
                                          rotor_speed=float(omega))
-            x0 = _initial_state(ps, initial, w, float(deck.fst_vt["ElastoDyn"].get("TTDspFA", 0.0) or 0.0))
+            x0 = initial_state(ps, initial, w, deck)
             sea = openfast_waves(deck, output, ps)
             turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
             try:
@@ -194,11 +205,11 @@ def openfast_waves(deck, out, ps):
                                 f"{Path(table.source).name}")
 
 
-def _initial_state(ps, initial, w, tower_top_deflection=None):
-    """The built-in plant's state at OpenFAST's initial conditions (the rest at the plant's steady state);
-    OpenFAST's initial surge is the reference point's at still-water level, the plant's the pitch
-    centre's: x_rc = x_ref + z_rc sin(phi).  ``tower_top_deflection``: ElastoDyn's ``TTDspFA`` [m]
-    (None keeps the plant's steady deflection)."""
+def initial_state(ps, initial, w, deck=None):
+    """The built-in plant's state at OpenFAST's initial conditions ``initial`` (the rest at the plant's
+    steady state in the wind ``w``'s first speed); OpenFAST's initial surge is the reference point's at
+    still-water level, the plant's the pitch centre's (:func:`pitch_centre_surge`).  With the OpenFAST
+    ``deck``, the tower starts at its ElastoDyn ``TTDspFA`` (without, at the plant's steady deflection)."""
     from ..params.actuator_geometry import pitch_centre_height
     from ..sim.plant import Plant, Q, X
     plant = Plant.from_parameters(ps)
@@ -207,9 +218,10 @@ def _initial_state(ps, initial, w, tower_top_deflection=None):
     x0[X.blade_pitch] = initial.blade_pitch
     x0[X.platform_pitch] = initial.platform_pitch
     if initial.platform_surge is not None and plant.q[Q.inverse_mass] != 0.0:  # surge is modelled
-        x0[X.platform_surge] = initial.platform_surge + pitch_centre_height(ps.values) * math.sin(x0[X.platform_pitch])
-    if tower_top_deflection is not None and plant.q[Q.inverse_mass + 8] != 0.0:  # the tower mode is modelled
-        x0[X.tower_deflection] = float(tower_top_deflection)
+        x0[X.platform_surge] = pitch_centre_surge(initial.platform_surge, x0[X.platform_pitch],
+                                                  pitch_centre_height(ps.values))
+    if deck is not None and plant.q[Q.inverse_mass + 8] != 0.0:  # the tower mode is modelled
+        x0[X.tower_deflection] = float(deck.fst_vt["ElastoDyn"].get("TTDspFA", 0.0) or 0.0)
     return x0
 
 
@@ -225,8 +237,7 @@ def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path,
     records = []
     missed = {True: 0, False: 0}  # by "counted in the targets"
     statistics = [c.statistics() for c in cases]
-    for column, label, _, unit in QUANTITIES + REPORTED:
-        counted = (column, label, _, unit) in QUANTITIES
+    for (column, label, _, unit), counted in [(q, True) for q in QUANTITIES] + [(q, False) for q in REPORTED]:
         lines += [f"## {label} [{unit}]" + ("" if counted else " (reported beside the targets)"), "",
                   "| case | mean built-in | mean OpenFAST | ratio | STD built-in | STD OpenFAST | ratio |",
                   "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
