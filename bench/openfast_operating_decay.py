@@ -4,9 +4,9 @@ Each case flies the discon_py library on a parameter file in steady wind (14 and
 in the model's own sea, from the measured operating point with the platform's surge moved downwind by
 ``--offset`` metres, for ``--tmax`` seconds; the built-in plant flies the same controller record in the
 same wind and the run's own wave excitation (:func:`discon_py.openfast.validation.openfast_waves`)
-from the same start.  For each it prints the surge's rest (the mean of the last 150 s), the periods
-between up-crossings and the damping ratio of each cycle's peak-to-peak decrement, of the surge
-averaged over 20 s (which takes the waves out): the operating damping, aerodynamic and controlled,
+from the same start.  For each it prints the surge's rest, the periods between up-crossings and the
+damping ratio of each cycle's peak-to-peak decrement (``bench/openfast_free_decay.py``'s analysis), of
+the surge averaged over 20 s (which takes the waves out): the operating damping, aerodynamic and controlled,
 that a parked free decay (``bench/openfast_free_decay.py``) does not see.
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_operating_decay.py params/iea15mw_volturnus.yaml -o out/opdecay
@@ -17,28 +17,27 @@ the output folder.)
 from __future__ import annotations
 
 import argparse
-import math
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from openfast_free_decay import analyse  # bench/, beside this script
 
 
-def decay(t: np.ndarray, y: np.ndarray, average: float = 20.0) -> dict:
-    """Rest, periods and per-cycle damping ratios of ``y`` averaged over ``average`` seconds."""
+def decay(t: np.ndarray, y: np.ndarray, tmax: float, average: float = 20.0) -> dict:
+    """:func:`openfast_free_decay.analyse` of ``y`` averaged over ``average`` seconds (the waves taken
+    out), its ends of half a window left out."""
     dt = float(t[1] - t[0])
     n = max(1, int(round(average / dt)))
     smooth = np.convolve(y, np.ones(n) / n, mode="same")
     keep = (t > t[0] + average) & (t < t[-1] - average)
-    t, smooth = t[keep], smooth[keep]
-    rest = float(smooth[t > t[-1] - 150.0].mean())
-    z = smooth - rest
-    up = np.where((z[:-1] < 0.0) & (z[1:] >= 0.0))[0]
-    peaks = [float(z[a:b].max() - z[a:b].min()) for a, b in zip(up[:-1], up[1:])]
-    zeta = [math.log(p0 / p1) / math.sqrt(4 * math.pi ** 2 + math.log(p0 / p1) ** 2)
-            for p0, p1 in zip(peaks[:-1], peaks[1:]) if p1 > 0]
-    return {"rest": rest, "periods": np.diff(t[up]).round(1).tolist(), "peak_to_peak": np.round(peaks, 2).tolist(),
-            "damping_ratios": np.round(zeta, 3).tolist()}
+    return analyse(t[keep], smooth[keep], tmax)
+
+
+def report(result: dict) -> str:
+    return (f"rest {result['rest']:.2f} m; periods {np.round(result['periods'], 1).tolist()} s; peak-to-peak "
+            f"{np.round(result['peak_to_peak'], 2).tolist()} m; damping ratios "
+            f"{np.round(result['damping_ratios'], 3).tolist()}")
 
 
 def main() -> None:
@@ -48,7 +47,7 @@ def main() -> None:
     from discon_py.openfast.deck import Deck
     from discon_py.openfast.initial_conditions import for_case
     from discon_py.openfast.output import read_output
-    from discon_py.openfast.validation import _initial_state, openfast_waves
+    from discon_py.openfast.validation import initial_state, openfast_waves, reference_point_surge
     from discon_py.params.actuator_geometry import pitch_centre_height
     from discon_py.params.parameter_file import load
     from discon_py.sim import simulator, wind
@@ -76,17 +75,14 @@ def main() -> None:
                      initial=start, name="discon_py", progress=False)
         out = read_output(outb)
         t = np.asarray(out.si("Time"))
-        of = decay(t, np.asarray(out.si("PtfmSurge")))
-        print(f"{v:g} m/s OpenFAST: surge from {out.si('PtfmSurge')[0]:.2f} m, rest {of['rest']:.2f} m; periods "
-              f"{of['periods']} s; peak-to-peak {of['peak_to_peak']} m; damping ratios {of['damping_ratios']}")
+        of = decay(t, np.asarray(out.si("PtfmSurge")), args.tmax)
+        print(f"{v:g} m/s OpenFAST: surge from {out.si('PtfmSurge')[0]:.2f} m, {report(of)}")
         steady = wind.steady(v, 1e5)
-        x0 = _initial_state(ps, start, steady, float(deck.fst_vt["ElastoDyn"].get("TTDspFA", 0.0) or 0.0))
+        x0 = initial_state(ps, start, steady, deck)
         bi = simulator.simulate(ps, steady, args.tmax, 0.01, initial=x0, waves=openfast_waves(deck, out, ps))
-        z_rc = pitch_centre_height(ps.values)
-        surge = bi["platform_surge"] - z_rc * np.sin(bi["platform_pitch"])  # at the reference point, as PtfmSurge
-        b = decay(bi["time"], surge)
-        print(f"{v:g} m/s built-in: rest {b['rest']:.2f} m; periods {b['periods']} s; peak-to-peak "
-              f"{b['peak_to_peak']} m; damping ratios {b['damping_ratios']}")
+        surge = reference_point_surge(bi["platform_surge"], bi["platform_pitch"], pitch_centre_height(ps.values))
+        b = decay(bi["time"], surge, args.tmax)
+        print(f"{v:g} m/s built-in: {report(b)}")
 
 
 if __name__ == "__main__":
