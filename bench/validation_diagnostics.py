@@ -4,14 +4,22 @@ For each case of a validation folder (its OpenFAST runs are reused; the built-in
 again, which takes about a minute) it prints
 
 * the rotor: the built-in thrust's mean against OpenFAST's aerodynamic rotor thrust ``RtFldFxh``, and
-  OpenFAST's mean non-rotating shaft-tip tilt moment ``LSSTipMys`` (the rotor's weight and its
-  aerodynamic tilt moment from the field's shear, which the plant's one rotor-equivalent wind lacks);
+  the field's mean vertical shear over the window (:func:`discon_py.sim.wind.disc_shear_series` of
+  the run's ``.bts``), and the built-in rotor's tilt moment M_y (:mod:`discon_py.sim.plant`) against
+  OpenFAST's non-rotating shaft-tip moment ``LSSTipMys`` (the rotor's weight and its aerodynamic tilt
+  moment), mean and STD;
 * the structure alone: the built-in plant's surge, pitch and tower equations driven open loop by
-  OpenFAST's own rotor thrust (``RtFldFxh``), wave excitation (``B1WvsF1xi``, ``B1WvsM1yi``) and hub
-  wind (for the tower's drag), from OpenFAST's start, by Heun's method on OpenFAST's output steps;
+  OpenFAST's own rotor thrust (``RtFldFxh``), tilt moment (``LSSTipMys``), wave excitation
+  (``B1WvsF1xi``, ``B1WvsM1yi``) and hub wind (for the tower's drag), from OpenFAST's start, by Heun's
+  method on OpenFAST's output steps;
   its surge and pitch means and STDs against OpenFAST's.  A mean that differs here differs in the
   structure's statics, whatever the rotor does; the open-loop STDs lack the aerodynamic damping that
-  the loads' feedback gives each simulator, so only their order is telling.
+  the loads' feedback gives each simulator, so only their order is telling;
+* the tower base: OpenFAST's mean ``TwrBsMyt`` less the plant's tower-base formula
+  (:func:`discon_py.sim.plant.tower_base_moment`, without the tilt moment) evaluated on OpenFAST's own
+  thrust ``RtFldFxh``, platform pitch, tower-top deflection ``YawBrTDxt`` and hub wind (the inertia
+  terms, whose means vanish, left out): what the formula misses of OpenFAST's statics, to set against
+  ``LSSTipMys``.
 
     OPENFAST=.../openfast .venv/bin/python bench/validation_diagnostics.py params/iea15mw_volturnus.yaml \\
         --model $M --speeds 14,17,20 --seeds 1001,1002 -o out/validate [--set tower_drag_area=0 ...]
@@ -32,6 +40,7 @@ def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndar
     from discon_py.sim.plant import X, structure_accelerations
     t = out.si("Time")
     thrust, force = out.si("RtFldFxh"), out.si("B1WvsF1xi")
+    tilt = out.si("LSSTipMys")
     moment = out.si("B1WvsM1yi") - z_rc * force
     wind = out.si("Wind1VelX")
     x = plant.equilibrium(equilibrium_wind).state()
@@ -47,7 +56,7 @@ def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndar
 
     def rate(state, k):
         x[body] = state
-        a = structure_accelerations(q, x, thrust[k], force[k], moment[k], wind[k])
+        a = structure_accelerations(q, x, thrust[k], force[k], moment[k], wind[k], tilt[k])
         return np.array([state[1], a[0], state[3], a[1], state[5], a[2]])
 
     state = x[body].copy()
@@ -61,6 +70,28 @@ def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndar
         surge[k + 1] = state[0]
         pitch[k + 1] = state[2]
     return reference_point_surge(surge, pitch, z_rc), pitch
+
+
+def window_shear(case_dir: Path, ps, transient: float) -> float:
+    """Mean vertical shear [1/s] after ``transient`` of the TurbSim field the case's OpenFAST run read."""
+    from discon_py.openfast.deck import Deck
+    from discon_py.sim.wind import read_turbsim
+    field = Deck.read(case_dir / "openfast" / "discon_py.fst").fst_vt["InflowWind"]["FileName_BTS"]
+    w = read_turbsim(str(field).strip('"'), float(ps["rotor_radius"]), float(ps["hub_height"]))
+    return float(w.vertical_shear[w.time >= transient].mean())
+
+
+def tower_base_residual(plant, out, kept) -> float:
+    """Mean of OpenFAST's TwrBsMyt less the plant's tower-base moment on OpenFAST's states [N m]."""
+    from discon_py.sim.plant import N_STATES, X, tower_base_moment
+    x, dx = np.zeros(N_STATES), np.zeros(N_STATES)
+    thrust, pitch = out.si("RtFldFxh")[kept], out.si("PtfmPitch")[kept]
+    deflection, wind = out.si("YawBrTDxt")[kept], out.si("Wind1VelX")[kept]
+    formula = np.empty(thrust.size)
+    for k in range(thrust.size):
+        x[X.platform_pitch], x[X.tower_deflection] = pitch[k], deflection[k]
+        formula[k] = tower_base_moment(plant.q, x, thrust[k], dx, wind[k])
+    return float(np.mean(out.si("TwrBsMyt")[kept] - formula))
 
 
 def main() -> None:
@@ -91,22 +122,28 @@ def main() -> None:
     if changes:
         print(f"open-loop structure with {changes}")
     z_rc = pitch_centre_height(ps.values)
-    print("| case | thrust built-in [MN] | RtFldFxh [MN] | ratio | LSSTipMys [MN m] | open-loop surge mean / "
-          "OpenFAST [m] | STD [m] | open-loop pitch mean / OpenFAST [deg] | STD [deg] |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    print("| case | thrust built-in [MN] | RtFldFxh [MN] | ratio | s_z [1/s] | M_y built-in / LSSTipMys [MN m] | "
+          "STD [MN m] | "
+          "open-loop surge mean / OpenFAST [m] | STD [m] | open-loop pitch mean / OpenFAST [deg] | STD [deg] | "
+          "TwrBsMyt less the formula [MN m] |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for c in cases:
-        out = read_output(args.output / f"{c.wind_speed:g}ms_seed{c.seed}" / "openfast" / "discon_py.outb")
+        case_dir = args.output / f"{c.wind_speed:g}ms_seed{c.seed}"
+        out = read_output(case_dir / "openfast" / "discon_py.outb")
         kept = out.si("Time") >= args.transient
         fx = float(out.si("RtFldFxh")[kept].mean())
         thrust = float(c.builtin.window(args.transient)["thrust"].mean())
         surge, pitch = open_loop(plant, out, z_rc, c.wind_speed)
         s_of, p_of = out.si("PtfmSurge")[kept], out.si("PtfmPitch")[kept]
-        tilt = float(out.si("LSSTipMys")[kept].mean()) if "LSSTipMys" in out else float("nan")
+        tilt = out.si("LSSTipMys")[kept]
+        own = c.builtin.window(args.transient)["rotor_tilt_moment"]
         print(f"| {c.wind_speed:g} m/s, seed {c.seed} | {thrust / 1e6:.4f} | {fx / 1e6:.4f} | {thrust / fx:.3f} | "
-              f"{tilt / 1e6:.2f} | "
+              f"{window_shear(case_dir, ps, args.transient):.5f} | "
+              f"{own.mean() / 1e6:.2f} / {tilt.mean() / 1e6:.2f} | {own.std() / 1e6:.2f} / {tilt.std() / 1e6:.2f} | "
               f"{surge[kept].mean():.2f} / {s_of.mean():.2f} | {surge[kept].std():.2f} / {s_of.std():.2f} | "
               f"{math.degrees(pitch[kept].mean()):.3f} / {math.degrees(p_of.mean()):.3f} | "
-              f"{math.degrees(pitch[kept].std()):.3f} / {math.degrees(p_of.std()):.3f} |")
+              f"{math.degrees(pitch[kept].std()):.3f} / {math.degrees(p_of.std()):.3f} | "
+              f"{tower_base_residual(plant, out, kept) / 1e6:.2f} |")
 
 
 if __name__ == "__main__":

@@ -44,7 +44,11 @@ platform:
   # simulator-only structure ([MODEL]: bench/openfast_plant_properties.py on ROSCO 2.10.6's
   # IEA-15-240-RWT-UMaineSemi, and bench/openfast_free_decay.py):
   rna_weight_moment: -6.5e7   # N m: weight of the overhanging RNA (ElastoDyn), on the platform and the tower base
-  pitch_moment_offset: 1.0e7   # N m on the platform alone: fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
+  pitch_moment_offset: -1.1e6   # N m on the platform alone: fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
+  # the rotor's tilt moment M_y = (dF_a/dv) r_s^2 s_z + M_0 (bench/openfast_rotor_tilt.py: OpenFAST's LSSTipMys
+  # in steady wind of shear exponents 0 and 0.2, still water, 14-20 m/s)
+  shear_moment_radius: 51.5   # m (0.43 R: 50.2, 51.6, 52.6 m at 14, 17, 20 m/s)
+  rotor_tilt_moment: -2.43e6   # N m (-3.14, -2.43, -1.72 MN m at 14, 17, 20 m/s)
   surge_mass: 3.289e7   # kg: structure 2.025e7 + WAMIT zero-frequency A11 1.26e7
   surge_pitch_mass: 4.681e7   # kg m about z_rc (structure's first moment and WAMIT A15)
   surge_stiffness: 7.568e4   # N/m: MoorDyn held-platform surge restoring k1 s + k3 s^3, 0-25 m

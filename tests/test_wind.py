@@ -11,8 +11,10 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from discon_py.errors import ParameterError
+from discon_py.params.parameter_file import load
 from discon_py.sim import wind
 
 R_DTU = 89.15
@@ -412,3 +414,62 @@ def test_turbsim_field_sampled_by_three_blades(tmp_path):
         wind.read_turbsim(tmp_path / "side.bts", 120.0, 150.0, rotor_speed=-1.0)
     with pytest.raises(ParameterError, match="side.bts: wind file: expected a grid covering the rotor"):
         wind.read_turbsim(tmp_path / "side.bts", 139.0, 130.0, rotor_speed=omega)
+
+
+# ------------------------------------------------------------ vertical shear
+@settings(max_examples=60, deadline=None)
+@given(a=st.floats(5.0, 25.0), b=st.floats(-0.05, 0.05), c=st.floats(-0.05, 0.05), radius=st.floats(20.0, 150.0))
+def test_disc_shear_recovers_a_planes_vertical_slope(a, b, c, radius):
+    s = np.linspace(-radius, radius, 41)
+    y, z = np.meshgrid(s, s, indexing="ij")
+    assert wind.disc_shear(y, z, a + b * z + c * y, radius) == pytest.approx(b, abs=1e-12)
+    # points outside the disc do not count
+    u = np.where(y ** 2 + z ** 2 <= radius ** 2, a + b * z + c * y, 1e3)
+    assert wind.disc_shear(y, z, u, radius) == pytest.approx(b, abs=1e-12)
+
+
+def test_disc_shear_needs_points_in_the_disc_and_the_series_fits_each_time():
+    with pytest.raises(ValueError, match="3 or more points inside the disc of radius 1 m"):
+        wind.disc_shear([50.0, 60.0, 70.0], [0.0, 0.0, 0.0], [1.0, 2.0, 3.0], 1.0)
+    y = np.linspace(-130.0, 130.0, 27)
+    z = np.linspace(-130.0, 130.0, 27)
+    slopes = np.array([0.0, 0.01, -0.02, 0.035])
+    u = 10.0 + slopes[:, None, None] * z[None, None, :] + 0.003 * y[None, :, None] + 0.0 * z
+    np.testing.assert_allclose(wind.disc_shear_series(y, z, u, 120.0), slopes, atol=1e-13)
+
+
+def test_power_law_shear_is_about_alpha_v_over_hub_height():
+    """The plane fitted over the disc to V (z / z_hub)^alpha: alpha V / z_hub at the hub, a little more
+    for the profile's third-order term (the second cancels over the disc)."""
+    s = wind.power_law_shear(14.0, 150.0, 0.14, 120.0)
+    assert 0.14 * 14.0 / 150.0 < s < 1.15 * 0.14 * 14.0 / 150.0
+    assert wind.power_law_shear(14.0, 150.0, 0.0, 120.0) == pytest.approx(0.0, abs=1e-15)
+    assert wind.power_law_shear(14.0, 1500.0, 0.14, 1.0) == pytest.approx(0.14 * 14.0 / 1500.0, rel=1e-6)
+    with pytest.raises(ValueError, match="must lie above the ground"):
+        wind.power_law_shear(14.0, 100.0, 0.14, 120.0)
+
+
+def test_wind_series_carries_the_vertical_shear():
+    t = np.array([0.0, 1.0, 2.0])
+    assert np.array_equal(wind.WindSeries(t, np.full(3, 10.0)).vertical_shear, np.zeros(3))
+    assert np.array_equal(wind.WindSeries(t, np.full(3, 10.0), vertical_shear=0.02).vertical_shear, np.full(3, 0.02))
+    with pytest.raises(ValueError, match=r"vertical_shear must be a number or one value per time \(3\), found shape \(2,\)"):
+        wind.WindSeries(t, np.full(3, 10.0), vertical_shear=np.zeros(2))
+    with pytest.raises(ValueError, match="vertical_shear must be finite"):
+        wind.WindSeries(t, np.full(3, 10.0), vertical_shear=np.array([0.0, np.nan, 0.0]))
+    ps = load("params/iea15mw_volturnus.yaml")
+    w = wind.for_turbine(ps, 14.0, 1, 20.0)
+    expected = wind.power_law_shear(14.0, ps["hub_height"], wind.NORMAL_SHEAR_EXPONENT, ps["rotor_radius"])
+    np.testing.assert_array_equal(w.vertical_shear, np.full(w.time.size, expected))
+
+
+def test_turbsim_field_gives_its_vertical_shear_at_each_time(tmp_path):
+    y = np.linspace(-140.0, 140.0, 15)
+    z = np.linspace(10.0, 290.0, 15)
+    t = np.arange(0.0, 30.0, 0.5)
+    _write_bts(tmp_path / "slope.bts", lambda t, y, z: 12.0 + (0.01 + 0.005 * np.sin(t)) * (z - 150.0) + 0.002 * y,
+               y, z, t, 150.0, 12.0)
+    w = wind.read_turbsim(tmp_path / "slope.bts", 120.0, 150.0)
+    lead = 140.0 / 12.0
+    expected = 0.01 + 0.005 * np.sin(t[t >= lead])
+    np.testing.assert_allclose(w.vertical_shear, expected, atol=2e-5)  # the file's 16-bit resolution

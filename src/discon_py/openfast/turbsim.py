@@ -26,6 +26,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import SimpleNamespace
 
+from ..sim.wind import NORMAL_SHEAR_EXPONENT
+
 ANALYSIS_MARGIN = 20.0  # s beyond the usable time
 CACHE_VARIABLE = "DISCON_PY_TURBSIM_CACHE"
 
@@ -48,7 +50,7 @@ class TurbulenceSpec:
     usable_time: float  # s
     grid_points: int = 15
     time_step: float = 0.05  # s
-    shear_exponent: float = 0.14
+    shear_exponent: float = NORMAL_SHEAR_EXPONENT  # IEC 61400-3-1's normal wind profile offshore
 
     @classmethod
     def for_rotor(cls, mean_speed: float, seed: int, turbulence_class: str, hub_height: float,

@@ -7,8 +7,9 @@ library in the loop (:func:`discon_py.sim.callbacks.library_step_fn`), on the
 field's rotor-effective wind (:func:`discon_py.sim.wind.read_turbsim`: the
 rotor-equivalent average of ``u`` over three blades sampling the field at the
 case's initial rotor speed, so the built-in rotor feels the 3P that OpenFAST's
-blades do), and in OpenFAST's sea (:func:`openfast_waves`).  Both start from the same initial conditions, and the
-statistics are taken over the same window after the transient.
+blades do), with the field's vertical shear across the disc at each time (the rotor's tilt moment,
+:mod:`discon_py.sim.plant`), and in OpenFAST's sea (:func:`openfast_waves`).  Both start from the same
+initial conditions, and the statistics are taken over the same window after the transient.
 
 The table gives, per case and quantity (generator speed, blade pitch, platform
 pitch, tower-base fore-aft moment, electrical power), the mean and the STD of

@@ -143,6 +143,15 @@ PARAMETERS: tuple[Parameter, ...] = (
        "static pitch moment of the rotor-nacelle assembly's weight about the tower axis (overhang; negative when "
        "its centre of mass is upwind), on the platform and the tower base (simulator)", 0.0,
        minimum=-1e12, maximum=1e12, packed=False),
+    _nonneg("platform", "shear_moment_radius", "m",
+            "r_s: the rotor's tilt moment per vertical shear is (dF_a/dv) r_s^2, dF_a/dv the thrust's slope in the "
+            "wind at the rotor speed and pitch held (simulator; R / 2 for a thrust sensitivity spread evenly over the "
+            "disc, more where the outer blade carries it); 0: no tilt moment from shear", 0.0, maximum=1000.0,
+            packed=False),
+    _p("platform", "rotor_tilt_moment", "float", "N m",
+       "M_0: the rotor's tilt moment in a wind without shear (simulator): its weight about the shaft tip "
+       "(precone, prebend) and the tilted rotor's skewed inflow, positive tilting downwind; on the platform and "
+       "the tower base", 0.0, minimum=-1e12, maximum=1e12, packed=False),
     _p("platform", "tower_centre_height", "float", "m",
        "height above still water of the tower's centre of mass (tower-base moment, simulator); null: a uniform tower "
        "from tower_base_height to the hub", None, minimum=-200.0, maximum=400.0, nullable=True, packed=False),

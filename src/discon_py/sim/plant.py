@@ -80,6 +80,29 @@ tests/test_plant.py checks the nonlinear plant against that linearisation.
 Sign convention: phi > 0 tilts downwind; tau_p > 0 tilts downwind (the law's
 ballast and cable moments are restoring, i.e. negative for a downwind heel).
 
+The rotor's tilt moment
+-----------------------
+The rotor's moment about its lateral axis, M_y (OpenFAST's non-rotating shaft-tip moment
+``LSSTipMys``), reaches the platform through the tower and adds to the platform's pitch moment and
+the tower-base moment (:func:`structure_accelerations`, :func:`tower_base_moment`).  A vertical shear
+``s_z = du/dz`` across the disc loads the upper blades more than the lower; a blade element at
+height z sees the wind ``v + s_z z`` and, with its thrust sensitivity spread over the disc as
+g(r) per unit area, the moment is ``int z g(r) s_z z dA``, linear in s_z::
+
+    M_y = (dF_a/dv) r_s^2 s_z + M_0,    r_s^2 = (1/2) int g r^3 dr / int g r dr
+
+with dF_a/dv the thrust's slope in the wind, rotor speed and pitch held (the rotor table), r_s
+(platform.shear_moment_radius) R / 2 for g even over the disc, more where the outer blade
+carries the sensitivity, and M_0 (platform.rotor_tilt_moment) the moment without shear: the rotor's
+weight about the shaft tip (precone and prebend put the blades' centre of mass upwind of it) and
+the tilted rotor's skewed inflow.  s_z(t) is the wind's (:mod:`discon_py.sim.wind`, "Vertical
+shear"); dF_a/dv is taken at the steady state of the wind's mean speed and held over the case
+(:meth:`Plant.tilt_moment_per_shear`, :func:`discon_py.sim.simulator.rotor_tilt_moment`), and M_y
+enters ``u`` (:data:`U`) beside the wave loads.  r_s and M_0 of the shipped IEA 15 MW file are
+OpenFAST's in steady sheared wind (bench/openfast_rotor_tilt.py).  Not modelled: the tilt moment's
+dependence on the instantaneous operating point, its yaw counterpart (no yaw degree of freedom) and
+its load on the tower's mode (the mode is driven by the thrust).
+
 Tower-base fore-aft bending moment (rigid tower)
 ------------------------------------------------
 Tower from its base at ``z_b`` (tower_base_height) to the hub at ``z_h``
@@ -89,6 +112,7 @@ centre ``z_rc = z_h - h_t``.  Moments about the tower base, positive downwind,
 small angles::
 
     M_tb = F_a L                                    (thrust at the hub)
+         + M_y                                      (the rotor's tilt moment, above)
          + F_t (z_c - z_b)                          (the tower's drag, tower_drag, at its centre z_c)
          + g phi (m_RNA L + S_b)                    (gravity of the tilted RNA and tower)
          - phi'' [m_RNA (z_h - z_rc) L + I_b + (z_b - z_rc) S_b]   (d'Alembert inertia of the
@@ -159,12 +183,13 @@ X = IntEnum("X", {name: k for k, name in enumerate((
 N_STATES = len(X)
 
 #: inputs held over a plant step: the controller's commands (``U.cable_length_command_1 + i`` is the
-#: law's DeltaL of cable i + 1) and the wave excitation (surge force [N], pitch moment about the pitch
-#: centre [N m]; :mod:`discon_py.sim.waves`, at the time of the rates being evaluated)
+#: law's DeltaL of cable i + 1), the wave excitation (surge force [N], pitch moment about the pitch
+#: centre [N m]; :mod:`discon_py.sim.waves`) and the rotor's tilt moment M_y [N m] (module docstring),
+#: the loads at the time of the rates being evaluated
 U = IntEnum("U", {name: k for k, name in enumerate((
     "pitch_command", "torque_command", "ballast_moment_command")
     + tuple(f"cable_length_command_{i + 1}" for i in range(ACTUATOR_CAPACITY))
-    + ("wave_surge_force", "wave_pitch_moment"))})
+    + ("wave_surge_force", "wave_pitch_moment", "rotor_tilt_moment"))})
 N_COMMANDS = len(U)
 
 #: algebraic outputs of :func:`outputs`
@@ -400,14 +425,15 @@ def relative_wind(q, x, v):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=0.0):
+def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=0.0, tilt_moment=0.0):
     """(x'', phi'', d'') of surge, platform pitch and tower-top deflection: M r'' = f (module docstring).
 
     tau_p is the ballast's moment plus the cable lines' (whose passive stiffness acts whatever the
     controller); the lines' surge force is taken as part of ``surge_stiffness`` (the mooring's).
     ``wave_force`` and ``wave_moment`` are the first-order wave excitation of surge and pitch
     (:mod:`discon_py.sim.waves`), on the platform only; ``wind`` the free wind that drags on the
-    tower (:func:`tower_drag`).
+    tower (:func:`tower_drag`); ``tilt_moment`` the rotor's tilt moment M_y (module docstring), on the
+    platform through the tower.
 
     ``M`` enters as its inverse over the modelled degrees of freedom (:func:`inverse_mass`; rows
     and columns of a degree of freedom that is not modelled are zero, so it stays at rest)."""
@@ -423,7 +449,7 @@ def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=
     f_s = (thrust + drag + wave_force
            - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
            - q[Q.surge_damping] * v_s - q[Q.surge_quadratic_damping] * v_s * abs(v_s))
-    f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment
+    f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment + tilt_moment
            + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]
            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
            - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
@@ -443,7 +469,7 @@ def body_rates(q, x, u, v, tau_a, thrust, dx):
     dx[X.rotor_speed] = (tau_a - q[Q.gearbox_ratio] * x[X.generator_torque]) * q[Q.inverse_drivetrain_inertia]
     # eq:ptfm with the simulator's quadratic damping, coupled to surge and the tower mode
     surge_ddot, phi_ddot, d_ddot = structure_accelerations(q, x, thrust, u[U.wave_surge_force],
-                                                           u[U.wave_pitch_moment], v)
+                                                           u[U.wave_pitch_moment], v, u[U.rotor_tilt_moment])
     dx[X.platform_pitch] = x[X.platform_pitch_rate]
     dx[X.platform_pitch_rate] = phi_ddot
     dx[X.platform_surge] = x[X.platform_surge_rate]
@@ -656,14 +682,15 @@ def rk4_step(q, tsr_grid, pitch_grid, coef, x, t, h, wind_time, wind_speed, inv_
 
 
 @njit(cache=True, error_model="numpy")
-def tower_base_moment(q, x, thrust, dx, wind=0.0):
-    """M_tb by force summation over the tower and RNA (module docstring), N m, positive downwind.
+def tower_base_moment(q, x, thrust, dx, wind=0.0, tilt_moment=0.0):
+    """M_tb by force summation over the tower and RNA (module docstring), N m, positive downwind, with
+    the rotor's tilt moment ``tilt_moment``.
 
     ``dx`` is dx/dt at ``x`` (:func:`rates`), whose rate entries hold the structure's accelerations:
     they are read, not computed again."""
     return (thrust * q[Q.tower_thrust_arm] + q[Q.tower_drag_base_arm] * tower_drag(q, x, wind)
             + q[Q.tower_gravity_moment] * x[X.platform_pitch]
-            + GRAVITY * q[Q.tower_participation] * x[X.tower_deflection] + q[Q.rna_weight_moment]
+            + GRAVITY * q[Q.tower_participation] * x[X.tower_deflection] + q[Q.rna_weight_moment] + tilt_moment
             - q[Q.tower_inertia_moment] * dx[X.platform_pitch_rate]
             - q[Q.tower_surge_inertia] * dx[X.platform_surge_rate]
             - q[Q.tower_modal_arm] * dx[X.tower_deflection_rate])
@@ -688,7 +715,7 @@ def outputs(q, tsr_grid, pitch_grid, coef, x, v, u, y, scratch):
     y[Y.electrical_power] = q[Q.generator_efficiency] * x[X.generator_torque] * omega_g
     y[Y.platform_pitch_acceleration] = phi_ddot
     y[Y.tower_top_acceleration] = scratch[X.platform_surge_rate] + h_t * phi_ddot + scratch[X.tower_deflection_rate]
-    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, scratch, v)
+    y[Y.tower_base_moment] = tower_base_moment(q, x, thrust, scratch, v, u[U.rotor_tilt_moment])
     y[Y.ballast_moment] = ballast_moment(q, x)
     y[Y.cable_moment], y[Y.cable_tension_min], y[Y.cable_tension_max] = cable_record(q, x)
 
@@ -803,6 +830,7 @@ class Steady:
     region: int  # 2 or 3
     platform_surge: float = 0.0
     tower_deflection: float = 0.0
+    tilt_moment: float = 0.0  # the rotor's M_y [N m] the structure is at rest under
 
     def state(self) -> np.ndarray:
         x = np.zeros(N_STATES)
@@ -818,6 +846,7 @@ class Steady:
         u = np.zeros(N_COMMANDS)
         u[U.pitch_command] = self.blade_pitch
         u[U.torque_command] = self.generator_torque
+        u[U.rotor_tilt_moment] = self.tilt_moment
         return u
 
 
@@ -964,7 +993,19 @@ class Plant:
                 break
         return 0.5 * (lo + hi)
 
-    def equilibrium(self, wind_speed: float) -> Steady:
+    def tilt_moment_per_shear(self, rotor_speed: float, wind_speed: float, blade_pitch: float) -> float:
+        """dM_y/ds_z = (dF_a/dv) r_s^2 [N m s] at an operating point (module docstring, "The rotor's tilt
+        moment"): dF_a/dv with the rotor speed and the pitch held, by a central difference of 0.1 m/s
+        on the rotor table, r_s = platform.shear_moment_radius (0: none)."""
+        r_s = float(self.values.get("shear_moment_radius", 0.0))
+        if r_s == 0.0:
+            return 0.0
+        h = 0.05
+        slope = (self.aero(rotor_speed, wind_speed + h, blade_pitch)[1]
+                 - self.aero(rotor_speed, wind_speed - h, blade_pitch)[1]) / (2.0 * h)
+        return slope * r_s * r_s
+
+    def equilibrium(self, wind_speed: float, vertical_shear: float = 0.0) -> Steady:
         """Steady state at a constant wind under the law's steady commands.
 
         Region 3 (above rated): omega_g = rated generator speed, tau_g =
@@ -975,7 +1016,9 @@ class Plant:
         beta = pitch_min and the rotor speed at which tau_a = N_g k omega_g^2,
         by bisection from the table's lowest tip-speed ratio.  The structure at rest with the
         ballast empty and the cables at DeltaL = 0 (:meth:`static_offsets`): phi = (h_t F_a + M_rna) / k_t
-        to first order without surge and tower mode, the lines' geometry beyond.
+        to first order without surge and tower mode, the lines' geometry beyond; under the rotor's tilt
+        moment M_y = (dF_a/dv) r_s^2 s_z + M_0 at the wind's ``vertical_shear`` s_z [1/s] (module
+        docstring).
         """
         v = self.values
         n_g = v["gearbox_ratio"]
@@ -1010,13 +1053,15 @@ class Plant:
             omega = self._bisect(gap2, lo, omega_rated)
             tau_g = min(k_omega2 * (n_g * omega) ** 2, tau_rated)
         tau_a, thrust = self.aero(omega, W, beta)
-        surge, phi, deflection = self.static_offsets(thrust, wind_speed=W)
-        return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region, surge, deflection)
+        tilt = self.tilt_moment_per_shear(omega, W, beta) * float(vertical_shear) + float(v.get("rotor_tilt_moment", 0.0))
+        surge, phi, deflection = self.static_offsets(thrust, wind_speed=W, tilt_moment=tilt)
+        return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region, surge, deflection, tilt)
 
-    def static_offsets(self, thrust: float, ballast_mass: float = 0.0,
-                       wind_speed: float = 0.0) -> tuple[float, float, float]:
-        """(surge, platform pitch, tower deflection) at rest under a steady thrust, with the ballast
-        water ``ballast_mass`` [kg] moved and the cables at DeltaL = 0.
+    def static_offsets(self, thrust: float, ballast_mass: float = 0.0, wind_speed: float = 0.0,
+                       tilt_moment: float = 0.0) -> tuple[float, float, float]:
+        """(surge, platform pitch, tower deflection) at rest under a steady thrust and the rotor's tilt
+        moment ``tilt_moment``, with the ballast water ``ballast_mass`` [kg] moved and the cables at
+        DeltaL = 0.
 
         The root of :func:`structure_accelerations` = 0 over the modelled degrees of freedom (the
         plant's own equations, so the plant stays where it is put), by Newton's method with a
@@ -1031,10 +1076,12 @@ class Plant:
         def residual(r):
             for k, idx in enumerate(positions):
                 x[idx] = r[k]
-            return np.array(structure_accelerations(q, x, float(thrust), 0.0, 0.0, float(wind_speed)))[active]
+            return np.array(structure_accelerations(q, x, float(thrust), 0.0, 0.0, float(wind_speed),
+                                                    float(tilt_moment)))[active]
 
         r = np.zeros(3)
-        r[1] = (q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]) / q[Q.pitch_stiffness]
+        r[1] = (q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]
+                + tilt_moment) / q[Q.pitch_stiffness]
         steps = np.array([1e-4, 1e-7, 1e-5])
         f = residual(r)
         for _ in range(60):

@@ -123,12 +123,13 @@ def _aero_now(q, tsr, pit, coef, x, v):
 
 @njit(cache=True, error_model="numpy")
 def measure(q, tsr, pit, coef, x, u, t, dt_controller, wt, wv, inv_dt, inputs):
-    """Write the controller inputs (:data:`I`) for the plant state at time ``t`` (the wave loads
+    """Write the controller inputs (:data:`I`) for the plant state at time ``t`` (the external loads
     of the step from ``t`` already in ``u``)."""
     v = plant_model.wind_at(wt, wv, inv_dt, t)
     _, thrust, _ = _aero_now(q, tsr, pit, coef, x, v)
     surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust, u[U.wave_surge_force],
-                                                                       u[U.wave_pitch_moment], v)
+                                                                       u[U.wave_pitch_moment], v,
+                                                                       u[U.rotor_tilt_moment])
     _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs)
 
 
@@ -169,9 +170,10 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     r[C.platform_pitch_acceleration] = dx[X.platform_pitch_rate]
     r[C.platform_surge] = x[X.platform_surge]
     r[C.tower_deflection] = x[X.tower_deflection]
-    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, dx, v)
+    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, dx, v, u[U.rotor_tilt_moment])
     r[C.wave_surge_force] = u[U.wave_surge_force]
     r[C.wave_pitch_moment] = u[U.wave_pitch_moment]
+    r[C.rotor_tilt_moment] = u[U.rotor_tilt_moment]
     r[C.ballast_moment] = plant_model.ballast_moment(q, x)
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
     r[C.cable_moment], r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_record(q, x)
@@ -186,12 +188,14 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def wave_loads(wave_time, wave_loads, wave_inv_dt, k, h, u):
-    """Put the wave excitation at t = k h in ``u`` (still water: a one-sample series, left at 0)."""
-    if wave_time.size < 2:
+def external_loads(load_time, loads, load_inv_dt, k, h, u):
+    """Put the external loads at t = k h in ``u``: the wave excitation and the rotor's tilt moment, the
+    columns of ``loads`` (:func:`load_series`; none: a one-sample series, left at 0)."""
+    if load_time.size < 2:
         return
-    u[U.wave_surge_force] = plant_model.wind_at(wave_time, wave_loads[:, 0], wave_inv_dt, k * h)
-    u[U.wave_pitch_moment] = plant_model.wind_at(wave_time, wave_loads[:, 1], wave_inv_dt, k * h)
+    u[U.wave_surge_force] = plant_model.wind_at(load_time, loads[:, 0], load_inv_dt, k * h)
+    u[U.wave_pitch_moment] = plant_model.wind_at(load_time, loads[:, 1], load_inv_dt, k * h)
+    u[U.rotor_tilt_moment] = plant_model.wind_at(load_time, loads[:, 2], load_inv_dt, k * h)
 
 
 @njit(cache=True, error_model="numpy")
@@ -205,31 +209,31 @@ def _finite(x):
 
 
 @njit(cache=True, error_model="numpy")
-def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k, h,
                 multistep_from, output_every, out, work, v, tau_a, thrust, lam):
     """Record row (if due) and advance one plant step (:func:`~discon_py.sim.plant.step_rest`),
     given the aerodynamics at the current state and the rotor's and structure's rates
-    (:func:`~discon_py.sim.plant.body_rates`) in ``work[0]``; leaves the waves of t + h in ``u``."""
+    (:func:`~discon_py.sim.plant.body_rates`) in ``work[0]``; leaves the loads of t + h in ``u``."""
     t = k * h
     plant_model.command_rates(q, x, u, work[0])  # the derivative at x, under the commands now in force
     if k % output_every == 0:
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
-    wave_loads(wave_t, wave_f, wave_inv_dt, k + 1, h, u)
+    external_loads(load_t, load_f, load_inv_dt, k + 1, h, u)
     plant_model.step_rest(q, tsr, pit, coef, x, t, k, h, multistep_from, wt, wv, inv_dt, u, work)
 
 
 @njit(cache=True, error_model="numpy")
-def advance(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k0, k1, h,
+def advance(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k0, k1, h,
             multistep_from, output_every, out, work):
     """Plant steps k0 .. k1-1 (t = k h) with commands held, recording rows at k % output_every == 0
-    (``u`` holds the waves of t = k0 h; ``work`` the integrator's history of the steps before k0).
+    (``u`` holds the loads of t = k0 h; ``work`` the integrator's history of the steps before k0).
 
     Returns the number of the step at which the state became non-finite, or -1."""
     for k in range(k0, k1):
         v = plant_model.wind_at(wt, wv, inv_dt, k * h)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
         plant_model.body_rates(q, x, u, v, tau_a, thrust, work[0])
-        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k, h,
                     multistep_from, output_every, out, work, v, tau_a, thrust, lam)
         if not _finite(x):
             return k + 1
@@ -237,7 +241,7 @@ def advance(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u
 
 
 @njit(cache=True, error_model="numpy")
-def record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+def record_final(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k, h,
                  output_every, out, work):
     """Record the row of the last instant (no step follows)."""
     if k % output_every == 0:
@@ -249,7 +253,7 @@ def record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt,
 
 
 @njit(cache=True, error_model="numpy")
-def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, n_steps,
+def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, n_steps,
              n_sub, h, multistep_from, output_every, out, inputs, outputs, reported, work):
     """Fast path: the whole closed loop with discon_py.law.step.step (see the module docstring).
 
@@ -257,7 +261,7 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, 
     once, they give the controller its accelerations and the step its derivative at the start."""
     dt_c = n_sub * h
     k1 = work[0]
-    wave_loads(wave_t, wave_f, wave_inv_dt, 0, h, u)  # each step leaves the next one's
+    external_loads(load_t, load_f, load_inv_dt, 0, h, u)  # each step leaves the next one's
     for k in range(n_steps):
         t = k * h
         v = plant_model.wind_at(wt, wv, inv_dt, t)
@@ -268,7 +272,7 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, 
                      k1[X.tower_deflection_rate], inputs)
             law.step(record, cstate, inputs, outputs)
             apply(q, outputs, u, reported)
-        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, k, h,
+        _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k, h,
                     multistep_from, output_every, out, work, v, tau_a, thrust, lam)
         if not _finite(x):
             return k + 1
@@ -276,12 +280,43 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, 
         measure(q, tsr, pit, coef, x, u, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
         law.step(record, cstate, inputs, outputs)
         apply(q, outputs, u, reported)
-    record_final(q, tsr, pit, coef, wt, wv, inv_dt, wave_t, wave_f, wave_inv_dt, x, u, reported, n_steps, h,
+    record_final(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, n_steps, h,
                  output_every, out, work)
     return -1
 
 
 # -------------------------------------------------------------- simulate
+def rotor_tilt_moment(plant: Plant, wind: WindSeries) -> np.ndarray | None:
+    """The rotor's tilt moment M_y = (dM_y/ds_z) s_z(t) + M_0 [N m] at the wind's times
+    (:mod:`discon_py.sim.plant`, "The rotor's tilt moment"), dM_y/ds_z at the steady state of the wind's
+    mean speed (:meth:`Plant.tilt_moment_per_shear`); None when the parameters model none."""
+    v = plant.values
+    if v.get("shear_moment_radius", 0.0) == 0.0 and v.get("rotor_tilt_moment", 0.0) == 0.0:
+        return None
+    steady = plant.equilibrium(float(wind.mean_speed))
+    per_shear = plant.tilt_moment_per_shear(steady.rotor_speed, steady.wind_speed, steady.blade_pitch)
+    return per_shear * wind.vertical_shear + float(v.get("rotor_tilt_moment", 0.0))
+
+
+def load_series(waves: WaveSeries | None, tilt_time: np.ndarray, tilt: np.ndarray | None) -> tuple:
+    """(times, loads shaped (n, 3), inverse step) of :func:`external_loads`: the wave excitation (surge
+    force, pitch moment) and the rotor's tilt moment, on the waves' times (the tilt moment given at
+    ``tilt_time`` interpolated onto them) or, in still water, on ``tilt_time``; one sample of zeros
+    when there is neither."""
+    if waves is None and tilt is None:
+        return np.zeros(1), np.zeros((1, 3)), 0.0
+    if waves is None:
+        t = np.ascontiguousarray(tilt_time, dtype=np.float64)
+        loads = np.zeros((t.size, 3))
+    else:
+        t = np.ascontiguousarray(waves.time, dtype=np.float64)
+        loads = np.zeros((t.size, 3))
+        loads[:, :2] = waves.loads
+    if tilt is not None:
+        loads[:, 2] = np.interp(t, tilt_time, tilt)
+    return t, loads, plant_model.uniform_inverse_step(t) if t.size > 1 else 0.0
+
+
 def _steps(duration: float, dt_plant: float, dt_controller: float) -> tuple[int, int]:
     if not (dt_plant > 0.0 and math.isfinite(dt_plant)):
         raise ValueError(f"dt_plant must be positive, found {dt_plant!r}")
@@ -298,10 +333,10 @@ def _steps(duration: float, dt_plant: float, dt_controller: float) -> tuple[int,
 
 
 def initial_state(plant: Plant, wind: WindSeries, initial=None) -> np.ndarray:
-    """Initial plant state: ``None`` = the steady state at the wind's mean speed
+    """Initial plant state: ``None`` = the steady state at the wind's mean speed and mean vertical shear
     (:meth:`Plant.equilibrium`), a :class:`~discon_py.sim.plant.Steady`, or a state vector."""
     if initial is None:
-        return plant.equilibrium(float(wind.mean_speed)).state()
+        return plant.equilibrium(float(wind.mean_speed), float(np.mean(wind.vertical_shear))).state()
     if isinstance(initial, plant_model.Steady):
         return initial.state()
     x0 = np.array(initial, dtype=np.float64)
@@ -353,26 +388,21 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
         if waves != "parameters":
             raise ValueError(f"waves must be a WaveSeries, None or 'parameters', found {waves!r}")
         waves = wave_model.for_turbine(params, 0 if wind.seed is None else int(wind.seed), float(duration))
-    if waves is None:
-        wave_t, wave_f = np.zeros(1), np.zeros((1, 2))
-    else:
-        wave_t, wave_f = np.ascontiguousarray(waves.time, dtype=np.float64), waves.loads
-    wave_inv = plant_model.uniform_inverse_step(wave_t) if wave_t.size > 1 else 0.0
-    wave_args = (wave_t, wave_f, wave_inv)
+    load_args = load_series(waves, wt, rotor_tilt_moment(plant, wind))
     if step_fn is None:
         rec = params.record() if record is None else np.ascontiguousarray(record, dtype=np.float64)
         outputs = np.zeros(N_OUTPUTS)
-        bad = _run_law(rec, new_state(), plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, n_steps, n_sub, h,
+        bad = _run_law(rec, new_state(), plant.q, *surf, wt, wv, inv_dt, *load_args, x, u, n_steps, n_sub, h,
                        multistep_from, output_every, out, inputs, outputs, reported, work)
         path = "numba law (compiled loop)"
     else:
         bad = -1
         dt_c = n_sub * h
-        wave_loads(*wave_args, 0, h, u)  # each step leaves the next one's
+        external_loads(*load_args, 0, h, u)  # each step leaves the next one's
         for k in range(0, n_steps, n_sub):
             measure(plant.q, *surf, x, u, k * h, dt_c, wt, wv, inv_dt, inputs)
             apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
-            bad = advance(plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, reported, k, min(k + n_sub, n_steps), h,
+            bad = advance(plant.q, *surf, wt, wv, inv_dt, *load_args, x, u, reported, k, min(k + n_sub, n_steps), h,
                           multistep_from, output_every, out, work)
             if bad >= 0:
                 break
@@ -380,7 +410,7 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
             if n_steps % n_sub == 0:
                 measure(plant.q, *surf, x, u, n_steps * h, dt_c, wt, wv, inv_dt, inputs)
                 apply(plant.q, np.asarray(step_fn(inputs), dtype=np.float64), u, reported)
-            record_final(plant.q, *surf, wt, wv, inv_dt, *wave_args, x, u, reported, n_steps, h, output_every, out,
+            record_final(plant.q, *surf, wt, wv, inv_dt, *load_args, x, u, reported, n_steps, h, output_every, out,
                          work)
         path = "callback step_fn (Python loop)"
     status = "ok" if bad < 0 else f"diverged: non-finite plant state at t = {bad * h:.6g} s"

@@ -40,6 +40,8 @@ COLUMNS: tuple[Column, ...] = (
     Column("wave_surge_force", "N", "first-order wave excitation of surge held over the step (0 in still water)"),
     Column("wave_pitch_moment", "N m",
            "first-order wave excitation of pitch about the pitch centre, held over the step"),
+    Column("rotor_tilt_moment", "N m", "the rotor's tilt moment M_y on the platform and the tower base, from the "
+           "wind's vertical shear (see plant; 0 when not modelled)"),
     Column("ballast_moment", "N m", "ballast platform moment M_b = g l_b m_b (actuator output)"),
     Column("ballast_moment_command", "N m", "ballast moment command"),
     Column("cable_moment", "N m", "cable platform moment M_c made by the length changes, "

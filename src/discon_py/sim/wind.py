@@ -84,6 +84,17 @@ Files
   InflowWind reads) to its rotor-effective wind;
 * :func:`read_wind_file` dispatches on the suffix.
 
+Vertical shear
+--------------
+A series also carries the wind's vertical shear across the disc at each time, ``vertical_shear`` =
+``s_z`` [1/s]: the slope ``b`` of the plane ``u = a + b z + c y`` fitted by least squares, over the
+disc's area, to the wind (``z`` up and ``y`` lateral from the hub), which sets the rotor's tilt
+moment (:mod:`discon_py.sim.plant`).  :func:`read_turbsim` fits it to the field's grid points inside
+the disc at each time (:func:`disc_shear`); :func:`for_turbine` and :func:`power_law_shear` to the power-law
+profile ``u = V (z / z_hub)^alpha`` with IEC 61400-3-1's normal wind profile offshore, alpha = 0.14
+(:data:`NORMAL_SHEAR_EXPONENT`, TurbSim's ``PLExp`` in :mod:`discon_py.openfast.turbsim`), about
+``alpha V / z_hub``; a steady wind, a CSV or a uniform wind file has none (0).
+
 API
 ---
 ``WindSeries(time, speed)`` holds a strictly increasing time vector (s) and
@@ -97,13 +108,16 @@ import functools
 import math
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
 from ..errors import ParameterError, read_text
+
+#: IEC 61400-3-1's normal wind profile offshore: the power-law shear exponent
+NORMAL_SHEAR_EXPONENT = 0.14
 
 #: IEC 61400-1 reference turbulence intensity I_ref per turbulence class
 REFERENCE_INTENSITY = {"A+": 0.18, "A": 0.16, "B": 0.14, "C": 0.12}
@@ -255,6 +269,8 @@ class WindSeries:
     description: str = ""
     sigma_target: float = float("nan")
     meta: dict = field(default_factory=dict, compare=False)
+    #: s_z [1/s] at each time (module docstring, "Vertical shear"); a number for a constant shear
+    vertical_shear: np.ndarray | float = field(default=0.0, compare=False)
 
     def __post_init__(self):
         t = np.ascontiguousarray(self.time, dtype=np.float64)
@@ -269,6 +285,14 @@ class WindSeries:
         object.__setattr__(self, "speed", v)
         if not math.isfinite(self.mean_speed):
             object.__setattr__(self, "mean_speed", float(np.mean(v)))
+        try:
+            shear = np.ascontiguousarray(np.broadcast_to(np.asarray(self.vertical_shear, dtype=np.float64), t.shape))
+        except ValueError:
+            raise ValueError(f"WindSeries vertical_shear must be a number or one value per time "
+                             f"({t.size}), found shape {np.shape(self.vertical_shear)}") from None
+        if not np.all(np.isfinite(shear)):
+            raise ValueError("WindSeries vertical_shear must be finite")
+        object.__setattr__(self, "vertical_shear", shear)
 
     def __call__(self, t):
         return np.interp(t, self.time, self.speed)
@@ -281,6 +305,40 @@ class WindSeries:
     def dt(self) -> float:
         """Mean sample spacing (s)."""
         return self.duration / (self.time.size - 1)
+
+
+def disc_shear(y, z, u, rotor_radius: float) -> float:
+    """s_z [1/s]: the slope in ``z`` of the plane ``a + b z + c y`` fitted by least squares to the
+    samples ``u`` at the points ``(y, z)`` (m from the hub; arrays of one shape) inside the disc of
+    radius ``rotor_radius``, each standing for an equal area (module docstring, "Vertical shear")."""
+    y, z, u = (np.asarray(a, dtype=float).ravel() for a in np.broadcast_arrays(y, z, u))
+    inside = y ** 2 + z ** 2 <= rotor_radius ** 2
+    if np.count_nonzero(inside) < 3:
+        raise ValueError(f"a vertical shear needs 3 or more points inside the disc of radius {rotor_radius:g} m")
+    design = np.column_stack([np.ones(np.count_nonzero(inside)), z[inside], y[inside]])
+    return float(np.linalg.lstsq(design, u[inside], rcond=None)[0][1])
+
+
+def disc_shear_series(y, z, u, rotor_radius: float) -> np.ndarray:
+    """:func:`disc_shear` at each time of a field ``u`` shaped (time, y, z) on the grid ``y``, ``z``
+    (m from the hub), in one least-squares solve."""
+    y_grid, z_grid = np.meshgrid(np.asarray(y, float), np.asarray(z, float), indexing="ij")
+    inside = y_grid ** 2 + z_grid ** 2 <= rotor_radius ** 2
+    if np.count_nonzero(inside) < 3:
+        raise ValueError(f"a vertical shear needs 3 or more points inside the disc of radius {rotor_radius:g} m")
+    design = np.column_stack([np.ones(np.count_nonzero(inside)), z_grid[inside], y_grid[inside]])
+    samples = np.asarray(u, float)[:, inside]  # (time, points)
+    return np.ascontiguousarray(np.linalg.lstsq(design, samples.T, rcond=None)[0][1])
+
+
+def power_law_shear(hub_speed: float, hub_height: float, exponent: float, rotor_radius: float) -> float:
+    """:func:`disc_shear` of the profile ``hub_speed (z / hub_height)^exponent`` over the disc (a
+    401 x 401 grid of equal cells across it)."""
+    if not (hub_height > rotor_radius > 0.0):
+        raise ValueError(f"the disc (radius {rotor_radius!r} m) must lie above the ground (hub {hub_height!r} m)")
+    s = (np.arange(401) + 0.5) / 401 * 2.0 * rotor_radius - rotor_radius
+    y, z = np.meshgrid(s, s, indexing="ij")
+    return disc_shear(y, z, hub_speed * ((hub_height + z) / hub_height) ** exponent, rotor_radius)
 
 
 def steady(speed: float, duration: float = 1.0e6) -> WindSeries:
@@ -348,11 +406,14 @@ def generate(mean_speed: float, seed: int, duration: float, dt: float = 0.05, tu
 
 def for_turbine(params, mean_speed: float, seed: int, duration: float, dt: float = 0.05,
                 turbulence_class: str = "B", rotor_averaged: bool = True) -> WindSeries:
-    """:func:`generate` with the rotor radius and hub height of a ParameterSet."""
+    """:func:`generate` with the rotor radius and hub height of a ParameterSet, and the vertical shear
+    of the normal wind profile (:func:`power_law_shear`, :data:`NORMAL_SHEAR_EXPONENT`)."""
     v = params.values if hasattr(params, "values") else params
-    return generate(mean_speed, seed, duration, dt, turbulence_class,
-                    rotor_radius=float(v["rotor_radius"]) if rotor_averaged else 0.0,
-                    hub_height=float(v["hub_height"]))
+    series = generate(mean_speed, seed, duration, dt, turbulence_class,
+                      rotor_radius=float(v["rotor_radius"]) if rotor_averaged else 0.0,
+                      hub_height=float(v["hub_height"]))
+    shear = power_law_shear(mean_speed, float(v["hub_height"]), NORMAL_SHEAR_EXPONENT, float(v["rotor_radius"]))
+    return replace(series, vertical_shear=shear)
 
 
 # ---------------------------------------------------------------- readers
@@ -522,7 +583,8 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
     its multiples, which the disc average leaves out (a rotor speed held at that value: the blades'
     phase drifts from a real rotor's, their spectrum does not).  ``rotor_speed`` may also be a function
     of the field's mean speed (its ``uRef``) giving that rotor speed, so that a caller that needs the
-    mean to choose the speed reads the file once."""
+    mean to choose the speed reads the file once.  The series' ``vertical_shear`` is
+    :func:`disc_shear_series` of the grid points inside the disc at each time."""
     try:
         from openfast_io.turbsim_file import TurbSimFile
     except ImportError:
@@ -567,9 +629,11 @@ def read_turbsim(path: str | os.PathLike, rotor_radius: float, hub_height: float
         speed = np.cbrt((samples ** 3) @ weights) if average == "equivalent" else samples @ weights
         description = (f"TurbSim {Path(path).name}: {kind} average over {int(blade_count)} blades sampled at "
                        f"{rotor_speed * 30.0 / math.pi:.4g} rpm")
+    shear = disc_shear_series(y, z - z_hub, u, rotor_radius)
     return WindSeries(t, speed, mean_speed=float(field["uRef"]), description=description,
                       meta={"grid_points": int(inside.sum()), "hub_height": z_hub,
-                            "rotor_speed": None if rotor_speed is None else float(rotor_speed)})
+                            "rotor_speed": None if rotor_speed is None else float(rotor_speed)},
+                      vertical_shear=shear)
 
 
 def read_wind_file(path: str | os.PathLike, rotor_radius: float | None = None,
