@@ -20,8 +20,10 @@ venv: $(STAMP)
 lib: $(STAMP)
 	$(BIN)/discon-py build
 
+# two workers (pytest-xdist), each test file kept on one (its module fixtures are built once)
+TEST_WORKERS ?= 2
 test: lib
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
 demo: lib
 	$(BIN)/discon-py study params/usflowt.yaml -o reports/usflowt

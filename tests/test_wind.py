@@ -443,6 +443,10 @@ def test_power_law_shear_is_about_alpha_v_over_hub_height():
     for the profile's third-order term (the second cancels over the disc)."""
     s = wind.power_law_shear(14.0, 150.0, 0.14, 120.0)
     assert 0.14 * 14.0 / 150.0 < s < 1.15 * 0.14 * 14.0 / 150.0
+    # the quadrature is the plane fitted to the profile over a fine grid of the disc
+    g = (np.arange(601) + 0.5) / 601 * 240.0 - 120.0
+    y, z = np.meshgrid(g, g, indexing="ij")
+    assert s == pytest.approx(wind.disc_shear(y, z, 14.0 * ((150.0 + z) / 150.0) ** 0.14, 120.0), rel=1e-4)
     assert wind.power_law_shear(14.0, 150.0, 0.0, 120.0) == pytest.approx(0.0, abs=1e-15)
     assert wind.power_law_shear(14.0, 1500.0, 0.14, 1.0) == pytest.approx(0.14 * 14.0 / 1500.0, rel=1e-6)
     with pytest.raises(ValueError, match="must lie above the ground"):

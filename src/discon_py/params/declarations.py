@@ -146,7 +146,7 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("platform", "shear_moment_radius", "m",
             "r_s: the rotor's tilt moment per vertical shear is (dF_a/dv) r_s^2, dF_a/dv the thrust's slope in the "
             "wind at the rotor speed and pitch held (simulator; R / 2 for a thrust sensitivity spread evenly over the "
-            "disc, more where the outer blade carries it); 0: no tilt moment from shear", 0.0, maximum=1000.0,
+            "disc's area, more if it grows towards the tips, less if it falls); 0: no tilt moment from shear", 0.0, maximum=1000.0,
             packed=False),
     _p("platform", "rotor_tilt_moment", "float", "N m",
        "M_0: the rotor's tilt moment in a wind without shear (simulator): its weight about the shaft tip "

@@ -92,8 +92,8 @@ g(r) per unit area, the moment is ``int z g(r) s_z z dA``, linear in s_z::
     M_y = (dF_a/dv) r_s^2 s_z + M_0,    r_s^2 = (1/2) int g r^3 dr / int g r dr
 
 with dF_a/dv the thrust's slope in the wind, rotor speed and pitch held (the rotor table), r_s
-(platform.shear_moment_radius) R / 2 for g even over the disc, more where the outer blade
-carries the sensitivity, and M_0 (platform.rotor_tilt_moment) the moment without shear: the rotor's
+(platform.shear_moment_radius) R / 2 for g even over the disc (more if g grows towards the tips,
+less if it falls), and M_0 (platform.rotor_tilt_moment) the moment without shear: the rotor's
 weight about the shaft tip (precone and prebend put the blades' centre of mass upwind of it) and
 the tilted rotor's skewed inflow.  s_z(t) is the wind's (:mod:`discon_py.sim.wind`, "Vertical
 shear"); dF_a/dv is taken at the steady state of the wind's mean speed and held over the case

@@ -332,13 +332,26 @@ def disc_shear_series(y, z, u, rotor_radius: float) -> np.ndarray:
 
 
 def power_law_shear(hub_speed: float, hub_height: float, exponent: float, rotor_radius: float) -> float:
-    """:func:`disc_shear` of the profile ``hub_speed (z / hub_height)^exponent`` over the disc (a
-    401 x 401 grid of equal cells across it)."""
+    """:func:`disc_shear` of the profile ``u(z) = hub_speed ((hub_height + z) / hub_height)^exponent``
+    over the disc.  A profile of z alone is even in y and the disc symmetric, so the plane's slope is
+    ``int z u dA / int z^2 dA`` with ``dA = 2 sqrt(R^2 - z^2) dz``: Gauss-Chebyshev quadrature of the
+    second kind in z / R (64 nodes, exact for polynomials of degree up to 127)."""
     if not (hub_height > rotor_radius > 0.0):
         raise ValueError(f"the disc (radius {rotor_radius!r} m) must lie above the ground (hub {hub_height!r} m)")
-    s = (np.arange(401) + 0.5) / 401 * 2.0 * rotor_radius - rotor_radius
-    y, z = np.meshgrid(s, s, indexing="ij")
-    return disc_shear(y, z, hub_speed * ((hub_height + z) / hub_height) ** exponent, rotor_radius)
+    x, w = _CHEBYSHEV_U_NODES
+    z = rotor_radius * x
+    u = hub_speed * ((hub_height + z) / hub_height) ** exponent
+    return float(np.sum(w * x * u) / (rotor_radius * np.sum(w * x * x)))
+
+
+def _chebyshev_u_nodes(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes and weights of int_{-1}^{1} f(x) sqrt(1 - x^2) dx = sum w_k f(x_k)."""
+    k = np.arange(1, n + 1)
+    theta = k * math.pi / (n + 1)
+    return np.cos(theta), math.pi / (n + 1) * np.sin(theta) ** 2
+
+
+_CHEBYSHEV_U_NODES = _chebyshev_u_nodes(64)
 
 
 def steady(speed: float, duration: float = 1.0e6) -> WindSeries:
