@@ -174,13 +174,19 @@ def main():
     rows = np.zeros_like(ts.data)
     inv_dt = plant_model.uniform_inverse_step(w.time)
 
-    def plant_alone():
+    def plant_alone(q=plant.q, output_every=1):
         x, u = steady.state(), steady.commands()
-        still_water = (np.zeros(1), np.zeros((1, 2)), 0.0)
-        simulator.advance(plant.q, *plant.surfaces, w.time, w.speed, inv_dt, *still_water, x, u, np.zeros(3), 0,
-                          n_steps, args.dt, plant.multistep_from(args.dt, n_steps), 1, rows, plant_model.new_work())
+        still_water = (np.zeros(1), np.zeros((1, 3)), 0.0)
+        simulator.advance(q, *plant.surfaces, w.time, w.speed, inv_dt, *still_water, x, u, np.zeros(3), 0,
+                          n_steps, args.dt, plant.multistep_from(args.dt, n_steps), output_every, rows,
+                          plant_model.new_work())
 
     plant_only = timed(plant_alone, args.repeats)
+    # what the rows and the cable lines cost of it: the same steps with one row only, and with no lines
+    no_lines = plant.q.copy()
+    no_lines[plant_model.Q.cable_count] = 0.0
+    plant_no_rows = timed(lambda: plant_alone(output_every=n_steps + 1), args.repeats)
+    plant_no_lines = timed(lambda: plant_alone(q=no_lines), args.repeats)
     whole = timed(lambda: (wind.for_turbine(p, 16.0, 1, args.duration),
                            simulator.simulate(p, w, args.duration, args.dt)), max(3, args.repeats // 2))
     wind_only = timed(lambda: wind.for_turbine(p, 16.0, 1, args.duration), args.repeats)
@@ -217,7 +223,9 @@ def main():
     print(f"compiled loop (Numba law in the Numba loop): best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms "
           f"({median / n_steps * 1e9:.0f} ns per plant+controller step)")
     print(f"  of which the plant alone (integration + rows, commands held): best {plant_only[0] * 1e3:.1f} ms, "
-          f"median {plant_only[1] * 1e3:.1f} ms")
+          f"median {plant_only[1] * 1e3:.1f} ms; without the rows (one row kept) median "
+          f"{plant_no_rows[1] * 1e3:.1f} ms, without the {int(plant.q[plant_model.Q.cable_count])} cable lines "
+          f"median {plant_no_lines[1] * 1e3:.1f} ms")
     print(f"whole simulate() incl. plant build (table fit cached per process), steady start, record + wind "
           f"synthesis: median {whole[1] * 1e3:.1f} ms (wind alone {wind_only[1] * 1e3:.1f} ms)")
     print(f"callback path, compiled law from a Python loop: {cb[1]:.2f} s "
