@@ -22,6 +22,8 @@ turbine:
   cut_in_wind_speed: 3.0   # [IEA] m/s
   cut_out_wind_speed: 25.0   # [IEA] m/s
   air_density: 1.225               # standard air, kg/m^3
+  shaft_tilt: 0.10472   # [MODEL] rad: ElastoDyn ShftTilt -6 deg (the rotor raised)
+  rotor_overhang: 12.032   # [MODEL] m: ElastoDyn OverHang -12.098 m along the shaft, times cos 6 deg
   performance_table: ../src/discon_py/data/Cp_Ct_Cq.IEA15MW.txt   # [ROSCO] surfaces
 platform:
   # The tuning's eq:ptfm values (pitch_inertia, pitch_damping, pitch_stiffness, thrust_lever) are the
@@ -44,7 +46,7 @@ platform:
   # simulator-only structure ([MODEL]: bench/openfast_plant_properties.py on ROSCO 2.10.6's
   # IEA-15-240-RWT-UMaineSemi, and bench/openfast_free_decay.py):
   rna_weight_moment: -6.5e7   # N m: weight of the overhanging RNA (ElastoDyn), on the platform and the tower base
-  pitch_moment_offset: -1.1e6   # N m on the platform alone: fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
+  pitch_moment_offset: 1.8e6   # N m on the platform alone: fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
   # the rotor's tilt moment M_y = (dF_a/dv) r_s^2 s_z + M_0 (bench/openfast_rotor_tilt.py: OpenFAST's LSSTipMys
   # in steady wind of shear exponents 0 and 0.2, still water, 14-20 m/s)
   shear_moment_radius: 51.5   # m (0.43 R: 50.2, 51.6, 52.6 m at 14, 17, 20 m/s)

@@ -117,8 +117,11 @@ def test_thrust_loads_surge_pitch_and_tower_through_the_mass_matrix(iea):
     p = _coupled(iea)
     x = np.zeros(N_STATES)
     acc = np.array(pm.structure_accelerations(p.q, x, 1.0e6))
-    h_t = p.q[Q.thrust_lever]
-    np.testing.assert_allclose(acc, np.linalg.solve(structure_mass_matrix(p.values), [1e6, h_t * 1e6, 1e6]),
+    # the thrust along the shaft (tests/test_shaft_tilt.py): F cos tau on surge and the tower, F (h_t cos tau -
+    # o sin tau) on pitch
+    c, arm = p.q[Q.thrust_horizontal], p.q[Q.thrust_pitch_arm]
+    assert 0.99 < c < 1.0 and p.q[Q.thrust_lever] - 2.2 < arm < p.q[Q.thrust_lever] - 2.0
+    np.testing.assert_allclose(acc, np.linalg.solve(structure_mass_matrix(p.values), [c * 1e6, arm * 1e6, c * 1e6]),
                                rtol=1e-10)  # the inverse's rounding (the matrix is far from diagonal)
 
 
@@ -162,7 +165,7 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
     # the modal inertia's moment about the tower base: S_m about z_rc moved to the base (15 m; z_rc -6 m)
     assert q[Q.tower_modal_arm] == pytest.approx(1.855e8 - (15.0 + 6.0) * 1.26e6)
     at_hub = Plant.from_parameters(iea.replace(**(COUPLED | {"tower_participation_moment": 0.0})))
-    assert at_hub.q[Q.tower_modal_arm] == pytest.approx(1.26e6 * q[Q.tower_thrust_arm])
+    assert at_hub.q[Q.tower_modal_arm] == pytest.approx(1.26e6 * (iea["hub_height"] - iea["tower_base_height"]))
 
 
 def test_tower_participation_moment_is_the_pitch_tower_mass_coupling(iea):

@@ -106,17 +106,37 @@ def test_simulation_follows_the_shear_in_time_on_the_wind_or_the_wave_times(iea,
     np.testing.assert_allclose(expected, per_shear * shear + iea["rotor_tilt_moment"], rtol=1e-12)
     ts = simulator.simulate(iea, w, 30.0, 0.01, waves=None)
     np.testing.assert_allclose(ts["rotor_tilt_moment"], np.interp(ts["time"], t, expected), rtol=1e-9)
-    # with waves the loads are on the waves' times, the tilt moment interpolated onto them
-    wt = np.arange(0.0, 40.0, 0.1)
+    # with waves each load keeps its own time axis: the loads are on the union of the two, here
+    # interleaved (the waves' samples fall between the wind's), so neither is resampled
+    wt = 0.025 + np.arange(0.0, 40.0, 0.1)
     waves = WaveSeries(wt, np.zeros(wt.size), 1e5 * np.sin(wt), 1e6 * np.cos(wt), "test sea")
-    load_t, loads, _ = simulator.load_series(waves, t, expected)
-    np.testing.assert_array_equal(load_t, wt)
-    np.testing.assert_allclose(loads[:, 2], np.interp(wt, t, expected), rtol=1e-12)
-    np.testing.assert_array_equal(loads[:, :2], waves.loads)
+    load_t, loads, inv = simulator.load_series(waves, t, expected)
+    np.testing.assert_array_equal(load_t, np.union1d(wt, t))
+    assert inv == 0.0  # not uniform: looked up by bisection
+    np.testing.assert_allclose(loads[:, 2], np.interp(load_t, t, expected), rtol=1e-12)
+    np.testing.assert_allclose(loads[:, 1], np.interp(load_t, wt, waves.loads[:, 1]), rtol=1e-12)
     ts = simulator.simulate(iea, w, 30.0, 0.01, waves=waves)
-    np.testing.assert_allclose(ts["rotor_tilt_moment"], np.interp(ts["time"], wt, loads[:, 2]), rtol=1e-9)
-    np.testing.assert_allclose(ts["wave_pitch_moment"], np.interp(ts["time"], wt, loads[:, 1]), rtol=1e-9,
+    np.testing.assert_allclose(ts["rotor_tilt_moment"], np.interp(ts["time"], t, expected), rtol=1e-9)
+    np.testing.assert_allclose(ts["wave_pitch_moment"], np.interp(ts["time"], wt, waves.loads[:, 1]), rtol=1e-9,
                                atol=1e-6)
+    # a constant tilt moment leaves the waves' own (uniform) axis
+    load_t, loads, inv = simulator.load_series(waves, t, np.full(t.size, 3e6))
+    np.testing.assert_array_equal(load_t, wt)
+    assert inv > 0.0 and np.all(loads[:, 2] == 3e6)
+
+
+def test_an_initial_state_sets_the_tilt_moments_operating_point(iea, plant):
+    """With ``initial`` given, dF_a/dv is taken at its rotor speed and pitch: no steady state is solved
+    (there is none at 45 m/s, above cut-out)."""
+    x0 = plant.equilibrium(20.0).state()
+    t = np.array([0.0, 10.0])
+    w = wind.WindSeries(t, np.full(2, 45.0), vertical_shear=0.02)
+    ts = simulator.simulate(iea, w, 0.05, 0.01, initial=x0, waves=None)
+    expected = (plant.tilt_moment_per_shear(x0[X.rotor_speed], 45.0, x0[X.blade_pitch]) * 0.02
+                + iea["rotor_tilt_moment"])
+    np.testing.assert_allclose(ts["rotor_tilt_moment"], expected, rtol=1e-12)
+    with pytest.raises(ValueError):
+        plant.equilibrium(45.0)
 
 
 def test_a_turbine_without_the_parameters_has_no_tilt_load():

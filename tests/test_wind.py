@@ -461,6 +461,8 @@ def test_wind_series_carries_the_vertical_shear():
         wind.WindSeries(t, np.full(3, 10.0), vertical_shear=np.zeros(2))
     with pytest.raises(ValueError, match="vertical_shear must be finite"):
         wind.WindSeries(t, np.full(3, 10.0), vertical_shear=np.array([0.0, np.nan, 0.0]))
+    with pytest.raises(ValueError, match=r"vertical_shear must be numbers \[1/s\], found 'steep'"):
+        wind.WindSeries(t, np.full(3, 10.0), vertical_shear="steep")
     ps = load("params/iea15mw_volturnus.yaml")
     w = wind.for_turbine(ps, 14.0, 1, 20.0)
     expected = wind.power_law_shear(14.0, ps["hub_height"], wind.NORMAL_SHEAR_EXPONENT, ps["rotor_radius"])

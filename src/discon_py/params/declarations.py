@@ -118,6 +118,14 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("turbine", "cut_out_wind_speed", "m/s", "cut-out wind speed", maximum=60.0),
     _pos("turbine", "air_density", "kg/m^3", "density of the air (or, for a marine turbine, the water)", 1.225,
          maximum=1100.0),
+    _p("turbine", "shaft_tilt", "float", "rad",
+       "tau: the rotor shaft's tilt, positive raising the rotor (OpenFAST's -ShftTilt): the thrust acts along the "
+       "shaft, F_a cos tau downwind and F_a sin tau down at the rotor (simulator)", 0.0, minimum=-0.5, maximum=0.5,
+       packed=False),
+    _p("turbine", "rotor_overhang", "float", "m",
+       "o: horizontal distance of the rotor apex upwind of the tower axis (OpenFAST's -OverHang cos ShftTilt); with "
+       "shaft_tilt the thrust's moment about a point Delta z below the hub is F_a (Delta z cos tau - o sin tau) "
+       "(simulator)", 0.0, minimum=-100.0, maximum=100.0, packed=False),
     _p("turbine", "performance_table", "path", "-",
        "rotor performance table (ROSCO Cp_Ct_Cq text format), relative to the parameter file", packed=False),
     # --------------------------------------------------------------- platform

@@ -17,6 +17,7 @@ Rotor (eq:rotor, on the low-speed shaft, rigid drivetrain, omega_g = N_g omega_r
 Platform pitch (eq:ptfm, plus the simulator's quadratic damping)::
 
     J_t phi'' + D_t phi' + B_q phi'|phi'| + k_h phi = h_t F_a(omega_r, v_r, beta) + tau_p,
+    (h_t F_a with the shaft level; "The thrust along the shaft" below when it is tilted)
     tau_p = M_b + sum_i M_i(phi, DeltaL_i) - M_rest
 
 with the hydrostatic restoring ``k_h`` and the cable lines' moments ``M_i`` of eq:line
@@ -103,6 +104,17 @@ OpenFAST's in steady sheared wind (bench/openfast_rotor_tilt.py).  Not modelled:
 dependence on the instantaneous operating point, its yaw counterpart (no yaw degree of freedom) and
 its load on the tower's mode (the mode is driven by the thrust).
 
+The thrust along the shaft
+--------------------------
+The rotor's thrust F_a acts along its shaft, tilted by tau (turbine.shaft_tilt, positive raising
+the rotor) at the rotor apex, o (turbine.rotor_overhang) upwind of the tower axis: F_a cos tau
+downwind and F_a sin tau down.  About a point Delta z below the apex on the tower axis its moment
+is ``F_a (Delta z cos tau - o sin tau)``: the platform's pitch moment takes Delta z = h_t, the
+tower base Delta z = L (next section), and surge and the tower's mode take F_a cos tau.  For the
+IEA 15 MW (tau 6 deg, o 12.0 m) that is the thrust 2.0 m lower on the tower base than level at the
+hub.  Both default to 0, the thrust level at the hub, as eq:ptfm and the tuning take it; the
+relative wind stays the hub's horizontal wind (the table's Ct is that of the tilted rotor).
+
 Tower-base fore-aft bending moment (rigid tower)
 ------------------------------------------------
 Tower from its base at ``z_b`` (tower_base_height) to the hub at ``z_h``
@@ -111,7 +123,7 @@ RNA mass ``m_RNA`` lumped at the hub; the platform rotates about the pitch
 centre ``z_rc = z_h - h_t``.  Moments about the tower base, positive downwind,
 small angles::
 
-    M_tb = F_a L                                    (thrust at the hub)
+    M_tb = F_a (L cos tau - o sin tau)              (thrust along the shaft, above)
          + M_y                                      (the rotor's tilt moment, above)
          + F_t (z_c - z_b)                          (the tower's drag, tower_drag, at its centre z_c)
          + g phi (m_RNA L + S_b)                    (gravity of the tilted RNA and tower)
@@ -121,7 +133,7 @@ small angles::
 with S_b and I_b the tower's first and second moments of mass about its base (the
 integral of mu (z - z_rc)(z - z_b) phi'' dz is the last term): platform.tower_centre_height
 and tower_second_moment, else those of a uniform tower of mass m_t from z_b to the hub
-(S_b = m_t L / 2, I_b = m_t L^2 / 3).  RNA rotary inertia, the shaft tilt and the distribution of the tower's drag over
+(S_b = m_t L / 2, I_b = m_t L^2 / 3).  RNA rotary inertia and the distribution of the tower's drag over
 its mode shape are neglected (the drag F_t also pushes the platform: surge and, through
 z_c - z_rc, pitch); the cable lines pull on the
 platform, not on the tower.  With platform.surge_mass and platform.tower_modal_mass the
@@ -204,7 +216,7 @@ _Q_NAMES = (
     "pitch_inertia", "pitch_damping", "pitch_quadratic_damping", "pitch_stiffness", "thrust_lever",
     "pitch_min", "pitch_max", "pitch_rate_max", "pitch_actuator_frequency", "pitch_actuator_damping",
     "torque_inverse_lag", "inverse_drivetrain_inertia",
-    "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment",
+    "tower_thrust_arm", "tower_gravity_moment", "tower_inertia_moment", "thrust_horizontal", "thrust_pitch_arm",
     "tsr_inverse_step", "pitch_inverse_step",
     "ballast_moment_per_mass", "ballast_mass_per_moment", "ballast_water_max", "ballast_pump_rate_max",
     "ballast_inverse_lag", "cable_inverse_lag",
@@ -446,14 +458,15 @@ def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=
     p_m = q[Q.tower_participation]
     k_sp = q[Q.surge_pitch_stiffness]
     drag = tower_drag(q, x, wind)
-    f_s = (thrust + drag + wave_force
+    f_h = q[Q.thrust_horizontal] * thrust
+    f_s = (f_h + drag + wave_force
            - q[Q.surge_stiffness] * x_s - q[Q.surge_cubic_stiffness] * x_s * x_s * x_s - k_sp * phi
            - q[Q.surge_damping] * v_s - q[Q.surge_quadratic_damping] * v_s * abs(v_s))
-    f_p = (q[Q.thrust_lever] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment + tilt_moment
+    f_p = (q[Q.thrust_pitch_arm] * thrust + q[Q.tower_drag_pitch_arm] * drag + wave_moment + tilt_moment
            + ballast_moment(q, x) + cable_pitch_moment(q, x) + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]
            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
            - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
-    f_d = thrust - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi
+    f_d = f_h - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi
     m = Q.inverse_mass
     return (q[m] * f_s + q[m + 1] * f_p + q[m + 2] * f_d,
             q[m + 3] * f_s + q[m + 4] * f_p + q[m + 5] * f_d,
@@ -766,7 +779,12 @@ def pack(values: dict, tsr_grid=None, pitch_grid=None) -> np.ndarray:
     L = z_h - z_b
     m_rna = v["rna_mass"]
     m_t = v["tower_mass"]
-    q[Q.tower_thrust_arm] = L
+    # the thrust along the tilted shaft (module docstring, "The thrust along the shaft")
+    cos_tilt = math.cos(v["shaft_tilt"])
+    overhang_drop = v["rotor_overhang"] * math.sin(v["shaft_tilt"])
+    q[Q.thrust_horizontal] = cos_tilt
+    q[Q.thrust_pitch_arm] = v["thrust_lever"] * cos_tilt - overhang_drop
+    q[Q.tower_thrust_arm] = L * cos_tilt - overhang_drop
     # the tower's first and second moments of mass about its base: the file's, else a uniform tower to the hub
     z_t = v["tower_centre_height"]
     first = m_t * (0.5 * L if z_t is None else z_t - z_b)
@@ -995,7 +1013,7 @@ class Plant:
 
     def tilt_moment_per_shear(self, rotor_speed: float, wind_speed: float, blade_pitch: float) -> float:
         """dM_y/ds_z = (dF_a/dv) r_s^2 [N m s] at an operating point (module docstring, "The rotor's tilt
-        moment"): dF_a/dv with the rotor speed and the pitch held, by a central difference of 0.1 m/s
+        moment"): dF_a/dv with the rotor speed and the pitch held, by a central difference (+-0.05 m/s)
         on the rotor table, r_s = platform.shear_moment_radius (0: none)."""
         r_s = float(self.values.get("shear_moment_radius", 0.0))
         if r_s == 0.0:
@@ -1080,7 +1098,7 @@ class Plant:
                                                     float(tilt_moment)))[active]
 
         r = np.zeros(3)
-        r[1] = (q[Q.thrust_lever] * thrust + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]
+        r[1] = (q[Q.thrust_pitch_arm] * thrust + q[Q.rna_weight_moment] + q[Q.pitch_moment_offset]
                 + tilt_moment) / q[Q.pitch_stiffness]
         steps = np.array([1e-4, 1e-7, 1e-5])
         f = residual(r)
@@ -1098,8 +1116,13 @@ class Plant:
         residual(r)
         return float(r[0]), float(r[1]), float(r[2])
 
+    def thrust_pitch_moment(self, thrust: float) -> float:
+        """The thrust's pitch moment about the pitch centre [N m]: F_a (h_t cos tau - o sin tau), h_t F_a
+        with the shaft level (module docstring, "The thrust along the shaft")."""
+        return float(self.q[Q.thrust_pitch_arm]) * float(thrust)
+
     def platform_pitch_at(self, moment: float, ballast_mass: float = 0.0) -> float:
-        """The platform pitch at rest [rad] under a steady pitch moment [N m] (h_t F_a, the thrust
-        ``moment / h_t`` also acting on surge and the tower) with the ballast water ``ballast_mass``
-        [kg] moved and the cables at DeltaL = 0 (:meth:`static_offsets`)."""
-        return self.static_offsets(float(moment) / self.q[Q.thrust_lever], ballast_mass)[1]
+        """The platform pitch at rest [rad] under a steady thrust of pitch moment ``moment`` [N m]
+        (:meth:`thrust_pitch_moment`; the thrust also acts on surge and the tower) with the ballast water
+        ``ballast_mass`` [kg] moved and the cables at DeltaL = 0 (:meth:`static_offsets`)."""
+        return self.static_offsets(float(moment) / self.q[Q.thrust_pitch_arm], ballast_mass)[1]

@@ -286,32 +286,42 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, 
 
 
 # -------------------------------------------------------------- simulate
-def rotor_tilt_moment(plant: Plant, wind: WindSeries) -> np.ndarray | None:
+def rotor_tilt_moment(plant: Plant, wind: WindSeries, initial: np.ndarray | None = None) -> np.ndarray | None:
     """The rotor's tilt moment M_y = (dM_y/ds_z) s_z(t) + M_0 [N m] at the wind's times
-    (:mod:`discon_py.sim.plant`, "The rotor's tilt moment"), dM_y/ds_z at the steady state of the wind's
-    mean speed (:meth:`Plant.tilt_moment_per_shear`); None when the parameters model none."""
+    (:mod:`discon_py.sim.plant`, "The rotor's tilt moment"), dM_y/ds_z at the wind's mean speed and the
+    rotor speed and blade pitch of the state ``initial`` (:meth:`Plant.tilt_moment_per_shear`; None: of
+    the steady state at the mean speed); None when the parameters model no tilt moment."""
     v = plant.values
-    if v.get("shear_moment_radius", 0.0) == 0.0 and v.get("rotor_tilt_moment", 0.0) == 0.0:
-        return None
-    steady = plant.equilibrium(float(wind.mean_speed))
-    per_shear = plant.tilt_moment_per_shear(steady.rotor_speed, steady.wind_speed, steady.blade_pitch)
-    return per_shear * wind.vertical_shear + float(v.get("rotor_tilt_moment", 0.0))
+    m_0 = float(v.get("rotor_tilt_moment", 0.0))
+    shear = np.asarray(wind.vertical_shear, dtype=np.float64)
+    if v.get("shear_moment_radius", 0.0) == 0.0 or not np.any(shear):
+        return None if m_0 == 0.0 else np.full(wind.time.shape, m_0)
+    if initial is None:
+        steady = plant.equilibrium(float(wind.mean_speed))
+        omega, beta = steady.rotor_speed, steady.blade_pitch
+    else:
+        omega, beta = float(initial[X.rotor_speed]), float(initial[X.blade_pitch])
+    return plant.tilt_moment_per_shear(omega, float(wind.mean_speed), beta) * shear + m_0
 
 
 def load_series(waves: WaveSeries | None, tilt_time: np.ndarray, tilt: np.ndarray | None) -> tuple:
     """(times, loads shaped (n, 3), inverse step) of :func:`external_loads`: the wave excitation (surge
-    force, pitch moment) and the rotor's tilt moment, on the waves' times (the tilt moment given at
-    ``tilt_time`` interpolated onto them) or, in still water, on ``tilt_time``; one sample of zeros
-    when there is neither."""
+    force, pitch moment) and the rotor's tilt moment given at ``tilt_time``, each piecewise linear on its
+    own times, so both are kept exactly on the union of the two time axes (the waves' alone when the
+    tilt moment is constant, ``tilt_time`` in still water: then uniform, and the lookup O(1)); one sample
+    of zeros when there is neither."""
     if waves is None and tilt is None:
         return np.zeros(1), np.zeros((1, 3)), 0.0
     if waves is None:
         t = np.ascontiguousarray(tilt_time, dtype=np.float64)
-        loads = np.zeros((t.size, 3))
-    else:
+    elif tilt is None or np.ptp(tilt) == 0.0:
         t = np.ascontiguousarray(waves.time, dtype=np.float64)
-        loads = np.zeros((t.size, 3))
-        loads[:, :2] = waves.loads
+    else:
+        t = np.union1d(waves.time, tilt_time)
+    loads = np.zeros((t.size, 3))
+    if waves is not None:
+        loads[:, 0] = np.interp(t, waves.time, waves.loads[:, 0])
+        loads[:, 1] = np.interp(t, waves.time, waves.loads[:, 1])
     if tilt is not None:
         loads[:, 2] = np.interp(t, tilt_time, tilt)
     return t, loads, plant_model.uniform_inverse_step(t) if t.size > 1 else 0.0
@@ -388,7 +398,7 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
         if waves != "parameters":
             raise ValueError(f"waves must be a WaveSeries, None or 'parameters', found {waves!r}")
         waves = wave_model.for_turbine(params, 0 if wind.seed is None else int(wind.seed), float(duration))
-    load_args = load_series(waves, wt, rotor_tilt_moment(plant, wind))
+    load_args = load_series(waves, wt, rotor_tilt_moment(plant, wind, x))
     if step_fn is None:
         rec = params.record() if record is None else np.ascontiguousarray(record, dtype=np.float64)
         outputs = np.zeros(N_OUTPUTS)

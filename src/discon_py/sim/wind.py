@@ -92,8 +92,9 @@ disc's area, to the wind (``z`` up and ``y`` lateral from the hub), which sets t
 moment (:mod:`discon_py.sim.plant`).  :func:`read_turbsim` fits it to the field's grid points inside
 the disc at each time (:func:`disc_shear`); :func:`for_turbine` and :func:`power_law_shear` to the power-law
 profile ``u = V (z / z_hub)^alpha`` with IEC 61400-3-1's normal wind profile offshore, alpha = 0.14
-(:data:`NORMAL_SHEAR_EXPONENT`, TurbSim's ``PLExp`` in :mod:`discon_py.openfast.turbsim`), about
-``alpha V / z_hub``; a steady wind, a CSV or a uniform wind file has none (0).
+(:data:`NORMAL_SHEAR_EXPONENT`, TurbSim's ``PLExp`` in :mod:`discon_py.openfast.turbsim`): a little
+more than the hub's ``alpha V / z_hub`` (the profile's curvature over the disc; 11 % more for the IEA
+15 MW's 120 m radius at a 150 m hub); a steady wind, a CSV or a uniform wind file has none (0).
 
 API
 ---
@@ -286,10 +287,14 @@ class WindSeries:
         if not math.isfinite(self.mean_speed):
             object.__setattr__(self, "mean_speed", float(np.mean(v)))
         try:
-            shear = np.ascontiguousarray(np.broadcast_to(np.asarray(self.vertical_shear, dtype=np.float64), t.shape))
+            given = np.asarray(self.vertical_shear, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"WindSeries vertical_shear must be numbers [1/s], found {self.vertical_shear!r:.80}") from None
+        try:
+            shear = np.ascontiguousarray(np.broadcast_to(given, t.shape))
         except ValueError:
             raise ValueError(f"WindSeries vertical_shear must be a number or one value per time "
-                             f"({t.size}), found shape {np.shape(self.vertical_shear)}") from None
+                             f"({t.size}), found shape {given.shape}") from None
         if not np.all(np.isfinite(shear)):
             raise ValueError("WindSeries vertical_shear must be finite")
         object.__setattr__(self, "vertical_shear", shear)

@@ -266,19 +266,23 @@ class StudyResult:
 
 
 # ---------------------------------------------------------------- one task
-def _a_priori_ballast(plant, params: ParameterSet, wind_speed: float):
-    """(plant with the ballast frozen, initial state with the levelling ballast water)."""
+def _a_priori_ballast(plant, params: ParameterSet, wind_speed: float, vertical_shear: float = 0.0):
+    """(plant with the ballast frozen, initial state with the levelling ballast water: the thrust's pitch
+    moment, limited by the ballast's; the state at rest with it, the rotor's tilt moment in the wind's
+    mean vertical shear included)."""
     from ..sim.plant import Q, X
-    steady = plant.equilibrium(float(wind_speed))
+    steady = plant.equilibrium(float(wind_speed), float(vertical_shear))
     v = params.values
     limit = float(v["ballast_moment_max"])
-    moment = min(max(-v["thrust_lever"] * steady.thrust, -limit), limit)
+    heel = plant.thrust_pitch_moment(steady.thrust)
+    moment = min(max(-heel, -limit), limit)
     per_mass = plant.q[Q.ballast_moment_per_mass]
     water = plant.q[Q.ballast_water_max]
     mass = min(max(moment / per_mass, -water), water) if per_mass > 0.0 else 0.0
     x0 = steady.state()
     x0[X.ballast_mass] = mass
-    x0[X.platform_pitch] = plant.platform_pitch_at(v["thrust_lever"] * steady.thrust, mass)
+    surge, pitch, deflection = plant.static_offsets(steady.thrust, mass, steady.wind_speed, steady.tilt_moment)
+    x0[X.platform_surge], x0[X.platform_pitch], x0[X.tower_deflection] = surge, pitch, deflection
     frozen = plant.copy()
     frozen.q[Q.ballast_pump_rate_max] = 0.0
     return frozen, x0
@@ -303,7 +307,7 @@ def run_task(task: CaseTask) -> tuple[list[dict], float]:
         initial = None
         mode = "a_priori" if a_priori else ("closed_loop" if params["ballast_control"] else "none")
         if a_priori:
-            plant, initial = _a_priori_ballast(plant, params, task.wind_speed)
+            plant, initial = _a_priori_ballast(plant, params, task.wind_speed, float(w.vertical_shear.mean()))
         ts = simulator.simulate(params, w, task.duration, task.dt_plant, task.dt_controller, initial=initial,
                                 plant=plant, controller_name=name, waves=sea)
         row = {"controller": name, "label": variants.label(name), "wind_speed": float(task.wind_speed),
