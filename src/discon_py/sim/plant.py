@@ -98,7 +98,7 @@ less if it falls), and M_0 (platform.rotor_tilt_moment) the moment without shear
 weight about the shaft tip (precone and prebend put the blades' centre of mass upwind of it) and
 the tilted rotor's skewed inflow.  s_z(t) is the wind's (:mod:`discon_py.sim.wind`, "Vertical
 shear"); dF_a/dv is taken at the steady state of the wind's mean speed and held over the case
-(:meth:`Plant.tilt_moment_per_shear`, :func:`discon_py.sim.simulator.rotor_tilt_moment`), and M_y
+(:meth:`Plant.tilt_moment`, :func:`discon_py.sim.simulator.rotor_tilt_moment`), and M_y
 enters ``u`` (:data:`U`) beside the wave loads.  r_s and M_0 of the shipped IEA 15 MW file are
 OpenFAST's in steady sheared wind (bench/openfast_rotor_tilt.py).  Not modelled: the tilt moment's
 dependence on the instantaneous operating point, its yaw counterpart (no yaw degree of freedom) and
@@ -1023,6 +1023,12 @@ class Plant:
                  - self.aero(rotor_speed, wind_speed - h, blade_pitch)[1]) / (2.0 * h)
         return slope * r_s * r_s
 
+    def tilt_moment(self, rotor_speed: float, wind_speed: float, blade_pitch: float, vertical_shear):
+        """M_y = (dM_y/ds_z) s_z + M_0 [N m] at an operating point (module docstring, "The rotor's tilt
+        moment") for the shear ``vertical_shear`` s_z [1/s], a number or an array of them."""
+        return (self.tilt_moment_per_shear(rotor_speed, wind_speed, blade_pitch) * vertical_shear
+                + float(self.values.get("rotor_tilt_moment", 0.0)))
+
     def equilibrium(self, wind_speed: float, vertical_shear: float = 0.0) -> Steady:
         """Steady state at a constant wind under the law's steady commands.
 
@@ -1071,7 +1077,7 @@ class Plant:
             omega = self._bisect(gap2, lo, omega_rated)
             tau_g = min(k_omega2 * (n_g * omega) ** 2, tau_rated)
         tau_a, thrust = self.aero(omega, W, beta)
-        tilt = self.tilt_moment_per_shear(omega, W, beta) * float(vertical_shear) + float(v.get("rotor_tilt_moment", 0.0))
+        tilt = self.tilt_moment(omega, W, beta, float(vertical_shear))
         surge, phi, deflection = self.static_offsets(thrust, wind_speed=W, tilt_moment=tilt)
         return Steady(W, omega, beta, tau_g, phi, tau_a, thrust, region, surge, deflection, tilt)
 

@@ -289,7 +289,7 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, 
 def rotor_tilt_moment(plant: Plant, wind: WindSeries, initial: np.ndarray | None = None) -> np.ndarray | None:
     """The rotor's tilt moment M_y = (dM_y/ds_z) s_z(t) + M_0 [N m] at the wind's times
     (:mod:`discon_py.sim.plant`, "The rotor's tilt moment"), dM_y/ds_z at the wind's mean speed and the
-    rotor speed and blade pitch of the state ``initial`` (:meth:`Plant.tilt_moment_per_shear`; None: of
+    rotor speed and blade pitch of the state ``initial`` (:meth:`Plant.tilt_moment`; None: of
     the steady state at the mean speed); None when the parameters model no tilt moment."""
     v = plant.values
     m_0 = float(v.get("rotor_tilt_moment", 0.0))
@@ -301,7 +301,7 @@ def rotor_tilt_moment(plant: Plant, wind: WindSeries, initial: np.ndarray | None
         omega, beta = steady.rotor_speed, steady.blade_pitch
     else:
         omega, beta = float(initial[X.rotor_speed]), float(initial[X.blade_pitch])
-    return plant.tilt_moment_per_shear(omega, float(wind.mean_speed), beta) * shear + m_0
+    return plant.tilt_moment(omega, float(wind.mean_speed), beta, shear)
 
 
 def load_series(waves: WaveSeries | None, tilt_time: np.ndarray, tilt: np.ndarray | None) -> tuple:

@@ -312,15 +312,21 @@ class WindSeries:
         return self.duration / (self.time.size - 1)
 
 
+def _disc_plane(y, z, rotor_radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """(the points inside the disc, the design matrix [1, z, y] of the plane over them) for points
+    ``(y, z)`` of one shape (m from the hub)."""
+    inside = y ** 2 + z ** 2 <= rotor_radius ** 2
+    if np.count_nonzero(inside) < 3:
+        raise ValueError(f"a vertical shear needs 3 or more points inside the disc of radius {rotor_radius:g} m")
+    return inside, np.column_stack([np.ones(np.count_nonzero(inside)), z[inside], y[inside]])
+
+
 def disc_shear(y, z, u, rotor_radius: float) -> float:
     """s_z [1/s]: the slope in ``z`` of the plane ``a + b z + c y`` fitted by least squares to the
     samples ``u`` at the points ``(y, z)`` (m from the hub; arrays of one shape) inside the disc of
     radius ``rotor_radius``, each standing for an equal area (module docstring, "Vertical shear")."""
     y, z, u = (np.asarray(a, dtype=float).ravel() for a in np.broadcast_arrays(y, z, u))
-    inside = y ** 2 + z ** 2 <= rotor_radius ** 2
-    if np.count_nonzero(inside) < 3:
-        raise ValueError(f"a vertical shear needs 3 or more points inside the disc of radius {rotor_radius:g} m")
-    design = np.column_stack([np.ones(np.count_nonzero(inside)), z[inside], y[inside]])
+    inside, design = _disc_plane(y, z, rotor_radius)
     return float(np.linalg.lstsq(design, u[inside], rcond=None)[0][1])
 
 
@@ -328,10 +334,7 @@ def disc_shear_series(y, z, u, rotor_radius: float) -> np.ndarray:
     """:func:`disc_shear` at each time of a field ``u`` shaped (time, y, z) on the grid ``y``, ``z``
     (m from the hub), in one least-squares solve."""
     y_grid, z_grid = np.meshgrid(np.asarray(y, float), np.asarray(z, float), indexing="ij")
-    inside = y_grid ** 2 + z_grid ** 2 <= rotor_radius ** 2
-    if np.count_nonzero(inside) < 3:
-        raise ValueError(f"a vertical shear needs 3 or more points inside the disc of radius {rotor_radius:g} m")
-    design = np.column_stack([np.ones(np.count_nonzero(inside)), z_grid[inside], y_grid[inside]])
+    inside, design = _disc_plane(y_grid, z_grid, rotor_radius)
     samples = np.asarray(u, float)[:, inside]  # (time, points)
     return np.ascontiguousarray(np.linalg.lstsq(design, samples.T, rcond=None)[0][1])
 
