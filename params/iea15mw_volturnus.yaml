@@ -292,3 +292,14 @@ interface:
   cable_first_channel: 1
   log: false
   log_decimation: 1
+provenance:
+  # the cases behind this file's hand-made choices: pitch_moment_offset was fitted on 14 m/s seeds
+  # 1001-1002 and the controller was iterated on the team's grid 14, 17, 20 m/s x seeds 1001, 1002
+  # (TurbSim IEC class B NTM, 400 s); discon-py validate marks them training and does not count them
+  training_cases:
+    - {wind_speed: 14.0, seed: 1001}
+    - {wind_speed: 14.0, seed: 1002}
+    - {wind_speed: 17.0, seed: 1001}
+    - {wind_speed: 17.0, seed: 1002}
+    - {wind_speed: 20.0, seed: 1001}
+    - {wind_speed: 20.0, seed: 1002}

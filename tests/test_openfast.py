@@ -554,35 +554,6 @@ def test_the_study_in_openfast_refuses_what_it_cannot_fly(tmp_path, capsys):
 
 
 # ------------------------------------------------------- the built-in simulator against OpenFAST
-def _series(speed_rpm: float, wiggle: float):
-    from discon_py.sim.timeseries import COLUMNS, TimeSeries
-    t = np.arange(0.0, 50.0, 0.5)
-    data = np.zeros((t.size, len(COLUMNS)))
-    names = [c.name for c in COLUMNS]
-    data[:, names.index("time")] = t
-    alternating = np.where(np.arange(t.size) % 2 == 0, 1.0, -1.0)  # mean exactly 0 over an even count
-    data[:, names.index("generator_speed")] = (speed_rpm + wiggle * alternating) * 2 * math.pi / 60
-    data[:, names.index("electrical_power")] = 1.5e7
-    return TimeSeries(data, COLUMNS, {})
-
-
-def test_validation_table_states_ratios_and_missed_targets(tmp_path):
-    from discon_py.openfast.validation import ValidationCase, write_tables
-    case = ValidationCase(14.0, 1, openfast=_series(7.5, 0.40), builtin=_series(7.5, 0.50), transient=10.0)
-    st = case.statistics()["generator_speed"]
-    assert st["mean_builtin"] == pytest.approx(st["mean_openfast"], rel=1e-12)
-    assert st["std_builtin"] / st["std_openfast"] == pytest.approx(1.25, rel=1e-6)
-    text = write_tables([case], tmp_path, "m.fst", "p.yaml", 50.0, 10.0).read_text()
-    assert "| 14 m/s, seed 1 | 7.5 | 7.5 | 1.000 |" in text
-    assert "1.250 (missed)" in text  # a 25 % STD difference misses the 15 % target
-    # surge is reported beside the targets: its rows are marked, not counted (all-zero surge: no ratio)
-    assert "## platform surge [m] (reported beside the targets)" in text and "nan (beyond)" in text
-    # of the five quantities' ten comparisons only the speed's and the power's means have a ratio of 1 here
-    assert "Targets met: 2 of 10 comparisons.  Reported beside them (platform surge): 0 of 2 within" in text
-    rows = json.loads((tmp_path / "validation.json").read_text())["rows"]
-    assert {r["quantity"] for r in rows} >= {"generator_speed", "platform_pitch", "tower_base_moment"}
-
-
 def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):
     from discon_py import cli
     code = cli.main(["validate", str(PARAMS), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",

@@ -188,6 +188,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--no-reuse", action="store_true",
                    help="run OpenFAST again even where OUTPUT holds a run of the same controller and wind")
+    p.add_argument("--training", nargs="*", default=[], metavar="SPEED:SEED",
+                   help="cases to mark training beside the parameter file's provenance.training_cases "
+                        "(shown, not counted in the targets)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_validate)
 

@@ -28,22 +28,42 @@ from typing import Sequence
 
 import numpy as np
 
-#: (time-series column, label, scale from SI, unit shown)
-QUANTITIES: tuple[tuple[str, str, float, str], ...] = (
-    ("generator_speed", "generator speed", 60.0 / (2.0 * math.pi), "rpm"),
-    ("blade_pitch", "blade pitch", 180.0 / math.pi, "deg"),
-    ("platform_pitch", "platform pitch", 180.0 / math.pi, "deg"),
-    ("tower_base_moment", "tower-base fore-aft moment", 1e-6, "MN m"),
-    ("electrical_power", "electrical power", 1e-6, "MW"),
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One compared quantity: a time-series column, its label, the scale from SI to the unit shown, and
+    whether its comparisons count in the targets (``counted``) or are only shown, with the reason."""
+
+    column: str
+    label: str
+    scale: float
+    unit: str
+    counted: bool = True
+    why_shown_only: str = ""
+
+
+#: the compared quantities: mean and STD of each, and the DEL of :data:`DEL_QUANTITIES`
+QUANTITIES: tuple[Quantity, ...] = (
+    Quantity("generator_speed", "generator speed", 60.0 / (2.0 * math.pi), "rpm"),
+    Quantity("blade_pitch", "blade pitch", 180.0 / math.pi, "deg"),
+    Quantity("platform_pitch", "platform pitch", 180.0 / math.pi, "deg"),
+    Quantity("tower_base_moment", "tower-base fore-aft moment", 1e-6, "MN m"),
+    Quantity("electrical_power", "electrical power", 1e-6, "MW", counted=False,
+             why_shown_only="both loops fly the same torque law, so power is a fixed function of the generator "
+                            "speed (P = eta tau_g(omega) omega): its agreement is the speed's, not more evidence"),
+    Quantity("platform_surge", "platform surge", 1.0, "m", counted=False,
+             why_shown_only="not one of the validated quantities: the surge of the reference point at still-water "
+                            "level (OpenFAST's PtfmSurge; the built-in pitch-centre surge moved there)"),
 )
-#: the agreement aimed at: |ratio - 1| of every STD and of every mean of :data:`QUANTITIES`
-TARGETS = {"std": 0.15, "mean": 0.05}
-#: quantities compared and reported beside :data:`QUANTITIES`, outside the targets' count: the surge of
-#: the platform's reference point at still-water level (OpenFAST's PtfmSurge; the built-in plant's
-#: pitch-centre surge moved there, :meth:`ValidationCase.series`)
-REPORTED: tuple[tuple[str, str, float, str], ...] = (
-    ("platform_surge", "platform surge", 1.0, "m"),
-)
+#: the quantities whose damage-equivalent load is compared (Woehler exponent m = 4, N_eq = the kept seconds:
+#: :func:`discon_py.sim.metrics.damage_equivalent_load`)
+DEL_QUANTITIES: tuple[str, ...] = ("tower_base_moment",)
+#: the agreement aimed at on held-out cases: |ratio - 1| of every counted mean, STD and DEL, and the
+#: band of the average of the counted STD ratios over all held-out comparisons (no bias)
+TARGETS = {"mean": 0.03, "std": 0.10, "del": 0.10, "std_bias": (0.97, 1.03)}
+#: a case's split: used by a fit, identification run or choice (``training``) or not (``held-out``)
+SPLITS = ("training", "held-out")
 
 
 def reference_point_surge(surge, pitch, z_rc: float):
@@ -65,6 +85,15 @@ class ValidationCase:
     builtin: object  # TimeSeries
     transient: float
     pitch_centre_height: float = 0.0  # z_rc [m]: where the built-in plant's surge is taken
+    split: str = "held-out"  # one of SPLITS
+
+    def __post_init__(self):
+        if self.split not in SPLITS:
+            raise ValueError(f"a validation case's split is one of {', '.join(SPLITS)}, not {self.split!r}")
+
+    @property
+    def name(self) -> str:
+        return f"{self.wind_speed:g} m/s, seed {self.seed}"
 
     def series(self, label: str, column: str) -> np.ndarray:
         """``column`` of the ``"builtin"`` or ``"openfast"`` run after the transient; the built-in surge
@@ -75,26 +104,39 @@ class ValidationCase:
         return window[column]
 
     def statistics(self) -> dict[str, dict[str, float]]:
-        """{quantity: {mean_builtin, mean_openfast, std_builtin, std_openfast}} after the transient, for
-        :data:`QUANTITIES` and :data:`REPORTED`."""
+        """{quantity: {mean_builtin, mean_openfast, std_builtin, std_openfast[, del_builtin, del_openfast]}}
+        after the transient, for every one of :data:`QUANTITIES` (the DELs for :data:`DEL_QUANTITIES`, in
+        the unit shown)."""
+        from ..sim.metrics import damage_equivalent_load
         out = {}
-        for column, _, scale, _ in QUANTITIES + REPORTED:
+        for q in QUANTITIES:
             row = {}
             for label in ("builtin", "openfast"):
-                kept = self.series(label, column) * scale
+                kept = self.series(label, q.column) * q.scale
                 kept = kept[np.isfinite(kept)]
                 row[f"mean_{label}"] = float(kept.mean()) if kept.size else float("nan")
                 row[f"std_{label}"] = float(kept.std()) if kept.size else float("nan")
-            out[column] = row
+                if q.column in DEL_QUANTITIES:
+                    seconds = float(self._kept_seconds(label))
+                    row[f"del_{label}"] = (damage_equivalent_load(kept, seconds) if kept.size > 2 and seconds > 0
+                                           else float("nan"))
+            out[q.column] = row
         return out
+
+    def _kept_seconds(self, label: str) -> float:
+        t = (self.builtin if label == "builtin" else self.openfast).window(self.transient)["time"]
+        return float(t[-1] - t[0]) if len(t) > 1 else 0.0
 
 
 def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, speeds: Sequence[float],
                    seeds: Sequence[int], tmax: float, transient: float, out: str | os.PathLike,
                    turbulence_class: str = "B", progress: bool = True, reuse: bool = True,
-                   turbsim_cache=None) -> list[ValidationCase]:
+                   turbsim_cache=None, training: Sequence[tuple[float, int]] = ()) -> list[ValidationCase]:
     """Run the grid in both simulators and write ``validation.md``, ``validation.json`` and one
     overlay figure per case into ``out``.
+
+    A case is ``training`` when the parameter file's ``provenance.training_cases`` lists it, or
+    ``training`` does ((speed, seed) pairs), and ``held-out`` otherwise.
 
     With ``reuse``, a case's OpenFAST run already in ``out`` is read instead of run again when it
     flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
@@ -144,7 +186,10 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                                              initial=x0, controller_name="discon_py library", waves=sea)
             finally:
                 turbine.close()
-            case = ValidationCase(float(v), int(s), series, builtin, transient, pitch_centre_height(ps.values))
+            is_training = ps.provenance.is_training(float(v), int(s)) or any(
+                math.isclose(float(v), float(tv)) and int(s) == int(ts) for tv, ts in training)
+            case = ValidationCase(float(v), int(s), series, builtin, transient, pitch_centre_height(ps.values),
+                                  split="training" if is_training else "held-out")
             cases.append(case)
             plot_cases([("OpenFAST", series), ("built-in", builtin)], folder / "overlay.png", transient,
                        title=f"{Path(model).stem}: built-in against OpenFAST, {wind.describe()}")
@@ -226,47 +271,133 @@ def initial_state(ps, initial, w, deck=None):
     return x0
 
 
+def _ratio(built: float, reference: float) -> float:
+    return built / reference if reference else float("nan")
+
+
+def comparisons(cases: Sequence[ValidationCase]) -> list[dict]:
+    """One record per (case, quantity, statistic) of :data:`QUANTITIES`: the two values, their ratio
+    built-in / OpenFAST, whether the comparison counts in the targets (a counted quantity on a held-out
+    case) and whether it is within its target."""
+    records = []
+    for c in cases:
+        st_case = c.statistics()
+        for q in QUANTITIES:
+            st = st_case[q.column]
+            for statistic in ("mean", "std", "del"):
+                if f"{statistic}_openfast" not in st:
+                    continue
+                ratio = _ratio(st[f"{statistic}_builtin"], st[f"{statistic}_openfast"])
+                records.append({"case": c.name, "wind_speed": c.wind_speed, "seed": c.seed, "split": c.split,
+                                "quantity": q.column, "unit": q.unit, "statistic": statistic,
+                                "builtin": st[f"{statistic}_builtin"], "openfast": st[f"{statistic}_openfast"],
+                                "ratio": ratio, "within": bool(abs(ratio - 1.0) <= TARGETS[statistic]),
+                                "counted": bool(q.counted and c.split == "held-out")})
+    return records
+
+
+def summary(records: Sequence[dict]) -> dict:
+    """The targets' verdict over the counted comparisons (held-out cases, counted quantities)."""
+    counted = [r for r in records if r["counted"]]
+    std_ratios = [r["ratio"] for r in counted if r["statistic"] == "std" and math.isfinite(r["ratio"])]
+    bias = float(np.mean(std_ratios)) if std_ratios else float("nan")
+    low, high = TARGETS["std_bias"]
+    by_statistic = {}
+    for statistic in ("mean", "std", "del"):
+        rows = [r for r in counted if r["statistic"] == statistic]
+        by_statistic[statistic] = {"met": sum(r["within"] for r in rows), "of": len(rows)}
+    return {"counted": len(counted), "met": sum(r["within"] for r in counted), "by_statistic": by_statistic,
+            "std_ratio_average": bias, "std_bias_met": bool(low <= bias <= high),
+            "held_out_cases": len({r["case"] for r in records if r["split"] == "held-out"}),
+            "training_cases": len({r["case"] for r in records if r["split"] == "training"})}
+
+
 def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path, tmax: float,
                  transient: float) -> Path:
-    """``validation.md`` (one table per quantity) and ``validation.json``."""
+    """``validation.md`` (the cases with their split, then one table per quantity) and ``validation.json``
+    (``cases``: each with its ``split`` and statistics; ``comparisons``; ``summary``)."""
+    records = comparisons(cases)
+    verdict = summary(records)
+    low, high = TARGETS["std_bias"]
     lines = ["# The built-in simulator against OpenFAST", "",
              f"Model `{model}`, parameters `{params_path}`, the discon_py library in both loops; {tmax:g} s per "
-             f"case, statistics after {transient:g} s.  Ratio = built-in / OpenFAST; the target is every STD "
-             f"within {TARGETS['std']:.0%} and every mean within {TARGETS['mean']:.0%}.", "",
+             f"case, statistics after {transient:g} s.  Ratio = built-in / OpenFAST.  Targets, on held-out cases "
+             f"only: every counted mean within {TARGETS['mean']:.0%}, every counted STD within "
+             f"{TARGETS['std']:.0%}, the tower-base DEL (m = 4) within {TARGETS['del']:.0%}, and the average of "
+             f"the counted STD ratios between {low:g} and {high:g} (no bias).", "",
              "Waves in the built-in plant: " + "; ".join(sorted({str(c.builtin.meta.get("waves", "still water"))
-                                                                  for c in cases})) + ".", ""]
-    records = []
-    missed = {True: 0, False: 0}  # by "counted in the targets"
-    statistics = [c.statistics() for c in cases]
-    for (column, label, _, unit), counted in [(q, True) for q in QUANTITIES] + [(q, False) for q in REPORTED]:
-        lines += [f"## {label} [{unit}]" + ("" if counted else " (reported beside the targets)"), "",
-                  "| case | mean built-in | mean OpenFAST | ratio | STD built-in | STD OpenFAST | ratio |",
-                  "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
-        mark = " (missed)" if counted else " (beyond)"
-        for c, st_case in zip(cases, statistics):
-            st = st_case[column]
-            rm = st["mean_builtin"] / st["mean_openfast"] if st["mean_openfast"] else float("nan")
-            rs = st["std_builtin"] / st["std_openfast"] if st["std_openfast"] else float("nan")
-            ok_m = abs(rm - 1.0) <= TARGETS["mean"]
-            ok_s = abs(rs - 1.0) <= TARGETS["std"]
-            missed[counted] += (not ok_m) + (not ok_s)
-            lines.append(f"| {c.wind_speed:g} m/s, seed {c.seed} | {st['mean_builtin']:.4g} | "
-                         f"{st['mean_openfast']:.4g} | {rm:.3f}{'' if ok_m else mark} | "
-                         f"{st['std_builtin']:.4g} | {st['std_openfast']:.4g} | {rs:.3f}{'' if ok_s else mark} |")
-            records.append({"quantity": column, "unit": unit, "wind_speed": c.wind_speed, "seed": c.seed, **st,
-                            "mean_ratio": rm, "std_ratio": rs, "in_targets": counted})
+                                                                  for c in cases})) + ".", "",
+             "## Cases", "",
+             "A case is *training* when the parameter file's `provenance.training_cases` lists it (a fit, an "
+             "identification run or a design choice used it) and *held-out* otherwise; training cases are "
+             "shown and never counted.", "",
+             "| case | split |", "| --- | --- |"]
+    lines += [f"| {c.name} | {c.split} |" for c in cases]
+    lines.append("")
+    by_case = {c.name: c for c in cases}
+    for q in QUANTITIES:
+        heading = f"## {q.label} [{q.unit}]"
+        lines += [heading + ("" if q.counted else " (shown, not counted)"), ""]
+        if not q.counted:
+            lines += [f"Not counted: {q.why_shown_only}.", ""]
+        has_del = q.column in DEL_QUANTITIES
+        header = "| case | split | mean built-in | mean OpenFAST | ratio | STD built-in | STD OpenFAST | ratio |"
+        rule = "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |"
+        if has_del:
+            header += " DEL built-in | DEL OpenFAST | ratio |"
+            rule += " ---: | ---: | ---: |"
+        lines += [header, rule]
+        for name in by_case:
+            rows = {r["statistic"]: r for r in records if r["case"] == name and r["quantity"] == q.column}
+            cells = [name, by_case[name].split]
+            for statistic in ("mean", "std", "del"):
+                if statistic not in rows:
+                    continue
+                r = rows[statistic]
+                mark = "" if r["within"] else (" (missed)" if r["counted"] else " (beyond)")
+                cells += [f"{r['builtin']:.4g}", f"{r['openfast']:.4g}", f"{r['ratio']:.3f}{mark}"]
+            lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
-    total = 2 * len(QUANTITIES) * len(cases)
-    beside = 2 * len(REPORTED) * len(cases)
-    lines += [f"Targets met: {total - missed[True]} of {total} comparisons.  Reported beside them ("
-              f"{', '.join(label for _, label, _, _ in REPORTED)}): {beside - missed[False]} of {beside} within "
-              "the same bounds.", ""]
+    bs = verdict["by_statistic"]
+    lines += [f"Targets met on {verdict['held_out_cases']} held-out case(s): {verdict['met']} of {verdict['counted']} "
+              f"counted comparisons (means {bs['mean']['met']} of {bs['mean']['of']}, STDs {bs['std']['met']} of "
+              f"{bs['std']['of']}, DELs {bs['del']['met']} of {bs['del']['of']}); average STD ratio "
+              f"{verdict['std_ratio_average']:.3f} ({'within' if verdict['std_bias_met'] else 'outside'} "
+              f"{low:g}-{high:g}).  {verdict['training_cases']} training case(s) shown, not counted.", ""]
     path = out / "validation.md"
     path.write_text("\n".join(lines))
-    (out / "validation.json").write_text(json.dumps({"model": str(model), "parameters": str(params_path),
-                                                     "tmax": tmax, "transient": transient, "targets": TARGETS,
-                                                     "rows": records}, indent=1))
+    statistics = {c.name: c.statistics() for c in cases}
+    (out / "validation.json").write_text(json.dumps(
+        {"model": str(model), "parameters": str(params_path), "tmax": tmax, "transient": transient,
+         "targets": TARGETS,
+         "cases": [{"wind_speed": c.wind_speed, "seed": c.seed, "split": c.split, "statistics": statistics[c.name]}
+                   for c in cases],
+         "comparisons": records, "summary": verdict}, indent=1))
     return path
+
+
+def read_cases(path: str | os.PathLike) -> list[dict]:
+    """The ``cases`` of a ``validation.json`` (each with ``wind_speed``, ``seed``, ``split`` and
+    ``statistics``), checked: a file without them or with an unknown split is refused naming it."""
+    from ..errors import ParameterError
+    data = json.loads(Path(path).read_text())
+    cases = data.get("cases") if isinstance(data, dict) else None
+    if not isinstance(cases, list):
+        raise ParameterError(str(path), "cases", "a list of validation cases", "missing key")
+    for i, c in enumerate(cases):
+        if not isinstance(c, dict) or c.get("split") not in SPLITS:
+            raise ParameterError(str(path), f"cases[{i}].split", " or ".join(SPLITS),
+                                 c.get("split", "missing key") if isinstance(c, dict) else c)
+    return cases
+
+
+def parse_case(text: str) -> tuple[float, int]:
+    """``SPEED:SEED`` (``14:1001``) -> (14.0, 1001); a ValueError names the text."""
+    try:
+        speed, seed = str(text).split(":")
+        return float(speed), int(seed)
+    except ValueError:
+        raise ValueError(f"--training: expected SPEED:SEED such as 14:1001, found {text!r}") from None
 
 
 def cli_validate(args) -> int:
@@ -277,9 +408,10 @@ def cli_validate(args) -> int:
     try:
         speeds = [float(x) for x in str(args.speeds).split(",") if x.strip()]
         seeds = [int(x) for x in str(args.seeds).split(",") if x.strip()]
+        training = [parse_case(x) for x in (getattr(args, "training", None) or [])]
         cases = run_validation(args.model, args.params, speeds, seeds, float(args.tmax), float(args.transient),
                                args.output, args.turbulence_class, progress=not args.no_progress,
-                               reuse=not getattr(args, "no_reuse", False))
+                               reuse=not getattr(args, "no_reuse", False), training=training)
     except _errors() as e:
         print(f"discon-py validate: error: {e}", file=sys.stderr)
         return 2

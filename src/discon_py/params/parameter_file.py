@@ -22,6 +22,7 @@ import yaml
 from ..errors import ParameterError, read_text
 from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
 from .platform_mass import is_positive_definite
+from .provenance import SECTION as PROVENANCE, Provenance, parse as parse_provenance
 
 
 class _Loader(yaml.SafeLoader):
@@ -122,6 +123,8 @@ class ParameterSet:
     values: dict[str, Any]
     source: str = "<dict>"
     base_dir: Path = field(default_factory=Path.cwd)
+    #: the file's ``provenance`` section (metadata: :mod:`.provenance`)
+    provenance: Provenance = field(default_factory=Provenance)
 
     def __getitem__(self, name: str) -> Any:
         return self.values[name]
@@ -155,6 +158,8 @@ class ParameterSet:
             for part in p.section.split("."):
                 node = node.setdefault(part, {})
             node[p.field] = v
+        if self.provenance.raw:
+            data[PROVENANCE] = self.provenance.raw
         return from_dict(data, source=self.source, base_dir=self.base_dir)
 
     def to_dict(self) -> dict[str, Any]:
@@ -185,6 +190,8 @@ class ParameterSet:
             for part in p.section.split("."):
                 node = node[part]
             node[p.field] = rel
+        if self.provenance.raw:
+            data[PROVENANCE] = self.provenance.raw
         text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
         if header:
             text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
@@ -192,13 +199,16 @@ class ParameterSet:
 
 
 def _flatten(data: Any, source: str) -> dict[str, Any]:
-    """Nested mapping -> {dotted key: value}; rejects unknown sections/keys."""
+    """Nested mapping -> {dotted key: value}; rejects unknown sections/keys (the top-level
+    ``provenance`` metadata is not a parameter section: :func:`from_dict` reads it)."""
     if not isinstance(data, dict):
         raise ParameterError(source, "<top level>", "a mapping of sections", type(data).__name__)
     flat: dict[str, Any] = {}
 
     def walk(node: dict, prefix: str) -> None:
         for k, v in node.items():
+            if not prefix and k == PROVENANCE:
+                continue
             if not isinstance(k, str):
                 raise ParameterError(source, f"{prefix}{k!r}", "a string key", k)
             key = f"{prefix}{k}"
@@ -233,7 +243,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: str | os.PathLike | 
             d = p.default
             values[p.name] = list(d) if isinstance(d, list) else d
     _check_relations(values, source)
-    ps = ParameterSet(values, source, base)
+    ps = ParameterSet(values, source, base, parse_provenance(data.get(PROVENANCE), source))
     if check_table:
         path = ps.performance_table_path
         from ..aero.performance_table import read_performance_table
