@@ -24,7 +24,8 @@ ALLOWED = {
     "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
     "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities"},
     "openfast": {"aero", "discon", "harness", "rosco", "sim", "tuning", "params", "law", "errors"},
-    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
+    "identify": {"aero", "openfast", "rosco", "sim", "params", "errors"},
+    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "errors"},
     "__init__": {"discon"},
 }
 

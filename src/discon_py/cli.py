@@ -80,6 +80,11 @@ def _cmd_study(args: argparse.Namespace) -> int:
     return cli_study(args)
 
 
+def _cmd_identify(args: argparse.Namespace) -> int:
+    from .identify.command import cli_identify
+    return cli_identify(args)
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from .openfast.validation import cli_validate
     return cli_validate(args)
@@ -188,11 +193,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--no-reuse", action="store_true",
                    help="run OpenFAST again even where OUTPUT holds a run of the same controller and wind")
+    p.add_argument("--controller", default=None, metavar="FILE.yaml",
+                   help="fly this file's controller in both loops (default: PARAMS's); PARAMS gives the built-in plant")
     p.add_argument("--training", nargs="*", default=[], metavar="SPEED:SEED",
                    help="cases to mark training beside the parameter file's provenance.training_cases "
                         "(shown, not counted in the targets)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_validate)
+
+    p = sub.add_parser("identify", help="the turbine and platform sections of a parameter file from an OpenFAST "
+                                        "floating model (its deck and short OpenFAST runs of it)")
+    p.add_argument("model", help="the OpenFAST model (.fst)")
+    p.add_argument("-o", "--output", required=True, help="the parameter file to write")
+    p.add_argument("--merge", default=None, metavar="FILE.yaml",
+                   help="merge the identified sections into this parameter file (its other keys kept)")
+    p.add_argument("--rosco", default=None, metavar="DISCON.IN",
+                   help="the model's ROSCO input for the ratings and rotor table (default: ServoDyn's DLL_InFile)")
+    p.add_argument("--table", default=None, metavar="CP_CT_CQ", help="the rotor performance table to use instead")
+    p.add_argument("--cache", default=None, help="the OpenFAST runs' cache folder (default: .identify_cache beside "
+                                                 "the output)")
+    p.add_argument("--jobs", type=int, default=None, help="OpenFAST runs at once (default: the machine's cores)")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_identify)
 
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
     p.add_argument("discon_in")

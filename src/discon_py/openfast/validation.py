@@ -131,12 +131,17 @@ class ValidationCase:
 def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, speeds: Sequence[float],
                    seeds: Sequence[int], tmax: float, transient: float, out: str | os.PathLike,
                    turbulence_class: str = "B", progress: bool = True, reuse: bool = True,
-                   turbsim_cache=None, training: Sequence[tuple[float, int]] = ()) -> list[ValidationCase]:
+                   turbsim_cache=None, training: Sequence[tuple[float, int]] = (),
+                   controller_path: str | os.PathLike | None = None) -> list[ValidationCase]:
     """Run the grid in both simulators and write ``validation.md``, ``validation.json`` and one
     overlay figure per case into ``out``.
 
     A case is ``training`` when the parameter file's ``provenance.training_cases`` lists it, or
     ``training`` does ((speed, seed) pairs), and ``held-out`` otherwise.
+
+    ``controller_path``: the parameter file whose controller the library flies in both loops (default:
+    ``params_path``, which always gives the built-in plant), so that two plants can be judged against the
+    same OpenFAST runs.
 
     With ``reuse``, a case's OpenFAST run already in ``out`` is read instead of run again when it
     flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
@@ -152,7 +157,9 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     from .initial_conditions import for_case
     from .output import to_time_series
 
+    from ..params.parameter_file import load
     openfast = find_openfast()
+    ps = load(params_path)  # the built-in plant
     out = Path(out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     deck = Deck.read(model)
@@ -161,17 +168,17 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     for v in speeds:
         for s in seeds:
             folder = out / f"{v:g}ms_seed{s}"
-            setup = discon_py_controller(params_path, folder / "openfast")
-            ps = setup.parameters
+            setup = discon_py_controller(controller_path or params_path, folder / "openfast")
+            controller = setup.parameters
             wind = resolve_wind(WindSpec("turbulent", float(v), int(s), turbulence_class), deck, tmax,
                                 turbsim_cache)  # the runner's cache: the same seed is the same field
-            initial = for_case(model, float(v), ps)
-            output = _reused_openfast(folder / "openfast", ps, wind.path, tmax) if reuse else None
+            initial = for_case(model, float(v), controller)
+            output = _reused_openfast(folder / "openfast", controller, wind.path, tmax) if reuse else None
             if output is None:
                 result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient,
                                   initial=initial, name="discon_py", progress=progress, openfast=openfast)
                 output, series = result.output, result.series
-                (folder / "openfast" / REUSE_STAMP).write_text(_stamp(ps, wind.path, tmax))
+                (folder / "openfast" / REUSE_STAMP).write_text(_stamp(controller, wind.path, tmax))
             else:
                 series = to_time_series(output, meta={"controller": "discon_py library (reused run)"})
             # the blades sample the field at the case's initial rotor speed: the 3P of OpenFAST's rotor
@@ -180,13 +187,14 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                                          rotor_speed=float(omega))
             x0 = initial_state(ps, initial, w, deck)
             sea = openfast_waves(deck, output, ps)
-            turbine = callbacks.open_library_turbine(ps, folder / "builtin", library)
+            turbine = callbacks.open_library_turbine(controller, folder / "builtin", library)
             try:
-                builtin = simulator.simulate(ps, w, tmax, 0.01, step_fn=callbacks.library_step_fn(turbine, ps),
+                builtin = simulator.simulate(ps, w, tmax, 0.01,
+                                             step_fn=callbacks.library_step_fn(turbine, controller),
                                              initial=x0, controller_name="discon_py library", waves=sea)
             finally:
                 turbine.close()
-            is_training = ps.provenance.is_training(float(v), int(s)) or any(
+            is_training = any(p.provenance.is_training(float(v), int(s)) for p in (ps, controller)) or any(
                 math.isclose(float(v), float(tv)) and int(s) == int(ts) for tv, ts in training)
             case = ValidationCase(float(v), int(s), series, builtin, transient, pitch_centre_height(ps.values),
                                   split="training" if is_training else "held-out")
@@ -411,7 +419,8 @@ def cli_validate(args) -> int:
         training = [parse_case(x) for x in (getattr(args, "training", None) or [])]
         cases = run_validation(args.model, args.params, speeds, seeds, float(args.tmax), float(args.transient),
                                args.output, args.turbulence_class, progress=not args.no_progress,
-                               reuse=not getattr(args, "no_reuse", False), training=training)
+                               reuse=not getattr(args, "no_reuse", False), training=training,
+                               controller_path=getattr(args, "controller", None))
     except _errors() as e:
         print(f"discon-py validate: error: {e}", file=sys.stderr)
         return 2
