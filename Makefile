@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv lib test demo study-all bench docs clean
+.PHONY: venv lib test demo study-all bench docs plants clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,12 @@ demo: lib
 TURBINES := params/usflowt.yaml params/iea15mw_volturnus.yaml params/nrel5mw_oc3.yaml
 study-all: lib
 	$(BIN)/discon-py study $(TURBINES) -o reports/all
+
+# the floating plants' turbine and platform sections, from their OpenFAST models alone (discon-py identify:
+# OpenFAST from $$OPENFAST or PATH; the IEA 22 MW semi from $$DISCON_PY_IEA22_REPO, default tests/data/iea22)
+IEA15_MODEL = $(shell $(BIN)/python -c "from discon_py.openfast import rosco_files; print(rosco_files.umaine_semi_model())" 2>/dev/null)
+plants: lib
+	$(BIN)/discon-py identify "$(IEA15_MODEL)" --merge params/iea15mw_volturnus.yaml -o params/iea15mw_volturnus.yaml
 
 bench: lib
 	$(BIN)/python bench/bench_law.py

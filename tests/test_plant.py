@@ -339,7 +339,7 @@ def test_declared_cable_moment_per_length_is_the_line_models(name):
     """d(moment)/d(DeltaL_i) of the plant at rest equals cable_moment_per_length cos(a_i) to 0.5 %
     (IEA 15 MW: EA derived from the OpenFAST-measured value, so to 1e-6); at the steady heel between
     12 and 24 m/s the allocation's gain is within ALLOCATION_GAIN_AT_HEEL; for VolturnUS-S at the heel
-    of the OpenFAST perturbation (2.6 deg, bench/openfast_mooring_perturbation.py) the per-line moments
+    of the OpenFAST perturbation (2.6 deg, a quasi-static MoorDyn perturbation of the held platform) the per-line moments
     per metre are near MoorDyn's (+9.84e5, -2.91e5, -2.91e5 N m/m; the plant has no surge, OpenFAST had
     15 m)."""
     ps = load(f"params/{name}.yaml")

@@ -13,7 +13,7 @@ from discon_py.params.platform_mass import structure_mass_matrix
 from discon_py.sim import plant as pm
 from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, X
 
-#: the structure of the IEA 15 MW VolturnUS-S (bench/openfast_plant_properties.py), no damping
+#: the structure of the IEA 15 MW VolturnUS-S (`discon-py identify`, discon_py.identify.deck_properties), no damping
 COUPLED = dict(surge_mass=3.289e7, surge_pitch_mass=4.681e7, surge_stiffness=7.568e4, surge_cubic_stiffness=0.0,
                surge_pitch_stiffness=-1.622e6, surge_damping=0.0, surge_quadratic_damping=0.0,
                tower_modal_mass=1.246e6, tower_participation_mass=1.26e6, tower_participation_moment=1.855e8,

@@ -22,7 +22,7 @@ def plant(iea):
 
 
 def test_the_shipped_file_models_the_tilt_moment(iea):
-    """bench/openfast_rotor_tilt.py's values: r_s between R/4 and R, M_0 a few MN m tilting upwind."""
+    """the values discon-py identify measures in steady wind: r_s between R/4 and R, M_0 a few MN m tilting upwind."""
     assert 0.25 * iea["rotor_radius"] < iea["shear_moment_radius"] < iea["rotor_radius"]
     assert -1e7 < iea["rotor_tilt_moment"] < 0.0
     usflowt = load("params/usflowt.yaml")
