@@ -1,5 +1,5 @@
 # discon_py: `make demo` runs the paper's study, `make study-all` the same study on the three shipped
-# turbines, `make test` runs the tests.
+# turbines, `make test` runs the tests, `make docs` builds the documentation into docs/_build/html.
 # Both create the virtual environment .venv on first use (Debian + Python 3.11).
 PYTHON ?= python3
 VENV   := .venv
@@ -11,7 +11,7 @@ STAMP  := $(VENV)/.installed
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e '.[test,mpi,openfast]'
+	$(BIN)/python -m pip install -q -e '.[test,mpi,openfast,docs]'
 	$(BIN)/python -m pip install -q --no-deps rosco==2.10.6
 	touch $(STAMP)
 
@@ -36,8 +36,11 @@ study-all: lib
 bench: lib
 	$(BIN)/python bench/bench_law.py
 
+# the documentation site: docs/conf.py regenerates the reference pages (docs/parameters.md among them)
+# from the code first; -W -n: a warning or a broken internal reference fails the build
 docs: $(STAMP)
 	$(BIN)/discon-py docs -o docs/parameters.md
+	$(BIN)/python -m sphinx -W --keep-going -n -q -b html docs docs/_build/html
 
 clean:
-	rm -rf $(VENV) build src/*.egg-info src/discon_py/lib reports
+	rm -rf $(VENV) build src/*.egg-info src/discon_py/lib reports docs/_build

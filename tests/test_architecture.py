@@ -14,6 +14,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "discon_py"
 ALLOWED = {
     "errors": set(),
     "quantities": set(),
+    "cli_values": set(),
     "aero": {"errors"},
     "params": {"aero", "errors"},
     "law": {"params", "quantities"},
@@ -22,9 +23,11 @@ ALLOWED = {
     "discon": {"law", "params", "rosco", "errors"},
     "harness": {"discon", "law", "params"},
     "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
-    "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities"},
-    "openfast": {"aero", "discon", "harness", "rosco", "sim", "tuning", "params", "law", "errors"},
-    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
+    "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities", "cli_values"},
+    "openfast": {"aero", "discon", "harness", "rosco", "sim", "tuning", "params", "law", "errors", "cli_values"},
+    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors", "cli_values"},
+    # the documentation's generated reference pages read the stages they describe
+    "reference_pages": {"discon", "law", "params", "errors", "study", "openfast"},
     "__init__": {"discon"},
 }
 

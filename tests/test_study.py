@@ -12,7 +12,8 @@ from conftest import PARAMS
 from discon_py import cli
 from discon_py.sim.metrics import METRIC_NAMES
 from discon_py.study import executors, runner as study
-from discon_py.study.command import parse_controllers, parse_seeds, parse_speeds
+from discon_py.cli_values import parse_seeds, parse_speeds
+from discon_py.study.command import parse_controllers, study_seeds
 from discon_py.study.executors import EngineError
 from discon_py.study.report import evaluate_findings, read_cases_csv
 from discon_py.study.runner import StudySpec, run_study
@@ -118,7 +119,7 @@ def test_the_mpi_engine_runs_the_study_under_mpiexec(tmp_path):
     mpiexec = shutil.which("mpiexec", path=str(Path(sys.executable).parent)) or shutil.which("mpiexec")
     if mpiexec is None:
         pytest.skip("no mpiexec: pip install mpich (make test does), or put an MPI's mpiexec on PATH")
-    grid = ["--speeds", "14", "--seeds", "2", "--duration", "260", "--controllers", "baseline,torque_comp",
+    grid = ["--speeds", "14", "--n-seeds", "2", "--duration", "260", "--controllers", "baseline,torque_comp",
             "--no-progress"]
     proc = subprocess.run([mpiexec, "-n", "3", sys.executable, "-m", "mpi4py.futures", "-m", "discon_py.cli",
                            "study", str(USFLOWT), "-o", str(tmp_path / "mpi"), "--engine", "mpi", *grid],
@@ -158,7 +159,21 @@ def test_grid_options_and_their_errors():
     assert parse_speeds(None) is None  # each turbine's own grid (tests/test_study_turbines.py)
     assert parse_speeds("12,16") == (12.0, 16.0)
     assert parse_speeds("12:16:2,23") == (12.0, 14.0, 16.0, 23.0)
-    assert parse_seeds("2") == (1, 2) and parse_seeds("3,5") == (3, 5) and parse_seeds(None) == (1, 2, 3, 4, 5, 6)
+    assert parse_speeds(["14", "17,20"]) == parse_speeds("14 17 20") == (14.0, 17.0, 20.0)
+    # --seeds is a list of seed values in every command; a count is --n-seeds
+    assert parse_seeds("2") == (2,) and parse_seeds("3,5") == (3, 5) and parse_seeds(None) is None
+    assert parse_seeds(["1001", "1002"]) == parse_seeds("1001,1002") == parse_seeds("1001:1002") == (1001, 1002)
+    assert parse_seeds("1001,") == (1001,) and parse_seeds(["1001"]) == (1001,)
+    assert study_seeds(None, None) == (1, 2, 3, 4, 5, 6) and study_seeds(None, 3) == (1, 2, 3)
+    assert study_seeds(["1001"], None) == (1001,)
+    with pytest.raises(ValueError, match="not both"):
+        study_seeds(["1001"], 2)
+    with pytest.raises(ValueError, match="--n-seeds must be >= 1"):
+        study_seeds(None, 0)
+    with pytest.raises(ValueError, match="--seeds: 'x' is not a seed"):
+        parse_seeds("1,x")
+    with pytest.raises(ValueError, match="--speeds: 'fast' is not a wind speed"):
+        parse_speeds("12 fast")
     assert parse_controllers("Detune + Comp + Ptfm, cable") == ("detune_comp_ptfm", "cable")
     assert len(parse_controllers(None)) == 10
     assert StudySpec(speeds=study.SPEEDS).n_cases == 780 and len(study.SPEEDS) == 13
@@ -166,12 +181,6 @@ def test_grid_options_and_their_errors():
         StudySpec().n_cases  # noqa: B018
     with pytest.raises(ValueError, match="unknown controller"):
         parse_controllers("fuzzy")
-    with pytest.raises(ValueError, match="--seeds must be >= 1"):
-        parse_seeds("0")
-    assert parse_seeds("1001,") == (1001,) and parse_seeds("1001:1003") == (1001, 1002, 1003)
-    assert len(parse_seeds("100")) == 100
-    with pytest.raises(ValueError, match=r"--seeds 1001 would be 1001 seeds .*write '1001,'"):
-        parse_seeds("1001")
     with pytest.raises(ValueError, match="end is below its start"):
         parse_seeds("5:3")
     with pytest.raises(ValueError, match="must exceed the discarded transient"):

@@ -1,4 +1,4 @@
-"""The ``discon-py`` command.
+"""discon-py: tune, check, simulate and fly a floating wind turbine controller.
 
 Each subcommand is a small function here that parses its arguments and calls
 the module that owns the capability; modules are imported lazily so that
@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .errors import ParameterError, TuningError
+from .errors import EXIT_STATUS_HELP, ParameterError, TuningError, error_message
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
@@ -95,9 +95,31 @@ def _cmd_openfast(args: argparse.Namespace) -> int:
     return cli_openfast(args.args)
 
 
+def _version() -> str:
+    from . import __version__
+    return __version__
+
+
+# ---------------------------------------------------------------- shared options (one meaning everywhere)
+def _add_speeds(p: argparse.ArgumentParser, default: list[str] | None, default_text: str) -> None:
+    p.add_argument("--speeds", nargs="+", default=default, metavar="SPEED",
+                   help="mean wind speeds (m/s): values, comma lists or start:stop[:step] ranges, e.g. "
+                        f"--speeds 14 17 20 or --speeds 12:24 (default: {default_text})")
+
+
+def _add_seeds(p: argparse.ArgumentParser, default: list[str] | None, default_text: str) -> None:
+    p.add_argument("--seeds", nargs="+", default=default, metavar="SEED",
+                   help="seed values: values, comma lists or a:b ranges, e.g. --seeds 1001 1002 or "
+                        f"--seeds 1001:1003 (default: {default_text})")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="discon-py", description=__doc__.splitlines()[0])
-    sub = ap.add_subparsers(dest="command", required=True)
+    """The ``discon-py`` argument parser (every subcommand but ``openfast``, which parses its own
+    options: :func:`discon_py.openfast.command.build_parser`)."""
+    ap = argparse.ArgumentParser(prog="discon-py", description=__doc__.splitlines()[0].split(": ", 1)[1],
+                                 epilog=EXIT_STATUS_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("-V", "--version", action="version", version=f"%(prog)s {_version()}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("check", help="validate a parameter file and print a summary")
     p.add_argument("params")
@@ -154,12 +176,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="parameter file(s); with several, DIR gets the cross-turbine report and DIR/<stem>/ each "
                         "turbine's own")
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--speeds", default=None,
-                   help="mean wind speeds for every turbine: comma list and/or start:stop[:step] ranges (default: "
-                        "each turbine's own, every integer speed between its rated and cut-out wind speed)")
+    _add_speeds(p, None, "each turbine's own, every integer speed between its rated and cut-out wind speed")
     p.add_argument("--speed-step", type=int, default=1,
                    help="keep every N-th m/s of each turbine's own wind speeds, from its first (default 1)")
-    p.add_argument("--seeds", default="6", help="number of seeds N (seeds 1..N, at most 100), a comma list ('1001,' is the one seed 1001) or a range a:b (default 6)")
+    _add_seeds(p, None, "the seeds 1 to 6")
+    p.add_argument("--n-seeds", type=int, default=None, metavar="N", help="the seeds 1 to N (instead of --seeds)")
     p.add_argument("--duration", type=float, default=800.0)
     p.add_argument("--transient", type=float, default=200.0, help="seconds discarded at the start (default 200)")
     p.add_argument("--controllers", default=None,
@@ -181,8 +202,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("params")
     p.add_argument("--model", required=True, help="the OpenFAST model (.fst) of the same turbine")
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--speeds", default="14,17,20")
-    p.add_argument("--seeds", default="1,2")
+    _add_speeds(p, ["14", "17", "20"], "14 17 20")
+    _add_seeds(p, ["1", "2"], "1 2")
     p.add_argument("--tmax", type=float, default=400.0)
     p.add_argument("--transient", type=float, default=100.0)
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
@@ -204,7 +225,17 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fly discon_py (or ROSCO) in an OpenFAST model: discon-py openfast --help")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_openfast)
+    _document_subcommands(sub)
     return ap
+
+
+def _document_subcommands(sub) -> None:
+    """Every subcommand's --help: its one-line help as the description, and the exit statuses."""
+    for action in sub._choices_actions:
+        parser = sub.choices[action.dest]
+        parser.description = parser.description or action.help
+        parser.epilog = EXIT_STATUS_HELP
+        parser.formatter_class = argparse.RawDescriptionHelpFormatter
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -212,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except (ParameterError, TuningError) as e:
-        print(f"discon-py: error: {e}", file=sys.stderr)
+        print(error_message(args.command, e), file=sys.stderr)
         return 2
 
 

@@ -117,3 +117,22 @@ class TuningError(ValueError):
 
 class StudyError(ValueError):
     """A study that cannot be run as asked (the message says why and what to change)."""
+
+
+#: exit statuses of every ``discon-py`` command (documented in ``--help`` and the CLI reference)
+EXIT_OK, EXIT_FAILURE, EXIT_USAGE = 0, 1, 2
+EXIT_STATUS_HELP = """exit status:
+
+  0  success
+  1  failure: the command could not do its work (libpath before the build, an internal error)
+  2  usage or input error: bad arguments, or an input file, model or environment rejected
+"""
+
+
+def error_message(command: str | None, error: BaseException | str) -> str:
+    """The one line every ``discon-py`` command prints for an error it reports:
+    ``discon-py COMMAND: error: FILE: KEY: reason`` (a :class:`ParameterError`
+    already reads ``FILE: KEY: expected ..., found ...``; other errors say what
+    is wrong and what to change).  The same prefix as argparse's usage errors."""
+    prog = f"discon-py {command}" if command else "discon-py"
+    return f"{prog}: error: {error}"

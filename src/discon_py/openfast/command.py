@@ -14,7 +14,7 @@ conditions and writes ``OUTDIR/compare.md``.  ``--wind-file`` takes a TurbSim
 ``.bts`` or a uniform wind file (``--wind-speed`` gives its mean for the
 initial conditions).  Exit status 0 on success, 2 on an error (the message
 names what is missing: the executable's environment variable, the file, or
-OpenFAST's first error line and its log).
+OpenFAST's first error line and its log): :data:`discon_py.errors.EXIT_STATUS_HELP`.
 """
 from __future__ import annotations
 
@@ -28,9 +28,11 @@ if TYPE_CHECKING:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from ..errors import EXIT_STATUS_HELP
     ap = argparse.ArgumentParser(prog="discon-py openfast",
                                  description="fly discon_py (or ROSCO) in an OpenFAST model and write the "
-                                             "study's per-case metrics and a time-series figure")
+                                             "study's per-case metrics and a time-series figure",
+                                 epilog=EXIT_STATUS_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("model", help="the OpenFAST model (.fst); it is copied, never written to")
     ap.add_argument("controller", nargs="?", default=None,
                     help="discon_py YAML parameter file or ROSCO DISCON.IN (with --rosco: a DISCON.IN for ROSCO)")
@@ -127,5 +129,6 @@ def cli_openfast(argv: list[str] | None = None) -> int:
     try:
         return run(args, ap)
     except _errors() as e:
-        print(f"discon-py openfast: error: {e}", file=sys.stderr)
+        from ..errors import error_message
+        print(error_message("openfast", e), file=sys.stderr)
         return 2

@@ -270,18 +270,20 @@ def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path,
 
 
 def cli_validate(args) -> int:
-    """``discon-py validate --model MODEL.fst PARAMS [--speeds 14,17,20] [--seeds 1,2] [--tmax 400]``."""
+    """``discon-py validate --model MODEL.fst PARAMS [--speeds 14 17 20] [--seeds 1001 1002] [--tmax 400]``."""
     import sys
 
+    from ..cli_values import parse_seeds, parse_speeds
+    from ..errors import error_message
     from .command import _errors
     try:
-        speeds = [float(x) for x in str(args.speeds).split(",") if x.strip()]
-        seeds = [int(x) for x in str(args.seeds).split(",") if x.strip()]
+        speeds = list(parse_speeds(args.speeds) or ())
+        seeds = list(parse_seeds(args.seeds) or ())
         cases = run_validation(args.model, args.params, speeds, seeds, float(args.tmax), float(args.transient),
                                args.output, args.turbulence_class, progress=not args.no_progress,
                                reuse=not getattr(args, "no_reuse", False))
     except _errors() as e:
-        print(f"discon-py validate: error: {e}", file=sys.stderr)
+        print(error_message("validate", e), file=sys.stderr)
         return 2
     print((Path(args.output) / "validation.md").read_text(), end="")
     print(f"wrote {Path(args.output) / 'validation.md'} ({len(cases)} cases)")

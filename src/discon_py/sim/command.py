@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import error_message
 from ..params import parameter_file
 from ..params.parameter_file import ParameterSet
 from ..tuning import variants
@@ -45,7 +46,7 @@ def cli_sim(args: argparse.Namespace) -> int:
     try:
         variants.lookup(name)
     except ValueError as e:
-        print(f"discon-py: error: {e}", file=sys.stderr)
+        print(error_message("sim", e), file=sys.stderr)
         return 2
     resolved = variants.resolve(ps, name)
     duration = float(args.duration)

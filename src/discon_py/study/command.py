@@ -11,11 +11,11 @@ into ``DIR/<file stem>/`` (:mod:`discon_py.study.cross_turbine`).
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from pathlib import Path
 
-from ..errors import StudyError
+from ..cli_values import parse_seeds, parse_speeds, seed_range
+from ..errors import StudyError, error_message
 from ..params import parameter_file
 from ..tuning import variants
 from . import cross_turbine, report
@@ -25,60 +25,13 @@ from .runner import DISCARD, DT, DURATION, SEEDS, STUDY_CONTROLLERS, StudySpec, 
 
 
 # ---------------------------------------------------------------------- CLI
-def parse_speeds(text: str | None) -> tuple[float, ...] | None:
-    """"12,16,20" or "12:24" (inclusive, step 1) or "12:24:2"; None -> None (each turbine's own
-    grid, :func:`discon_py.study.grid.turbine_grid`)."""
-    if text is None or not str(text).strip():
-        return None
-    out: list[float] = []
-    for part in str(text).split(","):
-        part = part.strip()
-        if not part:
-            continue
-        if ":" in part:
-            bits = [float(b) for b in part.split(":")]
-            if len(bits) not in (2, 3) or (len(bits) == 3 and bits[2] <= 0):
-                raise ValueError(f"bad speed range {part!r}: use start:stop or start:stop:step")
-            step = bits[2] if len(bits) == 3 else 1.0
-            n = int(math.floor((bits[1] - bits[0]) / step + 1e-9)) + 1
-            out.extend(bits[0] + i * step for i in range(max(n, 0)))
-        else:
-            out.append(float(part))
-    if not out:
-        raise ValueError(f"no wind speed in {text!r}")
-    return tuple(dict.fromkeys(out))
-
-
-#: the largest seed count ``--seeds N`` takes; more is refused as a likely seed number
-MAX_SEED_COUNT = 100
-
-
-def parse_seeds(text) -> tuple[int, ...]:
-    """"6" -> seeds 1..6; "1,4,5" or "1001," -> those seeds; "1001:1003" -> seeds 1001..1003.
-
-    A bare count above :data:`MAX_SEED_COUNT` is refused: "1001" is far more often meant as the
-    seed 1001 (a TurbSim seed) than as 1001 seeds, and the study would run for days."""
-    if text is None:
-        return SEEDS
-    text = str(text).strip()
-    if "," in text:
-        seeds = tuple(dict.fromkeys(int(s) for s in text.split(",") if s.strip()))
-    elif ":" in text:
-        first, last = (int(x) for x in text.split(":", 1))
-        if last < first:
-            raise ValueError(f"--seeds {text}: the range's end is below its start")
-        seeds = tuple(range(first, last + 1))
-    else:
-        n = int(text)
-        if n < 1:
-            raise ValueError(f"--seeds must be >= 1, found {n}")
-        if n > MAX_SEED_COUNT:
-            raise ValueError(f"--seeds {n} would be {n} seeds (1..{n}); for the one seed {n} write '{n},', for a "
-                             f"range 'a:b'; a count is at most {MAX_SEED_COUNT}")
-        seeds = tuple(range(1, n + 1))
-    if not seeds:
-        raise ValueError(f"no seed in {text!r}")
-    return seeds
+def study_seeds(seeds, n_seeds) -> tuple[int, ...]:
+    """The study's seeds: ``--seeds`` (values), or ``--n-seeds N`` (the seeds 1..N), or the paper's six."""
+    if seeds is not None and n_seeds is not None:
+        raise ValueError("give --seeds (seed values) or --n-seeds (a number of seeds), not both")
+    if n_seeds is not None:
+        return seed_range(int(n_seeds))
+    return parse_seeds(seeds) or SEEDS
 
 
 def parse_controllers(text: str | None) -> tuple[str, ...]:
@@ -99,7 +52,7 @@ def parse_controllers(text: str | None) -> tuple[str, ...]:
 def spec_from_args(args: argparse.Namespace) -> StudySpec:
     return StudySpec(
         speeds=parse_speeds(getattr(args, "speeds", None)),
-        seeds=parse_seeds(getattr(args, "seeds", None)),
+        seeds=study_seeds(getattr(args, "seeds", None), getattr(args, "n_seeds", None)),
         duration=float(getattr(args, "duration", None) or DURATION),
         discard=float(DISCARD if getattr(args, "transient", None) is None else args.transient),
         controllers=parse_controllers(getattr(args, "controllers", None)),
@@ -129,7 +82,7 @@ def output_folders(params: list[str], output) -> list[Path]:
 
 
 def cli_study(args: argparse.Namespace) -> int:
-    """``discon-py study PARAMS.yaml [MORE.yaml ...] -o DIR [--speeds 12,16 | --speed-step 4] [--seeds 2]
+    """``discon-py study PARAMS.yaml [MORE.yaml ...] -o DIR [--speeds 12 16 | --speed-step 4] [--n-seeds 2 | --seeds 1001 1002]
     [--duration 300] [--controllers ...] [--engine process|serial|dask|mpi] [--workers N] [--scheduler ADDR]``."""
     params = list(args.params) if isinstance(args.params, (list, tuple)) else [args.params]
     try:
@@ -139,7 +92,7 @@ def cli_study(args: argparse.Namespace) -> int:
             raise ValueError(f"--simulator openfast flies one model ({spec.model}): give one parameter file, "
                              f"not {len(params)}")
     except ValueError as e:
-        print(f"discon-py: error: {e}", file=sys.stderr)
+        print(error_message("study", e), file=sys.stderr)
         return 2
     turbines = [parameter_file.load(p) for p in params]
     studies = []
@@ -147,7 +100,7 @@ def cli_study(args: argparse.Namespace) -> int:
         try:
             resolved = spec.on_turbine(turbine_grid(ps))
         except ValueError as e:
-            print(f"discon-py: error: {e}", file=sys.stderr)
+            print(error_message("study", e), file=sys.stderr)
             return 2
         print(f"study: {p}: {resolved.describe()}", file=sys.stderr)
         studies.append((ps, spec))
@@ -156,7 +109,7 @@ def cli_study(args: argparse.Namespace) -> int:
                               workers=getattr(args, "workers", None), scheduler=getattr(args, "scheduler", None),
                               progress=not getattr(args, "no_progress", False))
     except (EngineError, StudyError) as e:
-        print(f"discon-py: error: {e}", file=sys.stderr)
+        print(error_message("study", e), file=sys.stderr)
         return 2
     files = []
     for result, folder in zip(results, folders):

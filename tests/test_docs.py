@@ -1,0 +1,82 @@
+"""The documentation site (docs/): its generated pages are current, and it builds with warnings as
+errors and every internal reference checked (-W -n), so a broken link fails CI."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from discon_py import reference_pages
+from discon_py.params.reference import reference_markdown
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = ROOT / "docs"
+
+
+def _need_sphinx():
+    for module in ("sphinx", "myst_parser", "sphinxarg"):
+        pytest.importorskip(module, reason="the docs build needs the docs extra: pip install -e '.[docs]' "
+                                           "(make test installs it)")
+
+
+def _build(source: Path, out: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "sphinx", "-E", "-W", "--keep-going", "-n", "-q", "-b", "html",
+                           str(source), str(out)], capture_output=True, text=True, timeout=300, cwd=ROOT)
+
+
+def test_the_generated_reference_pages_are_current():
+    """The pages docs/conf.py regenerates before each build are committed as generated."""
+    assert (DOCS / "parameters.md").read_text() == reference_markdown()
+    assert (DOCS / "reference" / "avrswap.md").read_text() == reference_pages.records_markdown()
+    assert (DOCS / "reference" / "errors.md").read_text() == reference_pages.errors_markdown()
+
+
+def test_the_record_map_page_lists_the_records_of_the_code():
+    from discon_py.discon.record_map import FIXED_RECORDS
+    from discon_py.law.signals import INPUTS, OUTPUTS
+    page = reference_pages.records_markdown()
+    for s in INPUTS + OUTPUTS:
+        if s.record:
+            assert f"| {s.record} | `{s.name}` |" in page
+    for rec, value in FIXED_RECORDS:
+        assert f"| {rec} | {value:g} |" in page
+    assert "| 129 | `REC_ARRAY_SIZE` |" in page and "| 1 | `REC_STATUS` |" in page
+
+
+def test_the_error_page_lists_every_fault_and_error_type():
+    from discon_py.law.faults import DESCRIPTIONS, Fault
+    page = reference_pages.errors_markdown()
+    for f in Fault:
+        assert f"| {int(f)} | `{f.name}` |" in page and DESCRIPTIONS[f] in page
+    for _, names in reference_pages.ERROR_TYPES:
+        for name in names:
+            assert f"| `{name}` |" in page
+    messages = [m for _, m in reference_pages.library_messages()]
+    assert "accINFILE is a null pointer" in messages and len(messages) >= 10
+
+
+def test_the_docs_build_without_a_warning(tmp_path):
+    _need_sphinx()
+    run = _build(DOCS, tmp_path / "html")
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    assert "WARNING" not in run.stderr and "ERROR" not in run.stderr, run.stderr[-3000:]
+    cli = (tmp_path / "html" / "reference" / "cli.html").read_text()
+    assert "--n-seeds" in cli and "--cable-segments" in cli  # both parsers rendered by sphinx-argparse
+    api = (tmp_path / "html" / "reference" / "api.html").read_text()
+    assert 'id="discon_py.harness.controller.Controller"' in api  # autodoc imported the package
+    assert (tmp_path / "html" / "results" / "validation.html").exists()
+
+
+def test_a_broken_internal_link_fails_the_build(tmp_path):
+    """The check that guards the site: a page linking to a page that does not exist fails the build."""
+    _need_sphinx()
+    shutil.copytree(DOCS, tmp_path / "docs", ignore=shutil.ignore_patterns("_build"))
+    shutil.copy(ROOT / "CHANGELOG.md", tmp_path / "CHANGELOG.md")
+    page = tmp_path / "docs" / "howto" / "tune.md"
+    page.write_text(page.read_text() + "\nSee [the missing page](no_such_page.md).\n")
+    run = _build(tmp_path / "docs", tmp_path / "html")
+    assert run.returncode != 0
+    assert "no_such_page" in run.stderr
