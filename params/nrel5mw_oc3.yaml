@@ -22,8 +22,7 @@ turbine:
   air_density: 1.225               # standard air, kg/m^3
   performance_table: ../src/discon_py/data/Cp_Ct_Cq.NREL5MW.txt   # [ROSCO] surfaces
 platform:
-  # ASSUMPTION: a NAUTILUS-class semi-submersible ([REF]): restoring 2.2e9 N m/rad keeps the
-  # rated-thrust heel near 5 deg; inertia chosen for a 27 s pitch period; 3 % critical damping.
+  # [REF] the spar's one-DOF pitch equivalent (RAFT); damping an ASSUMPTION (3 % of critical).
   pitch_inertia: 2.88e10   # [REF] I_eff incl. added mass, kg m^2
   pitch_damping: 3.67e8   # ASSUMPTION 3 % of critical: 2 (0.03) sqrt(k_t J_t), N m s/rad
   pitch_stiffness: 1.30e9   # [REF] C_eff, N m/rad (hydrostatic and mooring)
@@ -61,7 +60,7 @@ actuators:
   cable_axial_stiffness: 2.99e7    # N: the OC3 catenary's chord stiffness at rest (3.48e4 N/m) x l_0 - T_0 (static catenary, 698 N/m wet)
   cable_pretension: 9.7e5          # [NREL] N: fairlead tension at rest (static catenary)
   cable_tension_max: 1.0e7         # ASSUMPTION N
-  cable_moment_per_length: -5.64e4 # N m per metre of DeltaL of a cable at azimuth 0: the line model at rest (was an assumed +5e7)
+  cable_moment_per_length: -5.64e4 # N m per metre of DeltaL of a cable at azimuth 0: the line model at rest
   cable_length_min: -2.0           # ASSUMPTION m
   cable_length_max: 2.0            # ASSUMPTION m
   cable_length_rate_max: 0.5       # ASSUMPTION m/s
@@ -155,7 +154,7 @@ controller:
     ki: 0.0
     kd: 0.0
     derivative_time_constant: 0.5
-    moment_max: 2.2e5              # the cable lines' authority at rest (a spar's lines meet it at its pitch centre; was 1e8)
+    moment_max: 2.2e5              # the cable lines' authority at rest (a spar's lines meet it at its pitch centre)
   safety:
     overspeed_protection: true
     overspeed_ratio: 1.5           # above the study's 20 % threshold so the study sees the peaks
@@ -163,7 +162,7 @@ tuning:
   pi_mode: baseline
   omega_pi: 0.2   # [ROSCO] NREL 5 MW spar tuning omega_pc 0.2 rad/s
   zeta_pi: 1.0   # [ROSCO] zeta_pc 1.0
-  omega_pi_detuned: 0.12           # detuned below the baseline (was equal to it: Baseline == Detuned, issue 14)
+  omega_pi_detuned: 0.12           # rad/s, below omega_pi: the detuned controller
   zeta_pi_detuned: 1.0
   omega_pi_low: 0.2                # paper, scheduled detuning
   zeta_pi_low: 1.0
@@ -171,7 +170,7 @@ tuning:
   zeta_pi_high: 0.7
   compensation: none
   m_beta: 0.5                      # paper, pitch compensation alone
-  stability_rule: platform_damping # issue 14: close all loops on eq:ss_model, keep the platform mode's damping >= platform_damping_min
+  stability_rule: platform_damping # close all loops on eq:ss_model, keep the platform mode's damping >= platform_damping_min
   platform_damping_min: 0.05
   phi_dot_max: 0.0174533           # paper: 1 deg/s
   wind_speed_min: 12.0

@@ -61,7 +61,7 @@ actuators:
   cable_axial_stiffness: 2.0e8     # ASSUMPTION N (a 0.25 m polyester rope)
   cable_pretension: 4.0e6          # ASSUMPTION N (400 t)
   cable_tension_max: 1.5e7         # ASSUMPTION N (1500 t, the winch brake slips beyond)
-  cable_moment_per_length: -2.64e7 # N m per metre of DeltaL of a cable at azimuth 0: the line model at rest (-EA g_0 / L_0^2; was an assumed +5e8)
+  cable_moment_per_length: -2.64e7 # N m per metre of DeltaL of a cable at azimuth 0: the line model at rest, -EA g_0 / L_0^2
   cable_length_min: -2.0           # ASSUMPTION m
   cable_length_max: 2.0            # ASSUMPTION m
   cable_length_rate_max: 2.0       # ASSUMPTION m/s
@@ -151,7 +151,7 @@ controller:
     ki: 0.0
     kd: 0.0
     derivative_time_constant: 0.5
-    moment_max: 1.05e8             # the cable lines' authority at rest (+-2 m of DeltaL each, 2100 kN of tension change; was 1e9)
+    moment_max: 1.05e8             # the cable lines' authority at rest (+-2 m of DeltaL each, 2100 kN of tension change)
   safety:
     overspeed_protection: true
     overspeed_ratio: 1.5           # above the study's 20 % threshold so the study sees the peaks

@@ -3,9 +3,7 @@
 # controller.schedule.kc_pitch [-9.1984] s = ROSCO's Fl_Kp for this model (as discon-py convert maps it) (Fl_Mode 2, rotational platform
 # velocity), its platform-rate low-pass controller.platform_rate.lowpass_frequency 0.213 rad/s
 # (F_FlCornerFreq) and constant torque above rated (controller.torque.region3_mode constant_torque,
-# ROSCO's VS_ConstPower 0): the shipped file (no floating feedback, constant power) is unstable in
-# OpenFAST (platform pitch oscillation growing to +-11 deg at a steady 16 m/s; with the feedback but
-# constant power, a growing oscillation near rated in turbulence).
+# ROSCO's VS_ConstPower 0).
 # Ballast: controller.features.ballast_control true; controller.ballast.average_time_constant 20 s and
 # actuators.ballast_moment_rate_max 2e6 N m/s (ASSUMPTION: a short settling time so a steady OpenFAST case settles
 # in a few hundred seconds); controller.ballast.integral_gain = 5.06179e+07 N m/(rad s) from

@@ -3,9 +3,7 @@
 # controller.schedule.kc_pitch [-9.1984] s = ROSCO's Fl_Kp for this model (as discon-py convert maps it) (Fl_Mode 2, rotational platform
 # velocity), its platform-rate low-pass controller.platform_rate.lowpass_frequency 0.213 rad/s
 # (F_FlCornerFreq) and constant torque above rated (controller.torque.region3_mode constant_torque,
-# ROSCO's VS_ConstPower 0): the shipped file (no floating feedback, constant power) is unstable in
-# OpenFAST (platform pitch oscillation growing to +-11 deg at a steady 16 m/s; with the feedback but
-# constant power, a growing oscillation near rated in turbulence).
+# ROSCO's VS_ConstPower 0).
 # Cables (geometry and moment per metre from the real mooring, see params/iea15mw_volturnus.yaml):
 # controller.features.cable_control true; controller.cable kp = ki = 0 and kd = 1e9 N m s/rad: a pitch-rate
 # damper sized to the cables' authority (moment_max 1e7 N m at 8 m of line; a pitch rate of 0.01 rad/s uses it

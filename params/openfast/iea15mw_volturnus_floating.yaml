@@ -3,9 +3,7 @@
 # controller.schedule.kc_pitch [-9.1984] s = ROSCO's Fl_Kp for this model (as discon-py convert maps it) (Fl_Mode 2, rotational platform
 # velocity), its platform-rate low-pass controller.platform_rate.lowpass_frequency 0.213 rad/s
 # (F_FlCornerFreq) and constant torque above rated (controller.torque.region3_mode constant_torque,
-# ROSCO's VS_ConstPower 0): the shipped file (no floating feedback, constant power) is unstable in
-# OpenFAST (platform pitch oscillation growing to +-11 deg at a steady 16 m/s; with the feedback but
-# constant power, a growing oscillation near rated in turbulence).
+# ROSCO's VS_ConstPower 0).
 turbine: {name: IEA 15 MW on VolturnUS-S, rotor_radius: 120.0, hub_height: 150.0, gearbox_ratio: 1.0,
   rotor_inertia: 310600000.0, generator_inertia: 0.0, generator_efficiency: 0.95756, rated_rotor_speed: 0.79168,
   min_rotor_speed: 0.5236, rated_generator_torque: 19786800.0, rated_power: 15000000.0, rated_wind_speed: 10.74,
