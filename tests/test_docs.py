@@ -80,3 +80,12 @@ def test_a_broken_internal_link_fails_the_build(tmp_path):
     run = _build(tmp_path / "docs", tmp_path / "html")
     assert run.returncode != 0
     assert "no_such_page" in run.stderr
+
+
+def test_the_readme_links_to_files_that_exist():
+    import re
+    text = (ROOT / "README.md").read_text()
+    links = [t for t in re.findall(r"\]\(([^)#\s]+)", text) if "://" not in t]
+    assert len(links) >= 15
+    missing = [t for t in links if not (ROOT / t).exists()]
+    assert missing == []
