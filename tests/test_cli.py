@@ -115,3 +115,21 @@ def test_an_error_is_one_line_naming_the_file_the_key_and_the_reason(tmp_path, c
     assert re.fullmatch(rf"discon-py check: error: {re.escape(str(missing))}: <file>: expected a readable .*", err)
     assert cli.main(["study", "params/usflowt.yaml", "-o", str(tmp_path / "x"), "--seeds", "1", "--n-seeds", "2"]) == 2
     assert capsys.readouterr().err.startswith("discon-py study: error: give --seeds (seed values) or --n-seeds")
+
+
+def test_an_output_that_cannot_be_written_is_a_failure_named_by_its_file(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    assert cli.main(["tune", "params/usflowt.yaml", "-o", str(blocker / "tuned.yaml")]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"discon-py tune: error: {blocker}") and ": <file>: " in err
+
+
+def test_convert_makes_the_output_folder(tmp_path, capsys):
+    rosco = pytest.importorskip("rosco", reason="needs ROSCO 2.10.6's example files: pip install --no-deps "
+                                                "rosco==2.10.6 (make test does)")
+    discon_in = (Path(rosco.__file__).resolve().parent.parent / "Examples" / "Test_Cases" / "IEA-15-240-RWT"
+                 / "IEA-15-240-RWT-UMaineSemi" / "IEA-15-240-RWT-UMaineSemi_DISCON.IN")
+    out = tmp_path / "new" / "folder" / "iea.yaml"
+    assert cli.main(["convert", str(discon_in), "-o", str(out)]) == 0
+    assert out.exists() and f"wrote {out}: IEA-15-240-RWT-UMaineSemi" in capsys.readouterr().out

@@ -245,6 +245,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ParameterError, TuningError) as e:
         print(error_message(args.command, e), file=sys.stderr)
         return 2
+    except OSError as e:  # an output that cannot be written: the command could not do its work
+        print(error_message(args.command, f"{e.filename}: <file>: {e.strerror}" if e.filename else e), file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

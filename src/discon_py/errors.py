@@ -124,7 +124,7 @@ EXIT_OK, EXIT_FAILURE, EXIT_USAGE = 0, 1, 2
 EXIT_STATUS_HELP = """exit status:
 
   0  success
-  1  failure: the command could not do its work (libpath before the build, an internal error)
+  1  failure: the work could not be done (an output not writable, no library built, a crash)
   2  usage or input error: bad arguments, or an input file, model or environment rejected
 """
 

@@ -85,6 +85,7 @@ def convert(discon_in: str | os.PathLike, output: str | os.PathLike,
             companion: str | os.PathLike | None = None) -> ParameterSet:
     """Write the complete discon_py parameter file equivalent to ``discon_in``."""
     ps, mp, origin, comp = _read(discon_in, companion, True)
+    Path(output).parent.mkdir(parents=True, exist_ok=True)
     ps.write(output, header=conversion_header(discon_in, mp, origin, comp))
     return ps
 
