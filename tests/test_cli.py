@@ -133,3 +133,13 @@ def test_convert_makes_the_output_folder(tmp_path, capsys):
     out = tmp_path / "new" / "folder" / "iea.yaml"
     assert cli.main(["convert", str(discon_in), "-o", str(out)]) == 0
     assert out.exists() and f"wrote {out}: IEA-15-240-RWT-UMaineSemi" in capsys.readouterr().out
+
+
+def test_the_readme_python_example_runs(monkeypatch):
+    blocks = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
+    assert blocks
+    monkeypatch.chdir(ROOT)
+    for block in blocks:
+        namespace: dict = {}
+        exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102 - the README's own example
+        assert namespace["out"]["fault"] == 0 and namespace["out"]["pitch_command"] > 0.0
