@@ -143,3 +143,11 @@ def test_the_readme_python_example_runs(monkeypatch):
         namespace: dict = {}
         exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102 - the README's own example
         assert namespace["out"]["fault"] == 0 and namespace["out"]["pitch_command"] > 0.0
+
+
+def test_study_says_what_a_bare_seeds_count_now_means(tmp_path, capsys):
+    assert cli.main(["study", "params/usflowt.yaml", "-o", str(tmp_path / "x"), "--seeds", "6",
+                     "--controllers", "nonsense"]) == 2
+    err = capsys.readouterr().err
+    assert "--seeds 6 is the one seed 6; for the seeds 1 to 6 write --n-seeds 6" in err
+    assert "discon-py study: error: unknown controller 'nonsense'" in err

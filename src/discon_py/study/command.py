@@ -85,6 +85,11 @@ def cli_study(args: argparse.Namespace) -> int:
     """``discon-py study PARAMS.yaml [MORE.yaml ...] -o DIR [--speeds 12 16 | --speed-step 4] [--n-seeds 2 | --seeds 1001 1002]
     [--duration 300] [--controllers ...] [--engine process|serial|dask|mpi] [--workers N] [--scheduler ADDR]``."""
     params = list(args.params) if isinstance(args.params, (list, tuple)) else [args.params]
+    seeds_given = getattr(args, "seeds", None) or []
+    seeds_given = [seeds_given] if isinstance(seeds_given, str) else list(seeds_given)
+    if len(seeds_given) == 1 and str(seeds_given[0]).isdigit() and 1 < int(seeds_given[0]) <= 100:
+        n = int(seeds_given[0])  # what --seeds N meant before it meant seed values
+        print(f"study: --seeds {n} is the one seed {n}; for the seeds 1 to {n} write --n-seeds {n}", file=sys.stderr)
     try:
         spec = spec_from_args(args)
         folders = output_folders(params, args.output)
