@@ -8,7 +8,7 @@ PtfmSurge, TTDspFA and TwrBsMyt.  For each it prints the rest position (the mean
 last 100 s), the period of the first cycles from the zero crossings of the motion about
 that rest position, and the peak-to-peak logarithmic decrement per cycle (linear damping
 ratio at that amplitude), the figures the built-in plant's platform section is checked
-against (README, "The built-in simulator against OpenFAST").
+against (docs/explanation/plant.md, "Where its parameters come from").
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_free_decay.py -o out/decay
     .venv/bin/python bench/openfast_free_decay.py -o out/decay --builtin params/iea15mw_volturnus.yaml --builtin-only
