@@ -30,7 +30,6 @@ root_doc = "index"
 exclude_patterns = ["_build", "validation_iea15mw.md"]  # included by results/validation.md
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_heading_anchors = 3
-suppress_warnings = ["myst.header"]
 
 # broken internal references are errors (with -W): every page link, heading anchor, :doc: and :ref:
 # target.  Python-domain roles in docstrings may name objects the curated API page does not document
