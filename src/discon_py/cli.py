@@ -122,23 +122,24 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("check", help="validate a parameter file and print a summary")
-    p.add_argument("params")
+    p.add_argument("params", help="parameter file (YAML)")
     p.set_defaults(func=_cmd_check)
 
     p = sub.add_parser("docs", help="write the parameter reference (Markdown)")
-    p.add_argument("-o", "--output", default="docs/parameters.md")
+    p.add_argument("-o", "--output", default="docs/parameters.md",
+                   help="the Markdown file to write (default docs/parameters.md)")
     p.set_defaults(func=_cmd_docs)
 
     p = sub.add_parser("libpath", help="print the absolute path of the built DISCON library")
     p.set_defaults(func=_cmd_libpath)
 
     p = sub.add_parser("build", help="(re)build the DISCON shared library (skipped when up to date)")
-    p.add_argument("-v", "--verbose", action="store_true")
+    p.add_argument("-v", "--verbose", action="store_true", help="show the compiler's commands")
     p.add_argument("-f", "--force", action="store_true", help="rebuild even if the library is up to date")
     p.set_defaults(func=_cmd_build)
 
     p = sub.add_parser("tune", help="tune gain schedules from the linear model; write a parameter file")
-    p.add_argument("params")
+    p.add_argument("params", help="parameter file (YAML) to tune")
     p.add_argument("-o", "--output", default=None, help="complete tuned parameter file to write")
     p.add_argument("--update-schedule", action="store_true",
                    help="rewrite the controller.schedule arrays of PARAMS in place (comments kept)")
@@ -146,20 +147,24 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also set the speed low-pass corner to tuning.speed_filter_frequency_ratio x omega_pi")
     p.add_argument("--plots", default=None, help="folder for PNG figures of the schedules")
     p.add_argument("--report", default=None, help="Markdown tuning report (default: next to the output)")
-    p.add_argument("--pi-mode", default=None, choices=("baseline", "detuned", "scheduled"))
-    p.add_argument("--compensation", default=None, choices=("none", "pitch", "torque", "dual"))
+    p.add_argument("--pi-mode", default=None, choices=("baseline", "detuned", "scheduled"),
+                   help="pitch PI tuning: one (omega, zeta), the detuned pair, or the scheduled detuning "
+                        "(default: the file's tuning.pi_mode)")
+    p.add_argument("--compensation", default=None, choices=("none", "pitch", "torque", "dual"),
+                   help="parallel compensation (default: the file's tuning.compensation)")
     p.set_defaults(func=_cmd_tune)
 
     p = sub.add_parser("sim", help="simulate one case on the built-in floating-turbine model")
-    p.add_argument("params")
+    p.add_argument("params", help="parameter file (YAML)")
     p.add_argument("--wind", type=float, default=16.0, help="mean wind speed (m/s)")
     p.add_argument("--wind-file", default=None, help="wind file: a hub-height series (.csv, .wnd or .hh) or a TurbSim field (.bts, sampled by "
                    "three blades at the steady rotor speed)")
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--duration", type=float, default=800.0)
+    p.add_argument("--seed", type=int, default=1, help="turbulence seed (default 1)")
+    p.add_argument("--duration", type=float, default=800.0, help="simulated time (s, default 800)")
     p.add_argument("--controller", default="baseline",
                    help="controller variant (discon_py.tuning.variants: as-is, baseline, detuned, ...)")
-    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"),
+                   help="IEC turbulence class (default B)")
     p.add_argument("--library", action="store_true", help="step the built DISCON library instead of the Numba law")
     p.add_argument("--steady", action="store_true", help="constant wind at --wind instead of turbulence")
     p.add_argument("--dt", type=float, default=0.01, help="plant time step (s)")
@@ -168,30 +173,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--output-every", type=int, default=1, help="write every n-th plant step")
     p.add_argument("--still-water", action="store_true",
                    help="no waves, whatever the file's platform.wave_height (default: the file's sea, seeded by --seed)")
-    p.add_argument("-o", "--output", required=True)
+    p.add_argument("-o", "--output", required=True, help="CSV time series to write")
     p.set_defaults(func=_cmd_sim)
 
     p = sub.add_parser("study", help="run the paper's controller study on one or more turbines and write a report")
     p.add_argument("params", nargs="+",
                    help="parameter file(s); with several, DIR gets the cross-turbine report and DIR/<stem>/ each "
                         "turbine's own")
-    p.add_argument("-o", "--output", required=True)
+    p.add_argument("-o", "--output", required=True, help="output folder of the report")
     _add_speeds(p, None, "each turbine's own, every integer speed between its rated and cut-out wind speed")
     p.add_argument("--speed-step", type=int, default=1,
                    help="keep every N-th m/s of each turbine's own wind speeds, from its first (default 1)")
     _add_seeds(p, None, "the seeds 1 to 6")
     p.add_argument("--n-seeds", type=int, default=None, metavar="N", help="the seeds 1 to N (instead of --seeds)")
-    p.add_argument("--duration", type=float, default=800.0)
+    p.add_argument("--duration", type=float, default=800.0, help="simulated time per case (s, default 800)")
     p.add_argument("--transient", type=float, default=200.0, help="seconds discarded at the start (default 200)")
     p.add_argument("--controllers", default=None,
                    help="comma list of controller names or the paper's labels (default all ten)")
-    p.add_argument("--engine", default="process", choices=("process", "serial", "dask", "mpi"))
+    p.add_argument("--engine", default="process", choices=("process", "serial", "dask", "mpi"),
+                   help="where the cases run (default: a local process pool)")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: the usable cores)")
     p.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a local cluster)")
     p.add_argument("--ballast-mode", default="closed_loop", choices=("closed_loop", "a_priori"),
                    help="closed-loop ballast integrator (default) or the paper's a-priori fixed ballast")
     p.add_argument("--dt", type=float, default=0.01, help="plant and controller time step (s)")
-    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"),
+                   help="IEC turbulence class (default B)")
     p.add_argument("--simulator", default="builtin", choices=("builtin", "openfast"),
                    help="the built-in simulator (default) or OpenFAST ($OPENFAST or PATH; TurbSim for the wind)")
     p.add_argument("--model", default=None, help="the OpenFAST model (.fst) of --simulator openfast")
@@ -199,22 +206,25 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_study)
 
     p = sub.add_parser("validate", help="the built-in simulator against OpenFAST on the same TurbSim winds")
-    p.add_argument("params")
+    p.add_argument("params", help="parameter file (YAML) of the turbine")
     p.add_argument("--model", required=True, help="the OpenFAST model (.fst) of the same turbine")
-    p.add_argument("-o", "--output", required=True)
+    p.add_argument("-o", "--output", required=True,
+                   help="output folder (validation.md, validation.json, a figure per case)")
     _add_speeds(p, ["14", "17", "20"], "14 17 20")
     _add_seeds(p, ["1", "2"], "1 2")
-    p.add_argument("--tmax", type=float, default=400.0)
-    p.add_argument("--transient", type=float, default=100.0)
-    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
+    p.add_argument("--tmax", type=float, default=400.0, help="simulated time per case (s, default 400)")
+    p.add_argument("--transient", type=float, default=100.0,
+                   help="seconds discarded before the statistics (default 100)")
+    p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"),
+                   help="IEC turbulence class (default B)")
     p.add_argument("--no-reuse", action="store_true",
                    help="run OpenFAST again even where OUTPUT holds a run of the same controller and wind")
-    p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
-    p.add_argument("discon_in")
-    p.add_argument("-o", "--output", required=True)
+    p.add_argument("discon_in", help="the ROSCO DISCON.IN to convert")
+    p.add_argument("-o", "--output", required=True, help="discon_py parameter file (YAML) to write")
     p.add_argument("--companion", default=None,
                    help="partial discon_py YAML with what DISCON.IN lacks (default: <DISCON.IN>.discon_py.yaml "
                         "if it exists)")

@@ -82,8 +82,8 @@ def output_folders(params: list[str], output) -> list[Path]:
 
 
 def cli_study(args: argparse.Namespace) -> int:
-    """``discon-py study PARAMS.yaml [MORE.yaml ...] -o DIR [--speeds 12 16 | --speed-step 4] [--n-seeds 2 | --seeds 1001 1002]
-    [--duration 300] [--controllers ...] [--engine process|serial|dask|mpi] [--workers N] [--scheduler ADDR]``."""
+    """``discon-py study PARAMS.yaml [MORE.yaml ...] -o DIR [--speeds 12 16 | --speed-step 4]
+    [--n-seeds 2 | --seeds 1001 1002] [--duration 300] [--controllers ...] [--engine process|serial|dask|mpi] [--workers N] [--scheduler ADDR]``."""
     params = list(args.params) if isinstance(args.params, (list, tuple)) else [args.params]
     seeds_given = getattr(args, "seeds", None) or []
     seeds_given = [seeds_given] if isinstance(seeds_given, str) else list(seeds_given)
