@@ -41,7 +41,7 @@ def rosco_input(deck, rosco: str | None) -> Path | None:
 
 
 def cli_identify(args: argparse.Namespace) -> int:
-    from ..errors import ParameterError
+    from ..errors import ParameterError, error_message
     from ..openfast.deck import Deck, DeckError
     from ..openfast.discovery import find_openfast
     from ..openfast.run import OpenFASTError
@@ -63,7 +63,7 @@ def cli_identify(args: argparse.Namespace) -> int:
         version = _openfast_version(exe)
         path = write(ident, controller, args.output, args.merge, version)
     except (ParameterError, DeckError, IdentificationError, OpenFASTError, OSError) as e:
-        print(f"discon-py identify: error: {e}", file=sys.stderr)
+        print(error_message("identify", e), file=sys.stderr)
         return 2
     reused = sum(r.get("reused", False) for r in ident.runs)
     print(f"wrote {path}: {len(ident.values)} identified values from {len(ident.runs)} OpenFAST runs "

@@ -229,7 +229,10 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
         from ..openfast.controllers import rosco_controller
         from ..openfast.initial_conditions import for_case
         tilt_speed = TILT_SPEED_PER_RATED * float(controller["rated_wind_speed"])
-        tilt = (rosco_controller(rosco_input), tilt_speed, for_case(deck.source, tilt_speed))
+        initial = for_case(deck.source, tilt_speed)  # a measured table of the model, where there is one
+        if initial.blade_pitch is None:  # else the controller's steady state
+            initial = for_case(deck.source, tilt_speed, controller)
+        tilt = (rosco_controller(rosco_input), tilt_speed, initial)
     first = [lambda s=s: experiments.held_mooring_loads(runner, s, 0.0) for s in offsets]
     first += [lambda: experiments.free_decay(runner, "pitch", pitch_guess, PITCH_DECAY_SECONDS),
               lambda: experiments.free_decay(runner, "surge", SURGE_DECAY_FRACTION * depth, SURGE_DECAY_SECONDS)]
