@@ -453,14 +453,27 @@ def test_start_up_failure_is_reported_on_every_call(library, host, tmp_path):
     assert run.returncode == 0, run.stderr
     assert [c.fail for c in run.calls] == [-1] * 4
     assert all("DISCON_PY_PYTHON" in c.message and str(tmp_path / "no" / "python") in c.message for c in run.calls)
-    # a Python without numpy / discon_py: start-up fails once and keeps failing
+    # a Python without numpy / discon_py: the library looks where the environment that built it has them
     base_python = Path(sys.base_prefix) / "bin" / f"python{sys.version_info[0]}.{sys.version_info[1]}"
     env = dict(os.environ, DISCON_PY_PYTHON=str(base_python))
     run = run_host(host, library, text, tmp_path, env=env, name="barepython")
     assert run.returncode == 0, run.stderr
+    assert [c.fail for c in run.calls] == [0, 0, 0, 0], [c.message for c in run.calls]
+    # an environment whose discon_py cannot be imported: start-up fails once and keeps failing, saying what
+    # to install or to use a pack
+    from library_support import python_environment
+    python, site = python_environment(tmp_path / "broken")
+    (site / "deps.pth").unlink()
+    (site / "discon_py").mkdir()
+    (site / "discon_py" / "__init__.py").write_text("raise ImportError('a broken discon_py')\n")
+    env = dict(os.environ, DISCON_PY_PYTHON=str(python))
+    run = run_host(host, library, text, tmp_path, env=env, name="brokenpython")
+    assert run.returncode == 0, run.stderr
     assert [c.fail for c in run.calls] == [-1] * 4
-    assert "could not import discon_py.discon.entry" in run.calls[0].message, run.calls[0].message
-    assert all(c.message.endswith(run.calls[0].message.split(": ", 1)[1]) for c in run.calls)
+    message = run.calls[0].message
+    assert "could not import discon_py.discon.entry: ImportError: a broken discon_py" in message, message
+    assert f"{python} -m pip install discon_py" in message and "discon-py pack FILE -o FILE.dpk" in message
+    assert all(c.message.endswith(message.split(": ", 1)[1]) for c in run.calls)
 
 
 def test_two_turbines_with_one_root_conflict_clearly(library, host, usflowt_full, tmp_path):

@@ -95,6 +95,28 @@ def _cmd_openfast(args: argparse.Namespace) -> int:
     return cli_openfast(args.args)
 
 
+# ---- discon-py pack (discon_py.discon.pack): a parameter file compiled ahead for a host without Python
+def _cmd_pack(args: argparse.Namespace) -> int:
+    from .discon.pack import SUFFIX, PackError, write_pack
+    output = args.output or str(Path(args.params).with_suffix(SUFFIX))
+    try:
+        path = write_pack(args.params, output)
+    except PackError as e:
+        print(f"discon-py: error: {e}", file=sys.stderr)
+        return 2
+    print(path)
+    return 0
+
+
+def _add_pack(sub) -> None:
+    p = sub.add_parser("pack", help="validate a parameter file (YAML or DISCON.IN) and write its pack, which the "
+                                    "DISCON library reads without Python (docs/deployment.md)")
+    p.add_argument("params")
+    p.add_argument("-o", "--output", default=None, help="the pack to write (default: PARAMS with suffix .dpk)")
+    p.set_defaults(func=_cmd_pack)
+# ---- end of discon-py pack
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="discon-py", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -204,6 +226,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fly discon_py (or ROSCO) in an OpenFAST model: discon-py openfast --help")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_openfast)
+    _add_pack(sub)
     return ap
 
 

@@ -57,6 +57,14 @@
  *   lines PATH                   -> "N <newlines in PATH>" (-1 if it cannot be read)
  *   exit CODE                    exit(CODE) at once, without the final call or dlclose,
  *                                other threads still running (the library's exit handlers run)
+ *   quiet N DT                   like run, printing nothing per call: then "Q ID N FAILED" (calls
+ *                                answering aviFAIL != 0) and the R line of the last call; the
+ *                                time goes on from the last `quiet` in double precision (record 2
+ *                                is its float32 rounding, as ServoDyn's)
+ *   pyinit                       -> "P <Py_IsInitialized()>" of the library's libpython (-1: none)
+ *   fork ... end                 fork: the child runs the block and exits (_exit 0) without the
+ *                                final call; the parent waits for it -> "W <exit status>", then
+ *                                goes on after the block (both write to OUTPUT, in turn)
  *
  * Exit status: 0, or 2 for a bad script, 3 if the library wrote past the
  * message buffer (record 49) or past the array.
@@ -66,6 +74,8 @@
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -102,6 +112,7 @@ struct turbine {
     double sig_mean[MAX_SIGNALS], sig_amp[MAX_SIGNALS], sig_omega[MAX_SIGNALS];
     int nfeedback;
     int fb_from[MAX_SIGNALS], fb_to[MAX_SIGNALS];
+    double clock;         /* `quiet`: the time of its last call */
 };
 
 struct interp {
@@ -316,7 +327,7 @@ static int matching_end(struct interp *in, int i, int last)
     for (int k = i; k < last; k++) {
         char word[32] = "";
         sscanf(in->lines[k], "%31s", word);
-        if (strcmp(word, "repeat") == 0)
+        if (strcmp(word, "repeat") == 0 || strcmp(word, "fork") == 0)
             depth++;
         else if (strcmp(word, "end") == 0 && --depth == 0)
             return k;
@@ -560,6 +571,43 @@ static void interp_lines(struct interp *in, int first, int last)
             for (long k = 0; k < n; k++)
                 interp_lines(in, i + 1, end);
             i = end;
+        } else if (strcmp(cmd, "fork") == 0) {
+            int end = matching_end(in, i, last);
+            fflush(NULL);
+            pid_t pid = fork();
+            if (pid < 0)
+                die(in, i, "fork failed");
+            if (pid == 0) {
+                interp_lines(in, i + 1, end);
+                fflush(NULL);
+                _exit(0);
+            }
+            int status = 0;
+            while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+            }
+            fprintf(in->out, "W %d\n", WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+            i = end;
+        } else if (strcmp(cmd, "quiet") == 0) {
+            struct turbine *t = current(in, i);
+            char *ns = strtok_r(NULL, " \t", &save), *dts = strtok_r(NULL, " \t", &save);
+            if (ns == NULL || dts == NULL)
+                die(in, i, "quiet N DT");
+            long n = strtol(ns, NULL, 10), failed = 0;
+            double dt = strtod(dts, NULL), seconds = 0;
+            if (t->clock == 0)
+                t->clock = (double)t->swap[1];
+            int fail = 0;
+            for (long k = 1; k <= n; k++) {
+                t->clock += dt;
+                apply_signals(t, t->clock, dt);
+                fail = call(in, t, 1, &seconds);
+                failed += fail != 0;
+            }
+            fprintf(in->out, "Q %d %ld %ld\n", in->cur, n, failed);
+            print_result(in, in->cur, 1, fail, seconds);
+        } else if (strcmp(cmd, "pyinit") == 0) {
+            int (*initialised)(void) = g_handle ? (int (*)(void))dlsym(g_handle, "Py_IsInitialized") : NULL;
+            fprintf(in->out, "P %d\n", initialised ? initialised() : -1);
         } else if (strcmp(cmd, "end") == 0) {
             die(in, i, "end without repeat");
         } else if (strcmp(cmd, "rss") == 0) {

@@ -82,18 +82,46 @@ int discon_py_check_checkpoint(const char *root, const char *checkpoint, const d
                                const double *state, int n_state, char *message, int message_size);
 """
 
-#: run once, by cffi, the first time the shim calls into Python
-INIT_CODE = f"""
+#: run once, by cffi, the first time the shim calls into Python; {paths}: where the
+#: building environment had discon_py and its dependencies (:func:`search_paths`)
+INIT_TEMPLATE = """
+import sys as _sys
 import traceback as _traceback
-from {MODULE_NAME} import ffi
+from {module} import ffi
+
+#: where the environment that built the library had discon_py and its dependencies
+_BUILD_PATHS = {paths!r}
+
+
+def _import_entry():
+    from discon_py.discon import entry
+    return entry
+
 
 try:
-    from discon_py.discon import entry as _entry
+    try:
+        _entry = _import_entry()
+    except ImportError:
+        # a Python of another environment (of the same version: the shim checked it): look, after its own
+        # paths, where the environment that built the library has discon_py, numpy and Numba
+        _added = [p for p in _BUILD_PATHS if p not in _sys.path]
+        if not _added:
+            raise
+        for _name in [m for m in _sys.modules if m == "discon_py" or m.startswith("discon_py.")]:
+            del _sys.modules[_name]
+        _sys.path.extend(_added)
+        _entry = _import_entry()
     _startup_error = None
 except BaseException as _e:
     _entry = None
-    _startup_error = "the embedded Python could not import discon_py.discon.entry: " + \\
-        "".join(_traceback.format_exception_only(type(_e), _e)).strip()
+    _startup_error = ("the embedded Python could not import discon_py.discon.entry: "
+                      + "".join(_traceback.format_exception_only(type(_e), _e)).strip()
+                      + " (sys.executable = " + _sys.executable
+                      + ("; also looked in " + ", ".join(_BUILD_PATHS) if _BUILD_PATHS else "")
+                      + "): install discon_py into this Python's environment (" + _sys.executable
+                      + " -m pip install discon_py, with numpy, numba, cffi and pyyaml), point DISCON_PY_PYTHON "
+                      + "at the python of an environment that has it, or convert the parameter file to a pack "
+                      + "with `discon-py pack FILE -o FILE.dpk` (the library reads a pack without Python)")
 
 
 def _write(message, size, text):
@@ -105,8 +133,7 @@ def _write(message, size, text):
 @ffi.def_extern()
 def discon_py_open(parameter_file, root, turbine, message, message_size):
     if _entry is None:
-        import sys
-        _write(message, message_size, _startup_error + " (sys.executable = " + sys.executable + ")")
+        _write(message, message_size, _startup_error)
         return -2
     return _entry.open_turbine(ffi, parameter_file, root, turbine, message, message_size)
 
@@ -124,6 +151,27 @@ def discon_py_close(root):
         return -2
     return _entry.close_turbine(ffi, root)
 """
+
+
+def search_paths(python: str) -> list[str]:
+    """Where the environment running this build has discon_py and its dependencies (the
+    folder holding the package, then site-packages): the embedded start-up looks there
+    when the host's Python is of another environment.  Only for a build that runs the
+    library's own Python (``discon-py build``); a ``pip install`` builds in a temporary
+    environment, and records none."""
+    if python != sys.executable:
+        return []
+    paths = [str(_PACKAGE.parent)]
+    for key in ("purelib", "platlib"):
+        p = sysconfig.get_paths()[key]
+        if p not in paths:
+            paths.append(p)
+    return paths
+
+
+def init_code(python: str) -> str:
+    """The embedded start-up code of a library that starts ``python``."""
+    return INIT_TEMPLATE.format(module=MODULE_NAME, paths=search_paths(python))
 
 
 def library_path() -> Path:
@@ -173,6 +221,66 @@ def tables_digest() -> str:
     return hashlib.sha256(json.dumps([faults, inputs]).encode()).hexdigest()[:16]
 
 
+def law_constants() -> list[str]:
+    """The header's defines of what a pack's first call needs besides the pack
+    (csrc/pack_reader.c): the layouts' hash, the pack format, the state and io
+    vector layout that :func:`discon_py.discon.entry.open_turbine` hands over."""
+    from ..law.faults import STEP_COMPLETED
+    from ..law.signals import IO_OUTPUTS, IO_SIZE, O
+    from ..law.state import STATE_SIZE, S
+    from ..params.record import RECORD_SIZE
+    from .entry import layout_hash
+    from .pack import FORMAT_VERSION, MAGIC, MAX_BYTES
+    return [
+        f"#define DISCON_PY_LAYOUT_HASH {_c_string(layout_hash())}",
+        f"#define DISCON_PY_PACK_MAGIC {_c_string(MAGIC.rstrip(bytes(1)).decode())}",
+        f"#define DISCON_PY_PACK_VERSION {FORMAT_VERSION}",
+        f"#define DISCON_PY_PACK_MAX_BYTES {MAX_BYTES}",
+        f"#define DISCON_PY_RECORD_SIZE {RECORD_SIZE}",
+        f"#define DISCON_PY_STATE_SIZE {STATE_SIZE}",
+        f"#define DISCON_PY_STEP_COMPLETED {STEP_COMPLETED}",
+        f"#define DISCON_PY_IO_FIRST {int(S.inputs)}",
+        f"#define DISCON_PY_IO_SIZE {IO_SIZE}",
+        f"#define DISCON_PY_IO_OUTPUTS {IO_OUTPUTS}",
+        f"#define DISCON_PY_STATE_FAULT_DETAIL {int(S.fault_detail)}",
+        f"#define DISCON_PY_OUTPUT_FAULT_INPUT {int(O.fault_input)}",
+    ]
+
+
+#: kinds of a record slot range in the header's DISCON_PY_SLOTS (csrc/pack_reader.c checks a pack by them)
+SLOT_KINDS = {"float": 0, "int": 1, "bool": 2, "enum": 3, "array": 4, "derived": 5, "table": 6}
+
+
+def _c_double(x: float | None, default: str) -> str:
+    return default if x is None else repr(float(x))
+
+
+def parameter_slots() -> list[str]:
+    """The header's table of the record's slot ranges, from the declarations
+    (:mod:`discon_py.params.declarations`): offset, slots, kind, range, choices,
+    capacity and key, so the shim can check a pack and name the key it refuses."""
+    from ..params.record import DERIVED, PACKED, TABLE, P
+    rows = []
+    for p in PACKED:
+        rows.append((int(P[p.name]), p.size, SLOT_KINDS[p.kind], _c_double(p.minimum, "-INFINITY"),
+                     _c_double(p.maximum, "INFINITY"), int(p.exclusive_minimum), len(p.choices), p.capacity,
+                     int(p.increasing), p.key))
+    for name in DERIVED:
+        rows.append((int(P[name]), 1, SLOT_KINDS["derived"], "-INFINITY", "INFINITY", 0, 0, 0, 0, f"{name} (derived)"))
+    for name, size in TABLE.items():
+        rows.append((int(P[name]), size, SLOT_KINDS["table"], "-INFINITY", "INFINITY", 0, 0, 0, 0,
+                     f"{name} (turbine.performance_table)"))
+    return [
+        "struct discon_py_slot { int offset; int size; int kind; double minimum; double maximum; "
+        "int exclusive_minimum; int n_choices; int capacity; int increasing; const char *key; };",
+        f"#define DISCON_PY_N_SLOTS {len(rows)}",
+        "static const struct discon_py_slot DISCON_PY_SLOTS[] = {",
+        *[f"    {{{o}, {n}, {k}, {lo}, {hi}, {ex}, {nc}, {cap}, {inc}, {_c_string(key)}}},"
+          for o, n, k, lo, hi, ex, nc, cap, inc, key in rows],
+        "};",
+    ]
+
+
 def header_text(python: str, compiled_sources: str = "") -> str:
     """The generated C header (``python``: recorded interpreter, "" to derive it;
     ``compiled_sources``: source hash of the linked compiled step, "" if none)."""
@@ -188,11 +296,14 @@ def header_text(python: str, compiled_sources: str = "") -> str:
         f"#define DISCON_PY_HAS_COMPILED_STEP {1 if compiled_sources else 0}",
         f"#define DISCON_PY_COMPILED_STEP_SOURCES {_c_string(compiled_sources)}",
         f"#define PY_VERSION_SHORT {_c_string(f'{sys.version_info[0]}.{sys.version_info[1]}')}",
+        f"#define DISCON_PY_SEARCH_PATHS {_c_string(repr(search_paths(python)))}",
         "#define DISCON_PY_MIN_RECORDS 129  /* an array too small to hold record 129 cannot state its size */",
         f"#define DISCON_PY_FAULT_RECORD_UNAVAILABLE ({int(Fault.RECORD_UNAVAILABLE)})",
         f"#define DISCON_PY_INPUT_TIME {int(I.time)}",
         f"#define DISCON_PY_N_FAULTS {len(faults)}",
         f"#define DISCON_PY_N_INPUTS {len(inputs)}",
+        *law_constants(),
+        *parameter_slots(),
         "struct discon_py_fault_text { int code; const char *name; const char *text; };",
         "struct discon_py_input_text { const char *name; const char *unit; int record; };",
         "static const struct discon_py_fault_text DISCON_PY_FAULTS[] = {",
@@ -217,7 +328,7 @@ def _compiler_options() -> dict:
     }
 
 
-def _ffi(sources: dict[str, str], include_dir: Path, step_object: Path | None):
+def _ffi(sources: dict[str, str], include_dir: Path, step_object: Path | None, init: str):
     """cffi's builder: ``sources[SHIM_NAME]`` as the module's source, the other
     ``.c`` files (written to ``include_dir`` with the headers) compiled beside it."""
     import cffi
@@ -229,7 +340,7 @@ def _ffi(sources: dict[str, str], include_dir: Path, step_object: Path | None):
         if step_object is not None else {"sources": others}
     ffi.set_source(MODULE_NAME, sources[SHIM_NAME], include_dirs=[str(include_dir)], **linked,
                    **_compiler_options())
-    ffi.embedding_init_code(INIT_CODE)
+    ffi.embedding_init_code(init)
     return ffi
 
 
@@ -298,7 +409,7 @@ def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: 
     runtime_source = c_source_path(RUNTIME_NAME).read_text()
     header = header_text(python, step["sources"] if step else "")
     digest = hashlib.sha256(json.dumps(
-        [sorted(texts.items()), runtime_source, header, EMBEDDING_API, INIT_CODE, _compiler_options(),
+        [sorted(texts.items()), runtime_source, header, EMBEDDING_API, init_code(python), _compiler_options(),
          cffi.__version__, sys.version, step]).encode()).hexdigest()
     stamp = out.with_name(out.name + ".build.json")
     if not force and out.exists() and stamp.exists():
@@ -313,7 +424,7 @@ def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: 
         (work / HEADER_NAME).write_text(header)
         for name, text in texts.items():
             (work / name).write_text(text)
-        ffi = _ffi(texts, work, Path(step["path"]) if step else None)
+        ffi = _ffi(texts, work, Path(step["path"]) if step else None, init_code(python))
         built = Path(ffi.compile(tmpdir=str(work), target=LIBRARY_NAME, verbose=verbose))
         staged = out.with_name(f".{out.name}.{os.getpid()}.tmp")
         shutil.copyfile(built, staged)

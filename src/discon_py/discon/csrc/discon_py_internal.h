@@ -14,6 +14,7 @@
  *                     (through Python) and releasing them
  *   checkpoint.c      writing and reading checkpoint files (iStatus -8, -9)
  *   log_writer.c      the log file of a turbine and its writer thread
+ *   pack_reader.c     a turbine's parameters from a pack (`discon-py pack`), read and checked without Python
  *   numba_runtime.c   (linked with the compiled step only) Numba runtime stand-ins
  *
  * Everything declared here is internal: the library exports DISCON and the
@@ -37,6 +38,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -72,6 +74,7 @@
 #define LOG_RING_ROWS 4096       /* rows buffered between the step and the writer thread */
 #define LOG_WAIT_MIN_NS 100000L /* the writer's wait between batches adapts between these */
 #define LOG_WAIT_MAX_NS 50000000L
+#define LOG_MAX_BYTES_DEFAULT (1LL << 30) /* a log file's size cap (DISCON_PY_LOG_MAX_BYTES), log_writer.c */
 
 /* the compiled record map, discon_py.discon.record_map.discon_step: io is this call's inputs and outputs
    (the state's own slots, or the log row of a logged call), last_io the previous call's */
@@ -113,6 +116,16 @@ struct discon_py_turbine {
 };
 
 
+/* the memory of a turbine whose parameters come from a pack (pack_reader.c): owned by the shim */
+struct pack_memory {
+    double *params;
+    double *state;
+    int32_t *log_columns;
+    char *log_header;
+    char *log_path;
+    char *parameter_file;
+};
+
 /* ------------------------------------------------------------------ state */
 
 enum { T_EMPTY = 0, T_ACTIVE = 1, T_FAILED = 2, T_CLOSED = 3 };
@@ -133,6 +146,8 @@ struct turbine {
     double *io;                    /* the io vector's home in the state (info.io_first) */
     double *last_io;               /* the last call's io vector: io, or a row of log's ring */
     char *parameter_file;
+    int from_pack;                 /* its parameters came from a pack: no Python serves it */
+    struct pack_memory pack;
     /* written by the turbine's own calls */
     int64_t calls;
     int64_t log_countdown;         /* calls until the next log row (1: this one) */
@@ -157,8 +172,10 @@ extern int g_python_mode;
 extern char g_python_program[4096];
 extern const char *g_python_source;
 extern char g_startup_error[STARTUP_ERROR_SIZE]; /* non-empty: permanent failure */
-extern _Atomic int g_startup_failed;
+extern _Atomic int g_startup_failed;    /* Python cannot serve a turbine: permanent (packs still run) */
 void startup_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+int start_python(void);
+void extend_python_path(void);          /* under g_lock, after start_python: _cffi_backend's path */                 /* under g_lock, before the first call into Python: 0, or -1 (startup_error) */
 
 /* ------------------------------------------------------------------ one DISCON call */
 
@@ -181,6 +198,10 @@ static inline int is_count(float v, double lo, double hi)
 struct log_writer {
     FILE *file;
     char *path;
+    char *header;                 /* the two header lines, written again at each rotation */
+    int64_t max_bytes;            /* the file's size cap (0: none), DISCON_PY_LOG_MAX_BYTES */
+    int64_t bytes;                /* the writer's count of the file's bytes */
+    int rotations;
     int size;                     /* slots of a row: the step's io vector; the columns are row[cols[k]], */
     int stride;                   /* k < ncols; doubles per ring row: size rounded up to a cache line */
     int ncols;
@@ -230,6 +251,15 @@ void forget_failure(const char *root, size_t len);
 #define QUOTED_N(s, n) (int)((n) < QUOTE_MAX ? (n) : QUOTE_MAX), (s), ((n) > QUOTE_MAX ? "..." : "")
 int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log);
 void release_turbine(struct turbine *t, char *err, size_t err_size);
+
+/* ------------------------------------------------------------------ packs (pack_reader.c) */
+
+int is_pack_file(const char *path);
+int open_pack(const char *path, const char *root, struct discon_py_turbine *info, struct pack_memory *m,
+              char *err, size_t err_size);
+void free_pack(struct pack_memory *m);
+int check_pack_checkpoint(const struct turbine *t, const char *path, const double *params, int n_params,
+                          const double *state, int n_state, char *err, size_t err_size);
 
 /* ------------------------------------------------------------------ checkpoints (checkpoint.c) */
 

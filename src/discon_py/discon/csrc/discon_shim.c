@@ -11,9 +11,10 @@
  * The shim is thin: it knows records, lifecycles, files and threads, not
  * control.  The control law and the record map are Python modules compiled
  * by Numba (discon_py.law.step, discon_py.discon.record_map); the shim calls the record map's
- * @cfunc through a function pointer.  Python is started by the library's
- * constructor (python_start.c); a turbine's first call opens it through
- * Python (registry.c).
+ * @cfunc through a function pointer.  A turbine's first call opens it through
+ * Python (registry.c), started then if it is not running yet (python_start.c),
+ * or, when accINFILE is a pack (`discon-py pack`), from the pack alone, with
+ * no Python at all (pack_reader.c).
  *
  * Hot path (this file).  Every iStatus = 1 call of an initialised turbine:
  * validate records 1, 49, 51 and 129, find the turbine by its avcOUTNAME
@@ -26,8 +27,9 @@
  * (at most record 49 bytes, NUL included) naming the file, key or record and
  * the reason; a warning answers aviFAIL = 1.  A start-up failure (Python,
  * Numba, the discon_py package) is permanent: every later call answers -1
- * with the same message.  A turbine whose initialisation failed answers -1
- * until it is initialised again (iStatus = 0).
+ * with the same message, except for turbines whose parameters come from a
+ * pack (pack_reader.c), which need no Python.  A turbine whose
+ * initialisation failed answers -1 until it is initialised again (iStatus = 0).
  */
 #include "discon_py_internal.h"
 
@@ -281,8 +283,11 @@ static void restart(struct call *c, struct turbine *t, int status, const char *i
                  "state or parameter layout (%s, this one has %s)", path, ck.layout_hash, t->info.layout_hash);
         refused = 1;
     } else {
-        int rc = discon_py_check_checkpoint(t->root, path, ck.params, (int)ck.head.n_params, ck.state,
-                                            (int)ck.head.n_state, err, (int)sizeof err);
+        int rc = t->from_pack
+            ? (check_pack_checkpoint(t, path, ck.params, (int)ck.head.n_params, ck.state, (int)ck.head.n_state,
+                                     err, sizeof err) == 0 ? 1 : -1)
+            : discon_py_check_checkpoint(t->root, path, ck.params, (int)ck.head.n_params, ck.state,
+                                         (int)ck.head.n_state, err, (int)sizeof err);
         if (rc != 1) {
             snprintf(t->failure, sizeof t->failure, "%s", rc == -1 ? err : "the checkpoint could not be checked");
             refused = 1;
@@ -346,12 +351,19 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
         }
     }
 
+    /* a pack needs no Python: it opens even after Python failed to start */
+    int infile_is_pack = infile != NULL && (is_pack_file(infile) || ends_with(infile, ".dpk"));
     pthread_mutex_lock(&g_lock);
     struct turbine *t = NULL;
     size_t root_len = root_length(outname, outname_len);
-    if (atomic_load_explicit(&g_startup_failed, memory_order_acquire)) { /* while this call waited for the lock */
-        fail(c, "%s", g_startup_error);
-        goto done;
+    if (atomic_load_explicit(&g_startup_failed, memory_order_acquire)) { /* perhaps while this call waited */
+        struct turbine *running = find_root(outname, root_len);
+        int pack_turbine = running != NULL && running->from_pack
+                           && atomic_load_explicit(&running->status, memory_order_acquire) == T_ACTIVE;
+        if (!pack_turbine && !(infile_is_pack && (istatus == STATUS_INIT || istatus == STATUS_RESTART))) {
+            fail(c, "%s", g_startup_error);
+            goto done;
+        }
     }
     if (istatus == STATUS_INIT || istatus == STATUS_RESTART)
         t = get_or_create(outname, outname_len);
@@ -464,10 +476,6 @@ void DISCON(float *avrSWAP, int *aviFAIL, const char *accINFILE, char *avcOUTNAM
     if (is_count(msg_size, 1, MAX_STRING))
         c.msg_cap = (size_t)msg_size;
 
-    if (atomic_load_explicit(&g_startup_failed, memory_order_acquire)) {
-        fail(&c, "%s", g_startup_error);
-        return;
-    }
     if (c.msg_cap == 0) {
         fail(&c, "record 49 (size of avcMSG) = %.9g: expected an integer in [1, %d]", (double)msg_size,
              MAX_STRING);
@@ -517,7 +525,8 @@ void DISCON(float *avrSWAP, int *aviFAIL, const char *accINFILE, char *avcOUTNAM
     if (istatus == STATUS_STEP) {
         struct turbine *t = find_outname(avrSWAP, avcOUTNAME, len);
         if (t != NULL && atomic_load_explicit(&t->status, memory_order_acquire) == T_ACTIVE
-            && t->owner == avrSWAP) {
+            && t->owner == avrSWAP
+            && (t->from_pack || !atomic_load_explicit(&g_startup_failed, memory_order_relaxed))) {
             c.root = t->root;
             step_turbine(&c, t, n_records);
             return;

@@ -6,6 +6,13 @@
  * the writer thread formats the rows and writes them, waking between
  * LOG_WAIT_MIN_NS and LOG_WAIT_MAX_NS apart depending on the rate of rows, and
  * flushes the file at least once a second.
+ *
+ * Size cap.  A log file never grows past DISCON_PY_LOG_MAX_BYTES bytes (the
+ * environment variable, read when the log opens; default LOG_MAX_BYTES_DEFAULT,
+ * 1 GiB; 0: no cap): the row that would take it past the cap first rotates it,
+ * renaming it to <log>.1 (replacing an older <log>.1) and starting <log> again
+ * with the two header lines.  A turbine's logs take at most twice the cap on
+ * disk, the newest rows in <log>, the ones before them in <log>.1.
  */
 #include "discon_py_internal.h"
 
@@ -144,6 +151,39 @@ void log_writer_wake(struct log_writer *w)
     pthread_mutex_unlock(&w->wake_lock);
 }
 
+/* close the full log, keep it as <log>.1, start <log> again with its header (the writer's side) */
+static void log_rotate(struct log_writer *w)
+{
+    if (fclose(w->file) != 0 && w->io_error == 0)
+        w->io_error = errno != 0 ? errno : EIO;
+    w->file = NULL;
+    size_t n = strlen(w->path) + 3;
+    char *old = malloc(n);
+    if (old == NULL) {
+        w->io_error = ENOMEM;
+        return;
+    }
+    snprintf(old, n, "%s.1", w->path);
+    if (rename(w->path, old) != 0 && w->io_error == 0)
+        w->io_error = errno;
+    free(old);
+    char why[128];
+    int fd = open_regular_file(w->path, O_WRONLY | O_CREAT | O_TRUNC, why, sizeof why);
+    w->file = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (w->file == NULL) {
+        if (fd >= 0)
+            close(fd);
+        w->io_error = errno != 0 ? errno : EIO;
+        return;
+    }
+    setvbuf(w->file, NULL, _IOFBF, 1 << 16);
+    size_t h = strlen(w->header);
+    if (fwrite(w->header, 1, h, w->file) != h)
+        w->io_error = errno != 0 ? errno : EIO;
+    w->bytes = (int64_t)h;
+    w->rotations++;
+}
+
 /* The writer formats rows in batches and then waits, for longer when the
  * batches are small: at a solver's pace of a few thousand rows per second it
  * wakes a few tens of times per second, not a thousand. (This wait and the
@@ -169,13 +209,17 @@ static void *log_writer_main(void *arg)
                 *p++ = k + 1 < w->ncols ? '\t' : '\n';
             }
             size_t n = (size_t)(p - line);
-            if (fwrite(line, 1, n, w->file) != n)
-                w->io_error = errno != 0 ? errno : EIO;
+            if (w->max_bytes > 0 && w->file != NULL && w->bytes + (int64_t)n > w->max_bytes
+                && w->bytes > (int64_t)strlen(w->header))
+                log_rotate(w);
+            if (w->file == NULL || fwrite(line, 1, n, w->file) != n)
+                w->io_error = w->file != NULL && errno != 0 ? errno : (w->io_error ? w->io_error : EIO);
+            w->bytes += (int64_t)n;
             atomic_store_explicit(&w->tail, tail + 1, memory_order_release);
         }
         if (stopping)
             break;
-        if (now_s() - last_flush > 1.0) {
+        if (now_s() - last_flush > 1.0 && w->file != NULL) {
             fflush(w->file);
             last_flush = now_s();
         }
@@ -185,7 +229,7 @@ static void *log_writer_main(void *arg)
             wait_ns = wait_ns * 2 < LOG_WAIT_MAX_NS ? wait_ns * 2 : LOG_WAIT_MAX_NS;
         log_writer_wait(w, tail, wait_ns);
     }
-    if (fclose(w->file) != 0 && w->io_error == 0)
+    if (w->file != NULL && fclose(w->file) != 0 && w->io_error == 0)
         w->io_error = errno != 0 ? errno : EIO;
     w->file = NULL;
     return NULL;
@@ -202,6 +246,7 @@ static void log_free(struct log_writer *w)
         pthread_mutex_destroy(&w->wake_lock);
     }
     free(w->path);
+    free(w->header);
     free(w->cols);
     free(w->line);
     free(w->ring);
@@ -228,14 +273,29 @@ struct log_writer *log_open(const struct discon_py_turbine *info, int append, ch
         log_free(w);
         return NULL;
     }
+    const char *cap = getenv("DISCON_PY_LOG_MAX_BYTES");
+    w->max_bytes = LOG_MAX_BYTES_DEFAULT;
+    if (cap != NULL && cap[0] != '\0') {
+        char *end = NULL;
+        errno = 0;
+        long long v = strtoll(cap, &end, 10);
+        if (errno != 0 || end == cap || *end != '\0' || v < 0) {
+            snprintf(err, err_size, "the environment variable DISCON_PY_LOG_MAX_BYTES = '%.40s': expected the "
+                     "largest size of a log file in bytes, an integer >= 0 (0: no cap)", cap);
+            log_free(w);
+            return NULL;
+        }
+        w->max_bytes = (int64_t)v;
+    }
     w->path = strdup(info->log_path);
+    w->header = strdup(info->log_header);
     w->cols = malloc(sizeof(int32_t) * (size_t)w->ncols);
     w->line = malloc((size_t)w->ncols * 32 + 2);
     size_t ring_bytes = sizeof(double) * (size_t)LOG_RING_ROWS * (size_t)w->stride;
     w->ring = aligned_alloc(64, ring_bytes);
     if (w->ring != NULL)
         memset(w->ring, 0, ring_bytes); /* fault the pages in now, not on the time step */
-    if (w->path == NULL || w->cols == NULL || w->line == NULL || w->ring == NULL) {
+    if (w->path == NULL || w->header == NULL || w->cols == NULL || w->line == NULL || w->ring == NULL) {
         snprintf(err, err_size, "out of memory for the log");
         log_free(w);
         return NULL;
@@ -268,6 +328,7 @@ struct log_writer *log_open(const struct discon_py_turbine *info, int append, ch
         log_free(w);
         return NULL;
     }
+    w->bytes = header ? (int64_t)strlen(info->log_header) : (int64_t)st.st_size; /* an appended log goes on */
     pthread_condattr_t cattr;
     pthread_condattr_init(&cattr);
     /* deadlines on the monotonic clock, or on the realtime clock where it cannot be set */

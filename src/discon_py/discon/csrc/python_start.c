@@ -1,12 +1,19 @@
 /*
  * python_start.c -- starting the Python interpreter the library runs discon_py in.
  *
- * The library's ELF constructor starts the Python interpreter of the
- * environment discon_py is installed in (see find_python()), with no signal
- * handlers, and releases the GIL.  When the library is loaded into a process
- * that already runs Python (a pytest harness using ctypes or cffi) it attaches
- * to that interpreter instead.  A start-up failure is permanent: every later
- * call answers aviFAIL = -1 with g_startup_error.
+ * Python starts when a turbine first needs it: the first call (iStatus 0 or
+ * -9) of a turbine whose accINFILE is a YAML parameter file or a ROSCO
+ * DISCON.IN (a pack needs no Python, pack_reader.c).  start_python() then
+ * starts the Python interpreter of the environment discon_py is installed in
+ * (see find_python()), with no signal handlers, and releases the GIL.  When
+ * the library is loaded into a process that already runs Python (a pytest
+ * harness, a ctypes host) it attaches to that interpreter instead, if it is
+ * the Python version the library was built for (the ELF constructor checks
+ * it).  Two copies of the library in one process (FAST.Farm) may start Python
+ * from two threads at once: the start holds an exclusive flock on libpython's
+ * file, which every copy opens.  A start-up failure is permanent for the
+ * turbines that need Python: every later call of such a turbine answers
+ * aviFAIL = -1 with g_startup_error (a pack's turbine still runs).
  */
 #include "discon_py_internal.h"
 
@@ -94,23 +101,84 @@ static int find_python(void)
     return -1;
 }
 
+/* loaded into a running Python of another version: why that Python cannot serve a parameter file */
+static char g_python_mismatch[STARTUP_ERROR_SIZE];
+
+static int same_version(const char *v)
+{
+    size_t n = strlen(PY_VERSION_SHORT);
+    return strncmp(v, PY_VERSION_SHORT, n) == 0 && (v[n] == '.' || v[n] == ' ' || v[n] == '\0');
+}
+
+static int attach(void)
+{
+    const char *v = Py_GetVersion();
+    if (!same_version(v)) {
+        snprintf(g_python_mismatch, sizeof g_python_mismatch,
+                 "loaded into a process running Python %.*s, but the library was built for Python %s: it cannot "
+                 "read a YAML or DISCON.IN parameter file in this process (that needs discon_py, numpy and Numba "
+                 "built for Python %s, and they are never loaded into another Python); deploy a pack instead "
+                 "(`discon-py pack FILE -o FILE.dpk`, read by the library without Python), or run the host from "
+                 "a Python %s environment with discon_py installed", (int)strcspn(v, " "), v, PY_VERSION_SHORT, PY_VERSION_SHORT,
+                 PY_VERSION_SHORT);
+        return -1;
+    }
+    g_python_mode = PY_ATTACHED;
+    return 0;
+}
+
 __attribute__((constructor))
 static void discon_py_library_loaded(void)
 {
-    if (Py_IsInitialized()) {
-        /* loaded into a running Python: use it, if it is the version we were built for */
-        const char *v = Py_GetVersion();
-        if (strncmp(v, PY_VERSION_SHORT, strlen(PY_VERSION_SHORT)) != 0 ||
-            (v[strlen(PY_VERSION_SHORT)] != '.' && v[strlen(PY_VERSION_SHORT)] != ' ')) {
-            startup_error("loaded into a process running Python %.20s, but the library was built for Python %s",
-                          v, PY_VERSION_SHORT);
-            return;
-        }
-        g_python_mode = PY_ATTACHED;
-        return;
+    if (Py_IsInitialized())
+        attach(); /* loaded into a running Python: use it, if it is the version we were built for */
+}
+
+/* the exclusive flock every copy of the library takes to start Python (on libpython's file); -1 if none */
+static int lock_python_start(void)
+{
+    Dl_info libpython;
+    if (dladdr((void *)&Py_InitializeFromConfig, &libpython) == 0 || libpython.dli_fname == NULL)
+        return -1;
+    int fd = open(libpython.dli_fname, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    while (flock(fd, LOCK_EX) != 0 && errno == EINTR)
+        ;
+    return fd;
+}
+
+static void unlock_python_start(int fd)
+{
+    if (fd >= 0) {
+        flock(fd, LOCK_UN);
+        close(fd);
     }
-    if (find_python() != 0)
-        return;
+}
+
+int start_python(void)
+{
+    if (g_python_mode != PY_NONE)
+        return 0;
+    if (atomic_load_explicit(&g_startup_failed, memory_order_acquire))
+        return -1;
+    if (g_python_mismatch[0]) {
+        startup_error("%s", g_python_mismatch);
+        return -1;
+    }
+    int lock = lock_python_start();
+    if (Py_IsInitialized()) { /* another copy of the library, or the host, started it since we were loaded */
+        unlock_python_start(lock);
+        if (attach() != 0) {
+            startup_error("%s", g_python_mismatch);
+            return -1;
+        }
+        return 0;
+    }
+    if (find_python() != 0) {
+        unlock_python_start(lock);
+        return -1;
+    }
 
     /* hosts dlopen us with RTLD_LOCAL: make libpython's symbols global so that
        extension modules (_cffi_backend, numpy, llvmlite) can resolve them */
@@ -131,11 +199,32 @@ static void discon_py_library_loaded(void)
         status = Py_InitializeFromConfig(&config);
     PyConfig_Clear(&config);
     if (PyStatus_Exception(status)) {
+        unlock_python_start(lock);
         startup_error("Python did not start from %s (from %s): %s%s%s", g_python_program, g_python_source,
                       status.func != NULL ? status.func : "", status.func != NULL ? ": " : "",
                       status.err_msg != NULL ? status.err_msg : "unknown error");
-        return;
+        return -1;
     }
     g_python_mode = PY_EMBEDDED;
     PyEval_SaveThread(); /* release the GIL: the hot path never takes it */
+    unlock_python_start(lock);
+    return 0;
+}
+
+/* before the first call into cffi's embedded module (under g_lock, Python running): a Python of
+ * another environment may lack cffi's _cffi_backend, which cffi imports before discon_py's own start-up
+ * code runs; then look, after that Python's own paths, where the environment that built the library
+ * has it (DISCON_PY_SEARCH_PATHS, as the start-up code does for discon_py itself) */
+void extend_python_path(void)
+{
+    static int done;
+    if (done || g_python_mode == PY_NONE || DISCON_PY_SEARCH_PATHS[0] == '\0')
+        return;
+    done = 1;
+    PyGILState_STATE gil = PyGILState_Ensure();
+    PyRun_SimpleString("import importlib.util as _u, sys as _s\n"
+                       "if _u.find_spec('_cffi_backend') is None:\n"
+                       "    _s.path.extend(p for p in " DISCON_PY_SEARCH_PATHS " if p not in _s.path)\n"
+                       "del _u, _s\n");
+    PyGILState_Release(gil);
 }

@@ -190,14 +190,42 @@ static void close_logs_at_exit(void)
     pthread_mutex_unlock(&g_lock);
 }
 
+/* pthread_atfork's child handler.  The child of a fork has only the forking
+ * thread: g_lock is initialised again (a fork while another thread was in the
+ * library's slow path would leave it held for ever), and the logs' writer
+ * threads are not there: the turbines the child inherits go on stepping
+ * without a log (the parent's writers own the files; their rings and
+ * buffers are left as they are, never written or flushed by the child), and
+ * the turbines the child opens log as usual.  A child must not fork while
+ * another of its threads is in a first call (docs/deployment.md). */
+static void child_after_fork(void)
+{
+    pthread_mutex_init(&g_lock, NULL);
+    int n = atomic_load_explicit(&g_count, memory_order_relaxed);
+    for (int i = 0; i < n; i++) {
+        struct turbine *t = atomic_load_explicit(&g_slots[i].turbine, memory_order_relaxed);
+        if (t != NULL)
+            t->log = NULL;
+    }
+}
+
+__attribute__((constructor))
+static void registry_loaded(void)
+{
+    pthread_atfork(NULL, NULL, child_after_fork);
+}
+
 void release_turbine(struct turbine *t, char *err, size_t err_size)
 {
     int e = log_close(t->log);
     t->log = NULL;
     if (e != 0 && err != NULL)
         snprintf(err, err_size, "writing the log failed: %s", strerror(e));
-    if (g_python_mode != PY_NONE && !atomic_load(&g_startup_failed))
+    if (t->from_pack)
+        free_pack(&t->pack);
+    else if (g_python_mode != PY_NONE && !atomic_load(&g_startup_failed))
         discon_py_close(t->root);
+    t->from_pack = 0;
     free(t->parameter_file);
     t->parameter_file = NULL;
     memset(&t->info, 0, sizeof t->info);
@@ -205,20 +233,48 @@ void release_turbine(struct turbine *t, char *err, size_t err_size)
     t->io = t->last_io = NULL; /* last_io may point into the ring freed above */
 }
 
-/* initialise a turbine from a parameter file; 0 or -1 with t->failure set */
+static int start_turbine(struct turbine *t, const struct discon_py_turbine *opened, const float *owner,
+                         int append_log);
+
+/* forget a turbine whose opening failed after its parameters were read (Python's record, or the pack's) */
+static void forget_opened(struct turbine *t)
+{
+    if (t->from_pack)
+        free_pack(&t->pack);
+    else
+        discon_py_close(t->root);
+    t->from_pack = 0;
+}
+
+/* initialise a turbine from a parameter file or a pack; 0 or -1 with t->failure set */
 int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log)
 {
-    static int at_exit_registered;
     t->failure[0] = '\0';
     struct discon_py_turbine info;
     memset(&info, 0, sizeof info);
     info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
     char message[sizeof t->failure];
     message[0] = '\0';
+    t->from_pack = is_pack_file(parameter_file) || ends_with(parameter_file, ".dpk");
+    if (t->from_pack) { /* read and checked here: no Python */
+        if (open_pack(parameter_file, t->root, &info, &t->pack, t->failure, sizeof t->failure) != 0) {
+            t->from_pack = 0;
+            return -1;
+        }
+        return start_turbine(t, &info, owner, append_log);
+    }
+    if (start_python() != 0) {
+        snprintf(t->failure, sizeof t->failure, "%s", g_startup_error);
+        return -1;
+    }
+    extend_python_path();
     int rc = discon_py_open(parameter_file, t->root, &info, message, (int)sizeof message);
     if (rc == 0) {
         startup_error("the embedded Python could not set up discon_py's cffi module (%s from %s; the "
-                      "reason is printed on stderr)", g_python_program[0] ? g_python_program : "the host's Python",
+                      "reason is printed on stderr): install cffi and discon_py into that Python's environment "
+                      "(python -m pip install discon_py), or convert the parameter file to a pack with "
+                      "`discon-py pack FILE -o FILE.dpk` (the library reads a pack without Python)",
+                      g_python_program[0] ? g_python_program : "the host's Python",
                       g_python_source[0] ? g_python_source : "the host process");
         snprintf(t->failure, sizeof t->failure, "%s", g_startup_error);
         return -1;
@@ -240,12 +296,21 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
         discon_py_close(t->root);
         return -1;
     }
+    return start_turbine(t, &info, owner, append_log);
+}
+
+/* the checks and set-up common to a turbine opened through Python and one from a pack */
+static int start_turbine(struct turbine *t, const struct discon_py_turbine *opened, const float *owner,
+                         int append_log)
+{
+    static int at_exit_registered;
+    struct discon_py_turbine info = *opened;
     if (info.io_first < 0 || info.io_size < 1 || info.io_first > info.n_state - info.io_size
         || info.io_outputs < 0 || info.io_outputs >= info.io_size) {
         snprintf(t->failure, sizeof t->failure, "the io vector (state slots %d + %d, outputs from %d) does not fit "
                  "the state (%d slots)", (int)info.io_first, (int)info.io_size, (int)info.io_outputs,
                  (int)info.n_state);
-        discon_py_close(t->root);
+        forget_opened(t);
         return -1;
     }
     t->info = info;
@@ -259,7 +324,7 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
     if (t->step == NULL) {
         snprintf(t->failure, sizeof t->failure, "the package chose the linked compiled step, but this library "
                  "was built without one: rebuild it with `discon-py build`");
-        discon_py_close(t->root);
+        forget_opened(t);
         return -1;
     }
     t->parameter_file = strdup(info.parameter_file);
