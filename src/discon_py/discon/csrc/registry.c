@@ -195,7 +195,8 @@ static void close_logs_at_exit(void)
  * library's slow path would leave it held for ever), and the logs' writer
  * threads are not there: the turbines the child inherits go on stepping
  * without a log (the parent's writers own the files; their rings and
- * buffers are left as they are, never written or flushed by the child), and
+ * buffers are left as they are, the buffered rows discarded so that no exit or
+ * fflush of the child writes them a second time), and
  * the turbines the child opens log as usual.  A child must not fork while
  * another of its threads is in a first call (docs/deployment.md). */
 static void child_after_fork(void)
@@ -204,8 +205,11 @@ static void child_after_fork(void)
     int n = atomic_load_explicit(&g_count, memory_order_relaxed);
     for (int i = 0; i < n; i++) {
         struct turbine *t = atomic_load_explicit(&g_slots[i].turbine, memory_order_relaxed);
-        if (t != NULL)
+        if (t != NULL && t->log != NULL) {
+            if (t->log->file != NULL)
+                __fpurge(t->log->file); /* the parent's buffered rows: never written by the child's exit */
             t->log = NULL;
+        }
     }
 }
 
