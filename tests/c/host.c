@@ -57,10 +57,12 @@
  *   lines PATH                   -> "N <newlines in PATH>" (-1 if it cannot be read)
  *   exit CODE                    exit(CODE) at once, without the final call or dlclose,
  *                                other threads still running (the library's exit handlers run)
- *   quiet N DT                   like run, printing nothing per call: then "Q ID N FAILED" (calls
- *                                answering aviFAIL != 0) and the R line of the last call; the
- *                                time goes on from the last `quiet` in double precision (record 2
- *                                is its float32 rounding, as ServoDyn's)
+ *   quiet N DT [EVERY]           like run, printing nothing per call (or the R line of every
+ *                                EVERY-th call): then "Q ID N FAILED" (calls answering aviFAIL != 0)
+ *                                and the R line of the last call; the time goes on from the last
+ *                                `quiet` in double precision (record 2 is its float32 rounding, as
+ *                                ServoDyn's)
+ *   sameclock ID                 the current turbine's `quiet` time := turbine ID's
  *   pyinit                       -> "P <Py_IsInitialized()>" of the library's libpython (-1: none)
  *   fork ... end                 fork: the child runs the block and exits (_exit 0) without the
  *                                final call; the parent waits for it -> "W <exit status>", then
@@ -590,9 +592,10 @@ static void interp_lines(struct interp *in, int first, int last)
         } else if (strcmp(cmd, "quiet") == 0) {
             struct turbine *t = current(in, i);
             char *ns = strtok_r(NULL, " \t", &save), *dts = strtok_r(NULL, " \t", &save);
+            char *every_s = strtok_r(NULL, " \t", &save);
             if (ns == NULL || dts == NULL)
-                die(in, i, "quiet N DT");
-            long n = strtol(ns, NULL, 10), failed = 0;
+                die(in, i, "quiet N DT [EVERY]");
+            long n = strtol(ns, NULL, 10), failed = 0, every = every_s ? strtol(every_s, NULL, 10) : 0;
             double dt = strtod(dts, NULL), seconds = 0;
             if (t->clock == 0)
                 t->clock = (double)t->swap[1];
@@ -602,9 +605,17 @@ static void interp_lines(struct interp *in, int first, int last)
                 apply_signals(t, t->clock, dt);
                 fail = call(in, t, 1, &seconds);
                 failed += fail != 0;
+                if (every > 0 && k % every == 0 && k != n)
+                    print_result(in, in->cur, 1, fail, seconds);
             }
             fprintf(in->out, "Q %d %ld %ld\n", in->cur, n, failed);
             print_result(in, in->cur, 1, fail, seconds);
+        } else if (strcmp(cmd, "sameclock") == 0) {
+            char *ids = strtok_r(NULL, " \t", &save);
+            int id = ids ? atoi(ids) : -1;
+            if (id < 0 || id >= MAX_TURBINES || !in->t[id].used)
+                die(in, i, "sameclock ID");
+            current(in, i)->clock = in->t[id].clock;
         } else if (strcmp(cmd, "pyinit") == 0) {
             int (*initialised)(void) = g_handle ? (int (*)(void))dlsym(g_handle, "Py_IsInitialized") : NULL;
             fprintf(in->out, "P %d\n", initialised ? initialised() : -1);
