@@ -33,7 +33,10 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   time, with a warm Numba cache and with an empty one (NUMBA_CACHE_DIR set
   to a new temporary folder), K times each with the linked compiled step,
   and K and 2 times with the JIT-compiled step (the fallback after an edit
-  of the sources).
+  of the sources); and K times from the same parameter file's pack
+  (`discon-py pack`, read by the shim without starting Python), alternating
+  with the YAML start-ups of the linked step.  ``--startup-only`` runs this
+  part alone.
 
 ``--write`` appends the Markdown summary to BENCHMARKS.md.
 """
@@ -126,6 +129,62 @@ def load_average() -> str:
         return "?"
 
 
+def startup_runs(host, library, work: Path, infile: Path, step: str, cache: str, runs: int,
+                 name: str) -> list[tuple[float, float]]:
+    """(dlopen, first call) seconds of ``runs`` fresh host processes opening ``infile``."""
+    first = "\n".join(["load", *turbine_lines(0, infile, work / "start", "ours")]) + "\n"
+    out = []
+    for r in range(runs):
+        env = dict(os.environ, DISCON_PY_STEP=step)
+        if cache == "empty":
+            env["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba_cache_", dir=work)
+        run = run_host(host, library, first, work, env=env, name=f"start_{name}{r}", timeout=600)
+        assert run.calls and run.calls[0].fail == 0, (run.calls[0].message if run.calls else run.stderr)
+        out.append((run.loads[0], run.calls[0].seconds))
+    return out
+
+
+def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, load_before: str,
+                 started: float) -> int:
+    """The start-up part alone: YAML (linked compiled step, warm cache) against its pack, alternating."""
+    startup_runs(host, library, work, ours, "compiled", "warm", 1, "prime")
+    yaml_runs, pack_runs = [], []
+    for r in range(args.startup):
+        yaml_runs += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"yaml{r}_")
+        pack_runs += startup_runs(host, library, work, ours_pack, "compiled", "warm", 1, f"pack{r}_")
+    load_after = load_average()
+    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((line.split(":", 1)[1].strip() for line in cpu.splitlines() if line.startswith("Model name")), "?")
+
+    def row(label: str, xs: list[tuple[float, float]], target: float) -> str:
+        total = [a + b for a, b in xs]
+        m = statistics.median(total)
+        return (f"| {label} | {len(xs)} | {1e3 * statistics.median(a for a, _ in xs):.1f} | "
+                f"{1e3 * statistics.median(b for _, b in xs):.1f} | {1e3 * m:.1f} | {1e3 * min(total):.1f} | "
+                f"{1e3 * max(total):.1f} | <= {1e3 * target:.0f} | {'met' if m <= target else '**missed**'} |")
+    lines = [
+        "",
+        "## DISCON library start-up: YAML against its pack (bench/bench_library.py --startup-only)",
+        "",
+        f"Command: `.venv/bin/python bench/bench_library.py --startup-only --startup {args.startup}"
+        f"{' --write' if args.write else ''}`",
+        f"Machine: {os.cpu_count()} cores, `lscpu`: {model}; {platform.system()} {platform.release()}, "
+        f"Python {platform.python_version()}; load average {load_before} at the start, {load_after} at the end "
+        f"(the machine is shared); {time.time() - started:.0f} s.",
+        "",
+        "Start-up in a fresh C host process each time (dlopen, then the first call, iStatus 0), the full USFLOWT "
+        "law, the two forms alternating (ms):",
+        "",
+        "| parameter file | runs | dlopen | first call | total, median | min | max | target | met? |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        row("YAML (starts Python, linked compiled step)", yaml_runs, 0.5),
+        row("its pack (`discon-py pack`, no Python)", pack_runs, 0.05),
+        "",
+    ]
+    publish("\n".join(lines), args.write)
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--calls", type=int, default=1_000_000)
@@ -136,6 +195,7 @@ def main() -> int:
     ap.add_argument("--pace-ns", type=int, default=20_000)
     ap.add_argument("--work-kb", type=int, default=1024,
                     help="the logging runs again with the host storing to this many KiB between calls (0: not)")
+    ap.add_argument("--startup-only", action="store_true", help="only the start-up part")
     ap.add_argument("--write", action="store_true", help="append the summary to BENCHMARKS.md")
     args = ap.parse_args()
 
@@ -152,6 +212,11 @@ def main() -> int:
     rosco = rosco_input(work)
     load_before = load_average()
     started = time.time()
+
+    from discon_py.discon.pack import write_pack
+    ours_pack = write_pack(ours, work / "usflowt_all_features.dpk")
+    if args.startup_only:
+        return startup_only(args, host, library, work, ours, ours_pack, load_before, started)
 
     # ---- per call, alternating
     per_call = {"ours": [], "jit": [], "rosco": []}
