@@ -232,3 +232,34 @@ def test_sixteen_threads_start_and_step_at_once(library, host, case, tmp_path):
         assert all(c.fail == 0 for c in out.calls), (k, [c.message for c in out.calls if c.fail][:1])
         got = np.array([c.values for c in out.calls[:-1]], dtype=np.float32)
         np.testing.assert_array_equal(got, case["expected"], err_msg=f"thread {k}")
+
+
+def test_openfast_flies_the_pack_as_the_yaml_file(library, tmp_path):
+    """OpenFAST (ServoDyn through dlopen) on the IEA 15 MW UMaine semi at a steady 14 m/s for 4 s, once with
+    the shipped parameter file and once with its pack as DLL_InFile: the same outputs, bit for bit."""
+    import dataclasses
+    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    from discon_py.openfast import discovery, rosco_files
+    from discon_py.openfast.case import WindSpec, run_case
+    from discon_py.openfast.controllers import discon_py_controller
+    try:
+        openfast = discovery.find_openfast()
+    except discovery.ExecutableNotFound:
+        pytest.skip("OpenFAST not found: set $OPENFAST or put openfast on PATH")
+    try:
+        model = rosco_files.umaine_semi_model()
+    except rosco_files.RoscoNotFound as e:
+        pytest.skip(f"the ROSCO wheel's IEA-15-240-RWT-UMaineSemi model is not available ({e})")
+    params = Path(__file__).resolve().parents[1] / "params" / "iea15mw_volturnus.yaml"
+    yaml_setup = discon_py_controller(params, tmp_path / "yaml")
+    dpk = pack.write_pack(yaml_setup.input_file, tmp_path / "iea15mw.dpk")
+    pack_setup = dataclasses.replace(yaml_setup, input_file=dpk)
+    wind = WindSpec("steady", 14.0)
+    results = [run_case(model, setup, wind, 4.0, tmp_path / name, transient=2.0, progress=False,
+                        openfast=openfast, name="discon_py")
+               for name, setup in (("yaml", yaml_setup), ("pack", pack_setup))]
+    assert results[1].info["controller_input"] == str(dpk)
+    for channel in ("BldPitch1", "GenTq", "GenSpeed", "PtfmPitch"):
+        a, b = (r.output.si(channel) for r in results)
+        assert a.size > 50 and np.isfinite(a).all()
+        np.testing.assert_array_equal(a, b, err_msg=channel)

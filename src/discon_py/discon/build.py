@@ -229,8 +229,8 @@ def law_constants() -> list[str]:
     from ..law.signals import IO_OUTPUTS, IO_SIZE, O
     from ..law.state import STATE_SIZE, S
     from ..params.record import RECORD_SIZE
-    from .entry import layout_hash
-    from .pack import FORMAT_VERSION, MAGIC, MAX_BYTES
+    from ..law.state import layout_hash
+    from .pack_format import FORMAT_VERSION, MAGIC, MAX_BYTES
     return [
         f"#define DISCON_PY_LAYOUT_HASH {_c_string(layout_hash())}",
         f"#define DISCON_PY_PACK_MAGIC {_c_string(MAGIC.rstrip(bytes(1)).decode())}",

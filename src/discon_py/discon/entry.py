@@ -28,7 +28,6 @@ message names the file, key and reason); -2 the library cannot start at all
 """
 from __future__ import annotations
 
-import hashlib
 import os
 import sys
 import threading
@@ -41,7 +40,7 @@ import numpy as np
 from ..errors import ParameterError
 from ..law.faults import STEP_COMPLETED
 from ..law.signals import INPUTS, IO_OUTPUTS, IO_SIZE, OUTPUTS, O
-from ..law.state import BLOCKS, STATE_SIZE, S, new_state
+from ..law.state import STATE_SIZE, S, layout_hash, new_state
 from ..params.parameter_file import ParameterSet
 
 OK, TURBINE_ERROR, STARTUP_ERROR = 1, -1, -2
@@ -50,11 +49,6 @@ LOG_SUFFIX = ".discon_py.tsv"
 CHECKPOINT_SUFFIX = ".discon_py.chkp"
 
 
-def layout_hash() -> str:
-    """Version of the parameter-record and state layouts (stored in checkpoints)."""
-    from ..params.record import LAYOUT_HASH
-    state = ";".join(f"{name}:{n}" for name, n, _ in BLOCKS)
-    return LAYOUT_HASH + hashlib.sha1(state.encode()).hexdigest()[:16]
 
 
 #: parameter sets loaded by :func:`load_parameters`: (path as given, absolute path) ->

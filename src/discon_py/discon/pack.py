@@ -45,15 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: the first 8 bytes of every pack (the shim recognises a pack by them, whatever the file's name)
-MAGIC = b"DPYPACK\0"
-#: version of the format written here and the only one the shim reads
-FORMAT_VERSION = 1
-#: the fixed header: magic, 8 uint32, three hash fields
-HEAD = struct.Struct("<8s8I48s48s24s")
-#: largest pack the shim reads (a record is about 60 kB)
-MAX_BYTES = 1 << 22
-SUFFIX = ".dpk"
+from .pack_format import FORMAT_VERSION, HEAD, MAGIC, MAX_BYTES, SUFFIX  # noqa: F401  (re-exported)
 
 _FNV_OFFSET, _FNV_PRIME = 14695981039346656037, 1099511628211
 
@@ -137,7 +129,7 @@ def write_pack(parameter_file: str | os.PathLike, output: str | os.PathLike,
     Raises :class:`~discon_py.errors.ParameterError` for a bad parameter file and
     :class:`PackError` when the library could not run the pack: built without a
     compiled step, or from other sources or declarations than this package's."""
-    from .entry import layout_hash
+    from ..law.state import layout_hash
     from .build import build_info, tables_digest
     from .numba_cache import imported_source_hash
     hashes = library_hashes(library)

@@ -114,6 +114,14 @@ S = IntEnum("S", _OFF)
 assert S.outputs == S.inputs + IO_OUTPUTS, "the state's inputs and outputs must form one io vector"
 
 
+def layout_hash() -> str:
+    """Version of the parameter-record and state layouts (stored in checkpoints and packs)."""
+    import hashlib
+    from ..params.record import LAYOUT_HASH
+    state = ";".join(f"{name}:{n}" for name, n, _ in BLOCKS)
+    return LAYOUT_HASH + hashlib.sha1(state.encode()).hexdigest()[:16]
+
+
 def new_state() -> np.ndarray:
     """A fresh, uninitialised state vector: the law initialises it on its first call."""
     return np.zeros(STATE_SIZE, dtype=np.float64)
