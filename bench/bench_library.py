@@ -173,11 +173,11 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
         f"(the machine is shared); {time.time() - started:.0f} s.",
         "",
         "Start-up in a fresh C host process each time (dlopen, then the first call, iStatus 0), the full USFLOWT "
-        "law, the two forms alternating (ms):",
+        "law, the two forms alternating (ms); the target is issue 30's, the first call within 50 ms:",
         "",
         "| parameter file | runs | dlopen | first call | total, median | min | max | target | met? |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
-        row("YAML (starts Python, linked compiled step)", yaml_runs, 0.5),
+        row("YAML (starts Python, linked compiled step)", yaml_runs, 0.05),
         row("its pack (`discon-py pack`, no Python)", pack_runs, 0.05),
         "",
     ]
