@@ -214,3 +214,45 @@ def test_pack_command_refuses_a_bad_parameter_file_and_a_stale_library(full, tmp
         "layout_hash": "x", "build_hash": "y", "tables_hash": "z"})
     with pytest.raises(pack.PackError, match="rebuild it with `discon-py build`, then pack again"):
         pack.write_pack(yaml_path, tmp_path / "stale.dpk")
+
+
+def test_random_header_fields_and_record_values_never_crash_the_host(library, host, full, tmp_path):
+    """300 packs with random header fields, random lengths or a non-finite value in a random record slot,
+    each with a correct checksum: every one is refused with aviFAIL = -1, naming the file (but those whose
+    change keeps them valid), and the host (60 packs per process) neither crashes nor writes past a buffer."""
+    rng = np.random.default_rng(30)
+    data = full[2].read_bytes()
+    n_params = pack.HEAD.unpack_from(data)[2]
+    names = ["n_params", "log_decimation", "n_log_columns", "name_len", "source_len", "log_header_len"]
+    lines = []
+    valid = set()  # changes that keep the pack valid: a log decimation within range, lengths moved
+    for k in range(300):
+        if k % 3 == 2:
+            slot = int(rng.integers(0, n_params))
+            bad = _rewrite(data, record={slot: float(rng.choice([np.nan, np.inf, -np.inf]))})
+        else:
+            field = names[int(rng.integers(0, len(names)))]
+            value = int(rng.choice([0, 1, 2 ** 31, 2 ** 32 - 1, int(rng.integers(0, 100_000))]))
+            head = {field: value}
+            if k % 3 == 1:  # a length change that keeps the total size: move bytes between two strings
+                head = {"name_len": max(0, pack.HEAD.unpack_from(data)[5] - 3),
+                        "source_len": pack.HEAD.unpack_from(data)[6] + 3}
+            if k % 3 == 1 or (field == "log_decimation" and value <= 2 ** 30):
+                valid.add(k)
+            bad = _rewrite(data, head)
+        path = tmp_path / f"fuzz{k}.dpk"
+        path.write_bytes(bad)
+        lines.append([f"turbine {k % 60} {path} {tmp_path}/F{k}", "set 3 0.02", "step 0"])
+    calls = []
+    for first in range(0, 300, 60):  # the host has 64 turbine slots: 60 packs per process
+        run = run_host(host, library, script("load", "check on", *sum(lines[first:first + 60], [])), tmp_path,
+                       timeout=600, name=f"fuzz{first}")
+        assert run.returncode == 0, run.stderr[-2000:]
+        assert not run.violations, run.violations[:3]
+        calls += run.calls
+    assert len(calls) == 300
+    for k, c in enumerate(calls):
+        if c.fail == 0:
+            assert k in valid, (k, "accepted")
+            continue
+        assert c.fail == -1 and f"fuzz{k}.dpk: refused: " in c.message, (k, c.message)
