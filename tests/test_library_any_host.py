@@ -263,3 +263,27 @@ def test_openfast_flies_the_pack_as_the_yaml_file(library, tmp_path):
         a, b = (r.output.si(channel) for r in results)
         assert a.size > 50 and np.isfinite(a).all()
         np.testing.assert_array_equal(a, b, err_msg=channel)
+
+
+def test_two_copies_of_the_library_start_packs_at_once(library, case, tmp_path):
+    """Two copies of the library file in one process (FAST.Farm may load one per turbine), their first
+    calls at the same moment from two threads: with packs both run, and give the same commands.  (With
+    YAML files the second copy's cffi module clashes with the first's: docs/deployment.md.)"""
+    import shutil
+    exe = tmp_path / "two_copies"
+    source = Path(__file__).resolve().parent / "c" / "two_copies.c"
+    subprocess.run([os.environ.get("CC") or shutil.which("cc") or "cc", "-O2", "-Wall", "-o", str(exe), str(source),
+                    "-ldl", "-lpthread"], check=True, capture_output=True, text=True)
+    copies = [tmp_path / f"copy{k}" / "libdiscon_py.so" for k in range(2)]
+    for c in copies:
+        c.parent.mkdir()
+        shutil.copyfile(library, c)
+    for attempt in range(3):
+        out = subprocess.run([str(exe), str(copies[0]), str(copies[1]), str(case["pack"]), str(tmp_path / f"R{attempt}_"),
+                              "200"], capture_output=True, text=True, timeout=120)
+        assert out.returncode == 0, out.stderr
+        lines = sorted(line for line in out.stdout.splitlines() if line.startswith("T "))
+        assert len(lines) == 2, out.stdout
+        fields = [line.split(" | ")[0].split() for line in lines]
+        assert [f[2:4] for f in fields] == [["0", "0"], ["0", "0"]], lines  # first call and 200 steps all OK
+        assert fields[0][4] == fields[1][4] and float(fields[0][4]) > 0  # the same last pitch command

@@ -222,9 +222,16 @@ void extend_python_path(void)
         return;
     done = 1;
     PyGILState_STATE gil = PyGILState_Ensure();
-    PyRun_SimpleString("import importlib.util as _u, sys as _s\n"
-                       "if _u.find_spec('_cffi_backend') is None:\n"
-                       "    _s.path.extend(p for p in " DISCON_PY_SEARCH_PATHS " if p not in _s.path)\n"
-                       "del _u, _s\n");
+    PyObject *scope = PyDict_New(); /* its own namespace: another copy of the library may run this at once */
+    if (scope != NULL && PyDict_SetItemString(scope, "__builtins__", PyEval_GetBuiltins()) == 0) {
+        PyObject *r = PyRun_String("import importlib.util, sys\n"
+                                   "if importlib.util.find_spec('_cffi_backend') is None:\n"
+                                   "    sys.path.extend(p for p in " DISCON_PY_SEARCH_PATHS " if p not in sys.path)\n",
+                                   Py_file_input, scope, scope);
+        if (r == NULL)
+            PyErr_Clear(); /* the import that follows reports what is missing */
+        Py_XDECREF(r);
+    }
+    Py_XDECREF(scope);
     PyGILState_Release(gil);
 }
