@@ -27,7 +27,8 @@ def signals(ps) -> list[tuple[int, float, float, float]]:
         (20, rated, 0.06 * rated, 0.2113), (21, rated / gb, 0.06 * rated / gb, 0.2113),
         (4, 0.1, 0.05, 0.1931), (23, 0.9 * ps["rated_generator_torque"], 0.05 * ps["rated_generator_torque"], 0.0713),
         (27, 15.0, 2.0, 0.0517), (1005, 0.0, 0.05, 0.2290), (1011, 0.0, 0.0115, 0.2290 * 1.0001),
-        (83, 0.0, 0.003, 0.2291), (53, 0.0, 0.3, 0.2289), (15, 0.95 * ps["rated_power"], 0.02 * ps["rated_power"], 0.0311),
+        (83, 0.0, 0.003, 0.2291), (53, 0.0, 0.3, 0.2289),
+        (15, 0.95 * ps["rated_power"], 0.02 * ps["rated_power"], 0.0311),
         (30, 1e7, 3e6, 0.9121), (31, 1e7, 3e6, 0.9122), (32, 1e7, 3e6, 0.9123), (60, np.pi, np.pi, 0.9127),
     ]
 
@@ -42,7 +43,8 @@ def script(ps, infile: Path, root: Path, hours: float, rate: float, compare: int
              f"set 3 {dt!r}", "step 0", f"quiet {per_minute - 1} {dt!r}", "rss",
              f"repeat {minutes - 1}", f"quiet {per_minute} {dt!r}", "rss", "end",
              "step -8",
-             f"turbine 1 {root}A.discon_py.chkp {root}B", "watch 45 47", *setup, f"set 3 {dt!r}", "sameclock 0", "step -9",
+             f"turbine 1 {root}A.discon_py.chkp {root}B", "watch 45 47", *setup, f"set 3 {dt!r}", "sameclock 0",
+             "step -9",
              "echo A", "use 0", f"quiet {compare} {dt!r} 1", "echo B", "use 1", f"quiet {compare} {dt!r} 1",
              "echo end", "use 0", "step -1", "use 1", "step -1"]
     return "\n".join(lines) + "\n"
@@ -62,7 +64,7 @@ class LongRun:
 def parse(run: HostRun, watch_records: int = 2) -> LongRun:
     lines = run.text.splitlines()
     q = [line.split() for line in lines if line.startswith("Q ")]
-    before = [x for x in q[:-2]]
+    before = q[:-2]  # the two after the restore are the comparison's
     marks = {name: lines.index(f"E {name}") for name in ("A", "B", "end")}
 
     def commands(first: int, last: int) -> np.ndarray:

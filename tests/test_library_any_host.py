@@ -279,8 +279,8 @@ def test_two_copies_of_the_library_start_packs_at_once(library, case, tmp_path):
         c.parent.mkdir()
         shutil.copyfile(library, c)
     for attempt in range(3):
-        out = subprocess.run([str(exe), str(copies[0]), str(copies[1]), str(case["pack"]), str(tmp_path / f"R{attempt}_"),
-                              "200"], capture_output=True, text=True, timeout=120)
+        out = subprocess.run([str(exe), str(copies[0]), str(copies[1]), str(case["pack"]),
+                              str(tmp_path / f"R{attempt}_"), "200"], capture_output=True, text=True, timeout=120)
         assert out.returncode == 0, out.stderr
         lines = sorted(line for line in out.stdout.splitlines() if line.startswith("T "))
         assert len(lines) == 2, out.stdout

@@ -8,8 +8,8 @@
  *                     the hot path (the lock-free turbine look-up, the step, the
  *                     log row handed to the writer) and the slow path of the
  *                     other iStatus values
- *   python_start.c    finding the Python to start and starting it (the ELF
- *                     constructor); the permanent start-up error
+ *   python_start.c    finding the Python to start and starting it (on the first call that
+ *                     needs it); the permanent start-up error
  *   registry.c        the turbines by avcOUTNAME root: registering, opening
  *                     (through Python) and releasing them
  *   checkpoint.c      writing and reading checkpoint files (iStatus -8, -9)
