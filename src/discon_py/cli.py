@@ -118,6 +118,28 @@ def _add_seeds(p: argparse.ArgumentParser, default: list[str] | None, default_te
                         f"--seeds 1001:1003 (default: {default_text})")
 
 
+# ---- discon-py pack (discon_py.discon.pack): a parameter file compiled ahead for a host without Python
+def _cmd_pack(args: argparse.Namespace) -> int:
+    from .discon.pack import SUFFIX, PackError, write_pack
+    output = args.output or str(Path(args.params).with_suffix(SUFFIX))
+    try:
+        path = write_pack(args.params, output)
+    except PackError as e:
+        print(error_message("pack", e), file=sys.stderr)
+        return 2
+    print(path)
+    return 0
+
+
+def _add_pack(sub) -> None:
+    p = sub.add_parser("pack", help="validate a parameter file (YAML or DISCON.IN) and write its pack, which the "
+                                    "DISCON library reads without Python (docs/deployment.md)")
+    p.add_argument("params", help="parameter file (YAML) or ROSCO DISCON.IN")
+    p.add_argument("-o", "--output", default=None, help="the pack to write (default: PARAMS with suffix .dpk)")
+    p.set_defaults(func=_cmd_pack)
+# ---- end of discon-py pack
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``discon-py`` argument parser (every subcommand but ``openfast``, which parses its own
     options: :func:`discon_py.openfast.command.build_parser`)."""
@@ -260,6 +282,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fly discon_py (or ROSCO) in an OpenFAST model: discon-py openfast --help")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_openfast)
+    _add_pack(sub)
     _document_subcommands(sub)
     return ap
 
