@@ -90,6 +90,11 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     return cli_convert(args)
 
 
+def _cmd_upgrade(args: argparse.Namespace) -> int:
+    from .openfast.upgrade import cli_upgrade
+    return cli_upgrade(args)
+
+
 def _cmd_openfast(args: argparse.Namespace) -> int:
     from .openfast import cli_openfast
     return cli_openfast(args.args)
@@ -198,6 +203,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="partial discon_py YAML with what DISCON.IN lacks (default: <DISCON.IN>.discon_py.yaml "
                         "if it exists)")
     p.set_defaults(func=_cmd_convert)
+
+    p = sub.add_parser("upgrade", help="copy an OpenFAST v4 model (and every file it names) as v5; v5 files pass "
+                                       "unchanged")
+    p.add_argument("model", help="the model's .fst (never written to)")
+    p.add_argument("-o", "--output", required=True, help="new folder for the upgraded model (must not exist or be empty)")
+    p.add_argument("--member-division", type=float, default=None, metavar="M",
+                   help="divide every HydroDyn strip-theory member every M metres (MDivSize; default: the model's)")
+    p.set_defaults(func=_cmd_upgrade)
 
     # the sub-command parses its own options (discon_py.openfast.command): this parser takes none
     p = sub.add_parser("openfast", add_help=False, prefix_chars="\0",
