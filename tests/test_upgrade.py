@@ -355,6 +355,20 @@ def test_seastate_gets_its_current_model(tmp_path):
     assert _keys(tf) == ["WaveStMod", "WvCrntMod", "WaveTMax"]
 
 
+def test_a_last_line_without_newline_and_windows_newlines_are_kept(tmp_path):
+    tf = _file(tmp_path, "ss.dat", "---- SeaState ----\nsnippet file\n1   WaveStMod - Stretching (switch)")
+    up.seastate_current_model(tf)
+    assert tf.text.splitlines()[2:] == ["1   WaveStMod - Stretching (switch)", tf.text.splitlines()[3]]
+    assert line_key(tf.text.splitlines()[3]) == "WvCrntMod" and tf.text.endswith("\n")
+    path = tmp_path / "crlf.dat"
+    path.write_bytes(b"---- SeaState ----\r\nsnippet file\r\n1   WaveStMod - s\r\n3600   WaveTMax - t\r\n")
+    tf = TextFile.read(path)
+    up.seastate_current_model(tf)
+    tf.write(path)
+    data = path.read_bytes()
+    assert data.count(b"\r\n") == 5 and data.count(b"\n") == 5 and b"WvCrntMod" in data
+
+
 def test_every_step_is_named_documented_and_registered():
     names = [s.name for s in up.STEPS]
     assert len(set(names)) == len(names) == 12

@@ -16,7 +16,8 @@ listed in the team's OpenFAST notes (``shared/tools/openfast/README.md``,
 file               v5 change (v5 default)
 =================  =======================================================
 .fst               ModCoupling 1, RhoInf 0, ConvTol 1e-4, MaxConvIter 6,
-                   NRotors 1, CompSoil 0, MirrorRotor F, SoilFile "unused"
+                   NRotors 1, CompSoil 0, MirrorRotor F, SoilFile "unused";
+                   with CompElast 1 the BeamDyn names "unused" (below)
 ElastoDyn          PitchDOF False, PtfmRefxt/PtfmRefyt 0, PBrIner(1-3) 0,
                    BlPIner(1-3) 0, HubIner_Teeter 0, an empty nodal-output
                    section
@@ -29,6 +30,13 @@ AeroDyn blade      the table widened to v5's 16 columns (the new ones, 0,
 HydroDyn           NAddDOF 0 (one per body), HstMod 1
 SeaState           WvCrntMod 0
 =================  =======================================================
+
+A v4 .fst that does not use BeamDyn (CompElast 1) still names BeamDyn files;
+OpenFAST does not read them but openfast-io does, and the IEA 22 MW's BeamDyn
+blade file is v4 (it lacks v5's modal-damping lines), so those names become
+``"unused"`` and the files are not copied (:func:`fst_unused_beamdyn`).  A
+model that flies BeamDyn (CompElast 2) keeps them; v4 BeamDyn files are not
+upgraded and the read-back below then reports them.
 
 Other files (MoorDyn, InflowWind, the tower, airfoil polars and shapes,
 WAMIT data, the controller's DISCON.IN and rotor table) are copied unchanged.
@@ -157,7 +165,14 @@ class TextFile:
 
     def insert(self, index: int, entries: list[tuple[str, str, str]]) -> None:
         """Insert ``(value, key, description)`` lines before line ``index``."""
-        self.lines[index:index] = [v5_line(v, k, d) + self.newline for v, k, d in entries]
+        self.insert_lines(index, [v5_line(v, k, d) for v, k, d in entries])
+
+    def insert_lines(self, index: int, lines: list[str]) -> None:
+        """Insert ``lines`` (without newlines) before line ``index``; a last line that had no newline
+        gets one."""
+        if index > 0 and not self.lines[index - 1].endswith(("\n", "\r")):
+            self.lines[index - 1] += self.newline
+        self.lines[index:index] = [line + self.newline for line in lines]
 
     def end_of_outlist(self, after: int) -> int:
         """Index of the ``END`` line that closes the output list starting after line ``after``."""
@@ -268,11 +283,9 @@ def _append_nodal_section(tf: TextFile, header: str, blades_out: tuple[str, str]
         return False
     outlist = tf.require("OutList", "the nodal-output section goes after its END line")
     end_index = tf.end_of_outlist(outlist)
-    nl = tf.newline
-    block = [header + nl, v5_line(*blades_out, "Blades whose nodes are output (-)") + nl,
-             v5_line(*nodes, "Blade nodes on each blade (-)") + nl,
-             v5_line("", "OutList", "Nodal output channels (none)") + nl, end + nl]
-    tf.lines[end_index + 1:end_index + 1] = block
+    tf.insert_lines(end_index + 1, [header, v5_line(*blades_out, "Blades whose nodes are output (-)"),
+                                    v5_line(*nodes, "Blade nodes on each blade (-)"),
+                                    v5_line("", "OutList", "Nodal output channels (none)"), end])
     return True
 
 
