@@ -22,6 +22,8 @@ lib: $(STAMP)
 
 # two workers (pytest-xdist), each test file kept on one (its module fixtures are built once)
 TEST_WORKERS ?= 2
+# the IEA 22 MW semi-submersible's v4 model (tests/data/iea22: the files it names, Apache-2.0)
+export DISCON_PY_IEA22_REPO ?= $(CURDIR)/tests/data/iea22
 test: lib
 	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 

@@ -1,4 +1,4 @@
-"""The IEA 22 MW semi's HydroDyn member division: the shipped 0.5 m against 5.0 m (docs/iea22.md).
+"""The IEA 22 MW semi's HydroDyn member division: the shipped 0.5 m against 5.0 m (docs/howto/iea22.md).
 
 Each division: the v5 model from ``$DISCON_PY_IEA22_REPO`` (discon_py.openfast.iea22), a steady
 16 m/s run of TMAX seconds with ROSCO's libdiscon.so and the model's DISCON.IN, started at the

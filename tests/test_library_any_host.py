@@ -268,7 +268,7 @@ def test_openfast_flies_the_pack_as_the_yaml_file(library, tmp_path):
 def test_two_copies_of_the_library_start_packs_at_once(library, case, tmp_path):
     """Two copies of the library file in one process (FAST.Farm may load one per turbine), their first
     calls at the same moment from two threads: with packs both run, and give the same commands.  (With
-    YAML files the second copy's cffi module clashes with the first's: docs/deployment.md.)"""
+    YAML files the second copy's cffi module clashes with the first's: docs/howto/deployment.md.)"""
     import shutil
     exe = tmp_path / "two_copies"
     source = Path(__file__).resolve().parent / "c" / "two_copies.c"

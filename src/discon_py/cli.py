@@ -138,7 +138,7 @@ def _cmd_pack(args: argparse.Namespace) -> int:
 
 def _add_pack(sub) -> None:
     p = sub.add_parser("pack", help="validate a parameter file (YAML or DISCON.IN) and write its pack, which the "
-                                    "DISCON library reads without Python (docs/deployment.md)")
+                                    "DISCON library reads without Python (docs/howto/deployment.md)")
     p.add_argument("params", help="parameter file (YAML) or ROSCO DISCON.IN")
     p.add_argument("-o", "--output", default=None, help="the pack to write (default: PARAMS with suffix .dpk)")
     p.set_defaults(func=_cmd_pack)

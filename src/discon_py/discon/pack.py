@@ -9,7 +9,7 @@ binary file.  Given such a file in accINFILE, the C shim (``csrc/pack_reader.c``
 recognises it by its magic, reads and checks it by itself and steps the law
 with the compiled step linked into the library: no Python is started.
 
-The format (version :data:`FORMAT_VERSION`, little-endian; docs/deployment.md):
+The format (version :data:`FORMAT_VERSION`, little-endian; docs/howto/deployment.md):
 
 ====== ======================== ==============================================
 offset field                    meaning

@@ -1,7 +1,7 @@
 """The binary format of a parameter pack: its constants, shared by the writer
 (:mod:`discon_py.discon.pack`) and the build, which compiles them into the
 shim's generated header for ``csrc/pack_reader.c``.  The layout of the fields
-is documented in :mod:`discon_py.discon.pack` and docs/deployment.md."""
+is documented in :mod:`discon_py.discon.pack` and docs/howto/deployment.md."""
 from __future__ import annotations
 
 import struct

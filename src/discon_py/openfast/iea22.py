@@ -23,7 +23,7 @@ REPO_ENV = "DISCON_PY_IEA22_REPO"
 #: the floating model inside the repository
 SEMI = Path("OpenFAST") / "IEA-22-280-RWT-Semi" / "IEA-22-280-RWT-Semi.fst"
 #: HydroDyn member division (m) of the upgraded model: the shipped 0.5 m costs about 15 times the run
-#: time for outputs that agree to 4 digits (docs/iea22.md)
+#: time for outputs that agree to 4 digits (docs/howto/iea22.md)
 DEFAULT_MEMBER_DIVISION = 5.0
 
 

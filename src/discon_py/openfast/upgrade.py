@@ -44,7 +44,7 @@ Optionally (``member_division``) every HydroDyn strip-theory member is divided
 every ``member_division`` metres (``MDivSize``) instead of the model's own:
 the IEA 22 MW semi ships 0.5 m (about 1,000 nodes) and OpenFAST v5 then spends
 nearly all its time in dense linear algebra; 5.0 m made a 20 s run about 15
-times faster with outputs agreeing to 4 digits (docs/iea22.md).
+times faster with outputs agreeing to 4 digits (docs/howto/iea22.md).
 
 Why text edits and not openfast-io for most files: openfast-io 5.0's reader
 (``InputReader_OpenFAST``) is v5-only and positional too.  On the v4 IEA 22 MW
