@@ -50,13 +50,10 @@ import numpy as np  # noqa: E402
 
 from discon_py.harness.controller import Controller  # noqa: E402
 from discon_py.params.parameter_file import load  # noqa: E402
-from discon_py.sim import (  # noqa: E402
-    callbacks,
-    plant as plant_model,  # noqa: E402
-    simulator,
-    wind,
-)
-from discon_py.sim.plant import Plant  # noqa: E402
+from discon_py.plant import integrator, sampling  # noqa: E402
+from discon_py.plant.layout import Q  # noqa: E402
+from discon_py.plant.model import Plant  # noqa: E402
+from discon_py.sim import callbacks, simulator, wind  # noqa: E402
 from discon_py.tuning import variants  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -172,19 +169,19 @@ def main():
     # the plant alone: the same 80 000 plant steps and rows with the commands held (no controller)
     steady = plant.equilibrium(16.0)
     rows = np.zeros_like(ts.data)
-    inv_dt = plant_model.uniform_inverse_step(w.time)
+    inv_dt = sampling.uniform_inverse_step(w.time)
 
     def plant_alone(q=plant.q, output_every=1):
         x, u = steady.state(), steady.commands()
         still_water = (np.zeros(1), np.zeros((1, 3)), 0.0)
         simulator.advance(q, *plant.surfaces, w.time, w.speed, inv_dt, *still_water, x, u, np.zeros(3), 0,
                           n_steps, args.dt, plant.multistep_from(args.dt, n_steps), output_every, rows,
-                          plant_model.new_work())
+                          integrator.new_work())
 
     plant_only = timed(plant_alone, args.repeats)
     # what the rows and the cable lines cost of it: the same steps with one row only, and with no lines
     no_lines = plant.q.copy()
-    no_lines[plant_model.Q.cable_count] = 0.0
+    no_lines[Q.cable_count] = 0.0
     plant_no_rows = timed(lambda: plant_alone(output_every=n_steps + 1), args.repeats)
     plant_no_lines = timed(lambda: plant_alone(q=no_lines), args.repeats)
     whole = timed(lambda: (wind.for_turbine(p, 16.0, 1, args.duration),
@@ -224,7 +221,7 @@ def main():
           f"({median / n_steps * 1e9:.0f} ns per plant+controller step)")
     print(f"  of which the plant alone (integration + rows, commands held): best {plant_only[0] * 1e3:.1f} ms, "
           f"median {plant_only[1] * 1e3:.1f} ms; without the rows (one row kept) median "
-          f"{plant_no_rows[1] * 1e3:.1f} ms, without the {int(plant.q[plant_model.Q.cable_count])} cable lines "
+          f"{plant_no_rows[1] * 1e3:.1f} ms, without the {int(plant.q[Q.cable_count])} cable lines "
           f"median {plant_no_lines[1] * 1e3:.1f} ms")
     print(f"whole simulate() incl. plant build (table fit cached per process), steady start, record + wind "
           f"synthesis: median {whole[1] * 1e3:.1f} ms (wind alone {wind_only[1] * 1e3:.1f} ms)")

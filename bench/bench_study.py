@@ -246,8 +246,8 @@ def per_step_comparison(steps: int = 40000) -> dict:
     from discon_py.law.signals import N_INPUTS, N_OUTPUTS, I, O
     from discon_py.law.state import new_state
     from discon_py.params.parameter_file import load
+    from discon_py.plant.model import Plant
     from discon_py.sim import simulator, wind
-    from discon_py.sim.plant import Plant
     from discon_py.tuning import variants
 
     out = {}

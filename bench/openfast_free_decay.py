@@ -88,13 +88,15 @@ def builtin_decay(params: Path, test: str) -> dict:
     parked and feathered, so neither the rotor nor the tower drag works), still water, the platform
     released from the offset about its rest."""
     from discon_py.params.parameter_file import load
+    from discon_py.plant.integrator import new_work
+    from discon_py.plant.layout import N_COMMANDS, N_STATES, U, X
+    from discon_py.plant.model import Plant
     from discon_py.sim import simulator
-    from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, U, X, new_work
     from discon_py.sim.timeseries import N_COLUMNS, C
     channel, offset, tmax = TESTS[test]
     plant = Plant.from_parameters(load(params))
     if test == "tower-fixed":  # the platform held: the mass matrix of the tower mode alone
-        from discon_py.sim.plant import Q
+        from discon_py.plant.layout import Q
         plant.q[Q.inverse_mass:Q.inverse_mass + 9] = 0.0
         plant.q[Q.inverse_mass + 8] = 1.0 / float(plant.values["tower_modal_mass"])
     x = np.zeros(N_STATES)

@@ -48,8 +48,8 @@ def main() -> None:
     from discon_py.openfast.initial_conditions import for_case
     from discon_py.openfast.output import read_output
     from discon_py.openfast.validation import initial_state, openfast_waves, reference_point_surge
-    from discon_py.params.actuator_geometry import pitch_centre_height
     from discon_py.params.parameter_file import load
+    from discon_py.plant.frame import pitch_centre_height
     from discon_py.sim import simulator, wind
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

@@ -1,6 +1,6 @@
 """The built-in plant's platform and tower parameters of an OpenFAST floating model.
 
-Derives, for the plant of :mod:`discon_py.sim.plant` (surge x and pitch phi of the
+Derives, for the plant of :mod:`discon_py.plant` (surge x and pitch phi of the
 pitch centre z_rc = hub height - thrust_lever, and the tower's first fore-aft mode
 as a tower-top deflection d):
 

@@ -47,7 +47,7 @@ def main() -> None:
     from discon_py.openfast.initial_conditions import for_case
     from discon_py.openfast.output import read_output
     from discon_py.params.parameter_file import load
-    from discon_py.sim.plant import Plant
+    from discon_py.plant.model import Plant
     from discon_py.sim.wind import power_law_shear
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

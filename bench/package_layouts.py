@@ -1,5 +1,6 @@
-"""Import the modules a paired benchmark needs from a copy of discon_py of any revision: the
-subpackage layout (from 2026-12-17), else the flat one of earlier revisions."""
+"""Import the modules a paired benchmark needs from a copy of discon_py of any revision: the plant as
+a layer of its own (plant/, issue 26), else the subpackage layout (from 2026-12-17) with the plant in
+sim/, else the flat one of earlier revisions."""
 from __future__ import annotations
 
 import importlib
@@ -8,16 +9,18 @@ from pathlib import Path
 #: module -> its place in the subpackage layout (the flat layout names it by itself)
 SUBPACKAGE_PATHS = {"law": "law.step", "parameter_file": "params.parameter_file", "signals": "law.signals",
                     "state": "law.state", "simulator": "sim.simulator", "plant": "sim.plant"}
+#: the same with the plant in its own layer (``plant`` names the module that holds ``Plant``)
+PLANT_LAYER_PATHS = dict(SUBPACKAGE_PATHS, plant="plant.model")
 
 
 def modules(package: str, names) -> dict:
     """{name: module} of ``names`` in package ``package``, in whichever layout it has."""
-    for layout in (SUBPACKAGE_PATHS, {n: n for n in names}):
+    for layout in (PLANT_LAYER_PATHS, SUBPACKAGE_PATHS, {n: n for n in names}):
         try:
             return {n: importlib.import_module(f"{package}.{layout[n]}") for n in names}
         except ModuleNotFoundError:
             continue
-    raise ModuleNotFoundError(f"{package}: neither the subpackage nor the flat layout of discon_py")
+    raise ModuleNotFoundError(f"{package}: none of the plant-layer, subpackage and flat layouts of discon_py")
 
 
 def known_keys_only(path: Path, package: str, ps) -> Path:

@@ -5,7 +5,7 @@ again, which takes about a minute) it prints
 
 * the rotor: the built-in thrust's mean against OpenFAST's aerodynamic rotor thrust ``RtFldFxh``, and
   the field's mean vertical shear over the window (:func:`discon_py.sim.wind.disc_shear_series` of
-  the run's ``.bts``), and the built-in rotor's tilt moment M_y (:mod:`discon_py.sim.plant`) against
+  the run's ``.bts``), and the built-in rotor's tilt moment M_y (:mod:`discon_py.plant.rotor_aerodynamics`) against
   OpenFAST's non-rotating shaft-tip moment ``LSSTipMys`` (the rotor's weight and its aerodynamic tilt
   moment), mean and STD;
 * the structure alone: the built-in plant's surge, pitch and tower equations driven open loop by
@@ -16,7 +16,7 @@ again, which takes about a minute) it prints
   structure's statics, whatever the rotor does; the open-loop STDs lack the aerodynamic damping that
   the loads' feedback gives each simulator, so only their order is telling;
 * the tower base: OpenFAST's mean ``TwrBsMyt`` less the plant's tower-base formula
-  (:func:`discon_py.sim.plant.tower_base_moment`, without the tilt moment) evaluated on OpenFAST's own
+  (:func:`discon_py.plant.tower_mode.tower_base_moment`, without the tilt moment) evaluated on OpenFAST's own
   thrust ``RtFldFxh``, platform pitch, tower-top deflection ``YawBrTDxt`` and hub wind (the inertia
   terms, whose means vanish, left out): what the formula misses of OpenFAST's statics, to set against
   ``LSSTipMys``.
@@ -37,7 +37,8 @@ def open_loop(plant, out, z_rc: float, equilibrium_wind: float) -> tuple[np.ndar
     """(surge at the still-water reference point [m], pitch [rad]) of the built-in structure under
     OpenFAST's loads in ``out``."""
     from discon_py.openfast.validation import pitch_centre_surge, reference_point_surge
-    from discon_py.sim.plant import X, structure_accelerations
+    from discon_py.plant.layout import X
+    from discon_py.plant.rigid_platform import structure_accelerations
     t = out.si("Time")
     thrust, force = out.si("RtFldFxh"), out.si("B1WvsF1xi")
     tilt = out.si("LSSTipMys")
@@ -83,7 +84,8 @@ def window_shear(case_dir: Path, ps, transient: float) -> float:
 
 def tower_base_residual(plant, out, kept) -> float:
     """Mean of OpenFAST's TwrBsMyt less the plant's tower-base moment on OpenFAST's states [N m]."""
-    from discon_py.sim.plant import N_STATES, X, tower_base_moment
+    from discon_py.plant.layout import N_STATES, X
+    from discon_py.plant.tower_mode import tower_base_moment
     x, dx = np.zeros(N_STATES), np.zeros(N_STATES)
     thrust, pitch = out.si("RtFldFxh")[kept], out.si("PtfmPitch")[kept]
     deflection, wind = out.si("YawBrTDxt")[kept], out.si("Wind1VelX")[kept]
@@ -97,9 +99,9 @@ def tower_base_residual(plant, out, kept) -> float:
 def main() -> None:
     from discon_py.openfast.output import read_output
     from discon_py.openfast.validation import run_validation
-    from discon_py.params.actuator_geometry import pitch_centre_height
     from discon_py.params.parameter_file import load
-    from discon_py.sim.plant import Plant
+    from discon_py.plant.frame import pitch_centre_height
+    from discon_py.plant.model import Plant
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("params", type=Path)

@@ -1,6 +1,7 @@
 """The package layout is the architecture: no module imports another in a circle, and each
 subpackage imports only the stages before it in the flow params -> tuning -> law -> discon
-(with aero below tuning and simulation, and harness, sim, study, rosco and openfast beside the flow)."""
+(with aero and the plant's physics below params, which checks a file against the plant's mass matrix
+and line model, and harness, sim, study, rosco and openfast beside the flow)."""
 from __future__ import annotations
 
 import ast
@@ -15,16 +16,17 @@ ALLOWED = {
     "errors": set(),
     "quantities": set(),
     "aero": {"errors"},
-    "params": {"aero", "errors"},
+    "plant": {"aero", "errors"},
+    "params": {"aero", "plant", "errors"},
     "law": {"params", "quantities"},
-    "tuning": {"aero", "params", "errors"},
+    "tuning": {"aero", "plant", "params", "errors"},
     "rosco": {"aero", "params", "errors"},
     "discon": {"law", "params", "rosco", "errors"},
     "harness": {"discon", "law", "params"},
-    "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
-    "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities"},
-    "openfast": {"aero", "discon", "harness", "rosco", "sim", "tuning", "params", "law", "errors"},
-    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
+    "sim": {"aero", "law", "params", "plant", "harness", "tuning", "errors", "quantities"},
+    "study": {"sim", "openfast", "plant", "tuning", "params", "harness", "law", "errors", "quantities"},
+    "openfast": {"aero", "discon", "harness", "rosco", "sim", "plant", "tuning", "params", "law", "errors"},
+    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
     "__init__": {"discon"},
 }
 
@@ -117,8 +119,8 @@ def test_each_subpackage_imports_only_the_stages_before_it():
     assert wrong == []
 
 
-@pytest.mark.parametrize("stage", ["params", "aero", "law", "tuning", "discon", "sim", "study", "rosco", "harness",
-                                   "openfast"])
+@pytest.mark.parametrize("stage", ["params", "aero", "plant", "law", "tuning", "discon", "sim", "study", "rosco",
+                                   "harness", "openfast"])
 def test_every_stage_is_a_subpackage_with_a_docstring(stage):
     init = PACKAGE / stage / "__init__.py"
     assert init.exists(), f"{stage}/ is not a package"

@@ -205,8 +205,9 @@ def test_the_cable_lines_passive_stiffness_is_in_eq_ss_model(usflowt, includes):
     """A[3,2] = -k_t / J_t with k_t = hydrostatic + the cable lines' stiffness at rest, whichever way the
     file states pitch_stiffness (platform.pitch_stiffness_includes_lines), and it equals the simulator's
     restoring linearised at rest (the plant's d phi''/d phi by central differences, aero off)."""
-    from discon_py.params.actuator_geometry import CableLines
-    from discon_py.sim.plant import N_COMMANDS, Plant, Q, X
+    from discon_py.plant.layout import N_COMMANDS, Q, X
+    from discon_py.plant.model import Plant
+    from discon_py.plant.mooring import CableLines
 
     k_lines = CableLines.from_values(usflowt.values).pitch_stiffness
     ps = usflowt if includes else usflowt.replace(pitch_stiffness_includes_lines=False,

@@ -367,7 +367,7 @@ def test_wave_excitation_of_openfasts_elevation_is_hydrodyns(steady_compare):
     the README the agreement is 0.9999 in correlation; a 20 s record is cut by the transform's
     periodic ends, so only its middle half is compared, loosely."""
     from discon_py.openfast.output import read_output
-    from discon_py.sim import waves
+    from discon_py.plant import waves
     out = read_output(steady_compare / "discon_py" / "discon_py.outb")
     table = waves.ExcitationTable.from_wamit(ROOT / "src" / "discon_py" / "data" / "IEA-15-240-RWT-UMaineSemi.heading0.3")
     sea = waves.from_elevation(table, out["Time"], out["Wave1Elev"], 0.0)  # moments about still-water level
@@ -385,8 +385,8 @@ def test_validation_replays_hydrodyns_own_excitation(steady_compare, umaine_mode
     from discon_py.openfast.deck import Deck
     from discon_py.openfast.output import read_output
     from discon_py.openfast.validation import openfast_waves
-    from discon_py.params.actuator_geometry import pitch_centre_height
-    from discon_py.sim import waves
+    from discon_py.plant import waves
+    from discon_py.plant.frame import pitch_centre_height
     out = read_output(steady_compare / "discon_py" / "discon_py.outb")
     ps = load(PARAMS)
     z_rc = pitch_centre_height(ps.values)
@@ -440,9 +440,9 @@ def test_validation_starts_the_plant_where_openfast_starts():
     centre's; the tower starts at ElastoDyn's TTDspFA."""
     from discon_py.openfast.initial_conditions import InitialConditions
     from discon_py.openfast.validation import initial_state
-    from discon_py.params.actuator_geometry import pitch_centre_height
+    from discon_py.plant.frame import pitch_centre_height
+    from discon_py.plant.layout import X
     from discon_py.sim import wind
-    from discon_py.sim.plant import X
     ps = load(PARAMS)
     initial = InitialConditions(math.radians(17.5), 0.79, math.radians(1.55), 11.7)
     deck = SimpleNamespace(fst_vt={"ElastoDyn": {"TTDspFA": 0.0}})

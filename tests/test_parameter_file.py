@@ -166,7 +166,7 @@ def test_relation_derived_cable_axial_stiffness(tmp_path):
     ok = raw()
     ok["turbine"]["performance_table"] = table_path()
     ok["actuators"].update(cable_axial_stiffness=None)
-    from discon_py.params.actuator_geometry import CableLines
+    from discon_py.plant.mooring import CableLines
     lines = CableLines.from_values(parameter_file.load(write(tmp_path, ok, "ok.yaml")).values)
     assert lines.axial_stiffness_derived and lines.axial_stiffness == pytest.approx(2.0e8, rel=0.01)
 
@@ -176,7 +176,7 @@ def test_ballast_water_and_pump_rate_default_to_the_moment_limits(tmp_path):
     data["turbine"]["performance_table"] = table_path()
     for key in ("ballast_water_max", "ballast_pump_rate_max"):
         del data["actuators"][key]
-    from discon_py.params.actuator_geometry import ballast_pump_rate_max, ballast_water_max
+    from discon_py.plant.actuators import ballast_pump_rate_max, ballast_water_max
     v = parameter_file.load(write(tmp_path, data, "defaults.yaml")).values
     assert v["ballast_water_max"] is None
     assert ballast_water_max(v) == pytest.approx(1.5e8 / (9.80665 * 75.0), rel=1e-12)

@@ -7,10 +7,13 @@ import numpy as np
 import pytest
 
 from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
-from discon_py.params.actuator_geometry import GRAVITY, CableLines, ballast_lever
 from discon_py.params.parameter_file import load
-from discon_py.sim import plant as pm
-from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, U, X
+from discon_py.plant import dynamics, frame, integrator, line_loads, rotor_aerodynamics, sampling
+from discon_py.plant.actuators import ballast_lever
+from discon_py.plant.frame import GRAVITY
+from discon_py.plant.layout import N_COMMANDS, N_STATES, Q, U, X
+from discon_py.plant.model import Plant
+from discon_py.plant.mooring import CableLines
 
 
 @pytest.fixture(scope="module")
@@ -55,11 +58,11 @@ def _line_energy(p: Plant, x) -> float:
 def _run(p, x, u, h, n, wind_time=None, wind_speed=None, t0=0.0, record=None):
     wt = np.array([0.0, 1e9]) if wind_time is None else wind_time
     wv = np.array([0.0, 0.0]) if wind_speed is None else wind_speed
-    inv = pm.uniform_inverse_step(wt)
-    work = pm.new_work()
+    inv = sampling.uniform_inverse_step(wt)
+    work = integrator.new_work()
     out = [] if record is not None else None
     for k in range(n):
-        pm.rk4_step(p.q, *p.surfaces, x, t0 + k * h, h, wt, wv, inv, u, work)
+        integrator.rk4_step(p.q, *p.surfaces, x, t0 + k * h, h, wt, wv, inv, u, work)
         if out is not None:
             out.append(np.copy(x[record]))
     return np.array(out) if out is not None else x
@@ -181,18 +184,18 @@ def test_surfaces_extend_continuously_and_are_bounded_outside_the_table(usflowt)
     p = usflowt
     edge = p.pitch[-1]
     for lam in (4.0, 8.0, 12.0):
-        inside = pm.surface_pair(p.q, *p.surfaces, lam, edge - 1e-9)
-        outside = pm.surface_pair(p.q, *p.surfaces, lam, edge + 1e-9)
+        inside = rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge - 1e-9)
+        outside = rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge + 1e-9)
         np.testing.assert_allclose(inside, outside, atol=1e-7)
         # slope continuity: one-sided differences agree
-        d_in = (np.array(pm.surface_pair(p.q, *p.surfaces, lam, edge)) -
-                np.array(pm.surface_pair(p.q, *p.surfaces, lam, edge - 1e-5))) / 1e-5
-        d_out = (np.array(pm.surface_pair(p.q, *p.surfaces, lam, edge + 1e-5)) -
-                 np.array(pm.surface_pair(p.q, *p.surfaces, lam, edge))) / 1e-5
+        d_in = (np.array(rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge)) -
+                np.array(rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge - 1e-5))) / 1e-5
+        d_out = (np.array(rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge + 1e-5)) -
+                 np.array(rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge))) / 1e-5
         np.testing.assert_allclose(d_in, d_out, rtol=1e-3, atol=1e-4)
         # held beyond the extension band
-        far = pm.surface_pair(p.q, *p.surfaces, lam, math.radians(90.0))
-        band = pm.surface_pair(p.q, *p.surfaces, lam, edge + pm.PITCH_EXTENSION)
+        far = rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, math.radians(90.0))
+        band = rotor_aerodynamics.surface_pair(p.q, *p.surfaces, lam, edge + rotor_aerodynamics.PITCH_EXTENSION)
         assert far == band
         assert far[0] < inside[0]  # Cp keeps falling with pitch past the table
 
@@ -378,7 +381,7 @@ def test_tower_base_moment_formula(ps, usflowt):
     z_h, z_b = ps["hub_height"], ps["tower_base_height"]
     L = z_h - z_b
     z_rc = z_h - ps["thrust_lever"]
-    g = pm.GRAVITY
+    g = frame.GRAVITY
     x = usflowt.equilibrium(16.0).state()
     u = np.zeros(N_COMMANDS)
     y = usflowt.outputs(x, 16.0, u)
@@ -471,11 +474,11 @@ def _abm4_open_loop_error(usflowt, h, wind_sampled=True, t_end=40.0):
     usflowt, x, u = _perturbed(usflowt)
     wt, wv = _smooth_wind(t_end) if wind_sampled else (np.array([0.0, 1e9]), np.full(2, 16.0))
     reference = _run(usflowt, x.copy(), u, 0.2 / 64, int(round(t_end / (0.2 / 64))), wt, wv)
-    inv = pm.uniform_inverse_step(wt)
-    work = pm.new_work()
+    inv = sampling.uniform_inverse_step(wt)
+    work = integrator.new_work()
     for k in range(int(round(t_end / h))):
-        pm.derivatives(usflowt.q, *usflowt.surfaces, x, pm.wind_at(wt, wv, inv, k * h), u, work[0])
-        pm.step_rest(usflowt.q, *usflowt.surfaces, x, k * h, k, h, pm.ABM4_START, wt, wv, inv, u, work)
+        dynamics.derivatives(usflowt.q, *usflowt.surfaces, x, sampling.wind_at(wt, wv, inv, k * h), u, work[0])
+        integrator.step_rest(usflowt.q, *usflowt.surfaces, x, k * h, k, h, integrator.ABM4_START, wt, wv, inv, u, work)
     return (abs(x[X.rotor_speed] - reference[X.rotor_speed]) / reference[X.rotor_speed]
             + abs(x[X.platform_pitch] - reference[X.platform_pitch]))
 
@@ -507,19 +510,19 @@ def test_abm4_steps_the_actuators_through_a_command_change_as_rk4_does(usflowt):
     x = np.zeros(N_STATES)
     u = np.zeros(N_COMMANDS)
     wt, wv = np.array([0.0, 1e9]), np.zeros(2)
-    work = pm.new_work()
+    work = integrator.new_work()
     h = 0.01
     for k in range(6):
-        pm.derivatives(p.q, *p.surfaces, x, 0.0, u, work[0])
-        pm.step_rest(p.q, *p.surfaces, x, k * h, k, h, pm.ABM4_START, wt, wv, 0.0, u, work)
+        dynamics.derivatives(p.q, *p.surfaces, x, 0.0, u, work[0])
+        integrator.step_rest(p.q, *p.surfaces, x, k * h, k, h, integrator.ABM4_START, wt, wv, 0.0, u, work)
     u[U.torque_command] = 1.0e6
     u[U.pitch_command] = 0.05
     u[U.cable_length_command_1] = -0.2
     x_rk4 = x.copy()
-    pm.rk4_step(p.q, *p.surfaces, x_rk4, 6 * h, h, wt, wv, 0.0, u, pm.new_work())
-    pm.derivatives(p.q, *p.surfaces, x, 0.0, u, work[0])
-    pm.step_rest(p.q, *p.surfaces, x, 6 * h, 6, h, pm.ABM4_START, wt, wv, 0.0, u, work)
-    for i in pm.ACTUATOR_STATES:
+    integrator.rk4_step(p.q, *p.surfaces, x_rk4, 6 * h, h, wt, wv, 0.0, u, integrator.new_work())
+    dynamics.derivatives(p.q, *p.surfaces, x, 0.0, u, work[0])
+    integrator.step_rest(p.q, *p.surfaces, x, 6 * h, 6, h, integrator.ABM4_START, wt, wv, 0.0, u, work)
+    for i in integrator.ACTUATOR_STATES:
         assert x[i] == pytest.approx(x_rk4[i], rel=1e-12, abs=1e-300), X(i).name
     assert x[X.generator_torque] == pytest.approx(1.0e6 * (1.0 - math.exp(-h / 0.05)), rel=1e-4)
     assert x[X.cable_length_1] < 0.0 and x[X.platform_pitch_rate] != 0.0  # the lines moved the platform
@@ -528,7 +531,7 @@ def test_abm4_steps_the_actuators_through_a_command_change_as_rk4_does(usflowt):
 def test_platform_actuator_moments_enter_eq_ptfm_as_tau_p(ps, usflowt):
     """Aero off, a constant ballast command and cable 1 shortened: the platform settles where the
     hydrostatic restoring balances the ballast moment g l_b m_b and the lines' moment (eq:line, solved
-    here in Python from discon_py.params.actuator_geometry), about phi = (M_b + M_c) / k_t."""
+    here in Python from discon_py.plant.mooring), about phi = (M_b + M_c) / k_t."""
     p = _without_aero(usflowt)
     x = np.zeros(N_STATES)
     u = np.zeros(N_COMMANDS)
@@ -611,16 +614,16 @@ def test_line_loads_take_a_surge_displacement_for_a_surge_state(usflowt):
     t5 = [lines.load(i, 0.0, 5.0)[0] for i in range(3)]
     assert t5[0] < t0[0] and t5[1] > t0[1] and t5[2] > t0[2]  # cable 1 is downwind
     x = usflowt.line_state(0.02)
-    assert float(pm.cable_pitch_moment(usflowt.q, x, 5.0)) == pytest.approx(
+    assert float(line_loads.cable_pitch_moment(usflowt.q, x, 5.0)) == pytest.approx(
         sum(lines.load(i, 0.02, 5.0)[1] for i in range(3)) - lines.rest_moment, rel=1e-12)
-    assert float(pm.cable_pitch_moment(usflowt.q, x)) == pytest.approx(usflowt.line_moment(0.02), rel=1e-15)
-    force = float(pm.cable_surge_force(usflowt.q, x, 5.0))
+    assert float(line_loads.cable_pitch_moment(usflowt.q, x)) == pytest.approx(usflowt.line_moment(0.02), rel=1e-15)
+    force = float(line_loads.cable_surge_force(usflowt.q, x, 5.0))
     assert force == pytest.approx(sum(lines.load(i, 0.02, 5.0)[2] for i in range(3)), rel=1e-12)
-    assert force < 0.0 < float(pm.cable_surge_force(usflowt.q, x, -5.0))  # the lines pull the platform back
+    assert force < 0.0 < float(line_loads.cable_surge_force(usflowt.q, x, -5.0))  # the lines pull the platform back
 
 
 def test_the_plants_cos_sin_is_the_library_ones_to_rounding():
     """The line geometry's (cos, sin) of the pitch (Taylor series for |phi| <= 0.5 rad, math beyond)."""
     for phi in np.concatenate([np.linspace(-0.7, 0.7, 2801), [0.5, -0.5, 0.5 + 1e-12]]):
-        c, s = pm.cos_sin(float(phi))
+        c, s = line_loads.cos_sin(float(phi))
         assert abs(c - math.cos(phi)) <= 2.3e-16 and abs(s - math.sin(phi)) <= 2.3e-16, phi

@@ -9,9 +9,10 @@ import pytest
 
 from discon_py.errors import ParameterError
 from discon_py.params.parameter_file import load
-from discon_py.params.platform_mass import structure_mass_matrix
-from discon_py.sim import plant as pm
-from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, Q, X
+from discon_py.plant import dynamics, frame, integrator, line_loads, rigid_platform, rotor_aerodynamics, tower_mode
+from discon_py.plant.layout import N_COMMANDS, N_STATES, Q, X
+from discon_py.plant.model import Plant
+from discon_py.plant.structure_mass import structure_mass_matrix
 
 #: the structure of the IEA 15 MW VolturnUS-S (bench/openfast_plant_properties.py), no damping
 COUPLED = dict(surge_mass=3.289e7, surge_pitch_mass=4.681e7, surge_stiffness=7.568e4, surge_cubic_stiffness=0.0,
@@ -37,7 +38,7 @@ def _coupled(iea, **changes) -> Plant:
 
 def _stiffness(p: Plant) -> np.ndarray:
     """The structure's linear stiffness; in pitch the file's k_t, the cable lines' passive part included."""
-    q, g = p.q, pm.GRAVITY
+    q, g = p.q, frame.GRAVITY
     k_t = p.values["pitch_stiffness"]
     return np.array([[q[Q.surge_stiffness], q[Q.surge_pitch_stiffness], 0.0],
                      [q[Q.surge_pitch_stiffness], k_t, -g * q[Q.tower_participation]],
@@ -91,7 +92,7 @@ def test_undamped_coupled_structure_conserves_energy(iea):
         total = 0.0
         for a, w in zip(0.5 * phi * (nodes + 1.0), weights):
             probe[X.platform_pitch] = a
-            total -= 0.5 * phi * w * pm.cable_pitch_moment(p.q, probe)
+            total -= 0.5 * phi * w * line_loads.cable_pitch_moment(p.q, probe)
         return total
     x = np.zeros(N_STATES)
     x[X.platform_pitch] = math.radians(2.0)
@@ -99,7 +100,7 @@ def test_undamped_coupled_structure_conserves_energy(iea):
     x[X.tower_deflection] = 0.2
     u = np.zeros(N_COMMANDS)
     wt, wv = np.array([0.0, 1e9]), np.zeros(2)
-    work = pm.new_work()
+    work = integrator.new_work()
 
     def energy(x):
         r = np.array([x[i] for i in POSITIONS])
@@ -108,7 +109,7 @@ def test_undamped_coupled_structure_conserves_energy(iea):
 
     e0 = energy(x)
     for step in range(6000):  # 60 s at 0.01 s: many tower cycles, two pitch cycles
-        pm.rk4_step(p.q, *p.surfaces, x, step * 0.01, 0.01, wt, wv, 100.0, u, work)
+        integrator.rk4_step(p.q, *p.surfaces, x, step * 0.01, 0.01, wt, wv, 100.0, u, work)
     assert abs(energy(x) / e0 - 1.0) < 1e-4
     assert abs(x[X.tower_deflection]) > 1e-3  # it moved
 
@@ -116,7 +117,7 @@ def test_undamped_coupled_structure_conserves_energy(iea):
 def test_thrust_loads_surge_pitch_and_tower_through_the_mass_matrix(iea):
     p = _coupled(iea)
     x = np.zeros(N_STATES)
-    acc = np.array(pm.structure_accelerations(p.q, x, 1.0e6))
+    acc = np.array(rigid_platform.structure_accelerations(p.q, x, 1.0e6))
     # the thrust along the shaft (tests/test_shaft_tilt.py): F cos tau on surge and the tower, F (h_t cos tau -
     # o sin tau) on pitch
     c, arm = p.q[Q.thrust_horizontal], p.q[Q.thrust_pitch_arm]
@@ -129,7 +130,8 @@ def test_relative_wind_sees_surge_pitch_and_tower_velocities(iea):
     p = _coupled(iea)
     x = np.zeros(N_STATES)
     x[X.platform_surge_rate], x[X.platform_pitch_rate], x[X.tower_deflection_rate] = 0.3, 0.01, 0.2
-    assert pm.relative_wind(p.q, x, 12.0) == pytest.approx(12.0 - 0.3 - p.q[Q.thrust_lever] * 0.01 - 0.2)
+    assert rotor_aerodynamics.relative_wind(p.q, x, 12.0) == pytest.approx(
+        12.0 - 0.3 - p.q[Q.thrust_lever] * 0.01 - 0.2)
 
 
 def test_static_offsets_solve_the_stiffness_equations(iea):
@@ -138,7 +140,7 @@ def test_static_offsets_solve_the_stiffness_equations(iea):
     s, phi, d = p.static_offsets(thrust)
     x = np.zeros(N_STATES)
     x[X.platform_surge], x[X.platform_pitch], x[X.tower_deflection] = s, phi, d
-    acc = pm.structure_accelerations(p.q, x, thrust)
+    acc = rigid_platform.structure_accelerations(p.q, x, thrust)
     assert max(abs(a) for a in acc) < 1e-12
     assert 10.0 < s < 25.0 and 0.0 < phi < 0.1 and d > 0.0
     # the equilibrium of the whole plant is a fixed point of every state
@@ -153,15 +155,15 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
     x = np.zeros(N_STATES)
     x[X.tower_deflection] = 0.1
     thrust = 1.0e6
-    sx, phi_dd, d_dd = pm.structure_accelerations(p.q, x, thrust)
+    sx, phi_dd, d_dd = rigid_platform.structure_accelerations(p.q, x, thrust)
     q = p.q
-    expected = (thrust * q[Q.tower_thrust_arm] + pm.GRAVITY * q[Q.tower_participation] * 0.1 - 6.5e7
+    expected = (thrust * q[Q.tower_thrust_arm] + frame.GRAVITY * q[Q.tower_participation] * 0.1 - 6.5e7
                 - q[Q.tower_inertia_moment] * phi_dd - q[Q.tower_surge_inertia] * sx - q[Q.tower_modal_arm] * d_dd)
     dx = np.zeros(N_STATES)
-    pm.rates(q, x, np.zeros(N_COMMANDS), 0.0, 0.0, thrust, dx)  # its rate entries are (x'', phi'', d'')
+    dynamics.rates(q, x, np.zeros(N_COMMANDS), 0.0, 0.0, thrust, dx)  # its rate entries are (x'', phi'', d'')
     np.testing.assert_allclose([dx[X.platform_surge_rate], dx[X.platform_pitch_rate], dx[X.tower_deflection_rate]],
                                [sx, phi_dd, d_dd], rtol=1e-12)
-    assert pm.tower_base_moment(q, x, thrust, dx) == pytest.approx(expected, rel=1e-12)
+    assert tower_mode.tower_base_moment(q, x, thrust, dx) == pytest.approx(expected, rel=1e-12)
     # the modal inertia's moment about the tower base: S_m about z_rc moved to the base (15 m; z_rc -6 m)
     assert q[Q.tower_modal_arm] == pytest.approx(1.855e8 - (15.0 + 6.0) * 1.26e6)
     at_hub = Plant.from_parameters(iea.replace(**(COUPLED | {"tower_participation_moment": 0.0})))
@@ -214,7 +216,8 @@ def test_tower_mass_moments_and_the_platform_offset_enter_where_they_act(iea):
     x = np.zeros(N_STATES)
     at_rest = np.zeros(N_STATES)
     shifted = Plant.from_parameters(iea.replace(pitch_moment_offset=v["pitch_moment_offset"] + 1.0e7))
-    assert pm.tower_base_moment(shifted.q, x, 1e6, at_rest) == pm.tower_base_moment(p.q, x, 1e6, at_rest)
+    assert (tower_mode.tower_base_moment(shifted.q, x, 1e6, at_rest)
+            == tower_mode.tower_base_moment(p.q, x, 1e6, at_rest))
     heel = shifted.static_offsets(1.0e6)[1] - p.static_offsets(1.0e6)[1]
     assert heel * v["pitch_stiffness"] / 1.0e7 == pytest.approx(1.0, abs=0.15)  # the platform heels, about 1e7 / k_t
 
@@ -225,7 +228,7 @@ def test_abm4_where_the_structure_allows_it(iea):
     from discon_py.sim import simulator, wind
     p = Plant.from_parameters(iea)
     assert p.fastest_rate() == pytest.approx(3.24, abs=0.02)
-    assert p.multistep_from(0.01, 100) == pm.ABM4_START
+    assert p.multistep_from(0.01, 100) == integrator.ABM4_START
     assert p.multistep_from(0.3, 100) == 101  # none: 0.3 x 3.24 > ABM4_STEP_LIMIT
     ts = simulator.simulate(iea, wind.steady(14.0, 2.0), 2.0, 0.01, plant=p, waves=None)
     assert ts.meta["scheme"].startswith("rotor and structure by fourth-order Adams-Bashforth-Moulton")

@@ -1,14 +1,16 @@
 """The rotor's tilt moment from the wind's vertical shear: M_y = (dF_a/dv) r_s^2 s_z + M_0 on the platform
-and the tower base (discon_py.sim.plant, "The rotor's tilt moment"; issue 16)."""
+and the tower base (discon_py.plant.rotor_aerodynamics, "The rotor's tilt moment"; issue 16)."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
 from discon_py.params.parameter_file import load
-from discon_py.sim import plant as pm, simulator, wind
-from discon_py.sim.plant import N_COMMANDS, Plant, Q, U, X
-from discon_py.sim.waves import WaveSeries
+from discon_py.plant import layout, rigid_platform, tower_mode
+from discon_py.plant.layout import N_COMMANDS, Q, U, X
+from discon_py.plant.model import Plant
+from discon_py.plant.waves import WaveSeries
+from discon_py.sim import simulator, wind
 
 
 @pytest.fixture(scope="module")
@@ -44,14 +46,14 @@ def test_the_tilt_moment_loads_the_platform_and_the_tower_base(plant):
     x = plant.equilibrium(16.0).state()
     x[X.platform_pitch_rate] = 0.003
     moment = 7.5e6
-    without = np.array(pm.structure_accelerations(plant.q, x, 1.2e6, 1e5, 2e6, 16.0))
-    with_tilt = np.array(pm.structure_accelerations(plant.q, x, 1.2e6, 1e5, 2e6, 16.0, moment))
+    without = np.array(rigid_platform.structure_accelerations(plant.q, x, 1.2e6, 1e5, 2e6, 16.0))
+    with_tilt = np.array(rigid_platform.structure_accelerations(plant.q, x, 1.2e6, 1e5, 2e6, 16.0, moment))
     minv = plant.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
     np.testing.assert_allclose(with_tilt - without, minv[:, 1] * moment, rtol=1e-9, atol=1e-15)
     assert with_tilt[1] > without[1]  # a positive M_y heels the platform downwind
-    dx = np.zeros(pm.N_STATES)
-    assert (pm.tower_base_moment(plant.q, x, 1.2e6, dx, 16.0, moment)
-            - pm.tower_base_moment(plant.q, x, 1.2e6, dx, 16.0)) == pytest.approx(moment, rel=1e-9)
+    dx = np.zeros(layout.N_STATES)
+    assert (tower_mode.tower_base_moment(plant.q, x, 1.2e6, dx, 16.0, moment)
+            - tower_mode.tower_base_moment(plant.q, x, 1.2e6, dx, 16.0)) == pytest.approx(moment, rel=1e-9)
     # and through the commands vector, as the simulator passes it
     u = np.zeros(N_COMMANDS)
     u[U.rotor_tilt_moment] = moment

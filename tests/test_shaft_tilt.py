@@ -1,5 +1,5 @@
 """The thrust along the tilted shaft: F_a cos tau downwind and F_a sin tau down at the rotor apex, o
-upwind of the tower axis (discon_py.sim.plant, "The thrust along the shaft"; issue 16)."""
+upwind of the tower axis (discon_py.plant.rotor_aerodynamics, "The thrust along the shaft"; issue 16)."""
 from __future__ import annotations
 
 import math
@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from discon_py.params.parameter_file import load
-from discon_py.sim import plant as pm
-from discon_py.sim.plant import Plant, Q, X
+from discon_py.plant import layout, rigid_platform, tower_mode
+from discon_py.plant.layout import Q, X
+from discon_py.plant.model import Plant
 
 
 @pytest.fixture(scope="module")
@@ -42,15 +43,16 @@ def test_the_thrust_acts_along_the_shaft(iea):
     minv = level.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
 
     def forces(p):  # the generalised forces M r'' on (surge, pitch, tower) of the thrust alone
-        with_thrust = np.array(pm.structure_accelerations(p.q, x, thrust, 0.0, 0.0, 14.0))
-        without = np.array(pm.structure_accelerations(p.q, x, 0.0, 0.0, 0.0, 14.0))
+        with_thrust = np.array(rigid_platform.structure_accelerations(p.q, x, thrust, 0.0, 0.0, 14.0))
+        without = np.array(rigid_platform.structure_accelerations(p.q, x, 0.0, 0.0, 0.0, 14.0))
         return np.linalg.solve(minv, with_thrust - without)
 
     np.testing.assert_allclose(forces(level), [thrust, h_t * thrust, thrust], rtol=1e-9)
     expected = [thrust * math.cos(tau), thrust * (h_t * math.cos(tau) - o * math.sin(tau)), thrust * math.cos(tau)]
     np.testing.assert_allclose(forces(tilted), expected, rtol=1e-9)
-    dx = np.zeros(pm.N_STATES)
-    drop = (pm.tower_base_moment(level.q, x, thrust, dx, 14.0) - pm.tower_base_moment(tilted.q, x, thrust, dx, 14.0))
+    dx = np.zeros(layout.N_STATES)
+    drop = (tower_mode.tower_base_moment(level.q, x, thrust, dx, 14.0)
+            - tower_mode.tower_base_moment(tilted.q, x, thrust, dx, 14.0))
     assert drop == pytest.approx(thrust * (length * (1.0 - math.cos(tau)) + o * math.sin(tau)), rel=1e-9)
     assert 1.9 * thrust < drop < 2.1 * thrust  # the IEA 15 MW's thrust acts 2 m lower on the tower base
 

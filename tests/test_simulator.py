@@ -12,8 +12,9 @@ from discon_py.cli import main
 from discon_py.harness.controller import Controller
 from discon_py.law.signals import N_OUTPUTS, O
 from discon_py.params.parameter_file import load
+from discon_py.plant.layout import N_STATES, Q, X
+from discon_py.plant.model import Plant
 from discon_py.sim import callbacks, wind
-from discon_py.sim.plant import N_STATES, Plant, Q, X
 from discon_py.sim.simulator import simulate
 from discon_py.sim.timeseries import COLUMNS, TimeSeries
 from discon_py.tuning import variants

@@ -226,7 +226,7 @@ def test_cable_controllers_are_stable_and_the_ballast_levels_the_platform(usflow
     task = study.plan_tasks(usflowt, spec, resolved)[0]
     (prior, *_), _ = study.run_task(task)
     assert prior["ballast_mode"] == "a_priori" and prior["ballast_travel"] == 0.0 and prior["ballast_mass_moved"] == 0.0
-    from discon_py.sim.plant import Plant
+    from discon_py.plant.model import Plant
     steady = Plant.from_parameters(usflowt).equilibrium(24.0)
     assert prior["ballast_effort"] == pytest.approx(usflowt["thrust_lever"] * steady.thrust, rel=1e-12)
 

@@ -336,8 +336,8 @@ def test_cable_authority_is_what_the_lines_deliver(usflowt):
     """CableLines.moment_authority: every cable at the end of its range that helps (the length limits,
     here +-2 m, inside the tension range), linearised at rest; the plant's nonlinear lines at that corner
     deliver it to 2 %; a narrower tension range (the slack limit of a small pretension) lowers it."""
-    from discon_py.params.actuator_geometry import CableLines
-    from discon_py.sim.plant import Plant
+    from discon_py.plant.model import Plant
+    from discon_py.plant.mooring import CableLines
     lines = CableLines.from_values(usflowt.values)
     c = lines.moment_per_length
     assert lines.length_range() == (-2.0, 2.0)

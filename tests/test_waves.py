@@ -1,4 +1,4 @@
-"""First-order wave excitation (discon_py.sim.waves) and the tower drag, in the plant and the simulator."""
+"""First-order wave excitation (discon_py.plant.waves) and the tower drag, in the plant and the simulator."""
 from __future__ import annotations
 
 import math
@@ -9,10 +9,11 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from discon_py.errors import ParameterError
-from discon_py.params.actuator_geometry import GRAVITY
 from discon_py.params.parameter_file import load
-from discon_py.sim import plant as pm, simulator, waves, wind
-from discon_py.sim.plant import Plant
+from discon_py.plant import tower_mode, waves
+from discon_py.plant.frame import GRAVITY
+from discon_py.plant.model import Plant
+from discon_py.sim import simulator, wind
 
 ROOT = Path(__file__).resolve().parents[1]
 IEA = ROOT / "params" / "iea15mw_volturnus.yaml"
@@ -151,7 +152,7 @@ def test_tower_drag_heels_the_platform_and_loads_the_tower_base():
     assert heel < drag * (ps["tower_drag_height"] - z_rc) / ps["pitch_stiffness"]
     x = plant.equilibrium(v).state()
     at_rest = np.zeros_like(x)  # the same accelerations in both: only the drag's own moment differs
-    moments = [pm.tower_base_moment(p.q, x, 1.0e6, at_rest, v) for p in (plant, bare)]
+    moments = [tower_mode.tower_base_moment(p.q, x, 1.0e6, at_rest, v) for p in (plant, bare)]
     assert moments[0] - moments[1] == pytest.approx(drag * (ps["tower_drag_height"] - ps["tower_base_height"]),
                                                     rel=1e-9)
 

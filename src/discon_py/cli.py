@@ -25,7 +25,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
     print(f"  turbine            {v['name']}")
     print(f"  rated              {v['rated_power'] / 1e6:g} MW at {v['rated_wind_speed']:g} m/s, "
           f"{v['rated_rotor_speed']:g} rad/s rotor, {v['rated_generator_torque']:g} N m generator")
-    from .params.actuator_geometry import CableLines, total_pitch_stiffness
+    from .plant.mooring import CableLines, total_pitch_stiffness
     k_t = total_pitch_stiffness(v)
     lines = CableLines.from_values(v)
     print(f"  platform           J_t {v['pitch_inertia']:.3g} kg m^2, k_t {k_t:.3g} N m/rad "

@@ -11,7 +11,7 @@ Where the numbers come from
   blade pitch is the tuning's steady operating point at the mean wind
   (:func:`discon_py.tuning.operating_points.find_operating_points`, rated rotor
   speed); at or below rated, the plant's region-2 equilibrium
-  (:meth:`discon_py.sim.plant.Plant.equilibrium`: fine pitch, the rotor speed where
+  (:meth:`discon_py.plant.model.Plant.equilibrium`: fine pitch, the rotor speed where
   k omega^2 balances the aerodynamic torque).  The platform pitch is the
   parameter file's platform model at rest, ``h_t F_a / k_t``; the surge is not
   in a parameter file.
@@ -89,7 +89,7 @@ def from_model(fst: str | Path, wind_speed: float) -> InitialConditions:
 def from_parameters(ps, wind_speed: float) -> InitialConditions:
     """Blade pitch, rotor speed and platform pitch of a discon_py parameter set at ``wind_speed``."""
     from ..aero.surfaces import RotorSurfaces
-    from ..sim.plant import Plant
+    from ..plant.model import Plant
     from ..tuning.operating_points import find_operating_points
 
     v = ps.values

@@ -100,7 +100,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
     the same time: the built-in plant's own parameters can then be changed and compared in seconds."""
     from ..harness.library import Library
-    from ..params.actuator_geometry import pitch_centre_height
+    from ..plant.frame import pitch_centre_height
     from ..sim import callbacks, simulator, wind as wind_module
     from .case import WindSpec, resolve_wind, run_case
     from .controllers import discon_py_controller
@@ -182,8 +182,8 @@ def openfast_waves(deck, out, ps):
     that record as periodic, is wrong near its ends (at t = 0 of a 400 s case it gave +0.28 MN of surge
     force where HydroDyn applied -0.65 MN), and that start kicks the platform's lightly damped surge
     mode for the whole run."""
-    from ..params.actuator_geometry import pitch_centre_height
-    from ..sim import waves
+    from ..plant import waves
+    from ..plant.frame import pitch_centre_height
     from .deck import WAVE_EXCITATION_CHANNELS
     sea = deck.fst_vt.get("SeaState", {})
     at_origin = [float(sea.get(k, [0.0])[0]) for k in ("WaveElevxi", "WaveElevyi")] == [0.0, 0.0]
@@ -211,8 +211,9 @@ def initial_state(ps, initial, w, deck=None):
     steady state in the wind ``w``'s first speed); OpenFAST's initial surge is the reference point's at
     still-water level, the plant's the pitch centre's (:func:`pitch_centre_surge`).  With the OpenFAST
     ``deck``, the tower starts at its ElastoDyn ``TTDspFA`` (without, at the plant's steady deflection)."""
-    from ..params.actuator_geometry import pitch_centre_height
-    from ..sim.plant import Plant, Q, X
+    from ..plant.frame import pitch_centre_height
+    from ..plant.layout import Q, X
+    from ..plant.model import Plant
     plant = Plant.from_parameters(ps)
     x0 = plant.equilibrium(float(w.speed[0])).state()
     x0[X.rotor_speed] = initial.rotor_speed

@@ -19,12 +19,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from ..plant.layout import ACTUATOR_CAPACITY
+
 REQUIRED = object()  # marker: the file must give this key
 
 #: capacity of every gain-schedule array packed into the record
 SCHEDULE_CAPACITY = 128
-#: capacity of per-actuator arrays (ballast columns, cables)
-ACTUATOR_CAPACITY = 8
+# capacity of per-actuator arrays (ballast columns, cables): ACTUATOR_CAPACITY, imported above from the
+# plant's layout (one state per cable there, one gain per cable here)
 #: most notch filters in one chain (generator speed, platform rate)
 NOTCH_CAPACITY = 4
 
@@ -202,14 +204,14 @@ PARAMETERS: tuple[Parameter, ...] = (
             maximum=1.0, packed=False),
     _nonneg("platform", "tower_drag_area", "m^2",
             "the tower's drag area int C_d D (z / z_hub)^(2 alpha) dz (alpha the wind shear exponent): tower drag "
-            "0.5 rho A w|w| on the platform and the tower base (simulator; discon_py.sim.plant.tower_drag); 0: none",
+            "0.5 rho A w|w| on the platform and the tower base (simulator; discon_py.plant.tower_mode.tower_drag); 0: none",
             0.0, maximum=1e4, packed=False),
     _p("platform", "tower_drag_height", "float", "m",
        "height above still water of the centre of pressure of that drag (simulator)", 0.0, minimum=-200.0,
        maximum=400.0, packed=False),
     _nonneg("platform", "wave_height", "m",
             "significant wave height Hs of the simulator's JONSWAP sea state (first-order excitation of surge and "
-            "pitch, waves travelling downwind; discon_py.sim.waves); 0: still water", 0.0, maximum=30.0, packed=False),
+            "pitch, waves travelling downwind; discon_py.plant.waves); 0: still water", 0.0, maximum=30.0, packed=False),
     _pos("platform", "wave_peak_period", "s", "peak spectral period Tp of that sea state (simulator)", 10.0,
          maximum=40.0, packed=False),
     _nonneg("platform", "wave_peak_shape", "-",
@@ -252,7 +254,7 @@ PARAMETERS: tuple[Parameter, ...] = (
     _pos("actuators", "ballast_time_constant", "s", "ballast actuator lag (simulator)", 60.0, packed=False),
     _nonneg("actuators", "ballast_water_max", "kg",
             "water the ballast can move (simulator: the largest |m_b| of M_b = g l_b m_b, l_b the columns' "
-            "ballast lever, see discon_py.params.actuator_geometry); null = ballast_moment_max / (g l_b)", None,
+            "ballast lever, see discon_py.plant.actuators); null = ballast_moment_max / (g l_b)", None,
             nullable=True, packed=False),
     _nonneg("actuators", "ballast_pump_rate_max", "kg/s",
             "pump rate limit |dm_b/dt| of the water moved (simulator); null = ballast_moment_rate_max / (g l_b)",
@@ -265,7 +267,7 @@ PARAMETERS: tuple[Parameter, ...] = (
        "platform pitch moment per metre of length change DeltaL (lengthening > 0) of a cable at azimuth 0; "
        "a cable at azimuth a contributes cos(a) times this; negative where lengthening a downwind line "
        "pitches the platform upwind (a catenary mooring); the law's allocation model, which should be the "
-       "simulator's line model at rest, -EA (z_f r_a - r_f z_a) / L_0^2 (discon_py.params.actuator_geometry)",
+       "simulator's line model at rest, -EA (z_f r_a - r_f z_a) / L_0^2 (discon_py.plant.mooring)",
        1.0e8, minimum=-1.0e12, maximum=1.0e12),
     _p("actuators", "cable_length_min", "float", "m", "smallest cable length change DeltaL", -1.0,
        minimum=-100.0, maximum=0.0),

@@ -20,8 +20,8 @@ import numpy as np
 import yaml
 
 from ..errors import ParameterError, read_text
+from ..plant.structure_mass import is_positive_definite
 from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
-from .platform_mass import is_positive_definite
 
 
 class _Loader(yaml.SafeLoader):
@@ -303,8 +303,8 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
     if v["wave_height"] > 0.0 and v["wave_excitation_file"] is None:
         raise ParameterError(source, "platform.wave_excitation_file",
                              "a WAMIT .3 file with platform.wave_height > 0 (the waves' excitation)", "null")
-    from .actuator_geometry import check as check_actuators
-    check_actuators(v, source)
+    from ..plant.mooring import check as check_lines
+    check_lines(v, source)
 
 
 def load(path: str | os.PathLike, check_table: bool = True) -> ParameterSet:

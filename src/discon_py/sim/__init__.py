@@ -1,1 +1,1 @@
-"""The built-in floating-turbine simulator: plant, wind, closed loop, time series."""
+"""The built-in floating-turbine simulator: the closed loop over the plant (:mod:`discon_py.plant`), wind, time series."""

@@ -54,7 +54,7 @@ def cli_sim(args: argparse.Namespace) -> int:
     turbulence_class = getattr(args, "turbulence_class", "B") or "B"
     wind_file = getattr(args, "wind_file", None)
     if wind_file:
-        from .plant import Plant
+        from ..plant.model import Plant
 
         def steady_rotor_speed(mean_speed: float) -> float:  # a TurbSim field's blades turn at it (3P)
             return float(Plant.from_parameters(resolved).equilibrium(mean_speed).rotor_speed)
@@ -74,7 +74,7 @@ def cli_sim(args: argparse.Namespace) -> int:
         scratch = tempfile.TemporaryDirectory(prefix="discon_py_sim_")
         turbine = open_library_turbine(resolved, scratch.name)
         step_fn = library_step_fn(turbine, resolved)
-    from . import waves as wave_module
+    from ..plant import waves as wave_module
     sea = None if getattr(args, "still_water", False) else wave_module.for_turbine(resolved, int(args.seed), duration)
     try:
         ts = simulate(resolved, w, duration, dt_plant, dt_controller, step_fn=step_fn,

@@ -12,7 +12,7 @@ Metrics (names are the per-case CSV columns, see :data:`METRICS`)
   of the deviation) and ``overspeed`` = max(omega_g) / rated - 1 (what the 20 %
   safety threshold is about);
 * tower-base fore-aft bending moment M_yt (``tower_base_moment`` of the
-  simulator, see :mod:`discon_py.sim.plant`): mean, STD and absolute maximum in
+  simulator, see :mod:`discon_py.plant`): mean, STD and absolute maximum in
   N m; the paper normalises STD and maximum by the Baseline controller's
   mean moment at 12 m/s, which only the study knows, so :func:`normalise_tower`
   adds ``tower_std`` and ``tower_max`` afterwards;

@@ -1,4 +1,4 @@
-"""The built-in closed-loop simulator: plant (:mod:`discon_py.sim.plant`) + controller + wind.
+"""The built-in closed-loop simulator: plant (:mod:`discon_py.plant`) + controller + wind.
 
 Usage
 -----
@@ -11,7 +11,7 @@ Usage
 
 Scheme
 ------
-Fixed step ``dt_plant`` (:func:`discon_py.sim.plant.step_rest`): the rotor and structure by the
+Fixed step ``dt_plant`` (:func:`discon_py.plant.integrator.step_rest`): the rotor and structure by the
 fourth-order Adams-Bashforth-Moulton predictor-corrector (two aerodynamic evaluations a step), the
 actuators by RK4, after three RK4 steps of everything, or RK4 throughout where ``dt_plant`` is too
 coarse for ABM4; the controller runs every ``n = dt_controller / dt_plant`` plant steps (``n``
@@ -49,7 +49,7 @@ the current state, which does not depend on the commands being replaced).  Comma
 ``torque_command``, ``ballast_moment`` (tau_p share, N m) and the per-cable
 ``cable_delta_length_i`` (the length commands of the plant's cable winches; the
 ``cable_moment_command`` column is the law's model of their moment, ``sum_i g_i DeltaL_i``,
-:func:`discon_py.sim.plant.cable_moment`, and ``cable_moment`` what the lines deliver).
+:func:`discon_py.plant.actuators.cable_moment`, and ``cable_moment`` what the lines deliver).
 
 Output: :class:`TimeSeries`
 ---------------------------
@@ -87,10 +87,12 @@ from ..law.signals import N_INPUTS, N_OUTPUTS, I, O
 from ..law.state import new_state
 from ..params.declarations import ACTUATOR_CAPACITY
 from ..params.parameter_file import ParameterSet
-from . import plant as plant_model, waves as wave_model
-from .plant import N_COMMANDS, N_STATES, Plant, Q, U, X
+from ..plant import (actuators, dynamics, equilibrium, integrator, line_loads, rigid_platform, rotor_aerodynamics,
+                     sampling, tower_mode, waves as wave_model)
+from ..plant.layout import N_COMMANDS, N_STATES, Q, U, X
+from ..plant.model import Plant
+from ..plant.waves import WaveSeries
 from .timeseries import COLUMNS, N_COLUMNS, C, TimeSeries
-from .waves import WaveSeries
 from .wind import WindSeries
 
 SCHEMES = ("rotor and structure by fourth-order Adams-Bashforth-Moulton (PECE), actuators by classical RK4 "
@@ -117,19 +119,19 @@ def _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs):
 
 @njit(cache=True, error_model="numpy")
 def _aero_now(q, tsr, pit, coef, x, v):
-    return plant_model.aero(q, tsr, pit, coef, x[X.rotor_speed], plant_model.relative_wind(q, x, v),
-                            x[X.blade_pitch])
+    return rotor_aerodynamics.aero(q, tsr, pit, coef, x[X.rotor_speed], rotor_aerodynamics.relative_wind(q, x, v),
+                                   x[X.blade_pitch])
 
 
 @njit(cache=True, error_model="numpy")
 def measure(q, tsr, pit, coef, x, u, t, dt_controller, wt, wv, inv_dt, inputs):
     """Write the controller inputs (:data:`I`) for the plant state at time ``t`` (the external loads
     of the step from ``t`` already in ``u``)."""
-    v = plant_model.wind_at(wt, wv, inv_dt, t)
+    v = sampling.wind_at(wt, wv, inv_dt, t)
     _, thrust, _ = _aero_now(q, tsr, pit, coef, x, v)
-    surge_ddot, phi_ddot, d_ddot = plant_model.structure_accelerations(q, x, thrust, u[U.wave_surge_force],
-                                                                       u[U.wave_pitch_moment], v,
-                                                                       u[U.rotor_tilt_moment])
+    surge_ddot, phi_ddot, d_ddot = rigid_platform.structure_accelerations(q, x, thrust, u[U.wave_surge_force],
+                                                                          u[U.wave_pitch_moment], v,
+                                                                          u[U.rotor_tilt_moment])
     _measure(q, x, t, dt_controller, v, surge_ddot, phi_ddot, d_ddot, inputs)
 
 
@@ -154,7 +156,7 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     omega_g = q[Q.gearbox_ratio] * x[X.rotor_speed]
     r[C.time] = t
     r[C.wind] = v
-    r[C.relative_wind] = plant_model.relative_wind(q, x, v)
+    r[C.relative_wind] = rotor_aerodynamics.relative_wind(q, x, v)
     r[C.generator_speed] = omega_g
     r[C.rotor_speed] = x[X.rotor_speed]
     r[C.blade_pitch] = x[X.blade_pitch]
@@ -170,13 +172,13 @@ def _record(q, x, u, t, v, tau_a, thrust, lam, dx, reported, r):
     r[C.platform_pitch_acceleration] = dx[X.platform_pitch_rate]
     r[C.platform_surge] = x[X.platform_surge]
     r[C.tower_deflection] = x[X.tower_deflection]
-    r[C.tower_base_moment] = plant_model.tower_base_moment(q, x, thrust, dx, v, u[U.rotor_tilt_moment])
+    r[C.tower_base_moment] = tower_mode.tower_base_moment(q, x, thrust, dx, v, u[U.rotor_tilt_moment])
     r[C.wave_surge_force] = u[U.wave_surge_force]
     r[C.wave_pitch_moment] = u[U.wave_pitch_moment]
     r[C.rotor_tilt_moment] = u[U.rotor_tilt_moment]
-    r[C.ballast_moment] = plant_model.ballast_moment(q, x)
+    r[C.ballast_moment] = actuators.ballast_moment(q, x)
     r[C.ballast_moment_command] = u[U.ballast_moment_command]
-    r[C.cable_moment], r[C.cable_tension_min], r[C.cable_tension_max] = plant_model.cable_record(q, x)
+    r[C.cable_moment], r[C.cable_tension_min], r[C.cable_tension_max] = line_loads.cable_record(q, x)
     m = 0.0
     for i in range(int(q[Q.cable_count])):
         m += q[Q.cable_gain + i] * u[U.cable_length_command_1 + i]
@@ -193,9 +195,9 @@ def external_loads(load_time, loads, load_inv_dt, k, h, u):
     columns of ``loads`` (:func:`load_series`; none: a one-sample series, left at 0)."""
     if load_time.size < 2:
         return
-    u[U.wave_surge_force] = plant_model.wind_at(load_time, loads[:, 0], load_inv_dt, k * h)
-    u[U.wave_pitch_moment] = plant_model.wind_at(load_time, loads[:, 1], load_inv_dt, k * h)
-    u[U.rotor_tilt_moment] = plant_model.wind_at(load_time, loads[:, 2], load_inv_dt, k * h)
+    u[U.wave_surge_force] = sampling.wind_at(load_time, loads[:, 0], load_inv_dt, k * h)
+    u[U.wave_pitch_moment] = sampling.wind_at(load_time, loads[:, 1], load_inv_dt, k * h)
+    u[U.rotor_tilt_moment] = sampling.wind_at(load_time, loads[:, 2], load_inv_dt, k * h)
 
 
 @njit(cache=True, error_model="numpy")
@@ -211,15 +213,15 @@ def _finite(x):
 @njit(cache=True, error_model="numpy")
 def _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k, h,
                 multistep_from, output_every, out, work, v, tau_a, thrust, lam):
-    """Record row (if due) and advance one plant step (:func:`~discon_py.sim.plant.step_rest`),
+    """Record row (if due) and advance one plant step (:func:`~discon_py.plant.integrator.step_rest`),
     given the aerodynamics at the current state and the rotor's and structure's rates
-    (:func:`~discon_py.sim.plant.body_rates`) in ``work[0]``; leaves the loads of t + h in ``u``."""
+    (:func:`~discon_py.plant.dynamics.body_rates`) in ``work[0]``; leaves the loads of t + h in ``u``."""
     t = k * h
-    plant_model.command_rates(q, x, u, work[0])  # the derivative at x, under the commands now in force
+    actuators.command_rates(q, x, u, work[0])  # the derivative at x, under the commands now in force
     if k % output_every == 0:
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
     external_loads(load_t, load_f, load_inv_dt, k + 1, h, u)
-    plant_model.step_rest(q, tsr, pit, coef, x, t, k, h, multistep_from, wt, wv, inv_dt, u, work)
+    integrator.step_rest(q, tsr, pit, coef, x, t, k, h, multistep_from, wt, wv, inv_dt, u, work)
 
 
 @njit(cache=True, error_model="numpy")
@@ -230,9 +232,9 @@ def advance(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u
 
     Returns the number of the step at which the state became non-finite, or -1."""
     for k in range(k0, k1):
-        v = plant_model.wind_at(wt, wv, inv_dt, k * h)
+        v = sampling.wind_at(wt, wv, inv_dt, k * h)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        plant_model.body_rates(q, x, u, v, tau_a, thrust, work[0])
+        dynamics.body_rates(q, x, u, v, tau_a, thrust, work[0])
         _plant_step(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt, x, u, reported, k, h,
                     multistep_from, output_every, out, work, v, tau_a, thrust, lam)
         if not _finite(x):
@@ -246,9 +248,9 @@ def record_final(q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, load_inv_dt,
     """Record the row of the last instant (no step follows)."""
     if k % output_every == 0:
         t = k * h
-        v = plant_model.wind_at(wt, wv, inv_dt, t)
+        v = sampling.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        plant_model.rates(q, x, u, v, tau_a, thrust, work[0])
+        dynamics.rates(q, x, u, v, tau_a, thrust, work[0])
         _record(q, x, u, t, v, tau_a, thrust, lam, work[0], reported, out[k // output_every])
 
 
@@ -264,9 +266,9 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, 
     external_loads(load_t, load_f, load_inv_dt, 0, h, u)  # each step leaves the next one's
     for k in range(n_steps):
         t = k * h
-        v = plant_model.wind_at(wt, wv, inv_dt, t)
+        v = sampling.wind_at(wt, wv, inv_dt, t)
         tau_a, thrust, lam = _aero_now(q, tsr, pit, coef, x, v)
-        plant_model.body_rates(q, x, u, v, tau_a, thrust, k1)
+        dynamics.body_rates(q, x, u, v, tau_a, thrust, k1)
         if k % n_sub == 0:
             _measure(q, x, t, dt_c, v, k1[X.platform_surge_rate], k1[X.platform_pitch_rate],
                      k1[X.tower_deflection_rate], inputs)
@@ -288,9 +290,9 @@ def _run_law(record, cstate, q, tsr, pit, coef, wt, wv, inv_dt, load_t, load_f, 
 # -------------------------------------------------------------- simulate
 def rotor_tilt_moment(plant: Plant, wind: WindSeries, initial: np.ndarray | None = None) -> np.ndarray | None:
     """The rotor's tilt moment M_y = (dM_y/ds_z) s_z(t) + M_0 [N m] at the wind's times
-    (:mod:`discon_py.sim.plant`, "The rotor's tilt moment"), dM_y/ds_z at the wind's mean speed and the
-    rotor speed and blade pitch of the state ``initial`` (:meth:`Plant.tilt_moment`; None: of
-    the steady state at the mean speed); None when the parameters model no tilt moment."""
+    (:mod:`discon_py.plant.rotor_aerodynamics`, "The rotor's tilt moment"), dM_y/ds_z at the wind's mean
+    speed and the rotor speed and blade pitch of the state ``initial`` (:meth:`Plant.tilt_moment`; None:
+    of the steady state at the mean speed); None when the parameters model no tilt moment."""
     v = plant.values
     m_0 = float(v.get("rotor_tilt_moment", 0.0))
     shear = np.asarray(wind.vertical_shear, dtype=np.float64)
@@ -324,7 +326,7 @@ def load_series(waves: WaveSeries | None, tilt_time: np.ndarray, tilt: np.ndarra
         loads[:, 1] = np.interp(t, waves.time, waves.loads[:, 1])
     if tilt is not None:
         loads[:, 2] = np.interp(t, tilt_time, tilt)
-    return t, loads, plant_model.uniform_inverse_step(t) if t.size > 1 else 0.0
+    return t, loads, sampling.uniform_inverse_step(t) if t.size > 1 else 0.0
 
 
 def _steps(duration: float, dt_plant: float, dt_controller: float) -> tuple[int, int]:
@@ -344,10 +346,10 @@ def _steps(duration: float, dt_plant: float, dt_controller: float) -> tuple[int,
 
 def initial_state(plant: Plant, wind: WindSeries, initial=None) -> np.ndarray:
     """Initial plant state: ``None`` = the steady state at the wind's mean speed and mean vertical shear
-    (:meth:`Plant.equilibrium`), a :class:`~discon_py.sim.plant.Steady`, or a state vector."""
+    (:meth:`Plant.equilibrium`), a :class:`~discon_py.plant.equilibrium.Steady`, or a state vector."""
     if initial is None:
         return plant.equilibrium(float(wind.mean_speed), float(np.mean(wind.vertical_shear))).state()
-    if isinstance(initial, plant_model.Steady):
+    if isinstance(initial, equilibrium.Steady):
         return initial.state()
     x0 = np.array(initial, dtype=np.float64)
     if x0.shape != (N_STATES,):
@@ -367,12 +369,12 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
     compiled loop, otherwise ``step_fn(inputs) -> outputs`` is called from
     Python every controller step; ``initial``: see :func:`initial_state`;
     ``output_every``: record every n-th plant step; ``plant``: a prebuilt
-    :class:`~discon_py.sim.plant.Plant` (saves rebuilding the spline surfaces in
+    :class:`~discon_py.plant.model.Plant` (saves rebuilding the spline surfaces in
     studies); ``record``: a packed parameter record to use instead of
     ``params.record()`` (fast path only); ``waves``: the wave excitation
-    (:class:`~discon_py.sim.waves.WaveSeries`), ``None`` for still water, or ``"parameters"``
+    (:class:`~discon_py.plant.waves.WaveSeries`), ``None`` for still water, or ``"parameters"``
     (the default): the parameters' sea state for the wind's seed
-    (:func:`discon_py.sim.waves.for_turbine`, still water when platform.wave_height is 0).
+    (:func:`discon_py.plant.waves.for_turbine`, still water when platform.wave_height is 0).
     """
     dt_controller = dt_plant if dt_controller is None else float(dt_controller)
     n_steps, n_sub = _steps(float(duration), float(dt_plant), dt_controller)
@@ -388,12 +390,12 @@ def simulate(params: ParameterSet, wind: WindSeries, duration: float, dt_plant: 
     out = np.full((n_rows, N_COLUMNS), np.nan)
     inputs = np.zeros(N_INPUTS)
     reported = np.zeros(3)
-    work = plant_model.new_work()
+    work = integrator.new_work()
     h = float(dt_plant)
     multistep_from = plant.multistep_from(h, n_steps)
     surf = plant.surfaces
     wt, wv = wind.time, wind.speed
-    inv_dt = plant_model.uniform_inverse_step(wt)
+    inv_dt = sampling.uniform_inverse_step(wt)
     if isinstance(waves, str):
         if waves != "parameters":
             raise ValueError(f"waves must be a WaveSeries, None or 'parameters', found {waves!r}")

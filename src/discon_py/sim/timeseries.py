@@ -50,7 +50,7 @@ COLUMNS: tuple[Column, ...] = (
     Column("pitch_compensation", "rad", "blade pitch compensation beta_c reported by the controller"),
     Column("torque_compensation", "N m", "generator torque compensation tau_g,c reported by the controller"),
     Column("fault", "-", "controller fault code (0 healthy, see discon_py.law.faults)"),
-    Column("ballast_mass", "kg", "ballast water moved m_b (signed, see discon_py.params.actuator_geometry)"),
+    Column("ballast_mass", "kg", "ballast water moved m_b (signed, see discon_py.plant.actuators)"),
     Column("cable_tension_min", "N", "smallest cable line tension (0: a slack line)"),
     Column("cable_tension_max", "N", "largest cable line tension (actuators.cable_tension_max: a slipping brake)"),
 )

@@ -89,7 +89,7 @@ Vertical shear
 A series also carries the wind's vertical shear across the disc at each time, ``vertical_shear`` =
 ``s_z`` [1/s]: the slope ``b`` of the plane ``u = a + b z + c y`` fitted by least squares, over the
 disc's area, to the wind (``z`` up and ``y`` lateral from the hub), which sets the rotor's tilt
-moment (:mod:`discon_py.sim.plant`).  :func:`read_turbsim` fits it to the field's grid points inside
+moment (:mod:`discon_py.plant.rotor_aerodynamics`).  :func:`read_turbsim` fits it to the field's grid points inside
 the disc at each time (:func:`disc_shear`); :func:`for_turbine` and :func:`power_law_shear` to the power-law
 profile ``u = V (z / z_hub)^alpha`` with IEC 61400-3-1's normal wind profile offshore, alpha = 0.14
 (:data:`NORMAL_SHEAR_EXPONENT`, TurbSim's ``PLExp`` in :mod:`discon_py.openfast.turbsim`): a little

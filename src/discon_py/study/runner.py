@@ -36,7 +36,7 @@ Ballast modes (``--ballast-mode``)
   parameters a-priori for each simulation"): the ballast moment is fixed for
   the whole case at the value that levels the platform at the case's mean
   wind, ``M_b = -h_t F_a(V)`` clamped to the ballast authority (F_a the steady
-  thrust, :meth:`discon_py.sim.plant.Plant.equilibrium`), the platform starts
+  thrust, :meth:`discon_py.plant.model.Plant.equilibrium`), the platform starts
   at the levelled heel, the law's ballast integrator is off and the plant's
   ballast actuator is frozen (its rate limit set to 0).
 
@@ -270,7 +270,7 @@ def _a_priori_ballast(plant, params: ParameterSet, wind_speed: float, vertical_s
     """(plant with the ballast frozen, initial state with the levelling ballast water: the thrust's pitch
     moment, limited by the ballast's; the state at rest with it, the rotor's tilt moment in the wind's
     mean vertical shear included)."""
-    from ..sim.plant import Q, X
+    from ..plant.layout import Q, X
     steady = plant.equilibrium(float(wind_speed), float(vertical_shear))
     v = params.values
     limit = float(v["ballast_moment_max"])
@@ -293,8 +293,9 @@ def run_task(task: CaseTask) -> tuple[list[dict], float]:
     if task.simulator == "openfast":
         from .openfast_cases import run_openfast_task
         return run_openfast_task(task)
-    from ..sim import simulator, waves, wind
-    from ..sim.plant import Plant
+    from ..plant import waves
+    from ..plant.model import Plant
+    from ..sim import simulator, wind
 
     start = time.perf_counter()
     w = wind.for_turbine(task.base, task.wind_speed, task.seed, task.duration, dt=task.wind_dt,
@@ -417,7 +418,7 @@ def plant_facts(ps: ParameterSet) -> dict:
     """The platform pitch mode of eq:ptfm as simulated: natural frequency, linear damping ratio,
     quadratic damping coefficient, and the slowest and fastest omega_pi of the study's PI modes."""
     v = ps.values
-    from ..params.actuator_geometry import total_pitch_stiffness
+    from ..plant.mooring import total_pitch_stiffness
     J, D, k = float(v["pitch_inertia"]), float(v["pitch_damping"]), total_pitch_stiffness(v)
     return {"platform_natural_frequency": math.sqrt(k / J), "platform_damping_ratio": D / (2.0 * math.sqrt(k * J)),
             "platform_quadratic_damping": float(v["pitch_quadratic_damping"]),

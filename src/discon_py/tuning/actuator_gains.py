@@ -178,7 +178,7 @@ def tune_cable_pid(platform: PlatformModel, bandwidth: float, damping: float,
     Both models omit the aerodynamic damping of the platform (conservative)
     and the actuator's rate and authority limits (checked in the simulator).
     The authority is the cable lines' (their length limits and tension range,
-    :meth:`discon_py.params.actuator_geometry.CableLines.moment_authority`):
+    :meth:`discon_py.plant.mooring.CableLines.moment_authority`):
     :func:`discon_py.tuning.gains.tune_parameters` holds the law's moment limit
     ``controller.cable.moment_max`` to it, which is what keeps the PID's
     integral from winding up beyond what the lines deliver (on USFLOWT a

@@ -23,7 +23,7 @@ linear model (:mod:`discon_py.tuning.linear_model`) of a parameter set and produ
 * the cable PID for a requested closed-loop bandwidth on eq:ptfm
   (:func:`tune_cable_pid`), with the law's moment limit
   ``controller.cable.moment_max`` held to what the cable lines can deliver
-  (:meth:`discon_py.params.actuator_geometry.CableLines.moment_authority`:
+  (:meth:`discon_py.plant.mooring.CableLines.moment_authority`:
   the length limits and the tension range [0, T_max] at rest; the file's
   value if smaller), and the ballast integrator for a requested settling
   time (:func:`tune_ballast`);
@@ -43,8 +43,8 @@ import numpy as np
 
 from ..aero.surfaces import RotorSurfaces
 from ..errors import ParameterError, TuningError
-from ..params.actuator_geometry import CableLines
 from ..params.declarations import BY_NAME
+from ..plant.mooring import CableLines
 from .actuator_gains import (
     CABLE_MIN_DAMPING,
     BallastTuning,

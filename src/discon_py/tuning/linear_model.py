@@ -32,7 +32,7 @@ Modelling decisions (documented deviations or readings of the paper):
   :func:`pitch_to_speed_zeros`).  The ``A[1,3]`` term has one ``h_t`` as printed.
 * ``k_t`` is the platform's whole linear pitch restoring at rest: hydrostatic plus the
   passive stiffness of the cable lines at DeltaL = 0
-  (:func:`discon_py.params.actuator_geometry.total_pitch_stiffness`, whatever
+  (:func:`discon_py.plant.mooring.total_pitch_stiffness`, whatever
   platform.pitch_stiffness_includes_lines says about the file's number), which is the
   simulator's nonlinear restoring linearised at phi = 0.  At a heeled operating point the
   lines' geometry changes it slightly (tests/test_plant.py bounds the difference).
@@ -49,7 +49,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..errors import TuningError
-from ..params.actuator_geometry import total_pitch_stiffness
+from ..plant.mooring import total_pitch_stiffness
 from .operating_points import OperatingPoints
 
 #: indices of the state and input vectors of eq:ss_model
@@ -75,7 +75,7 @@ class PlatformModel:
     @classmethod
     def from_values(cls, values: Mapping[str, Any]) -> "PlatformModel":
         """``k_t`` = hydrostatic + the cable lines' passive stiffness at rest and DeltaL = 0
-        (:func:`discon_py.params.actuator_geometry.total_pitch_stiffness`): the simulator's
+        (:func:`discon_py.plant.mooring.total_pitch_stiffness`): the simulator's
         restoring linearised at rest."""
         return cls(float(values["pitch_inertia"]), float(values["pitch_damping"]),
                    total_pitch_stiffness(values), float(values["thrust_lever"]))

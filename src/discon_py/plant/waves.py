@@ -29,7 +29,8 @@ wrong near its ends unless it is a whole period of the sea: OpenFAST's SeaState 
 openfast_waves` replays that instead).
 
 The series are sampled uniformly (default 0.05 s) and read by the plant at the times it evaluates
-its rates, the ends of each plant step (:mod:`discon_py.sim.simulator`).
+its rates, the ends of each plant step (:mod:`discon_py.plant.integrator`, driven by
+:mod:`discon_py.sim.simulator`).
 """
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ParameterError
-from ..params.actuator_geometry import GRAVITY, pitch_centre_height
+from .frame import GRAVITY, pitch_centre_height
 
 #: seeds the waves' generator together with the case seed (a stream apart from the wind's)
 WAVE_STREAM = 0x57415645

@@ -8,9 +8,8 @@ deflection d of the tower's first fore-aft mode).  The kinetic energy
 (m_s = surge_mass, m_sp = surge_pitch_mass, J_t = pitch_inertia, m_m = tower_modal_mass,
 p_m = tower_participation_mass and S_m = tower_participation_moment, its first moment about the
 pitch centre, or p_m h_t with h_t = thrust_lever when that is 0: all of it at the hub) gives the
-symmetric matrix below.  Kept here, at the parameters' stage, so that a parameter file's couplings can be
-checked when it is read (:func:`discon_py.params.parameter_file.load`) as well as used by the
-plant (:mod:`discon_py.sim.plant`).
+symmetric matrix below, used by the plant's structure (:mod:`discon_py.plant.rigid_platform`) and by the
+parameter-file checks of a file's couplings when it is read (:func:`discon_py.params.parameter_file.load`).
 """
 from __future__ import annotations
 

@@ -1,18 +1,12 @@
-"""The platform actuators' physical model, derived from the declared parameters: the cable
-lines (eq:line) and the ballast water (eq:ballast).
+"""The mooring and cable lines (eq:line), derived from the declared parameters.
 
-One implementation serves everyone: the built-in simulator's plant compiles :func:`line_load`
-with Numba (:mod:`discon_py.sim.plant`), the tuning takes the lines' passive pitch stiffness
-into k_t and the cables' moment authority from here, and the parameter-file checks reject
-geometries the model cannot use.
-
-Frame
------
-x downwind, y to port (azimuth a counter-clockwise seen from above, a = 0 downwind), z up;
-heights are measured from the platform's pitch centre ``z_rc = hub_height - thrust_lever``
-(above still water).  Platform pitch phi is the rotation about +y (phi > 0 tilts the tower
-downwind, as eq:ptfm); surge s is a rigid translation along x (0 in a pitch-only plant: the
-argument is there so that a surge state can be plugged in).
+One implementation serves everyone: the plant compiles :func:`line_geometry` and
+:func:`line_tension` with Numba (:mod:`discon_py.plant.line_loads`), the tuning takes the lines'
+passive pitch stiffness into k_t and the cables' moment authority from here, and the parameter-file
+checks (:func:`check`) reject geometries the model cannot use.  Frame and heights:
+:mod:`discon_py.plant.frame` (surge s is 0 in a pitch-only plant: the argument is there so that a
+surge state can be plugged in).  The mooring's own surge restoring is the platform's
+``surge_stiffness`` (:mod:`discon_py.plant.rigid_platform`), which takes the lines' surge force.
 
 Cable line i (eq:line), all SI
 ------------------------------
@@ -54,19 +48,6 @@ so every cable's moment per metre is ``cos a_i`` times that of a cable at azimut
 (actuators.cable_moment_per_length).  The lines' passive stiffness ``k_lines = sum_i k_i`` is
 part of every controller's plant; whether platform.pitch_stiffness already holds it is
 platform.pitch_stiffness_includes_lines (:func:`total_pitch_stiffness`).
-
-Ballast (eq:ballast)
---------------------
-The law shares its moment M_b between the columns as the least-norm column loads (x_i =
-r_b cos a_i, :mod:`discon_py.law.blocks.ballast`): column i gains the water mass
-``M_b x_i / (g sum_j x_j^2)``.  The water moved (pumped) is the larger of the mass gained and
-the mass lost, ``m_b = |M_b| max(sum x_i^+, sum x_i^-) / (g sum x_j^2)``, so
-
-    M_b = g l_b m_b,    l_b = sum_j x_j^2 / max(sum_j x_j^+, sum_j x_j^-)     (the ballast lever)
-
-(1.5 r_b for three columns: the water leaves one column and is shared by the other two, or
-the reverse).  The simulator's ballast state is the signed m_b (kg), moved at most
-actuators.ballast_pump_rate_max (kg/s) and never beyond actuators.ballast_water_max (kg).
 """
 from __future__ import annotations
 
@@ -75,9 +56,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 from ..errors import ParameterError
-
-#: standard gravity [m/s^2]
-GRAVITY = 9.80665
+from .frame import pitch_centre_height
 
 
 def line_geometry(fairlead_radius, fairlead_height, anchor_radius, anchor_height, cos_azimuth, sin_azimuth,
@@ -110,7 +89,7 @@ def line_load(fairlead_radius, fairlead_height, anchor_radius, anchor_height, ax
     ``cos_pitch``, ``sin_pitch`` and surge ``surge`` [m] (eq:line in the module docstring; heights from
     the pitch centre).
 
-    Plain ``math`` only: :mod:`discon_py.sim.plant` compiles line_geometry and line_tension with Numba."""
+    Plain ``math`` only: :mod:`discon_py.plant.line_loads` compiles line_geometry and line_tension with Numba."""
     length, arm, dx = line_geometry(fairlead_radius, fairlead_height, anchor_radius, anchor_height, cos_azimuth,
                                     sin_azimuth, cos_pitch, sin_pitch, surge)
     tension = line_tension(axial_stiffness, unstretched_length, tension_max, length)
@@ -130,11 +109,6 @@ def cos_sin(angle):
     s = angle * (1.0 + a2 * (-1.0 / 6 + a2 * (1.0 / 120 + a2 * (-1.0 / 5040 + a2 * (1.0 / 362880 + a2 * (
         -1.0 / 39916800 + a2 * (1.0 / 6227020800)))))))
     return c, s
-
-
-def pitch_centre_height(values: Mapping[str, Any]) -> float:
-    """z_rc = hub_height - thrust_lever [m above still water]."""
-    return float(values["hub_height"]) - float(values["thrust_lever"])
 
 
 def cable_azimuths(values: Mapping[str, Any]) -> tuple[float, ...]:
@@ -314,44 +288,9 @@ def hydrostatic_pitch_stiffness(values: Mapping[str, Any]) -> float:
     return k
 
 
-# -------------------------------------------------------------------- ballast
-def ballast_arms(values: Mapping[str, Any]) -> tuple[float, ...]:
-    """x_i = r_b cos a_i: each column's downwind arm [m]."""
-    n = int(values["ballast_columns"])
-    r = float(values["ballast_column_radius"])
-    return tuple(r * math.cos(float(values["ballast_first_azimuth"]) + 2.0 * math.pi * i / n) for i in range(n))
-
-
-def ballast_lever(values: Mapping[str, Any]) -> float:
-    """l_b = sum x_i^2 / max(sum x_i^+, sum x_i^-) [m]: M_b = g l_b m_b (eq:ballast)."""
-    x = ballast_arms(values)
-    positive = sum(v for v in x if v > 0.0)
-    negative = -sum(v for v in x if v < 0.0)
-    moved = max(positive, negative)
-    return sum(v * v for v in x) / moved if moved > 0.0 else 0.0
-
-
-def ballast_water_max(values: Mapping[str, Any]) -> float:
-    """actuators.ballast_water_max, or (null) ballast_moment_max / (g l_b) [kg]."""
-    w = values.get("ballast_water_max")
-    if w is not None:
-        return float(w)
-    lever = ballast_lever(values)
-    return float(values["ballast_moment_max"]) / (GRAVITY * lever) if lever > 0.0 else 0.0
-
-
-def ballast_pump_rate_max(values: Mapping[str, Any]) -> float:
-    """actuators.ballast_pump_rate_max, or (null) ballast_moment_rate_max / (g l_b) [kg/s]."""
-    w = values.get("ballast_pump_rate_max")
-    if w is not None:
-        return float(w)
-    lever = ballast_lever(values)
-    return float(values["ballast_moment_rate_max"]) / (GRAVITY * lever) if lever > 0.0 else 0.0
-
-
 # -------------------------------------------------------------------- checks at load
 def check(values: Mapping[str, Any], source: str) -> None:
-    """The parameter-file checks of the actuator model (called by
+    """The parameter-file checks of the line model (called by
     :func:`discon_py.params.parameter_file.from_dict`)."""
     lines = CableLines.from_values(values, source)
     if values.get("pitch_stiffness_includes_lines", True):
