@@ -125,3 +125,16 @@ def test_every_stage_is_a_subpackage_with_a_docstring(stage):
     init = PACKAGE / stage / "__init__.py"
     assert init.exists(), f"{stage}/ is not a package"
     assert ast.get_docstring(ast.parse(init.read_text())), f"{stage}/__init__.py says nothing of what it holds"
+
+
+def test_reading_a_parameter_file_does_not_load_the_compiled_plant():
+    """params sits above the plant's pure-Python physics (mass matrix, line model) only: loading a file
+    must not import Numba or the plant's compiled kernels."""
+    import subprocess
+    import sys
+    path = PACKAGE.parents[1] / "params" / "usflowt.yaml"
+    code = (f"import sys; from discon_py.params import parameter_file; parameter_file.load({str(path)!r}); "
+            "print(sorted(m for m in sys.modules if m == 'numba' or m.startswith('discon_py.plant.')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == str(sorted(["discon_py.plant.frame", "discon_py.plant.layout", "discon_py.plant.mooring",
+                                      "discon_py.plant.structure_mass"]))
