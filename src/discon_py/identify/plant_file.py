@@ -354,7 +354,7 @@ def _rotor_tilt(ident: Identified, runs: list, speed: float, deck, controller, k
     OpenFAST's mean pitch is."""
     from ..aero.surfaces import RotorAerodynamics, RotorSurfaces
     from ..params.parameter_file import from_dict
-    from ..sim.plant import Plant
+    from ..plant.model import Plant
     from ..sim.wind import power_law_shear
     rotor = RotorAerodynamics(RotorSurfaces(controller.rotor_performance()), ident.values["turbine.rotor_radius"],
                               float(controller["air_density"]))

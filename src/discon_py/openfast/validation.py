@@ -8,7 +8,7 @@ field's rotor-effective wind (:func:`discon_py.sim.wind.read_turbsim`: the
 rotor-equivalent average of ``u`` over three blades sampling the field at the
 case's initial rotor speed, so the built-in rotor feels the 3P that OpenFAST's
 blades do), with the field's vertical shear across the disc at each time (the rotor's tilt moment,
-:mod:`discon_py.sim.plant`), and in OpenFAST's sea (:func:`openfast_waves`).  Both start from the same
+:mod:`discon_py.plant.rotor_aerodynamics`), and in OpenFAST's sea (:func:`openfast_waves`).  Both start from the same
 initial conditions, and the statistics are taken over the same window after the transient.
 
 The table gives, per case and quantity (generator speed, blade pitch, platform
@@ -147,7 +147,7 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
     the same time: the built-in plant's own parameters can then be changed and compared in seconds."""
     from ..harness.library import Library
-    from ..params.actuator_geometry import pitch_centre_height
+    from ..plant.frame import pitch_centre_height
     from ..sim import callbacks, simulator, wind as wind_module
     from .case import WindSpec, resolve_wind, run_case
     from .controllers import discon_py_controller
@@ -229,14 +229,14 @@ def openfast_waves(deck, out, ps):
     HydroDyn's own first-order excitation where the run output it (``B1WvsF1xi``, ``B1WvsM1yi``:
     :data:`.deck.WAVE_EXCITATION_CHANNELS`, which :meth:`.deck.Deck.configure` switches on), the pitch
     moment moved from the still-water reference point to the pitch centre z_rc; otherwise the run's
-    ``Wave1Elev`` through the parameter file's WAMIT table (:func:`discon_py.sim.waves.from_elevation`),
+    ``Wave1Elev`` through the parameter file's WAMIT table (:func:`discon_py.plant.waves.from_elevation`),
     or None without such a table.  The excitation is the better source: SeaState's sea repeats every
     ``WaveTMax`` (850 s in the VolturnUS-S model), so the transform of a shorter record, which takes
     that record as periodic, is wrong near its ends (at t = 0 of a 400 s case it gave +0.28 MN of surge
     force where HydroDyn applied -0.65 MN), and that start kicks the platform's lightly damped surge
     mode for the whole run."""
-    from ..params.actuator_geometry import pitch_centre_height
-    from ..sim import waves
+    from ..plant import waves
+    from ..plant.frame import pitch_centre_height
     from .deck import WAVE_EXCITATION_CHANNELS
     sea = deck.fst_vt.get("SeaState", {})
     at_origin = [float(sea.get(k, [0.0])[0]) for k in ("WaveElevxi", "WaveElevyi")] == [0.0, 0.0]
@@ -264,8 +264,9 @@ def initial_state(ps, initial, w, deck=None):
     steady state in the wind ``w``'s first speed); OpenFAST's initial surge is the reference point's at
     still-water level, the plant's the pitch centre's (:func:`pitch_centre_surge`).  With the OpenFAST
     ``deck``, the tower starts at its ElastoDyn ``TTDspFA`` (without, at the plant's steady deflection)."""
-    from ..params.actuator_geometry import pitch_centre_height
-    from ..sim.plant import Plant, Q, X
+    from ..plant.frame import pitch_centre_height
+    from ..plant.layout import Q, X
+    from ..plant.model import Plant
     plant = Plant.from_parameters(ps)
     x0 = plant.equilibrium(float(w.speed[0])).state()
     x0[X.rotor_speed] = initial.rotor_speed
