@@ -89,7 +89,7 @@ def test_ipc_integral_rejects_a_1p_moment(ipc_params):
     at A / G on the d/q axes, and the collective moment path is untouched; with zero gain nothing moves."""
     before, after, state = _reject(ipc_params, 1e-8)          # closed-loop time constant 1 / (k_i G) = 5 s
     assert before > 0.8 * 2e6 and after < 0.05 * 2e6
-    assert math.hypot(state[S.ipc_integral_1p], state[S.ipc_integral_1p + 1]) == pytest.approx(2e6 / 2e7, rel=0.05)
+    assert math.hypot(state[S.ipc_integral_1p_d], state[S.ipc_integral_1p_q]) == pytest.approx(2e6 / 2e7, rel=0.05)
     assert abs(sum(state[S.ipc_pitch:S.ipc_pitch + 3])) < 1e-12       # a pure 1P pitch has no collective part
     before, after, state = _reject(ipc_params, 0.0)
     assert after == pytest.approx(before, rel=1e-3) and not np.any(state[S.ipc_pitch:S.ipc_pitch + 3])
@@ -106,8 +106,8 @@ def test_ipc_axis_limit(ipc_params):
         inputs[I.blade_root_moment_1:I.blade_root_moment_1 + 3] = 5e6 * np.cos(psi + PHASES)
         inputs[I.azimuth] = psi
         ipc.step(rec, state, DT, inputs, 1.2, 12.0, 0.2, 0.0, j == 0)
-        assert abs(state[S.ipc_integral_1p]) <= 0.05 and abs(state[S.ipc_integral_1p + 1]) <= 0.05
-    assert max(abs(state[S.ipc_integral_1p]), abs(state[S.ipc_integral_1p + 1])) == pytest.approx(0.05)
+        assert abs(state[S.ipc_integral_1p_d]) <= 0.05 and abs(state[S.ipc_integral_1p_q]) <= 0.05
+    assert max(abs(state[S.ipc_integral_1p_d]), abs(state[S.ipc_integral_1p_q])) == pytest.approx(0.05)
 
 
 def _run_law(ps, moments, azimuth, n):

@@ -14,6 +14,7 @@ from discon_py.law import step as law
 from discon_py.law.faults import Fault
 from discon_py.law.signals import INPUTS, N_INPUTS, N_OUTPUTS, I, O
 from discon_py.law.state import S, new_state
+from discon_py.params.declarations import ACTUATOR_CAPACITY
 from discon_py.params.record import P
 
 DT = 0.02
@@ -55,8 +56,8 @@ def assert_within_limits(rec, outs, dt):
     assert np.all(torque >= rec[P.torque_min]) and np.all(torque <= rec[P.torque_max] * (1 + 1e-12))
     assert np.all(np.abs(np.diff(torque)) <= rec[P.torque_rate_max] * dt * (1 + 1e-9))
     assert np.all(np.abs(outs[:, O.ballast_moment]) <= rec[P.ballast_moment_max])
-    lengths = outs[:, O.cable_delta_length_1:O.cable_delta_length_1 + 8]
-    rates = outs[:, O.cable_delta_length_rate_1:O.cable_delta_length_rate_1 + 8]
+    lengths = outs[:, O.cable_delta_length_1:O.cable_delta_length_1 + ACTUATOR_CAPACITY]
+    rates = outs[:, O.cable_delta_length_rate_1:O.cable_delta_length_rate_1 + ACTUATOR_CAPACITY]
     assert np.all(lengths >= rec[P.cable_length_min]) and np.all(lengths <= rec[P.cable_length_max])
     assert np.all(np.abs(rates) <= rec[P.cable_length_rate_max] * (1 + 1e-9))
     np.testing.assert_allclose(rates[1:], np.diff(lengths, axis=0) / dt, rtol=1e-9, atol=1e-12)
@@ -119,7 +120,7 @@ def test_bad_input_holds_last_commands_and_names_the_signal(full, signal, bad, f
     assert np.all(np.isfinite(out))
     assert out[O.pitch_command] == outs[-1, O.pitch_command]
     assert out[O.torque_command] == outs[-1, O.torque_command]
-    np.testing.assert_array_equal(out[O.cable_delta_length_rate_1:O.cable_delta_length_rate_1 + 8], 0.0)
+    np.testing.assert_array_equal(out[O.cable_delta_length_rate_1:O.cable_delta_length_rate_1 + ACTUATOR_CAPACITY], 0.0)
     changed = np.nonzero(before != state)[0]
     assert set(changed) <= {S.fault_detail}          # no filter or integrator was touched
     # recovery: the next healthy sample continues from the held state

@@ -72,13 +72,18 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("wind_estimate_filtered", 1, "low-passed wind speed estimate of this call (m/s)"),
     ("estimator_operating", 1, "1 while the estimator's inputs lie within its operating range"),
     ("ii_integral", 1, "immersion and invariance estimator: integral state (m/s)"),
-    ("ekf_x", 3, "Kalman filter state estimate: rotor speed (rad/s), turbulent and mean wind (m/s)"),
+    ("ekf_x_rotor_speed", 1, "Kalman filter state estimate x_0: rotor speed (rad/s)"),
+    ("ekf_x_turbulent_wind", 1, "Kalman filter state estimate x_1: turbulent wind v_t (m/s)"),
+    ("ekf_x_mean_wind", 1, "Kalman filter state estimate x_2: mean wind v_m (m/s)"),
     ("ekf_rotor_speed", 1, "Kalman filter: estimated rotor speed of the last update (rad/s)"),
     ("ekf_turbulent_wind", 1, "Kalman filter: turbulent wind v_t of the last update (m/s)"),
     ("ekf_mean_wind", 1, "Kalman filter: mean wind v_m of the last update (m/s)"),
     ("ekf_wind", 1, "Kalman filter: rotor-effective wind v_m + v_t of the last update (m/s)"),
-    ("ekf_covariance", 9, "Kalman filter: state covariance P, row by row"),
-    ("ekf_gain", 3, "Kalman filter: gain K of the last update"),
+    *((f"ekf_covariance_{i}{j}", 1, f"Kalman filter: state covariance P[{i}, {j}] (indices of ekf_x_*)")
+      for i in range(3) for j in range(3)),
+    ("ekf_gain_rotor_speed", 1, "Kalman filter: gain K_0 (on x_0) of the last update"),
+    ("ekf_gain_turbulent_wind", 1, "Kalman filter: gain K_1 (on x_1) of the last update"),
+    ("ekf_gain_mean_wind", 1, "Kalman filter: gain K_2 (on x_2) of the last update"),
     ("tsr_reference_lpf", BIQUAD_SIZE, "TSR tracking: low-pass of the generator speed reference"),
     ("tsr_pi", 1, "TSR tracking: torque PI integral term (N m)"),
     ("tsr_reference", 1, "TSR tracking: generator speed reference of the last call (rad/s)"),
@@ -88,8 +93,10 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("blade_pitch_limited", 3, "IPC: last command of each blade after the first rate limit (rad)"),
     ("blade_pitch_sent", 3, "IPC: last command sent to each blade, after the floor and the second rate limit (rad)"),
     ("ipc_moment_filter", 3 * BIQUAD_SIZE, "IPC: moving band-pass on each blade root moment, one biquad each"),
-    ("ipc_integral_1p", 2, "IPC: integral terms on the 1P tilt (d) and yaw (q) axes (rad)"),
-    ("ipc_integral_2p", 2, "IPC: integral terms on the 2P d and q axes (rad)"),
+    ("ipc_integral_1p_d", 1, "IPC: integral term on the 1P tilt (d) axis (rad)"),
+    ("ipc_integral_1p_q", 1, "IPC: integral term on the 1P yaw (q) axis (rad)"),
+    ("ipc_integral_2p_d", 1, "IPC: integral term on the 2P d axis (rad)"),
+    ("ipc_integral_2p_q", 1, "IPC: integral term on the 2P q axis (rad)"),
     ("ipc_actuator_lpf", 3 * BIQUAD_SIZE, "IPC: first-order low-pass on each blade's IPC contribution"),
     ("ipc_pitch", 3, "IPC: pitch contribution of each blade of the last call (rad)"),
     ("flap_moment_lpf", 3 * BIQUAD_SIZE, "flap control: second-order low-pass on each blade root moment"),
@@ -139,7 +146,7 @@ def state_bounds(record: np.ndarray) -> list[tuple[int, float, float, str]]:
     once the law has initialised them (``initialised`` = 1)."""
     from ..params.declarations import SCHEDULE_CAPACITY
     from ..params.record import P
-    from .signals import IO_OUTPUTS, O
+    from .signals import O
     pitch = (float(record[P.pitch_min]), float(record[P.pitch_max]), "actuators.pitch_min .. pitch_max")
     torque = (float(record[P.torque_min]), float(record[P.torque_max]),
               "actuators.torque_min .. torque_max_ratio x rated torque")
@@ -148,8 +155,8 @@ def state_bounds(record: np.ndarray) -> list[tuple[int, float, float, str]]:
            (int(S.schedule_index), 0.0, float(SCHEDULE_CAPACITY), "an index into the gain schedule"),
            (int(S.torque_region), 0.0, 3.0, "a torque region 0 .. 3")]
     out += [(int(S.pitch_command), *pitch), (int(S.torque_command), *torque),
-                (int(S.inputs) + IO_OUTPUTS + int(O.pitch_command), *pitch),
-                (int(S.inputs) + IO_OUTPUTS + int(O.torque_command), *torque)]
+                (int(S.outputs) + int(O.pitch_command), *pitch),
+                (int(S.outputs) + int(O.torque_command), *torque)]
     return out
 
 

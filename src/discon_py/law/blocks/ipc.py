@@ -43,8 +43,8 @@ quadrature-axis PI with a variable it never sets (zero); discon_py uses the 2P
 q-axis moment, so with ``1p_2p`` the two differ (the 2P d axis and all of 1P agree).
 Yaw-by-IPC (ROSCO ``Y_ControlMode`` 2) is not implemented.
 
-State: ``S.ipc_moment_filter`` (3 biquads), ``S.ipc_integral_1p``,
-``S.ipc_integral_2p`` (d, q), ``S.ipc_actuator_lpf`` (3 biquads), ``S.ipc_pitch``
+State: ``S.ipc_moment_filter`` (3 biquads), ``S.ipc_integral_1p_d`` / ``_q``,
+``S.ipc_integral_2p_d`` / ``_q``, ``S.ipc_actuator_lpf`` (3 biquads), ``S.ipc_pitch``
 (the three contributions of the last call).
 """
 import math
@@ -123,9 +123,15 @@ def initialise(params, state, dt):
         base = S.ipc_actuator_lpf + k * BIQUAD_SIZE
         filters.set_lowpass1(state, base, params[P.ipc_actuator_frequency], dt)
         state[S.ipc_pitch + k] = 0.0
-    for j in range(2):
-        state[S.ipc_integral_1p + j] = 0.0
-        state[S.ipc_integral_2p + j] = 0.0
+    _reset_integrals(state)
+
+
+@per_step_inline
+def _reset_integrals(state):
+    state[S.ipc_integral_1p_d] = 0.0
+    state[S.ipc_integral_1p_q] = 0.0
+    state[S.ipc_integral_2p_d] = 0.0
+    state[S.ipc_integral_2p_q] = 0.0
 
 
 @per_step_inline
@@ -181,15 +187,13 @@ def step(params, state, dt, inputs, rotor_speed, wind, last_pitch, last_min_pitc
     u_d2 = 0.0
     u_q2 = 0.0
     if first_call:
-        for j in range(2):
-            state[S.ipc_integral_1p + j] = 0.0
-            state[S.ipc_integral_2p + j] = 0.0
+        _reset_integrals(state)
     else:
-        u_d1 = _pi(state, S.ipc_integral_1p, d1, kp1, ki1, dt, limit)
-        u_q1 = _pi(state, S.ipc_integral_1p + 1, q1, kp1, ki1, dt, limit)
+        u_d1 = _pi(state, S.ipc_integral_1p_d, d1, kp1, ki1, dt, limit)
+        u_q1 = _pi(state, S.ipc_integral_1p_q, q1, kp1, ki1, dt, limit)
         if int(params[P.ipc_mode]) == ONE_TWO_P:
-            u_d2 = _pi(state, S.ipc_integral_2p, d2, kp2, ki2, dt, limit)
-            u_q2 = _pi(state, S.ipc_integral_2p + 1, q2, kp2, ki2, dt, limit)
+            u_d2 = _pi(state, S.ipc_integral_2p_d, d2, kp2, ki2, dt, limit)
+            u_q2 = _pi(state, S.ipc_integral_2p_q, q2, kp2, ki2, dt, limit)
 
     offset1 = params[P.ipc_azimuth_offset_1p]
     offset2 = params[P.ipc_azimuth_offset_2p]

@@ -49,14 +49,15 @@ bilinearly, its ends held.
 State: ``S.rotor_speed_lpf``, ``S.estimator_torque_lpf``, ``S.hub_wind_lpf``,
 ``S.wind_estimate_lpf`` (biquads), ``S.wind_estimate`` (v_hat of the last
 call), ``S.wind_estimate_filtered`` (v_hat_f of this call),
-``S.estimator_operating``, ``S.ii_integral`` (ξ), ``S.ekf_x``,
-``S.ekf_rotor_speed``, ``S.ekf_turbulent_wind``, ``S.ekf_mean_wind``,
-``S.ekf_wind``, ``S.ekf_covariance`` (P, row by row), ``S.ekf_gain`` (K).
+``S.estimator_operating``, ``S.ii_integral`` (ξ), ``S.ekf_x_*`` (x: rotor
+speed, turbulent and mean wind), ``S.ekf_rotor_speed``, ``S.ekf_turbulent_wind``,
+``S.ekf_mean_wind``, ``S.ekf_wind``, ``S.ekf_covariance_<i><j>`` (P),
+``S.ekf_gain_*`` (K).
 """
 import math
 
 from ...params.record import P, enum_index
-from ..jit import per_step
+from ..jit import per_step, per_step_inline
 from ..signals import I
 from ..state import S
 from . import filters
@@ -133,11 +134,24 @@ def initialise(params, state, dt, inputs):
     state[S.wind_estimate_filtered] = wind
     state[S.ii_integral] = wind - params[P.wind_estimator_gamma] * inputs[I.rotor_speed]
     state[S.estimator_operating] = 1.0
-    for k in range(9):
-        state[S.ekf_covariance + k] = 0.0
-    for k in range(3):
-        state[S.ekf_x + k] = 0.0
-        state[S.ekf_gain + k] = 0.0
+    _set_covariance(state, 0.0, 0.0, 0.0)
+    _set_gain(state, 0.0, 0.0, 0.0)
+    state[S.ekf_x_rotor_speed] = 0.0
+    state[S.ekf_x_turbulent_wind] = 0.0
+    state[S.ekf_x_mean_wind] = 0.0
+
+
+@per_step_inline
+def _set_covariance(state, p00, p11, p22):
+    """P = diag(p00, p11, p22)."""
+    state[S.ekf_covariance_00], state[S.ekf_covariance_01], state[S.ekf_covariance_02] = p00, 0.0, 0.0
+    state[S.ekf_covariance_10], state[S.ekf_covariance_11], state[S.ekf_covariance_12] = 0.0, p11, 0.0
+    state[S.ekf_covariance_20], state[S.ekf_covariance_21], state[S.ekf_covariance_22] = 0.0, 0.0, p22
+
+
+@per_step_inline
+def _set_gain(state, k0, k1, k2):
+    state[S.ekf_gain_rotor_speed], state[S.ekf_gain_turbulent_wind], state[S.ekf_gain_mean_wind] = k0, k1, k2
 
 
 @per_step
@@ -147,16 +161,11 @@ def _kalman_start(state, speed_in, hub_wind_f):
     state[S.ekf_turbulent_wind] = 0.0
     state[S.ekf_mean_wind] = v_m
     state[S.ekf_wind] = v_m
-    state[S.ekf_x] = speed_in
-    state[S.ekf_x + 1] = 0.0
-    state[S.ekf_x + 2] = v_m
-    for k in range(9):
-        state[S.ekf_covariance + k] = 0.0
-    state[S.ekf_covariance] = _P0_SPEED
-    state[S.ekf_covariance + 4] = _P0_TURBULENT
-    state[S.ekf_covariance + 8] = _P0_MEAN
-    for k in range(3):
-        state[S.ekf_gain + k] = 0.0
+    state[S.ekf_x_rotor_speed] = speed_in
+    state[S.ekf_x_turbulent_wind] = 0.0
+    state[S.ekf_x_mean_wind] = v_m
+    _set_covariance(state, _P0_SPEED, _P0_TURBULENT, _P0_MEAN)
+    _set_gain(state, 0.0, 0.0, 0.0)
     return v_m
 
 
@@ -189,15 +198,14 @@ def _kalman_update(params, state, dt, speed_in, pitch_in, torque_in, hub_wind):
     # prediction (explicit Euler on the model)
     tau = aerodynamic_torque(params, speed_in, pitch_in, state[S.wind_estimate])
     decay = math.pi * v_m / (2.0 * length)
-    x0 = state[S.ekf_x] + dt * ((tau - params[P.gearbox_ratio] * torque_in) / inertia)
-    x1 = state[S.ekf_x + 1] + dt * (-decay * v_t)
-    x2 = state[S.ekf_x + 2]
+    x0 = state[S.ekf_x_rotor_speed] + dt * ((tau - params[P.gearbox_ratio] * torque_in) / inertia)
+    x1 = state[S.ekf_x_turbulent_wind] + dt * (-decay * v_t)
+    x2 = state[S.ekf_x_mean_wind]
 
-    c = S.ekf_covariance
-    p00, p01, p02 = state[c], state[c + 1], state[c + 2]
-    p10, p11, p12 = state[c + 3], state[c + 4], state[c + 5]
-    p20, p21, p22 = state[c + 6], state[c + 7], state[c + 8]
-    k0, k1, k2 = state[S.ekf_gain], state[S.ekf_gain + 1], state[S.ekf_gain + 2]
+    p00, p01, p02 = state[S.ekf_covariance_00], state[S.ekf_covariance_01], state[S.ekf_covariance_02]
+    p10, p11, p12 = state[S.ekf_covariance_10], state[S.ekf_covariance_11], state[S.ekf_covariance_12]
+    p20, p21, p22 = state[S.ekf_covariance_20], state[S.ekf_covariance_21], state[S.ekf_covariance_22]
+    k0, k1, k2 = state[S.ekf_gain_rotor_speed], state[S.ekf_gain_turbulent_wind], state[S.ekf_gain_mean_wind]
     # F P (row 3 of F is zero)
     fp00 = f11 * p00 + f12 * p10 + f13 * p20
     fp01 = f11 * p01 + f12 * p11 + f13 * p21
@@ -229,11 +237,17 @@ def _kalman_update(params, state, dt, speed_in, pitch_in, torque_in, hub_wind):
     x0 += k0 * innovation
     x1 += k1 * innovation
     x2 += k2 * innovation
-    state[c], state[c + 1], state[c + 2] = n00 - k0 * n00, n01 - k0 * n01, n02 - k0 * n02
-    state[c + 3], state[c + 4], state[c + 5] = n10 - k1 * n00, n11 - k1 * n01, n12 - k1 * n02
-    state[c + 6], state[c + 7], state[c + 8] = n20 - k2 * n00, n21 - k2 * n01, n22 - k2 * n02
-    state[S.ekf_gain], state[S.ekf_gain + 1], state[S.ekf_gain + 2] = k0, k1, k2
-    state[S.ekf_x], state[S.ekf_x + 1], state[S.ekf_x + 2] = x0, x1, x2
+    state[S.ekf_covariance_00] = n00 - k0 * n00
+    state[S.ekf_covariance_01] = n01 - k0 * n01
+    state[S.ekf_covariance_02] = n02 - k0 * n02
+    state[S.ekf_covariance_10] = n10 - k1 * n00
+    state[S.ekf_covariance_11] = n11 - k1 * n01
+    state[S.ekf_covariance_12] = n12 - k1 * n02
+    state[S.ekf_covariance_20] = n20 - k2 * n00
+    state[S.ekf_covariance_21] = n21 - k2 * n01
+    state[S.ekf_covariance_22] = n22 - k2 * n02
+    _set_gain(state, k0, k1, k2)
+    state[S.ekf_x_rotor_speed], state[S.ekf_x_turbulent_wind], state[S.ekf_x_mean_wind] = x0, x1, x2
 
     om_r = max(x0, _EPS)
     v_h = x1 + x2
