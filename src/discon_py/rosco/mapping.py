@@ -155,6 +155,26 @@ class Mapping:
     origin: dict[str, str]       # dotted discon_py key -> the ROSCO key(s) it comes from
     notes: list[str]             # accepted settings without effect
 
+    def put(self, key: str, value: Any, rosco: str) -> None:
+        """Record the discon_py ``key``'s ``value`` and the ROSCO key(s) it comes from."""
+        assert key in BY_KEY, key
+        self.mapped[key] = value
+        self.origin[key] = rosco
+
+
+@dataclass
+class _Notches:
+    """ROSCO's list of notch filters (F_NotchFreqs, F_NotchBetaNum, F_NotchBetaDen, of
+    F_NumNotchFilts entries) and how many of them filter the generator speed
+    (F_GenSpdNotch_N) and the floating feedback signal (F_TwrTopNotch_N)."""
+
+    count: int
+    frequencies: list[float]
+    beta_num: list[float]
+    beta_den: list[float]
+    generator_speed: int
+    tower_top: int
+
 
 def _check_flags(d: DisconIn) -> dict[str, int]:
     """Every mode flag; all unsupported settings are collected and the first (in file order) raised,
@@ -193,28 +213,44 @@ def _close(a: float, b: float, rel: float = 1e-6) -> bool:
 
 
 def map_settings(d: DisconIn) -> Mapping:
-    """Check every setting and derive the discon_py values fixed by the DISCON.IN."""
+    """Check every setting and derive the discon_py values fixed by the DISCON.IN, one ROSCO
+    module after another (the order of the keys in the converted file)."""
     flags = _check_flags(d)
-    m: dict[str, Any] = {}
-    origin: dict[str, str] = {}
-    notes: list[str] = []
+    mp = Mapping({}, {}, [])
+    _note_settings_without_effect(d, mp)
+    rated_torque = _map_turbine(d, mp)
+    _map_blade_pitch(d, mp)
+    notches = _map_speed_filter(d, flags, mp)
+    _map_generator_torque(d, flags, mp, rated_torque)
+    _map_wind_estimator(d, flags, mp)
+    _map_peak_shaving(d, flags, mp)
+    _map_pitch_actuator(d, flags, mp)
+    _map_setpoint_smoother(d, flags, mp)
+    _map_floating_feedback(d, flags, mp, notches)
+    _map_ipc(d, flags, mp)
+    _map_flaps(d, flags, mp, notches)
+    mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
+    mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
+    return mp
 
-    def put(key: str, value: Any, rosco: str) -> None:
-        assert key in BY_KEY, key
-        m[key] = value
-        origin[key] = rosco
 
+def _note_settings_without_effect(d: DisconIn, mp: Mapping) -> None:
+    """A note for each setting of :data:`NO_EFFECT` the file switches on."""
     for key, why in NO_EFFECT.items():
         if d.entry(key) is not None and d.number(key, 0.0) != 0.0:
-            notes.append(f"{key} {' '.join(d.entries[key.upper()].values)}: accepted, no effect ({why})")
+            mp.notes.append(f"{key} {' '.join(d.entries[key.upper()].values)}: accepted, no effect ({why})")
 
-    # ---- turbine
+
+def _map_turbine(d: DisconIn, mp: Mapping) -> float:
+    """The turbine: gearbox, rotor, generator, rated speed and power, air density and the
+    performance table (which must exist).  Returns the rated generator torque (N m)."""
+    put = mp.put
     gearbox = d.number("WE_GearboxRatio", expected="a gearbox ratio >= 1")
     if gearbox < 1.0:
         raise d.error("WE_GearboxRatio", "a gearbox ratio >= 1", gearbox)
     put("turbine.gearbox_ratio", gearbox, "WE_GearboxRatio")
     put("turbine.rotor_radius", d.number("WE_BladeRadius", expected="the blade radius (m)"), "WE_BladeRadius")
-    m["_name"] = d.title or d.path.name
+    mp.mapped["_name"] = d.title or d.path.name
     eff_percent = d.number("VS_GenEff", expected="the generator efficiency in %")
     put("turbine.generator_efficiency", eff_percent / 100.0, "VS_GenEff")
     pc_ref = d.number("PC_RefSpd", expected="the rated generator speed (rad/s)")
@@ -238,8 +274,13 @@ def map_settings(d: DisconIn) -> Mapping:
         raise d.error("PerfFileName", "an existing rotor performance file (an input file not supplied with this "
                       "DISCON.IN)", f"{table} ({table_path} does not exist)")
     put("turbine.performance_table", table, "PerfFileName")
+    return rated_torque
 
-    # ---- blade pitch
+
+def _map_blade_pitch(d: DisconIn, mp: Mapping) -> None:
+    """Blade pitch control: the PI gain schedule (no derivative term), the pitch limits and rate
+    limit (symmetric), and the region-3 switch."""
+    put = mp.put
     n = d.integer("PC_GS_n", None)
     if n < 1:
         raise d.error("PC_GS_n", "at least 1 gain-schedule entry", n)
@@ -268,7 +309,11 @@ def map_settings(d: DisconIn) -> Mapping:
     put("controller.torque.region3_pitch_margin", d.number("PC_Switch", 0.0), "PC_Switch")
     put("controller.torque.region3_hysteresis", 0.0, "PC_Switch (ROSCO switches without hysteresis)")
 
-    # ---- speed filter and notch
+
+def _map_speed_filter(d: DisconIn, flags: dict[str, int], mp: Mapping) -> _Notches:
+    """The generator speed low-pass and notches, and ROSCO's fixed input filter of the gain
+    schedule.  Returns the file's notch list, which the floating feedback and the flaps read."""
+    put = mp.put
     lpf = d.number("F_LPFCornerFreq", expected="the speed low-pass corner (rad/s)")
     put("controller.speed_filter.order", flags["F_LPFType"], "F_LPFType")
     put("controller.speed_filter.frequency", lpf, "F_LPFCornerFreq")
@@ -297,8 +342,13 @@ def map_settings(d: DisconIn) -> Mapping:
             put("controller.speed_filter.extra_notch_beta_num", [beta_num[i] for i in idx[1:]], "F_NotchBetaNum")
             put("controller.speed_filter.extra_notch_beta_den", [beta_den[i] for i in idx[1:]], "F_NotchBetaDen")
     n_twr = d.integer("F_TwrTopNotch_N", 0)
+    return _Notches(n_notch, freqs, beta_num, beta_den, n_gen, n_twr)
 
-    # ---- generator torque
+
+def _map_generator_torque(d: DisconIn, flags: dict[str, int], mp: Mapping, rated_torque: float) -> None:
+    """Generator torque control: the torque law of VS_ControlMode (k omega^2 with PI transitions
+    or TSR tracking), the region-3 mode, and the torque limits and rate limit."""
+    put = mp.put
     mode = flags["VS_ControlMode"]
     put("controller.torque.law", {0: "none", 1: "k_omega2_pi_transitions"}.get(mode, "tsr_tracking"),
         "VS_ControlMode")
@@ -337,7 +387,10 @@ def map_settings(d: DisconIn) -> Mapping:
         ar_sat = d.number("VS_ArSatTq", expected="the region 2.5 torque limit (N m)")
         put("controller.torque.transition_torque_max_ratio", ar_sat / rated_torque, "VS_ArSatTq / VS_RtTq")
 
-    # ---- wind speed estimator
+
+def _map_wind_estimator(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """The wind speed estimator of WE_Mode (hub wind, immersion and invariance, extended Kalman)."""
+    put = mp.put
     we = flags["WE_Mode"]
     put("controller.wind_estimator.mode", ("hub_wind", "immersion_invariance", "extended_kalman")[we], "WE_Mode")
     we_corner = d.number("F_WECornerFreq", 0.20944)
@@ -353,44 +406,56 @@ def map_settings(d: DisconIn) -> Mapping:
         put("controller.wind_estimator.pole_wind_speeds", d.array("WE_FOPoles_v", n_poles), "WE_FOPoles_v")
         put("controller.wind_estimator.poles", d.array("WE_FOPoles", n_poles), "WE_FOPoles")
 
-    # ---- peak shaving
-    put("controller.peak_shaving.enabled", flags["PS_Mode"] == 1, "PS_Mode")
+
+def _map_peak_shaving(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Peak shaving: the minimum pitch table on the estimated wind (PS_Mode 1)."""
+    mp.put("controller.peak_shaving.enabled", flags["PS_Mode"] == 1, "PS_Mode")
     if flags["PS_Mode"] == 1:
         n_ps = d.integer("PS_BldPitchMin_N", None)
         if n_ps < 1:
             raise d.error("PS_BldPitchMin_N", "at least 1 table entry", n_ps)
-        put("controller.peak_shaving.wind_speeds", d.array("PS_WindSpeeds", n_ps), "PS_WindSpeeds")
-        put("controller.peak_shaving.pitch_min", d.array("PS_BldPitchMin", n_ps), "PS_BldPitchMin")
+        mp.put("controller.peak_shaving.wind_speeds", d.array("PS_WindSpeeds", n_ps), "PS_WindSpeeds")
+        mp.put("controller.peak_shaving.pitch_min", d.array("PS_BldPitchMin", n_ps), "PS_BldPitchMin")
 
-    # ---- pitch actuator model
+
+def _map_pitch_actuator(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """The pitch actuator model of PA_Mode (none, first or second order)."""
     pa = flags["PA_Mode"]
-    put("controller.pitch_actuator.model", ("none", "first_order", "second_order")[pa], "PA_Mode")
+    mp.put("controller.pitch_actuator.model", ("none", "first_order", "second_order")[pa], "PA_Mode")
     if pa > 0:
-        put("controller.pitch_actuator.frequency", d.number("PA_CornerFreq", expected="the actuator bandwidth"),
-            "PA_CornerFreq")
+        mp.put("controller.pitch_actuator.frequency", d.number("PA_CornerFreq", expected="the actuator bandwidth"),
+               "PA_CornerFreq")
     if pa == 2:
-        put("controller.pitch_actuator.damping", d.number("PA_Damping", expected="the actuator damping"),
-            "PA_Damping")
+        mp.put("controller.pitch_actuator.damping", d.number("PA_Damping", expected="the actuator damping"),
+               "PA_Damping")
 
-    # ---- setpoint smoother
-    put("controller.setpoint_smoother.enabled", flags["SS_Mode"] == 1, "SS_Mode")
+
+def _map_setpoint_smoother(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """The setpoint smoother (SS_Mode 1), started as ROSCO's."""
+    mp.put("controller.setpoint_smoother.enabled", flags["SS_Mode"] == 1, "SS_Mode")
     if flags["SS_Mode"] == 1:
-        put("controller.setpoint_smoother.torque_gain", d.number("SS_VSGain"), "SS_VSGain")
-        put("controller.setpoint_smoother.pitch_gain", d.number("SS_PCGain"), "SS_PCGain")
-        put("controller.setpoint_smoother.frequency", d.number("F_SSCornerFreq"), "F_SSCornerFreq")
-        put("controller.setpoint_smoother.first_call_power", "rosco", "ROSCO's setpoint smoother start")
+        mp.put("controller.setpoint_smoother.torque_gain", d.number("SS_VSGain"), "SS_VSGain")
+        mp.put("controller.setpoint_smoother.pitch_gain", d.number("SS_PCGain"), "SS_PCGain")
+        mp.put("controller.setpoint_smoother.frequency", d.number("F_SSCornerFreq"), "F_SSCornerFreq")
+        mp.put("controller.setpoint_smoother.first_call_power", "rosco", "ROSCO's setpoint smoother start")
 
-    # ---- floating feedback
+
+def _map_floating_feedback(d: DisconIn, flags: dict[str, int], mp: Mapping, notches: _Notches) -> None:
+    """Floating feedback (Fl_Mode 1 / 2) as pitch compensation on the platform rate derived from
+    the tower-top or nacelle acceleration, its notches and filters, and its one gain (scaled by
+    the thrust lever in :func:`mapping_to_data` for Fl_Mode 1)."""
+    put = mp.put
     fl = flags["Fl_Mode"]
+    n_twr = notches.tower_top
     put("controller.features.pitch_compensation", fl > 0, "Fl_Mode")
     if fl > 0:
         if n_twr > NOTCH_CAPACITY:
             raise d.error("F_TwrTopNotch_N", f"at most {NOTCH_CAPACITY} notches on the floating feedback signal", n_twr)
         if n_twr > 0:
-            idx = _notch_indices(d, "F_TwrTopNotch_Ind", n_twr, n_notch)
-            put("controller.platform_rate.notch_frequencies", [freqs[i] for i in idx], "F_NotchFreqs")
-            put("controller.platform_rate.notch_beta_num", [beta_num[i] for i in idx], "F_NotchBetaNum")
-            put("controller.platform_rate.notch_beta_den", [beta_den[i] for i in idx], "F_NotchBetaDen")
+            idx = _notch_indices(d, "F_TwrTopNotch_Ind", n_twr, notches.count)
+            put("controller.platform_rate.notch_frequencies", [notches.frequencies[i] for i in idx], "F_NotchFreqs")
+            put("controller.platform_rate.notch_beta_num", [notches.beta_num[i] for i in idx], "F_NotchBetaNum")
+            put("controller.platform_rate.notch_beta_den", [notches.beta_den[i] for i in idx], "F_NotchBetaDen")
         corner = d.array("F_FlCornerFreq", 2)
         if corner[0] <= 0.0:
             raise d.error("F_FlCornerFreq", "a positive low-pass frequency with Fl_Mode > 0 (at 0 ROSCO's filter "
@@ -406,15 +471,20 @@ def map_settings(d: DisconIn) -> Mapping:
         if any(g != gains[0] for g in gains):
             raise d.error("Fl_Kp", "one gain (ROSCO schedules Fl_Kp on the estimated wind speed Fl_U, discon_py "
                           "on pitch: give Fl_n 1)", gains)
-        m["_fl_kp"] = gains[0]  # scaled by the thrust lever once it is known (Fl_Mode 1)
-        m["_fl_mode"] = fl
+        mp.mapped["_fl_kp"] = gains[0]  # scaled by the thrust lever once it is known (Fl_Mode 1)
+        mp.mapped["_fl_mode"] = fl
     elif n_twr > 0:
-        notes.append(f"F_TwrTopNotch_N {n_twr}: accepted, no effect (it filters the Fl_Mode signal, Fl_Mode 0)")
+        mp.notes.append(f"F_TwrTopNotch_N {n_twr}: accepted, no effect (it filters the Fl_Mode signal, Fl_Mode 0)")
 
-    # ---- individual pitch control
+
+def _map_ipc(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Individual pitch control (IPC_ControlMode 1 / 2: 1P, 1P and 2P), refused with a pitch
+    actuator model."""
+    put = mp.put
     ipc_mode = flags["IPC_ControlMode"]
     put("controller.ipc.mode", ("none", "1p", "1p_2p")[ipc_mode], "IPC_ControlMode")
     if ipc_mode > 0:
+        pa = flags["PA_Mode"]
         if pa > 0:
             raise d.error("PA_Mode", "0 with IPC_ControlMode > 0 (the pitch actuator model per blade is not "
                           "implemented by discon_py)", pa)
@@ -440,12 +510,17 @@ def map_settings(d: DisconIn) -> Mapping:
         put("controller.ipc.azimuth_offset_2p", offset[1], "IPC_aziOffset")
         put("controller.ipc.actuator_frequency", d.number("IPC_CornerFreqAct", 0.0), "IPC_CornerFreqAct")
 
-    # ---- trailing-edge flaps
+
+def _map_flaps(d: DisconIn, flags: dict[str, int], mp: Mapping, notches: _Notches) -> None:
+    """Trailing-edge flap control (Flp_Mode 2, proportional-integral on the root moments), refused
+    with IPC and with more than one generator speed notch."""
+    put = mp.put
     flp = flags["Flp_Mode"]
     put("controller.flaps.mode", "proportional" if flp == 2 else "none", "Flp_Mode")
     if flp == 2:
-        if ipc_mode > 0:
+        if flags["IPC_ControlMode"] > 0:
             raise d.error("Flp_Mode", "0 with IPC_ControlMode > 0 (ROSCO refuses the combination)", flp)
+        n_gen = notches.generator_speed
         if n_gen > 1:
             raise d.error("F_GenSpdNotch_N", "0 or 1 with Flp_Mode 2 (ROSCO filters the root moments with the notch "
                           "of F_GenSpdNotch_Ind(F_GenSpdNotch_N + 1), past the list: undefined)", n_gen)
@@ -462,11 +537,6 @@ def map_settings(d: DisconIn) -> Mapping:
         corner = d.array("F_FlpCornerFreq", 2)
         put("controller.flaps.lowpass_frequency", corner[0], "F_FlpCornerFreq")
         put("controller.flaps.lowpass_damping", corner[1], "F_FlpCornerFreq")
-
-    put("controller.initialisation.first_call", "hold", "ROSCO's first call")
-    jtot = d.number("WE_Jtot", 0.0)
-    m["_jtot"] = jtot
-    return Mapping(m, origin, notes)
 
 
 def _notch_indices(d: DisconIn, key: str, n: int, n_notch: int) -> list[int]:
