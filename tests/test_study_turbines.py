@@ -14,6 +14,7 @@ from discon_py import cli
 from discon_py.errors import StudyError
 from discon_py.params.parameter_file import load
 from discon_py.quantities import Quantity
+from discon_py.sim import metrics as sim_metrics
 from discon_py.sim.metrics import METRIC_NAMES
 from discon_py.study import cross_turbine, grid, report, runner as study
 from discon_py.study.grid import PAPER_BANDS, Bands, turbine_grid
@@ -187,7 +188,7 @@ def test_findings_use_the_turbines_bands():
 
 def test_the_report_keeps_metrics_added_later_and_tolerates_missing_ones(monkeypatch, tmp_path):
     extra = Quantity("cable_tension_max", "N", "max cable tension (a metric the simulator adds later)")
-    monkeypatch.setattr(report, "METRICS", report.METRICS + (extra,))
+    monkeypatch.setattr(sim_metrics, "METRICS", sim_metrics.METRICS + (extra,))
     rows = _rows((12.0, 13.0), {"baseline": lambda v: {"cable_tension_max": 1e6 * v, "surge_std": 0.5 * v}})
     del rows[0]["speed_std"]
     a = report.aggregate(rows, "baseline")
