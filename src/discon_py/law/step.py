@@ -53,6 +53,7 @@ rate limit again, as ROSCO), and the mean of the three blade commands is the
 """
 from __future__ import annotations
 
+from ..params.declarations import ACTUATOR_CAPACITY
 from ..params.record import P, enum_index
 from .blocks import (
     ballast,
@@ -82,7 +83,7 @@ from .state import BIQUAD_SIZE, S
 _OVERSPEED = int(Fault.OVERSPEED)
 _STALLED = int(Fault.ROTOR_STALLED)
 _DT_CHANGED = int(Fault.TIME_STEP_CHANGED)
-_N_ACT = 8
+_N_ACT = ACTUATOR_CAPACITY
 _IN_DT = int(I.dt)
 _TORQUE_K_OMEGA2 = enum_index("torque_law", "k_omega2")
 _TORQUE_TRANSITIONS = enum_index("torque_law", "k_omega2_pi_transitions")
