@@ -272,3 +272,17 @@ def test_stall_detection_can_be_switched_off(usflowt):
     rated = ps.values["rated_rotor_speed"] * ps.values["gearbox_ratio"]
     outs = _stall_run(ps, np.concatenate([np.full(300, rated), np.zeros(2000)]))
     assert all(o["fault"] == Fault.OK for o in outs)
+
+
+def test_both_compensations_read_the_gain_schedule_at_the_same_operating_point(usflowt):
+    """k_c,tau and k_c,beta are interpolated at the schedule's current bracket (eq:ptfm_comp): with
+    k_c,tau = 1e6 k_c,beta at every breakpoint their ratio is 1e6 at every step.  (The blade-command loops
+    once reused the bracket's index, so k_c,tau was read past the schedule's end.)"""
+    ps = full_features(usflowt, kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 0.5e6], cable_control=False,
+                       ballast_control=False)
+    rec = ps.record()
+    outs, faults, _ = run(rec, sequence(3000, rec[P.rated_generator_speed]))
+    beta_c, tau_c = outs[:, O.pitch_compensation], outs[:, O.torque_compensation]
+    active = np.abs(beta_c) > 1e-6
+    assert active.sum() > 1000
+    np.testing.assert_allclose(tau_c[active] / beta_c[active], 1e6, rtol=1e-9)

@@ -363,32 +363,32 @@ def advance(params, state, inputs, outputs, last_outputs):
                  state[S.pitch_command], pitch_min, first_call)
         state[S.pitch_collective] = pitch
         total = 0.0
-        for k in range(3):
+        for blade_number in range(3):
             if hold:
                 blade = pitch
-                state[S.blade_pitch_limited + k] = blade
+                state[S.blade_pitch_limited + blade_number] = blade
             else:
                 blade = saturate(pitch, lower, pitch_max)
                 if not shutdown:
-                    blade += state[S.ipc_pitch + k]
+                    blade += state[S.ipc_pitch + blade_number]
                 if int(params[P.ipc_saturation]) == _IPC_HARD_MINIMUM:
                     blade = saturate(blade, lower, pitch_max)
-                blade = rate_limit(blade, state[S.blade_pitch_limited + k], params[P.pitch_rate_max], dt)
-                state[S.blade_pitch_limited + k] = blade
+                blade = rate_limit(blade, state[S.blade_pitch_limited + blade_number], params[P.pitch_rate_max], dt)
+                state[S.blade_pitch_limited + blade_number] = blade
                 blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
-                blade = rate_limit(blade, state[S.blade_pitch_sent + k], params[P.pitch_rate_max], dt)
-            state[S.blade_pitch_sent + k] = blade
-            outputs[O.blade_pitch_command_1 + k] = blade
+                blade = rate_limit(blade, state[S.blade_pitch_sent + blade_number], params[P.pitch_rate_max], dt)
+            state[S.blade_pitch_sent + blade_number] = blade
+            outputs[O.blade_pitch_command_1 + blade_number] = blade
             total += blade
         pitch = total / 3.0  # the mean: what the schedule, the estimator and the regions read next call
     else:
-        for k in range(3):
-            outputs[O.blade_pitch_command_1 + k] = pitch
+        for blade_number in range(3):
+            outputs[O.blade_pitch_command_1 + blade_number] = pitch
     state[S.pitch_command] = pitch
     if use_flaps:
         flaps.step(params, state, dt, inputs, first_call)
-    for k in range(3):
-        outputs[O.flap_command_1 + k] = state[S.flap_angle + k] if use_flaps else 0.0
+    for blade_number in range(3):
+        outputs[O.flap_command_1 + blade_number] = state[S.flap_angle + blade_number] if use_flaps else 0.0
 
     # generator torque
     if torque_law == _TORQUE_TRANSITIONS:
