@@ -1,7 +1,7 @@
 """Fits that turn the identification runs into plant parameters, each with its residual.
 
-* :func:`decay` - a free decay's rest, damped period and, per cycle, the logarithmic decrement of the
-  peak-to-peak amplitude; :func:`damping_from_decay` splits the equivalent linear damping of each cycle
+* :func:`decay` - a free decay's rest, damped period and, per half cycle, the logarithmic decrement of the
+  swing between successive extrema; :func:`damping_from_decay` splits the equivalent linear damping of each cycle
   into a linear and a quadratic part, D_eq(A) = D + (8 / (3 pi)) B omega A (the cycle's energy loss of
   B x'|x'| at amplitude A equals that of D_eq);
 * :func:`restoring` - the mooring's surge restoring force F(s) = -(k1 s + k3 s^3) by least squares;
@@ -58,31 +58,37 @@ class Decay:
 
     rest: float
     periods: np.ndarray
-    amplitudes: np.ndarray  # the mean half peak-to-peak of two successive cycles
-    damping_ratios: np.ndarray  # of their logarithmic decrement
+    amplitudes: np.ndarray  # the mean half swing of two successive half cycles
+    damping_ratios: np.ndarray  # of their decrement
 
     @property
     def period(self) -> float:
         return float(np.mean(self.periods))
 
 
-def decay(t: np.ndarray, y: np.ndarray, rest_window: float = 100.0, cycles: int = 6) -> Decay:
+def decay(t: np.ndarray, y: np.ndarray, rest_window: float = 100.0, half_cycles: int = 12) -> Decay:
     """The decay's rest (the mean of the last ``rest_window`` s or third of the run), the periods between
-    up-crossings of the rest, and each cycle's damping ratio from the peak-to-peak decrement."""
+    up-crossings of the rest, and, per half cycle, the damping ratio of the decrement of the peak-to-peak
+    swing between successive extrema (twice the points of whole cycles; a swing does not depend on the
+    rest, which a slow decay has not reached by the end of its run)."""
     t, y = np.asarray(t, float), np.asarray(y, float)
     rest = float(np.mean(y[t >= t[-1] - min(rest_window, (t[-1] - t[0]) / 3.0)]))
     z = y - rest
-    up = np.where((z[:-1] < 0.0) & (z[1:] >= 0.0))[0]
+    sign = np.signbit(z)
+    crossing = np.where(sign[:-1] != sign[1:])[0]
+    up = crossing[z[crossing + 1] >= 0.0]
     if up.size < 3:
         raise IdentificationError(f"the free decay shows {up.size} up-crossings of its rest in {t[-1] - t[0]:g} s: "
                                   "too few to fit (a longer run, or an overdamped mode)")
-    crossings = t[up] - z[up] * (t[up + 1] - t[up]) / (z[up + 1] - z[up])
-    peaks = np.array([float(np.max(z[a:b]) - np.min(z[a:b])) for a, b in zip(up[:-1], up[1:])])[:cycles + 1]
-    keep = peaks[1:] > 0.0
-    decrement = np.log(peaks[:-1][keep] / peaks[1:][keep])
+    times = t[up] - z[up] * (t[up + 1] - t[up]) / (z[up + 1] - z[up])
+    bounds = np.concatenate([[0], crossing + 1, [z.size]])
+    extrema = np.array([z[a:b][np.argmax(np.abs(z[a:b]))] for a, b in zip(bounds[:-1], bounds[1:]) if b > a])
+    swings = np.abs(np.diff(extrema))[:half_cycles + 1]
+    keep = (swings[1:] > 0.0) & (swings[:-1] > 0.0)
+    decrement = 2.0 * np.log(swings[:-1][keep] / swings[1:][keep])  # per whole cycle
     zeta = decrement / np.sqrt(4.0 * math.pi ** 2 + decrement ** 2)
-    amplitude = 0.25 * (peaks[:-1][keep] + peaks[1:][keep])
-    return Decay(rest, np.diff(crossings)[:cycles], amplitude, zeta)
+    amplitude = 0.25 * (swings[:-1][keep] + swings[1:][keep])
+    return Decay(rest, np.diff(times), amplitude, zeta)
 
 
 def damping_from_decay(d: Decay, inertia: float, what: str) -> tuple[Fit, Fit]:

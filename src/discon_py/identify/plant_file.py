@@ -66,7 +66,7 @@ SURGE_STEP = 1.0  # m, the stiffness matrix's central differences
 PITCH_STEP = math.radians(0.5)
 LINE_STEP = 1.0  # m of lengthening
 PITCH_DECAY_SECONDS = 200.0
-SURGE_DECAY_SECONDS = 450.0
+SURGE_DECAY_SECONDS = 600.0
 SURGE_DECAY_FRACTION = 0.1  # the surge decay starts from 10 % of the water depth
 #: the steady-wind runs of the rotor's tilt moment: the speed per rated wind speed, the second shear exponent,
 #: the run's length and the transient before its means
@@ -295,10 +295,10 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
     for (t, y, record), kind, key, inertia in ((pitch_run, "pitch", "pitch", m_rc[1, 1]),
                                                (surge_run, "surge", "surge", m_rc[0, 0])):
         ident.runs.append(record)
-        observed = fits.decay(t, y, cycles=6 if kind == "pitch" else 4)
+        observed = fits.decay(t, y)
         linear, quadratic = fits.damping_from_decay(observed, inertia, f"platform {kind}")
         note = (f"from {record['offset']:.4g} {'rad' if kind == 'pitch' else 'm'}: period {observed.period:.2f} s, "
-                "damping ratios " + ", ".join(f"{z:.4f}" for z in observed.damping_ratios))
+                "damping ratios per half cycle " + ", ".join(f"{z:.4f}" for z in observed.damping_ratios))
         ident.put(f"platform.{key}_damping", linear.value, **linear.provenance(record["run"]), observed=note)
         ident.put(f"platform.{key}_quadratic_damping", quadratic.value, **quadratic.provenance(record["run"]))
 
