@@ -9,9 +9,10 @@ The rules, each recorded in the written file's ``provenance.values`` beside the 
 * the pitch centre z_rc is where the mass matrix (structure plus zero-frequency added mass) couples surge
   and pitch no more: z_rc = m_x,phi / m_x,x about the still-water origin; the thrust lever is the hub height
   above it;
-* the operating offset is the static equilibrium under the rated thrust (the rotor table's C_t at the rated
-  wind, rotor speed and fine pitch): surge from the identified mooring curve, pitch from the hydrostatic and
-  weight stiffness;
+* the operating offset, where the mooring is linearised, is OpenFAST's mean surge and pitch in the unsheared
+  steady-wind run with the model's own controller (below); without ROSCO, the static equilibrium under the
+  rated thrust (the rotor table's C_t at the rated wind, rotor speed and fine pitch): surge from the
+  identified mooring curve, pitch from the hydrostatic, weight and mooring stiffness;
 * identified from OpenFAST runs of the model itself (:mod:`.experiments`, :mod:`.fits`): the mooring's surge
   curve (the platform held at offsets from 0 to 12.5 % of the water depth), its stiffness matrix at the
   operating offset (central differences of +-1 m and +-0.5 deg), the linear and quadratic damping of pitch and
@@ -253,8 +254,6 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
     k1, k3 = fits.restoring(np.array(offsets), np.array(curve) - curve[0])
     ident.put("platform.surge_stiffness", k1.value, **k1.provenance(names))
     ident.put("platform.surge_cubic_stiffness", k3.value, **k3.provenance(names))
-    roots = np.roots([k3.value, 0.0, k1.value, -thrust])
-    surge_op = float(min(r.real for r in roots if abs(r.imag) < 1e-9 and r.real >= 0.0))
 
     def stiffness_at(surge: float, pitch: float) -> list:
         """The four held runs of MoorDyn's stiffness at an offset (see :func:`_stiffness`)."""
@@ -262,12 +261,23 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
                 for s, p in ((surge + SURGE_STEP, pitch), (surge - SURGE_STEP, pitch),
                              (surge, pitch + PITCH_STEP), (surge, pitch - PITCH_STEP))]
 
-    # the operating offset: the surge from the mooring curve under the rated thrust; the pitch from the rated
-    # thrust's moment over the pitch stiffness of hydrostatics, weight and the mooring (its pitch stiffness
-    # taken at the surge offset and the pitch of hydrostatics and weight alone)
-    k_guess, _ = _stiffness(experiments.run_all(stiffness_at(surge_op, pitch_guess), workers), ident,
-                            surge_op, pitch_guess)
-    pitch_op = float(load[1] / (k_hydro[1, 1] + k_guess[1, 1]))
+    if tilt_runs:
+        # the operating offset: OpenFAST's mean surge and pitch in the unsheared steady-wind run with the
+        # model's own controller (the tilt moment's run at 1.5 x rated)
+        means, record = tilt_runs[0]
+        surge_op, pitch_op = float(means["PtfmSurge"]), float(means["PtfmPitch"])
+        offset_rule = f"OpenFAST's mean offset in {record['run']} (steady {tilt[1]:.2f} m/s, the model's ROSCO)"
+    else:
+        # without a controller: the surge from the mooring curve under the rated thrust; the pitch from the
+        # rated thrust's moment over the pitch stiffness of hydrostatics, weight and the mooring (its pitch
+        # stiffness taken at that surge and the pitch of hydrostatics and weight alone)
+        roots = np.roots([k3.value, 0.0, k1.value, -thrust])
+        surge_op = float(min(r.real for r in roots if abs(r.imag) < 1e-9 and r.real >= 0.0))
+        k_guess, _ = _stiffness(experiments.run_all(stiffness_at(surge_op, pitch_guess), workers), ident,
+                                surge_op, pitch_guess)
+        pitch_op = float(load[1] / (k_hydro[1, 1] + k_guess[1, 1]))
+        offset_rule = (f"the rated thrust {thrust / 1e6:.3f} MN on the mooring curve; the pitch moment balanced by "
+                       "the hydrostatic, weight and mooring stiffness")
 
     # the stiffness there, and the lines' moments per metre of lengthening
     md = vt["MoorDyn"]
@@ -281,9 +291,7 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
     k_moor, offset_runs = _stiffness(third[:4], ident, surge_op, pitch_op)
     asymmetry = abs(k_moor[0, 1] - k_moor[1, 0]) / max(abs(k_moor[0, 1]), abs(k_moor[1, 0]), 1e-12)
     k_rc = transform.T @ (k_hydro + 0.5 * (k_moor + k_moor.T)) @ transform
-    at = (f"at the operating offset {surge_op:.2f} m, {math.degrees(pitch_op):.2f} deg (the rated thrust "
-          f"{thrust / 1e6:.3f} MN on the mooring curve; the pitch moment balanced by the hydrostatic, weight and "
-          "mooring stiffness)")
+    at = f"at the operating offset {surge_op:.2f} m, {math.degrees(pitch_op):.2f} deg ({offset_rule})"
     ident.put("platform.pitch_stiffness", k_rc[1, 1], run=offset_runs,
               fit=f"WAMIT .hst + weight -M g z_G + MoorDyn's central differences {at}, about z_rc; residual: the "
                   "mooring matrix's asymmetry", residual=round(float(asymmetry), 6))
