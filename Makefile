@@ -35,11 +35,14 @@ TURBINES := params/usflowt.yaml params/iea15mw_volturnus.yaml params/nrel5mw_oc3
 study-all: lib
 	$(BIN)/discon-py study $(TURBINES) -o reports/all
 
-# the floating plants' turbine and platform sections, from their OpenFAST models alone (discon-py identify:
-# OpenFAST from $$OPENFAST or PATH; the IEA 22 MW semi from $$DISCON_PY_IEA22_REPO, default tests/data/iea22)
-IEA15_MODEL = $(shell $(BIN)/python -c "from discon_py.openfast import rosco_files; print(rosco_files.umaine_semi_model())" 2>/dev/null)
+# the floating plants, from their OpenFAST models alone (discon-py identify; OpenFAST from $$OPENFAST or PATH):
+# params/identified/*.yaml, the IEA 15 MW merged into its shipped controller file, the IEA 22 MW with its own
+# ROSCO DISCON.IN converted (its v4 deck upgraded from $$DISCON_PY_IEA22_REPO, default tests/data/iea22)
 plants: lib
-	$(BIN)/discon-py identify "$(IEA15_MODEL)" --merge params/iea15mw_volturnus.yaml -o params/iea15mw_volturnus.yaml
+	$(BIN)/discon-py identify "$$($(BIN)/python -c 'from discon_py.openfast import rosco_files; print(rosco_files.umaine_semi_model())')" \
+	  --merge params/iea15mw_volturnus.yaml -o params/identified/iea15mw_volturnus.yaml --data-dir params/identified/data
+	$(BIN)/discon-py identify "$$($(BIN)/python -c 'from discon_py.openfast.iea22 import iea22_semi_model; print(iea22_semi_model("build/iea22"))')" \
+	  -o params/identified/iea22mw_semi.yaml --data-dir params/identified/data
 
 bench: lib
 	$(BIN)/python bench/bench_law.py

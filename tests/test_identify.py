@@ -296,3 +296,17 @@ def test_an_invalid_identified_value_writes_nothing(tmp_path):
     with pytest.raises(ParameterError, match=r"merged.yaml: platform.pitch_stiffness: expected a finite number in"):
         write(_identified(tmp_path, pitch_stiffness=-1.0), None, target, base, "OpenFAST-v5.0.0")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_plants_data_files_are_copied_beside_the_file(tmp_path):
+    from discon_py.identify.plant_file import write
+    from discon_py.params.parameter_file import load
+    base = ROOT / "params" / "iea15mw_volturnus.yaml"
+    out = write(_identified(tmp_path), None, tmp_path / "plants" / "p.yaml", base, "OpenFAST-v5.0.0",
+                tmp_path / "plants" / "data")
+    ps = load(out)
+    assert ps.path_of("performance_table") == (tmp_path / "plants" / "data" / "Cp_Ct_Cq.IEA15MW.txt").resolve()
+    assert "data/Cp_Ct_Cq.IEA15MW.txt" in out.read_text()  # relative to the file
+    waves = ps.path_of("wave_excitation_file").read_text().splitlines()
+    assert waves and all(abs(float(r.split()[1])) < 1e-6 and r.split()[2] in ("1", "5") for r in waves)
+    assert ps.provenance.raw["copied"]["turbine.performance_table"]["from"].endswith("Cp_Ct_Cq.IEA15MW.txt")

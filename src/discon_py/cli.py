@@ -271,6 +271,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--cache", default=None, help="the OpenFAST runs' cache folder (default: .identify_cache beside "
                                                  "the output)")
     p.add_argument("--jobs", type=int, default=None, help="OpenFAST runs at once (default: the machine's cores)")
+    p.add_argument("--data-dir", default=None, metavar="DIR",
+                   help="copy the rotor table and the WAMIT excitation's heading-0 surge and pitch rows there, so "
+                        "the file does not depend on the model's folder")
     p.add_argument("--no-progress", action="store_true", help="no progress lines")
     p.set_defaults(func=_cmd_identify)
 

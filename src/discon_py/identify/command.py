@@ -61,7 +61,7 @@ def cli_identify(args: argparse.Namespace) -> int:
         ident = identify(args.model, controller, cache, exe, progress, rosco_input(deck, args.rosco),
                          workers=max(1, int(args.jobs or os.cpu_count() or 1)))
         version = _openfast_version(exe)
-        path = write(ident, controller, args.output, args.merge, version)
+        path = write(ident, controller, args.output, args.merge, version, args.data_dir)
     except (ParameterError, DeckError, IdentificationError, OpenFASTError, OSError) as e:
         print(error_message("identify", e), file=sys.stderr)
         return 2

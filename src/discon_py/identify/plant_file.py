@@ -404,11 +404,39 @@ def _rotor_tilt(ident: Identified, runs: list, speed: float, deck, controller, k
     ident.training_cases.append({"wind_speed": round(speed, 6), "wind": "steady"})
 
 
+def copy_data(data: dict, data_dir: Path, stem: str) -> dict[str, dict]:
+    """Copy the files ``data`` names that the plant reads (the rotor table; of the WAMIT excitation, the rows the
+    simulator reads: heading 0, surge and pitch) into ``data_dir`` and point ``data`` at the copies; returns
+    {key: {"from": the source, "sha256": of the source}}."""
+    import hashlib
+    import shutil
+    data_dir.mkdir(parents=True, exist_ok=True)
+    copied = {}
+    table = Path(data["turbine"]["performance_table"])
+    target = data_dir / table.name
+    if table.resolve() != target.resolve():
+        shutil.copyfile(table, target)
+    copied["turbine.performance_table"] = {"from": str(table), "sha256": hashlib.sha256(table.read_bytes()).hexdigest()}
+    data["turbine"]["performance_table"] = str(target)
+    waves = data["platform"].get("wave_excitation_file")
+    if waves:
+        source = Path(waves)
+        rows = [line for line in source.read_text().splitlines()
+                if len(line.split()) == 7 and abs(float(line.split()[1])) < 1e-6 and line.split()[2] in ("1", "5")]
+        target = data_dir / f"{stem}.heading0.3"
+        target.write_text("\n".join(rows) + "\n")
+        copied["platform.wave_excitation_file"] = {"from": str(source), "rows": "heading 0, modes 1 and 5",
+                                                   "sha256": hashlib.sha256(source.read_bytes()).hexdigest()}
+        data["platform"]["wave_excitation_file"] = str(target)
+    return copied
+
+
 def write(ident: Identified, controller, output: str | os.PathLike, merge_into: str | os.PathLike | None,
-          openfast: str) -> Path:
+          openfast: str, data_dir: str | os.PathLike | None = None) -> Path:
     """Write the identified sections: merged into the parameter file ``merge_into`` (its other keys kept), or
-    into ``controller``'s complete parameter set.  Validated before anything is written; written to a temporary
-    file and renamed, so nothing is left half-way."""
+    into ``controller``'s complete parameter set; with ``data_dir``, the files the plant reads are copied there
+    (:func:`copy_data`).  Validated before anything is written; written to a temporary file and renamed, so
+    nothing is left half-way."""
     from ..params.parameter_file import PROVENANCE, from_dict, read_yaml
     from ..params.provenance import parse as parse_provenance
     output = Path(output).resolve()
@@ -438,7 +466,10 @@ def write(ident: Identified, controller, output: str | os.PathLike, merge_into: 
     provenance["kept"] = {k: {"value": v, "from": str(merge_into) if merge_into else "the declarations' default"}
                           for k, v in kept.items()}
     data[PROVENANCE] = provenance
-    ps = from_dict(data, source=str(output), base_dir=output.parent)
+    ps = from_dict(data, source=str(output), base_dir=output.parent)  # refused before anything is written
+    if data_dir is not None:
+        provenance["copied"] = copy_data(data, Path(data_dir).resolve(), ident.model.stem)
+        ps = from_dict(data, source=str(output), base_dir=output.parent)
     parse_provenance(provenance, str(output))
     output.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=output.parent, prefix=output.name, suffix=".tmp", delete=False) as f:
