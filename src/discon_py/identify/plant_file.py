@@ -465,22 +465,37 @@ def write(ident: Identified, controller, output: str | os.PathLike, merge_into: 
         c for c in provenance["training_cases"] if c not in previous.get("training_cases", [])]
     provenance["kept"] = {k: {"value": v, "from": str(merge_into) if merge_into else "the declarations' default"}
                           for k, v in kept.items()}
+    provenance["model"] = _relative(ident.model, output.parent)
     data[PROVENANCE] = provenance
     ps = from_dict(data, source=str(output), base_dir=output.parent)  # refused before anything is written
     if data_dir is not None:
         provenance["copied"] = copy_data(data, Path(data_dir).resolve(), ident.model.stem)
+        for entry in provenance["copied"].values():
+            entry["from"] = _relative(Path(entry["from"]), output.parent)
         ps = from_dict(data, source=str(output), base_dir=output.parent)
     parse_provenance(provenance, str(output))
     output.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=output.parent, prefix=output.name, suffix=".tmp", delete=False) as f:
         tmp = Path(f.name)
     try:
-        ps.write(tmp, header=f"Turbine and platform identified by `discon-py identify` from {ident.model}\n"
+        ps.write(tmp, header=f"Turbine and platform identified by `discon-py identify` from "
+                             f"{_relative(ident.model, output.parent)}\n"
                              "(provenance: where every identified number came from; do not edit by hand)")
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # as an ordinary new file (the temporary one is private)
         os.replace(tmp, output)
     finally:
         tmp.unlink(missing_ok=True)
     return output
+
+
+def _relative(path: Path, folder: Path) -> str:
+    """``path`` relative to ``folder`` where it can be (the written file stays the same from any clone)."""
+    try:
+        return os.path.relpath(Path(path).resolve(), folder)
+    except ValueError:
+        return str(path)
 
 
 def base_ps_name(key: str) -> str:
