@@ -25,16 +25,84 @@ SHIPPED = ("usflowt", "nrel5mw_oc3", "iea15mw_volturnus")
 #: how to get ROSCO, said by every test that needs it and skips without it
 ROSCO_MISSING = ("ROSCO 2.10.6 is not installed: `pip install --no-deps rosco==2.10.6` (make test does; its "
                  "own dependencies, WISDEM among them, are not needed for these tests)")
+OPENFAST_IO_MISSING = "openfast-io not installed: pip install 'discon_py[openfast]'"
+
+# ------------------------------------------------------------ required tools (issue 30, docs/reliability.md)
+#: the variable naming the tools a run provides: a test that needs one of them and cannot find it fails,
+#: naming it, instead of skipping (.ci/run sets it to what CI provides)
+REQUIRE_VARIABLE = "DISCON_PY_REQUIRE"
+#: the tools it may name: "openfast" is the OpenFAST executable and openfast-io (the openfast extra, which
+#: reads and writes decks and outputs), "turbsim" the TurbSim executable, "rosco" the ROSCO 2.10.6 wheel
+REQUIRABLE = ("openfast", "turbsim", "rosco")
+
+
+def required_tools() -> frozenset[str]:
+    """The tools ``$DISCON_PY_REQUIRE`` names (comma or space separated, case-insensitive); a name not in
+    :data:`REQUIRABLE` is a usage error naming it."""
+    raw = os.environ.get(REQUIRE_VARIABLE, "")
+    names = frozenset(n for n in raw.replace(",", " ").lower().split())
+    unknown = sorted(names - set(REQUIRABLE))
+    if unknown:
+        raise pytest.UsageError(f"${REQUIRE_VARIABLE}={raw!r} names {', '.join(unknown)}: known tools are "
+                                f"{', '.join(REQUIRABLE)}")
+    return names
+
+
+def missing(tool: str, reason: str):
+    """A test cannot run because ``tool`` is absent (``reason`` says how to get it): it skips with the
+    reason, or fails naming the tool when ``$DISCON_PY_REQUIRE`` says this run provides it.  Works in a
+    test, a fixture or at module level (a module-level failure is a collection error, which fails the run)."""
+    assert tool in REQUIRABLE, tool
+    if tool in required_tools():
+        pytest.fail(f"{tool} is required (${REQUIRE_VARIABLE}={os.environ[REQUIRE_VARIABLE]!r}) but missing: "
+                    f"{reason}", pytrace=False)
+    pytest.skip(reason, allow_module_level=True)
+
+
+def require_rosco():
+    """The imported ``rosco`` package, or :func:`missing` ("rosco")."""
+    try:
+        import rosco
+    except ImportError as e:
+        missing("rosco", f"{ROSCO_MISSING} ({type(e).__name__}: {e})")
+    return rosco
+
+
+def require_openfast_io(module: str = "openfast_io"):
+    """An openfast-io module (the openfast extra), or :func:`missing` ("openfast")."""
+    import importlib
+    try:
+        return importlib.import_module(module)
+    except ImportError as e:
+        missing("openfast", f"{OPENFAST_IO_MISSING} ({type(e).__name__}: {e})")
+
+
+def openfast_executable() -> Path:
+    """The OpenFAST executable ($OPENFAST or PATH), or :func:`missing` ("openfast") with discovery's reason."""
+    from discon_py.openfast import discovery
+    try:
+        return discovery.find_openfast()
+    except discovery.ExecutableNotFound as e:
+        missing("openfast", str(e))
+
+
+def turbsim_executable() -> Path:
+    """The TurbSim executable ($TURBSIM or PATH), or :func:`missing` ("turbsim") with discovery's reason."""
+    from discon_py.openfast import discovery
+    try:
+        return discovery.find_turbsim()
+    except discovery.ExecutableNotFound as e:
+        missing("turbsim", str(e))
+
+
+def pytest_configure(config):
+    required_tools()  # a misspelt tool name stops the run before any test
 
 
 def rosco_root() -> Path:
     """The installed ``rosco`` wheel's site-packages folder (it holds ``rosco/lib/libdiscon.so`` and
-    ``Examples/``); skips the calling test, saying how to install it, when ROSCO is absent."""
-    import importlib.util
-    spec = importlib.util.find_spec("rosco")
-    if spec is None or not spec.origin:
-        pytest.skip(ROSCO_MISSING)
-    return Path(spec.origin).resolve().parents[1]
+    ``Examples/``); :func:`missing` ("rosco"), saying how to install it, when ROSCO is absent."""
+    return Path(require_rosco().__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="session")

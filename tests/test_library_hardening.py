@@ -233,8 +233,8 @@ def test_the_python_readers_refuse_what_is_not_a_regular_file(tmp_path):
 
 
 def test_a_companion_file_that_is_a_fifo_is_refused(tmp_path):
-    pytest.importorskip("rosco")
-    import rosco
+    from conftest import require_rosco
+    rosco = require_rosco()
     from rosco_reference import write_discon_in
 
     from discon_py.rosco import convert

@@ -6,7 +6,8 @@ initial conditions, the command line) always run where their inputs exist.
 Tests that fly OpenFAST skip, with the reason, when no OpenFAST executable is
 found ($OPENFAST or ``openfast`` on PATH); tests that need the IEA 15 MW
 VolturnUS-S model skip when neither the installed ``rosco`` package nor a
-downloaded ROSCO 2.10.6 wheel provides it.  The OpenFAST tests share one
+downloaded ROSCO 2.10.6 wheel provides it.  Under ``DISCON_PY_REQUIRE``
+(conftest.missing, docs/reliability.md) a tool it names fails the test instead.  The OpenFAST tests share one
 20 s steady comparison (discon_py and ROSCO, about 70 s) and one model that
 OpenFAST rejects at once.
 """
@@ -26,6 +27,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from conftest import missing, openfast_executable, require_openfast_io, turbsim_executable
 
 from discon_py.openfast import discovery
 from discon_py.openfast.run import OpenFASTError, first_error
@@ -58,7 +60,7 @@ def _model_from_wheel() -> Path:
 @pytest.fixture(scope="session")
 def umaine_model() -> Path:
     """The IEA-15-240-RWT-UMaineSemi .fst: the installed rosco package's, else a downloaded wheel's."""
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    require_openfast_io()
     from discon_py.openfast import rosco_files
     try:
         return rosco_files.umaine_semi_model()
@@ -67,15 +69,12 @@ def umaine_model() -> Path:
     try:
         return _model_from_wheel()
     except (OSError, subprocess.SubprocessError, StopIteration, rosco_files.RoscoNotFound) as e:
-        pytest.skip(f"the ROSCO {ROSCO_VERSION} wheel's IEA-15-240-RWT-UMaineSemi model is not available ({e})")
+        missing("rosco", f"the ROSCO {ROSCO_VERSION} wheel's IEA-15-240-RWT-UMaineSemi model is not available ({e})")
 
 
 @pytest.fixture(scope="session")
 def openfast_exe() -> Path:
-    try:
-        return discovery.find_openfast()
-    except discovery.ExecutableNotFound:
-        pytest.skip("OpenFAST not found: set $OPENFAST or put openfast on PATH")
+    return openfast_executable()
 
 
 def _tree_digest(folder: Path) -> str:
@@ -184,7 +183,7 @@ def _write_text_output(path: Path, names, units, rows) -> None:
 
 
 def test_read_text_output_with_units_and_si(tmp_path):
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    require_openfast_io()
     from discon_py.openfast.output import read_output, to_time_series
     from discon_py.sim.metrics import case_metrics
 
@@ -225,7 +224,7 @@ def test_read_library_log(tmp_path):
 
 # ----------------------------------------------------------------- TurbSim
 def test_turbsim_input_round_trips_through_openfast_io(tmp_path):
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    require_openfast_io()
     from openfast_io.turbsim_util import TurbsimReader
 
     from discon_py.openfast.turbsim import ANALYSIS_MARGIN, TurbulenceSpec, write_input
@@ -498,10 +497,7 @@ def test_a_model_openfast_rejects_gives_its_first_error_and_the_log(umaine_model
 # ------------------------------------------------------------ the study in OpenFAST
 @pytest.fixture(scope="session")
 def turbsim_exe() -> Path:
-    try:
-        return discovery.find_turbsim()
-    except discovery.ExecutableNotFound:
-        pytest.skip("TurbSim not found: set $TURBSIM or put turbsim on PATH")
+    return turbsim_executable()
 
 
 def test_the_study_in_openfast_on_dask_and_mpi(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):

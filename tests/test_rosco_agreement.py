@@ -45,9 +45,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import ROSCO_MISSING
+from conftest import require_rosco
 
-pytest.importorskip("rosco", reason=ROSCO_MISSING)
+require_rosco()
 
 from conftest import PARAMS  # noqa: E402
 from rosco_reference import (  # noqa: E402

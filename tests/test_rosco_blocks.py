@@ -15,7 +15,9 @@ from discon_py.law.state import S, new_state
 from discon_py.params.record import P
 from discon_py.rosco import convert
 
-rosco = pytest.importorskip("rosco")
+from conftest import require_rosco  # noqa: E402
+
+rosco = require_rosco()
 from rosco_reference import rosco_paths  # noqa: E402
 
 EXAMPLES = rosco_paths()[1]

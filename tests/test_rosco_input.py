@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import PARAMS, ROSCO_MISSING, SHIPPED
+from conftest import PARAMS, SHIPPED, require_rosco
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from discon_py import cli
@@ -17,7 +17,7 @@ from discon_py.params import parameter_file
 from discon_py.rosco import convert, discon_in
 from discon_py.rosco.mapping import UNSUPPORTED_FLAGS
 
-rosco = pytest.importorskip("rosco", reason=ROSCO_MISSING)
+rosco = require_rosco()
 EXAMPLES = Path(rosco.__file__).resolve().parent.parent / "Examples" / "Test_Cases"
 NREL = EXAMPLES / "NREL-5MW" / "DISCON.IN"
 IEA_SEMI = EXAMPLES / "IEA-15-240-RWT" / "IEA-15-240-RWT-UMaineSemi" / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import require_openfast_io
 
 from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
 from discon_py.cli import main
@@ -256,7 +257,7 @@ def test_cli_sim_with_a_wind_file_and_steady_wind(tmp_path, capsys):
 
 
 def test_cli_sim_samples_a_turbsim_field_at_the_steady_rotor_speed(tmp_path):
-    turbsim_file = pytest.importorskip("openfast_io.turbsim_file", reason="openfast-io (the openfast extra) reads .bts")
+    turbsim_file = require_openfast_io("openfast_io.turbsim_file")  # the openfast extra reads .bts
     ps = load("params/usflowt.yaml")
     y = np.linspace(-100.0, 100.0, 21)
     z = np.linspace(19.0, 219.0, 21)

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import require_openfast_io
 from hypothesis import given, settings, strategies as st
 
 from discon_py.errors import ParameterError
@@ -345,7 +346,7 @@ def test_read_uniform_wind_errors(tmp_path):
 
 # ------------------------------------------------------------ TurbSim full fields
 def _write_bts(path, u_of_yz, y, z, t, z_ref, u_ref):
-    turbsim_file = pytest.importorskip("openfast_io.turbsim_file", reason="openfast-io (the openfast extra) reads .bts")
+    turbsim_file = require_openfast_io("openfast_io.turbsim_file")  # the openfast extra reads .bts
     f = turbsim_file.TurbSimFile()
     u = np.zeros((3, t.size, y.size, z.size))
     u[0] = u_of_yz(t[:, None, None], y[None, :, None], z[None, None, :])
