@@ -11,8 +11,9 @@ that a parked free decay (``bench/openfast_free_decay.py``) does not see.
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_operating_decay.py params/iea15mw_volturnus.yaml -o out/opdecay
 
-(two OpenFAST runs of 600 s, about 5 minutes each on this machine; ``--reuse`` reads runs already in
-the output folder.)
+(two OpenFAST runs of 600 s, about 5 minutes each on this machine; a run is reused from the result
+cache, :mod:`discon_py.openfast.result_cache`, only when its deck, controller, wind, initial conditions
+and OpenFAST are the same.)
 """
 from __future__ import annotations
 
@@ -58,7 +59,6 @@ def main() -> None:
     ap.add_argument("--speeds", default="14,20")
     ap.add_argument("--offset", type=float, default=4.0, help="surge offset from the operating point [m]")
     ap.add_argument("--tmax", type=float, default=600.0)
-    ap.add_argument("--reuse", action="store_true", help="read OpenFAST runs already in the output folder")
     ap.add_argument("-o", "--output", type=Path, required=True)
     args = ap.parse_args()
     model = Path(args.model) if args.model else rosco_files.umaine_semi_model()
@@ -69,10 +69,9 @@ def main() -> None:
         outb = folder / "discon_py.outb"
         start = for_case(model, v, ps)
         start = replace(start, platform_surge=start.platform_surge + args.offset)
-        if not (args.reuse and outb.is_file()):
-            setup = discon_py_controller(args.params, folder)
-            run_case(model, setup, WindSpec("steady", v), args.tmax, folder, transient=min(100.0, args.tmax / 2),
-                     initial=start, name="discon_py", progress=False)
+        setup = discon_py_controller(args.params, folder)
+        run_case(model, setup, WindSpec("steady", v), args.tmax, folder, transient=min(100.0, args.tmax / 2),
+                 initial=start, name="discon_py", progress=False)  # cached by its key inputs
         out = read_output(outb)
         t = np.asarray(out.si("Time"))
         of = decay(t, np.asarray(out.si("PtfmSurge")), args.tmax)

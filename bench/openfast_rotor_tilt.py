@@ -20,8 +20,9 @@ field); ``M_0`` is ``LSSTipMys`` at exponent 0.
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_rotor_tilt.py params/iea15mw_volturnus.yaml -o out/tilt
 
-(six OpenFAST runs of 200 s, about 2 minutes each on this machine; ``--reuse`` reads runs already in
-the output folder.)
+(six OpenFAST runs of 200 s, about 2 minutes each on this machine; a run is reused from the result
+cache, :mod:`discon_py.openfast.result_cache`, only when its deck, controller, wind, initial conditions
+and OpenFAST are the same.)
 """
 from __future__ import annotations
 
@@ -57,7 +58,6 @@ def main() -> None:
     ap.add_argument("--exponents", default="0,0.2")
     ap.add_argument("--tmax", type=float, default=200.0)
     ap.add_argument("--transient", type=float, default=100.0)
-    ap.add_argument("--reuse", action="store_true", help="read OpenFAST runs already in the output folder")
     ap.add_argument("-o", "--output", type=Path, required=True)
     args = ap.parse_args()
     model = Path(args.model) if args.model else rosco_files.umaine_semi_model()
@@ -72,13 +72,12 @@ def main() -> None:
         for alpha in exponents:
             folder = args.output / f"{v:g}ms_alpha{alpha:g}"
             outb = folder / "discon_py.outb"
-            if not (args.reuse and outb.is_file()):
-                deck = Deck.read(model)
-                deck.fst_vt["InflowWind"]["PLExp"] = alpha
-                deck.fst_vt["SeaState"]["WaveMod"] = 0  # still water
-                setup = discon_py_controller(args.params, folder)
-                run_case(model, setup, WindSpec("steady", v), args.tmax, folder, transient=args.transient,
-                         initial=for_case(model, v, ps), name="discon_py", progress=False, deck=deck)
+            deck = Deck.read(model)
+            deck.fst_vt["InflowWind"]["PLExp"] = alpha
+            deck.fst_vt["SeaState"]["WaveMod"] = 0  # still water
+            setup = discon_py_controller(args.params, folder)
+            run_case(model, setup, WindSpec("steady", v), args.tmax, folder, transient=args.transient,
+                     initial=for_case(model, v, ps), name="discon_py", progress=False, deck=deck)  # cached
             out = read_output(outb)
             keep = np.asarray(out.si("Time")) >= args.transient - 1e-9
 

@@ -13,8 +13,9 @@ discon_py is no worse than ROSCO on each (power: at least 99 % of ROSCO's), with
     .venv/bin/python bench/openfast_vs_rosco.py $M params/iea15mw_volturnus.yaml \\
         --speeds 14 17 20 --seeds 1001 1002 1003 --tmax 400 -o out/vs_rosco
 
-A controller's run is kept per case and reused (ROSCO's always, discon_py's while the file's
-controller record is unchanged; delete a folder to rerun it);
+A controller's run is reused from the result cache (:mod:`discon_py.openfast.result_cache`) only when
+everything that changes it is the same (deck, wind field, TMax, initial conditions, controller library
+and input, OpenFAST);
 ``--report-only`` only writes the table, ``--figures`` an overlay figure per case as well.  Needs ``$OPENFAST`` and ``$TURBSIM`` (or both on PATH)
 and the ``rosco`` package.
 """
@@ -48,11 +49,9 @@ def controller_digest(params: str) -> str:
 
 
 def run_case(model: str, params: str, speed: float, seed: int, tmax: float, out: Path) -> Path:
-    """Both controllers on one TurbSim field from the same initial conditions (as ``--compare``).
-
-    Each controller's run is kept in ``CASE/<controller>/``: ROSCO's is reused whenever its
-    ``metrics.json`` exists; discon_py's while the file's controller is the one it flew
-    (:func:`controller_digest` is stored beside it), so a new controller reruns only discon_py."""
+    """Both controllers on one TurbSim field from the same initial conditions (as ``--compare``),
+    in ``CASE/<controller>/``.  Each run comes from the result cache when its key inputs are those of
+    an earlier run (so a new discon_py controller reruns only discon_py), else from OpenFAST."""
     from discon_py.openfast import case as case_module
     from discon_py.openfast.controllers import discon_py_controller, rosco_controller
     from discon_py.openfast.deck import Deck
@@ -62,25 +61,15 @@ def run_case(model: str, params: str, speed: float, seed: int, tmax: float, out:
     folder = case_dir(out, speed, seed)
     digest = controller_digest(params)
     ours_dir, rosco_dir = folder / "discon_py", folder / "rosco"
-    stamp = ours_dir / "parameters.sha256"
-    fresh = (ours_dir / "metrics.json").is_file() and stamp.is_file() and stamp.read_text().strip() == digest
-    if fresh and (rosco_dir / "metrics.json").is_file() and (folder / "compare.json").is_file():
-        return folder
     deck = Deck.read(model)
     openfast = find_openfast()
     wind = case_module.resolve_wind(case_module.WindSpec("turbulent", float(speed), int(seed), "B"), deck, tmax)
     ours = discon_py_controller(params, ours_dir)
     initial = for_case(Path(model).resolve(), float(speed), ours.parameters)
     results = {}
-    for setup, where, reuse in ((ours, ours_dir, fresh),
-                                (rosco_controller(deck.model_discon_in), rosco_dir, (rosco_dir / "metrics.json").is_file())):
-        if reuse:
-            results[setup.kind] = json.loads((where / "metrics.json").read_text())["metrics"]
-            continue
+    for setup, where in ((ours, ours_dir), (rosco_controller(deck.model_discon_in), rosco_dir)):
         r = case_module.run_case(model, setup, wind, tmax, where, 100.0, initial, progress=False, openfast=openfast)
         results[setup.kind] = {k: (v if math.isfinite(v) else None) for k, v in r.metrics.items()}
-        if setup is ours:
-            stamp.write_text(digest + "\n")
     (folder / "compare.json").write_text(json.dumps(
         {"wind": wind.describe(), "tmax": tmax, "transient": 100.0, "parameters_sha256": digest,
          "cases": {k: {"metrics": m} for k, m in results.items()}}, indent=2) + "\n")

@@ -105,6 +105,22 @@ def rosco_root() -> Path:
     return Path(require_rosco().__file__).resolve().parents[1]
 
 
+@pytest.fixture(scope="session", autouse=True)
+def result_cache_of_the_session(tmp_path_factory):
+    """OpenFAST results are cached (discon_py.openfast.result_cache) in a folder of this test session, not
+    the user's ~/.cache: each session flies OpenFAST afresh, and a test may rely on a run made earlier in
+    the same session being reused.  A ``DISCON_PY_RESULT_CACHE`` the caller set is kept."""
+    from discon_py.openfast.result_cache import CACHE_VARIABLE
+    if os.environ.get(CACHE_VARIABLE):
+        yield
+        return
+    os.environ[CACHE_VARIABLE] = str(tmp_path_factory.mktemp("result_cache"))
+    try:
+        yield
+    finally:
+        os.environ.pop(CACHE_VARIABLE, None)
+
+
 @pytest.fixture(scope="session")
 def usflowt():
     return load(PARAMS / "usflowt.yaml")

@@ -187,7 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--transient", type=float, default=100.0)
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"))
     p.add_argument("--no-reuse", action="store_true",
-                   help="run OpenFAST again even where OUTPUT holds a run of the same controller and wind")
+                   help="run OpenFAST again even where the result cache holds the same run (docs/reliability.md)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_validate)
 

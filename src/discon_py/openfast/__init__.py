@@ -10,6 +10,7 @@ One concept per module:
 | :mod:`.initial_conditions` | initial blade pitch, rotor speed, platform pitch and surge near the operating point |
 | :mod:`.deck` | copying a model deck into a case folder with the controller, wind, TMax and outputs set |
 | :mod:`.turbsim` | TurbSim input files for IEC turbulence, running TurbSim, the cache of .bts files |
+| :mod:`.result_cache` | the one cache of OpenFAST and TurbSim results, keyed on a hash of all that changes them |
 | :mod:`.run` | running OpenFAST with a progress indication; failures with the first error line |
 | :mod:`.output` | reading .out/.outb into named arrays with units; the study's time-series columns |
 | :mod:`.figure` | the case's time-series figure |

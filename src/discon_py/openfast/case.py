@@ -113,14 +113,18 @@ def _library_log(case_dir: Path, name: str):
 def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSpec, tmax: float,
              case_dir: str | os.PathLike, transient: float = 100.0, initial: InitialConditions | None = None,
              name: str | None = None, progress: bool = True, openfast: str | os.PathLike | None = None,
-             deck=None, cable_segments: int | None = None) -> CaseResult:
-    """Run one case in ``case_dir`` and write its metrics and figure (see the module docstring)."""
+             deck=None, cable_segments: int | None = None, cache=None) -> CaseResult:
+    """Run one case in ``case_dir`` and write its metrics and figure (see the module docstring).
+
+    OpenFAST's output files are cached (:mod:`.result_cache`, keyed on the written deck and every file
+    it names, the controller and the executable): a case whose key inputs are those of an earlier run
+    gets that run's files copied into ``case_dir`` instead of running OpenFAST again.  ``cache``: a
+    :class:`~.result_cache.ResultCache` or folder, None for the default one, False for no cache."""
     from ..sim import metrics as metrics_module
     from .deck import Deck
     from .figure import plot_cases
     from .initial_conditions import for_case
     from .output import read_output, to_time_series
-    from .run import run_openfast
 
     if not tmax > transient:
         raise ValueError(f"--tmax ({tmax:g} s) must be longer than --transient ({transient:g} s)")
@@ -133,7 +137,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
     actuator_info = deck.configure(controller, tmax, initial, cable_segments=cable_segments)
     apply_wind(deck, wind)
     fst = deck.write(case_dir, name)
-    run = run_openfast(fst, openfast, progress=progress, description=f"OpenFAST {controller.label}", tmax=tmax)
+    run, cache_info = _run_cached(deck, fst, name, controller, openfast, progress, tmax, cache)
     out = read_output(fst.with_suffix(".outb"))
     log = _library_log(case_dir, name)
     ts = to_time_series(out, meta={"controller": controller.label, "model": str(model)})
@@ -155,7 +159,7 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
         "initial_conditions": {k: getattr(initial, k) for k in ("blade_pitch", "rotor_speed", "platform_pitch",
                                                                  "platform_surge")},
         "initial_conditions_source": initial.source,
-        "wall_seconds": run.wall_seconds, "openfast_log": str(run.log),
+        "wall_seconds": run.wall_seconds, "openfast_log": str(run.log), "result_cache": cache_info,
         "library_log": str(case_dir / f"{name}.discon_py.tsv") if log is not None else None,
         "platform_actuators": actuator_info,
     }
@@ -164,6 +168,65 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
     plot_cases([(controller.label, ts)], case_dir / FIGURE, transient,
                title=f"{model.stem}: {controller.label}, {wind.describe()}")
     return result
+
+
+RUN_RECORD = "openfast_run.json"
+
+
+def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
+    return {str(p.relative_to(folder)): (p.stat().st_mtime_ns, p.stat().st_size)
+            for p in folder.rglob("*") if p.is_file()}
+
+
+def _run_cached(deck, fst: Path, name: str, controller: ControllerSetup, openfast, progress: bool, tmax: float,
+                cache):
+    """Run OpenFAST on the written ``fst``, or restore an earlier identical run's files from the result
+    cache (:mod:`.result_cache`); (RunResult, what the cache did)."""
+    import shutil
+
+    from . import result_cache
+    from .discovery import find_openfast
+    from .run import RunResult, run_openfast
+
+    exe = Path(openfast) if openfast is not None else find_openfast()
+    description = f"OpenFAST {controller.label}"
+    store = result_cache.default_cache("openfast") if cache is None else cache
+    if store is False or store is None:
+        return run_openfast(fst, exe, progress=progress, description=description, tmax=tmax), {"used": False}
+    if not isinstance(store, result_cache.ResultCache):
+        store = result_cache.ResultCache(store)
+    case_dir = fst.parent
+    inputs = result_cache.openfast_inputs(deck, name, controller, exe)
+    ran: list = []
+
+    def produce(folder: Path) -> None:
+        before = _snapshot(case_dir)
+        run = run_openfast(fst, exe, progress=progress, description=description, tmax=tmax)
+        ran.append(run)
+        for rel, stamp in _snapshot(case_dir).items():  # what the run wrote: outputs, logs, the library's log
+            if before.get(rel) != stamp:
+                (folder / rel).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(case_dir / rel, folder / rel)
+        (folder / RUN_RECORD).write_text(json.dumps(
+            {"wall_seconds": run.wall_seconds, "simulated_seconds": run.simulated_seconds,
+             "log": str(run.log.relative_to(case_dir))}))
+
+    entry = result_cache.cached_run(inputs, produce, store)
+    record = json.loads((entry / RUN_RECORD).read_text())
+    if ran:
+        return ran[0], {"used": True, "reused": False, "entry": str(entry)}
+    for p in sorted(entry.rglob("*")):
+        rel = p.relative_to(entry)
+        if not p.is_file() or rel.name in (RUN_RECORD, result_cache.MANIFEST):
+            continue
+        target = case_dir / rel
+        st = p.stat()
+        if target.is_file() and (target.stat().st_size, target.stat().st_mtime_ns) == (st.st_size, st.st_mtime_ns):
+            continue  # already this run's file (a case folder run again)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(p, target)
+    run = RunResult(case_dir / record["log"], float(record["wall_seconds"]), float(record["simulated_seconds"]))
+    return run, {"used": True, "reused": True, "entry": str(entry)}
 
 
 #: MoorDyn's fairlead tension channels of the model (N after SI conversion)
@@ -235,8 +298,10 @@ def compare_table(results: Sequence[CaseResult]) -> str:
 
 def compare(model: str | os.PathLike, controllers: Sequence[ControllerSetup], wind: WindSpec, tmax: float,
             out_dir: str | os.PathLike, transient: float = 100.0, progress: bool = True,
-            openfast=None, turbsim_cache=None, initial: InitialConditions | None = None) -> list[CaseResult]:
-    """Every controller on the same wind and initial conditions; writes ``compare.md/json/png``."""
+            openfast=None, turbsim_cache=None, initial: InitialConditions | None = None,
+            cache=None) -> list[CaseResult]:
+    """Every controller on the same wind and initial conditions; writes ``compare.md/json/png``
+    (``cache``: :func:`run_case`'s)."""
     from .deck import Deck
     from .figure import plot_cases
     from .initial_conditions import for_case
@@ -248,7 +313,7 @@ def compare(model: str | os.PathLike, controllers: Sequence[ControllerSetup], wi
         ps = next((c.parameters for c in controllers if c.parameters is not None), None)
         initial = for_case(model, wind.speed, ps)
     results = [run_case(model, c, wind, tmax, out_dir / c.kind, transient, initial, progress=progress,
-                        openfast=openfast) for c in controllers]
+                        openfast=openfast, cache=cache) for c in controllers]
     text = (f"# {model.stem}: {', '.join(r.controller.label for r in results)}\n\n"
             f"Wind: {wind.describe()}; TMax {tmax:g} s; metrics over t >= {transient:g} s; "
             f"initial conditions {initial.describe()}.\n\n" + compare_table(results))

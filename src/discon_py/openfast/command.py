@@ -53,6 +53,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--log", action="store_true", help="write the discon_py library's log (<case>.discon_py.tsv)")
     ap.add_argument("--turbsim-cache", default=None,
                     help="folder of cached .bts files (default $DISCON_PY_TURBSIM_CACHE or ~/.cache/discon_py/turbsim)")
+    ap.add_argument("--no-cache", action="store_true",
+                    help="run OpenFAST even when the result cache holds this very run (docs/reliability.md)")
     ap.add_argument("--cable-segments", type=int, default=None,
                     help="MoorDyn segments of each controlled line (with controller.features.cable_control; "
                          "default: the model's)")
@@ -104,7 +106,8 @@ def run(args: argparse.Namespace, ap: argparse.ArgumentParser) -> int:
         ours = discon_py_controller(args.controller, out / "discon_py", log=args.log)
         theirs = rosco_controller(deck.model_discon_in)
         results = case_module.compare(args.model, [ours, theirs], wind, args.tmax, out, args.transient,
-                                      progress=progress, openfast=openfast, turbsim_cache=args.turbsim_cache)
+                                      progress=progress, openfast=openfast, turbsim_cache=args.turbsim_cache,
+                                      cache=False if args.no_cache else None)
         print(case_module.compare_table(results), end="")
         print(f"wrote {out / 'compare.md'}")
         return 0
@@ -114,7 +117,8 @@ def run(args: argparse.Namespace, ap: argparse.ArgumentParser) -> int:
         setup = discon_py_controller(args.controller, out, log=args.log)
     wind = case_module.resolve_wind(wind, deck, args.tmax, args.turbsim_cache)
     result = case_module.run_case(args.model, setup, wind, args.tmax, out, args.transient, progress=progress,
-                                  openfast=openfast, deck=deck, cable_segments=args.cable_segments)
+                                  openfast=openfast, deck=deck, cable_segments=args.cable_segments,
+                                  cache=False if args.no_cache else None)
     print(case_module.compare_table([result]), end="")
     print(f"wrote {out / case_module.METRICS_MD}, {out / case_module.METRICS_JSON}, {out / case_module.FIGURE}")
     return 0

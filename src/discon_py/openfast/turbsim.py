@@ -9,15 +9,16 @@ to the usable time TurbSim shortens the field at high mean speeds (414 s
 instead of 420 s at 20 m/s), which changes the whole random field.
 
 The input file is written with openfast-io's ``TurbsimWriter``.  The ``.bts``
-is cached in a folder (default ``~/.cache/discon_py/turbsim``, or
-``$DISCON_PY_TURBSIM_CACHE``) under a name made of the case and the SHA-1
-of the input file's text, so the same inputs give the same file and never
-run TurbSim twice; a partly written file never enters the cache (TurbSim
-writes into a temporary folder first).
+is cached (:mod:`.result_cache`) in a folder (default
+``~/.cache/discon_py/turbsim``, or ``$DISCON_PY_TURBSIM_CACHE``), in an entry
+keyed on the input file's text and the TurbSim executable (its version string
+and the hash of its binary), so the same inputs give the same file and never
+run TurbSim twice, and another TurbSim never reuses a field it did not make;
+a partly written file never enters the cache (the entry is made in a
+temporary folder and renamed whole).
 """
 from __future__ import annotations
 
-import hashlib
 import math
 import os
 import shutil
@@ -108,29 +109,35 @@ def write_input(spec: TurbulenceSpec, path: str | os.PathLike) -> Path:
 
 def generate(spec: TurbulenceSpec, cache_dir: str | os.PathLike | None = None,
              executable: str | os.PathLike | None = None) -> Path:
-    """The ``.bts`` of ``spec``: from the cache, or made by TurbSim and put in the cache."""
+    """The ``.bts`` of ``spec``: from the cache, or made by TurbSim and put in the cache
+    (:func:`.result_cache.cached_run`, keyed on the input file and the executable)."""
+    from . import result_cache
     from .discovery import find_turbsim
-    from .run import run_executable
+    from .run import OpenFASTError, run_executable
 
     cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    exe = Path(executable) if executable is not None else find_turbsim()
     cache.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix="turbsim-", dir=cache) as tmp:
+    with tempfile.TemporaryDirectory(prefix="turbsim-input-", dir=cache) as tmp:
         inp = write_input(spec, Path(tmp) / f"{spec.stem}.inp")
-        key = hashlib.sha1(inp.read_bytes()).hexdigest()[:16]
-        name = f"{spec.stem}_{key}"
-        bts = cache / f"{name}.bts"
-        if bts.is_file():
-            return bts
-        exe = Path(executable) if executable is not None else find_turbsim()
-        run_executable([str(exe), inp.name], Path(tmp), Path(tmp) / f"{spec.stem}.log", "TurbSim",
-                       success_text=None)
-        made = inp.with_suffix(".bts")
-        if not made.is_file():
-            raise FileNotFoundError(f"TurbSim finished but wrote no {made.name} (log kept in {cache})")
-        shutil.copy2(inp, cache / f"{name}.inp")
-        shutil.copy2(Path(tmp) / f"{spec.stem}.log", cache / f"{name}.log")
-        os.replace(made, bts)
-    return bts
+        inputs = result_cache.turbsim_inputs(inp, exe)
+
+        def produce(folder: Path) -> None:
+            work = folder / f"{spec.stem}.inp"
+            shutil.copy2(inp, work)
+            try:
+                run_executable([str(exe), work.name], folder, folder / f"{spec.stem}.log", "TurbSim",
+                               success_text=None)
+            except OpenFASTError as e:  # the entry is discarded: keep its log beside the cache
+                kept = cache / f"{spec.stem}.failed.log"
+                shutil.copy2(e.log, kept)
+                raise OpenFASTError(e.label, e.first_error, kept, e.returncode) from None
+            if not work.with_suffix(".bts").is_file():
+                raise FileNotFoundError(f"TurbSim finished but wrote no {work.with_suffix('.bts').name} "
+                                        f"(log: {folder / (spec.stem + '.log')}, removed with the failed entry)")
+
+        entry = result_cache.cached_run(inputs, produce, result_cache.ResultCache(cache))
+    return entry / f"{spec.stem}.bts"
 
 
 def hub_wind(bts: str | os.PathLike):

@@ -96,9 +96,10 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     """Run the grid in both simulators and write ``validation.md``, ``validation.json`` and one
     overlay figure per case into ``out``.
 
-    With ``reuse``, a case's OpenFAST run already in ``out`` is read instead of run again when it
-    flew the same controller (:func:`~.controllers.controller_digest`) on the same wind file for
-    the same time: the built-in plant's own parameters can then be changed and compared in seconds."""
+    With ``reuse``, a case's OpenFAST run comes from the result cache (:mod:`.result_cache`) when one
+    with the same key inputs (deck, controller as the library reads it, wind, time, initial conditions,
+    executable) ran before: the built-in plant's own parameters can then be changed and compared in
+    seconds."""
     from ..harness.library import Library
     from ..params.actuator_geometry import pitch_centre_height
     from ..sim import callbacks, simulator, wind as wind_module
@@ -108,7 +109,6 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     from .discovery import find_openfast
     from .figure import plot_cases
     from .initial_conditions import for_case
-    from .output import to_time_series
 
     openfast = find_openfast()
     out = Path(out).resolve()
@@ -124,14 +124,9 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
             wind = resolve_wind(WindSpec("turbulent", float(v), int(s), turbulence_class), deck, tmax,
                                 turbsim_cache)  # the runner's cache: the same seed is the same field
             initial = for_case(model, float(v), ps)
-            output = _reused_openfast(folder / "openfast", ps, wind.path, tmax) if reuse else None
-            if output is None:
-                result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient,
-                                  initial=initial, name="discon_py", progress=progress, openfast=openfast)
-                output, series = result.output, result.series
-                (folder / "openfast" / REUSE_STAMP).write_text(_stamp(ps, wind.path, tmax))
-            else:
-                series = to_time_series(output, meta={"controller": "discon_py library (reused run)"})
+            result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient, initial=initial,
+                              name="discon_py", progress=progress, openfast=openfast, cache=None if reuse else False)
+            output, series = result.output, result.series  # reused from the result cache when it is the same
             # the blades sample the field at the case's initial rotor speed: the 3P of OpenFAST's rotor
             omega = initial.rotor_speed if initial.rotor_speed is not None else ps["rated_rotor_speed"]
             w = wind_module.read_turbsim(wind.path, float(ps["rotor_radius"]), float(ps["hub_height"]),
@@ -150,23 +145,6 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                        title=f"{Path(model).stem}: built-in against OpenFAST, {wind.describe()}")
     write_tables(cases, out, model, params_path, tmax, transient)
     return cases
-
-
-REUSE_STAMP = "controller.sha256"
-
-
-def _stamp(ps, wind_path, tmax: float) -> str:
-    from .controllers import controller_digest
-    return f"{controller_digest(ps)} {Path(wind_path).name} {tmax:g}\n"
-
-
-def _reused_openfast(folder: Path, ps, wind_path, tmax: float):
-    """The output of an earlier OpenFAST run in ``folder`` of this controller and wind, or None."""
-    from .output import read_output
-    stamp, outb = folder / REUSE_STAMP, folder / "discon_py.outb"
-    if not (stamp.is_file() and outb.is_file()) or stamp.read_text() != _stamp(ps, wind_path, tmax):
-        return None
-    return read_output(outb)
 
 
 def openfast_waves(deck, out, ps):

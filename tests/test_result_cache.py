@@ -1,0 +1,221 @@
+"""The result cache of OpenFAST and TurbSim runs (discon_py.openfast.result_cache, docs/reliability.md):
+the key changes when any single input changes, a stale entry is never reused, an entry is written whole
+or not at all.  The OpenFAST tests (tests/test_openfast.py, the validate test) fly it with OpenFAST."""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from discon_py.openfast import result_cache as rc
+from discon_py.openfast.controllers import ControllerSetup
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _exe(path: Path, banner: str) -> Path:
+    path.write_text(f"#!/bin/sh\necho ' {banner}'\necho ' - Precision: double'\n")
+    path.chmod(0o755)
+    return path
+
+
+def _model(folder: Path) -> SimpleNamespace:
+    """A small model folder: a deck (fst_vt as openfast-io gives it) naming module, blade, WAMIT and wind
+    files, a ROSCO-style controller with its Cp table, and an OpenFAST-like executable."""
+    folder.mkdir(parents=True)
+    (folder / "model.fst").write_text("fst\n")
+    (folder / "ed.dat").write_text("ElastoDyn file\n")
+    (folder / "blade.dat").write_text("blade 1.0\n")
+    for ext in ("1", "3", "hst"):
+        (folder / f"wamit.{ext}").write_text(f"wamit {ext}\n")
+    (folder / "wind.bts").write_bytes(b"\x00\x01wind")
+    (folder / "libcontroller.so").write_bytes(b"\x7fELF library")
+    (folder / "cp.txt").write_text("Cp table\n")
+    (folder / "DISCON.IN").write_text('"cp.txt"   PerfFileName\n1.0  VS_Rgn2K\n')
+    fst_vt = {"Fst": {"TMax": 20.0, "DT": 0.0125, "EDFile": '"ed.dat"'},
+              "ElastoDyn": {"BldFile1": "blade.dat", "BlPitch1": 9.7, "RotSpeed": 7.56, "PtfmPitch": 2.6},
+              "HydroDyn": {"PotFile": str(folder / "wamit")},
+              "InflowWind": {"WindType": 3, "FileName_BTS": str(folder / "wind.bts")},
+              "ServoDyn": {"DLL_FileName": str(folder / "libcontroller.so"), "DLL_InFile": str(folder / "DISCON.IN")},
+              "outlist": {"ElastoDyn": {"GenSpeed": True}}}
+    deck = SimpleNamespace(fst_vt=fst_vt, source=folder / "model.fst")
+    controller = ControllerSetup("rosco", folder / "libcontroller.so", folder / "DISCON.IN", 0.79, folder / "DISCON.IN")
+    exe = _exe(folder / "openfast", "OpenFAST-v5.0.0")
+    return SimpleNamespace(folder=folder, deck=deck, controller=controller, exe=exe)
+
+
+def _key(m) -> str:
+    return rc.key_of(rc.openfast_inputs(m.deck, "case", m.controller, m.exe))
+
+
+def _touch_byte(path: Path) -> None:
+    data = bytearray(path.read_bytes())
+    data[0] ^= 1
+    st = path.stat()
+    path.write_bytes(bytes(data))
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))  # same time stamp: only the bytes tell
+
+
+MUTATIONS = {
+    "deck file byte (a module file)": lambda m: _touch_byte(m.folder / "ed.dat"),
+    "referenced file byte (a blade file)": lambda m: _touch_byte(m.folder / "blade.dat"),
+    "referenced file byte (a WAMIT file of a prefix)": lambda m: _touch_byte(m.folder / "wamit.3"),
+    "TMax": lambda m: m.deck.fst_vt["Fst"].__setitem__("TMax", 20.0000001),
+    "an .fst setting": lambda m: m.deck.fst_vt["Fst"].__setitem__("DT", 0.01),
+    "initial condition": lambda m: m.deck.fst_vt["ElastoDyn"].__setitem__("PtfmPitch", 2.7),
+    "an output channel": lambda m: m.deck.fst_vt["outlist"]["ElastoDyn"].__setitem__("GenSpeed", False),
+    "wind file byte": lambda m: _touch_byte(m.folder / "wind.bts"),
+    "wind file": lambda m: (shutil.copy(m.folder / "wind.bts", m.folder / "other.bts"),
+                            _touch_byte(m.folder / "other.bts"),
+                            m.deck.fst_vt["InflowWind"].__setitem__("FileName_BTS", str(m.folder / "other.bts"))),
+    "controller library build": lambda m: _touch_byte(m.folder / "libcontroller.so"),
+    "controller input file byte": lambda m: _touch_byte(m.folder / "DISCON.IN"),
+    "a file the controller input names": lambda m: _touch_byte(m.folder / "cp.txt"),
+    "executable binary": lambda m: (m.exe.write_text(m.exe.read_text() + "# rebuilt\n")),
+    "executable version string": lambda m: _exe(m.exe, "OpenFAST-v5.0.1"),
+}
+
+
+@pytest.mark.parametrize("what", list(MUTATIONS))
+def test_the_key_changes_when_any_single_input_changes(tmp_path, what):
+    m = _model(tmp_path / "model")
+    base = _key(m)
+    assert _key(m) == base  # the same inputs: the same key
+    MUTATIONS[what](m)
+    assert _key(m) != base, what
+
+
+def test_the_key_is_the_same_wherever_the_model_and_case_are(tmp_path):
+    a = _model(tmp_path / "a")
+    b = SimpleNamespace(**vars(_model(tmp_path / "elsewhere" / "b")))
+    assert _key(a) == _key(b)  # files enter by their bytes, never by their path
+    b.deck.fst_vt["ElastoDyn"]["RotSpeed"] = 7.0
+    assert _key(a) != _key(b)
+    assert rc.key_of(rc.openfast_inputs(a.deck, "case", a.controller, a.exe)) != \
+        rc.key_of(rc.openfast_inputs(a.deck, "other_root", a.controller, a.exe))  # outputs are named after it
+
+
+def test_the_discon_py_controller_enters_as_the_library_reads_it(tmp_path, monkeypatch):
+    from discon_py.params.parameter_file import load
+    m = _model(tmp_path / "model")
+    ps = load(ROOT / "params" / "iea15mw_volturnus.yaml")
+    lib = m.folder / "libcontroller.so"
+
+    def key(parameters):
+        setup = ControllerSetup("discon_py", lib, m.folder / "discon_py.yaml", 0.79, m.folder, parameters)
+        return rc.key_of(rc.controller_inputs(setup))
+
+    base = key(ps)
+    assert key(ps.replace(pitch_max=float(ps["pitch_max"]) * 0.9)) != base  # a law parameter
+    assert key(ps.replace(log_enabled=True)) != base  # the library then writes its log
+    assert key(ps.replace(tower_modal_mass=0.0)) == base  # the built-in simulator's alone
+    monkeypatch.setattr(rc, "package_sources_digest", lambda: "another discon_py")
+    assert key(ps) != base  # the Python the library runs
+
+
+def test_package_sources_digest_follows_the_sources():
+    assert rc.package_sources_digest() == rc.package_sources_digest()
+    assert len(rc.package_sources_digest()) == 64
+
+
+# --------------------------------------------------------------------------------- the store
+def _produce(counter: list, text: str):
+    def produce(folder: Path) -> None:
+        counter.append(text)
+        (folder / "result.txt").write_text(text)
+        (folder / "sub").mkdir()
+        (folder / "sub" / "more.bin").write_bytes(b"x" * 100)
+    return produce
+
+
+def test_an_entry_is_reused_only_for_the_same_inputs(tmp_path):
+    cache = rc.ResultCache(tmp_path / "cache")
+    made: list = []
+    first = rc.cached_run({"tmax": 20.0, "seed": 1}, _produce(made, "a"), cache)
+    again = rc.cached_run({"seed": 1, "tmax": 20.0}, _produce(made, "never"), cache)  # key order is irrelevant
+    assert again == first and made == ["a"] and (first / "result.txt").read_text() == "a"
+    other = rc.cached_run({"tmax": 20.5, "seed": 1}, _produce(made, "b"), cache)  # a stale entry is not reused
+    assert other != first and made == ["a", "b"] and (other / "result.txt").read_text() == "b"
+    assert (first / "result.txt").read_text() == "a"  # and the older one is left as it was
+    manifest = json.loads((first / rc.MANIFEST).read_text())
+    assert manifest["key"] == first.name and manifest["files"] == {"result.txt": 1, "sub/more.bin": 100}
+    assert manifest["inputs"] == {"seed": 1, "tmax": 20.0}
+
+
+def test_an_incomplete_or_damaged_entry_is_not_reused(tmp_path):
+    cache = rc.ResultCache(tmp_path / "cache")
+    made: list = []
+    entry = rc.cached_run({"x": 1}, _produce(made, "a"), cache)
+    (entry / "sub" / "more.bin").write_bytes(b"x" * 10)  # truncated
+    assert cache.get(entry.name) is None
+    assert rc.cached_run({"x": 1}, _produce(made, "a2"), cache) == entry and made == ["a", "a2"]
+    assert (entry / "sub" / "more.bin").stat().st_size == 100
+    (entry / rc.MANIFEST).unlink()  # a folder without its manifest (not made by put)
+    assert cache.get(entry.name) is None
+    assert (rc.cached_run({"x": 1}, _produce(made, "a3"), cache) / "result.txt").read_text() == "a3"
+
+
+def test_a_put_is_atomic(tmp_path):
+    cache = rc.ResultCache(tmp_path / "cache")
+    key = rc.key_of({"x": 2})
+    seen = {}
+
+    def produce(folder: Path) -> None:
+        (folder / "half.txt").write_text("half written")
+        seen["entry_visible_while_writing"] = cache.entry(key).exists() or cache.get(key) is not None
+        raise RuntimeError("OpenFAST failed half way")
+
+    with pytest.raises(RuntimeError, match="half way"):
+        rc.cached_run({"x": 2}, produce, cache)
+    assert seen == {"entry_visible_while_writing": False}
+    assert cache.get(key) is None and list(cache.root.iterdir()) == []  # nothing half-written is left
+    made: list = []
+    entry = rc.cached_run({"x": 2}, _produce(made, "whole"), cache)
+    assert entry == cache.entry(key) and made == ["whole"]
+    assert [p.name for p in cache.root.iterdir()] == [key]  # no temporary folder left beside it
+
+
+def test_the_cache_can_be_turned_off(tmp_path, monkeypatch):
+    monkeypatch.setenv(rc.CACHE_VARIABLE, "off")
+    assert rc.default_cache() is None
+    made: list = []
+    a = rc.cached_run({"x": 3}, _produce(made, "a"))
+    b = rc.cached_run({"x": 3}, _produce(made, "b"))
+    assert a != b and made == ["a", "b"]
+    shutil.rmtree(a), shutil.rmtree(b)
+    monkeypatch.setenv(rc.CACHE_VARIABLE, str(tmp_path / "c"))
+    assert rc.default_cache("openfast").root == tmp_path / "c" / "openfast"
+
+
+# --------------------------------------------------------------------------------- TurbSim through it
+def _fake_turbsim(path: Path, counter: Path, banner: str = "TurbSim-v5.0.0") -> Path:
+    path.write_text(f"""#!/bin/sh
+echo ' {banner}'
+if [ "$1" != "-v" ]; then
+  echo run >> {counter}
+  printf 'field' > "${{1%.inp}}.bts"
+fi
+""")
+    path.chmod(0o755)
+    return path
+
+
+def test_turbsim_fields_are_cached_by_input_and_executable(tmp_path):
+    pytest.importorskip("openfast_io", reason="openfast-io writes TurbSim inputs: pip install 'discon_py[openfast]'")
+    from discon_py.openfast import turbsim
+    counter = tmp_path / "runs.txt"
+    exe = _fake_turbsim(tmp_path / "turbsim", counter)
+    spec = turbsim.TurbulenceSpec.for_rotor(14.0, 7, "B", 150.0, 241.94, 30.0)
+    bts = turbsim.generate(spec, tmp_path / "cache", exe)
+    assert bts.read_bytes() == b"field" and bts.name == f"{spec.stem}.bts"
+    assert turbsim.generate(spec, tmp_path / "cache", exe) == bts
+    assert counter.read_text().count("run") == 1  # the same input and TurbSim: one run
+    seed = turbsim.TurbulenceSpec.for_rotor(14.0, 8, "B", 150.0, 241.94, 30.0)
+    assert turbsim.generate(seed, tmp_path / "cache", exe) != bts
+    _fake_turbsim(exe, counter, "TurbSim-v5.0.1")  # another TurbSim: its own field
+    assert turbsim.generate(spec, tmp_path / "cache", exe) != bts
+    assert counter.read_text().count("run") == 3
