@@ -153,6 +153,20 @@ def test_time_step_errors(full):
     assert c.step(dt=0.01)["fault"] == Fault.OK
 
 
+def test_time_going_back_is_refused_and_the_commands_held(full):
+    """Record 2 decreasing mid-run (issue 30, docs/reliability.md): fault TIME_WENT_BACK naming the time,
+    the last commands held; the same time again and later times are stepped."""
+    c = Controller(full)
+    for t in (0.0, 0.01, 0.02):
+        assert c.step(time=t, dt=0.01, generator_speed=50.0)["fault"] == Fault.OK
+    held = c.step(time=0.02, dt=0.01, generator_speed=50.0)  # the same time again: stepped
+    assert held["fault"] == Fault.OK
+    back = c.step(time=0.005, dt=0.01, generator_speed=80.0)
+    assert back["fault"] == Fault.TIME_WENT_BACK and back["fault_input"] == "time"
+    assert back["pitch_command"] == held["pitch_command"] and back["torque_command"] == held["torque_command"]
+    assert c.step(time=0.03, dt=0.01, generator_speed=50.0)["fault"] == Fault.OK
+
+
 def test_overspeed_latches_a_feathering_shutdown(full):
     rec = full.record()
     c = Controller(full)

@@ -326,3 +326,192 @@ def test_a_parameter_file_is_parsed_again_only_when_a_file_it_read_changed(usflo
     os.remove(path)
     with pytest.raises(ParameterError, match="No such file"):
         entry.load_parameters(path)
+
+
+# --------------------------------------------------------------------- issue 30: errors that name their cause
+def _semi_discon_in(tmp_path: Path, changes: dict | None = None, name: str = "DISCON.IN") -> Path:
+    from conftest import require_rosco
+    from rosco_reference import write_discon_in
+    rosco = require_rosco()
+    source = (Path(rosco.__file__).resolve().parent.parent / "Examples" / "Test_Cases" / "IEA-15-240-RWT"
+              / "IEA-15-240-RWT-UMaineSemi" / "IEA-15-240-RWT-UMaineSemi_DISCON.IN")
+    return write_discon_in(source, tmp_path / name, {"VS_ControlMode": "1", "WE_Mode": "0", "PS_Mode": "0",
+                                                     "PA_Mode": "0", **(changes or {})})
+
+
+def _with_table(discon: Path, table: Path, out: Path) -> Path:
+    text, n = re.subn(r'^"[^"]*"(\s+!\s*PerfFileName)', f'"{table}"\\1', discon.read_text(), flags=re.M)
+    assert n == 1
+    out.write_text(text)
+    return out
+
+
+def _refusal(path: Path) -> ParameterError:
+    from discon_py.discon.entry import load_parameters
+    out = _within(20, lambda: load_parameters(path))
+    e = out.get("error")
+    assert isinstance(e, ParameterError), out
+    return e
+
+
+def test_a_performance_table_at_fault_is_refused_naming_perffilename_and_the_fault(tmp_path):
+    """A DISCON.IN whose PerfFileName is empty, truncated, NaN-laden or not a table was refused as
+    'turbine.rated_wind_speed: ... missing key'."""
+    discon = _semi_discon_in(tmp_path)
+    good = re.search(r'^"([^"]*)"\s+!\s*PerfFileName', discon.read_text(), flags=re.M).group(1)
+    text = Path(good).read_text()
+    lines = text.splitlines()
+    cp_at = next(i for i, line in enumerate(lines) if "Power coefficient" in line)
+    nan_laden = "\n".join(lines[:cp_at + 2] + [" ".join(["nan"] * len(lines[cp_at + 2].split()))]
+                          + lines[cp_at + 3:]) + "\n"
+    cases = {"empty": ("", "'pitch' section with data"),
+             "truncated": (text[: len(text) // 3], "section with data"),
+             "nan": (nan_laden, "finite numbers"),
+             "not a table": ("this is\nnot a table at all\n", "a '# ... vector' header before data")}
+    for name, (content, fault) in cases.items():
+        table = tmp_path / f"{name.replace(' ', '_')}.txt"
+        table.write_text(content)
+        e = _refusal(_with_table(discon, table, tmp_path / f"{name.replace(' ', '_')}.IN"))
+        msg = str(e)
+        assert e.key == "PerfFileName" and str(table) in msg and fault in msg, (name, msg)
+        assert "rated_wind_speed" not in msg and "missing key" not in msg, (name, msg)
+
+
+def test_python_exceptions_become_messages_naming_file_key_and_reason(tmp_path):
+    """UnicodeDecodeError, RecursionError (deeply nested YAML), "Exceeds the limit (4300 digits)" and
+    OSError (a name too long) reached avcMSG as raw Python exceptions."""
+    from discon_py.params import parameter_file
+    yaml_text = (ROOT_PARAMS / "usflowt.yaml").read_text().replace(
+        "../src/discon_py/data/", f"{ROOT_PARAMS.parent}/src/discon_py/data/")
+    binary = tmp_path / "binary.yaml"
+    binary.write_bytes(yaml_text.encode()[:300] + b"\xff\xfe" + yaml_text.encode()[300:])
+    deep = tmp_path / "deep.yaml"
+    deep.write_text("turbine: " + "[" * 50_000 + "]" * 50_000 + "\n")
+    digits = tmp_path / "digits.yaml"
+    digits.write_text(re.sub(r"(\n  rotor_radius: )[^\n]+", r"\g<1>" + "9" * 5000, yaml_text, count=1))
+    cases = {binary: ("line ", "not utf-8"), deep: ("<file>", "nested too deeply"),
+             digits: ("turbine.rotor_radius", "an integer of 5000 digits")}
+    for path, (key, reason) in cases.items():
+        e = _refusal(path)
+        assert str(path) in str(e) and e.key.startswith(key) and reason in str(e), str(e)[:400]
+        for raw in ("UnicodeDecodeError", "RecursionError", "Exceeds the limit", "Traceback"):
+            assert raw not in str(e), str(e)[:400]
+        with pytest.raises(ParameterError):
+            parameter_file.load(path)
+    # names too long for the file system: the DISCON.IN's own (its companion's is longer) and PerfFileName's
+    long_in = _semi_discon_in(tmp_path, name="D" * 240 + ".IN")
+    from discon_py.discon.entry import load_parameters
+    assert load_parameters(long_in)["rated_power"] == 15e6  # no companion can have that name: none is read
+    long_table = _with_table(long_in, tmp_path / ("p" * 300 + ".txt"), tmp_path / "long_table.IN")
+    e = _refusal(long_table)
+    assert e.key == "PerfFileName" and "a name of" in str(e) and "File name too long" in str(e), str(e)
+    assert "OSError" not in str(e)
+
+
+ROOT_PARAMS = Path(__file__).resolve().parents[1] / "params"
+
+
+@pytest.mark.parametrize("key, value, expected", [
+    ("PC_MaxPit", "1e-320", "PC_MaxPit: expected a finite number in [0.0873, 1.6] (as discon_py actuators.pitch_max"),
+    ("VS_Rgn2K", "-5", "VS_Rgn2K: expected a positive region-2 gain"),
+    ("Fl_Kp", "1e38", "Fl_Kp: expected a list of finite numbers in [-10000, 10000]"),
+    ("Fl_Kp", "-1e38", "Fl_Kp: expected a list of finite numbers in [-10000, 10000]"),
+])
+def test_physically_absurd_values_are_refused_naming_the_range(tmp_path, key, value, expected):
+    e = _refusal(_semi_discon_in(tmp_path, {key: value}))
+    assert expected in str(e), str(e)
+
+
+@pytest.mark.parametrize("key, value, range_text", [
+    ("actuators.pitch_max", 1e-320, "[0.0873, 1.6]"),
+    ("controller.schedule.kp", [1e38], "[-10000, 10000]"),
+    ("controller.torque.k_omega2", 1e38, "(0, 1e+12]"),
+])
+def test_yaml_values_beyond_their_physical_range_are_refused(usflowt, tmp_path, key, value, range_text):
+    ps, _ = usflowt
+    if isinstance(value, list):
+        value = value * len(ps["schedule_pitch"])
+    from discon_py.params.declarations import BY_KEY
+    with pytest.raises(ParameterError, match=re.escape(range_text)) as e:
+        ps.replace(**{BY_KEY[key].name: value})
+    assert key in str(e.value)
+
+
+def test_every_shipped_file_and_rosco_example_still_loads():
+    """The physical ranges leave every shipped parameter file and every ROSCO example DISCON.IN that
+    discon_py reads loading (three examples are refused as before, for what discon_py does not support)."""
+    from conftest import require_rosco
+    from discon_py.discon.controller_input import load_controller_input
+    rosco = require_rosco()
+    shipped = sorted(ROOT_PARAMS.glob("*.yaml")) + sorted(ROOT_PARAMS.glob("*/*.yaml"))
+    examples = sorted((Path(rosco.__file__).resolve().parent.parent / "Examples").rglob("*DISCON*.IN"))
+    refused = {}
+    for path in shipped + examples:
+        try:
+            load_controller_input(path)
+        except ParameterError as e:
+            refused[path.name] = str(e)
+    assert not [p for p in shipped if p.name in refused], refused
+    assert len(examples) >= 10 and sorted(refused) == ["DISCON.IN", "DISCON_v2.2.0.IN", "minimal_DISCON_err.IN"], refused
+    assert "expected a ROSCO DISCON.IN or a discon_py" in refused["DISCON.IN"]  # the DTU controller's input
+    assert "PerfFileName" in refused["DISCON_v2.2.0.IN"] and "StC_Mode" in refused["minimal_DISCON_err.IN"]
+
+
+def test_time_going_back_is_refused_and_a_restart_may_repeat_times(library, host, usflowt, tmp_path):
+    """Record 2 decreasing mid-run answers aviFAIL -1 naming record 2 (the last valid commands held); the
+    same time again is accepted; after a checkpoint and a restart the times after the checkpoint's run
+    again."""
+    ps, path = usflowt
+    root = tmp_path / "back"
+    run = run_host(host, library, script(
+        "load", f"turbine 0 {path} {root}",
+        "step 0 2=0 3=0.02 20=50 21=0.5 4=0.1",
+        "step 1 2=0.02 3=0.02 20=50 21=0.5 4=0.1",
+        "step 1 2=0.04 3=0.02 20=50 21=0.5 4=0.1",
+        "step -8",                                                # checkpoint at t = 0.04
+        "step 1 2=0.06 3=0.02 20=50 21=0.5 4=0.1",
+        "step 1 2=0.06 3=0.02 20=50 21=0.5 4=0.1",                # the same time again: accepted
+        "step 1 2=0.02 3=0.02 20=50 21=0.5 4=0.1",                # back in time: refused
+        "step -9",                                                # restart from t = 0.04
+        "step 1 2=0.06 3=0.02 20=50 21=0.5 4=0.1"),               # the host re-issues 0.06: accepted
+        tmp_path, timeout=TIMEOUT)
+    assert run.returncode == 0, run.stderr
+    fails = [c.fail for c in run.calls]
+    assert fails == [0, 0, 0, 0, 0, 0, -1, 0, 0], [(c.fail, c.message) for c in run.calls]
+    back = run.calls[6].message
+    assert "record 2" in back and "time went back" in back, back
+
+
+@pytest.mark.parametrize("value", ["0", "-5", "nan"])
+def test_record_49_without_a_usable_size_says_so_on_stderr(library, host, usflowt, tmp_path, value):
+    ps, path = usflowt
+    run = run_host(host, library, script("load", f"turbine 0 {path} {tmp_path / 'r49'}", f"step 0 2=0 3=0.02 49={value}"),
+                   tmp_path, timeout=TIMEOUT)
+    assert run.returncode == 0, run.stderr
+    assert run.calls[0].fail == -1 and run.calls[0].message == ""  # no avcMSG of usable size
+    assert f"discon_py: record 49 (size of avcMSG) = {value if value != 'nan' else 'nan'}" in run.stderr, run.stderr
+    assert "answering aviFAIL = -1 with no message" in run.stderr
+
+
+def test_a_root_naming_a_device_or_fifo_is_refused_and_nothing_is_written_beside_it(library, host, usflowt,
+                                                                                    tmp_path):
+    """avcOUTNAME /dev/null made the library write /dev/null.discon_py.chkp."""
+    ps, path = usflowt
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    logged = write_parameters(ps.replace(log_enabled=True), tmp_path / "logged.yaml")
+    before = set(os.listdir("/dev"))
+    run = run_host(host, library, script(
+        "load", f"turbine 0 {logged} /dev/null", "step 0 2=0 3=0.02 20=50", "step -8",
+        f"turbine 1 {logged} {fifo}", "step 0 2=0 3=0.02 20=50",
+        f"turbine 2 {logged} {tmp_path / 'fine'}", "step 0 2=0 3=0.02 20=50 21=0.5 4=0.1", "step -8"),
+        tmp_path, timeout=TIMEOUT)
+    assert run.returncode == 0, run.stderr
+    dev, checkpoint, pipe, fine, fine_checkpoint = run.calls
+    assert dev.fail == -1 and "avcOUTNAME's root '/dev/null' is a character device" in dev.message, dev.message
+    assert checkpoint.fail == -1
+    assert pipe.fail == -1 and "is a FIFO" in pipe.message and str(fifo) in pipe.message, pipe.message
+    assert fine.fail == 0 and fine_checkpoint.fail == 0, (fine.message, fine_checkpoint.message)
+    assert set(os.listdir("/dev")) == before and not os.path.exists("/dev/null.discon_py.chkp")
+    assert not any(p.name.startswith("pipe.") for p in tmp_path.iterdir())
+    assert (tmp_path / "fine.discon_py.chkp").is_file()

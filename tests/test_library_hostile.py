@@ -186,3 +186,37 @@ def test_a_logged_turbine_answers_hostile_calls_as_an_unlogged_one(setup, n_reco
         assert (b.istatus, b.fail, b.message.replace(f"{d}/l", f"{d}/p")) == (a.istatus, a.fail, a.message), \
             (j, "\n".join(lines))
         assert np.array_equal(np.asarray(b.values), np.asarray(a.values), equal_nan=True), (j, "\n".join(lines))
+
+
+TIME_EXAMPLES = 25 if CI_PROFILE else 5
+
+
+@settings(max_examples=TIME_EXAMPLES, deadline=None, phases=[Phase.explicit, Phase.generate],
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(steps=st.lists(st.one_of(st.floats(0.0, 0.05), st.floats(-0.2, -1e-3), st.just(0.0)), min_size=2,
+                      max_size=20))
+def test_time_going_back_is_refused_exactly_when_it_goes_back(setup, steps):
+    """Any sequence of record 2 values (issue 30): a call whose time is earlier than the last accepted
+    call's answers aviFAIL -1 naming record 2, every other call is stepped, and a refused call does not
+    move the time the next is compared with."""
+    library, host, files, d = setup
+    full = files["full"][0]
+    seq = input_sequence(full, len(steps) + 1, 0.02, seed=3)
+    times = [0.0]
+    for s in steps:
+        times.append(max(0.0, times[-1] + s))
+    times = np.float32(times).astype(float)
+    seq["time"] = times
+    tag = uuid.uuid4().hex[:8]
+    run = run_host(host, library, "\n".join(["load", f"turbine 0 {files['full'][1]} {d}/time_{tag}",
+                                             *step_lines(seq)]) + "\n", d, timeout=300)
+    assert run.returncode == 0, run.stderr[-2000:]
+    accepted = times[0]
+    for j, call in enumerate(run.calls):
+        back = times[j] < accepted
+        assert (call.fail == -1) == back, (j, times[: j + 1], call.fail, call.message)
+        if back:
+            assert "record 2" in call.message and "time went back" in call.message, call.message
+        else:
+            assert call.fail == 0, (j, call.message)
+            accepted = times[j]

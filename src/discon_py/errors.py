@@ -108,7 +108,13 @@ def read_text(path, what: str, errors: str = "strict", limit: int = MAX_INPUT_BY
     newlines); if it cannot be read, a :class:`ParameterError` naming the file:
     "expected a readable <what>", "expected a regular file", "at most N bytes"."""
     data = read_bytes(path, what, limit)
-    return io.TextIOWrapper(io.BytesIO(data), errors=errors).read()
+    try:
+        return io.TextIOWrapper(io.BytesIO(data), errors=errors).read()
+    except UnicodeDecodeError as e:
+        line = data[:e.start].count(b"\n") + 1
+        raise ParameterError(str(path), f"line {line}", f"a {what} in {e.encoding} text",
+                             f"a byte {data[e.start:e.start + 1]!r} that is not {e.encoding} "
+                             f"(byte {e.start}: {e.reason})") from None
 
 
 class TuningError(ValueError):

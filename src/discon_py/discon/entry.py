@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import stat
 import sys
 import threading
 from collections import OrderedDict
@@ -210,6 +211,29 @@ def _record_map():
     return record_map
 
 
+#: the kinds of file a root may not name: the files derived from it would be written beside a device
+_NOT_A_ROOT = ((stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+               (stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISSOCK, "a socket"))
+
+
+def root_problem(root: str) -> str | None:
+    """Why ``root`` (avcOUTNAME without its extension) cannot be the root of the files the library derives
+    from it (``<root>.discon_py.tsv``, ``<root>.discon_py.chkp``, beside the root in its folder), or None.
+    A root naming a device, FIFO or socket (avcOUTNAME ``/dev/null``) is refused: its derived files would
+    be written into ``/dev`` or beside a pipe.  A root that does not exist yet, a regular file or a folder
+    (its derived files are its siblings) is accepted."""
+    try:
+        mode = os.stat(root).st_mode
+    except (OSError, ValueError):
+        return None  # not there (the usual case), or a name the file system cannot hold: writing will say
+    kind = next((name for test, name in _NOT_A_ROOT if test(mode)), None)
+    if kind is None:
+        return None
+    return (f"avcOUTNAME's root '{quoted(root)}' is {kind}: the files the library derives from it "
+            f"('{quoted(root)}{LOG_SUFFIX}', '.discon_py.chkp') would be written beside it in "
+            f"'{quoted(os.path.dirname(root) or '.')}'; give an output root in a folder of the simulation's own")
+
+
 def open_turbine(ffi, parameter_file, root, info, message, message_size: int) -> int:
     """Initialise one turbine for the shim; see the module docstring."""
     try:
@@ -242,6 +266,10 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
         return STARTUP_ERROR
     path = os.fsdecode(ffi.string(parameter_file))
     key = os.fsdecode(ffi.string(root))
+    refused = root_problem(key)
+    if refused is not None:
+        _write_message(ffi, message, message_size, refused)
+        return TURBINE_ERROR
     try:
         ps = load_parameters(path)
         record = np.ascontiguousarray(ps.record(), dtype=np.float64)

@@ -30,6 +30,10 @@ class Fault(IntEnum):
     BAD_TIME_STEP = -3
     #: dt differs from the first call's dt
     TIME_STEP_CHANGED = -4
+    #: the time (record 2) is earlier than the last stepped call's without a restart in between (a host's
+    #: time never goes back; OpenFAST's restart restores the checkpoint's time with the state): last valid
+    #: commands held (ROSCO ignores it; docs/reliability.md)
+    TIME_WENT_BACK = -5
     #: (DISCON record map) a record the enabled features read or write lies
     #: beyond the array size in avrSWAP record 129; nothing stepped or written
     RECORD_UNAVAILABLE = -10
@@ -46,6 +50,7 @@ DESCRIPTIONS = {
     Fault.IMPLAUSIBLE_INPUT: "input outside its plausible range; last valid commands held",
     Fault.BAD_TIME_STEP: "time step must be > 0",
     Fault.TIME_STEP_CHANGED: "time step differs from the first call's",
+    Fault.TIME_WENT_BACK: "time went back (earlier than the last call's, without a restart); last valid commands held",
     Fault.RECORD_UNAVAILABLE: "the record lies beyond the avrSWAP size given in record 129, "
                               "but the enabled features need it",
     Fault.NONFINITE_COMMAND: "the law produced a non-finite command (or one beyond float32 range); previous commands kept",

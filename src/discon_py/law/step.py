@@ -84,6 +84,8 @@ _STALLED = int(Fault.ROTOR_STALLED)
 _DT_CHANGED = int(Fault.TIME_STEP_CHANGED)
 _N_ACT = 8
 _IN_DT = int(I.dt)
+_IN_TIME = int(I.time)
+_TIME_BACK = int(Fault.TIME_WENT_BACK)
 _TORQUE_K_OMEGA2 = enum_index("torque_law", "k_omega2")
 _TORQUE_TRANSITIONS = enum_index("torque_law", "k_omega2_pi_transitions")
 _TORQUE_TSR = enum_index("torque_law", "tsr_tracking")
@@ -258,6 +260,8 @@ def advance(params, state, inputs, outputs, last_outputs):
         fault, which = check_blade_inputs(params, inputs, use_ipc)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
+    if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
+        fault, which = _TIME_BACK, _IN_TIME
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -265,6 +269,7 @@ def advance(params, state, inputs, outputs, last_outputs):
     if first_call:
         initialise(params, state, inputs)
     dt = state[S.dt]
+    state[S.previous_time] = inputs[I.time]
     torque_law = int(params[P.torque_law])
 
     # measurements

@@ -95,6 +95,12 @@ def _nonneg(section, fld, unit, description, default=REQUIRED, maximum=None, **k
 
 
 _S = SCHEDULE_CAPACITY
+#: physical ranges (issue 30): the shipped files and ROSCO's examples are orders of magnitude inside them
+#: (feather limits 1.57 rad; |pitch gains| <= 47 s; torque gains <= 4e7 N m s/rad); a value beyond one is a
+#: typing error or an attack (PC_MaxPit 1e-320 held the pitch at 0; Fl_Kp 1e38 overflowed float32)
+PITCH_MAX_MIN = 0.0873  # rad (5 deg)
+PITCH_GAIN_MAX = 1.0e4  # s (or - for k_i): pitch per generator speed
+TORQUE_GAIN_MAX = 1.0e12  # N m s/rad, N m s^2/rad^2
 _A = ACTUATOR_CAPACITY
 PI = 3.141592653589793
 
@@ -225,7 +231,8 @@ PARAMETERS: tuple[Parameter, ...] = (
          maximum=1100.0, packed=False),
     # -------------------------------------------------------------- actuators
     _p("actuators", "pitch_min", "float", "rad", "minimum (fine) blade pitch", 0.0, minimum=-0.35, maximum=1.0),
-    _p("actuators", "pitch_max", "float", "rad", "maximum blade pitch (feather)", 1.5708, minimum=0.0, maximum=1.6),
+    _p("actuators", "pitch_max", "float", "rad", "maximum blade pitch (feather); at least 5 deg (a smaller limit holds "
+       "the blades near fine pitch and cannot shed the rotor's power)", 1.5708, minimum=PITCH_MAX_MIN, maximum=1.6),
     _p("actuators", "pitch_floor", "float", "rad",
        "lowest physical blade pitch (ROSCO PC_MinPit): bounds the wind speed estimator's pitch input and the "
        "output of the pitch actuator model; null = pitch_min (the law reads the derived pitch_floor_value)", None,
@@ -349,16 +356,18 @@ PARAMETERS: tuple[Parameter, ...] = (
        capacity=_S, increasing=True, minimum=-0.35, maximum=1.6, name_="schedule_pitch"),
     _p("controller.schedule", "kp", "array", "s",
        "pitch PI proportional gain k_p per operating point (eq:pi_gains), on generator speed",
-       capacity=_S, same_length_as="controller.schedule.pitch"),
+       capacity=_S, same_length_as="controller.schedule.pitch", minimum=-PITCH_GAIN_MAX, maximum=PITCH_GAIN_MAX),
     _p("controller.schedule", "ki", "array", "-",
        "pitch PI integral gain k_i per operating point (eq:pi_gains), on generator speed",
-       capacity=_S, same_length_as="controller.schedule.pitch"),
+       capacity=_S, same_length_as="controller.schedule.pitch", minimum=-PITCH_GAIN_MAX, maximum=PITCH_GAIN_MAX),
     _p("controller.schedule", "kc_pitch", "array", "s",
        "blade pitch compensation gain k_c,beta = m_beta gamma_c,beta per operating point (rad per rad/s)",
-       [0.0], capacity=_S, same_length_as="controller.schedule.pitch"),
+       [0.0], capacity=_S, same_length_as="controller.schedule.pitch", minimum=-PITCH_GAIN_MAX,
+       maximum=PITCH_GAIN_MAX),
     _p("controller.schedule", "kc_torque", "array", "N m s/rad",
        "generator torque compensation gain k_c,tau = m_tau gamma_c,tau per operating point",
-       [0.0], capacity=_S, same_length_as="controller.schedule.pitch"),
+       [0.0], capacity=_S, same_length_as="controller.schedule.pitch", minimum=-TORQUE_GAIN_MAX,
+       maximum=TORQUE_GAIN_MAX),
     _nonneg("controller.schedule", "input_filter_frequency", "rad/s",
             "low-pass on the previous pitch command that indexes the schedule (0 = off)", 0.0,
             name_="schedule_filter_frequency"),
@@ -369,7 +378,7 @@ PARAMETERS: tuple[Parameter, ...] = (
          "low-pass", 0.7, maximum=5.0, name_="schedule_filter_damping"),
     # ---------------------------------------------------------------- torque
     _pos("controller.torque", "k_omega2", "N m s^2/rad^2",
-         "region-2 gain k in tau_g = k omega_g^2 (high-speed shaft)"),
+         "region-2 gain k in tau_g = k omega_g^2 (high-speed shaft)", maximum=TORQUE_GAIN_MAX),
     _p("controller.torque", "region3_mode", "enum", "-", "generator torque above rated",
        "constant_torque", choices=("constant_torque", "constant_power")),
     _nonneg("controller.torque", "region3_pitch_margin", "rad",
@@ -389,10 +398,10 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("controller.torque", "transition_kp", "float", "N m s/rad",
        "proportional gain of the torque PI on e = omega_ref - omega_f: the region 1.5 / 2.5 transitions, or "
        "the TSR tracking loop (negative; ROSCO VS_KP)",
-       0.0, name_="torque_transition_kp"),
+       0.0, name_="torque_transition_kp", minimum=-TORQUE_GAIN_MAX, maximum=TORQUE_GAIN_MAX),
     _p("controller.torque", "transition_ki", "float", "N m/rad",
        "integral gain of the torque PI: region 1.5 / 2.5 transitions or TSR tracking (negative; ROSCO VS_KI)", 0.0,
-       name_="torque_transition_ki"),
+       name_="torque_transition_ki", minimum=-TORQUE_GAIN_MAX, maximum=TORQUE_GAIN_MAX),
     _pos("controller.torque", "reference_speed", "rad/s",
          "generator speed the torque loop regulates to near rated (ROSCO VS_RefSpd): the TSR reference's upper "
          "limit and the region 2.5 reference; null = the rated generator speed (the pitch loop's)", None,

@@ -38,6 +38,26 @@ _Loader.add_implicit_resolver(
     |\.(?:nan|NaN|NAN))$""", re.X),
     list("-+0123456789."))
 
+#: the most digits an integer of a parameter file may have (Python refuses to convert more than 4300)
+MAX_INTEGER_DIGITS = 30
+
+
+class OversizedInteger(str):
+    """An integer literal of more than :data:`MAX_INTEGER_DIGITS` digits, kept as text so that the
+    validation refuses it naming its key ("expected a finite number ..., found 'an integer of N digits'")."""
+
+
+def _construct_int(loader, node):
+    text = loader.construct_scalar(node)
+    digits = sum(c.isdigit() for c in str(text))
+    if digits > MAX_INTEGER_DIGITS:
+        return OversizedInteger(f"an integer of {digits} digits (line {node.start_mark.line + 1}; at most "
+                                f"{MAX_INTEGER_DIGITS})")
+    return yaml.SafeLoader.construct_yaml_int(loader, node)
+
+
+_Loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+
 
 def _describe(p: Parameter) -> str:
     base = {"float": "a finite number", "int": "an integer", "bool": "true or false",
@@ -324,3 +344,8 @@ def read_yaml(path: str | os.PathLike, what: str) -> Any:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
         raise ParameterError(str(path), "<file>", "valid YAML", f"a syntax error at {where}") from None
+    except RecursionError:
+        raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",
+                             "a document nested too deeply to read (beyond Python's recursion limit)") from None
+    except ValueError as e:  # a value the YAML constructors cannot convert
+        raise ParameterError(str(path), "<file>", "YAML values Python can read", f"a value refused: {e}") from None

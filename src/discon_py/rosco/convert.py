@@ -4,6 +4,7 @@ into a validated discon_py parameter set, or a complete parameter file (`discon-
 from __future__ import annotations
 
 import argparse
+import errno
 import os
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,18 @@ COMPANION_SUFFIX = ".discon_py.yaml"
 def default_companion_path(discon_in: str | os.PathLike) -> Path:
     p = Path(discon_in)
     return p.with_name(p.name + COMPANION_SUFFIX)
+
+
+def _companion_exists(path: Path, source: str) -> bool:
+    """Whether the companion file is there; a name too long for the file system names no file (absent),
+    another failure to look is refused naming the companion file and the reason."""
+    try:
+        return path.exists()
+    except OSError as e:
+        if e.errno == errno.ENAMETOOLONG:
+            return False
+        raise ParameterError(str(path), "<file>", f"a companion file of {source} that can be looked up",
+                             e.strerror or type(e).__name__) from None
 
 
 def _read_companion(path: Path) -> dict[str, Any]:
@@ -46,7 +59,7 @@ def _read(path, companion, check_table):
     mp = map_settings(d)
     comp_path = Path(companion) if companion is not None else default_companion_path(d.path)
     comp = {}
-    if companion is not None or comp_path.exists():
+    if companion is not None or _companion_exists(comp_path, d.source):
         comp = _read_companion(comp_path)
     data, origin = mapping_to_data(d, mp, comp, str(comp_path))
     try:

@@ -234,7 +234,12 @@ def map_settings(d: DisconIn) -> Mapping:
         raise d.error("PerfFileName", "the rotor performance file (discon_py needs it for tuning and simulation)",
                       table if table else "missing key")
     table_path = Path(table) if Path(table).is_absolute() else d.path.resolve().parent / table
-    if not table_path.is_file():
+    try:
+        exists = table_path.is_file()
+    except OSError as e:  # a name too long for the file system, a loop of links
+        raise d.error("PerfFileName", "an existing rotor performance file",
+                      f"a name of {len(table)} characters ({e.strerror or type(e).__name__})") from None
+    if not exists:
         raise d.error("PerfFileName", "an existing rotor performance file (an input file not supplied with this "
                       "DISCON.IN)", f"{table} ({table_path} does not exist)")
     put("turbine.performance_table", table, "PerfFileName")
@@ -501,14 +506,24 @@ def flatten(data: Any, prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def _rotor_estimates(table_path: Path):
-    """(Cp_max, Ct at Cp_max, optimal TSR) from the performance table, or None if it cannot be read."""
+def _rotor_estimates(d: DisconIn, table_path: Path):
+    """(Cp_max, Ct at Cp_max, optimal TSR) from the performance table; a table that cannot be read, or
+    whose power coefficients have no positive finite maximum, is refused naming PerfFileName and the
+    table's fault (an empty, truncated, NaN-laden file or one that is not a table)."""
     from ..aero.performance_table import read_performance_table
+    expected = "a rotor performance table in ROSCO's Cp_Ct_Cq format"
     try:
         t = read_performance_table(table_path)
-    except (OSError, ParameterError):
-        return None
-    i, j = np.unravel_index(int(np.nanargmax(t.cp)), t.cp.shape)
+    except ParameterError as e:
+        raise d.error("PerfFileName", expected, f"a table refused: {e}") from None
+    except OSError as e:
+        raise d.error("PerfFileName", expected, f"a file that cannot be read: {table_path}: "
+                      f"{e.strerror or type(e).__name__}") from None
+    cp = np.where(np.isfinite(t.cp), t.cp, -np.inf)
+    i, j = np.unravel_index(int(np.argmax(cp)), cp.shape)
+    if not (cp[i, j] > 0.0 and np.isfinite(cp[i, j]) and np.isfinite(t.ct[i, j])):
+        raise d.error("PerfFileName", f"{expected} with a positive finite largest power coefficient",
+                      f"a table whose largest Cp is {cp[i, j]!r} ({table_path})")
     return float(t.cp[i, j]), float(t.ct[i, j]), float(t.tsr[i])
 
 
@@ -553,7 +568,7 @@ def mapping_to_data(d: DisconIn, mp: Mapping, companion: dict[str, Any], compani
     table_path = Path(m["turbine.performance_table"])
     if not table_path.is_absolute():
         table_path = d.path.resolve().parent / table_path
-    est = _rotor_estimates(table_path)
+    est = _rotor_estimates(d, table_path)
     area = math.pi * radius * radius
     rho = float(m["turbine.air_density"])
     if not have("turbine.rated_wind_speed") and est is not None:

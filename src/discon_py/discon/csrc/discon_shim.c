@@ -469,6 +469,9 @@ void DISCON(float *avrSWAP, int *aviFAIL, const char *accINFILE, char *avcOUTNAM
         return;
     }
     if (c.msg_cap == 0) {
+        /* avcMSG has no usable size, so the refusal cannot be written there: stderr is the only place */
+        fprintf(stderr, "discon_py: record 49 (size of avcMSG) = %.9g: expected an integer in [1, %d]; "
+                "answering aviFAIL = -1 with no message\n", (double)msg_size, MAX_STRING);
         fail(&c, "record 49 (size of avcMSG) = %.9g: expected an integer in [1, %d]", (double)msg_size,
              MAX_STRING);
         return;
