@@ -28,6 +28,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from conftest import missing, openfast_executable, require_openfast_io, turbsim_executable
+from openfast_reference import check as check_reference, speed_figures
 
 from discon_py.openfast import discovery
 from discon_py.openfast.run import OpenFASTError, first_error
@@ -356,8 +357,13 @@ def test_openfast_received_the_library_commands(steady_compare):
     assert np.count_nonzero(log["fault"]) == 0
     # steady 14 m/s, started near the operating point: on rated speed, pitch near its steady value
     kept = out.time >= STEADY_TRANSIENT
-    assert np.mean(out.si("GenSpeed")[kept]) == pytest.approx(ps["rated_rotor_speed"] * ps["gearbox_ratio"], rel=0.02)
+    rated = ps["rated_rotor_speed"] * ps["gearbox_ratio"]
+    assert np.mean(out.si("GenSpeed")[kept]) == pytest.approx(rated, rel=0.02)
     assert math.degrees(np.mean(pitch[kept])) == pytest.approx(9.7, abs=1.5)
+    # and as recorded (tests/data/openfast_reference.json): speed mean 0.5 %, STD 10 %, overspeed + 2 points
+    check_reference("steady 14 m/s 20 s, discon_py (shipped IEA 15 MW file)",
+                    {**speed_figures(out.si("GenSpeed")[kept], rated),
+                     "pitch_mean": (float(np.mean(pitch[kept])), "mean")})
 
 
 def test_wave_excitation_of_openfasts_elevation_is_hydrodyns(steady_compare):
@@ -465,6 +471,9 @@ def test_compare_writes_one_table_with_both_controllers(steady_compare):
         m = case["metrics"]
         assert m["kept_seconds"] == pytest.approx(STEADY_TMAX - STEADY_TRANSIENT)
         assert 0.0 <= m["speed_std"] < 0.05 and 10e6 < m["power_mean"] < 16e6, kind
+        check_reference(f"steady 14 m/s 20 s compare, {kind}",
+                        {"speed_mean": (m["speed_mean"], "mean"), "speed_std": (m["speed_std"], "std"),
+                         "overspeed": (m["overspeed"], "overspeed"), "power_mean": (m["power_mean"], "mean")})
         assert (steady_compare / kind / "timeseries.png").stat().st_size > 10_000
         assert (steady_compare / kind / "metrics.md").is_file()
     assert doc["cases"]["rosco"]["case"]["library"].endswith("libdiscon.so")
@@ -517,7 +526,8 @@ def test_the_study_in_openfast_on_dask_and_mpi(umaine_model, openfast_exe, turbs
                      "--engine", "dask", "--workers", "1", *grid]) == 0
     proc = subprocess.run([mpiexec, "-n", "2", sys.executable, "-m", "mpi4py.futures", "-m", "discon_py.cli", "study",
                            str(PARAMS), "-o", str(tmp_path / "mpi"), "--engine", "mpi",
-                           *grid], capture_output=True, text=True, timeout=900, env=dict(os.environ))
+                           *grid], capture_output=True, text=True, timeout=900,
+                          env=dict(os.environ, DISCON_PY_RESULT_CACHE="off"))  # fly it again, not from the cache
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     dask, mpi = (read_cases_csv(tmp_path / d / "cases.csv") for d in ("dask", "mpi"))
     assert len(dask) == len(mpi) == 1
@@ -525,6 +535,9 @@ def test_the_study_in_openfast_on_dask_and_mpi(umaine_model, openfast_exe, turbs
     assert row["status"] == "ok" and row["fault_steps"] == 0.0
     assert 0.9 < row["speed_mean"] < 1.1 and row["overspeed"] < 0.2
     assert 5e6 < row["power_mean"] < 1.6e7
+    check_reference("study in OpenFAST 12 m/s seed 1 15 s, baseline", {
+        "speed_mean": (row["speed_mean"], "mean"), "speed_std": (row["speed_std"], "std"),
+        "overspeed": (row["overspeed"], "overspeed"), "power_mean": (row["power_mean"], "mean")})
     assert row.keys() == mpi[0].keys()
     for k, v in row.items():  # OpenFAST is deterministic; a metric OpenFAST has no channel for is NaN in both
         other = mpi[0][k]
@@ -588,6 +601,10 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     speed = next(r for r in rows if r["quantity"] == "generator_speed")
     # both loops ran the same controller near rated speed (7.56 rpm) on the same wind
     assert 6.5 < speed["mean_openfast"] < 8.5 and 6.5 < speed["mean_builtin"] < 8.5
+    # each loop's figures as recorded (tests/data/openfast_reference.json): mean 0.5 %, STD 10 %
+    check_reference("validate 14 m/s seed 1 20 s", {
+        "speed_mean_openfast": (speed["mean_openfast"], "mean"), "speed_std_openfast": (speed["std_openfast"], "std"),
+        "speed_mean_builtin": (speed["mean_builtin"], "mean"), "speed_std_builtin": (speed["std_builtin"], "std")})
     assert (tmp_path / "14ms_seed1" / "overlay.png").stat().st_size > 10_000
     # the built-in plant flew OpenFAST's own sea: HydroDyn's first-order excitation of the run
     assert "Waves in the built-in plant: HydroDyn's first-order excitation in discon_py.outb (B1WvsF1xi" in \
@@ -639,6 +656,11 @@ def test_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_e
     pitch = relative_rms(a["BldPitch1"], b["BldPitch1"])
     assert speed <= 1e-3 and pitch <= 1e-3, (speed, pitch)
     assert np.ptp(b["BldPitch1"]) > 1.0, np.ptp(b["BldPitch1"])  # the case exercised the pitch loop (deg)
+    rated_rpm = theirs.rated_generator_speed * 60.0 / (2.0 * math.pi)
+    for label, out in (("discon_py library", a), ("ROSCO library", b)):
+        check_reference(f"turbulent 14 m/s seed 1 60 s, ROSCO's DISCON.IN, {label}",
+                        {**speed_figures(out["GenSpeed"], rated_rpm),
+                         "pitch_std": (float(np.std(out["BldPitch1"])), "std")})
 
 # ------------------------------------------------------- the platform actuators
 BALLAST_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_ballast.yaml"
@@ -705,6 +727,12 @@ def test_cable_deck_maps_channels_to_lines_by_fairlead_azimuth(copied_model, tmp
 ACTUATOR_TMAX = 10.0
 
 
+def ps_rated(params: Path) -> float:
+    """The rated generator speed (rad/s) of a parameter file."""
+    ps = load(params)
+    return float(ps["rated_rotor_speed"]) * float(ps["gearbox_ratio"])
+
+
 def _fly(model, params, wind, out_dir):
     from discon_py.cli import main
     code = main(["openfast", str(model), str(params), "--steady", str(wind), "--log", "--tmax", str(ACTUATOR_TMAX),
@@ -733,6 +761,10 @@ def test_openfast_applies_the_library_ballast_forces(umaine_model, openfast_exe,
     assert np.all(log["ballast_moment"] <= 0.0)  # heeled downwind: the ballast pitches it back
     assert np.count_nonzero(log["fault"]) == 0
     assert abs(np.mean(out["PtfmHeave"])) < 1.0  # the platform floats (see actuators.JACOBIAN_INTERVAL)
+    check_reference("ballast steady 16 m/s 10 s", {
+        "ballast_moment_final": (float(log["ballast_moment"][-1]), "mean"),
+        "ballast_force_peak": (float(scale), "mean"),
+        **speed_figures(out.si("GenSpeed"), ps_rated(BALLAST_PARAMS))})
 
 
 def test_moordyn_applies_the_library_cable_lengths(umaine_model, openfast_exe, library, tmp_path):
@@ -751,6 +783,10 @@ def test_moordyn_applies_the_library_cable_lengths(umaine_model, openfast_exe, l
     tension = np.concatenate([out.si(c) for c in ("FAIRTEN1", "FAIRTEN2", "FAIRTEN3")])
     assert np.all(tension > 0.0)
     assert np.count_nonzero(log["fault"]) == 0
+    check_reference("cable steady 14 m/s 10 s", {
+        **{f"cable_delta_length_peak_{k}": (float(np.max(np.abs(c))), "mean") for k, c in enumerate(commanded, 1)},
+        "fairlead_tension_mean": (float(np.mean(tension)), "mean"),
+        **speed_figures(out.si("GenSpeed"), ps_rated(CABLE_PARAMS))})
 
 
 # ------------------------------------------------ the shipped IEA 15 MW file in turbulence (issue 14)
@@ -759,7 +795,9 @@ def test_shipped_iea15mw_file_flies_turbulence_within_bounds(umaine_model, openf
     """params/iea15mw_volturnus.yaml as shipped, 60 s of TurbSim class B turbulence at 17 m/s in the
     VolturnUS-S model: no controller fault, the generator speed within 15 % of rated (the shipped file's
     400 s peak in OpenFAST is about 9-11 %; the earlier file reached 44 %), platform pitch between 0 and
-    6 deg (its 400 s STD is about 0.6-0.8 deg around 2-3 deg; the earlier file swung +-10 deg)."""
+    6 deg (its 400 s STD is about 0.6-0.8 deg around 2-3 deg; the earlier file swung +-10 deg); and the
+    figures as recorded (tests/data/openfast_reference.json): speed mean within 0.5 %, STD within 10 %,
+    peak overspeed at most the recorded one + 2 points, platform pitch mean 0.5 % and STD 10 %."""
     from discon_py import cli
     from discon_py.openfast.output import read_library_log, read_output
     code = cli.main(["openfast", str(umaine_model), str(PARAMS), "--wind", "17", "--seed", "7", "--tmax", "60",
@@ -774,3 +812,8 @@ def test_shipped_iea15mw_file_flies_turbulence_within_bounds(umaine_model, openf
     assert np.all(log["fault"] == 0)
     metrics = json.loads((tmp_path / "metrics.json").read_text())["metrics"]
     assert metrics["power_mean"] > 0.97 * 15e6 and metrics["fault_steps"] == 0
+    check_reference("turbulent 17 m/s seed 7 60 s, shipped IEA 15 MW file", {
+        **speed_figures(out["GenSpeed"][kept], rated_rpm),
+        "platform_pitch_mean": (float(np.mean(out["PtfmPitch"][kept])), "mean"),
+        "platform_pitch_std": (float(np.std(out["PtfmPitch"][kept])), "std"),
+        "power_mean": (metrics["power_mean"], "mean")})
