@@ -219,3 +219,20 @@ def test_turbsim_fields_are_cached_by_input_and_executable(tmp_path):
     _fake_turbsim(exe, counter, "TurbSim-v5.0.1")  # another TurbSim: its own field
     assert turbsim.generate(spec, tmp_path / "cache", exe) != bts
     assert counter.read_text().count("run") == 3
+
+
+def test_a_real_models_key_holds_every_file_it_names():
+    """The IEA 15 MW VolturnUS-S deck as read (run_case keys it before writing the case): its module,
+    blade, tower, airfoil and WAMIT files all enter by their bytes."""
+    from conftest import require_openfast_io, require_rosco
+    require_rosco(), require_openfast_io()
+    from discon_py.openfast import rosco_files
+    from discon_py.openfast.deck import Deck
+    deck = Deck.read(rosco_files.umaine_semi_model())
+    inputs = rc.deck_inputs(deck, "case")
+    assert len(inputs["files"]) >= 60  # 7 module files, blade/tower files, 50 polars, the WAMIT prefix's files
+    text = json.dumps(inputs["settings"])
+    for name in ("IEA-15-240-RWT-UMaineSemi_ElastoDyn.dat", "IEA-15-240-RWT_ElastoDyn_blade.dat",
+                 "IEA-15-240-RWT_AeroDyn15_Polar_49.dat", "IEA-15-240-RWT-UMaineSemi.3"):
+        assert f'["{name}", "' in text, name
+    assert inputs["settings"]["ServoDyn"]["DLL_FileName"] == "<controller>"

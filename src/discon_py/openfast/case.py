@@ -136,8 +136,9 @@ def run_case(model: str | os.PathLike, controller: ControllerSetup, wind: WindSp
         initial = for_case(model, wind.speed, controller.parameters)
     actuator_info = deck.configure(controller, tmax, initial, cable_segments=cable_segments)
     apply_wind(deck, wind)
+    inputs = _cache_inputs(deck, name, controller, openfast, cache)  # before the deck's names become the case's
     fst = deck.write(case_dir, name)
-    run, cache_info = _run_cached(deck, fst, name, controller, openfast, progress, tmax, cache)
+    run, cache_info = _run_cached(inputs, fst, controller, openfast, progress, tmax, cache)
     out = read_output(fst.with_suffix(".outb"))
     log = _library_log(case_dir, name)
     ts = to_time_series(out, meta={"controller": controller.label, "model": str(model)})
@@ -178,8 +179,29 @@ def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
             for p in folder.rglob("*") if p.is_file()}
 
 
-def _run_cached(deck, fst: Path, name: str, controller: ControllerSetup, openfast, progress: bool, tmax: float,
-                cache):
+def _store(cache):
+    """The result cache a ``cache`` argument of :func:`run_case` names, or None for none."""
+    from . import result_cache
+    store = result_cache.default_cache("openfast") if cache is None else cache
+    if store is False or store is None:
+        return None
+    return store if isinstance(store, result_cache.ResultCache) else result_cache.ResultCache(store)
+
+
+def _cache_inputs(deck, name: str, controller: ControllerSetup, openfast, cache) -> dict | None:
+    """The key inputs of the case (:func:`.result_cache.openfast_inputs`), taken from the deck as read and
+    configured, before :meth:`.deck.Deck.write` renames its files to the case's: every module file, blade
+    file, airfoil polar and data file the model names enters by its bytes.  None without a cache."""
+    from . import result_cache
+    from .discovery import find_openfast
+    if _store(cache) is None:
+        return None
+    exe = Path(openfast) if openfast is not None else find_openfast()
+    return result_cache.openfast_inputs(deck, name, controller, exe)
+
+
+def _run_cached(inputs: dict | None, fst: Path, controller: ControllerSetup, openfast, progress: bool,
+                tmax: float, cache):
     """Run OpenFAST on the written ``fst``, or restore an earlier identical run's files from the result
     cache (:mod:`.result_cache`); (RunResult, what the cache did)."""
     import shutil
@@ -190,13 +212,10 @@ def _run_cached(deck, fst: Path, name: str, controller: ControllerSetup, openfas
 
     exe = Path(openfast) if openfast is not None else find_openfast()
     description = f"OpenFAST {controller.label}"
-    store = result_cache.default_cache("openfast") if cache is None else cache
-    if store is False or store is None:
+    store = _store(cache)
+    if store is None or inputs is None:
         return run_openfast(fst, exe, progress=progress, description=description, tmax=tmax), {"used": False}
-    if not isinstance(store, result_cache.ResultCache):
-        store = result_cache.ResultCache(store)
     case_dir = fst.parent
-    inputs = result_cache.openfast_inputs(deck, name, controller, exe)
     ran: list = []
 
     def produce(folder: Path) -> None:

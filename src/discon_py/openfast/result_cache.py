@@ -285,7 +285,9 @@ def deck_inputs(deck, name: str) -> dict:
 
 def openfast_inputs(deck, name: str, controller, executable: str | os.PathLike) -> dict:
     """The key inputs of one OpenFAST run of ``deck`` (configured for the case) as ``<name>.fst`` with
-    ``controller`` by ``executable``."""
+    ``controller`` by ``executable``.  Take them before the deck is written: :meth:`.deck.Deck.write`
+    renames the module files to the case's, and the user's model files then no longer enter by their
+    bytes (the written files are openfast-io's rendering of the settings, which the key holds anyway)."""
     return {"what": "OpenFAST run", "deck": deck_inputs(deck, name), "controller": controller_inputs(controller),
             "openfast": executable_fingerprint(executable)}
 
