@@ -1,17 +1,17 @@
 # discon_py: `make demo` runs the paper's study, `make study-all` the same study on the three shipped
-# turbines, `make test` runs the tests.
+# turbines, `make test` runs the tests, `make docs` builds the documentation into docs/_build/html.
 # Both create the virtual environment .venv on first use (Debian + Python 3.11).
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv lib test demo study-all bench docs clean
+.PHONY: venv lib test demo study-all bench docs plants clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e '.[test,mpi,openfast]'
+	$(BIN)/python -m pip install -q -e '.[test,mpi,openfast,docs]'
 	$(BIN)/python -m pip install -q --no-deps rosco==2.10.6
 	touch $(STAMP)
 
@@ -22,6 +22,8 @@ lib: $(STAMP)
 
 # two workers (pytest-xdist), each test file kept on one (its module fixtures are built once)
 TEST_WORKERS ?= 2
+# the IEA 22 MW semi-submersible's v4 model (tests/data/iea22: the files it names, Apache-2.0)
+export DISCON_PY_IEA22_REPO ?= $(CURDIR)/tests/data/iea22
 test: lib
 	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
@@ -33,11 +35,20 @@ TURBINES := params/usflowt.yaml params/iea15mw_volturnus.yaml params/nrel5mw_oc3
 study-all: lib
 	$(BIN)/discon-py study $(TURBINES) -o reports/all
 
+# the floating plants' turbine and platform sections, from their OpenFAST models alone (discon-py identify:
+# OpenFAST from $$OPENFAST or PATH; the IEA 22 MW semi from $$DISCON_PY_IEA22_REPO, default tests/data/iea22)
+IEA15_MODEL = $(shell $(BIN)/python -c "from discon_py.openfast import rosco_files; print(rosco_files.umaine_semi_model())" 2>/dev/null)
+plants: lib
+	$(BIN)/discon-py identify "$(IEA15_MODEL)" --merge params/iea15mw_volturnus.yaml -o params/iea15mw_volturnus.yaml
+
 bench: lib
 	$(BIN)/python bench/bench_law.py
 
+# the documentation site: docs/conf.py regenerates the reference pages (docs/parameters.md among them)
+# from the code first; -W -n: a warning or a broken internal reference fails the build
 docs: $(STAMP)
 	$(BIN)/discon-py docs -o docs/parameters.md
+	$(BIN)/python -m sphinx -W --keep-going -n -q -b html docs docs/_build/html
 
 clean:
-	rm -rf $(VENV) build src/*.egg-info src/discon_py/lib reports
+	rm -rf $(VENV) build src/*.egg-info src/discon_py/lib reports docs/_build

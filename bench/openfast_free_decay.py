@@ -8,7 +8,7 @@ PtfmSurge, TTDspFA and TwrBsMyt.  For each it prints the rest position (the mean
 last 100 s), the period of the first cycles from the zero crossings of the motion about
 that rest position, and the peak-to-peak logarithmic decrement per cycle (linear damping
 ratio at that amplitude), the figures the built-in plant's platform section is checked
-against (README, "The built-in simulator against OpenFAST").
+against (docs/explanation/plant.md, "Where its parameters come from").
 
     OPENFAST=.../openfast .venv/bin/python bench/openfast_free_decay.py -o out/decay
     .venv/bin/python bench/openfast_free_decay.py -o out/decay --builtin params/iea15mw_volturnus.yaml --builtin-only
@@ -88,13 +88,15 @@ def builtin_decay(params: Path, test: str) -> dict:
     parked and feathered, so neither the rotor nor the tower drag works), still water, the platform
     released from the offset about its rest."""
     from discon_py.params.parameter_file import load
+    from discon_py.plant.integrator import new_work
+    from discon_py.plant.layout import N_COMMANDS, N_STATES, U, X
+    from discon_py.plant.model import Plant
     from discon_py.sim import simulator
-    from discon_py.sim.plant import N_COMMANDS, N_STATES, Plant, U, X, new_work
     from discon_py.sim.timeseries import N_COLUMNS, C
     channel, offset, tmax = TESTS[test]
     plant = Plant.from_parameters(load(params))
     if test == "tower-fixed":  # the platform held: the mass matrix of the tower mode alone
-        from discon_py.sim.plant import Q
+        from discon_py.plant.layout import Q
         plant.q[Q.inverse_mass:Q.inverse_mass + 9] = 0.0
         plant.q[Q.inverse_mass + 8] = 1.0 / float(plant.values["tower_modal_mass"])
     x = np.zeros(N_STATES)

@@ -1,6 +1,7 @@
 """The package layout is the architecture: no module imports another in a circle, and each
 subpackage imports only the stages before it in the flow params -> tuning -> law -> discon
-(with aero below tuning and simulation, and harness, sim, study, rosco and openfast beside the flow)."""
+(with aero and the plant's physics below params, which checks a file against the plant's mass matrix
+and line model, and harness, sim, study, rosco and openfast beside the flow)."""
 from __future__ import annotations
 
 import ast
@@ -14,17 +15,24 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "discon_py"
 ALLOWED = {
     "errors": set(),
     "quantities": set(),
+    "cli_values": set(),
     "aero": {"errors"},
-    "params": {"aero", "errors"},
+    "plant": {"aero", "errors"},
+    "params": {"aero", "plant", "errors"},
     "law": {"params", "quantities"},
-    "tuning": {"aero", "params", "errors"},
+    "tuning": {"aero", "plant", "params", "errors"},
     "rosco": {"aero", "params", "errors"},
     "discon": {"law", "params", "rosco", "errors"},
     "harness": {"discon", "law", "params"},
-    "sim": {"aero", "law", "params", "harness", "tuning", "errors", "quantities"},
-    "study": {"sim", "openfast", "tuning", "params", "harness", "law", "errors", "quantities"},
-    "openfast": {"aero", "discon", "harness", "rosco", "sim", "tuning", "params", "law", "errors"},
-    "cli": {"params", "tuning", "discon", "sim", "study", "rosco", "openfast", "errors"},
+    "sim": {"aero", "law", "params", "plant", "harness", "tuning", "errors", "quantities"},
+    "study": {"sim", "openfast", "plant", "tuning", "params", "harness", "law", "errors", "quantities", "cli_values"},
+    "openfast": {"aero", "discon", "harness", "rosco", "sim", "plant", "tuning", "params", "law", "errors",
+                 "cli_values"},
+    "identify": {"aero", "openfast", "rosco", "sim", "plant", "params", "errors"},
+    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "errors",
+            "cli_values"},
+    # the documentation's generated reference pages read the stages they describe
+    "reference_pages": {"discon", "law", "params", "errors", "study", "openfast", "plant"},
     "__init__": {"discon"},
 }
 
@@ -117,9 +125,22 @@ def test_each_subpackage_imports_only_the_stages_before_it():
     assert wrong == []
 
 
-@pytest.mark.parametrize("stage", ["params", "aero", "law", "tuning", "discon", "sim", "study", "rosco", "harness",
-                                   "openfast"])
+@pytest.mark.parametrize("stage", ["params", "aero", "plant", "law", "tuning", "discon", "sim", "study", "rosco",
+                                   "harness", "openfast"])
 def test_every_stage_is_a_subpackage_with_a_docstring(stage):
     init = PACKAGE / stage / "__init__.py"
     assert init.exists(), f"{stage}/ is not a package"
     assert ast.get_docstring(ast.parse(init.read_text())), f"{stage}/__init__.py says nothing of what it holds"
+
+
+def test_reading_a_parameter_file_does_not_load_the_compiled_plant():
+    """params sits above the plant's pure-Python physics (mass matrix, line model) only: loading a file
+    must not import Numba or the plant's compiled kernels."""
+    import subprocess
+    import sys
+    path = PACKAGE.parents[1] / "params" / "usflowt.yaml"
+    code = (f"import sys; from discon_py.params import parameter_file; parameter_file.load({str(path)!r}); "
+            "print(sorted(m for m in sys.modules if m == 'numba' or m.startswith('discon_py.plant.')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == str(sorted(["discon_py.plant.frame", "discon_py.plant.layout", "discon_py.plant.mooring",
+                                      "discon_py.plant.structure_mass"]))

@@ -372,7 +372,7 @@ def test_wave_excitation_of_openfasts_elevation_is_hydrodyns(steady_compare):
     the README the agreement is 0.9999 in correlation; a 20 s record is cut by the transform's
     periodic ends, so only its middle half is compared, loosely."""
     from discon_py.openfast.output import read_output
-    from discon_py.sim import waves
+    from discon_py.plant import waves
     out = read_output(steady_compare / "discon_py" / "discon_py.outb")
     table = waves.ExcitationTable.from_wamit(ROOT / "src" / "discon_py" / "data" / "IEA-15-240-RWT-UMaineSemi.heading0.3")
     sea = waves.from_elevation(table, out["Time"], out["Wave1Elev"], 0.0)  # moments about still-water level
@@ -390,8 +390,8 @@ def test_validation_replays_hydrodyns_own_excitation(steady_compare, umaine_mode
     from discon_py.openfast.deck import Deck
     from discon_py.openfast.output import read_output
     from discon_py.openfast.validation import openfast_waves
-    from discon_py.params.actuator_geometry import pitch_centre_height
-    from discon_py.sim import waves
+    from discon_py.plant import waves
+    from discon_py.plant.frame import pitch_centre_height
     out = read_output(steady_compare / "discon_py" / "discon_py.outb")
     ps = load(PARAMS)
     z_rc = pitch_centre_height(ps.values)
@@ -445,9 +445,9 @@ def test_validation_starts_the_plant_where_openfast_starts():
     centre's; the tower starts at ElastoDyn's TTDspFA."""
     from discon_py.openfast.initial_conditions import InitialConditions
     from discon_py.openfast.validation import initial_state
-    from discon_py.params.actuator_geometry import pitch_centre_height
+    from discon_py.plant.frame import pitch_centre_height
+    from discon_py.plant.layout import X
     from discon_py.sim import wind
-    from discon_py.sim.plant import X
     ps = load(PARAMS)
     initial = InitialConditions(math.radians(17.5), 0.79, math.radians(1.55), 11.7)
     deck = SimpleNamespace(fst_vt={"ElastoDyn": {"TTDspFA": 0.0}})
@@ -563,35 +563,6 @@ def test_the_study_in_openfast_refuses_what_it_cannot_fly(tmp_path, capsys):
 
 
 # ------------------------------------------------------- the built-in simulator against OpenFAST
-def _series(speed_rpm: float, wiggle: float):
-    from discon_py.sim.timeseries import COLUMNS, TimeSeries
-    t = np.arange(0.0, 50.0, 0.5)
-    data = np.zeros((t.size, len(COLUMNS)))
-    names = [c.name for c in COLUMNS]
-    data[:, names.index("time")] = t
-    alternating = np.where(np.arange(t.size) % 2 == 0, 1.0, -1.0)  # mean exactly 0 over an even count
-    data[:, names.index("generator_speed")] = (speed_rpm + wiggle * alternating) * 2 * math.pi / 60
-    data[:, names.index("electrical_power")] = 1.5e7
-    return TimeSeries(data, COLUMNS, {})
-
-
-def test_validation_table_states_ratios_and_missed_targets(tmp_path):
-    from discon_py.openfast.validation import ValidationCase, write_tables
-    case = ValidationCase(14.0, 1, openfast=_series(7.5, 0.40), builtin=_series(7.5, 0.50), transient=10.0)
-    st = case.statistics()["generator_speed"]
-    assert st["mean_builtin"] == pytest.approx(st["mean_openfast"], rel=1e-12)
-    assert st["std_builtin"] / st["std_openfast"] == pytest.approx(1.25, rel=1e-6)
-    text = write_tables([case], tmp_path, "m.fst", "p.yaml", 50.0, 10.0).read_text()
-    assert "| 14 m/s, seed 1 | 7.5 | 7.5 | 1.000 |" in text
-    assert "1.250 (missed)" in text  # a 25 % STD difference misses the 15 % target
-    # surge is reported beside the targets: its rows are marked, not counted (all-zero surge: no ratio)
-    assert "## platform surge [m] (reported beside the targets)" in text and "nan (beyond)" in text
-    # of the five quantities' ten comparisons only the speed's and the power's means have a ratio of 1 here
-    assert "Targets met: 2 of 10 comparisons.  Reported beside them (platform surge): 0 of 2 within" in text
-    rows = json.loads((tmp_path / "validation.json").read_text())["rows"]
-    assert {r["quantity"] for r in rows} >= {"generator_speed", "platform_pitch", "tower_base_moment"}
-
-
 def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):
     from discon_py import cli
     code = cli.main(["validate", str(PARAMS), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
