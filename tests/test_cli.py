@@ -10,6 +10,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
+from conftest import require_rosco
 
 import discon_py
 from discon_py import cli
@@ -126,8 +127,7 @@ def test_an_output_that_cannot_be_written_is_a_failure_named_by_its_file(tmp_pat
 
 
 def test_convert_makes_the_output_folder(tmp_path, capsys):
-    rosco = pytest.importorskip("rosco", reason="needs ROSCO 2.10.6's example files: pip install --no-deps "
-                                                "rosco==2.10.6 (make test does)")
+    rosco = require_rosco()  # ROSCO 2.10.6's example files
     discon_in = (Path(rosco.__file__).resolve().parent.parent / "Examples" / "Test_Cases" / "IEA-15-240-RWT"
                  / "IEA-15-240-RWT-UMaineSemi" / "IEA-15-240-RWT-UMaineSemi_DISCON.IN")
     out = tmp_path / "new" / "folder" / "iea.yaml"

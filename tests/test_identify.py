@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import missing
 
 from discon_py.errors import ParameterError
 from discon_py.identify import deck_properties as dp, fits
@@ -183,7 +184,7 @@ def _openfast():
     try:
         return discovery.find_openfast()
     except discovery.ExecutableNotFound as e:  # pragma: no cover - depends on the machine
-        pytest.skip(f"OpenFAST is not available: {e}")
+        missing("openfast", f"OpenFAST is not available: {e}")
 
 
 def _model():
@@ -191,7 +192,7 @@ def _model():
     try:
         return rosco_files.umaine_semi_model()
     except rosco_files.RoscoNotFound as e:  # pragma: no cover
-        pytest.skip(f"ROSCO's IEA 15 MW VolturnUS-S model is not available: {e}")
+        missing("rosco", f"ROSCO's IEA 15 MW VolturnUS-S model is not available: {e}")
 
 
 def test_held_platform_runs_are_cached_and_rerun_when_their_deck_changes(tmp_path):
@@ -246,7 +247,7 @@ def test_a_steady_wind_run_with_the_models_own_rosco(tmp_path):
     try:
         setup = rosco_controller(deck.model_discon_in)
     except rosco_files.RoscoNotFound as e:  # pragma: no cover
-        pytest.skip(f"ROSCO is not installed: {e}")
+        missing("rosco", f"ROSCO is not installed: {e}")
     runner = Runner(deck, tmp_path, exe)
     means, record = steady_wind(runner, setup, 16.0, 0.2, 30.0, 20.0, for_case(model, 16.0))
     assert record["shear_exponent"] == 0.2 and not record["reused"]

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import missing, openfast_executable, require_openfast_io
 from host_runner import run_host
 from library_support import (
     controller_commands,
@@ -238,18 +239,15 @@ def test_openfast_flies_the_pack_as_the_yaml_file(library, tmp_path):
     """OpenFAST (ServoDyn through dlopen) on the IEA 15 MW UMaine semi at a steady 14 m/s for 4 s, once with
     the shipped parameter file and once with its pack as DLL_InFile: the same outputs, bit for bit."""
     import dataclasses
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
-    from discon_py.openfast import discovery, rosco_files
+    require_openfast_io()
+    from discon_py.openfast import rosco_files
     from discon_py.openfast.case import WindSpec, run_case
     from discon_py.openfast.controllers import discon_py_controller
-    try:
-        openfast = discovery.find_openfast()
-    except discovery.ExecutableNotFound:
-        pytest.skip("OpenFAST not found: set $OPENFAST or put openfast on PATH")
+    openfast = openfast_executable()
     try:
         model = rosco_files.umaine_semi_model()
     except rosco_files.RoscoNotFound as e:
-        pytest.skip(f"the ROSCO wheel's IEA-15-240-RWT-UMaineSemi model is not available ({e})")
+        missing("rosco", f"the ROSCO wheel's IEA-15-240-RWT-UMaineSemi model is not available ({e})")
     params = Path(__file__).resolve().parents[1] / "params" / "iea15mw_volturnus.yaml"
     yaml_setup = discon_py_controller(params, tmp_path / "yaml")
     dpk = pack.write_pack(yaml_setup.input_file, tmp_path / "iea15mw.dpk")

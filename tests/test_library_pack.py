@@ -166,7 +166,7 @@ BAD_PACKS = {
     "stale build": (lambda d: _rewrite(d, {"build_hash": b"feedface"}), "another build of the library"),
     "other tables": (lambda d: _rewrite(d, {"tables_hash": b"00"}), "other fault and signal tables"),
     "NaN gain": (lambda d: _rewrite(d, record={int(P.kp) + 1: math.nan}),
-                 "controller.schedule.kp[0] = nan: expected a finite number ("),
+                 "controller.schedule.kp[0] = nan: expected a finite number in [-10000, 10000]"),  # its physical range
     "rated speed out of range": (lambda d: _rewrite(d, record={int(P.rated_rotor_speed): 50.0}),
                                  "turbine.rated_rotor_speed = 50: expected a number in (0, 10]"),
     "bool not 0 or 1": (lambda d: _rewrite(d, record={int(P.pitch_compensation): 0.5}),

@@ -205,7 +205,8 @@ fi
 
 
 def test_turbsim_fields_are_cached_by_input_and_executable(tmp_path):
-    pytest.importorskip("openfast_io", reason="openfast-io writes TurbSim inputs: pip install 'discon_py[openfast]'")
+    from conftest import require_openfast_io
+    require_openfast_io()  # it writes TurbSim inputs
     from discon_py.openfast import turbsim
     counter = tmp_path / "runs.txt"
     exe = _fake_turbsim(tmp_path / "turbsim", counter)

@@ -14,6 +14,7 @@ import math
 from pathlib import Path
 
 import pytest
+from conftest import missing, openfast_executable, require_openfast_io
 
 from discon_py.openfast import upgrade as up
 from discon_py.openfast.upgrade import TextFile, UpgradeError, line_key
@@ -281,7 +282,7 @@ snippet
 
 
 def test_aerodyn_blade_is_widened_to_16_columns_by_openfast_io(tmp_path):
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    require_openfast_io()
     src = tmp_path / "blade.dat"
     src.write_text(AERO_BLADE_V4)
     dest = tmp_path / "out" / "blade.dat"
@@ -381,7 +382,7 @@ def test_every_step_is_named_documented_and_registered():
 @pytest.fixture(scope="module")
 def iea22_source() -> Path:
     from discon_py.openfast.iea22 import IEA22NotFound, source_model
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    require_openfast_io()
     try:
         return source_model()
     except IEA22NotFound as e:
@@ -433,11 +434,11 @@ def test_a_second_upgrade_changes_nothing(iea22_upgraded, tmp_path):
 
 def test_rosco_v5_deck_passes_unchanged(tmp_path):
     from discon_py.openfast import rosco_files
-    pytest.importorskip("openfast_io", reason="openfast-io not installed: pip install 'discon_py[openfast]'")
+    require_openfast_io()
     try:
         model = rosco_files.umaine_semi_model()
     except rosco_files.RoscoNotFound as e:
-        pytest.skip(f"ROSCO's IEA 15 MW example is not installed: {e}")
+        missing("rosco", f"ROSCO's IEA 15 MW example is not installed: {e}")
     report = up.upgrade_deck_report(model, tmp_path / "v5")
     assert len(report.changes) > 50 and not any(report.changes.values())
     for rel in report.changes:
@@ -505,21 +506,18 @@ def test_iea22_flies_with_rosco_in_openfast(iea22_upgraded, tmp_path):
     the last 5 s (the first seconds swing about +-0.3 rpm as the platform settles) the mean rotor speed
     is within 0.25 rpm of 7.05, the blade pitch within 1 deg of 14.1 and the power within 1.5 MW of 22
     (measured: 6.95 rpm, 14.08 deg, 21.7 MW).  About 30 s of one core with MDivSize 5 m."""
-    from discon_py.openfast import case, discovery
+    from discon_py.openfast import case
     from discon_py.openfast.controllers import rosco_controller
     from discon_py.openfast.deck import Deck
     from discon_py.openfast.initial_conditions import RPM, InitialConditions
     from discon_py.openfast.rosco_files import RoscoNotFound
-    try:
-        openfast = discovery.find_openfast()
-    except discovery.ExecutableNotFound as e:
-        pytest.skip(str(e))
+    openfast = openfast_executable()
     _, report = iea22_upgraded
     deck = Deck.read(report.fst)
     try:
         setup = rosco_controller(deck.model_discon_in)
     except RoscoNotFound as e:
-        pytest.skip(f"ROSCO's library is not installed: {e}")
+        missing("rosco", f"ROSCO's library is not installed: {e}")
     initial = InitialConditions(math.radians(PITCH_DEG), 7.06 * RPM, math.radians(1.8), 11.0)
     result = case.run_case(report.fst, setup, case.WindSpec("steady", STEADY_WIND), 10.0, tmp_path / "case",
                            transient=5.0, initial=initial, progress=False, openfast=openfast, deck=deck)
