@@ -9,9 +9,10 @@ The rules, each recorded in the written file's ``provenance.values`` beside the 
 * the pitch centre z_rc is where the mass matrix (structure plus zero-frequency added mass) couples surge
   and pitch no more: z_rc = m_x,phi / m_x,x about the still-water origin; the thrust lever is the hub height
   above it;
-* the operating offset is the static equilibrium under the rated thrust (the rotor table's C_t at the rated
-  wind, rotor speed and fine pitch): surge from the identified mooring curve, pitch from the hydrostatic and
-  weight stiffness;
+* the operating offset, where the mooring is linearised, is OpenFAST's mean surge and pitch in the unsheared
+  steady-wind run with the model's own controller (below); without ROSCO, the static equilibrium under the
+  rated thrust (the rotor table's C_t at the rated wind, rotor speed and fine pitch): surge from the
+  identified mooring curve, pitch from the hydrostatic, weight and mooring stiffness;
 * identified from OpenFAST runs of the model itself (:mod:`.experiments`, :mod:`.fits`): the mooring's surge
   curve (the platform held at offsets from 0 to 12.5 % of the water depth), its stiffness matrix at the
   operating offset (central differences of +-1 m and +-0.5 deg), the linear and quadratic damping of pitch and
@@ -253,8 +254,6 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
     k1, k3 = fits.restoring(np.array(offsets), np.array(curve) - curve[0])
     ident.put("platform.surge_stiffness", k1.value, **k1.provenance(names))
     ident.put("platform.surge_cubic_stiffness", k3.value, **k3.provenance(names))
-    roots = np.roots([k3.value, 0.0, k1.value, -thrust])
-    surge_op = float(min(r.real for r in roots if abs(r.imag) < 1e-9 and r.real >= 0.0))
 
     def stiffness_at(surge: float, pitch: float) -> list:
         """The four held runs of MoorDyn's stiffness at an offset (see :func:`_stiffness`)."""
@@ -262,12 +261,23 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
                 for s, p in ((surge + SURGE_STEP, pitch), (surge - SURGE_STEP, pitch),
                              (surge, pitch + PITCH_STEP), (surge, pitch - PITCH_STEP))]
 
-    # the operating offset: the surge from the mooring curve under the rated thrust; the pitch from the rated
-    # thrust's moment over the pitch stiffness of hydrostatics, weight and the mooring (its pitch stiffness
-    # taken at the surge offset and the pitch of hydrostatics and weight alone)
-    k_guess, _ = _stiffness(experiments.run_all(stiffness_at(surge_op, pitch_guess), workers), ident,
-                            surge_op, pitch_guess)
-    pitch_op = float(load[1] / (k_hydro[1, 1] + k_guess[1, 1]))
+    if tilt_runs:
+        # the operating offset: OpenFAST's mean surge and pitch in the unsheared steady-wind run with the
+        # model's own controller (the tilt moment's run at 1.5 x rated)
+        means, record = tilt_runs[0]
+        surge_op, pitch_op = float(means["PtfmSurge"]), float(means["PtfmPitch"])
+        offset_rule = f"OpenFAST's mean offset in {record['run']} (steady {tilt[1]:.2f} m/s, the model's ROSCO)"
+    else:
+        # without a controller: the surge from the mooring curve under the rated thrust; the pitch from the
+        # rated thrust's moment over the pitch stiffness of hydrostatics, weight and the mooring (its pitch
+        # stiffness taken at that surge and the pitch of hydrostatics and weight alone)
+        roots = np.roots([k3.value, 0.0, k1.value, -thrust])
+        surge_op = float(min(r.real for r in roots if abs(r.imag) < 1e-9 and r.real >= 0.0))
+        k_guess, _ = _stiffness(experiments.run_all(stiffness_at(surge_op, pitch_guess), workers), ident,
+                                surge_op, pitch_guess)
+        pitch_op = float(load[1] / (k_hydro[1, 1] + k_guess[1, 1]))
+        offset_rule = (f"the rated thrust {thrust / 1e6:.3f} MN on the mooring curve; the pitch moment balanced by "
+                       "the hydrostatic, weight and mooring stiffness")
 
     # the stiffness there, and the lines' moments per metre of lengthening
     md = vt["MoorDyn"]
@@ -281,9 +291,7 @@ def identify(model: str | os.PathLike, controller, cache: str | os.PathLike, exe
     k_moor, offset_runs = _stiffness(third[:4], ident, surge_op, pitch_op)
     asymmetry = abs(k_moor[0, 1] - k_moor[1, 0]) / max(abs(k_moor[0, 1]), abs(k_moor[1, 0]), 1e-12)
     k_rc = transform.T @ (k_hydro + 0.5 * (k_moor + k_moor.T)) @ transform
-    at = (f"at the operating offset {surge_op:.2f} m, {math.degrees(pitch_op):.2f} deg (the rated thrust "
-          f"{thrust / 1e6:.3f} MN on the mooring curve; the pitch moment balanced by the hydrostatic, weight and "
-          "mooring stiffness)")
+    at = f"at the operating offset {surge_op:.2f} m, {math.degrees(pitch_op):.2f} deg ({offset_rule})"
     ident.put("platform.pitch_stiffness", k_rc[1, 1], run=offset_runs,
               fit=f"WAMIT .hst + weight -M g z_G + MoorDyn's central differences {at}, about z_rc; residual: the "
                   "mooring matrix's asymmetry", residual=round(float(asymmetry), 6))
@@ -396,11 +404,39 @@ def _rotor_tilt(ident: Identified, runs: list, speed: float, deck, controller, k
     ident.training_cases.append({"wind_speed": round(speed, 6), "wind": "steady"})
 
 
+def copy_data(data: dict, data_dir: Path, stem: str) -> dict[str, dict]:
+    """Copy the files ``data`` names that the plant reads (the rotor table; of the WAMIT excitation, the rows the
+    simulator reads: heading 0, surge and pitch) into ``data_dir`` and point ``data`` at the copies; returns
+    {key: {"from": the source, "sha256": of the source}}."""
+    import hashlib
+    import shutil
+    data_dir.mkdir(parents=True, exist_ok=True)
+    copied = {}
+    table = Path(data["turbine"]["performance_table"])
+    target = data_dir / table.name
+    if table.resolve() != target.resolve():
+        shutil.copyfile(table, target)
+    copied["turbine.performance_table"] = {"from": str(table), "sha256": hashlib.sha256(table.read_bytes()).hexdigest()}
+    data["turbine"]["performance_table"] = str(target)
+    waves = data["platform"].get("wave_excitation_file")
+    if waves:
+        source = Path(waves)
+        rows = [line for line in source.read_text().splitlines()
+                if len(line.split()) == 7 and abs(float(line.split()[1])) < 1e-6 and line.split()[2] in ("1", "5")]
+        target = data_dir / f"{stem}.heading0.3"
+        target.write_text("\n".join(rows) + "\n")
+        copied["platform.wave_excitation_file"] = {"from": str(source), "rows": "heading 0, modes 1 and 5",
+                                                   "sha256": hashlib.sha256(source.read_bytes()).hexdigest()}
+        data["platform"]["wave_excitation_file"] = str(target)
+    return copied
+
+
 def write(ident: Identified, controller, output: str | os.PathLike, merge_into: str | os.PathLike | None,
-          openfast: str) -> Path:
+          openfast: str, data_dir: str | os.PathLike | None = None) -> Path:
     """Write the identified sections: merged into the parameter file ``merge_into`` (its other keys kept), or
-    into ``controller``'s complete parameter set.  Validated before anything is written; written to a temporary
-    file and renamed, so nothing is left half-way."""
+    into ``controller``'s complete parameter set; with ``data_dir``, the files the plant reads are copied there
+    (:func:`copy_data`).  Validated before anything is written; written to a temporary file and renamed, so
+    nothing is left half-way."""
     from ..params.parameter_file import PROVENANCE, from_dict, read_yaml
     from ..params.provenance import parse as parse_provenance
     output = Path(output).resolve()
@@ -429,19 +465,37 @@ def write(ident: Identified, controller, output: str | os.PathLike, merge_into: 
         c for c in provenance["training_cases"] if c not in previous.get("training_cases", [])]
     provenance["kept"] = {k: {"value": v, "from": str(merge_into) if merge_into else "the declarations' default"}
                           for k, v in kept.items()}
+    provenance["model"] = _relative(ident.model, output.parent)
     data[PROVENANCE] = provenance
-    ps = from_dict(data, source=str(output), base_dir=output.parent)
+    ps = from_dict(data, source=str(output), base_dir=output.parent)  # refused before anything is written
+    if data_dir is not None:
+        provenance["copied"] = copy_data(data, Path(data_dir).resolve(), ident.model.stem)
+        for entry in provenance["copied"].values():
+            entry["from"] = _relative(Path(entry["from"]), output.parent)
+        ps = from_dict(data, source=str(output), base_dir=output.parent)
     parse_provenance(provenance, str(output))
     output.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=output.parent, prefix=output.name, suffix=".tmp", delete=False) as f:
         tmp = Path(f.name)
     try:
-        ps.write(tmp, header=f"Turbine and platform identified by `discon-py identify` from {ident.model}\n"
+        ps.write(tmp, header=f"Turbine and platform identified by `discon-py identify` from "
+                             f"{_relative(ident.model, output.parent)}\n"
                              "(provenance: where every identified number came from; do not edit by hand)")
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # as an ordinary new file (the temporary one is private)
         os.replace(tmp, output)
     finally:
         tmp.unlink(missing_ok=True)
     return output
+
+
+def _relative(path: Path, folder: Path) -> str:
+    """``path`` relative to ``folder`` where it can be (the written file stays the same from any clone)."""
+    try:
+        return os.path.relpath(Path(path).resolve(), folder)
+    except ValueError:
+        return str(path)
 
 
 def base_ps_name(key: str) -> str:
