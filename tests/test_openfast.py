@@ -568,8 +568,9 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     code = cli.main(["validate", str(PARAMS), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
                      "--seeds", "1", "--tmax", "20", "--transient", "5", "--no-progress"])
     assert code == 0
-    rows = json.loads((tmp_path / "validation.json").read_text())["rows"]
-    speed = next(r for r in rows if r["quantity"] == "generator_speed")
+    report = json.loads((tmp_path / "validation.json").read_text())
+    assert [(c["wind_speed"], c["seed"], c["split"]) for c in report["cases"]] == [(14.0, 1, "held-out")]
+    speed = report["cases"][0]["statistics"]["generator_speed"]
     # both loops ran the same controller near rated speed (7.56 rpm) on the same wind
     assert 6.5 < speed["mean_openfast"] < 8.5 and 6.5 < speed["mean_builtin"] < 8.5
     # each loop's figures as recorded (tests/data/openfast_reference.json): mean 0.5 %, STD 10 %
@@ -587,13 +588,15 @@ def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, t
     text, replaced = re.subn(r"tower_modal_mass: [0-9.e+]+", "tower_modal_mass: 0.0", PARAMS.read_text())
     assert replaced == 1
     rigid.write_text(text.replace("../src/discon_py/data/", f"{PARAMS.parent}/../src/discon_py/data/"))
-    assert cli.main(["validate", str(rigid), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
-                     "--seeds", "1", "--tmax", "20", "--transient", "5", "--no-progress"]) == 0
+    # the rigid plant with the shipped file's controller (--controller), the case marked training
+    assert cli.main(["validate", str(rigid), "--controller", str(PARAMS), "--model", str(umaine_model), "-o",
+                     str(tmp_path), "--speeds", "14", "--seeds", "1", "--tmax", "20", "--transient", "5",
+                     "--training", "14:1", "--no-progress"]) == 0
     assert outb.stat().st_mtime_ns == before
-    again = json.loads((tmp_path / "validation.json").read_text())["rows"]
-    row = next(r for r in again if r["quantity"] == "generator_speed")
-    assert row["mean_openfast"] == speed["mean_openfast"]
-    tower = [next(r for r in rs if r["quantity"] == "tower_base_moment")["std_builtin"] for rs in (rows, again)]
+    again = json.loads((tmp_path / "validation.json").read_text())
+    assert again["cases"][0]["split"] == "training" and again["summary"]["counted"] == 0
+    assert again["cases"][0]["statistics"]["generator_speed"]["mean_openfast"] == speed["mean_openfast"]
+    tower = [r["cases"][0]["statistics"]["tower_base_moment"]["std_builtin"] for r in (report, again)]
     assert tower[0] != tower[1]  # the built-in plant did change (rigid tower)
 
 
