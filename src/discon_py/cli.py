@@ -268,8 +268,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rosco", default=None, metavar="DISCON.IN",
                    help="the model's ROSCO input for the ratings and rotor table (default: ServoDyn's DLL_InFile)")
     p.add_argument("--table", default=None, metavar="CP_CT_CQ", help="the rotor performance table to use instead")
-    p.add_argument("--cache", default=None, help="the OpenFAST runs' cache folder (default: .identify_cache beside "
-                                                 "the output)")
+    p.add_argument("--cache", default=None, help="the OpenFAST runs' cache folder (default: the result cache's "
+                                                 "identify folder, $DISCON_PY_RESULT_CACHE)")
     p.add_argument("--jobs", type=int, default=None, help="OpenFAST runs at once (default: the machine's cores)")
     p.add_argument("--data-dir", default=None, metavar="DIR",
                    help="copy the rotor table and the WAMIT excitation's heading-0 surge and pitch rows there, so "

@@ -52,7 +52,7 @@ def cli_identify(args: argparse.Namespace) -> int:
         deck = Deck.read(args.model)
         controller = controller_parameters(deck, args.rosco, args.table, args.merge)
         exe = find_openfast()
-        cache = Path(args.cache) if args.cache else Path(args.output).resolve().parent / ".identify_cache"
+        cache = Path(args.cache) if args.cache else _default_cache()
         progress = None
         if not args.no_progress:
             def progress(name: str, reused: bool) -> None:
@@ -69,6 +69,15 @@ def cli_identify(args: argparse.Namespace) -> int:
     print(f"wrote {path}: {len(ident.values)} identified values from {len(ident.runs)} OpenFAST runs "
           f"({reused} reused from the cache) in {time.perf_counter() - started:.0f} s")
     return 0
+
+
+def _default_cache() -> Path:
+    """The shared result cache's folder for identification runs ($DISCON_PY_RESULT_CACHE/identify, by default
+    ~/.cache/discon_py/results/identify; a temporary folder when the cache is off)."""
+    import tempfile
+    from ..openfast import result_cache
+    root = result_cache.default_root()
+    return root / "identify" if root is not None else Path(tempfile.mkdtemp(prefix="discon_py-identify-"))
 
 
 def _openfast_version(exe: Path) -> str:

@@ -1,22 +1,18 @@
 """The short OpenFAST experiments that identify a floating model's dynamics.
 
 Every experiment is the user's deck with a few settings changed (aero, inflow and servo off, some ElastoDyn
-degrees of freedom held, an initial offset, a line length), written by openfast-io into a folder of the
-cache and run there.  Its cache key is a SHA-256 of everything that changes the result: the whole deck as
-openfast-io holds it (every module's settings, with the contents of every file it references by path, such
-as WAMIT's tables), the experiment's name, and the OpenFAST executable's bytes and version line.  A folder
-whose key matches and whose output is complete is reused; anything else is run again, so a stale entry is
-never read.  A run that fails raises :class:`IdentificationError` naming the experiment and OpenFAST's
-first error.
+degrees of freedom held, an initial offset, a line length; or the model's own controller in steady wind),
+written by openfast-io and run by OpenFAST.  Its result is kept in the shared result cache
+(:mod:`discon_py.openfast.result_cache`) under a key of everything that changes it: the whole deck as
+openfast-io holds it with the bytes of every file it names, the experiment's name, the controller (for the
+steady-wind runs: ROSCO's library and its DISCON.IN with the files it names) and the OpenFAST executable, so
+a stale entry is never read.  A run that fails raises :class:`IdentificationError` naming the experiment and
+OpenFAST's first error, and leaves nothing in the cache.
 """
 from __future__ import annotations
 
 import copy
-import hashlib
-import json
 import math
-import os
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -29,69 +25,15 @@ PLATFORM_DOFS = ("PtfmSgDOF", "PtfmSwDOF", "PtfmHvDOF", "PtfmRDOF", "PtfmPDOF", 
 RIGID_STRUCTURE = ("FlapDOF1", "FlapDOF2", "EdgeDOF", "TwFADOF2", "TwSSDOF1", "TwSSDOF2")
 #: the drivetrain and everything but the platform held: the mooring's quasi-static loads
 HELD_ALL = PLATFORM_DOFS + ("TwFADOF1", "GenDOF", "DrTrDOF") + RIGID_STRUCTURE
-#: a cache folder's marker of a complete run: its key
-STAMP = "identify.key"
 
 
 class IdentificationError(RuntimeError):
     """An identification run failed, or a fit's residual is too large; names the run or fit."""
 
 
-def _file_digest(path: Path, digests: dict) -> str:
-    if path not in digests:
-        h = hashlib.sha256()
-        with open(path, "rb") as f:
-            for block in iter(lambda: f.read(1 << 20), b""):
-                h.update(block)
-        digests[path] = h.hexdigest()
-    return digests[path]
-
-
-def _canonical(node, digests: dict):
-    """The deck as JSON-able data, each string naming an existing file replaced by its name and digest."""
-    if isinstance(node, dict):
-        return {str(k): _canonical(v, digests) for k, v in sorted(node.items(), key=lambda kv: str(kv[0]))}
-    if isinstance(node, (list, tuple)):
-        return [_canonical(v, digests) for v in node]
-    if isinstance(node, np.ndarray):
-        return _canonical(node.tolist(), digests)
-    if isinstance(node, (np.floating, np.integer)):
-        return node.item()
-    if isinstance(node, str):
-        text = node.strip().strip('"')
-        if text and len(text) < 4096 and (os.sep in text or "." in text):
-            try:
-                p = Path(text)
-                if p.is_absolute() and p.is_file():
-                    return {"file": p.name, "sha256": _file_digest(p, digests)}
-                for suffix in (".1", ".3", ".hst"):  # WAMIT roots name several files
-                    q = Path(text + suffix)
-                    if q.is_absolute() and q.is_file():
-                        return {"wamit_root": p.name, **{s: _file_digest(Path(text + s), digests)
-                                                          for s in (".1", ".3", ".hst") if Path(text + s).is_file()}}
-            except (OSError, ValueError):
-                pass
-        return node
-    if isinstance(node, float) and not math.isfinite(node):
-        return repr(node)
-    return node
-
-
-def executable_identity(exe: Path) -> dict:
-    """What tells one OpenFAST build from another: its bytes' digest (and its name)."""
-    return {"name": Path(exe).name, "sha256": _file_digest(Path(exe).resolve(), {})}
-
-
-def run_key(fst_vt: dict, name: str, exe: Path) -> str:
-    """The cache key of the experiment ``name`` on the deck ``fst_vt`` with the executable ``exe``."""
-    payload = {"experiment": name, "deck": _canonical(fst_vt, {}), "openfast": executable_identity(exe),
-               "format": 1}
-    return hashlib.sha256(json.dumps(payload, sort_keys=True, default=str).encode()).hexdigest()
-
-
 @dataclass
 class Runner:
-    """Runs experiments on one model, with the cache folder ``cache`` and the OpenFAST ``exe``."""
+    """Runs experiments on one model, with the result cache folder ``cache`` and the OpenFAST ``exe``."""
 
     deck: object  # discon_py.openfast.deck.Deck: the user's model, never written to
     cache: Path
@@ -99,9 +41,11 @@ class Runner:
     on_run: Callable[[str, bool], None] | None = None  # (experiment, reused)
 
     def run(self, name: str, change: Callable[[dict], None], channels: dict[str, tuple[str, ...]],
-            tmax: float) -> tuple[object, dict]:
+            tmax: float, controller=None) -> tuple[object, dict]:
         """The output (openfast.output reader) of experiment ``name``: the deck with ``change`` applied, the
-        ``channels`` {module: names} written, ``tmax`` seconds; and a record of the run for provenance."""
+        ``channels`` {module: names} written, ``tmax`` seconds, ``controller`` (a ControllerSetup, for a run
+        that flies one); and a record of the run for provenance."""
+        from ..openfast import result_cache
         from ..openfast.deck import Deck
         from ..openfast.output import read_output
         from ..openfast.run import OpenFASTError, run_openfast
@@ -119,27 +63,26 @@ class Runner:
             outlist = vt["outlist"].setdefault(module, {})
             for n in names:
                 outlist[n] = True
-        key = run_key(vt, name, self.exe)
-        folder = self.cache / f"{name}-{key[:16]}"
-        outb = folder / f"{name}.outb"
-        record = {"run": name, "key": key, "tmax": float(tmax), "folder": str(folder)}
-        if (folder / STAMP).is_file() and (folder / STAMP).read_text() == key and outb.is_file():
-            if self.on_run:
-                self.on_run(name, True)
-            return read_output(outb), dict(record, reused=True)
-        if folder.exists():
-            shutil.rmtree(folder)
         deck = Deck(vt, self.deck.source)
-        fst = deck.write(folder, name)
-        try:
-            run_openfast(fst, self.exe, progress=False, tmax=tmax)
-        except OpenFASTError as e:
-            raise IdentificationError(f"identification run {name!r} of {self.deck.source} failed: {e} "
-                                      f"(its files are in {folder})") from None
-        (folder / STAMP).write_text(key)
+        inputs = {"what": f"discon-py identify: {name}", "deck": result_cache.deck_inputs(deck, name),
+                  "controller": result_cache.controller_inputs(controller) if controller is not None else None,
+                  "openfast": result_cache.executable_fingerprint(self.exe)}
+        made = []
+
+        def produce(folder: Path) -> None:
+            made.append(True)
+            fst = deck.write(folder, name)
+            try:
+                run_openfast(fst, self.exe, progress=False, tmax=tmax)
+            except OpenFASTError as e:
+                raise IdentificationError(f"identification run {name!r} of {self.deck.source} failed: "
+                                          f"{e}") from None
+
+        folder = result_cache.cached_run(inputs, produce, result_cache.ResultCache(self.cache))
         if self.on_run:
-            self.on_run(name, False)
-        return read_output(outb), dict(record, reused=False)
+            self.on_run(name, not made)
+        return read_output(folder / f"{name}.outb"), {"run": name, "key": result_cache.key_of(inputs),
+                                                       "tmax": float(tmax), "reused": not made}
 
 
 def channel(out, name: str) -> np.ndarray:
@@ -245,7 +188,7 @@ def steady_wind(runner: Runner, controller, speed: float, exponent: float, tmax:
             vt["SeaState"]["CurrMod"] = 0
 
     tag = f"steady_{speed:.3f}ms_shear{exponent:.3f}".replace(".", "_")
-    out, record = runner.run(tag, change, STEADY_CHANNELS, tmax)
+    out, record = runner.run(tag, change, STEADY_CHANNELS, tmax, controller)
     keep = np.asarray(out.si("Time")) >= transient - 1e-9
     if not np.any(keep):
         raise IdentificationError(f"identification run {tag!r}: no output after {transient:g} s")

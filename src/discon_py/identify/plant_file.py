@@ -98,6 +98,8 @@ class Identified:
                 "training_cases": list(self.training_cases),
                 "not_identified": [k for k in NOT_IDENTIFIED if k not in self.values],
                 "runs": [{k: r[k] for k in ("run", "key", "tmax")} for r in self.runs],
+                "cache": "discon_py.openfast.result_cache (the key: SHA-256 of the deck, its files, the controller "
+                         "and OpenFAST)",
                 "values": {k: self.how[k] for k in IDENTIFIED_KEYS if k in self.how}}
 
 
