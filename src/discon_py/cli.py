@@ -250,7 +250,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"),
                    help="IEC turbulence class (default B)")
     p.add_argument("--no-reuse", action="store_true",
-                   help="run OpenFAST again even where OUTPUT holds a run of the same controller and wind")
+                   help="run OpenFAST again even where the result cache holds the same run (docs/reliability.md)")
     p.add_argument("--controller", default=None, metavar="FILE.yaml",
                    help="fly this file's controller in both loops (default: PARAMS's); PARAMS gives the built-in plant")
     p.add_argument("--training", nargs="*", default=[], metavar="SPEED:SEED",
@@ -268,8 +268,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rosco", default=None, metavar="DISCON.IN",
                    help="the model's ROSCO input for the ratings and rotor table (default: ServoDyn's DLL_InFile)")
     p.add_argument("--table", default=None, metavar="CP_CT_CQ", help="the rotor performance table to use instead")
-    p.add_argument("--cache", default=None, help="the OpenFAST runs' cache folder (default: .identify_cache beside "
-                                                 "the output)")
+    p.add_argument("--cache", default=None, help="the OpenFAST runs' cache folder (default: the result cache's "
+                                                 "identify folder, $DISCON_PY_RESULT_CACHE)")
     p.add_argument("--jobs", type=int, default=None, help="OpenFAST runs at once (default: the machine's cores)")
     p.add_argument("--data-dir", default=None, metavar="DIR",
                    help="copy the rotor table and the WAMIT excitation's heading-0 surge and pitch rows there, so "
