@@ -27,7 +27,7 @@ ROSCO_MISSING = ("ROSCO 2.10.6 is not installed: `pip install --no-deps rosco==2
                  "own dependencies, WISDEM among them, are not needed for these tests)")
 OPENFAST_IO_MISSING = "openfast-io not installed: pip install 'discon_py[openfast]'"
 
-# ------------------------------------------------------------ required tools (issue 30, docs/reliability.md)
+# ------------------------------------------------------------ required tools (issue 30, docs/explanation/reliability.md)
 #: the variable naming the tools a run provides: a test that needs one of them and cannot find it fails,
 #: naming it, instead of skipping (.ci/run sets it to what CI provides)
 REQUIRE_VARIABLE = "DISCON_PY_REQUIRE"

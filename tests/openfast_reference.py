@@ -1,4 +1,4 @@
-"""Recorded OpenFAST figures the OpenFAST-backed tests compare against (issue 30, docs/reliability.md).
+"""Recorded OpenFAST figures the OpenFAST-backed tests compare against (issue 30, docs/explanation/reliability.md).
 
 tests/data/openfast_reference.json holds, per case, the figures one run of the OpenFAST tests gave with
 the code of the commit it names, and how they were recorded.  :func:`check` compares a test's figures with

@@ -155,7 +155,7 @@ def test_time_step_errors(full):
 
 
 def test_time_going_back_is_refused_and_the_commands_held(full):
-    """Record 2 decreasing mid-run (issue 30, docs/reliability.md): fault TIME_WENT_BACK naming the time,
+    """Record 2 decreasing mid-run (issue 30, docs/explanation/reliability.md): fault TIME_WENT_BACK naming the time,
     the last commands held; the same time again and later times are stepped."""
     c = Controller(full)
     for t in (0.0, 0.01, 0.02):

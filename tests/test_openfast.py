@@ -7,7 +7,7 @@ Tests that fly OpenFAST skip, with the reason, when no OpenFAST executable is
 found ($OPENFAST or ``openfast`` on PATH); tests that need the IEA 15 MW
 VolturnUS-S model skip when neither the installed ``rosco`` package nor a
 downloaded ROSCO 2.10.6 wheel provides it.  Under ``DISCON_PY_REQUIRE``
-(conftest.missing, docs/reliability.md) a tool it names fails the test instead.  The OpenFAST tests share one
+(conftest.missing, docs/explanation/reliability.md) a tool it names fails the test instead.  The OpenFAST tests share one
 20 s steady comparison (discon_py and ROSCO, about 70 s) and one model that
 OpenFAST rejects at once.
 """

@@ -1,4 +1,4 @@
-"""``DISCON_PY_REQUIRE`` (tests/conftest.py, docs/reliability.md): a test that needs OpenFAST, TurbSim or
+"""``DISCON_PY_REQUIRE`` (tests/conftest.py, docs/explanation/reliability.md): a test that needs OpenFAST, TurbSim or
 ROSCO skips, with the reason, where the tool is absent, and fails naming the tool where the variable says
 the run provides it.  Each case runs pytest in a subprocess on a tiny test file with the tool hidden
 (``$OPENFAST``/``$TURBSIM`` pointing nowhere and PATH stripped; ROSCO's import blocked by a plugin)."""

@@ -1,4 +1,4 @@
-"""The result cache of OpenFAST and TurbSim runs (discon_py.openfast.result_cache, docs/reliability.md):
+"""The result cache of OpenFAST and TurbSim runs (discon_py.openfast.result_cache, docs/explanation/reliability.md):
 the key changes when any single input changes, a stale entry is never reused, an entry is written whole
 or not at all.  The OpenFAST tests (tests/test_openfast.py, the validate test) fly it with OpenFAST."""
 from __future__ import annotations

@@ -180,44 +180,46 @@ provenance:
   - {wind_speed: 16.11, wind: steady}
   not_identified: []
   runs:
-  - {run: held_sp0_000_pp0_000, key: 0e6acb795f74a15e7c87cc2ca44338207e70ce7d02d4b34d68a7a8bb5558a3ca,
+  - {run: held_sp0_000_pp0_000, key: a6676bf3674818361a355aae7716b81e798919a6f8d008ef7c016ebe45665e80,
     tmax: 1.0}
-  - {run: held_sp5_000_pp0_000, key: 00e565babbaeaa71a53bf38c74fff6975d6047ebc38c71eefcd10c14787d9cf2,
+  - {run: held_sp5_000_pp0_000, key: 86ab7eb9e7bd915edbd3295197e799f3fa4a98ff97e44e9a219364157ffa8190,
     tmax: 1.0}
-  - {run: held_sp10_000_pp0_000, key: 6028334328d81e9aeae101ec979d8ed88a02cba345d73a019f3446da37a101d7,
+  - {run: held_sp10_000_pp0_000, key: d3f9f43bc37e75e14ac68b8aad87ba1b7f3d43964640db151f2dad277add9e1d,
     tmax: 1.0}
-  - {run: held_sp15_000_pp0_000, key: c2a12190cc2508279381ae074bf7b9e0bb3713521123bc275ce6b80a4a7043a6,
+  - {run: held_sp15_000_pp0_000, key: 96c3508eb0645e3b60807eb6297737258bebf4ceba839a43f096d9cf28c003a2,
     tmax: 1.0}
-  - {run: held_sp20_000_pp0_000, key: bc8a91dbcb668b514a5fd253ace79d2111a8b26c2801ff18f16745a11ab5db74,
+  - {run: held_sp20_000_pp0_000, key: fc9f680461bdc1f757c8885afb21e2ebee29bad71c0bb8577ae1eedeadee7e33,
     tmax: 1.0}
-  - {run: held_sp25_000_pp0_000, key: 77346239eb226a00b458e04551f37fe779d806540b700596e7fabe5257e7c0ea,
+  - {run: held_sp25_000_pp0_000, key: 9bb1af9512a93c14dc6df2b8fd24132dfc03a2e122dcd9e84458f2b74f6bc156,
     tmax: 1.0}
-  - {run: held_sp14_889_pp1_972, key: f5c355c4dd0b7984009d3f18640da54269759558b476a4f1722151faee39a5d5,
+  - {run: held_sp14_889_pp1_972, key: ffc4029a9b66c869ca127c335b696a2dac0c2782575e531e0f0648d67250edf7,
     tmax: 1.0}
-  - {run: held_sp12_889_pp1_972, key: 90adb1484d904af0e257e47f6c49b53d18e04f812c47bc43af6b9884624472e4,
+  - {run: held_sp12_889_pp1_972, key: 03c6628f539290bc6ae20514ef87079ee5bb0a5811b28c78d2540498d60379c3,
     tmax: 1.0}
-  - {run: held_sp13_889_pp2_472, key: e974c3f1a53217d3bcc9ce2effe37ab3a2490047fee11c3c77ab26a8ad24217f,
+  - {run: held_sp13_889_pp2_472, key: 1329fe93ac51100409f0422130d047efd216bcbea8924898b5996be237a81567,
     tmax: 1.0}
-  - {run: held_sp13_889_pp1_472, key: 606bab400875fe0cfd3f6bff8f1bb1559b881ea95c6b6f141b2b41ed6e64859d,
+  - {run: held_sp13_889_pp1_472, key: acf77f8af909cfb5b8f79309b63385138f41bf62318a9fd44b64bbf56223cb59,
     tmax: 1.0}
-  - {run: decay_pitch, key: 40d463094b6ef7da11dd9c3e42e938b730f1a7ccb4d69dfa9e92cec1ec26f317, tmax: 200.0}
-  - {run: decay_surge, key: 50b02dce8040ec5fa597dece848c435ae8ac7a1173f96eaa8d3aef5b7980b3f4, tmax: 600.0}
-  - {run: held_sp13_889_pp1_972_L1p1_000, key: 9a07b6e31b30a4f5cc0344ee9eb53941224df0335a6999848d2241f6417822c7,
+  - {run: decay_pitch, key: c2524684199793a303817164a080e17d5506ecc6a94fcbe9b3d3317795e0d61d, tmax: 200.0}
+  - {run: decay_surge, key: c53e3f1bbfb5a3b5f88418c7bdc4cfc861007d5d18e5a3ac115e82fc67d85701, tmax: 600.0}
+  - {run: held_sp13_889_pp1_972_L1p1_000, key: fc4f186387f8388f85af843da8a1cfeb8cb7e9e239d0a41670cdf160b8390bea,
     tmax: 1.0}
-  - {run: held_sp13_889_pp1_972_L1m1_000, key: 2865648ea77c033f9f4e6aea01c484c670d13a40170e2492e9f01edc34ed431a,
+  - {run: held_sp13_889_pp1_972_L1m1_000, key: 9df3f1e625584e707abf74c1df180a3f035b52cf4c8028da1cbc3b622971fabe,
     tmax: 1.0}
-  - {run: held_sp13_889_pp1_972_L2p1_000, key: c8fa0ffdab347532553297fac91e5d20656ae31177d2ea7a54538956fbb3a398,
+  - {run: held_sp13_889_pp1_972_L2p1_000, key: fe15d2f5e7696fb03c254ef235b4f01635104eb0c33e481efb2bdbf82f3ea4f4,
     tmax: 1.0}
-  - {run: held_sp13_889_pp1_972_L2m1_000, key: 4e8fefea5f6270be5ede73d724ed3f7b91fd0e9b82039b0fe89d5de6508e1443,
+  - {run: held_sp13_889_pp1_972_L2m1_000, key: f5cffd20ac5b28016b87e7f7ec66b42c39664679215f307431f40b8309b53fd6,
     tmax: 1.0}
-  - {run: held_sp13_889_pp1_972_L3p1_000, key: 802815839c278dcfa1bf446255eaface47e4160ba569a3aca5b744a221869c4d,
+  - {run: held_sp13_889_pp1_972_L3p1_000, key: 8ce7fb618ce175a6b33bea23b83cc9c79b80ee47a6ee7bb59efe72c9eaf34418,
     tmax: 1.0}
-  - {run: held_sp13_889_pp1_972_L3m1_000, key: c8c5e3a0fffd7cfb71b53f76cfc3b0b084ac536b5548c565622462e1ddf1740e,
+  - {run: held_sp13_889_pp1_972_L3m1_000, key: 046e6a7c981140dd9cfa4f200f7a98da05efd40436dc37cca5f6879258cf856f,
     tmax: 1.0}
-  - {run: steady_16_110ms_shear0_000, key: 87a0ac015c8e0d7221d7d5cfe0f64e5aa0599123912ec57466f0e6d46823a570,
+  - {run: steady_16_110ms_shear0_000, key: ecc03a6e6003a59b7d4027567bc001bf1d5ff221476092ed7317fd2aeaa8a676,
     tmax: 200.0}
-  - {run: steady_16_110ms_shear0_200, key: b540acf791092fc8133d7c331e28842aa826a5a8f8f453e90d26e47351be46cf,
+  - {run: steady_16_110ms_shear0_200, key: d36786c086fa359605e50747e442508c869d3a9ba1b48eae8333336e7b931641,
     tmax: 200.0}
+  cache: 'discon_py.openfast.result_cache (the key: SHA-256 of the deck, its files, the controller and
+    OpenFAST)'
   values:
     turbine.rotor_radius: {source: IEA-15-240-RWT-UMaineSemi.fst (ElastoDyn) TipRad}
     turbine.hub_height: {source: IEA-15-240-RWT-UMaineSemi.fst (ElastoDyn) TowerHt + Twr2Shft + |OverHang|

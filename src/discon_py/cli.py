@@ -250,7 +250,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--turbulence-class", default="B", choices=("A+", "A", "B", "C"),
                    help="IEC turbulence class (default B)")
     p.add_argument("--no-reuse", action="store_true",
-                   help="run OpenFAST again even where the result cache holds the same run (docs/reliability.md)")
+                   help="run OpenFAST again even where the result cache holds the same run (docs/explanation/reliability.md)")
     p.add_argument("--controller", default=None, metavar="FILE.yaml",
                    help="fly this file's controller in both loops (default: PARAMS's); PARAMS gives the built-in plant")
     p.add_argument("--training", nargs="*", default=[], metavar="SPEED:SEED",

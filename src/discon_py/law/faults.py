@@ -32,7 +32,7 @@ class Fault(IntEnum):
     TIME_STEP_CHANGED = -4
     #: the time (record 2) is earlier than the last stepped call's without a restart in between (a host's
     #: time never goes back; OpenFAST's restart restores the checkpoint's time with the state): last valid
-    #: commands held (ROSCO ignores it; docs/reliability.md)
+    #: commands held (ROSCO ignores it; docs/explanation/reliability.md)
     TIME_WENT_BACK = -5
     #: (DISCON record map) a record the enabled features read or write lies
     #: beyond the array size in avrSWAP record 129; nothing stepped or written

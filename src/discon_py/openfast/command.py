@@ -56,7 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--turbsim-cache", default=None,
                     help="folder of cached .bts files (default $DISCON_PY_TURBSIM_CACHE or ~/.cache/discon_py/turbsim)")
     ap.add_argument("--no-cache", action="store_true",
-                    help="run OpenFAST even when the result cache holds this very run (docs/reliability.md)")
+                    help="run OpenFAST even when the result cache holds this very run (docs/explanation/reliability.md)")
     ap.add_argument("--cable-segments", type=int, default=None,
                     help="MoorDyn segments of each controlled line (with controller.features.cable_control; "
                          "default: the model's)")
