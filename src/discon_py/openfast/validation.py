@@ -19,9 +19,11 @@ cannot be validated this way: no OpenFAST model of it is public.
 """
 from __future__ import annotations
 
+import copy
 import json
 import math
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -162,11 +164,14 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
     ps = load(params_path)  # the built-in plant
     out = Path(out).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    deck = Deck.read(model)
+    deck = Deck.read(model)  # read once: each case configures its own copy
     library = Library()
     cases = []
-    for v in speeds:
-        for s in seeds:
+    grid = [(v, s) for v in speeds for s in seeds]
+    from tqdm import tqdm
+    with tqdm(grid, desc="validate: cases", unit="case", disable=not progress, file=sys.stderr) as bar:
+        for v, s in bar:
+            bar.set_postfix_str(f"{v:g} m/s, seed {s}")
             folder = out / f"{v:g}ms_seed{s}"
             setup = discon_py_controller(controller_path or params_path, folder / "openfast")
             controller = setup.parameters
@@ -174,7 +179,8 @@ def run_validation(model: str | os.PathLike, params_path: str | os.PathLike, spe
                                 turbsim_cache)  # the runner's cache: the same seed is the same field
             initial = for_case(model, float(v), controller)
             result = run_case(model, setup, wind, tmax, folder / "openfast", transient=transient, initial=initial,
-                              name="discon_py", progress=progress, openfast=openfast, cache=None if reuse else False)
+                              name="discon_py", progress=progress, openfast=openfast, cache=None if reuse else False,
+                              deck=Deck(copy.deepcopy(deck.fst_vt), deck.source))
             output, series = result.output, result.series  # reused from the result cache when it is the same
             # the blades sample the field at the case's initial rotor speed: the 3P of OpenFAST's rotor
             omega = initial.rotor_speed if initial.rotor_speed is not None else ps["rated_rotor_speed"]
@@ -243,17 +249,19 @@ def initial_state(ps, initial, w, deck=None):
     still-water level, the plant's the pitch centre's (:func:`pitch_centre_surge`).  With the OpenFAST
     ``deck``, the tower starts at its ElastoDyn ``TTDspFA`` (without, at the plant's steady deflection)."""
     from ..plant.frame import pitch_centre_height
-    from ..plant.layout import Q, X
+    from ..plant.layout import X
     from ..plant.model import Plant
+    from ..plant.structure_mass import modelled_degrees_of_freedom
+    surge_modelled, _, tower_modelled = modelled_degrees_of_freedom(ps.values)
     plant = Plant.from_parameters(ps)
     x0 = plant.equilibrium(float(w.speed[0])).state()
     x0[X.rotor_speed] = initial.rotor_speed
     x0[X.blade_pitch] = initial.blade_pitch
     x0[X.platform_pitch] = initial.platform_pitch
-    if initial.platform_surge is not None and plant.q[Q.inverse_mass] != 0.0:  # surge is modelled
+    if initial.platform_surge is not None and surge_modelled:
         x0[X.platform_surge] = pitch_centre_surge(initial.platform_surge, x0[X.platform_pitch],
                                                   pitch_centre_height(ps.values))
-    if deck is not None and plant.q[Q.inverse_mass + 8] != 0.0:  # the tower mode is modelled
+    if deck is not None and tower_modelled:
         x0[X.tower_deflection] = float(deck.fst_vt["ElastoDyn"].get("TTDspFA", 0.0) or 0.0)
     return x0
 

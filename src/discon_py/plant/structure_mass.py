@@ -51,6 +51,12 @@ def _modelled(values: dict) -> tuple[np.ndarray, list[int]]:
     return m, [k for k in range(3) if m[k, k] > 0.0]
 
 
+def modelled_degrees_of_freedom(values: dict) -> tuple[bool, bool, bool]:
+    """Whether (surge, pitch, the tower mode) are modelled: their rows of the mass matrix are not zero."""
+    m = structure_mass_matrix(values)
+    return tuple(bool(m[k, k] > 0.0) for k in range(3))
+
+
 def is_positive_definite(values: dict) -> bool:
     """True when the mass matrix over its modelled degrees of freedom is positive definite."""
     m, active = _modelled(values)
