@@ -4,7 +4,6 @@ with the reason, when OpenFAST or the model is absent)."""
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import numpy as np

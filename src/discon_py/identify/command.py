@@ -53,12 +53,11 @@ def cli_identify(args: argparse.Namespace) -> int:
         controller = controller_parameters(deck, args.rosco, args.table, args.merge)
         exe = find_openfast()
         cache = Path(args.cache) if args.cache else _default_cache()
-        progress = None
-        if not args.no_progress:
-            def progress(name: str, reused: bool) -> None:
-                print(f"  {'reused' if reused else 'ran'} {name} ({time.perf_counter() - started:.0f} s)",
-                      file=sys.stderr, flush=True)
-        ident = identify(args.model, controller, cache, exe, progress, rosco_input(deck, args.rosco),
+        def report(name: str, reused: bool) -> None:
+            print(f"  {'reused' if reused else 'ran'} {name} ({time.perf_counter() - started:.0f} s)",
+                  file=sys.stderr, flush=True)
+        ident = identify(args.model, controller, cache, exe, None if args.no_progress else report,
+                         rosco_input(deck, args.rosco),
                          workers=max(1, int(args.jobs or os.cpu_count() or 1)))
         version = _openfast_version(exe)
         path = write(ident, controller, args.output, args.merge, version, args.data_dir)

@@ -12,10 +12,10 @@ mode as a tower-top deflection d):
   body above the tower top: modal mass, participation mass and first moment, and the fixed-base frequency
   from Rayleigh's quotient with gravity softening (:func:`tower_mode`);
 * AeroDyn's tower drag area and centre of pressure under power-law shear (:func:`tower_drag`);
-* the drivetrain, geometry and sea state (:func:`turbine_geometry`, :func:`sea_state`).
+* the hub height (:func:`hub_height`).
 
-Each function takes openfast-io's dictionaries (``Deck.fst_vt[...]``) and a :class:`DeckProperties`
-keeps, for every number, the deck key it came from.
+Each function takes openfast-io's dictionaries (``Deck.fst_vt[...]``); :mod:`.plant_file` reads the
+drivetrain, geometry and sea state and records, for every number, the deck key it came from.
 """
 from __future__ import annotations
 
