@@ -385,20 +385,14 @@ def _rotor_tilt(ident: Identified, runs: list, speed: float, deck, controller, k
     ident.put("platform.shear_moment_radius", math.sqrt(radius_squared), run=[run0, run1], fit=tilt_fit,
               residual=0.0)
     ident.put("platform.rotor_tilt_moment", m0["LSSTipMys"], run=run0, fit=tilt_fit, residual=0.0)
-    data = controller.to_dict()
-    for key, value in ident.values.items():
-        section, name = key.split(".")
-        data[section][name] = value
-    for key in ("turbine.performance_table", "platform.wave_excitation_file"):
-        section, name = key.split(".")
-        data[section][name] = str(ident.values[key]) if key in ident.values else str(controller.path_of(name))
+    data = _merged_data(controller, ident.values)
     data["platform"]["pitch_moment_offset"] = 0.0
-    plant = Plant.from_parameters(from_dict(data, source=str(deck.source), base_dir=deck.source.parent))
-    pitch_without = plant.static_offsets(m0["RtFldFxh"], wind_speed=speed, tilt_moment=m0["LSSTipMys"])[1]
+    without = from_dict(data, source=str(deck.source), base_dir=deck.source.parent)
+    pitch_without = Plant.from_parameters(without).static_offsets(m0["RtFldFxh"], wind_speed=speed,
+                                                                  tilt_moment=m0["LSSTipMys"])[1]
     offset = float(k_rc[1, 1] * (m0["PtfmPitch"] - pitch_without))
-    data["platform"]["pitch_moment_offset"] = offset
-    plant = Plant.from_parameters(from_dict(data, source=str(deck.source), base_dir=deck.source.parent))
-    pitch_with = plant.static_offsets(m0["RtFldFxh"], wind_speed=speed, tilt_moment=m0["LSSTipMys"])[1]
+    pitch_with = Plant.from_parameters(without.replace(pitch_moment_offset=offset)).static_offsets(
+        m0["RtFldFxh"], wind_speed=speed, tilt_moment=m0["LSSTipMys"])[1]
     ident.put("platform.pitch_moment_offset", offset, run=run0,
               fit=f"k_t (OpenFAST's mean pitch {math.degrees(m0['PtfmPitch']):.4f} deg - the built-in static pitch "
                   f"{math.degrees(pitch_without):.4f} deg under OpenFAST's mean thrust and tilt moment)",
@@ -448,19 +442,11 @@ def write(ident: Identified, controller, output: str | os.PathLike, merge_into: 
         base_ps = from_dict(data, source=str(base_path), base_dir=base_path.parent)
     else:
         base_ps = controller
-    data = base_ps.to_dict()
-    for p_key in ("turbine.performance_table", "platform.wave_excitation_file"):
-        section, name = p_key.split(".")
-        path = base_ps.path_of(base_ps_name(p_key))
-        if path is not None:
-            data[section][name] = str(path)
+    data = _merged_data(base_ps, ident.values)
     kept = {}
     for key in (k for k in NOT_IDENTIFIED if k not in ident.values):
         section, name = key.split(".")
         kept[key] = data[section][name]
-    for key, value in ident.values.items():
-        section, name = key.split(".")
-        data[section][name] = value
     provenance = ident.provenance(openfast)
     previous = base_ps.provenance.raw if merge_into is not None else {}
     provenance["training_cases"] = list(previous.get("training_cases", [])) + [
@@ -500,6 +486,16 @@ def _relative(path: Path, folder: Path) -> str:
         return str(path)
 
 
-def base_ps_name(key: str) -> str:
-    from ..params.declarations import BY_KEY
-    return BY_KEY[key].name
+def _merged_data(base, values: dict[str, Any]) -> dict:
+    """The nested data of the parameter set ``base`` with its file paths absolute and the identified
+    ``values`` {key: value} put in."""
+    data = base.to_dict()
+    for key in ("turbine.performance_table", "platform.wave_excitation_file"):
+        section, name = key.split(".")
+        path = base.path_of(name)
+        if path is not None:
+            data[section][name] = str(path)
+    for key, value in values.items():
+        section, name = key.split(".")
+        data[section][name] = value
+    return data
