@@ -270,13 +270,14 @@ def _ratio(built: float, reference: float) -> float:
     return built / reference if reference else float("nan")
 
 
-def comparisons(cases: Sequence[ValidationCase]) -> list[dict]:
+def comparisons(cases: Sequence[ValidationCase], statistics: dict[str, dict] | None = None) -> list[dict]:
     """One record per (case, quantity, statistic) of :data:`QUANTITIES`: the two values, their ratio
     built-in / OpenFAST, whether the comparison counts in the targets (a counted quantity on a held-out
-    case) and whether it is within its target."""
+    case) and whether it is within its target.  ``statistics``: {case name: its
+    :meth:`ValidationCase.statistics`} where already computed."""
     records = []
     for c in cases:
-        st_case = c.statistics()
+        st_case = statistics[c.name] if statistics is not None else c.statistics()
         for q in QUANTITIES:
             st = st_case[q.column]
             for statistic in ("mean", "std", "del"):
@@ -311,7 +312,8 @@ def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path,
                  transient: float) -> Path:
     """``validation.md`` (the cases with their split, then one table per quantity) and ``validation.json``
     (``cases``: each with its ``split`` and statistics; ``comparisons``; ``summary``)."""
-    records = comparisons(cases)
+    statistics = {c.name: c.statistics() for c in cases}  # the DELs' rainflow counts once per case
+    records = comparisons(cases, statistics)
     verdict = summary(records)
     low, high = TARGETS["std_bias"]
     lines = ["# The built-in simulator against OpenFAST", "",
@@ -361,7 +363,6 @@ def write_tables(cases: Sequence[ValidationCase], out: Path, model, params_path,
               f"{low:g}-{high:g}).  {verdict['training_cases']} training case(s) shown, not counted.", ""]
     path = out / "validation.md"
     path.write_text("\n".join(lines))
-    statistics = {c.name: c.statistics() for c in cases}
     (out / "validation.json").write_text(json.dumps(
         {"model": str(model), "parameters": str(params_path), "tmax": tmax, "transient": transient,
          "targets": TARGETS,
