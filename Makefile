@@ -6,7 +6,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv lib test demo study-all bench docs plants clean
+.PHONY: venv lib test demo study-all bench docs plants controllers clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -43,6 +43,14 @@ plants: lib
 	  --merge params/iea15mw_volturnus.yaml -o params/identified/iea15mw_volturnus.yaml --data-dir params/identified/data
 	$(BIN)/discon-py identify "$$($(BIN)/python -c 'from discon_py.openfast.iea22 import iea22_semi_model; print(iea22_semi_model("build/iea22"))')" \
 	  -o params/identified/iea22mw_semi.yaml --data-dir params/identified/data
+
+# the floating controllers, designed by discon-py init from the OpenFAST models alone (each identified again, its
+# OpenFAST runs reused from the result cache): params/designed/*.yaml, their plants (*.plant.yaml) and data/
+IEA15_MODEL = $$($(BIN)/python -c 'from discon_py.openfast import rosco_files; print(rosco_files.umaine_semi_model())')
+IEA22_MODEL = $$($(BIN)/python -c 'from discon_py.openfast.iea22 import iea22_semi_model; print(iea22_semi_model("build/iea22"))')
+controllers: lib
+	$(BIN)/discon-py init "$(IEA15_MODEL)" -o params/designed/iea15mw_volturnus.yaml --data-dir params/designed/data
+	$(BIN)/discon-py init "$(IEA22_MODEL)" -o params/designed/iea22mw_semi.yaml --data-dir params/designed/data
 
 bench: lib
 	$(BIN)/python bench/bench_law.py

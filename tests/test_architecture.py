@@ -29,8 +29,10 @@ ALLOWED = {
     "openfast": {"aero", "discon", "harness", "rosco", "sim", "plant", "tuning", "params", "law", "errors",
                  "cli_values"},
     "identify": {"aero", "openfast", "rosco", "sim", "plant", "params", "errors"},
-    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "errors",
-            "cli_values"},
+    # the controller designed on the identified plant: tuning's rules, then the built-in simulator in the loop
+    "design": {"aero", "identify", "openfast", "sim", "plant", "tuning", "params", "errors"},
+    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "design",
+            "errors", "cli_values"},
     # the documentation's generated reference pages read the stages they describe
     "reference_pages": {"discon", "law", "params", "errors", "study", "openfast", "plant"},
     "__init__": {"discon"},

@@ -85,6 +85,11 @@ def _cmd_identify(args: argparse.Namespace) -> int:
     return cli_identify(args)
 
 
+def _cmd_init(args: argparse.Namespace) -> int:
+    from .design.command import cli_init
+    return cli_init(args)
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from .openfast.validation import cli_validate
     return cli_validate(args)
@@ -276,6 +281,34 @@ def build_parser() -> argparse.ArgumentParser:
                         "the file does not depend on the model's folder")
     p.add_argument("--no-progress", action="store_true", help="no progress lines")
     p.set_defaults(func=_cmd_identify)
+
+    p = sub.add_parser("init", help="a controller designed for an OpenFAST floating model: its plant identified, "
+                                    "inputs derived by rules, the rest chosen by CMA-ES on the built-in simulator")
+    p.add_argument("model", help="the OpenFAST model (.fst)")
+    p.add_argument("-o", "--output", required=True, help="the controller's parameter file to write")
+    p.add_argument("--rosco", default=None, metavar="DISCON.IN",
+                   help="the model's ROSCO input for the ratings, rotor table and structure (default: ServoDyn's "
+                        "DLL_InFile)")
+    p.add_argument("--table", default=None, metavar="CP_CT_CQ", help="the rotor performance table to use instead")
+    p.add_argument("--plant", default=None, metavar="PLANT.yaml",
+                   help="design on this identified plant file (discon-py identify's output) instead of identifying "
+                        "the model again")
+    p.add_argument("--data-dir", default=None, metavar="DIR",
+                   help="where identify copies the files the plant reads (default: OUTPUT's folder/data)")
+    p.add_argument("--cache", default=None, help="identify's OpenFAST run cache (default: the result cache)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="OpenFAST runs and design simulations at once (default: the machine's cores)")
+    p.add_argument("--evaluations", type=int, default=150,
+                   help="candidate controllers the optimizer may fly (default 150)")
+    p.add_argument("--seeds", nargs="+", default=None, metavar="SEED",
+                   help="training seeds of the built-in wind at every speed (default 101 102)")
+    p.add_argument("--duration", type=float, default=500.0, help="simulated seconds per training case (default 500; "
+                                                                 "the first 100 are discarded)")
+    p.add_argument("--wind-class", default="I", metavar="CLASS",
+                   help="the site's IEC class (I, II, III: Rayleigh mean 10, 8.5, 7.5 m/s) or its mean wind in m/s "
+                        "(default I)")
+    p.add_argument("--no-progress", action="store_true", help="no progress lines")
+    p.set_defaults(func=_cmd_init)
 
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
     p.add_argument("discon_in", help="the ROSCO DISCON.IN to convert")

@@ -71,7 +71,7 @@ from .blocks import (
 )
 from .blocks.gain_schedule import bracket, value
 from .blocks.limits import rate_limit, saturate
-from .blocks.parallel_compensation import pitch_compensation, torque_compensation
+from .blocks.parallel_compensation import pitch_compensation, ramp as compensation_ramp, torque_compensation, uses_ramp
 from .blocks.pi_control import pi_step
 from .blocks.torque_control import base_torque, update_region
 from .faults import Fault
@@ -115,8 +115,10 @@ def _rosco_features(params):
     tsr = int(params[P.torque_law]) == _TORQUE_TSR
     reference = int(params[P.tsr_reference])
     use_peak_shaving = params[P.peak_shaving] != 0.0
+    compensated = params[P.pitch_compensation] != 0.0
     use_estimator = use_peak_shaving or (tsr and reference == _TSR_FROM_WIND) or \
-        int(params[P.ipc_mode]) != _IPC_OFF  # IPC ramps its gains in with the estimate
+        int(params[P.ipc_mode]) != _IPC_OFF or \
+        (compensated and uses_ramp(params))  # IPC and the pitch compensation ramp their gains in with the estimate
     use_actuator = int(params[P.pitch_actuator_model]) != _NO_ACTUATOR_MODEL
     reads_power = params[P.setpoint_smoother] != 0.0 or (tsr and reference == _TSR_FROM_POWER)
     return use_estimator, use_peak_shaving, use_actuator, reads_power
@@ -349,7 +351,8 @@ def advance(params, state, inputs, outputs, last_outputs):
     else:
         pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
         if pitch_comp and not shutdown:
-            beta_c = pitch_compensation(value(params, P.kc_pitch, k, w), rate)
+            kc_pitch = value(params, P.kc_pitch, k, w) * compensation_ramp(params, wind_filtered)
+            beta_c = pitch_compensation(kc_pitch, rate)
         lower = peak_shaving.update(params, state, wind_filtered) if use_peak_shaving else params[P.pitch_min]
         target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)
         state[S.pitch_unlimited] = target

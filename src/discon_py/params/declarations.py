@@ -370,6 +370,14 @@ PARAMETERS: tuple[Parameter, ...] = (
        "generator torque compensation gain k_c,tau = m_tau gamma_c,tau per operating point",
        [0.0], capacity=_S, same_length_as="controller.schedule.pitch", minimum=-TORQUE_GAIN_MAX,
        maximum=TORQUE_GAIN_MAX),
+    _nonneg("controller.schedule", "compensation_ramp_start", "m/s",
+            "filtered estimated wind speed below which the blade pitch compensation gain k_c,beta is zero (below "
+            "rated a pitch-up only costs energy; the torque compensation is not ramped); from there to "
+            "compensation_ramp_end it rises on ROSCO's cubic ramp to its scheduled value (0 with "
+            "compensation_ramp_end 0: no ramp, the gain applies at every wind speed)", 0.0, maximum=100.0),
+    _nonneg("controller.schedule", "compensation_ramp_end", "m/s",
+            "filtered estimated wind speed above which the pitch compensation gain has its full scheduled value "
+            "(0 = no ramp)", 0.0, maximum=100.0),
     _nonneg("controller.schedule", "input_filter_frequency", "rad/s",
             "low-pass on the previous pitch command that indexes the schedule (0 = off)", 0.0,
             name_="schedule_filter_frequency"),

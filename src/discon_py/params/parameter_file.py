@@ -310,6 +310,10 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
         raise ParameterError(source, "controller.ipc.ramp_end_wind_speed",
                              f"a value >= controller.ipc.ramp_start_wind_speed ({v['ipc_ramp_start']})",
                              v["ipc_ramp_end"])
+    if v["compensation_ramp_end"] < v["compensation_ramp_start"]:
+        raise ParameterError(source, "controller.schedule.compensation_ramp_end",
+                             f"a value >= controller.schedule.compensation_ramp_start "
+                             f"({v['compensation_ramp_start']})", v["compensation_ramp_end"])
     if v["ipc_mode"] != "none" and v["pitch_actuator_model"] != "none":
         raise ParameterError(source, "controller.pitch_actuator.model",
                              "none with controller.ipc.mode on (the actuator model runs on the collective command; "

@@ -41,3 +41,20 @@ def value(params, y_base, k, w):
     if n == 1:
         return params[y_base + 1]
     return (1.0 - w) * params[y_base + 1 + k] + w * params[y_base + 2 + k]
+
+
+@per_step
+def sigma(x, x0, x1, y0, y1):
+    """ROSCO's cubic ramp from (x0, y0) to (x1, y1) with zero slope at both ends."""
+    if x < x0:
+        return y0
+    if x > x1:
+        return y1
+    if x1 <= x0:
+        return y1
+    d3 = (x0 - x1) ** 3
+    a3 = 2.0 / d3
+    a2 = -3.0 * (x0 + x1) / d3
+    a1 = 6.0 * x1 * x0 / d3
+    a0 = (x0 - 3.0 * x1) * x0 * x0 / d3
+    return (a3 * x ** 3 + a2 * x * x + a1 * x + a0) * (y1 - y0) + y0

@@ -54,6 +54,7 @@ from ..jit import per_step, per_step_inline
 from ..signals import I
 from ..state import BIQUAD_SIZE, S
 from . import filters
+from .gain_schedule import sigma
 
 NONE = enum_index("ipc_mode", "none")
 ONE_P = enum_index("ipc_mode", "1p")
@@ -71,23 +72,6 @@ _IN_MOMENT_1 = int(I.blade_root_moment_1)
 def clamp(x, lower, upper):
     """min(max(x, lower), upper): ROSCO's order, so crossed limits give ``upper``."""
     return min(max(x, lower), upper)
-
-
-@per_step
-def sigma(x, x0, x1, y0, y1):
-    """ROSCO's cubic ramp from (x0, y0) to (x1, y1) with zero slope at both ends."""
-    if x < x0:
-        return y0
-    if x > x1:
-        return y1
-    if x1 <= x0:
-        return y1
-    d3 = (x0 - x1) ** 3
-    a3 = 2.0 / d3
-    a2 = -3.0 * (x0 + x1) / d3
-    a1 = 6.0 * x1 * x0 / d3
-    a0 = (x0 - 3.0 * x1) * x0 * x0 / d3
-    return (a3 * x ** 3 + a2 * x * x + a1 * x + a0) * (y1 - y0) + y0
 
 
 @per_step

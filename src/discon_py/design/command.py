@@ -1,0 +1,159 @@
+"""``discon-py init MODEL.fst -o turbine.yaml [--rosco DISCON.IN] [--plant PLANT.yaml] ...``: a controller
+designed for an OpenFAST floating model.
+
+1. The plant: ``discon-py identify`` of the model (written beside the output as ``<stem>.plant.yaml``), the
+   controller's structure and ratings from the model's ROSCO DISCON.IN converted (or ``--plant``: an
+   identified file made before, no OpenFAST run).
+2. The derived inputs (:mod:`.rules`), then the optimizer's (:mod:`.optimizer`) on the built-in simulator
+   over the training winds (:class:`.objective.TrainingCases`) against the declared objective
+   (:class:`.objective.Objective`).
+3. The file: the best controller, and in its ``provenance`` the objective, the training cases, every
+   derived value with its rule, every chosen value with its bounds and start, and the optimizer's trace.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+
+def _identified_plant(args, started: float) -> Path:
+    from ..identify.command import _default_cache, _openfast_version, controller_parameters, rosco_input
+    from ..identify.plant_file import identify, write
+    from ..openfast.deck import Deck
+    from ..openfast.discovery import find_openfast
+    output = Path(args.output)
+    plant = output.with_name(output.stem + ".plant.yaml")
+    deck = Deck.read(args.model)
+    controller = controller_parameters(deck, args.rosco, args.table, None)
+    exe = find_openfast()
+
+    def report(name: str, reused: bool) -> None:
+        if not args.no_progress:
+            print(f"  identify: {'reused' if reused else 'ran'} {name} ({time.perf_counter() - started:.0f} s)",
+                  file=sys.stderr, flush=True)
+    ident = identify(args.model, controller, Path(args.cache) if args.cache else _default_cache(), exe, report,
+                     rosco_input(deck, args.rosco), workers=max(1, int(args.jobs or os.cpu_count() or 1)))
+    data_dir = Path(args.data_dir) if args.data_dir else output.parent / "data"
+    return write(ident, controller, plant, None, _openfast_version(exe), data_dir)
+
+
+def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, training, objective,
+                evaluations: int, workers: int | None, progress=None) -> tuple[Path, Any]:
+    """Design from an identified plant file and write the controller file (validated, then renamed into place)."""
+    from ..params import parameter_file
+    from ..params.parameter_file import PROVENANCE, from_dict
+    from . import optimizer, space
+    from .rules import RULES
+    output = Path(output).resolve()
+    output.parent.mkdir(parents=True, exist_ok=True)
+    base = parameter_file.load(plant_path)
+    ruled, derived = space.with_rules(base)
+    with tempfile.TemporaryDirectory(dir=output.parent, prefix=".init-") as tmp:
+        ruled_path = Path(tmp) / "ruled.yaml"
+        ruled.write(ruled_path)
+        result = optimizer.optimise(ruled, str(ruled_path), training, objective, evaluations, workers, progress)
+    final = space.controller(ruled, result.best_point)
+    if "torque_transition_kp" in final.values and final.values["torque_law"] == "tsr_tracking":
+        derived.update({k: final.values[k] for k in ("torque_transition_kp", "torque_transition_ki",
+                                                     "tsr_reference_frequency")})
+    derived["compensation_ramp_start"] = final.values["compensation_ramp_start"]
+    derived["compensation_ramp_end"] = final.values["compensation_ramp_end"]
+    provenance = dict(base.provenance.raw)
+    cases = [c for c in provenance.get("training_cases", [])]
+    cases += [{"wind_speed": v, "seed": s, "use": "design (built-in simulator wind)"} for v, s in training.cases()]
+    provenance["training_cases"] = cases
+    provenance["generated_by"] = "discon-py init"
+    provenance["plant"] = os.path.relpath(Path(plant_path).resolve(), output.parent)
+    provenance["design"] = {
+        "objective": {**objective.to_dict(), "definition": "J = -100 (E/E0 - 1) + tower_del_weight 100 (D/D0 - 1) "
+                      "+ pitch_travel_weight 100 (T/T0 - 1) + constraint_weight 100 [max(0, o/o0 - 1) + "
+                      "max(0, p/p0 - 1)], reference 0 = the start point (discon_py.design.objective)"},
+        "training": training.to_dict(),
+        "derived": {k: {"value": v, "rule": RULES.get(k, _RAMP_RULES.get(k, "set by discon_py.design.space"))}
+                    for k, v in derived.items()},
+        "chosen": {var.name: {"value": result.best_point[var.name], "bounds": [var.lower, var.upper],
+                              "start": var.start, "meaning": var.meaning} for var in result.variables},
+        "optimizer": {"method": "CMA-ES (cma)", "seed": optimizer.SEED, "sigma0": optimizer.SIGMA0,
+                      "evaluations": result.evaluations, "merit": result.best_merit},
+        "reference_figures": result.reference.figures(),
+        "result_figures": result.best.figures(),
+        "trace": result.trace,
+    }
+    data = final.to_dict()
+    for key in ("turbine.performance_table", "platform.wave_excitation_file"):
+        section, name = key.split(".")
+        path = final.path_of(name)
+        if path is not None:
+            data[section][name] = str(path)
+    data[PROVENANCE] = _plain(provenance)
+    ps = from_dict(data, source=str(output), base_dir=output.parent)  # refused before anything is written
+    with tempfile.NamedTemporaryFile("w", dir=output.parent, prefix=output.name, suffix=".tmp", delete=False) as f:
+        tmp = Path(f.name)
+    try:
+        ps.write(tmp, header=f"Controller designed by `discon-py init` on the plant {provenance['plant']}\n"
+                             "(provenance.design: the objective, the training winds, every derived and chosen value, "
+                             "the optimizer's trace; do not edit by hand)")
+        os.replace(tmp, output)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return output, result
+
+
+_RAMP_RULES = {"compensation_ramp_start": "ramp_start_ratio x turbine.rated_wind_speed (chosen)",
+               "compensation_ramp_end": "compensation_ramp_start + ramp_width_ratio x turbine.rated_wind_speed "
+                                        "(chosen)",
+               "pi_mode": "one (omega_pi, zeta_pi): the optimizer's", "compensation": "pitch (platform damping)",
+               "m_beta_min": "the m_beta bound of the optimizer", "peak_shaving": "on: the thrust peak is shaved"}
+
+
+def _plain(x):
+    """YAML-safe builtins (numpy scalars and tuples made plain)."""
+    import numpy as np
+    if isinstance(x, dict):
+        return {str(k): _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, np.generic):
+        return x.item()
+    return x
+
+
+def cli_init(args: argparse.Namespace) -> int:
+    from ..errors import ParameterError, TuningError, error_message
+    from ..openfast.deck import DeckError
+    from ..openfast.run import OpenFASTError
+    from ..identify.experiments import IdentificationError
+    from ..params import parameter_file
+    from . import site
+    from .objective import Objective, TrainingCases
+    started = time.perf_counter()
+    try:
+        plant = Path(args.plant) if args.plant else _identified_plant(args, started)
+        base = parameter_file.load(plant)
+        v = base.values
+        seeds = tuple(int(s) for s in args.seeds) if args.seeds else (101, 102)
+        training = TrainingCases.spanning(float(v["cut_in_wind_speed"]), float(v["cut_out_wind_speed"]),
+                                          seeds=seeds, duration=float(args.duration))
+        objective = Objective(mean_wind=site.mean_wind_of(args.wind_class))
+
+        def progress(done: int, total: int, best: float) -> None:
+            if not args.no_progress:
+                print(f"  design: {done}/{total} candidates, best J {best:.3f} "
+                      f"({time.perf_counter() - started:.0f} s)", file=sys.stderr, flush=True)
+        path, result = design_file(plant, args.output, training, objective, int(args.evaluations), args.jobs,
+                                   progress)
+    except (ParameterError, TuningError, DeckError, IdentificationError, OpenFASTError, OSError, ValueError,
+            RuntimeError) as e:
+        print(error_message("init", e), file=sys.stderr)
+        return 2
+    ref, best = result.reference, result.best
+    print(f"wrote {path}: J {result.best_merit:.3f} after {result.evaluations} candidates in "
+          f"{time.perf_counter() - started:.0f} s; against the start: energy {best.energy / ref.energy:.4f}x, "
+          f"tower DEL {best.tower_del / ref.tower_del:.4f}x, pitch travel "
+          f"{best.pitch_travel_rate / ref.pitch_travel_rate:.3f}x (built-in simulator, training winds)")
+    return 0

@@ -1,0 +1,113 @@
+"""CMA-ES over the design variables (:mod:`.space`) on the built-in simulator, deterministic.
+
+Why CMA-ES (the ``cma`` package, N. Hansen's reference implementation): the figure of merit is a
+simulation over turbulent cases, so it has no gradient and is rugged at the scale of one gust; there are
+six to eight bounded, differently scaled variables; and the population of one generation runs in
+parallel.  CMA-ES is the standard derivative-free method for that regime; it is given the variables
+scaled to [0, 1] of their bounds, a fixed seed and a fixed budget, so the same command gives the same
+file.  (scipy's Nelder-Mead is serial and stalls on such surfaces; Bayesian optimisers (optuna) cost more
+per point than a simulation here.)
+
+Each candidate is tuned and flown on every training case in a worker process; the reference for J is the
+start point's evaluation.
+"""
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from . import objective as obj
+from . import space
+
+#: CMA-ES: the initial step in units of each variable's range
+SIGMA0 = 0.25
+#: the seed of CMA-ES's sampler
+SEED = 20261225
+
+_worker: dict[str, Any] = {}  # the worker process's parameter set and winds (set once by _start_worker)
+
+
+def _start_worker(ruled_path: str, base_dir: str, training: obj.TrainingCases) -> None:
+    from ..params import parameter_file
+    from ..sim.wind import for_turbine
+    ruled = parameter_file.load(ruled_path)
+    _worker["ruled"] = ruled
+    _worker["training"] = training
+    _worker["winds"] = {(v, s): for_turbine(ruled, v, s, training.duration, turbulence_class=training.turbulence_class)
+                        for v, s in training.cases()}
+
+
+def _evaluate_in_worker(point: dict[str, float]) -> list[dict[str, float]]:
+    from ..errors import ParameterError, TuningError
+    from ..sim.simulator import simulate
+    ruled, training = _worker["ruled"], _worker["training"]
+    try:
+        ps = space.controller(ruled, point)
+    except (TuningError, ParameterError) as e:
+        return [{"wind_speed": v, "seed": s, "failed": 1.0, "error": str(e)} for v, s in training.cases()]
+    rated = float(ps.values["rated_rotor_speed"]) * float(ps.values["gearbox_ratio"])
+    out = []
+    for v, s in training.cases():
+        ts = simulate(ps, _worker["winds"][(v, s)], training.duration)
+        figures = obj.case_figures(ts, rated, training.discard)
+        out.append({"wind_speed": v, "seed": s, **figures})
+    return out
+
+
+@dataclass
+class Result:
+    variables: tuple[space.Variable, ...]
+    best_point: dict[str, float]
+    best_merit: float
+    best: obj.Evaluation
+    reference: obj.Evaluation
+    trace: list[dict[str, Any]] = field(default_factory=list)
+    evaluations: int = 0
+
+
+def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj.Objective,
+             evaluations: int = 200, workers: int | None = None,
+             progress: Callable[[int, int, float], None] | None = None) -> Result:
+    """Run CMA-ES from the variables' starts for ``evaluations`` candidates (whole generations)."""
+    import cma
+    names = space.variables(ruled)
+    v = ruled.values
+    cut_in, cut_out = float(v["cut_in_wind_speed"]), float(v["cut_out_wind_speed"])
+    start = np.array([var.unit(var.start) for var in names])
+    workers = max(1, int(workers or os.cpu_count() or 1))
+    trace: list[dict[str, Any]] = []
+    with ProcessPoolExecutor(workers, initializer=_start_worker,
+                             initargs=(ruled_path, str(ruled.base_dir), training)) as pool:
+        def evaluate(units_list):
+            points = [space.point_of(names, u) for u in units_list]
+            return points, [obj.aggregate(cases, training.speeds, objective, cut_in, cut_out)
+                            for cases in pool.map(_evaluate_in_worker, points)]
+        _, (reference,) = evaluate([start])
+        if reference.failed:
+            bad = [c for c in reference.cases if c.get("failed")]
+            raise RuntimeError(f"the start design fails on the built-in simulator at {bad[0]['wind_speed']:g} m/s, "
+                               f"seed {bad[0]['seed']}: {bad[0].get('error', 'a fault or a non-finite state')}")
+        best_merit, best_point, best = obj.merit(reference, reference, objective), space.point_of(names, start), reference
+        es = cma.CMAEvolutionStrategy(start.tolist(), SIGMA0, {"bounds": [0.0, 1.0], "seed": SEED, "verbose": -9,
+                                                               "maxfevals": evaluations})
+        done = 1
+        while not es.stop() and done < evaluations:
+            units = es.ask()
+            points, evs = evaluate(units)
+            merits = [obj.merit(e, reference, objective) for e in evs]
+            es.tell(units, merits)
+            done += len(units)
+            k = int(np.argmin(merits))
+            if merits[k] < best_merit:
+                best_merit, best_point, best = merits[k], points[k], evs[k]
+            trace.append({"generation": len(trace) + 1, "evaluations": done, "best_merit": float(min(merits)),
+                          "median_merit": float(np.median(merits)), "sigma": float(es.sigma),
+                          "best_so_far": float(best_merit)})
+            if progress is not None:
+                progress(done, evaluations, best_merit)
+    return Result(names, best_point, best_merit, best, reference, trace, done)

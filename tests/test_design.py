@@ -1,0 +1,187 @@
+"""discon-py init's design: the site's weights, the derived inputs' rules, the objective, the pitch
+compensation's wind ramp in the law, and a small deterministic design on the identified IEA 15 MW plant."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+from conftest import PARAMS
+
+from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
+from discon_py.design import objective as obj, rules, site, space
+from discon_py.design.command import design_file
+from discon_py.harness.controller import Controller
+from discon_py.law.blocks.parallel_compensation import ramp
+from discon_py.params.parameter_file import load
+from discon_py.params.record import P
+from discon_py.tuning.linear_model import drivetrain_inertia
+
+PLANT = PARAMS / "identified" / "iea15mw_volturnus.yaml"
+
+
+@pytest.fixture(scope="module")
+def plant():
+    return load(PLANT)
+
+
+# ------------------------------------------------------------------ site
+def test_rayleigh_bins_sum_to_the_production_share():
+    w = site.bin_weights([4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24], 10.0, 3.0, 25.0)
+    expected = math.exp(-math.pi / 4 * 0.3 ** 2) - math.exp(-math.pi / 4 * 2.5 ** 2)
+    assert w.sum() == pytest.approx(expected, rel=1e-12)
+    # the bin of 10 m/s spans 9-11 m/s
+    assert w[3] == pytest.approx(math.exp(-math.pi / 4 * 0.81) - math.exp(-math.pi / 4 * 1.21), rel=1e-12)
+    assert np.argmax(w) in (2, 3)  # the mode of a Rayleigh with mean 10 m/s is 8 m/s
+
+
+def test_site_refuses_bad_grids_and_classes():
+    with pytest.raises(ValueError, match="increasing"):
+        site.bin_weights([6, 4], 10.0, 3.0, 25.0)
+    with pytest.raises(ValueError, match="within cut-in"):
+        site.bin_weights([2, 4], 10.0, 3.0, 25.0)
+    assert site.mean_wind_of("ii") == 8.5 and site.mean_wind_of("9.2") == 9.2
+    with pytest.raises(ValueError, match="I, II, III"):
+        site.mean_wind_of("IV")
+
+
+# ------------------------------------------------------------------ rules
+def test_region2_torque_holds_the_optimal_tip_speed_ratio(plant):
+    v = plant.values
+    surfaces = RotorSurfaces(plant.rotor_performance())
+    cp_max, tsr, beta = rules.optimal_point(surfaces, float(v["pitch_min"]))
+    assert beta >= v["pitch_min"] and 0.4 < cp_max < 0.6 and 7.0 < tsr < 11.0
+    # no tabulated point at an allowed pitch beats the smooth optimum
+    perf = surfaces.performance
+    allowed = perf.cp[:, perf.pitch >= v["pitch_min"]]
+    assert cp_max >= np.nanmax(allowed) - 1e-12
+    derived = rules.region2_torque(v, surfaces)
+    # in steady wind at lambda*: the aerodynamic torque equals k omega_g^2 N_g (low-speed shaft)
+    aero = RotorAerodynamics(surfaces, v["rotor_radius"], v["air_density"])
+    wind = 8.0
+    omega_r = tsr * wind / v["rotor_radius"]
+    tau_a = float(aero.torque(omega_r, wind, beta))
+    g = v["gearbox_ratio"]
+    assert derived["k_omega2"] * (g * omega_r) ** 2 * g == pytest.approx(tau_a, rel=1e-3)
+
+
+def test_filter_rules_follow_the_tower_and_platform(plant):
+    v = plant.values
+    f = rules.filters(v)
+    assert f["speed_filter_frequency"] == pytest.approx(v["tower_frequency"] / 2)
+    assert f["schedule_filter_frequency"] == pytest.approx(v["tower_frequency"] / 8)
+    omega_p = math.sqrt(rules.PlatformModel.from_values(v).pitch_stiffness / v["pitch_inertia"])
+    assert f["platform_rate_hpf_frequency"] == pytest.approx(omega_p / 20)
+    with pytest.raises(rules.TuningError, match="tower_frequency"):
+        rules.filters({**v, "tower_frequency": 0.0})
+
+
+def test_torque_pi_places_the_drivetrain_poles(plant):
+    v = plant.values
+    surfaces = RotorSurfaces(plant.rotor_performance())
+    omega, zeta = 0.15, 0.9
+    g = rules.torque_pi(v, surfaces, omega, zeta)
+    _, tsr, beta = rules.optimal_point(surfaces, float(v["pitch_min"]))
+    aero = RotorAerodynamics(surfaces, v["rotor_radius"], v["air_density"])
+    wind = rules.REGION2_WIND_RATIO * v["rated_wind_speed"]
+    q_omega = float(aero.partials(tsr * wind / v["rotor_radius"], wind, beta).dtorque_domega)
+    j, n = drivetrain_inertia(v), v["gearbox_ratio"]
+    # the closed loop s^2 - (Q_omega + N^2 kp)/J s - N^2 ki / J has the requested poles
+    poles = np.roots([1.0, -(q_omega + n * n * g["torque_transition_kp"]) / j, -n * n * g["torque_transition_ki"] / j])
+    assert np.abs(poles) == pytest.approx([omega, omega], rel=1e-9)
+    assert -poles.real == pytest.approx([zeta * omega, zeta * omega], rel=1e-9)
+    assert g["torque_transition_kp"] < 0 and g["torque_transition_ki"] < 0
+    with pytest.raises(rules.TuningError, match="omega_vs"):
+        rules.torque_pi(v, surfaces, 0.0, zeta)
+
+
+# -------------------------------------------------------------- objective
+def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0):
+    return {"wind_speed": v, "seed": 1, "power_mean": power, "tower_del": tower, "pitch_travel": travel,
+            "seconds": 100.0, "overspeed": overspeed, "platform_pitch_max": tilt, "failed": failed}
+
+
+def test_aggregate_weights_bins_and_merit_counts_each_term():
+    o = obj.Objective(mean_wind=10.0)
+    speeds = [6.0, 12.0]
+    ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o, 3.0, 25.0)
+    w = site.bin_weights(speeds, 10.0, 3.0, 25.0)
+    assert ref.energy == pytest.approx(w[0] * 2e6 + w[1] * 1.5e7)
+    assert ref.tower_del == pytest.approx(((w[0] * 4e7 ** 4 + w[1] * 6e7 ** 4) / w.sum()) ** 0.25)
+    assert ref.pitch_travel_rate == pytest.approx((w[0] * 0.01 + w[1] * 0.03) / w.sum())
+    assert obj.merit(ref, ref, o) == 0.0
+    richer = obj.aggregate([_case(6.0, 2.02e6, 4e7, 1.0), _case(12.0, 1.515e7, 6e7, 3.0)], speeds, o, 3.0, 25.0)
+    assert obj.merit(richer, ref, o) == pytest.approx(-1.0)  # 1 % more energy
+    calmer = obj.aggregate([_case(6.0, 2e6, 3.6e7, 1.0), _case(12.0, 1.5e7, 5.4e7, 3.0)], speeds, o, 3.0, 25.0)
+    assert obj.merit(calmer, ref, o) == pytest.approx(-o.tower_del_weight * 10.0)  # 10 % less DEL
+    faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o,
+                           3.0, 25.0)
+    assert obj.merit(faster, ref, o) == pytest.approx(o.constraint_weight * 100 * (1.21 / 1.1 - 1))
+    broken = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, failed=1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o,
+                           3.0, 25.0)
+    assert broken.failed and obj.merit(broken, ref, o) == obj.FAILED
+
+
+def test_training_cases_span_cut_in_to_cut_out():
+    t = obj.TrainingCases.spanning(3.0, 25.0, seeds=(7,))
+    assert t.speeds == (4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0)
+    assert t.cases()[0] == (4.0, 7)
+
+
+# ------------------------------------------------------- the law's ramp
+def test_pitch_compensation_ramp_fades_in_with_the_estimated_wind(plant):
+    ps = plant.replace(compensation_ramp_start=9.0, compensation_ramp_end=11.0)
+    rec = ps.record()
+    assert ramp(rec, 8.0) == 0.0 and ramp(rec, 12.0) == 1.0 and ramp(rec, 10.0) == pytest.approx(0.5)
+    assert ramp(plant.record(), 3.0) == 1.0  # no ramp: the gain applies everywhere
+    with pytest.raises(Exception, match="compensation_ramp_end"):
+        plant.replace(compensation_ramp_start=9.0, compensation_ramp_end=8.0)
+
+
+def test_ramp_removes_the_pitch_compensation_below_rated(plant):
+    """Below rated (the speed under its reference, the PI on its minimum) a platform rate pitches the
+    blades only without the ramp."""
+    v = plant.values
+    dt = 0.0125
+    wr = v["rated_rotor_speed"] * v["gearbox_ratio"]
+
+    def pitches(ps):
+        c = Controller(ps)
+        out = []
+        for k in range(1600):
+            rate = 0.01 * math.sin(2 * math.pi * k * dt / 25.0)
+            w = 0.75 * wr  # region 2: the rotor on k omega^2, the estimated wind near 7.5 m/s
+            out.append(c.step(time=k * dt, dt=dt, generator_speed=w, rotor_speed=w / v["gearbox_ratio"],
+                              blade_pitch=0.0, generator_power=0.95 * v["k_omega2"] * w ** 3,
+                              generator_torque=v["k_omega2"] * w ** 2, platform_pitch_rate=rate, hub_wind_speed=7.5))
+        return np.array([o["pitch_command"] for o in out]), np.array([o["pitch_compensation"] for o in out])
+    free, free_c = pitches(plant.replace(compensation_ramp_start=0.0, compensation_ramp_end=0.0))
+    ramped, ramped_c = pitches(plant.replace(compensation_ramp_start=9.0, compensation_ramp_end=11.0))
+    assert np.max(free) > 0.01 and np.max(np.abs(free_c)) > 0.01  # without the ramp the blades pitch up
+    assert np.all(ramped_c == 0.0)                                 # with it the compensation is off below rated
+    assert np.max(ramped) < 1e-3 < np.max(free)
+
+
+# -------------------------------------------------------- a small design
+def test_design_is_deterministic_and_records_its_provenance(tmp_path, plant):
+    training = obj.TrainingCases((8.0, 14.0), seeds=(3,), duration=160.0, discard=60.0)
+    files = []
+    for name in ("a", "b"):
+        path, result = design_file(PLANT, tmp_path / name / "t.yaml", training, obj.Objective(), evaluations=7,
+                                   workers=2)
+        files.append(path.read_text())
+    assert files[0] == files[1]
+    data = yaml.safe_load(files[0])
+    design = data["provenance"]["design"]
+    assert set(design["chosen"]) == {var.name for var in space.variables(plant)}
+    for name, entry in design["chosen"].items():
+        assert entry["bounds"][0] <= entry["value"] <= entry["bounds"][1], name
+    assert design["derived"]["k_omega2"]["rule"].startswith("rho pi R^5")
+    assert design["optimizer"]["evaluations"] >= 7 and design["trace"]
+    assert design["optimizer"]["merit"] <= 0.0  # never worse than the start it is measured against
+    cases = data["provenance"]["training_cases"]
+    assert {"wind_speed": 8.0, "seed": 3, "use": "design (built-in simulator wind)"} in cases
+    ps = load(tmp_path / "a" / "t.yaml")
+    assert ps.values["compensation_ramp_end"] > ps.values["compensation_ramp_start"] > 0.0
+    assert ps.provenance.is_training(14.0, 3) and not ps.provenance.is_training(14.0, 2001)
