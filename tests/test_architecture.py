@@ -30,7 +30,8 @@ ALLOWED = {
                  "cli_values"},
     "identify": {"aero", "openfast", "rosco", "sim", "plant", "params", "errors"},
     # the controller designed on the identified plant: tuning's rules, then the built-in simulator in the loop
-    "design": {"aero", "identify", "openfast", "sim", "plant", "tuning", "params", "errors"},
+    "design": {"aero", "identify", "openfast", "rosco", "harness", "law", "sim", "plant", "tuning", "params",
+               "errors"},
     "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "design",
             "errors", "cli_values"},
     # the documentation's generated reference pages read the stages they describe

@@ -3,6 +3,7 @@ compensation's wind ramp in the law, and a small deterministic design on the ide
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -97,9 +98,10 @@ def test_torque_pi_places_the_drivetrain_poles(plant):
 
 
 # -------------------------------------------------------------- objective
-def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0):
+def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0, speed_std=0.05):
     return {"wind_speed": v, "seed": 1, "power_mean": power, "tower_del": tower, "pitch_travel": travel,
-            "seconds": 100.0, "overspeed": overspeed, "platform_pitch_max": tilt, "failed": failed}
+            "seconds": 100.0, "overspeed": overspeed, "platform_pitch_max": tilt, "failed": failed,
+            "speed_std": speed_std}
 
 
 def test_aggregate_weights_bins_and_merit_counts_each_term():
@@ -115,9 +117,19 @@ def test_aggregate_weights_bins_and_merit_counts_each_term():
     assert obj.merit(richer, ref, o) == pytest.approx(-1.0)  # 1 % more energy
     calmer = obj.aggregate([_case(6.0, 2e6, 3.6e7, 1.0), _case(12.0, 1.5e7, 5.4e7, 3.0)], speeds, o, 3.0, 25.0)
     assert obj.merit(calmer, ref, o) == pytest.approx(-o.tower_del_weight * 10.0)  # 10 % less DEL
+    assert obj.merit(calmer, ref, o) == pytest.approx(-2.0)
     faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o,
                            3.0, 25.0)
     assert obj.merit(faster, ref, o) == pytest.approx(o.constraint_weight * 100 * (1.21 / 1.1 - 1))
+    # a bin short of the reference's power costs steeply even when the range's energy is up
+    shifted = obj.aggregate([_case(6.0, 1.98e6, 4e7, 1.0), _case(12.0, 1.6e7, 6e7, 3.0)], speeds, o, 3.0, 25.0)
+    energy = shifted.energy / ref.energy - 1.0
+    assert energy > 0 and obj.merit(shifted, ref, o) == pytest.approx(-100 * energy + o.constraint_weight * 100 * 0.01)
+    # the speed STD of a bin above the reference's and more pitch travel: soft penalties
+    busier = obj.aggregate([_case(6.0, 2e6, 4e7, 1.1, speed_std=0.06), _case(12.0, 1.5e7, 6e7, 3.3)], speeds, o,
+                           3.0, 25.0)
+    assert obj.merit(busier, ref, o) == pytest.approx(
+        o.pitch_travel_weight * 10.0 + o.soft_constraint_weight * 100 * (0.1 + 0.2 / 2))
     broken = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, failed=1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o,
                            3.0, 25.0)
     assert broken.failed and obj.merit(broken, ref, o) == obj.FAILED
@@ -185,3 +197,44 @@ def test_design_is_deterministic_and_records_its_provenance(tmp_path, plant):
     ps = load(tmp_path / "a" / "t.yaml")
     assert ps.values["compensation_ramp_end"] > ps.values["compensation_ramp_start"] > 0.0
     assert ps.provenance.is_training(14.0, 3) and not ps.provenance.is_training(14.0, 2001)
+
+
+# ------------------------------------------------------ ROSCO as the reference
+def _umaine_discon_in():
+    from conftest import missing, rosco_root
+    root = rosco_root()
+    found = sorted((root / "Examples" / "Test_Cases" / "IEA-15-240-RWT" / "IEA-15-240-RWT-UMaineSemi").glob(
+        "*DISCON.IN"))
+    if not found:
+        missing("rosco", f"the ROSCO wheel at {root} has no IEA-15-240-RWT-UMaineSemi DISCON.IN")
+    return found[0], root / "rosco" / "lib" / "libdiscon.so"
+
+
+def test_write_copy_changes_settings_and_anchors_the_table(tmp_path):
+    from discon_py.errors import ParameterError
+    from discon_py.rosco.discon_in import parse, write_copy
+    source, _ = _umaine_discon_in()
+    copy = write_copy(source, tmp_path / "sub" / "DISCON.IN", {"loggingLevel": "0", "PC_MaxPit": "1.5"})
+    d, original = parse(copy), parse(source)
+    assert d.integer("LoggingLevel") == 0 and d.number("PC_MaxPit") == 1.5
+    table = Path(d.string("PerfFileName"))
+    assert table.is_absolute() and table.is_file()
+    assert d.number("VS_Rgn2K") == original.number("VS_Rgn2K")  # the rest kept
+    assert len(copy.read_text().splitlines()) == len(source.read_text().splitlines())
+    with pytest.raises(ParameterError, match="NoSuchKey"):
+        write_copy(source, tmp_path / "x.IN", {"NoSuchKey": "1"})
+
+
+def test_rosco_flies_the_built_in_simulator(plant):
+    from discon_py.design import rosco_reference
+    discon_in, library = _umaine_discon_in()
+    training = obj.TrainingCases((16.0, 6.0), seeds=(5,), duration=220.0, discard=100.0)
+    cases = rosco_reference.evaluate(PLANT, discon_in, library, training)
+    above, below = cases
+    assert above["failed"] == 0.0 and below["failed"] == 0.0, cases
+    rated = plant.values["rated_power"]
+    assert 0.95 * rated < above["power_mean"] < 1.05 * rated      # ROSCO holds rated power above rated
+    assert above["pitch_travel"] > 0.05 and -0.1 < above["overspeed"] < 0.3
+    assert 0.05 * rated < below["power_mean"] < 0.35 * rated       # and tracks below
+    bad = rosco_reference.case(PLANT, discon_in, library.with_name("no_such_library.so"), 16.0, 5, training)
+    assert bad["failed"] == 1.0 and "ROSCO on the built-in simulator failed" in bad["error"]

@@ -43,8 +43,11 @@ def _identified_plant(args, started: float) -> Path:
 
 
 def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, training, objective,
-                evaluations: int, workers: int | None, progress=None) -> tuple[Path, Any]:
-    """Design from an identified plant file and write the controller file (validated, then renamed into place)."""
+                evaluations: int, workers: int | None, progress=None,
+                rosco: tuple[str, str] | None = None) -> tuple[Path, Any]:
+    """Design from an identified plant file and write the controller file (validated, then renamed into place);
+    ``rosco`` = (its DISCON.IN, its libdiscon.so): the reference the design is measured against (else the
+    optimizer's start)."""
     from ..params import parameter_file
     from ..params.parameter_file import PROVENANCE, from_dict
     from . import optimizer, space
@@ -56,7 +59,13 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     with tempfile.TemporaryDirectory(dir=output.parent, prefix=".init-") as tmp:
         ruled_path = Path(tmp) / "ruled.yaml"
         ruled.write(ruled_path)
-        result = optimizer.optimise(ruled, str(ruled_path), training, objective, evaluations, workers, progress)
+        reference_cases = None
+        if rosco is not None:
+            from . import rosco_reference
+            reference_cases = rosco_reference.evaluate(plant_path, rosco[0], rosco[1], training,
+                                                       workers=max(1, int(workers or os.cpu_count() or 1)))
+        result = optimizer.optimise(ruled, str(ruled_path), training, objective, evaluations, workers, progress,
+                                    reference_cases)
     final = space.controller(ruled, result.best_point)
     if "torque_transition_kp" in final.values and final.values["torque_law"] == "tsr_tracking":
         derived.update({k: final.values[k] for k in ("torque_transition_kp", "torque_transition_ki",
@@ -70,9 +79,10 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     provenance["generated_by"] = "discon-py init"
     provenance["plant"] = os.path.relpath(Path(plant_path).resolve(), output.parent)
     provenance["design"] = {
-        "objective": {**objective.to_dict(), "definition": "J = -100 (E/E0 - 1) + tower_del_weight 100 (D/D0 - 1) "
-                      "+ pitch_travel_weight 100 (T/T0 - 1) + constraint_weight 100 [max(0, o/o0 - 1) + "
-                      "max(0, p/p0 - 1)], reference 0 = the start point (discon_py.design.objective)"},
+        "objective": {**objective.to_dict(), "definition": "J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) "
+                      "+ pitch_travel_weight 100 (T/T_R - 1) + constraint_weight 100 [per-bin power, peaks] "
+                      "+ soft_constraint_weight 100 [pitch travel, per-bin speed STD], R the reference "
+                      "(discon_py.design.objective)"},
         "training": training.to_dict(),
         "derived": {k: {"value": v, "rule": RULES.get(k, _RAMP_RULES.get(k, "set by discon_py.design.space"))}
                     for k, v in derived.items()},
@@ -80,7 +90,9 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
                               "start": var.start, "meaning": var.meaning} for var in result.variables},
         "optimizer": {"method": "CMA-ES (cma)", "seed": optimizer.SEED, "sigma0": optimizer.SIGMA0,
                       "evaluations": result.evaluations, "merit": result.best_merit},
-        "reference_figures": result.reference.figures(),
+        "reference": {"name": result.reference_name, "what": _REFERENCE[result.reference_name],
+                      "figures": result.reference.figures()},
+        "start_figures": result.start.figures(),
         "result_figures": result.best.figures(),
         "trace": result.trace,
     }
@@ -104,6 +116,10 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     return output, result
 
 
+_REFERENCE = {"rosco": "the model's ROSCO DISCON.IN with ROSCO's libdiscon.so on the built-in simulator, on the "
+                       "training winds (discon_py.design.rosco_reference)",
+              "start": "the optimizer's start point (no ROSCO to compare against)"}
+
 _RAMP_RULES = {"compensation_ramp_start": "ramp_start_ratio x turbine.rated_wind_speed (chosen)",
                "compensation_ramp_end": "compensation_ramp_start + ramp_width_ratio x turbine.rated_wind_speed "
                                         "(chosen)",
@@ -121,6 +137,24 @@ def _plain(x):
     if isinstance(x, np.generic):
         return x.item()
     return x
+
+
+def _rosco_reference_inputs(args) -> tuple[str, str] | None:
+    """(DISCON.IN, libdiscon.so) of the model's ROSCO, or None with a note when ROSCO or the file is missing."""
+    from ..openfast import rosco_files
+    from ..openfast.deck import Deck
+    try:
+        library = rosco_files.library()
+    except rosco_files.RoscoNotFound as e:
+        print(f"discon-py init: note: {e}; the design is measured against its own start instead of ROSCO",
+              file=sys.stderr)
+        return None
+    path = Path(args.rosco) if args.rosco else Deck.read(args.model).model_discon_in
+    if not path.is_file():
+        print(f"discon-py init: note: no ROSCO input at {path}; the design is measured against its own start "
+              "instead of ROSCO", file=sys.stderr)
+        return None
+    return str(path), str(library)
 
 
 def cli_init(args: argparse.Namespace) -> int:
@@ -146,14 +180,15 @@ def cli_init(args: argparse.Namespace) -> int:
                 print(f"  design: {done}/{total} candidates, best J {best:.3f} "
                       f"({time.perf_counter() - started:.0f} s)", file=sys.stderr, flush=True)
         path, result = design_file(plant, args.output, training, objective, int(args.evaluations), args.jobs,
-                                   progress)
+                                   progress, _rosco_reference_inputs(args))
     except (ParameterError, TuningError, DeckError, IdentificationError, OpenFASTError, OSError, ValueError,
             RuntimeError) as e:
         print(error_message("init", e), file=sys.stderr)
         return 2
     ref, best = result.reference, result.best
     print(f"wrote {path}: J {result.best_merit:.3f} after {result.evaluations} candidates in "
-          f"{time.perf_counter() - started:.0f} s; against the start: energy {best.energy / ref.energy:.4f}x, "
+          f"{time.perf_counter() - started:.0f} s; against the {result.reference_name}: energy "
+          f"{best.energy / ref.energy:.4f}x, "
           f"tower DEL {best.tower_del / ref.tower_del:.4f}x, pitch travel "
           f"{best.pitch_travel_rate / ref.pitch_travel_rate:.3f}x (built-in simulator, training winds)")
     return 0

@@ -11,18 +11,22 @@ overspeed and peak platform pitch.  Over the range, weighted by the site's Rayle
 * pitch travel rate T = sum_i w_i travel_i / seconds_i / sum_i w_i,
 * peaks: the largest overspeed and the largest |platform pitch| over all cases.
 
-The figure of merit, minimised, in per cent of a reference design's values (E0, D0, T0, peaks0; the
-optimizer's start)::
+The figure of merit, minimised, in per cent of a reference's figures (E_R, D_R, T_R, peaks_R): the model's
+own ROSCO flown on the same training winds and plant (:mod:`.rosco_reference`), or, where there is no
+ROSCO, the optimizer's start::
 
-    J = -100 (E/E0 - 1) + tower_del_weight 100 (D/D0 - 1) + pitch_travel_weight 100 (T/T0 - 1)
-        + constraint_weight 100 [max(0, o/o0 - 1) + max(0, p/p0 - 1)]
+    J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) + pitch_travel_weight 100 (T/T_R - 1)
+        + constraint_weight 100 [sum_i max(0, bin_power_ratio_min - P_i/P_R,i)
+                                 + max(0, o/o_R - 1) + max(0, p/p_R - 1)]
+        + soft_constraint_weight 100 [max(0, T/T_R - pitch_travel_ratio_max)
+                                      + sum_i max(0, s_i/s_R,i - 1) / n]
 
-with o the peak overspeed ratio (1 + overspeed) and p the peak platform pitch: energy first (a per cent of
-energy pays for the turbine's life, a per cent of tower DEL is a small share of the tower's cost), a per
-cent of tower DEL worth ``tower_del_weight`` = 0.1 per cent of energy, a per cent of pitch travel
-``pitch_travel_weight`` = 0.02 (the bearing's and actuator's duty), and the peaks constrained to the
-reference's by a steep penalty.  A case that faults or goes non-finite
-costs :data:`FAILED`.
+with P_i the bin's mean power, o the peak overspeed ratio (1 + overspeed), p the peak platform pitch, s_i
+the bin's generator speed STD and n the number of bins.  Energy first: no bin may make less power than the
+reference (a steep penalty), and over the range a per cent of energy counts 1, a per cent of lifetime tower
+DEL ``tower_del_weight`` = 0.2 and a per cent of pitch travel ``pitch_travel_weight`` = 0.02; the peaks are
+held to the reference's (steep), the pitch travel to ``pitch_travel_ratio_max`` times it and each bin's
+speed STD to the reference's (soft).  A case that faults or goes non-finite costs :data:`FAILED`.
 """
 from __future__ import annotations
 
@@ -70,9 +74,12 @@ class Objective:
     """The weights of J (module docstring) and the site."""
 
     mean_wind: float = site.CLASS_MEAN_WIND["I"]
-    tower_del_weight: float = 0.1
+    tower_del_weight: float = 0.2
     pitch_travel_weight: float = 0.02
     constraint_weight: float = 10.0
+    soft_constraint_weight: float = 1.0
+    bin_power_ratio_min: float = 1.0
+    pitch_travel_ratio_max: float = 1.0
     woehler_exponent: float = 4.0
 
     def to_dict(self) -> dict[str, Any]:
@@ -119,13 +126,14 @@ def aggregate(cases: list[dict[str, float]], speeds: list[float], objective: Obj
         return ev
     bins = sorted(set(float(s) for s in speeds))
     w = site.bin_weights(bins, objective.mean_wind, cut_in, cut_out)
-    per_bin = {k: [] for k in ("power_mean", "tower_del", "travel_rate")}
+    per_bin = {k: [] for k in ("power_mean", "tower_del", "travel_rate", "speed_std")}
     for v in bins:
         here = [c for c in cases if c["wind_speed"] == v]
         per_bin["power_mean"].append(float(np.mean([c["power_mean"] for c in here])))
         m = objective.woehler_exponent
         per_bin["tower_del"].append(float(np.mean([c["tower_del"] ** m for c in here]) ** (1.0 / m)))
         per_bin["travel_rate"].append(float(np.mean([c["pitch_travel"] / c["seconds"] for c in here])))
+        per_bin["speed_std"].append(float(np.mean([c["speed_std"] for c in here])))
     p, d, t = (np.asarray(per_bin[k]) for k in ("power_mean", "tower_del", "travel_rate"))
     m = objective.woehler_exponent
     ev.energy = float(np.sum(w * p))
@@ -141,10 +149,15 @@ def merit(ev: Evaluation, reference: Evaluation, objective: Objective) -> float:
     """J of ``ev`` against ``reference`` (module docstring); :data:`FAILED` for a failed candidate."""
     if ev.failed or not np.isfinite([ev.energy, ev.tower_del, ev.pitch_travel_rate]).all():
         return FAILED
+    o = objective
+    travel = ev.pitch_travel_rate / reference.pitch_travel_rate if reference.pitch_travel_rate > 0.0 else 1.0
     j = -100.0 * (ev.energy / reference.energy - 1.0)
-    j += objective.tower_del_weight * 100.0 * (ev.tower_del / reference.tower_del - 1.0)
-    if reference.pitch_travel_rate > 0.0:
-        j += objective.pitch_travel_weight * 100.0 * (ev.pitch_travel_rate / reference.pitch_travel_rate - 1.0)
-    over = max(0.0, (1.0 + ev.peak_overspeed) / (1.0 + reference.peak_overspeed) - 1.0)
-    tilt = max(0.0, ev.peak_platform_pitch / reference.peak_platform_pitch - 1.0)
-    return float(j + objective.constraint_weight * 100.0 * (over + tilt))
+    j += o.tower_del_weight * 100.0 * (ev.tower_del / reference.tower_del - 1.0)
+    j += o.pitch_travel_weight * 100.0 * (travel - 1.0)
+    power = np.asarray(ev.bins["power_mean"]) / np.asarray(reference.bins["power_mean"])
+    hard = float(np.sum(np.maximum(0.0, o.bin_power_ratio_min - power)))
+    hard += max(0.0, (1.0 + ev.peak_overspeed) / (1.0 + reference.peak_overspeed) - 1.0)
+    hard += max(0.0, ev.peak_platform_pitch / reference.peak_platform_pitch - 1.0)
+    speed = np.asarray(ev.bins["speed_std"]) / np.asarray(reference.bins["speed_std"])
+    soft = max(0.0, travel - o.pitch_travel_ratio_max) + float(np.mean(np.maximum(0.0, speed - 1.0)))
+    return float(j + o.constraint_weight * 100.0 * hard + o.soft_constraint_weight * 100.0 * soft)

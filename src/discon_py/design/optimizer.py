@@ -9,7 +9,7 @@ file.  (scipy's Nelder-Mead is serial and stalls on such surfaces; Bayesian opti
 per point than a simulation here.)
 
 Each candidate is tuned and flown on every training case in a worker process; the reference for J is the
-start point's evaluation.
+model's ROSCO on the same cases (:mod:`.rosco_reference`) when given, otherwise the start point.
 """
 from __future__ import annotations
 
@@ -66,14 +66,18 @@ class Result:
     best_merit: float
     best: obj.Evaluation
     reference: obj.Evaluation
+    start: obj.Evaluation
+    reference_name: str = "start"
     trace: list[dict[str, Any]] = field(default_factory=list)
     evaluations: int = 0
 
 
 def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj.Objective,
              evaluations: int = 200, workers: int | None = None,
-             progress: Callable[[int, int, float], None] | None = None) -> Result:
-    """Run CMA-ES from the variables' starts for ``evaluations`` candidates (whole generations)."""
+             progress: Callable[[int, int, float], None] | None = None,
+             reference_cases: list[dict] | None = None) -> Result:
+    """Run CMA-ES from the variables' starts for ``evaluations`` candidates (whole generations), measured
+    against ``reference_cases`` (ROSCO's per-case figures on the training cases) or the start."""
     import cma
     names = space.variables(ruled)
     v = ruled.values
@@ -87,12 +91,20 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
             points = [space.point_of(names, u) for u in units_list]
             return points, [obj.aggregate(cases, training.speeds, objective, cut_in, cut_out)
                             for cases in pool.map(_evaluate_in_worker, points)]
-        _, (reference,) = evaluate([start])
-        if reference.failed:
-            bad = [c for c in reference.cases if c.get("failed")]
+        _, (first,) = evaluate([start])
+        if first.failed:
+            bad = [c for c in first.cases if c.get("failed")]
             raise RuntimeError(f"the start design fails on the built-in simulator at {bad[0]['wind_speed']:g} m/s, "
                                f"seed {bad[0]['seed']}: {bad[0].get('error', 'a fault or a non-finite state')}")
-        best_merit, best_point, best = obj.merit(reference, reference, objective), space.point_of(names, start), reference
+        reference, reference_name = first, "start"
+        if reference_cases is not None:
+            reference = obj.aggregate(reference_cases, training.speeds, objective, cut_in, cut_out)
+            reference_name = "rosco"
+            if reference.failed:
+                bad = [c for c in reference_cases if c.get("failed")]
+                raise RuntimeError(f"the reference (ROSCO) fails on the built-in simulator at "
+                                   f"{bad[0]['wind_speed']:g} m/s, seed {bad[0]['seed']}: {bad[0].get('error', '')}")
+        best_merit, best_point, best = obj.merit(first, reference, objective), space.point_of(names, start), first
         es = cma.CMAEvolutionStrategy(start.tolist(), SIGMA0, {"bounds": [0.0, 1.0], "seed": SEED, "verbose": -9,
                                                                "maxfevals": evaluations})
         done = 1
@@ -110,4 +122,4 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
                           "best_so_far": float(best_merit)})
             if progress is not None:
                 progress(done, evaluations, best_merit)
-    return Result(names, best_point, best_merit, best, reference, trace, done)
+    return Result(names, best_point, best_merit, best, reference, first, reference_name, trace, done)

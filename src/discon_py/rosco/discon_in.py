@@ -150,6 +150,29 @@ def parse(path: str | os.PathLike, text: str | None = None) -> DisconIn:
     return DisconIn(path, entries, title)
 
 
+def write_copy(source: str | os.PathLike, dest: str | os.PathLike, changes: dict[str, str]) -> Path:
+    """Copy the DISCON.IN ``source`` to ``dest`` with some settings' value text replaced (key -> text, keys
+    in any case; the last occurrence of a key, as ROSCO reads it) and PerfFileName made absolute, so the
+    copy works from any folder.  A key the file does not have is a :class:`ParameterError`."""
+    source, dest = Path(source), Path(dest)
+    text = read_text(source, "ROSCO DISCON.IN file", errors="replace")
+    d = parse(source, text)
+    lines = text.splitlines()
+    table = d.string("PerfFileName")
+    pending = {k.upper(): (k, v) for k, v in changes.items()}
+    if table is not None and "PERFFILENAME" not in pending:
+        pending["PERFFILENAME"] = ("PerfFileName", f'"{(source.parent / table).resolve()}"')
+    for upper, (key, value) in pending.items():
+        entry = d.entries.get(upper)
+        if entry is None:
+            raise ParameterError(str(source), key, "a setting of the file", "missing key")
+        _, _, comment = _split_outside_quotes(lines[entry.line - 1].strip())
+        lines[entry.line - 1] = f"{value:<20}!{comment}"
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    dest.write_text("\n".join(lines) + "\n")
+    return dest
+
+
 def _split_outside_quotes(line: str) -> tuple[str, bool, str]:
     quote = None
     for i, ch in enumerate(line):
