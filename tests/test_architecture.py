@@ -29,7 +29,9 @@ ALLOWED = {
     "openfast": {"aero", "discon", "harness", "rosco", "sim", "plant", "tuning", "params", "law", "errors",
                  "cli_values"},
     "identify": {"aero", "openfast", "rosco", "sim", "plant", "params", "errors"},
-    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "errors",
+    # the whole-range evaluation: OpenFAST cases on the study's executors
+    "dlc": {"openfast", "study", "sim", "discon", "params", "errors", "cli_values"},
+    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "dlc", "errors",
             "cli_values"},
     # the documentation's generated reference pages read the stages they describe
     "reference_pages": {"discon", "law", "params", "errors", "study", "openfast", "plant"},
@@ -126,7 +128,7 @@ def test_each_subpackage_imports_only_the_stages_before_it():
 
 
 @pytest.mark.parametrize("stage", ["params", "aero", "plant", "law", "tuning", "discon", "sim", "study", "rosco",
-                                   "harness", "openfast"])
+                                   "harness", "openfast", "dlc"])
 def test_every_stage_is_a_subpackage_with_a_docstring(stage):
     init = PACKAGE / stage / "__init__.py"
     assert init.exists(), f"{stage}/ is not a package"

@@ -100,6 +100,11 @@ def _cmd_upgrade(args: argparse.Namespace) -> int:
     return cli_upgrade(args)
 
 
+def _cmd_dlc(args: argparse.Namespace) -> int:
+    from .dlc.command import cli_dlc
+    return cli_dlc(args)
+
+
 def _cmd_openfast(args: argparse.Namespace) -> int:
     from .openfast import cli_openfast
     return cli_openfast(args.args)
@@ -298,6 +303,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="fly discon_py (or ROSCO) in an OpenFAST model: discon-py openfast --help")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_openfast)
+    from .dlc.command import add_parser as add_dlc
+    add_dlc(sub).set_defaults(func=_cmd_dlc)
     _add_pack(sub)
     _document_subcommands(sub)
     return ap
