@@ -37,7 +37,7 @@ import os
 import re
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
@@ -254,8 +254,6 @@ def run_campaign(campaign: Campaign, engine: str = "process", jobs: int | None =
                  scheduler: str | None = None, progress: bool = True) -> list[dict]:
     """Make the winds, fly every case and return the case records (in grid order: controllers, speeds,
     seeds), each with its ``split`` for its controller."""
-    from concurrent.futures import as_completed
-
     from tqdm import tqdm
 
     from ..openfast.deck import Deck
@@ -277,22 +275,19 @@ def run_campaign(campaign: Campaign, engine: str = "process", jobs: int | None =
     records: dict[tuple[str, float, int], dict] = {}
     with open_executor(engine, jobs, scheduler) as executor:
         winds: dict[tuple[float, int], str] = {}
-        futures = {executor.submit(make_wind, WindTask(v, s, campaign.turbulence_class, deck.hub_height,
-                                                       deck.rotor_diameter, campaign.tmax,
-                                                       campaign.turbsim_cache)): (v, s) for v, s in grid}
-        with tqdm(total=len(futures), desc="dlc: TurbSim winds", unit="wind", disable=not progress,
+        wind_tasks = [WindTask(v, s, campaign.turbulence_class, deck.hub_height, deck.rotor_diameter, campaign.tmax,
+                               campaign.turbsim_cache) for v, s in grid]
+        with tqdm(total=len(wind_tasks), desc="dlc: TurbSim winds", unit="wind", disable=not progress,
                   file=sys.stderr) as bar:
-            for f in as_completed(futures):
-                winds[futures[f]] = f.result()
+            for t, f in _completed(executor, make_wind, wind_tasks, engine == "serial"):
+                winds[(t.speed, t.seed)] = f.result()
                 bar.update()
         tasks = [CaseTask(model, c, v, s, campaign.turbulence_class, winds[(v, s)], campaign.tmax, campaign.transient,
                           str(campaign.case_dir(c, v, s)), initial[v], campaign.reuse)
                  for c in campaign.controllers for v, s in grid]
-        futures = {executor.submit(run_case_task, t): t for t in tasks}
-        with tqdm(total=len(futures), desc="dlc: OpenFAST cases", unit="case", disable=not progress,
+        with tqdm(total=len(tasks), desc="dlc: OpenFAST cases", unit="case", disable=not progress,
                   file=sys.stderr) as bar:
-            for f in as_completed(futures):
-                t = futures[f]
+            for t, f in _completed(executor, run_case_task, tasks, engine == "serial"):
                 try:
                     record = f.result()
                 except Exception as e:  # noqa: BLE001 - one failed run (an unstable controller, OpenFAST's
@@ -309,5 +304,15 @@ def run_campaign(campaign: Campaign, engine: str = "process", jobs: int | None =
     return [records[(c.label, v, s)] for c in campaign.controllers for v, s in grid]
 
 
-def controller_summary(controllers: Sequence[Controller]) -> list[dict]:
-    return [asdict(c) for c in controllers]
+def _completed(executor, fn, tasks: Sequence, one_by_one: bool):
+    """(task, finished future) of ``fn(task)`` for every task, as they finish; ``one_by_one`` (this process
+    runs each call when it is submitted) submits each only when the previous one is reported, so a progress
+    bar moves with the work."""
+    from concurrent.futures import as_completed
+    if one_by_one:
+        for t in tasks:
+            yield t, executor.submit(fn, t)
+        return
+    futures = {executor.submit(fn, t): t for t in tasks}
+    for f in as_completed(futures):
+        yield futures[f], f
