@@ -370,7 +370,7 @@ def test_controllers_are_recognised_by_content(tmp_path):
 
 # ----------------------------------------------------------------------------------------- one real OpenFAST run
 def test_one_short_case_against_the_models_own_rosco(tmp_path, capsys):
-    """The shipped IEA 15 MW file against --rosco at 14 m/s, one seed, 50 s (30 s kept), in a worker of the
+    """The shipped IEA 15 MW file against --rosco at 14 m/s, one seed, 40 s (25 s kept), in a worker of the
     process pool; then the same report again, every run from the result cache."""
     from conftest import openfast_executable, require_openfast_io, rosco_root, turbsim_executable
     require_openfast_io()
@@ -380,8 +380,8 @@ def test_one_short_case_against_the_models_own_rosco(tmp_path, capsys):
     from discon_py.cli import main
     from discon_py.openfast import rosco_files
     model = rosco_files.umaine_semi_model()
-    argv = ["dlc", str(model), str(PARAMS), "--rosco", "--speeds", "14", "--seeds", "3", "--tmax", "50",
-            "--transient", "20", "--jobs", "1", "--no-progress", "-o", str(tmp_path / "dlc")]
+    argv = ["dlc", str(model), str(PARAMS), "--rosco", "--speeds", "14", "--seeds", "3", "--tmax", "40",
+            "--transient", "15", "--jobs", "1", "--no-progress", "-o", str(tmp_path / "dlc")]
     assert main(argv) == 0
     out = capsys.readouterr().out
     doc = json.loads((tmp_path / "dlc" / "dlc.json").read_text())
@@ -390,7 +390,7 @@ def test_one_short_case_against_the_models_own_rosco(tmp_path, capsys):
     for c in cases.values():
         m = c["metrics"]
         assert c["status"] == "ok" and c["split"] == "held-out"
-        assert m["kept_seconds"] == pytest.approx(30.0, abs=0.1)
+        assert m["kept_seconds"] == pytest.approx(25.0, abs=0.1)
         assert 12e6 < m["power_mean"] < 16e6  # above rated at 14 m/s: about 15 MW
         assert 7.0 < m["generator_speed_mean"] * 30 / math.pi < 8.2  # rated 7.56 rpm
         assert 0.0 < m["generator_speed_std"] * 30 / math.pi < 1.0
