@@ -10,10 +10,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import missing
 from discon_py.dlc import report, wind_distribution as wd
 from discon_py.dlc.cases import Campaign, Controller, controllers_from, is_training, reference
 
-pytest.importorskip("pCrunch", reason="pCrunch is not installed: pip install 'discon_py[openfast]'")
+try:  # the openfast extra's: the statistics, DELs and the Weibull CDF are pCrunch's
+    import pCrunch  # noqa: F401
+except ImportError as e:
+    missing("openfast", f"pCrunch is not installed: pip install 'discon_py[openfast]' ({e})")
 
 ROOT = Path(__file__).resolve().parents[1]
 PARAMS = ROOT / "params" / "iea15mw_volturnus.yaml"
@@ -358,7 +362,6 @@ def test_controllers_are_recognised_by_content(tmp_path):
     try:
         discon_in = rosco_files.umaine_semi_model().with_name("IEA-15-240-RWT-UMaineSemi_DISCON.IN")
     except rosco_files.RoscoNotFound as e:
-        from conftest import missing
         missing("rosco", str(e))
     cs = controllers_from([str(PARAMS), str(discon_in)], None, rosco=False)
     assert [(c.label, c.kind) for c in cs] == [("iea15mw_volturnus", "discon_py"),

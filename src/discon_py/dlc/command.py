@@ -77,8 +77,10 @@ def campaign_from_args(args: argparse.Namespace):
     from ..openfast.deck import Deck
     from ..openfast.validation import parse_case
     from .cases import Campaign, controllers_from
+    from .statistics import require_pcrunch
     from .wind_distribution import WindDistribution
 
+    require_pcrunch()
     if args.seeds is not None and args.n_seeds is not None:
         raise ValueError("give --seeds (seed values) or --n-seeds (a number of seeds), not both")
     seeds = seed_range(int(args.n_seeds)) if args.n_seeds is not None else (parse_seeds(args.seeds) or (1, 2))

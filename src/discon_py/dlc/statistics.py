@@ -85,6 +85,16 @@ CHANNELS = {"power": "GenPwr", "generator_speed": "GenSpeed", "blade_pitch": "Bl
             "platform_pitch": "PtfmPitch", "tower_moment": "TwrBsMyt", "wind": "Wind1VelX"}
 
 
+def require_pcrunch():
+    """The ``pCrunch`` package, or a ValueError saying how to install it."""
+    try:
+        import pCrunch
+    except ImportError as e:
+        raise ValueError(f"discon-py dlc needs pCrunch for its statistics and DELs: pip install 'discon_py[openfast]' "
+                         f"({e})") from None
+    return pCrunch
+
+
 def request_channels(deck) -> dict[str, str]:
     """Switch on, in ``deck``'s ElastoDyn outputs, each load of :data:`LOADS` of which it outputs no name
     (its first name); {load key: the channel it will be read from}.  A deck that already outputs the loads is
@@ -104,7 +114,8 @@ def case_statistics(out, transient: float) -> dict:
     """The :data:`METRICS` of one OpenFAST output (:class:`discon_py.openfast.output.OpenFASTOutput`) over
     ``t >= transient``, in SI units, and ``del_channels``: the channel each DEL was read from (module
     docstring).  A load the output lacks gets a NaN DEL."""
-    from pCrunch import AeroelasticOutput, FatigueParams
+    pcrunch = require_pcrunch()
+    AeroelasticOutput, FatigueParams = pcrunch.AeroelasticOutput, pcrunch.FatigueParams
 
     from ..openfast.output import OutputError
     from ..sim.metrics import travel
