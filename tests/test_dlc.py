@@ -96,6 +96,31 @@ def test_lifetime_dels_by_hand():
     assert wd.annual_travel([1.0], [0.1]) == pytest.approx(0.1 * 8760 * 3600)
 
 
+def test_initial_conditions_beyond_the_model_table_follow_the_plant():
+    import math as m
+
+    from discon_py.openfast.initial_conditions import for_case, for_range_case
+    from discon_py.params.parameter_file import load
+    from discon_py.plant.frame import pitch_centre_height
+    from discon_py.plant.model import Plant
+    ps = load(PARAMS)
+    fst = Path("/nowhere/IEA-15-240-RWT-UMaineSemi.fst")  # the table is found by the model's name
+    for v in (14.0, 17.0, 20.0):  # inside the table: as every other command starts
+        assert for_range_case(fst, v, ps) == for_case(fst, v, ps)
+    plant, z = Plant.from_parameters(ps), pitch_centre_height(ps.values)
+    for v, edge in ((4.0, 14.0), (10.0, 14.0), (24.0, 20.0)):
+        ic, table = for_range_case(fst, v, ps), for_case(fst, edge, ps)
+        here, there = plant.equilibrium(v), plant.equilibrium(edge)
+        assert ic.platform_pitch == pytest.approx(table.platform_pitch + here.platform_pitch - there.platform_pitch)
+        surge = lambda s: s.platform_surge - z * m.sin(s.platform_pitch)  # noqa: E731
+        assert ic.platform_surge == pytest.approx(table.platform_surge + surge(here) - surge(there))
+        assert ic.blade_pitch == for_case(fst, v, ps).blade_pitch and f"moved from {edge:g} m/s" in ic.source
+    # at 4 m/s the platform starts near upright, not at the 14 m/s table row's 2.6 deg and 15 m
+    low = for_range_case(fst, 4.0, ps)
+    assert abs(m.degrees(low.platform_pitch)) < 1.0 and low.platform_surge < 8.0
+    assert for_range_case(Path("/x/other.fst"), 4.0, ps) == for_case(Path("/x/other.fst"), 4.0, ps)
+
+
 # ----------------------------------------------------------------------------------------- a case's statistics
 def _output(channels: dict, units: dict | None = None, path="made.outb"):
     from discon_py.openfast.output import OpenFASTOutput

@@ -20,7 +20,8 @@ The cases, like IEC 61400-1 DLC 1.1 (power production in normal turbulence):
 
 The initial conditions of a (speed, seed) case are the same for every controller: the blade pitch and
 rotor speed of one discon_py parameter file's operating point at the mean wind, the platform's from the
-model's measured table (:func:`discon_py.openfast.initial_conditions.for_case`); the file is
+model's measured table, carried beyond the table's speeds by that file's plant
+(:func:`discon_py.openfast.initial_conditions.for_range_case`); the file is
 ``--initial-conditions`` or the first discon_py YAML among the controllers (without either, the model
 table's or the model's own).  Pin it to keep the other controllers' runs when one is put before them.
 
@@ -258,7 +259,7 @@ def run_campaign(campaign: Campaign, engine: str = "process", jobs: int | None =
 
     from ..openfast.deck import Deck
     from ..openfast.discovery import find_openfast, find_turbsim
-    from ..openfast.initial_conditions import for_case
+    from ..openfast.initial_conditions import for_range_case
     from ..study.executors import open_executor
 
     find_openfast()  # fail before any worker starts, naming the missing executable
@@ -270,7 +271,7 @@ def run_campaign(campaign: Campaign, engine: str = "process", jobs: int | None =
     if source is not None:
         from ..params.parameter_file import load
         ps = load(source)
-    initial = {v: for_case(model, v, ps) for v in campaign.speeds}
+    initial = {v: for_range_case(model, v, ps) for v in campaign.speeds}
     grid = [(v, s) for v in campaign.speeds for s in campaign.seeds]
     records: dict[tuple[str, float, int], dict] = {}
     with open_executor(engine, jobs, scheduler) as executor:

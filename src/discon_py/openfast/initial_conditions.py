@@ -116,3 +116,39 @@ def for_case(fst: str | Path, wind_speed: float | None, ps=None) -> InitialCondi
     if table.platform_pitch is not None:
         own = replace(own, platform_pitch=None)
     return own.merged(table)
+
+
+def for_range_case(fst: str | Path, wind_speed: float, ps=None) -> InitialConditions:
+    """:func:`for_case`, with the platform's states carried beyond the ends of the model's measured table by
+    the parameter set's own plant (``discon-py dlc`` flies 4 to 24 m/s; the table holds 14 and 20 m/s).
+
+    Inside the table's speeds, or without a table or a parameter set, this is :func:`for_case`.  Outside,
+    the table's holding its end value would start a 4 m/s case with the 14 m/s platform pitch and surge
+    (2.6 deg and 15 m for the IEA 15 MW VolturnUS-S), and the slow surge mode would ring through the kept
+    window.  Instead, the table's nearest row is moved by the change of the plant's steady state between
+    the row's wind and the case's (:meth:`discon_py.plant.model.Plant.equilibrium`): platform pitch
+    phi = phi_table(edge) + phi_plant(V) - phi_plant(edge), and the same for the surge of the reference
+    point at still-water level, x_rc - z_rc sin(phi) (the plant's surge is the pitch centre's)."""
+    from ..plant.frame import pitch_centre_height
+    from ..plant.model import Plant
+
+    ic = for_case(fst, wind_speed, ps)
+    rows = MODEL_TABLES.get(Path(fst).stem)
+    if ps is None or not rows or wind_speed is None:
+        return ic
+    speeds = [row[0] for row in rows]
+    v = float(wind_speed)
+    if speeds[0] <= v <= speeds[-1] or ic.platform_pitch is None:
+        return ic
+    edge = speeds[0] if v < speeds[0] else speeds[-1]
+    plant = Plant.from_parameters(ps)
+    z_rc = pitch_centre_height(ps.values)
+    here, there = plant.equilibrium(v), plant.equilibrium(edge)
+
+    def surge(steady) -> float:
+        return float(steady.platform_surge) - z_rc * math.sin(float(steady.platform_pitch))
+
+    pitch = ic.platform_pitch + float(here.platform_pitch) - float(there.platform_pitch)
+    moved = ic.platform_surge + surge(here) - surge(there) if ic.platform_surge is not None else None
+    return replace(ic, platform_pitch=pitch, platform_surge=moved,
+                   source=f"{ic.source}, the platform's moved from {edge:g} m/s by the plant of {Path(ps.source).name}")
