@@ -216,7 +216,7 @@ def write_report(summary: dict, records: Sequence[dict], campaign, out: str | Pa
         lines.append(f"| {c.label}{note} | {lib} | `{c.path}` | {len(c.training_cases)} |")
     lines += ["", f"Initial conditions of every controller: "
               + (f"the operating point of `{campaign.extra.get('initial_conditions_file')}`, the platform's from the "
-                 f"model's table" if campaign.extra.get("initial_conditions_file") else "the model table's or the "
+                 f"model's table (moved beyond its speeds by that file's plant)" if campaign.extra.get("initial_conditions_file") else "the model table's or the "
                  "model's own") + ".", "",
               f"Wind distribution: {summary['distribution']['description']}; bins between the midpoints of the "
               f"speeds ({summary['bin_edges'][0]:g} to {summary['bin_edges'][-1]:g} m/s), weights "
@@ -236,7 +236,7 @@ def write_report(summary: dict, records: Sequence[dict], campaign, out: str | Pa
         r, q = summary["over_range"][c], summary["ratios"][c]
         cells = [f"{r['energy'] * 1e-9:.2f}", f"{q['energy']:.3f}"]
         for load in LOADS:
-            cells += [f"{r[load.key] * 1e-6:.2f}", f"{q[load.key]:.3f}"]
+            cells += [f"{r[load.key] * 1e-6:.4g}", f"{q[load.key]:.3f}"]
         cells += [f"{r['pitch_travel'] * 180.0 / math.pi:.3g}", f"{q['pitch_travel']:.3f}"]
         lines.append(f"| {c} | " + " | ".join(cells) + " |")
     lines += ["", "## Verdict against the targets (held-out cases only)", "",

@@ -74,7 +74,7 @@ METRICS: tuple[Metric, ...] = (
     Metric("tower_moment_min", "tower-base fore-aft moment min", "N m", "MN m", 1e-6, ".1f"),
     Metric("del_tower", "tower-base DEL (m = 4)", "N m", "MN m", 1e-6, ".1f"),
     Metric("del_blade_root", "blade-root DEL (m = 10)", "N m", "MN m", 1e-6, ".1f"),
-    Metric("del_shaft", "low-speed shaft DEL (m = 4)", "N m", "MN m", 1e-6, ".2f"),
+    Metric("del_shaft", "low-speed shaft DEL (m = 4)", "N m", "MN m", 1e-6, ".3g"),
     Metric("wind_mean", "mean hub wind", "m/s", "m/s", 1.0, ".2f"),
     Metric("kept_seconds", "kept window", "s", "s", 1.0, ".0f"),
 )
