@@ -29,10 +29,12 @@ ALLOWED = {
     "openfast": {"aero", "discon", "harness", "rosco", "sim", "plant", "tuning", "params", "law", "errors",
                  "cli_values"},
     "identify": {"aero", "openfast", "rosco", "sim", "plant", "params", "errors"},
+    # the controller designed on the identified plant: tuning's rules, then the built-in simulator in the loop
+    "design": {"aero", "identify", "openfast", "sim", "plant", "tuning", "params", "errors"},
     # the whole-range evaluation: OpenFAST cases on the study's executors
     "dlc": {"openfast", "study", "sim", "discon", "params", "errors", "cli_values"},
-    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "dlc", "errors",
-            "cli_values"},
+    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "design", "dlc",
+            "errors", "cli_values"},
     # the documentation's generated reference pages read the stages they describe
     "reference_pages": {"discon", "law", "params", "errors", "study", "openfast", "plant"},
     "__init__": {"discon"},
