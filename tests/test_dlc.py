@@ -370,11 +370,11 @@ def test_the_command_refuses_bad_controllers(fake_model, tmp_path, capsys):
     assert code == 2 and "none.yaml: no such file (a discon_py YAML or a ROSCO DISCON.IN)" in err
     code, err = _main([fake_model, PARAMS, PARAMS, "-o", tmp_path / "o"], capsys)
     assert code == 2 and "is given twice" in err
-    other = tmp_path / "b" / PARAMS.name
-    other.parent.mkdir()
+    other = tmp_path / "b" / "params" / PARAMS.name  # one name, one folder name: no label tells them apart
+    other.parent.mkdir(parents=True)
     other.write_text(PARAMS.read_text().replace("../src/", str(ROOT / "src") + "/"))
     code, err = _main([fake_model, PARAMS, other, "-o", tmp_path / "o"], capsys)
-    assert code == 2 and "two controllers would be named 'iea15mw_volturnus'" in err
+    assert code == 2 and "two controllers would be named 'params/iea15mw_volturnus'" in err
     broken = tmp_path / "broken.yaml"
     broken.write_text("turbine:\n  rated_power: fast\n")
     code, err = _main([fake_model, broken, "-o", tmp_path / "o"], capsys)
@@ -401,6 +401,13 @@ def test_controllers_are_recognised_by_content(tmp_path):
     assert [(c.label, c.kind) for c in cs] == [("iea15mw_volturnus", "discon_py"),
                                                 ("ROSCO IEA-15-240-RWT-UMaineSemi_DISCON", "rosco")]
     assert (14.0, 1001) in cs[0].training_cases
+    # one file name in two folders: each labelled with its folder
+    designed = tmp_path / "designed" / PARAMS.name
+    designed.parent.mkdir()
+    designed.write_text(PARAMS.read_text().replace("../src/", str(ROOT / "src") + "/"))
+    cs = controllers_from([str(designed), str(PARAMS)], discon_in, rosco=True)
+    assert [c.label for c in cs] == ["designed/iea15mw_volturnus", "params/iea15mw_volturnus", "ROSCO"]
+    assert cs[0].folder_name == "designed_iea15mw_volturnus"
     with pytest.raises(ValueError, match="is given twice.*model's own DISCON.IN"):
         controllers_from([str(discon_in)], discon_in, rosco=True)
 

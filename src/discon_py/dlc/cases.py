@@ -88,6 +88,7 @@ def controllers_from(paths: Sequence[str], model_discon_in: str | os.PathLike | 
         out.append(Controller("ROSCO", ROSCO, str(path), model_own=True))
     if not out:
         raise ValueError("no controller: give one or more CONTROLLER files, or --rosco")
+    out = _distinct_labels(out)
     seen_paths: dict[str, str] = {}
     seen_labels: dict[str, str] = {}
     for c in out:
@@ -100,6 +101,17 @@ def controllers_from(paths: Sequence[str], model_discon_in: str | os.PathLike | 
         seen_paths[c.path] = c.label
         seen_labels[c.folder_name] = c.path
     return out
+
+
+def _distinct_labels(controllers: list[Controller]) -> list[Controller]:
+    """Files of one name in different folders (``params/x.yaml``, ``params/designed/x.yaml``) are labelled
+    ``<folder>/<name>``; the labels are checked distinct by :func:`controllers_from`."""
+    from dataclasses import replace
+    count: dict[str, int] = {}
+    for c in controllers:
+        count[c.label] = count.get(c.label, 0) + 1
+    return [replace(c, label=f"{Path(c.path).parent.name}/{c.label}") if count[c.label] > 1 and not c.model_own
+            else c for c in controllers]
 
 
 def reference(controllers: Sequence[Controller]) -> Controller:
