@@ -32,7 +32,9 @@ ALLOWED = {
     # the controller designed on the identified plant: tuning's rules, then the built-in simulator in the loop
     "design": {"aero", "identify", "openfast", "rosco", "harness", "law", "sim", "plant", "tuning", "params",
                "errors"},
-    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "design",
+    # the whole-range evaluation: OpenFAST cases on the study's executors
+    "dlc": {"openfast", "study", "sim", "discon", "params", "errors", "cli_values"},
+    "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "design", "dlc",
             "errors", "cli_values"},
     # the documentation's generated reference pages read the stages they describe
     "reference_pages": {"discon", "law", "params", "errors", "study", "openfast", "plant"},
@@ -129,7 +131,7 @@ def test_each_subpackage_imports_only_the_stages_before_it():
 
 
 @pytest.mark.parametrize("stage", ["params", "aero", "plant", "law", "tuning", "discon", "sim", "study", "rosco",
-                                   "harness", "openfast"])
+                                   "harness", "openfast", "dlc"])
 def test_every_stage_is_a_subpackage_with_a_docstring(stage):
     init = PACKAGE / stage / "__init__.py"
     assert init.exists(), f"{stage}/ is not a package"
