@@ -238,3 +238,18 @@ def test_rosco_flies_the_built_in_simulator(plant):
     assert 0.05 * rated < below["power_mean"] < 0.35 * rated       # and tracks below
     bad = rosco_reference.case(PLANT, discon_in, library.with_name("no_such_library.so"), 16.0, 5, training)
     assert bad["failed"] == 1.0 and "ROSCO on the built-in simulator failed" in bad["error"]
+
+
+def test_design_never_keeps_a_damping_removing_proportional_gain(plant):
+    assert space.proportional_gains([-1.0, 0.2, -0.0, 0.0]) == [-1.0, 0.0, 0.0, 0.0]
+    ruled, _ = space.with_rules(plant)
+    # a slow, lightly damped PI near rated: the pole placement asks for k_p > 0 at the first points
+    point = {var.name: var.start for var in space.variables(ruled)}
+    point.update(omega_pi=0.08, zeta_pi=0.5)
+    from discon_py.tuning.gains import tune_parameters
+    raw, _ = tune_parameters(ruled, omega_pi=0.08, zeta_pi=0.5, m_beta=point["m_beta"],
+                             peak_shaving_thrust_ratio=point["peak_shaving_thrust_ratio"])
+    assert max(raw.values["kp"]) > 0.0
+    ps = space.controller(ruled, point)
+    assert max(ps.values["kp"]) <= 0.0
+    assert ps.values["kp"] == [min(k, 0.0) for k in raw.values["kp"]]

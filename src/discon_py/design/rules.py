@@ -12,6 +12,11 @@ words (``discon-py init`` writes it into the file's provenance next to the value
 * The platform-rate filters: the high-pass a twentieth of the platform's pitch frequency
   omega_p = sqrt(k_t / J_t) (drift removed, the mode passed with under 3 degrees of phase), the low-pass at
   omega_p (``tuning.rate_lowpass_frequency`` null: the tuner's platform_damping rule places it there).
+* The minimum pitch below rated (merged into peak shaving's table, the larger of the two): where a
+  speed limit holds the rotor off lambda* (at its minimum speed in light wind, at rated near rated), the
+  pitch that maximises Cp at the tip-speed ratio the limit imposes, lambda = clip(lambda* v / R,
+  omega_min, omega_rated) R / v, searched on the smooth Cp surface between actuators.pitch_min and 0.35
+  rad; above rated wind the pitch loop decides and this floor is pitch_min.
 * TSR tracking's torque PI (``controller.torque.transition_kp/ki``), by pole placement on the drivetrain
   linearised at the region-2 operating point v = 0.75 v_rated (lambda*, beta*):
   J_r d(delta omega_r)/dt = Q_omega delta omega_r - N_g delta tau_g with tau_g = k_p e + k_i int e and
@@ -45,6 +50,8 @@ RULES = {
     "torque_transition_kp": "pole placement of the region-2 drivetrain at omega_vs, zeta_vs (0.75 v_rated)",
     "torque_transition_ki": "pole placement of the region-2 drivetrain at omega_vs (0.75 v_rated)",
     "tsr_reference_frequency": "omega_vs: the torque loop's bandwidth",
+    "peak_shaving_pitch_min": "the larger of peak shaving's table and the Cp-maximising pitch at the tip-speed "
+                              "ratio the rotor speed limits impose below rated",
 }
 
 #: the region-2 operating point of the torque PI's pole placement, as a fraction of rated wind speed
@@ -89,6 +96,25 @@ def filters(values: dict[str, Any]) -> dict[str, Any]:
     return {"speed_filter_frequency": speed, "speed_filter_order": 2, "speed_filter_damping": 0.7,
             "schedule_filter_frequency": 0.25 * speed, "platform_rate_hpf_frequency": omega_p / 20.0,
             "rate_lowpass_frequency": None, "stability_rule": "platform_damping"}
+
+
+def speed_limited_pitch(values: dict[str, Any], surfaces: RotorSurfaces, wind_speeds) -> np.ndarray:
+    """The Cp-maximising pitch at the tip-speed ratio the rotor speed limits impose (module docstring)."""
+    radius = float(values["rotor_radius"])
+    pitch_min = float(values["pitch_min"])
+    _, tsr_opt, _ = optimal_point(surfaces, pitch_min)
+    omega_min, omega_rated = float(values["min_rotor_speed"]), float(values["rated_rotor_speed"])
+    pitches = np.linspace(pitch_min, max(pitch_min, 0.35), 141)
+    out = []
+    for v in np.asarray(wind_speeds, dtype=float):
+        if not v > 0.0 or v >= float(values["rated_wind_speed"]):
+            out.append(pitch_min)
+            continue
+        omega = min(max(tsr_opt * v / radius, omega_min), omega_rated)
+        lam = np.clip(omega * radius / v, surfaces.tsr[0], surfaces.tsr[-1])
+        cp = np.asarray(surfaces.cp(np.full_like(pitches, lam), pitches), dtype=float)
+        out.append(float(pitches[int(np.nanargmax(cp))]))
+    return np.asarray(out)
 
 
 def torque_pi(values: dict[str, Any], surfaces: RotorSurfaces, omega_vs: float, zeta_vs: float) -> dict[str, float]:

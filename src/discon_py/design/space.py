@@ -4,7 +4,9 @@ Every other design input is derived (:mod:`.rules`) or is the base file's.  A po
 variable) becomes a parameter set in three steps: the rules' values, then ``discon-py tune``'s model-based
 design with the PI targets (omega_pi, zeta_pi), the pitch compensation share m_beta and the peak-shaving
 thrust ratio (:func:`discon_py.tuning.gains.tune_parameters`, with its platform_damping rule), then the
-per-step settings the tuner does not own: the pitch compensation's wind ramp and TSR tracking's torque PI.
+per-step settings the tuner does not own: the pitch compensation's wind ramp, TSR tracking's torque PI and
+the speed-limited minimum pitch below rated (:func:`.rules.speed_limited_pitch`); and the tuned k_p never
+positive (:func:`proportional_gains`).
 
 =============================  ===========  =========  ==========================================================
 variable                       bounds       start      meaning
@@ -87,11 +89,24 @@ def controller(ruled, point: dict[str, float]):
     rated = float(v["rated_wind_speed"])
     start = point["ramp_start_ratio"] * rated
     changes: dict[str, Any] = {"compensation_ramp_start": start,
-                               "compensation_ramp_end": start + point["ramp_width_ratio"] * rated}
+                               "compensation_ramp_end": start + point["ramp_width_ratio"] * rated,
+                               "kp": proportional_gains(tuned.values["kp"])}
+    surfaces = RotorSurfaces(ruled.rotor_performance())
+    floor = rules.speed_limited_pitch(v, surfaces, tuned.values["peak_shaving_wind_speeds"])
+    changes["peak_shaving_pitch_min"] = np.maximum(np.asarray(tuned.values["peak_shaving_pitch_min"]), floor).tolist()
     if v["torque_law"] == "tsr_tracking":
-        changes.update(rules.torque_pi(v, RotorSurfaces(ruled.rotor_performance()), point["omega_vs"],
-                                       point["zeta_vs"]))
+        changes.update(rules.torque_pi(v, surfaces, point["omega_vs"], point["zeta_vs"]))
     return tuned.replace(**changes)
+
+
+def proportional_gains(kp) -> list[float]:
+    """The tuned k_p with every positive value set to 0.
+
+    Where the rotor's own damping exceeds what eq:pi_gains asks for (a detuned omega_pi near rated), the
+    pole placement gives k_p > 0: a PI that removes damping.  Below rated the speed error stays positive
+    and the integral sits on the pitch floor, so such a k_p lifts the pitch off it all through region 2
+    and costs energy; at 0 the loop keeps the rotor's own, larger, damping."""
+    return [min(float(k), 0.0) for k in kp]
 
 
 def point_of(names: tuple[Variable, ...], units: np.ndarray) -> dict[str, float]:
