@@ -5,7 +5,10 @@ gets a slot range in one contiguous float64 vector, in declaration order:
 
 * float / int / bool: one slot (bools as 0.0 / 1.0);
 * enum: one slot holding the index of the choice in ``choices``;
-* array: ``1 + capacity`` slots: the count, then the values (unused slots 0).
+* array: ``1 + capacity`` slots: the count, then the values (unused slots 0):
+  :data:`ARRAY_LENGTH` and :data:`ARRAY_VALUES` are their places from the
+  parameter's offset, and :func:`array_slots` the values' slice (the law reads
+  them through :mod:`discon_py.law.record_arrays`).
 
 ``P.<name>`` is the offset of a parameter.  A few derived quantities the law
 needs every step (rated generator speed, torque limits) are appended after
@@ -31,6 +34,17 @@ from .declarations import PARAMETERS, Parameter
 
 PACKED: tuple[Parameter, ...] = tuple(p for p in PARAMETERS if p.packed)
 
+#: an array's slots from its offset ``P.<name>``: its length, then its values (value ``n`` at
+#: ``P.<name> + ARRAY_VALUES + n``)
+ARRAY_LENGTH = 0
+ARRAY_VALUES = 1
+
+
+def array_slots(offset: int, n: int) -> slice:
+    """The slice of the first ``n`` values of the array at ``offset`` (a parameter's ``P.<name>``)."""
+    return slice(offset + ARRAY_VALUES, offset + ARRAY_VALUES + n)
+
+
 #: derived slots appended after the declared ones: name -> description
 DERIVED = {
     "rated_generator_speed": "rated_rotor_speed * gearbox_ratio (rad/s)",
@@ -45,7 +59,7 @@ DERIVED = {
 CP_PITCH_CAPACITY = 64
 CP_TSR_CAPACITY = 64
 #: the rotor table block: name -> slots
-TABLE = {"cp_pitch": 1 + CP_PITCH_CAPACITY, "cp_tsr": 1 + CP_TSR_CAPACITY,
+TABLE = {"cp_pitch": ARRAY_VALUES + CP_PITCH_CAPACITY, "cp_tsr": ARRAY_VALUES + CP_TSR_CAPACITY,
          "cp_table": CP_PITCH_CAPACITY * CP_TSR_CAPACITY}
 
 
@@ -54,7 +68,7 @@ def _layout() -> dict[str, int]:
     k = 0
     for p in PACKED:
         offsets[p.name] = k
-        k += p.size
+        k += p.size  # an array's: ARRAY_VALUES + its capacity
     for name in DERIVED:
         offsets[name] = k
         k += 1
@@ -96,8 +110,8 @@ def pack(values: dict[str, object], rotor=None) -> np.ndarray:
         k = int(P[p.name])
         if p.kind == "array":
             arr = np.asarray(v, dtype=np.float64)
-            rec[k] = arr.size
-            rec[k + 1:k + 1 + arr.size] = arr
+            rec[k + ARRAY_LENGTH] = arr.size
+            rec[array_slots(k, arr.size)] = arr
         elif p.kind == "enum":
             rec[k] = p.choices.index(v)
         elif p.kind == "bool":
@@ -126,10 +140,10 @@ def _pack_table(rec: np.ndarray, rotor) -> None:
         raise ParameterError(rotor.source, "turbine.performance_table",
                              f"at most {CP_PITCH_CAPACITY} pitch angles and {CP_TSR_CAPACITY} tip-speed ratios "
                              "(the estimator's table capacity)", f"{pitch.size} x {tsr.size}")
-    rec[P.cp_pitch] = pitch.size
-    rec[P.cp_pitch + 1:P.cp_pitch + 1 + pitch.size] = pitch
-    rec[P.cp_tsr] = tsr.size
-    rec[P.cp_tsr + 1:P.cp_tsr + 1 + tsr.size] = tsr
+    rec[P.cp_pitch + ARRAY_LENGTH] = pitch.size
+    rec[array_slots(P.cp_pitch, pitch.size)] = pitch
+    rec[P.cp_tsr + ARRAY_LENGTH] = tsr.size
+    rec[array_slots(P.cp_tsr, tsr.size)] = tsr
     rec[P.cp_table:P.cp_table + cp.size] = cp.reshape(-1)
 
 
@@ -139,8 +153,8 @@ def unpack(rec: np.ndarray) -> dict[str, object]:
     for p in PACKED:
         k = int(P[p.name])
         if p.kind == "array":
-            n = int(rec[k])
-            out[p.name] = [float(x) for x in rec[k + 1:k + 1 + n]]
+            n = int(rec[k + ARRAY_LENGTH])
+            out[p.name] = [float(x) for x in rec[array_slots(k, n)]]
         elif p.kind == "enum":
             out[p.name] = p.choices[int(rec[k])]
         elif p.kind == "bool":

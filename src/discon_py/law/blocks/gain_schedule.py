@@ -7,6 +7,7 @@ eq:pi_gains is evaluated at each operating point by tuning).  Outside the
 breakpoints the end values are held.
 """
 from ..jit import per_step, per_step_inline
+from ..record_arrays import array_item, array_length
 
 
 @per_step
@@ -17,27 +18,26 @@ def bracket(params, x_base, x, hint):
     0 or 1 at and beyond the ends.  ``hint`` (the last ``k``) makes the search
     O(1) for slowly moving ``x``.
     """
-    n = int(params[x_base])
-    if n <= 1 or x <= params[x_base + 1]:
+    n = array_length(params, x_base)
+    if n <= 1 or x <= array_item(params, x_base, 0):
         return 0, 0.0
-    if x >= params[x_base + n]:
+    if x >= array_item(params, x_base, n - 1):
         return n - 2, 1.0
     k = hint
     if k < 0 or k > n - 2:
         k = 0
-    while k > 0 and x < params[x_base + 1 + k]:
+    while k > 0 and x < array_item(params, x_base, k):
         k -= 1
-    while k < n - 2 and x >= params[x_base + 2 + k]:
+    while k < n - 2 and x >= array_item(params, x_base, k + 1):
         k += 1
-    x0 = params[x_base + 1 + k]
-    x1 = params[x_base + 2 + k]
+    x0 = array_item(params, x_base, k)
+    x1 = array_item(params, x_base, k + 1)
     return k, (x - x0) / (x1 - x0)
 
 
 @per_step_inline
 def value(params, y_base, k, w):
     """The scheduled value of the array at ``params[y_base]`` for bracket ``(k, w)``."""
-    n = int(params[y_base])
-    if n == 1:
-        return params[y_base + 1]
-    return (1.0 - w) * params[y_base + 1 + k] + w * params[y_base + 2 + k]
+    if array_length(params, y_base) == 1:
+        return array_item(params, y_base, 0)
+    return (1.0 - w) * array_item(params, y_base, k) + w * array_item(params, y_base, k + 1)

@@ -23,6 +23,7 @@ rigid tower.
 """
 from ...params.record import P, enum_index
 from ..jit import per_step
+from ..record_arrays import array_item, array_length
 from ..signals import I
 from ..state import BIQUAD_SIZE, S
 from . import filters
@@ -53,10 +54,10 @@ def initialise(params, state, dt, inputs):
         state[S.rate_acc_prev] = _raw_acceleration(params, inputs, source)
         raw = 0.0
     y = filters.reset(state, S.rate_lpf, filters.reset(state, S.rate_hpf, raw))
-    for n in range(int(params[P.rate_notch_frequency])):
+    for n in range(array_length(params, P.rate_notch_frequency)):
         base = S.rate_notches + n * BIQUAD_SIZE
-        filters.set_notch(state, base, params[P.rate_notch_frequency + 1 + n],
-                          params[P.rate_notch_beta_num + 1 + n], params[P.rate_notch_beta_den + 1 + n], dt)
+        filters.set_notch(state, base, array_item(params, P.rate_notch_frequency, n),
+                          array_item(params, P.rate_notch_beta_num, n), array_item(params, P.rate_notch_beta_den, n), dt)
         y = filters.reset(state, base, y)
     return y
 
@@ -76,6 +77,6 @@ def step(params, state, dt, inputs):
         state[S.rate_integrator] = raw
         state[S.rate_acc_prev] = a
     y = filters.step(state, S.rate_lpf, filters.step(state, S.rate_hpf, raw))
-    for n in range(int(params[P.rate_notch_frequency])):
+    for n in range(array_length(params, P.rate_notch_frequency)):
         y = filters.step(state, S.rate_notches + n * BIQUAD_SIZE, y)
     return y

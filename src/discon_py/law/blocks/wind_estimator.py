@@ -58,6 +58,7 @@ import math
 
 from ...params.record import P, enum_index
 from ..jit import per_step, per_step_inline
+from ..record_arrays import array_item, array_length
 from ..signals import I
 from ..state import S
 from . import filters
@@ -95,11 +96,11 @@ def lookup(params, x_base, y_base, x):
 @per_step
 def power_coefficient(params, pitch, tsr):
     """C_p(β, λ) from the record's rotor table, bilinear, ends held."""
-    n_pitch = int(params[P.cp_pitch])
+    n_pitch = array_length(params, P.cp_pitch)
     i, wi = bracket(params, P.cp_pitch, pitch, 0)
     j, wj = bracket(params, P.cp_tsr, tsr, 0)
     i1 = i + 1 if n_pitch > 1 else i
-    j1 = j + 1 if int(params[P.cp_tsr]) > 1 else j
+    j1 = j + 1 if array_length(params, P.cp_tsr) > 1 else j
     row0 = P.cp_table + j * n_pitch
     row1 = P.cp_table + j1 * n_pitch
     low = (1.0 - wi) * params[row0 + i] + wi * params[row0 + i1]
@@ -286,8 +287,8 @@ def step(params, state, dt, inputs, last_torque, last_pitch, first_call):
     # the estimator's inputs, limited to its operating range
     speed_low = _SPEED_FRACTION * params[P.min_rotor_speed]
     speed_in = speed_low + _EPS if speed_f < speed_low else speed_f
-    n_pitch = int(params[P.cp_pitch])
-    pitch_top = params[P.cp_pitch + n_pitch] if (mode != HUB_WIND and n_pitch > 0) else 0.0
+    n_pitch = array_length(params, P.cp_pitch)
+    pitch_top = array_item(params, P.cp_pitch, n_pitch - 1) if (mode != HUB_WIND and n_pitch > 0) else 0.0
     pitch_in = saturate(last_pitch, params[P.pitch_floor_value], pitch_top)
     torque_low = _TORQUE_FRACTION * params[P.rated_generator_torque]
     torque_in = torque_low if torque_f < torque_low else torque_f
