@@ -7,13 +7,15 @@ On a shared machine the load changes between two runs of ``bench_law.py``; here 
 timed in alternating repeats within one process on the same inputs (best and median of R
 repeats), so a difference of a few ns/step is visible.  The ``before`` package is copied into a
 temporary folder as ``discon_py_before`` (the package uses relative imports only; its Numba
-cache goes there too).  Both read params/usflowt.yaml; keys the older copy does not know are left out of its copy (and named when they do not hold their defaults).  Cases: the full USFLOWT law and the PI-and-torque-only law (as ``bench_law.py``)
-for both, and, for the working tree, the ROSCO-compatible law read from ROSCO's NREL 5 MW and
-IEA 15 MW DISCON.IN files restricted to the common feature set (needs the ``rosco`` wheel).
+cache goes there too).  Both read params/usflowt.yaml; keys the older copy does not know are left out of its copy (and named when they do not hold their defaults).  Cases: the full USFLOWT law and the PI-and-torque-only law (as ``bench_law.py``),
+and the ROSCO-compatible law read from ROSCO's NREL 5 MW and IEA 15 MW DISCON.IN files restricted to
+the common feature set (needs the ``rosco`` wheel; for the older copy when it reads ROSCO files).  Each case run by both prints the ratio of the medians and
+whether the final state after the whole sequence is the same bit for bit.
 """
 from __future__ import annotations
 
 import argparse
+import importlib
 import shutil
 import statistics
 import sys
@@ -107,13 +109,27 @@ def main() -> None:
         seq = inputs(m["signals"], ps, args.steps)
         for variant, p in (("full USFLOWT law", bench_law.all_features(ps)), ("PI + k omega^2 only", ps)):
             cases[(label, variant)] = (run, p.record(), m, seq)
-    m = package("discon_py")
-    run = runner(m["law"])
     for variant, path in rosco_cases(tmp):
         ps = convert.read(path)
-        cases[("after", variant)] = (run, ps.record(), m, inputs(m["signals"], ps, args.steps))
+        for label, name in (("before", "discon_py_before"), ("after", "discon_py")):
+            m = package(name)
+            try:  # the older copy's own reading of the file, where it has one
+                before_ps = importlib.import_module(f"{name}.rosco.convert").read(path)
+            except (ImportError, AttributeError):
+                continue
+            cases[(label, variant)] = (runner(m["law"]), before_ps.record(), m, inputs(m["signals"], ps, args.steps))
     for run, rec, m, seq in cases.values():
         run(rec, m["state"].new_state(), seq[:100], np.zeros(m["signals"].N_OUTPUTS))   # compile
+    # the same commands from both: the final state after every step of the sequence, bit for bit
+    identical = {}
+    for (label, variant), (run, rec, m, seq) in cases.items():
+        if label == "after" and ("before", variant) in cases:
+            finals = []
+            for run_, rec_, m_, seq_ in (cases[("before", variant)], cases[("after", variant)]):
+                state = m_["state"].new_state()
+                run_(rec_, state, seq_, np.zeros(m_["signals"].N_OUTPUTS))
+                finals.append(state.tobytes())
+            identical[variant] = finals[0] == finals[1]
     times = {k: [] for k in cases}
     for _ in range(args.repeats):
         for key, (run, rec, m, seq) in cases.items():
@@ -124,6 +140,10 @@ def main() -> None:
     print(f"{args.steps} steps, {args.repeats} alternating repeats; before = {args.before}")
     for (label, variant), v in times.items():
         print(f"  {label:6s} {variant:38s} best {min(v):6.1f} ns/step   median {statistics.median(v):6.1f} ns/step")
+    for variant in identical:
+        ratio = statistics.median(times[("after", variant)]) / statistics.median(times[("before", variant)])
+        same = "identical" if identical[variant] else "DIFFERENT"
+        print(f"  after / before {variant:38s} median {ratio:5.3f}   final state {same}")
     shutil.rmtree(tmp, ignore_errors=True)
 
 

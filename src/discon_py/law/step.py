@@ -76,7 +76,8 @@ from .blocks.pi_control import pi_step
 from .blocks.torque_control import base_torque, update_region
 from .faults import Fault
 from .input_checks import check_blade_inputs, check_estimator_inputs, check_generator_power, check_inputs
-from .jit import per_step
+from .jit import per_step, per_step_inline
+from .record_arrays import array_item, array_length
 from .signals import N_OUTPUTS, I, O
 from .state import BIQUAD_SIZE, S
 
@@ -144,10 +145,11 @@ def initialise(params, state, inputs):
     else:
         filters.set_identity(state, S.speed_notch)
     speed = filters.reset(state, S.speed_notch, filters.reset(state, S.speed_lpf, inputs[I.generator_speed]))
-    for n in range(int(params[P.speed_notch_frequency])):
+    for n in range(array_length(params, P.speed_notch_frequency)):
         base = S.speed_notches + n * BIQUAD_SIZE
-        filters.set_notch(state, base, params[P.speed_notch_frequency + 1 + n], params[P.speed_notch_beta_num + 1 + n],
-                          params[P.speed_notch_beta_den + 1 + n], dt)
+        filters.set_notch(state, base, array_item(params, P.speed_notch_frequency, n),
+                          array_item(params, P.speed_notch_beta_num, n), array_item(params, P.speed_notch_beta_den, n),
+                          dt)
         speed = filters.reset(state, base, speed)
     platform_rate.initialise(params, state, dt, inputs)
     pitch = saturate(inputs[I.blade_pitch], params[P.pitch_min], params[P.pitch_max])
@@ -246,23 +248,17 @@ def advance(params, state, inputs, outputs, last_outputs):
     (:mod:`discon_py.discon.record_map`) steps in place in the library's log ring: the
     inputs and outputs of a logged call are written straight into its log
     row, and ``last_outputs`` is the previous call's row.  Returns a Fault
-    code."""
+    code.
+
+    The blocks below run in the order of the module docstring, each one a
+    function inlined here (``per_step_inline``: one compiled function, as
+    fast as a single body); what one block hands the next is named."""
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
-    rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
-    fault, which = check_inputs(params, inputs, use_ballast or use_cable, rate_source)
-    use_smoother = params[P.setpoint_smoother] != 0.0
     use_estimator, use_peak_shaving, use_actuator, reads_power = _rosco_features(params)
-    if fault == 0 and reads_power:
-        fault, which = check_generator_power(params, inputs)
-    if fault == 0 and use_estimator:
-        fault, which = check_estimator_inputs(params, inputs)
     use_ipc, use_flaps = _blade_features(params)
-    if fault == 0 and (use_ipc or use_flaps):
-        fault, which = check_blade_inputs(params, inputs, use_ipc)
-    if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
-        fault, which = _DT_CHANGED, _IN_DT
-    if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
-        fault, which = _TIME_BACK, _IN_TIME
+    rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
+    fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
+                                use_estimator, use_ipc or use_flaps, use_ipc)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -272,32 +268,101 @@ def advance(params, state, inputs, outputs, last_outputs):
     dt = state[S.dt]
     state[S.previous_time] = inputs[I.time]
     torque_law = int(params[P.torque_law])
+    use_smoother = params[P.setpoint_smoother] != 0.0
 
-    # measurements
+    speed, rate, wind_filtered = _measurements(params, state, inputs, dt, rate_source, use_estimator, first_call)
+    k, w, kp, ki = _scheduled_gains(params, state)
+    pitch_min = state[S.min_pitch]  # the last call's (raised by peak shaving), as ROSCO's PI limits
+    pitch_max = params[P.pitch_max]
+    shutdown, stalled = _protection(params, state, speed)
+    hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
+    pitch_reference, transition_torque, transition_region, tsr_reference, tsr_region3 = _speed_references(
+        params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call)
+
+    beta_c = _pitch_compensation(params, k, w, rate, pitch_comp and not shutdown and not hold)
+    pitch_pi, pitch, lower = _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
+                                               wind_filtered, pitch_min, pitch_max, use_peak_shaving,
+                                               use_actuator, use_ipc, shutdown, hold)
+    pitch = _blade_pitch(params, state, dt, inputs, outputs, pitch, lower, pitch_min, pitch_max, use_ipc,
+                         shutdown, hold, first_call)
+    state[S.pitch_command] = pitch
+    _flap_commands(params, state, dt, inputs, outputs, use_flaps, first_call)
+
+    region, region_code, torque_base = _torque_region(params, state, dt, speed, pitch, torque_law,
+                                                      transition_torque, transition_region, tsr_reference,
+                                                      tsr_region3, first_call)
+    state[S.region3] = region
+    tau_c = _torque_compensation(params, k, w, rate, torque_comp and not stalled and not shutdown)
+    torque = _torque_command(params, state, dt, torque_base + tau_c, stalled, shutdown, hold)
+
+    moment_b, heel_avg, moment_c = _platform_actuators(params, state, dt, inputs, outputs, use_ballast, use_cable)
+    return _write_outputs(state, outputs, pitch, torque, pitch_pi, beta_c, tau_c, speed, rate, region_code, kp, ki,
+                          moment_b, heel_avg, moment_c)
+
+
+# ---------------------------------------------------------------------------
+# The blocks of one step, in the order advance() runs them.  Each is inlined
+# into advance() at Numba's IR level (per_step_inline), so the step compiles
+# to one function: the flags and signals passed here cost nothing per call.
+
+
+@per_step_inline
+def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power, use_estimator, reads_blades,
+                 use_ipc):
+    """(fault, input) of the first input the step would read that is bad
+    (:mod:`discon_py.law.input_checks`), or a time step that changed or a time
+    that went back since the last call; (0, -1) when every input is valid."""
+    fault, which = check_inputs(params, inputs, reads_platform, rate_source)
+    if fault == 0 and reads_power:
+        fault, which = check_generator_power(params, inputs)
+    if fault == 0 and use_estimator:
+        fault, which = check_estimator_inputs(params, inputs)
+    if fault == 0 and reads_blades:
+        fault, which = check_blade_inputs(params, inputs, use_ipc)
+    if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
+        fault, which = _DT_CHANGED, _IN_DT
+    if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
+        fault, which = _TIME_BACK, _IN_TIME
+    return fault, which
+
+
+@per_step_inline
+def _measurements(params, state, inputs, dt, rate_source, use_estimator, first_call):
+    """(omega_f, phi_dot, filtered wind estimate): the generator speed through
+    its low-pass and notches, the platform pitch rate
+    (:mod:`discon_py.law.blocks.platform_rate`; 0 when no compensation reads
+    it) and the wind speed estimator (0 when off)."""
     speed = filters.step(state, S.speed_notch, filters.step(state, S.speed_lpf, inputs[I.generator_speed]))
-    for n in range(int(params[P.speed_notch_frequency])):
+    for n in range(array_length(params, P.speed_notch_frequency)):
         speed = filters.step(state, S.speed_notches + n * BIQUAD_SIZE, speed)
     rate = platform_rate.step(params, state, dt, inputs) if rate_source >= 0 else 0.0
     wind_filtered = 0.0
     if use_estimator:
         wind_filtered = wind_estimator.step(params, state, dt, inputs, state[S.torque_command],
                                             state[S.pitch_command], first_call)
+    return speed, rate, wind_filtered
 
-    # gain schedule on the previous pitch command
+
+@per_step_inline
+def _scheduled_gains(params, state):
+    """(k, w, k_p, k_i): the gain schedule's bracket on the (filtered) previous
+    pitch command and the PI gains of eq:pi_gains there."""
     schedule_input = filters.step(state, S.schedule_lpf, state[S.pitch_command])
     k, w = bracket(params, P.schedule_pitch, schedule_input, int(state[S.schedule_index]))
     state[S.schedule_index] = k
-    kp = value(params, P.kp, k, w)
-    ki = value(params, P.ki, k, w)
+    return k, w, value(params, P.kp, k, w), value(params, P.ki, k, w)
 
-    pitch_min = state[S.min_pitch]  # the last call's (raised by peak shaving), as ROSCO's PI limits
-    pitch_max = params[P.pitch_max]
+
+@per_step_inline
+def _protection(params, state, speed):
+    """(shutdown, stalled): latch the overspeed shutdown above
+    ``overspeed_ratio`` x rated speed, and the rotor stall: once the rotor has
+    run, a filtered speed below the threshold latches the warning and releases
+    the torque until it recovers."""
     rated_speed = params[P.rated_generator_speed]
     if params[P.overspeed_protection] != 0.0 and speed > params[P.overspeed_ratio] * rated_speed:
         state[S.fault_latched] = _OVERSPEED
     shutdown = state[S.fault_latched] == _OVERSPEED
-    # rotor stall / reversal: once the rotor has run, a filtered speed below the
-    # threshold latches the warning and releases the torque until it recovers
     stall_speed = params[P.stall_speed_ratio] * rated_speed
     if stall_speed > 0.0:
         if speed > 2.0 * stall_speed:
@@ -307,12 +372,16 @@ def advance(params, state, inputs, outputs, last_outputs):
             state[S.stalled] = 1.0
             if state[S.fault_latched] == 0.0:
                 state[S.fault_latched] = _STALLED
-    stalled = state[S.stalled] != 0.0
-    hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
+    return shutdown, state[S.stalled] != 0.0
 
-    # speed references (setpoint smoother) and the torque transitions, which
-    # read the previous pitch command (ROSCO's order of operations)
-    pitch_reference = rated_speed
+
+@per_step_inline
+def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call):
+    """(omega_ref of the pitch PI, transition torque, transition region, TSR
+    speed reference, TSR region 3): the setpoint smoother's references and the
+    ROSCO torque laws' inputs, which read the previous pitch command (ROSCO's
+    order of operations); then the smoother's update."""
+    pitch_reference = params[P.rated_generator_speed]
     if use_smoother:
         pitch_reference = setpoint_smoother.pitch_reference(params, state)
     transition_torque = 0.0
@@ -338,94 +407,143 @@ def advance(params, state, inputs, outputs, last_outputs):
             if first_call else 0.0  # read by update() on the first call only
         setpoint_smoother.update(params, state, state[S.pitch_command], pitch_min, inputs[I.generator_power],
                                  first_call, initial_power)
+    return pitch_reference, transition_torque, transition_region, tsr_reference, tsr_region3
 
-    # blade pitch
-    beta_c = 0.0
-    lower = params[P.pitch_min]
+
+@per_step_inline
+def _pitch_compensation(params, k, w, rate, active):
+    """beta_c = -k_c,beta phi_dot (eq:beta_c) with k_c,beta at the schedule's
+    bracket, or 0 when ``active`` is false (off, shut down or holding)."""
+    return pitch_compensation(value(params, P.kc_pitch, k, w), rate) if active else 0.0
+
+
+@per_step_inline
+def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c, wind_filtered, pitch_min,
+                      pitch_max, use_peak_shaving, use_actuator, use_ipc, shutdown, hold):
+    """(PI output, collective pitch command, lower pitch limit): the PI on
+    e = omega_ref - omega_f within [pitch_min, pitch_max], plus beta_c before
+    the saturation at the lower limit (pitch_min, raised by peak shaving) and
+    pitch_max (pitch_max alone after a shutdown), then the rate limit (through
+    the actuator model when there is one).  A first call that holds returns
+    the measured pitch unchanged."""
     if hold:
         pitch_pi = state[S.pitch_command]
-        pitch = pitch_pi
-        state[S.pitch_unlimited] = pitch
-    else:
-        pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
-        if pitch_comp and not shutdown:
-            beta_c = pitch_compensation(value(params, P.kc_pitch, k, w), rate)
+        state[S.pitch_unlimited] = pitch_pi
         lower = peak_shaving.update(params, state, wind_filtered) if use_peak_shaving else params[P.pitch_min]
-        target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)
-        state[S.pitch_unlimited] = target
-        if use_actuator:
-            command = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
-            pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command])
-        elif use_ipc:
-            pitch = rate_limit(target, state[S.pitch_collective], params[P.pitch_rate_max], dt)
-        else:
-            pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
-    if hold and use_peak_shaving:
-        lower = peak_shaving.update(params, state, wind_filtered)
-    if use_ipc:
-        # the three blades: the collective command plus each blade's IPC pitch, then limited per blade
-        ipc.step(params, state, dt, inputs, state[S.rotor_speed_lpf + _Y1], state[S.wind_estimate],
-                 state[S.pitch_command], pitch_min, first_call)
-        state[S.pitch_collective] = pitch
-        total = 0.0
-        for blade_number in range(3):
-            if hold:
-                blade = pitch
-                state[S.blade_pitch_limited + blade_number] = blade
-            else:
-                blade = saturate(pitch, lower, pitch_max)
-                if not shutdown:
-                    blade += state[S.ipc_pitch + blade_number]
-                if int(params[P.ipc_saturation]) == _IPC_HARD_MINIMUM:
-                    blade = saturate(blade, lower, pitch_max)
-                blade = rate_limit(blade, state[S.blade_pitch_limited + blade_number], params[P.pitch_rate_max], dt)
-                state[S.blade_pitch_limited + blade_number] = blade
-                blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
-                blade = rate_limit(blade, state[S.blade_pitch_sent + blade_number], params[P.pitch_rate_max], dt)
-            state[S.blade_pitch_sent + blade_number] = blade
-            outputs[O.blade_pitch_command_1 + blade_number] = blade
-            total += blade
-        pitch = total / 3.0  # the mean: what the schedule, the estimator and the regions read next call
+        return pitch_pi, pitch_pi, lower
+    pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
+    lower = peak_shaving.update(params, state, wind_filtered) if use_peak_shaving else params[P.pitch_min]
+    target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)
+    state[S.pitch_unlimited] = target
+    if use_actuator:
+        command = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
+        pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command])
+    elif use_ipc:
+        pitch = rate_limit(target, state[S.pitch_collective], params[P.pitch_rate_max], dt)
     else:
+        pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
+    return pitch_pi, pitch, lower
+
+
+@per_step_inline
+def _blade_pitch(params, state, dt, inputs, outputs, pitch, lower, pitch_min, pitch_max, use_ipc, shutdown, hold,
+                 first_call):
+    """Each blade's command, written to the outputs; returns the pitch command
+    the next call reads.  Without IPC every blade takes the collective command.
+    With IPC (:mod:`discon_py.law.blocks.ipc`) each blade is the collective
+    command plus its IPC pitch, limited per blade (minimum pitch with the hard
+    IPC saturation, rate limit, pitch floor, rate limit again, as ROSCO), and
+    the mean of the three is returned."""
+    if not use_ipc:
         for blade_number in range(3):
             outputs[O.blade_pitch_command_1 + blade_number] = pitch
-    state[S.pitch_command] = pitch
+        return pitch
+    ipc.step(params, state, dt, inputs, state[S.rotor_speed_lpf + _Y1], state[S.wind_estimate],
+             state[S.pitch_command], pitch_min, first_call)
+    state[S.pitch_collective] = pitch
+    total = 0.0
+    for blade_number in range(3):
+        if hold:
+            blade = pitch
+            state[S.blade_pitch_limited + blade_number] = blade
+        else:
+            blade = saturate(pitch, lower, pitch_max)
+            if not shutdown:
+                blade += state[S.ipc_pitch + blade_number]
+            if int(params[P.ipc_saturation]) == _IPC_HARD_MINIMUM:
+                blade = saturate(blade, lower, pitch_max)
+            blade = rate_limit(blade, state[S.blade_pitch_limited + blade_number], params[P.pitch_rate_max], dt)
+            state[S.blade_pitch_limited + blade_number] = blade
+            blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
+            blade = rate_limit(blade, state[S.blade_pitch_sent + blade_number], params[P.pitch_rate_max], dt)
+        state[S.blade_pitch_sent + blade_number] = blade
+        outputs[O.blade_pitch_command_1 + blade_number] = blade
+        total += blade
+    return total / 3.0  # the mean: what the schedule, the estimator and the regions read next call
+
+
+@per_step_inline
+def _flap_commands(params, state, dt, inputs, outputs, use_flaps, first_call):
+    """The trailing-edge flap commands (:mod:`discon_py.law.blocks.flaps`; 0 when off)."""
     if use_flaps:
         flaps.step(params, state, dt, inputs, first_call)
     for blade_number in range(3):
         outputs[O.flap_command_1 + blade_number] = state[S.flap_angle + blade_number] if use_flaps else 0.0
 
-    # generator torque
+
+@per_step_inline
+def _torque_region(params, state, dt, speed, pitch, torque_law, transition_torque, transition_region,
+                   tsr_reference, tsr_region3, first_call):
+    """(region 3 flag, region code for the outputs, torque before compensation):
+    k omega^2 / rated torque on the region logic
+    (:mod:`discon_py.law.blocks.torque_control`), ROSCO's region 1.5 / 2.5 PI
+    transitions decided before the pitch update, TSR tracking, or no torque
+    control (torque_min)."""
     if torque_law == _TORQUE_TRANSITIONS:
-        region_code = transition_region
         region = 1.0 if transition_region == torque_transitions.REGION_3 else 0.0
-        torque_base = transition_torque
-    elif torque_law == _TORQUE_TSR:
+        return region, transition_region, transition_torque
+    if torque_law == _TORQUE_TSR:
         region = 1.0 if tsr_region3 else 0.0
         region_code = 3.0 if tsr_region3 else 2.0
-        torque_base = tsr_tracking.step(params, state, dt, speed, tsr_reference, first_call)
-    else:
-        region = update_region(params, state[S.region3], pitch, speed)
-        region_code = 3.0 if region > 0.5 else 2.0
-        torque_base = base_torque(params, region, speed) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
-    state[S.region3] = region
-    tau_c = 0.0
+        return region, region_code, tsr_tracking.step(params, state, dt, speed, tsr_reference, first_call)
+    region = update_region(params, state[S.region3], pitch, speed)
+    region_code = 3.0 if region > 0.5 else 2.0
+    torque_base = base_torque(params, region, speed) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
+    return region, region_code, torque_base
+
+
+@per_step_inline
+def _torque_compensation(params, k, w, rate, active):
+    """tau_g,c = -k_c,tau phi_dot (the equation after eq:beta_c) with k_c,tau at
+    the schedule's bracket, or 0 when ``active`` is false (off, stalled or shut down)."""
+    return torque_compensation(value(params, P.kc_torque, k, w), rate) if active else 0.0
+
+
+@per_step_inline
+def _torque_command(params, state, dt, torque_target, stalled, shutdown, hold):
+    """The generator torque command: ``torque_target`` (the region's torque plus
+    tau_g,c), torque_min while stalled (never brake or drive backwards a
+    stopped rotor), rated torque after a shutdown; saturated at [torque_min,
+    tau_g,max], then rate limited unless the first call holds."""
     if stalled:
-        torque_target = params[P.torque_min]  # never brake (or drive backwards) a stopped rotor
+        torque_target = params[P.torque_min]
     elif shutdown:
         torque_target = params[P.rated_generator_torque]
-    else:
-        if torque_comp:
-            tau_c = torque_compensation(value(params, P.kc_torque, k, w), rate)
-        torque_target = torque_base + tau_c
     torque_target = saturate(torque_target, params[P.torque_min], params[P.torque_max])
     if hold:
         torque = torque_target
     else:
         torque = rate_limit(torque_target, state[S.torque_command], params[P.torque_rate_max], dt)
     state[S.torque_command] = torque
+    return torque
 
-    # platform actuators
+
+@per_step_inline
+def _platform_actuators(params, state, dt, inputs, outputs, use_ballast, use_cable):
+    """(ballast moment, mean heel, cable moment): the ballast integrator
+    (:mod:`discon_py.law.blocks.ballast`) and cable PID
+    (:mod:`discon_py.law.blocks.cable`), their per-actuator commands written to
+    the outputs (zero when off)."""
     moment_b = 0.0
     heel_avg = 0.0
     if use_ballast:
@@ -439,7 +557,14 @@ def advance(params, state, inputs, outputs, last_outputs):
         for i in range(_N_ACT):
             outputs[O.cable_delta_length_1 + i] = 0.0
             outputs[O.cable_delta_length_rate_1 + i] = 0.0
+    return moment_b, heel_avg, moment_c
 
+
+@per_step_inline
+def _write_outputs(state, outputs, pitch, torque, pitch_pi, beta_c, tau_c, speed, rate, region_code, kp, ki,
+                   moment_b, heel_avg, moment_c):
+    """The step's commands and signals in the outputs; counts the step and
+    returns the latched fault (0, or a warning)."""
     result = int(state[S.fault_latched])
     outputs[O.pitch_command] = pitch
     outputs[O.torque_command] = torque
