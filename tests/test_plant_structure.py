@@ -47,7 +47,7 @@ def _stiffness(p: Plant) -> np.ndarray:
 
 def test_without_surge_and_tower_mode_the_plant_is_eq_ptfm():
     p = Plant.from_parameters(load("params/usflowt.yaml"))
-    minv = p.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+    minv = p.inverse_mass_matrix()
     expected = np.zeros((3, 3))
     expected[1, 1] = 1.0 / p.q[Q.pitch_inertia]
     np.testing.assert_array_equal(minv, expected)
@@ -173,7 +173,7 @@ def test_tower_base_moment_adds_the_surge_and_modal_inertia(iea):
 def test_tower_participation_moment_is_the_pitch_tower_mass_coupling(iea):
     """S_m enters the mass matrix between pitch and the tower mode; 0 puts all of p_m at the hub
     (p_m h_t); it lowers the coupled tower mode from the rigid-hub value (OpenFAST's free decay with
-    rigid blades: 1.96-2.04 s; bench/openfast_free_decay.py)."""
+    rigid blades: 1.96-2.04 s; docs/explanation/plant.md)."""
     m = structure_mass_matrix(iea.replace(**COUPLED).values)
     assert m[1, 2] == m[2, 1] == 1.855e8 and m[0, 2] == 1.26e6
     m_hub = structure_mass_matrix(iea.replace(**(COUPLED | {"tower_participation_moment": 0.0})).values)
@@ -181,7 +181,7 @@ def test_tower_participation_moment_is_the_pitch_tower_mass_coupling(iea):
 
     def tower_period(p):
         k = _stiffness(p)
-        minv = p.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+        minv = p.inverse_mass_matrix()
         return 2.0 * math.pi / math.sqrt(max(np.linalg.eigvals(minv @ k).real))
 
     assert tower_period(_coupled(iea)) == pytest.approx(1.92, abs=0.02)

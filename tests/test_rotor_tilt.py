@@ -48,7 +48,7 @@ def test_the_tilt_moment_loads_the_platform_and_the_tower_base(plant):
     moment = 7.5e6
     without = np.array(rigid_platform.structure_accelerations(plant.q, x, 1.2e6, 1e5, 2e6, 16.0))
     with_tilt = np.array(rigid_platform.structure_accelerations(plant.q, x, 1.2e6, 1e5, 2e6, 16.0, moment))
-    minv = plant.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+    minv = plant.inverse_mass_matrix()
     np.testing.assert_allclose(with_tilt - without, minv[:, 1] * moment, rtol=1e-9, atol=1e-15)
     assert with_tilt[1] > without[1]  # a positive M_y heels the platform downwind
     dx = np.zeros(layout.N_STATES)

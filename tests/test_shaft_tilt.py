@@ -40,7 +40,7 @@ def test_the_thrust_acts_along_the_shaft(iea):
     thrust = 2.1e6
     x = level.equilibrium(14.0).state()
     x[X.platform_pitch_rate] = 0.002
-    minv = level.q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+    minv = level.inverse_mass_matrix()
 
     def forces(p):  # the generalised forces M r'' on (surge, pitch, tower) of the thrust alone
         with_thrust = np.array(rigid_platform.structure_accelerations(p.q, x, thrust, 0.0, 0.0, 14.0))

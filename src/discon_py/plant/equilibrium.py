@@ -132,7 +132,7 @@ def static_offsets(plant, thrust: float, ballast_mass: float = 0.0, wind_speed: 
     plant's own equations, so the plant stays where it is put), by Newton's method with a
     finite-difference Jacobian from the linear estimate ``phi = (h_t F_a + M_rna) / k_h``."""
     q = plant.q
-    minv = q[Q.inverse_mass:Q.inverse_mass + 9].reshape(3, 3)
+    minv = plant.inverse_mass_matrix()
     active = [k for k in range(3) if minv[k, k] != 0.0]
     positions = (X.platform_surge, X.platform_pitch, X.tower_deflection)
     x = np.zeros(N_STATES)

@@ -43,6 +43,12 @@ Y = IntEnum("Y", {name: k for k, name in enumerate((
     "ballast_moment", "cable_moment", "cable_tension_min", "cable_tension_max"))})
 N_OUTPUTS = len(Y)
 
+#: the structure's degrees of freedom in the order of its mass matrix (surge, platform pitch, tower-top
+#: deflection: :mod:`discon_py.plant.structure_mass`)
+STRUCTURE_DOFS = ("surge", "pitch", "tower")
+#: the entries of the structure's inverse mass matrix, row-major: ``inverse_mass_<row>_<column>``
+_INVERSE_MASS = tuple(f"inverse_mass_{row}_{column}" for row in STRUCTURE_DOFS for column in STRUCTURE_DOFS)
+
 #: the parameter vector's entries, in order
 _Q_NAMES = (
     "rotor_radius", "air_density", "gearbox_ratio", "drivetrain_inertia", "generator_efficiency",
@@ -62,10 +68,9 @@ _Q_NAMES = (
     "rna_weight_moment", "pitch_moment_offset", "tower_stiffness", "tower_damping", "tower_participation",
     "tower_surge_inertia",
     "tower_modal_arm", "tower_drag", "tower_drag_pitch_arm", "tower_drag_base_arm",
-    "inverse_mass", "cable_count", "cable_gain")
-#: entries of a block parameter: the structure's inverse mass matrix (3 x 3, row-major over
-#: surge, pitch, tower deflection) and one g_i per cable
-_Q_BLOCKS = {"inverse_mass": 9, "cable_gain": ACTUATOR_CAPACITY}
+    *_INVERSE_MASS, "cable_count", "cable_gain")
+#: entries of a block parameter: one g_i per cable (``Q.cable_gain + i`` is cable i + 1's)
+_Q_BLOCKS = {"cable_gain": ACTUATOR_CAPACITY}
 
 
 def _offsets(names, blocks):
@@ -78,3 +83,5 @@ def _offsets(names, blocks):
 
 _Q_OFFSETS, Q_SIZE = _offsets(_Q_NAMES, _Q_BLOCKS)
 Q = IntEnum("Q", _Q_OFFSETS)
+#: the inverse mass matrix's entries in ``q``: ``q[INVERSE_MASS].reshape(3, 3)`` is the matrix
+INVERSE_MASS = slice(Q.inverse_mass_surge_surge, Q.inverse_mass_tower_tower + 1)

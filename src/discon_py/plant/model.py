@@ -21,7 +21,7 @@ from . import (actuators, dynamics, equilibrium, line_loads, rigid_platform, rot
                tower_mode)
 from .equilibrium import Steady
 from .integrator import ABM4_START, ABM4_STEP_LIMIT
-from .layout import ACTUATOR_CAPACITY, N_OUTPUTS, N_STATES, Q, Q_SIZE, X, Y
+from .layout import ACTUATOR_CAPACITY, INVERSE_MASS, N_OUTPUTS, N_STATES, Q, Q_SIZE, X, Y
 from .mooring import CableLines
 from .rotor_aerodynamics import fit_surfaces, table_surfaces
 
@@ -66,14 +66,20 @@ class Plant:
             tsr, pitch, coefficients = fit_surfaces(performance)
         return cls(pack(ps.values, tsr, pitch), tsr, pitch, coefficients, ps.values)
 
+    def inverse_mass_matrix(self) -> np.ndarray:
+        """The structure's inverse mass matrix over (surge, pitch, tower-top deflection), a 3 x 3 view
+        of its entries in ``q`` (:data:`~discon_py.plant.layout.INVERSE_MASS`; rows and columns of a
+        degree of freedom that is not modelled are zero)."""
+        return self.q[INVERSE_MASS].reshape(3, 3)
+
     def fastest_rate(self) -> float:
         """The fastest rate of the dynamics that ABM4 integrates, the rotor's and the structure's
         [1/s]: the larger of the platform pitch's and the tower mode's undamped natural frequencies
         (what bounds the integrator's stable step, :data:`~discon_py.plant.integrator.ABM4_STEP_LIMIT`; the
         actuators are integrated by RK4, and the rotor's aerodynamic rate is far slower)."""
         q = self.q
-        pitch = self.pitch_stiffness_at(0.0) * q[Q.inverse_mass + 4]
-        tower = q[Q.tower_stiffness] * q[Q.inverse_mass + 8]
+        pitch = self.pitch_stiffness_at(0.0) * q[Q.inverse_mass_pitch_pitch]
+        tower = q[Q.tower_stiffness] * q[Q.inverse_mass_tower_tower]
         return float(math.sqrt(max(pitch, tower, 0.0)))
 
     def multistep_from(self, h: float, n_steps: int) -> int:

@@ -40,7 +40,7 @@ from numba import njit
 
 from .actuators import ballast_moment
 from .frame import GRAVITY
-from .layout import Q, X
+from .layout import INVERSE_MASS, Q, X
 from .line_loads import cable_pitch_moment
 from .mooring import hydrostatic_pitch_stiffness
 from .structure_mass import inverse_mass
@@ -79,10 +79,12 @@ def structure_accelerations(q, x, thrust, wave_force=0.0, wave_moment=0.0, wind=
            - q[Q.pitch_damping] * phi_dot - q[Q.pitch_quadratic_damping] * phi_dot * abs(phi_dot)
            - q[Q.pitch_stiffness] * phi - k_sp * x_s + g * p_m * d)
     f_d = f_h - q[Q.tower_stiffness] * d - q[Q.tower_damping] * x[X.tower_deflection_rate] + g * p_m * phi
-    m = Q.inverse_mass
-    return (q[m] * f_s + q[m + 1] * f_p + q[m + 2] * f_d,
-            q[m + 3] * f_s + q[m + 4] * f_p + q[m + 5] * f_d,
-            q[m + 6] * f_s + q[m + 7] * f_p + q[m + 8] * f_d)
+    return (q[Q.inverse_mass_surge_surge] * f_s + q[Q.inverse_mass_surge_pitch] * f_p
+            + q[Q.inverse_mass_surge_tower] * f_d,
+            q[Q.inverse_mass_pitch_surge] * f_s + q[Q.inverse_mass_pitch_pitch] * f_p
+            + q[Q.inverse_mass_pitch_tower] * f_d,
+            q[Q.inverse_mass_tower_surge] * f_s + q[Q.inverse_mass_tower_pitch] * f_p
+            + q[Q.inverse_mass_tower_tower] * f_d)
 
 
 def pack(q: np.ndarray, values) -> None:
@@ -102,4 +104,4 @@ def pack(q: np.ndarray, values) -> None:
     q[Q.surge_pitch_stiffness] = v["surge_pitch_stiffness"]
     q[Q.surge_damping] = v["surge_damping"]
     q[Q.surge_quadratic_damping] = v["surge_quadratic_damping"]
-    q[Q.inverse_mass:Q.inverse_mass + 9] = inverse_mass(v).ravel()
+    q[INVERSE_MASS] = inverse_mass(v).ravel()
