@@ -290,3 +290,33 @@ def test_findings_follow_the_metrics_not_fixed_text():
     # a grid without high winds cannot test the high-wind criteria
     f = evaluate_findings(_rows((12.0, 13.0), paper_like))
     assert f[0].verdict == "confirmed where tested" and f[0].checks[2].passed is None
+
+
+def test_figures_are_titled_with_the_turbine(tmp_path, monkeypatch):
+    """Each figure's title names the turbine above the figure's name and what it shows (the loop over
+    the figures once reused the turbine's name for its own, so the name never reached a figure)."""
+    import matplotlib.figure
+
+    from discon_py.study.report import FIGURES, plot_figures
+    titles = {}
+    save = matplotlib.figure.Figure.savefig
+
+    def recording_savefig(fig, path, *args, **kwargs):
+        titles[Path(path).name] = fig.axes[0].get_title()
+        return save(fig, path, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", recording_savefig)
+    controllers = sorted({c for _, group, _ in FIGURES.values() for c in group})
+    rows = [{"controller": c, "label": c, "wind_speed": v, "seed": 1, "status": "ok",
+             **{m: 0.1 for m in METRIC_NAMES}} for c in controllers for v in (14.0, 20.0)]
+    written = plot_figures(rows, tmp_path, 12.0, "USFLOWT 10 MW")
+    assert [p.name for p in written] == list(FIGURES)
+    for name, (figure, _, kind) in FIGURES.items():
+        assert titles[name].splitlines() == [
+            "USFLOWT 10 MW", figure + {"speed": ": speed STD (solid), max (dashed)",
+                                       "tower": ": tower-base moment STD (solid), max (dashed)",
+                                       "power": ""}[kind]], titles[name]
+    titles.clear()
+    plot_figures(rows, tmp_path, 12.0)
+    assert titles["fig4_detuning.png"] == "Fig. 4: detuning: speed STD (solid), max (dashed)"
+    assert titles["fig8_mean_power.png"] == "Fig. 8: mean power"

@@ -20,9 +20,21 @@ FIGURES = {
 }
 
 
-def plot_figures(rows: Sequence[dict], outdir: Path, reference_speed: float = 12.0, title: str = "") -> list[Path]:
+#: what each kind of figure shows, after its name
+_SHOWN = {"speed": ": speed STD (solid), max (dashed)", "tower": ": tower-base moment STD (solid), max (dashed)",
+          "power": ""}
+
+
+def figure_title(figure: str, kind: str, turbine: str = "") -> str:
+    """A figure's title: ``turbine`` (when given) on a line above the figure's name and what it shows."""
+    text = figure + _SHOWN[kind]
+    return f"{turbine}\n{text}" if turbine else text
+
+
+def plot_figures(rows: Sequence[dict], outdir: Path, reference_speed: float = 12.0, turbine: str = "") -> list[Path]:
     """The paper's Figs. 4, 6, 7 and 8 from the metrics (only figures with a controller to show);
-    ``reference_speed`` [m/s] is the tower normaliser's, ``title`` prefixes the figures' titles."""
+    ``reference_speed`` [m/s] is the tower normaliser's, ``turbine`` (its name) heads each figure's
+    title (:func:`figure_title`)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -30,7 +42,7 @@ def plot_figures(rows: Sequence[dict], outdir: Path, reference_speed: float = 12
     present = controllers_in(rows)
     speeds = speeds_in(rows)
     written = []
-    for filename, (title, group, kind) in FIGURES.items():
+    for filename, (figure, group, kind) in FIGURES.items():
         shown = [c for c in group if c in present]
         if not shown:
             continue
@@ -54,15 +66,11 @@ def plot_figures(rows: Sequence[dict], outdir: Path, reference_speed: float = 12
         if kind == "speed":
             ax.axhline(OVERSPEED_THRESHOLD, color="0.5", ls=":", lw=1.2, label="20 % safety threshold")
             ax.set_ylabel("generator speed deviation / rated [-]")
-            ax.set_title(f"{title}: speed STD (solid), max (dashed)")
         elif kind == "tower":
             ax.set_ylabel(f"tower-base moment / Baseline mean at {reference_speed:g} m/s [-]")
-            ax.set_title(f"{title}: tower-base moment STD (solid), max (dashed)")
         else:
             ax.set_ylabel("mean electrical power [MW]")
-            ax.set_title(title)
-        if title:
-            ax.set_title(f"{title}\n{ax.get_title()}", fontsize=9)
+        ax.set_title(figure_title(figure, kind, turbine), **({"fontsize": 9} if turbine else {}))
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7, loc="best")
         fig.tight_layout()
