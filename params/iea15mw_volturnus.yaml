@@ -26,13 +26,10 @@ turbine:
   rotor_overhang: 12.032   # [MODEL] m: ElastoDyn OverHang -12.098 m along the shaft, times cos 6 deg
   performance_table: ../src/discon_py/data/Cp_Ct_Cq.IEA15MW.txt   # [ROSCO] surfaces
 platform:
-  # The tuning's eq:ptfm values (pitch_inertia, pitch_damping, pitch_stiffness, thrust_lever) are the
-  # [REF] one-DOF equivalent the shipped gains were tuned and flown in OpenFAST with.  OpenFAST's own
-  # model gives J_t 5.55e10 and k_t 2.80e9 about z_rc (bench/openfast_plant_properties.py) and a free
-  # decay of 28.9 s with damping ratio 0.024-0.015 from 5 deg (bench/openfast_free_decay.py), i.e.
-  # D_t about 2e8.
+  # eq:ptfm's pitch_inertia, pitch_damping, pitch_stiffness, thrust_lever: the [REF] one-DOF equivalent the
+  # shipped gains were tuned on (the [MODEL]'s own values: params/identified/iea15mw_volturnus.yaml)
   pitch_inertia: 5.43e10   # [REF] I_eff incl. added mass, kg m^2
-  pitch_damping: 7.70e8   # [REF] 3 % of critical, N m s/rad (see above)
+  pitch_damping: 7.70e8   # [REF] 3 % of critical, N m s/rad
   pitch_stiffness: 3.03e9   # [REF] C_eff, N m/rad
   pitch_stiffness_includes_lines: true   # the mooring lines are the cable line model: C_eff holds them
   thrust_lever: 156.0   # [REF] hub 150 m minus z_rc -6 m
@@ -42,32 +39,29 @@ platform:
   tower_mass: 1.467e6   # [MODEL] ElastoDyn tower mass density integrated
   tower_centre_height: 58.19   # [MODEL] m above still water: ElastoDyn's tower mass distribution
   tower_second_moment: 4.16e9   # [MODEL] kg m^2 about the tower base
-  # simulator-only structure ([MODEL]: bench/openfast_plant_properties.py on ROSCO 2.10.6's
-  # IEA-15-240-RWT-UMaineSemi, and bench/openfast_free_decay.py):
+  # simulator-only structure ([MODEL]: ElastoDyn, HydroDyn, WAMIT and MoorDyn of ROSCO 2.10.6's
+  # IEA-15-240-RWT-UMaineSemi, and its OpenFAST free decays)
   rna_weight_moment: -6.5e7   # N m: weight of the overhanging RNA (ElastoDyn), on the platform and the tower base
-  pitch_moment_offset: 1.8e6   # N m on the platform alone: fitted to OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
-  # the rotor's tilt moment M_y = (dF_a/dv) r_s^2 s_z + M_0 (bench/openfast_rotor_tilt.py: OpenFAST's LSSTipMys
-  # in steady wind of shear exponents 0 and 0.2, still water, 14-20 m/s)
+  pitch_moment_offset: 1.8e6   # N m on the platform alone: [MODEL] OpenFAST's mean pitch at 14 m/s, seeds 1001-1002
+  # the rotor's tilt moment M_y = (dF_a/dv) r_s^2 s_z + M_0: [MODEL] OpenFAST's LSSTipMys in steady wind of
+  # shear exponents 0 and 0.2, still water, 14-20 m/s
   shear_moment_radius: 51.5   # m (0.43 R: 50.2, 51.6, 52.6 m at 14, 17, 20 m/s)
   rotor_tilt_moment: -2.43e6   # N m (-3.14, -2.43, -1.72 MN m at 14, 17, 20 m/s)
   surge_mass: 3.289e7   # kg: structure 2.025e7 + WAMIT zero-frequency A11 1.26e7
   surge_pitch_mass: 4.681e7   # kg m about z_rc (structure's first moment and WAMIT A15)
   surge_stiffness: 7.568e4   # N/m: MoorDyn held-platform surge restoring k1 s + k3 s^3, 0-25 m
-  surge_cubic_stiffness: 62.34   # N/m^3 (OpenFAST free decay from 10 m: 136 s; the plant 131 s)
+  surge_cubic_stiffness: 62.34   # N/m^3: MoorDyn held-platform surge restoring, 0-25 m (as surge_stiffness)
   surge_pitch_stiffness: 1.645e6   # N/rad about z_rc: MoorDyn at the 15 m, 2.6 deg offset (force per pitch 1.48e6,
   #                                  moment per surge 1.81e6 N m/m, moments about the displaced platform)
-  surge_damping: 0.0   # N s/m: the quadratic term gives the free decay's 0.054-0.04 (OpenFAST 0.061)
+  surge_damping: 0.0   # N s/m: none beyond the quadratic term
   surge_quadratic_damping: 9.23e5   # [MODEL] HydroDyn AddBQuad(1,1)
-  # the tower's first fore-aft mode with ElastoDyn's TwFAM1Sh and the RNA a rigid body 4.5 m above the tower
-  # top (pitch inertia 2.21e8 kg m^2 about its centre): fixed-base 2.205 rad/s, where OpenFAST's free decay
-  # with the platform held and the blades rigid gives 2.199 (bench/openfast_free_decay.py --tests tower-fixed)
+  # the tower's first fore-aft mode: [MODEL] ElastoDyn's TwFAM1Sh, the RNA a rigid body 4.5 m above the tower
+  # top (pitch inertia 2.21e8 kg m^2 about its centre)
   tower_modal_mass: 1.246e6   # kg: m_top (1 + e s)^2 + J_rna s^2 + int mu psi^2
   tower_participation_mass: 1.26e6   # kg: m_top (1 + e s) + int mu psi
   tower_participation_moment: 1.855e8   # kg m about z_rc (p_m h_t would be 1.966e8)
   tower_frequency: 2.205   # rad/s: fixed-base, Rayleigh quotient with gravity softening
-  tower_damping_ratio: 0.01   # [MODEL] ElastoDyn TwrFADmp(1) 1 % (ElastoDyn applies it to the tower's own modal
-  #                             mass: its fixed-base decay gives 0.3 %; the coupled decay with rigid blades 2-3 %, the
-  #                             plant's 1.7 %, which has no radiation damping at 0.5 Hz)
+  tower_damping_ratio: 0.01   # [MODEL] ElastoDyn TwrFADmp(1) 1 %
   tower_drag_area: 516.6   # m^2: AeroDyn's tower table (TwrAero true; TwrDiam, TwrCd 0.5) under the TurbSim shear 0.14
   tower_drag_height: 84.16   # m above still water: its centre of pressure
   # the model's sea state ([MODEL] SeaState: JONSWAP, WaveHs 1.1 m, WaveTp 8.52 s, WavePkShp DEFAULT, heading 0)

@@ -566,8 +566,15 @@ def test_the_study_in_openfast_refuses_what_it_cannot_fly(tmp_path, capsys):
 def test_validate_runs_one_case_in_both_simulators(umaine_model, openfast_exe, turbsim_exe, library, tmp_path):
     from discon_py import cli
     code = cli.main(["validate", str(PARAMS), "--model", str(umaine_model), "-o", str(tmp_path), "--speeds", "14",
-                     "--seeds", "1", "--tmax", "20", "--transient", "5", "--no-progress"])
+                     "--seeds", "1", "--tmax", "20", "--transient", "5", "--diagnostics", "--no-progress"])
     assert code == 0
+    # --diagnostics: the rotor's thrust and tilt moment, the structure open loop on OpenFAST's loads
+    diagnostics = (tmp_path / "diagnostics.md").read_text().splitlines()
+    row = next(line for line in diagnostics if line.startswith("| 14 m/s, seed 1 |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert len(cells) == 12 and 0.8 < float(cells[3]) < 1.2, row  # built-in thrust / RtFldFxh
+    pitch_open_loop, pitch_openfast = (float(v) for v in cells[9].split("/"))
+    assert 0.0 < pitch_openfast < 10.0 and abs(pitch_open_loop - pitch_openfast) < 2.0, row  # deg
     report = json.loads((tmp_path / "validation.json").read_text())
     assert [(c["wind_speed"], c["seed"], c["split"]) for c in report["cases"]] == [(14.0, 1, "held-out")]
     speed = report["cases"][0]["statistics"]["generator_speed"]

@@ -256,6 +256,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--training", nargs="*", default=[], metavar="SPEED:SEED",
                    help="cases to mark training beside the parameter file's provenance.training_cases "
                         "(shown, not counted in the targets)")
+    p.add_argument("--diagnostics", action="store_true",
+                   help="also write diagnostics.md: thrust, tilt moment, the structure driven open loop by "
+                        "OpenFAST's loads, and the tower-base residual, per case")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_validate)
 

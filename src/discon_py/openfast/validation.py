@@ -30,6 +30,8 @@ from typing import Sequence
 
 import numpy as np
 
+from ..plant.frame import pitch_centre_surge, reference_point_surge
+
 
 
 @dataclass(frozen=True)
@@ -66,17 +68,6 @@ DEL_QUANTITIES: tuple[str, ...] = ("tower_base_moment",)
 TARGETS = {"mean": 0.03, "std": 0.10, "del": 0.10, "std_bias": (0.97, 1.03)}
 #: a case's split: used by a fit, identification run or choice (``training``) or not (``held-out``)
 SPLITS = ("training", "held-out")
-
-
-def reference_point_surge(surge, pitch, z_rc: float):
-    """The surge of the still-water reference point (OpenFAST's PtfmSurge) from the plant's pitch-centre
-    surge at platform pitch ``pitch``: x_ref = x_rc - z_rc sin(phi) (rigid platform)."""
-    return surge - z_rc * np.sin(pitch)
-
-
-def pitch_centre_surge(surge, pitch, z_rc: float):
-    """The plant's pitch-centre surge from the reference point's: x_rc = x_ref + z_rc sin(phi)."""
-    return surge + z_rc * np.sin(pitch)
 
 
 @dataclass
@@ -411,9 +402,16 @@ def cli_validate(args) -> int:
                                args.output, args.turbulence_class, progress=not args.no_progress,
                                reuse=not getattr(args, "no_reuse", False), training=training,
                                controller_path=getattr(args, "controller", None))
+        diagnostics = None
+        if getattr(args, "diagnostics", False):
+            from .validation_diagnostics import write_diagnostics
+            diagnostics, _ = write_diagnostics(cases, Path(args.output), args.params)
     except _errors() as e:
         print(error_message("validate", e), file=sys.stderr)
         return 2
     print((Path(args.output) / "validation.md").read_text(), end="")
     print(f"wrote {Path(args.output) / 'validation.md'} ({len(cases)} cases)")
+    if diagnostics is not None:
+        print(diagnostics.read_text(), end="")
+        print(f"wrote {diagnostics}")
     return 0
