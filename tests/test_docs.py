@@ -89,3 +89,17 @@ def test_the_readme_links_to_files_that_exist():
     assert len(links) >= 15
     missing = [t for t in links if not (ROOT / t).exists()]
     assert missing == []
+
+
+def test_the_front_pages_keep_their_sizes():
+    """README.md is a front page of at most 15 KB and BENCHMARKS.md at most 30 KB (KB = 1024 bytes),
+    and no bench/ script a page names is missing."""
+    import re
+    assert (ROOT / "README.md").stat().st_size <= 15 * 1024
+    assert (ROOT / "BENCHMARKS.md").stat().st_size <= 30 * 1024
+    named = set()
+    for page in [ROOT / "README.md", ROOT / "BENCHMARKS.md", *DOCS.rglob("*.md")]:
+        named.update(re.findall(r"bench/([a-z0-9_]+\.py)", page.read_text()))
+    missing = sorted(n for n in named if not (ROOT / "bench" / n).is_file())
+    # the free-decay script is named as the git history of a measured table (docs/explanation/plant.md)
+    assert missing == ["openfast_free_decay.py"], missing
