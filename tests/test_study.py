@@ -320,3 +320,16 @@ def test_figures_are_titled_with_the_turbine(tmp_path, monkeypatch):
     plot_figures(rows, tmp_path, 12.0)
     assert titles["fig4_detuning.png"] == "Fig. 4: detuning: speed STD (solid), max (dashed)"
     assert titles["fig8_mean_power.png"] == "Fig. 8: mean power"
+
+
+def test_the_report_names_what_the_plant_simulates():
+    """The report's set-up says what the built-in plant of the turbine simulates (USFLOWT: pitch only, a
+    rigid tower, still water; the IEA 15 MW file: surge, the tower mode and its sea too)."""
+    from discon_py.params.parameter_file import load
+    from discon_py.study.report.markdown import simulated_plant
+    from discon_py.study.runner import plant_facts
+    usflowt = simulated_plant(plant_facts(load(USFLOWT)))
+    assert usflowt.startswith("platform pitch of eq:ptfm, rigid tower,") and usflowt.endswith("; no waves"), usflowt
+    iea = simulated_plant(plant_facts(load(PARAMS / "iea15mw_volturnus.yaml")))
+    assert iea.startswith("platform pitch of eq:ptfm and surge, the tower's first fore-aft mode,") and \
+        iea.endswith("; first-order waves on surge and pitch"), iea

@@ -416,13 +416,17 @@ def plan_tasks(ps: ParameterSet, spec: StudySpec, resolved: dict[str, ParameterS
 
 def plant_facts(ps: ParameterSet) -> dict:
     """The platform pitch mode of eq:ptfm as simulated: natural frequency, linear damping ratio,
-    quadratic damping coefficient, and the slowest and fastest omega_pi of the study's PI modes."""
+    quadratic damping coefficient, the slowest and fastest omega_pi of the study's PI modes, and whether
+    surge, the tower mode and waves are simulated."""
     v = ps.values
     from ..plant.mooring import total_pitch_stiffness
+    from ..plant.structure_mass import modelled_degrees_of_freedom
     J, D, k = float(v["pitch_inertia"]), float(v["pitch_damping"]), total_pitch_stiffness(v)
+    surge, _, tower = modelled_degrees_of_freedom(v)
     return {"platform_natural_frequency": math.sqrt(k / J), "platform_damping_ratio": D / (2.0 * math.sqrt(k * J)),
             "platform_quadratic_damping": float(v["pitch_quadratic_damping"]),
-            "omega_pi_baseline": float(v["omega_pi"]), "omega_pi_detuned": float(v["omega_pi_detuned"])}
+            "omega_pi_baseline": float(v["omega_pi"]), "omega_pi_detuned": float(v["omega_pi_detuned"]),
+            "surge_modelled": surge, "tower_mode_modelled": tower, "waves": float(v["wave_height"]) > 0.0}
 
 
 def _machine() -> str:

@@ -11,6 +11,14 @@ from .result import result_bands, result_reference_speed
 from .tables import per_speed_table, summary_table
 
 
+def simulated_plant(facts: dict) -> str:
+    """What the built-in plant of a study simulates, from :func:`discon_py.study.runner.plant_facts`."""
+    dofs = "platform pitch of eq:ptfm" + (" and surge" if facts.get("surge_modelled") else "")
+    tower = "the tower's first fore-aft mode" if facts.get("tower_mode_modelled") else "rigid tower"
+    sea = "first-order waves on surge and pitch" if facts.get("waves") else "no waves"
+    return f"{dofs}, {tower}, rotor eq:rotor with the Cp/Ct surfaces, actuator models; {sea}"
+
+
 def summary_lines(result, choices: str) -> list[str]:
     """``summary.md``: the grid, what each column means, the DEL choices, the summary table and the
     skipped controllers."""
@@ -49,8 +57,7 @@ def report_lines(result, findings: list[Finding], figures: list[Path], choices: 
     else:
         head = ["# Controller study on the built-in simulator", "",
                 "The paper's controller comparison (shared/reference/study.md) re-run on discon_py's reduced-order "
-                "floating-turbine simulator (rigid tower, single platform pitch degree of freedom of eq:ptfm, "
-                "rotor eq:rotor with the Cp/Ct surfaces, actuator models; no waves) instead of OpenFAST.", ""]
+                f"floating-turbine simulator ({simulated_plant(result.plant_facts)}) instead of OpenFAST.", ""]
         wind_line = (f"- wind: IEC 61400-1 NTM class {spec.turbulence_class}, Kaimal spectrum, rotor-effective, one "
                      f"series per (speed, seed) shared by all controllers")
     ref = result_reference_speed(result)
