@@ -27,7 +27,8 @@ release = version = __version__
 extensions = ["myst_parser", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "sphinxarg.ext"]
 source_suffix = {".md": "markdown"}
 root_doc = "index"
-exclude_patterns = ["_build", "validation_iea15mw.md", "validation_iea15mw_identified.md"]  # included by results/validation.md
+exclude_patterns = ["_build", "validation_iea15mw.md", "validation_iea15mw_identified.md",  # included by results/validation.md
+                    "results/study_usflowt/*.md"]  # included by results/study.md
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_heading_anchors = 3
 

@@ -103,3 +103,19 @@ def test_the_front_pages_keep_their_sizes():
     missing = sorted(n for n in named if not (ROOT / "bench" / n).is_file())
     # the free-decay script is named as the git history of a measured table (docs/explanation/plant.md)
     assert missing == ["openfast_free_decay.py"], missing
+
+
+def test_the_study_results_page_holds_the_commands_report():
+    """docs/results/study.md includes the report `discon-py study` wrote, unchanged: its findings'
+    verdicts are those of the study.json written beside it in the same run, and its figures are there."""
+    import json
+    import re
+    folder = DOCS / "results" / "study_usflowt"
+    facts = json.loads((folder / "study.json").read_text())
+    report = (folder / "report.md").read_text()
+    verdicts = re.findall(r"^### Finding \d: (.+)$", report, re.M)
+    assert verdicts == [f["verdict"] for f in facts["findings"]] and len(verdicts) == 5
+    assert facts["cases"] == 780
+    for image in re.findall(r"!\[[^]]*\]\(([^)]+)\)", report):
+        assert (folder / image).stat().st_size > 10_000, image
+    assert "```{include} study_usflowt/report.md" in (DOCS / "results" / "study.md").read_text()
