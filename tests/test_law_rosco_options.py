@@ -182,7 +182,8 @@ def test_second_order_schedule_filter(nrel):
     _, c = run(ps, [rated(ps)])
     ref = new_state()
     filters.set_lowpass2(ref, 0, 0.4, 0.7, DT)
-    np.testing.assert_array_equal(c.state[S.schedule_lpf:S.schedule_lpf + 5], ref[:5])
+    np.testing.assert_array_equal(c.state[S.schedule_lpf + filters.B0:S.schedule_lpf + filters.A2 + 1],  # coefficients
+                                  ref[filters.B0:filters.A2 + 1])
     _, c1 = run(nrel.replace(schedule_filter_frequency=0.4), [rated(ps)])
     assert c1.state[S.schedule_lpf + filters.A2] == 0.0
 

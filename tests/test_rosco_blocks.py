@@ -139,7 +139,8 @@ def test_platform_rate_notch_removes_its_frequency():
     assert np.max(np.abs(rates[-1600:])) < 0.01 * 0.02
     ref = new_state()
     filters.set_notch(ref, 0, w_n, 0.0, 0.5, DT)
-    np.testing.assert_array_equal(c.state[S.rate_notches:S.rate_notches + 5], ref[:5])
+    np.testing.assert_array_equal(c.state[S.rate_notches + filters.B0:S.rate_notches + filters.A2 + 1],  # coefficients
+                                  ref[filters.B0:filters.A2 + 1])
 
 
 def test_estimator_inputs_are_checked_when_read(nrel):
