@@ -7,9 +7,11 @@ On a shared machine the load changes between two runs of ``bench_law.py``; here 
 timed in alternating repeats within one process on the same inputs (best and median of R
 repeats), so a difference of a few ns/step is visible.  The ``before`` package is copied into a
 temporary folder as ``discon_py_before`` (the package uses relative imports only; its Numba
-cache goes there too).  Both read params/usflowt.yaml; keys the older copy does not know are left out of its copy (and named when they do not hold their defaults).  Cases: the full USFLOWT law and the PI-and-torque-only law (as ``bench_law.py``),
-and the ROSCO-compatible law read from ROSCO's NREL 5 MW and IEA 15 MW DISCON.IN files restricted to
-the common feature set (needs the ``rosco`` wheel; for the older copy when it reads ROSCO files).  Each case run by both prints the ratio of the medians and
+cache goes there too).  Both read params/usflowt.yaml; keys the older copy does not know are left out
+of its copy (and named when they do not hold their defaults).  Cases: the full USFLOWT law and the
+PI-and-torque-only law (as ``bench_law.py``), and the ROSCO-compatible law read from ROSCO's NREL 5 MW
+and IEA 15 MW DISCON.IN files restricted to the common feature set (needs the ``rosco`` wheel; for the
+older copy when it reads ROSCO files).  Each case run by both prints the ratio of the medians and
 whether the final state after the whole sequence is the same bit for bit.
 """
 from __future__ import annotations

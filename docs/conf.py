@@ -27,8 +27,8 @@ release = version = __version__
 extensions = ["myst_parser", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "sphinxarg.ext"]
 source_suffix = {".md": "markdown"}
 root_doc = "index"
-exclude_patterns = ["_build", "validation_iea15mw.md", "validation_iea15mw_identified.md",  # included by results/validation.md
-                    "results/study_usflowt/*.md"]  # included by results/study.md
+# pages included by results/validation.md and results/study.md, not pages of their own
+exclude_patterns = ["_build", "validation_iea15mw.md", "validation_iea15mw_identified.md", "results/study_usflowt/*.md"]
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_heading_anchors = 3
 

@@ -57,7 +57,8 @@ def initialise(params, state, dt, inputs):
     for n in range(array_length(params, P.rate_notch_frequency)):
         base = S.rate_notches + n * BIQUAD_SIZE
         filters.set_notch(state, base, array_item(params, P.rate_notch_frequency, n),
-                          array_item(params, P.rate_notch_beta_num, n), array_item(params, P.rate_notch_beta_den, n), dt)
+                          array_item(params, P.rate_notch_beta_num, n), array_item(params, P.rate_notch_beta_den, n),
+                          dt)
         y = filters.reset(state, base, y)
     return y
 
