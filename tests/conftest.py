@@ -139,6 +139,15 @@ def library():
 
 
 @pytest.fixture(scope="session")
+def pack_library(library):
+    """The pack-only library (libdiscon_py_pack.so), built beside the DISCON library."""
+    from discon_py.discon.build import pack_library_path
+    path = pack_library_path()
+    assert path.exists(), f"{path}: `discon-py build` made no pack-only library (see its messages on stderr)"
+    return path
+
+
+@pytest.fixture(scope="session")
 def host(tmp_path_factory):
     """The C test host that behaves like ServoDyn (tests/c/host.c), compiled once per session."""
     from host_runner import compile_host

@@ -5,7 +5,9 @@
 JOB: {"library": path, "watch": [records], "turbines": [{"infile": path, "root": path,
 "steps": [{"status": s, "records": {"rec": value, ...}}, ...]}, ...]}.  The turbines run one
 after the other in this process; RESULT gets, per turbine, one [aviFAIL, avcMSG, [watched
-values]] per call, and the Python version.  Run by tests/test_library_any_host.py with
+values]] per call, the Python version, whether any discon_py module was imported into this
+process, and the libpython files mapped into it (/proc/self/maps) before the library was loaded
+and after the calls.  Run by tests/test_library_any_host.py with
 interpreters of other environments and versions, which have neither numpy nor discon_py.
 """
 import ctypes
@@ -16,8 +18,19 @@ N_RECORDS = 3300
 MSG_SIZE = 4096
 
 
+def mapped(text: str) -> list:
+    """The files mapped into this process whose path contains ``text``."""
+    try:
+        with open("/proc/self/maps") as f:
+            return sorted({line.split(None, 5)[5].strip() for line in f
+                           if len(line.split(None, 5)) == 6 and text in line.split(None, 5)[5]})
+    except OSError:
+        return ["(no /proc/self/maps)"]
+
+
 def main(job_path: str, result_path: str) -> int:
     job = json.load(open(job_path))
+    before = mapped("libpython")
     lib = ctypes.CDLL(job["library"])
     results = []
     for turbine in job["turbines"]:
@@ -39,8 +52,9 @@ def main(job_path: str, result_path: str) -> int:
             lib.DISCON(swap, ctypes.byref(fail), infile, outname, msg)
             calls.append([fail.value, msg.value.decode("utf-8", "replace"), [swap[r - 1] for r in job["watch"]]])
         results.append(calls)
-    json.dump({"python": sys.version.split()[0], "executable": sys.executable, "turbines": results},
-              open(result_path, "w"))
+    json.dump({"python": sys.version.split()[0], "executable": sys.executable, "turbines": results,
+               "discon_py_imported": any(m == "discon_py" or m.startswith("discon_py.") for m in sys.modules),
+               "libpython_mapped_before": before, "libpython_mapped": mapped("libpython")}, open(result_path, "w"))
     return 0
 
 

@@ -4,7 +4,9 @@ the child of a fork, and 16 threads at once.
 Every host runs the same inputs from a YAML parameter file and from its pack
 (`discon-py pack`); the commands must be the Python Controller's, bit for bit.
 Where a host cannot read a YAML file (a Python of another version), the first
-call must answer aviFAIL = -1 with a message saying what to do.  The C host
+call must answer aviFAIL = -1 with a message saying what to do.  The pack-only
+library (libdiscon_py_pack.so, no Python linked) runs the pack in a Python of any
+environment or version without importing discon_py or mapping a libpython.  The C host
 (tests/c/host.c, through dlopen) is covered by tests/test_library_host.py and
 tests/test_library_pack.py, OpenFAST by tests/test_openfast.py
 (test_openfast_received_the_library_commands, skipped without $OPENFAST).
@@ -86,7 +88,8 @@ def ctypes_run(python: str, library: Path, case: dict, tmp_path: Path, files: di
                           capture_output=True, text=True, timeout=300, env=env, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-3000:]
     result = json.loads((tmp_path / "result.json").read_text())
-    return {"python": result["python"],
+    return {"python": result["python"], "discon_py_imported": result["discon_py_imported"],
+            "libpython_added": sorted(set(result["libpython_mapped"]) - set(result["libpython_mapped_before"])),
             **{name: calls for name, calls in zip(files, result["turbines"])}}
 
 
@@ -150,6 +153,49 @@ def test_a_python_of_another_environment_or_version(library, case, tmp_path, kin
         assert f"running Python {r['python']}, but the library was built for Python {OUR_VERSION}" in message, message
         assert "discon-py pack FILE -o FILE.dpk" in message
         assert all(m.endswith(message.split(": ", 1)[1]) for _, m, _ in r["yaml"])
+
+
+def _pythons_of_other_environments() -> list[str]:
+    """A fresh venv of this Python's base installation is made by the test; these are the others: every
+    interpreter of another environment on this machine, the newest of each version."""
+    newest = {}
+    for p in other_pythons():
+        v = python_version(p)
+        if _at_least_36(v):
+            newest[v] = p
+    return [newest[v] for v in sorted(newest, key=lambda v: tuple(int(x) for x in v.split(".")))]
+
+
+@pytest.mark.parametrize("kind", ["fresh venv", "other environments"])
+def test_the_pack_only_library_in_a_python_of_any_environment_or_version(pack_library, case, tmp_path, kind):
+    """The pack-only library (libdiscon_py_pack.so) in Python processes without discon_py: a fresh venv, and
+    every other interpreter on this machine (other versions among them): the pack runs with the commands of
+    the Controller, bit for bit, no discon_py module is imported and no libpython file is mapped beyond the
+    interpreter's own; the YAML file is refused, naming the pack-only library and what to do."""
+    if kind == "fresh venv":
+        base = Path(sys.base_prefix) / "bin" / f"python{OUR_VERSION}"
+        if not base.exists():
+            pytest.skip(f"no base interpreter at {base} to make a venv from")
+        venv = tmp_path / "venv"
+        subprocess.run([str(base), "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
+        pythons = [str(venv / "bin" / "python")]
+    else:
+        pythons = _pythons_of_other_environments()
+        if not pythons:
+            pytest.skip("no Python outside this environment on this machine (looked in /usr/bin, /usr/local/bin, "
+                        "~/.pyenv/versions)")
+    for k, python in enumerate(pythons):
+        work = tmp_path / f"p{k}"
+        work.mkdir()
+        r = ctypes_run(python, pack_library, case, work, {"yaml": case["yaml"], "pack": case["pack"]})
+        what = f"{python} ({r['python']})"
+        assert_matches(r["pack"], case["expected"], f"pack-only library, pack, {what}")
+        assert not r["discon_py_imported"], what
+        assert r["libpython_added"] == [], (what, r["libpython_added"])
+        assert all(f == -1 for f, _, _ in r["yaml"]), (what, r["yaml"][:2])
+        message = r["yaml"][0][1]
+        assert f"{case['yaml']}: not a pack, and this is discon_py's pack-only library ({pack_library})" in message
+        assert "`discon-py pack FILE -o FILE.dpk`" in message, message
 
 
 def _sections(text: str) -> dict[str, list[str]]:

@@ -49,19 +49,23 @@ def _cmd_docs(args: argparse.Namespace) -> int:
 
 
 def _cmd_libpath(args: argparse.Namespace) -> int:
-    from .discon.build import library_path
-    path = library_path()
+    from .discon.build import library_path, pack_library_path
+    path = pack_library_path() if args.pack_only else library_path()
     if not path.exists():
-        print(f"discon-py: the library is not built yet ({path}); run `discon-py build`", file=sys.stderr)
+        why = " (a build without the compiled step makes none: see `discon-py build`'s messages)" \
+            if args.pack_only else ""
+        print(f"discon-py: the library is not built yet ({path}){why}; run `discon-py build`", file=sys.stderr)
         return 1
     print(path)
     return 0
 
 
 def _cmd_build(args: argparse.Namespace) -> int:
-    from .discon.build import build_library
+    from .discon.build import build_library, pack_library_path
     path = build_library(verbose=args.verbose, force=args.force)
     print(path)
+    if pack_library_path().exists():  # built beside it from the same sources (not without a compiled step)
+        print(pack_library_path())
     return 0
 
 
@@ -163,9 +167,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_docs)
 
     p = sub.add_parser("libpath", help="print the absolute path of the built DISCON library")
+    p.add_argument("--pack-only", action="store_true",
+                   help="the pack-only library instead (libdiscon_py_pack.so: no Python linked; reads packs only)")
     p.set_defaults(func=_cmd_libpath)
 
-    p = sub.add_parser("build", help="(re)build the DISCON shared library (skipped when up to date)")
+    p = sub.add_parser("build", help="(re)build the DISCON shared library and its pack-only form (skipped when up "
+                                     "to date)")
     p.add_argument("-v", "--verbose", action="store_true", help="show the compiler's commands")
     p.add_argument("-f", "--force", action="store_true", help="rebuild even if the library is up to date")
     p.set_defaults(func=_cmd_build)

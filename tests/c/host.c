@@ -64,6 +64,8 @@
  *                                ServoDyn's)
  *   sameclock ID                 the current turbine's `quiet` time := turbine ID's
  *   pyinit                       -> "P <Py_IsInitialized()>" of the library's libpython (-1: none)
+ *   mapped TEXT                  -> "K <n>": files mapped into this process (/proc/self/maps) whose
+ *                                path contains TEXT (libpython: 0 for the pack-only library)
  *   fork ... end                 fork: the child runs the block and exits (_exit 0) without the
  *                                final call; the parent waits for it -> "W <exit status>", then
  *                                goes on after the block (both write to OUTPUT, in turn)
@@ -619,6 +621,23 @@ static void interp_lines(struct interp *in, int first, int last)
         } else if (strcmp(cmd, "pyinit") == 0) {
             int (*initialised)(void) = g_handle ? (int (*)(void))dlsym(g_handle, "Py_IsInitialized") : NULL;
             fprintf(in->out, "P %d\n", initialised ? initialised() : -1);
+        } else if (strcmp(cmd, "mapped") == 0) {
+            char *text = strtok_r(NULL, " \t", &save);
+            if (text == NULL)
+                die(in, i, "mapped TEXT");
+            FILE *f = fopen("/proc/self/maps", "r");
+            char buf[4096], last[4096] = "";
+            int n = 0;
+            while (f != NULL && fgets(buf, sizeof buf, f) != NULL) {
+                char *path = strchr(buf, '/');
+                if (path == NULL || strstr(path, text) == NULL || strcmp(path, last) == 0)
+                    continue;
+                snprintf(last, sizeof last, "%s", path);
+                n++;
+            }
+            if (f != NULL)
+                fclose(f);
+            fprintf(in->out, "K %d\n", f != NULL ? n : -1);
         } else if (strcmp(cmd, "end") == 0) {
             die(in, i, "end without repeat");
         } else if (strcmp(cmd, "rss") == 0) {

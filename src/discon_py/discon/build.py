@@ -37,6 +37,15 @@ repeating control knowledge, and records which Python the library starts:
 The library goes to ``discon_py/lib/libdiscon_py.so`` inside the package
 (:func:`library_path`).  A build is skipped when the library is up to date
 with its inputs (sources, generated header, compiler flags) unless forced.
+
+Beside it the build makes the **pack-only library** ``libdiscon_py_pack.so``
+(:func:`pack_library_path`, :func:`build_pack_library`): the same C sources,
+generated header and compiled step, compiled with the C compiler alone (no
+cffi) and with ``csrc/python_absent.c`` in place of ``python_start.c``, so it
+links no Python (its NEEDED list is libc's and libm's).  It reads packs
+(``discon-py pack``) only; a YAML file or a DISCON.IN given to it is refused
+at the first call, saying what to do.  It needs the compiled step: a build
+without one makes no pack-only library.
 """
 from __future__ import annotations
 
@@ -57,6 +66,9 @@ OBJECT_NAME = "discon_py_step.o"
 OBJECT_STAMP = OBJECT_NAME + ".json"
 SHIM_NAME = "discon_shim.c"
 RUNTIME_NAME = "numba_runtime.c"
+PYTHON_START_NAME = "python_start.c"
+PYTHON_ABSENT_NAME = "python_absent.c"
+PACK_LIBRARY_NAME = "libdiscon_py_pack.so"
 INTERNAL_HEADER = "discon_py_internal.h"
 
 _PACKAGE = Path(__file__).resolve().parents[1]  # the discon_py package
@@ -179,6 +191,11 @@ def library_path() -> Path:
     return _PACKAGE / "lib" / LIBRARY_NAME
 
 
+def pack_library_path() -> Path:
+    """Absolute path of the pack-only library, built beside :func:`library_path` (it may not exist yet)."""
+    return library_path().with_name(PACK_LIBRARY_NAME)
+
+
 def c_source_path(name: str = SHIM_NAME) -> Path:
     """``discon/csrc/<name>``: the C sources ship inside the package."""
     candidate = Path(__file__).resolve().parent / "csrc" / name
@@ -195,10 +212,10 @@ def shim_source_path() -> Path:
 def c_sources() -> dict[str, str]:
     """The text of every C source and header of the library, by file name
     (``discon/csrc/*.c`` and ``*.h``; ``numba_runtime.c``, linked only with the
-    compiled step, is not among them)."""
+    compiled step, and ``python_absent.c``, the pack-only library's, are not among them)."""
     directory = shim_source_path().parent
     return {path.name: path.read_text() for path in sorted(directory.iterdir())
-            if path.suffix in (".c", ".h") and path.name != RUNTIME_NAME}
+            if path.suffix in (".c", ".h") and path.name not in (RUNTIME_NAME, PYTHON_ABSENT_NAME)}
 
 
 def _c_string(text: str) -> str:
@@ -318,6 +335,22 @@ def header_text(python: str, compiled_sources: str = "") -> str:
     return "\n".join(lines)
 
 
+def c_compiler() -> list[str]:
+    """The C compiler of the pack-only library: ``$CC``, else the one Python was built with, else ``cc``."""
+    import shlex
+    return shlex.split(os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc")
+
+
+def _pack_library_command(sources: list[Path], include_dir: Path, step_object: Path, output: Path) -> list[str]:
+    """The compiler command of the pack-only library: the shim's sources as plain C (hidden by default, DISCON
+    exported), linked with the C runtime only; ``-z defs`` makes a symbol no C library defines (a Python one)
+    fail the link instead of the first call."""
+    options = _compiler_options()
+    return [*c_compiler(), *options["extra_compile_args"], "-fPIC", "-fvisibility=hidden", "-shared",
+            f"-I{include_dir}", "-o", str(output), *map(str, sources), str(step_object),
+            "-Wl,-z,defs", "-Wl,-z,nodelete", *[f"-l{name}" for name in options["libraries"]]]
+
+
 def _compiler_options() -> dict:
     libdir = sysconfig.get_config_var("LIBDIR") or ""
     return {
@@ -367,7 +400,8 @@ def compiled_step(directory: Path, verbose: bool = False, force: bool = False) -
 
 def build_library(verbose: bool = False, force: bool = False, target: str | os.PathLike | None = None,
                   python: str | None = None, warm_cache: bool | None = None,
-                  shim_source: str | None = None, sources: dict[str, str] | None = None) -> Path:
+                  shim_source: str | None = None, sources: dict[str, str] | None = None,
+                  pack_only: bool = True) -> Path:
     """Build (or keep, if up to date) the DISCON library; returns its path.
 
     ``target``: where to put the library (default :func:`library_path`);
@@ -384,7 +418,9 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     ones (:func:`c_sources`), by file name, ``discon_shim.c`` among them: the
     complete set (benchmarks and tests of variants of the shim);
     ``shim_source``: the text of a modified ``discon_shim.c`` to build instead
-    of the shipped one (or of the one in ``sources``).
+    of the shipped one (or of the one in ``sources``);
+    ``pack_only``: also build (or keep) the pack-only library beside it, from the
+    same sources (:func:`build_pack_library`).
     """
     import cffi
     out = Path(target) if target is not None else library_path()
@@ -401,7 +437,70 @@ def build_library(verbose: bool = False, force: bool = False, target: str | os.P
     texts = dict(sources) if sources is not None else c_sources()
     if shim_source is not None:
         texts[SHIM_NAME] = shim_source
-    return _build(out, texts, python, verbose, force, cffi, step, reason)
+    built = _build(out, texts, python, verbose, force, cffi, step, reason)
+    if pack_only:
+        # the full library's own header: the same hashes, so both accept the same packs
+        build_pack_library(built.with_name(PACK_LIBRARY_NAME), texts, built.with_name(HEADER_NAME).read_text(), step,
+                           verbose, force)
+    return built
+
+
+def build_pack_library(out: Path, texts: dict[str, str], header: str, step: dict | None, verbose: bool = False,
+                       force: bool = False) -> Path | None:
+    """Build (or keep, if up to date) the pack-only library ``out`` from the full library's C sources
+    ``texts`` and generated ``header`` (the same hashes: it accepts the same packs) and the compiled
+    ``step``; ``None``, with the reason on stderr and no stale library left, when there is no compiled step
+    or no C compiler."""
+    import subprocess
+    stamp = out.with_name(out.name + ".build.json")
+    if step is None:
+        for stale in (out, stamp):
+            stale.unlink(missing_ok=True)
+        print(f"discon_py: no pack-only library ({out.name}): it steps only the compiled step, which this build "
+              f"lacks", file=sys.stderr)
+        return None
+    pack_texts = {name: text for name, text in texts.items() if name != PYTHON_START_NAME}
+    pack_texts[PYTHON_ABSENT_NAME] = c_source_path(PYTHON_ABSENT_NAME).read_text()
+    runtime_source = c_source_path(RUNTIME_NAME).read_text()
+    digest = hashlib.sha256(json.dumps(
+        [sorted(pack_texts.items()), runtime_source, header, c_compiler(), _compiler_options(), step]
+    ).encode()).hexdigest()
+    if not force and out.exists() and stamp.exists():
+        try:
+            if json.loads(stamp.read_text()).get("digest") == digest:
+                return out
+        except (OSError, ValueError):
+            pass
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="discon_py_pack_build_"))
+    try:
+        (work / HEADER_NAME).write_text(header)
+        for name, text in pack_texts.items():
+            (work / name).write_text(text)
+        (work / RUNTIME_NAME).write_text(runtime_source)
+        sources = [work / name for name in sorted(pack_texts) if name.endswith(".c")] + [work / RUNTIME_NAME]
+        staged = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+        command = _pack_library_command(sources, work, Path(step["path"]), staged)
+        if verbose:
+            print(" ".join(command))
+        try:
+            done = subprocess.run(command, capture_output=True, text=True, timeout=600)
+        except OSError as e:
+            done = None
+            error = f"{command[0]}: {e.strerror}"
+        if done is None or done.returncode != 0:
+            staged.unlink(missing_ok=True)
+            for stale in (out, stamp):
+                stale.unlink(missing_ok=True)
+            print(f"discon_py: the pack-only library ({out.name}) did not build: "
+                  f"{error if done is None else done.stderr.strip()[-2000:]}", file=sys.stderr)
+            return None
+        os.chmod(staged, 0o755)
+        os.replace(staged, out)
+        stamp.write_text(json.dumps({"digest": digest, "compiler": c_compiler(), "compiled_step": step}, indent=1))
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return out
 
 
 def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: bool, cffi, step: dict | None,

@@ -2,7 +2,9 @@
  * discon_py_internal.h -- what the C files of the DISCON library share.
  *
  * The library is one shared object built by cffi (discon_py.discon.build)
- * from these files:
+ * from these files; its pack-only form, libdiscon_py_pack.so, is built from
+ * the same files with python_absent.c in place of python_start.c and of
+ * cffi's embedding, and links no Python at all:
  *
  *   discon_shim.c     the DISCON entry point, its record checks and messages,
  *                     the hot path (the lock-free turbine look-up, the step, the
@@ -10,6 +12,8 @@
  *                     other iStatus values
  *   python_start.c    finding the Python to start and starting it (on the first call that
  *                     needs it); the permanent start-up error
+ *   python_absent.c   (the pack-only library) the same functions without Python: a file that
+ *                     is not a pack is refused, saying what to do
  *   registry.c        the turbines by avcOUTNAME root: registering, opening
  *                     (through Python) and releasing them
  *   checkpoint.c      writing and reading checkpoint files (iStatus -8, -9)
@@ -23,8 +27,9 @@
 #ifndef DISCON_PY_INTERNAL_H
 #define DISCON_PY_INTERNAL_H
 
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
+#ifndef _GNU_SOURCE
+#define _GNU_SOURCE /* dladdr, __fpurge (Python.h defined it before the pack-only library, which has none) */
+#endif
 
 #include <dlfcn.h>
 #include <errno.h>
@@ -175,8 +180,10 @@ extern const char *g_python_source;
 extern char g_startup_error[STARTUP_ERROR_SIZE]; /* non-empty: permanent failure */
 extern _Atomic int g_startup_failed;    /* Python cannot serve a turbine: permanent (packs still run) */
 void startup_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-int start_python(void);
-void extend_python_path(void);          /* under g_lock, after start_python: _cffi_backend's path */                 /* under g_lock, before the first call into Python: 0, or -1 (startup_error) */
+/* under g_lock, before the first call into Python for `parameter_file`: 0, or -1 with the reason in err
+   (python_start.c: the permanent start-up error; python_absent.c: this library has no Python) */
+int start_python(const char *parameter_file, char *err, size_t err_size);
+void extend_python_path(void);          /* under g_lock, after start_python: _cffi_backend's path */
 
 /* ------------------------------------------------------------------ one DISCON call */
 

@@ -15,6 +15,9 @@
  * turbines that need Python: every later call of such a turbine answers
  * aviFAIL = -1 with g_startup_error (a pack's turbine still runs).
  */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
 #include "discon_py_internal.h"
 
 int g_python_mode;
@@ -156,7 +159,7 @@ static void unlock_python_start(int fd)
     }
 }
 
-int start_python(void)
+static int start_interpreter(void)
 {
     if (g_python_mode != PY_NONE)
         return 0;
@@ -209,6 +212,15 @@ int start_python(void)
     PyEval_SaveThread(); /* release the GIL: the hot path never takes it */
     unlock_python_start(lock);
     return 0;
+}
+
+int start_python(const char *parameter_file, char *err, size_t err_size)
+{
+    (void)parameter_file; /* any file that is not a pack: the interpreter reads it */
+    if (start_interpreter() == 0)
+        return 0;
+    snprintf(err, err_size, "%s", g_startup_error);
+    return -1;
 }
 
 /* before the first call into cffi's embedded module (under g_lock, Python running): a Python of

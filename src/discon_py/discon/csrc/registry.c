@@ -267,10 +267,8 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
         }
         return start_turbine(t, &info, owner, append_log);
     }
-    if (start_python() != 0) {
-        snprintf(t->failure, sizeof t->failure, "%s", g_startup_error);
+    if (start_python(parameter_file, t->failure, sizeof t->failure) != 0)
         return -1;
-    }
     extend_python_path();
     int rc = discon_py_open(parameter_file, t->root, &info, message, (int)sizeof message);
     if (rc == 0) {
