@@ -6,7 +6,7 @@ JOB: {"library": path, "watch": [records], "turbines": [{"infile": path, "root":
 "steps": [{"status": s, "records": {"rec": value, ...}}, ...]}, ...]}.  The turbines run one
 after the other in this process; RESULT gets, per turbine, one [aviFAIL, avcMSG, [watched
 values]] per call, the Python version, whether any discon_py module was imported into this
-process, and the libpython files mapped into it (/proc/self/maps) before the library was loaded
+process, the modules imported, and the libpython files mapped into it (/proc/self/maps) before the library was loaded
 and after the calls.  Run by tests/test_library_any_host.py with
 interpreters of other environments and versions, which have neither numpy nor discon_py.
 """
@@ -54,6 +54,7 @@ def main(job_path: str, result_path: str) -> int:
         results.append(calls)
     json.dump({"python": sys.version.split()[0], "executable": sys.executable, "turbines": results,
                "discon_py_imported": any(m == "discon_py" or m.startswith("discon_py.") for m in sys.modules),
+               "modules": sorted(sys.modules),
                "libpython_mapped_before": before, "libpython_mapped": mapped("libpython")}, open(result_path, "w"))
     return 0
 

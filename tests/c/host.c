@@ -66,6 +66,8 @@
  *   pyinit                       -> "P <Py_IsInitialized()>" of the library's libpython (-1: none)
  *   mapped TEXT                  -> "K <n>": files mapped into this process (/proc/self/maps) whose
  *                                path contains TEXT (libpython: 0 for the pack-only library)
+ *   status FIELD                 -> "S FIELD <value>": a field of /proc/self/status (Threads, VmRSS)
+ *   getenv NAME                  -> "G NAME <value>" of this process's environment ("G NAME" if unset)
  *   fork ... end                 fork: the child runs the block and exits (_exit 0) without the
  *                                final call; the parent waits for it -> "W <exit status>", then
  *                                goes on after the block (both write to OUTPUT, in turn)
@@ -638,6 +640,27 @@ static void interp_lines(struct interp *in, int first, int last)
             if (f != NULL)
                 fclose(f);
             fprintf(in->out, "K %d\n", f != NULL ? n : -1);
+        } else if (strcmp(cmd, "status") == 0) {
+            char *field = strtok_r(NULL, " \t", &save);
+            if (field == NULL)
+                die(in, i, "status FIELD");
+            FILE *f = fopen("/proc/self/status", "r");
+            char buf[512], value[512] = "?";
+            size_t n = strlen(field);
+            while (f != NULL && fgets(buf, sizeof buf, f) != NULL)
+                if (strncmp(buf, field, n) == 0 && buf[n] == ':') {
+                    snprintf(value, sizeof value, "%s", buf + n + 1 + strspn(buf + n + 1, " \t"));
+                    value[strcspn(value, "\n")] = '\0';
+                }
+            if (f != NULL)
+                fclose(f);
+            fprintf(in->out, "S %s %s\n", field, value);
+        } else if (strcmp(cmd, "getenv") == 0) {
+            char *name = strtok_r(NULL, " \t", &save);
+            if (name == NULL)
+                die(in, i, "getenv NAME");
+            const char *value = getenv(name);
+            fprintf(in->out, "G %s%s%s\n", name, value ? " " : "", value ? value : "");
         } else if (strcmp(cmd, "end") == 0) {
             die(in, i, "end without repeat");
         } else if (strcmp(cmd, "rss") == 0) {

@@ -27,11 +27,23 @@ _PACKAGE = Path(__file__).resolve().parents[1]  # the discon_py package
 _STAMP_NAME = "discon_py.sources.sha1"
 
 
+def _python_files(package: Path) -> list[str]:
+    """The package's ``*.py`` files, relative and in posix form, in the order of their paths' parts (as
+    ``sorted(package.rglob("*.py"))`` orders them; os.walk is a few times faster, which the DISCON library's
+    start-up pays once)."""
+    found = []
+    for folder, dirs, files in os.walk(package):
+        rel = os.path.relpath(folder, package)
+        prefix = "" if rel == "." else rel.replace(os.sep, "/") + "/"
+        found += [prefix + name for name in files if name.endswith(".py")]
+    return sorted(found, key=lambda name: name.split("/"))
+
+
 def source_hash(package: Path = _PACKAGE) -> str:
     h = hashlib.sha1()
-    for path in sorted(package.rglob("*.py")):
-        h.update(path.relative_to(package).as_posix().encode())
-        h.update(path.read_bytes())
+    for rel in _python_files(package):
+        h.update(rel.encode())
+        h.update((package / rel).read_bytes())
     return h.hexdigest()
 
 

@@ -25,7 +25,13 @@ from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
 from .provenance import SECTION as PROVENANCE, Provenance, parse as parse_provenance
 
 
-class _Loader(yaml.SafeLoader):
+#: libyaml's parser (PyYAML's CSafeLoader) where PyYAML was built with it, as its wheels are: it parses a
+#: parameter file about ten times faster than the pure-Python parser, which was most of the DISCON library's
+#: first call after the imports; the resolvers and constructors are the same Python ones either way
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _Loader(_SAFE_LOADER):
     """SafeLoader that reads YAML 1.2 floats such as ``1e8`` as numbers (PyYAML's
     YAML 1.1 resolver would read them as strings)."""
 
@@ -54,7 +60,7 @@ def _construct_int(loader, node):
     if digits > MAX_INTEGER_DIGITS:
         return OversizedInteger(f"an integer of {digits} digits (line {node.start_mark.line + 1}; at most "
                                 f"{MAX_INTEGER_DIGITS})")
-    return yaml.SafeLoader.construct_yaml_int(loader, node)
+    return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
 
 
 _Loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
@@ -353,6 +359,10 @@ def read_yaml(path: str | os.PathLike, what: str) -> Any:
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
+        if "maximum nesting depth" in str(getattr(e, "problem", "")):  # libyaml's limit (1000 levels)
+            raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",
+                                 f"a document nested too deeply to read (beyond libyaml's limit, at {where})") \
+                from None
         raise ParameterError(str(path), "<file>", "valid YAML", f"a syntax error at {where}") from None
     except RecursionError:
         raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",

@@ -159,6 +159,8 @@ static void unlock_python_start(int fd)
     }
 }
 
+static void import_numpy_single_threaded(void);
+
 static int start_interpreter(void)
 {
     if (g_python_mode != PY_NONE)
@@ -209,9 +211,27 @@ static int start_interpreter(void)
         return -1;
     }
     g_python_mode = PY_EMBEDDED;
+    import_numpy_single_threaded();
     PyEval_SaveThread(); /* release the GIL: the hot path never takes it */
     unlock_python_start(lock);
     return 0;
+}
+
+/* under the GIL, in the interpreter this library started: numpy, imported with OpenBLAS's thread pool at one
+ * thread.  The first call's checks multiply a few 3x3 matrices; a pool of a thread per core with its buffers
+ * cost the start-up ~50 ms (BENCHMARKS.md) and left idle threads in the host.  OPENBLAS_NUM_THREADS is set
+ * only while numpy loads, and only when the host set neither it nor OMP_NUM_THREADS; a failed import is left to
+ * discon_py's own, which reports it. */
+static void import_numpy_single_threaded(void)
+{
+    int set = getenv("OPENBLAS_NUM_THREADS") == NULL && getenv("OMP_NUM_THREADS") == NULL
+              && setenv("OPENBLAS_NUM_THREADS", "1", 0) == 0;
+    PyObject *numpy = PyImport_ImportModule("numpy");
+    if (numpy == NULL)
+        PyErr_Clear();
+    Py_XDECREF(numpy);
+    if (set)
+        unsetenv("OPENBLAS_NUM_THREADS");
 }
 
 int start_python(const char *parameter_file, char *err, size_t err_size)
