@@ -36,7 +36,10 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   of the sources); and K times from the same parameter file's pack
   (`discon-py pack`, read by the shim without starting Python), alternating
   with the YAML start-ups of the linked step.  ``--startup-only`` runs this
-  part alone.
+  part alone, with the pack also through the pack-only library
+  (libdiscon_py_pack.so, an empty environment) and ROSCO's library with its
+  DISCON.IN, and where the YAML file's start goes (its phases in a fresh
+  interpreter).
 
 ``--write`` appends the Markdown summary to BENCHMARKS.md.
 """
@@ -130,41 +133,82 @@ def load_average() -> str:
 
 
 def startup_runs(host, library, work: Path, infile: Path, step: str, cache: str, runs: int,
-                 name: str) -> list[tuple[float, float]]:
-    """(dlopen, first call) seconds of ``runs`` fresh host processes opening ``infile``."""
-    first = "\n".join(["load", *turbine_lines(0, infile, work / "start", "ours")]) + "\n"
+                 name: str, kind: str = "ours", env: dict | None = None) -> list[tuple[float, float]]:
+    """(dlopen, first call) seconds of ``runs`` fresh host processes opening ``infile`` (``env``: the
+    host's whole environment instead of this process's)."""
+    first = "\n".join(["load", *turbine_lines(0, infile, work / "start", kind)]) + "\n"
     out = []
     for r in range(runs):
-        env = dict(os.environ, DISCON_PY_STEP=step)
+        run_env = dict(os.environ if env is None else env, DISCON_PY_STEP=step)
         if cache == "empty":
-            env["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba_cache_", dir=work)
-        run = run_host(host, library, first, work, env=env, name=f"start_{name}{r}", timeout=600)
+            run_env["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba_cache_", dir=work)
+        run = run_host(host, library, first, work, env=run_env, name=f"start_{name}{r}", timeout=600)
         assert run.calls and run.calls[0].fail == 0, (run.calls[0].message if run.calls else run.stderr)
         out.append((run.loads[0], run.calls[0].seconds))
     return out
 
 
+#: where a YAML file's first call goes, in a fresh interpreter of this environment: the steps the
+#: library's embedded start takes (numpy with one BLAS thread, as csrc/python_start.c imports it)
+PHASES = (("import numpy (one BLAS thread)", "import numpy"),
+          ("import discon_py (its source hash)", "import discon_py"),
+          ("import discon_py.discon.entry (PyYAML, the law's tables)", "from discon_py.discon import entry"),
+          ("read and validate the YAML file, pack its record", "entry.load_parameters(PATH).record()"),
+          ("the step choice and the tables digest", "entry.step_choice(''); "
+           "from discon_py.discon.build import tables_digest; tables_digest()"))
+
+
+def startup_phases(parameter_file: Path, runs: int) -> tuple[list[float], list[list[float]]]:
+    """(interpreter start and exit, per run) and (each of :data:`PHASES`' seconds, per run)."""
+    code = "import time; PATH = %r; t = [time.perf_counter()]\n" % str(parameter_file)
+    code += "".join(f"{stmt}; t.append(time.perf_counter())\n" for _, stmt in PHASES)
+    code += "print(' '.join(f'{b - a:.5f}' for a, b in zip(t, t[1:])))\n"
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    bare, phases = [], []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "pass"], check=True, env=env)
+        bare.append(time.perf_counter() - t0)
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
+        phases.append([float(x) for x in out.stdout.split()])
+    return bare, phases
+
+
 def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, load_before: str,
                  started: float) -> int:
-    """The start-up part alone: YAML (linked compiled step, warm cache) against its pack, alternating."""
+    """The start-up part alone: the YAML file (linked compiled step, warm cache), its pack through the
+    full library and through the pack-only library (with an empty environment), and ROSCO's library
+    with its DISCON.IN, alternating; then where the YAML file's start goes."""
+    from discon_py.discon.build import pack_library_path
+    pack_only = pack_library_path()
+    rosco = rosco_input(work)
     startup_runs(host, library, work, ours, "compiled", "warm", 1, "prime")
-    yaml_runs, pack_runs = [], []
+    forms = {"yaml": [], "pack": [], "pack_only": [], "rosco": []}
     for r in range(args.startup):
-        yaml_runs += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"yaml{r}_")
-        pack_runs += startup_runs(host, library, work, ours_pack, "compiled", "warm", 1, f"pack{r}_")
+        forms["yaml"] += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"yaml{r}_")
+        forms["pack"] += startup_runs(host, library, work, ours_pack, "compiled", "warm", 1, f"pack{r}_")
+        forms["pack_only"] += startup_runs(host, pack_only, work, ours_pack, "compiled", "warm", 1,
+                                           f"packonly{r}_", env={})
+        forms["rosco"] += startup_runs(host, ROSCO_LIB, work, rosco, "compiled", "warm", 1, f"rosco{r}_",
+                                       kind="rosco")
+    bare, phases = startup_phases(ours, args.startup)
     load_after = load_average()
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
     model = next((line.split(":", 1)[1].strip() for line in cpu.splitlines() if line.startswith("Model name")), "?")
 
-    def row(label: str, xs: list[tuple[float, float]], target: float) -> str:
+    def row(label: str, xs: list[tuple[float, float]], target: float | None) -> str:
         total = [a + b for a, b in xs]
         m = statistics.median(total)
+        verdict = ("| — | — |" if target is None else
+                   f"| <= {1e3 * target:.0f} | {'met' if m <= target else '**missed**'} |")
         return (f"| {label} | {len(xs)} | {1e3 * statistics.median(a for a, _ in xs):.1f} | "
                 f"{1e3 * statistics.median(b for _, b in xs):.1f} | {1e3 * m:.1f} | {1e3 * min(total):.1f} | "
-                f"{1e3 * max(total):.1f} | <= {1e3 * target:.0f} | {'met' if m <= target else '**missed**'} |")
+                f"{1e3 * max(total):.1f} {verdict}")
+    medians = [statistics.median(p[k] for p in phases) for k in range(len(PHASES))]
     lines = [
         "",
-        "## DISCON library start-up: YAML against its pack (bench/bench_library.py --startup-only)",
+        "## DISCON library start-up: YAML, its pack, the pack-only library and ROSCO "
+        "(bench/bench_library.py --startup-only)",
         "",
         f"Command: `.venv/bin/python bench/bench_library.py --startup-only --startup {args.startup}"
         f"{' --write' if args.write else ''}`",
@@ -173,12 +217,18 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
         f"(the machine is shared); {time.time() - started:.0f} s.",
         "",
         "Start-up in a fresh C host process each time (dlopen, then the first call, iStatus 0), the full USFLOWT "
-        "law, the two forms alternating (ms); the target is issue 30's, the first call within 50 ms:",
+        "law, the forms alternating (ms); the target is issue 30's, the first call within 50 ms:",
         "",
         "| parameter file | runs | dlopen | first call | total, median | min | max | target | met? |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
-        row("YAML (starts Python, linked compiled step)", yaml_runs, 0.05),
-        row("its pack (`discon-py pack`, no Python)", pack_runs, 0.05),
+        row("YAML (starts Python, linked compiled step)", forms["yaml"], 0.05),
+        row("its pack (`discon-py pack`), full library", forms["pack"], 0.05),
+        row("its pack, pack-only library, empty environment", forms["pack_only"], 0.05),
+        row("ROSCO 2.10.6 `libdiscon.so`, NREL 5 MW DISCON.IN", forms["rosco"], None),
+        "",
+        f"Where the YAML file's start goes (a fresh interpreter, median of {len(phases)}, ms): interpreter start "
+        f"and exit {1e3 * statistics.median(bare):.1f}; "
+        + "; ".join(f"{name} {1e3 * m:.1f}" for (name, _), m in zip(PHASES, medians)) + ".",
         "",
     ]
     publish("\n".join(lines), args.write)

@@ -228,6 +228,24 @@ def test_yaml_syntax_error(tmp_path):
         parameter_file.load(p)
 
 
+@pytest.mark.parametrize("text, reason", [
+    ("turbine: [1, 2\nb: 3\n", "found a syntax error at line 2, column 2 (while parsing a flow sequence, did not "
+                                "find expected ',' or ']')"),
+    ("--- a\n--- b\n", "found a syntax error at line 2, column 1 (expected a single document in the stream, but "
+                       "found another document)"),
+    ('!!python/object:os.system "ls"\n', "expected plain YAML values (no tags beyond YAML's own), found a value it "
+                                         "may not construct at line 1, column 1: could not determine a constructor "
+                                         "for the tag 'tag:yaml.org,2002:python/object:os.system'"),
+    ("turbine: " + "[" * 2000 + "]" * 2000 + "\n", "found a document nested too deeply to read"),
+])
+def test_a_yaml_error_names_the_line_and_the_parsers_reason(tmp_path, text, reason):
+    p = tmp_path / "x.yaml"
+    p.write_text(text)
+    with pytest.raises(ParameterError) as e:
+        parameter_file.load(p)
+    assert str(e.value).startswith(f"{p}: <file>: expected ") and reason in str(e.value), str(e.value)
+
+
 def test_yaml_12_floats_are_numbers():
     assert parameter_file.load(PARAMS / "usflowt.yaml")["rotor_inertia"] == 1.5635e8
 

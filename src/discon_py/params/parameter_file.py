@@ -363,7 +363,14 @@ def read_yaml(path: str | os.PathLike, what: str) -> Any:
             raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",
                                  f"a document nested too deeply to read (beyond libyaml's limit, at {where})") \
                 from None
-        raise ParameterError(str(path), "<file>", "valid YAML", f"a syntax error at {where}") from None
+        problem = ", ".join(str(getattr(e, part, "") or "").strip() for part in ("context", "problem")
+                            if getattr(e, part, None))  # the parser's own words: "expected ..., but found ..."
+        if isinstance(e, yaml.constructor.ConstructorError):  # a tag (!!python/object, ...) no parameter file has
+            raise ParameterError(str(path), "<file>", "plain YAML values (no tags beyond YAML's own)",
+                                 f"a value it may not construct at {where}" + (f": {problem}" if problem else "")) \
+                from None
+        raise ParameterError(str(path), "<file>", "valid YAML",
+                             f"a syntax error at {where}" + (f" ({problem})" if problem else "")) from None
     except RecursionError:
         raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",
                              "a document nested too deeply to read (beyond Python's recursion limit)") from None
