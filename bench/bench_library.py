@@ -155,7 +155,7 @@ PHASES = (("import numpy (one BLAS thread)", "import numpy"),
           ("import discon_py.discon.entry (PyYAML, the law's tables)", "from discon_py.discon import entry"),
           ("read and validate the YAML file, pack its record", "entry.load_parameters(PATH).record()"),
           ("the step choice and the tables digest", "entry.step_choice(''); "
-           "from discon_py.discon.build import tables_digest; tables_digest()"))
+           "from discon_py.discon.tables import tables_digest; tables_digest()"))
 
 
 def startup_phases(parameter_file: Path, runs: int) -> tuple[list[float], list[list[float]]]:

@@ -5,7 +5,8 @@ A pack's first call needs no Python and meets the target (bench/bench_library.py
 YAML file's first call starts CPython and numpy and cannot (BENCHMARKS.md): these
 tests hold what was cut from it, so that a regression shows: no heavy module
 (Numba with the compiled step linked, SciPy, matplotlib, pandas, Dask, tqdm,
-openfast-io, importlib.metadata) is imported on the way, the YAML file is parsed by
+openfast-io, importlib.metadata, the build machinery, the simulator, study,
+OpenFAST and tuning layers) is imported on the way, the YAML file is parsed by
 libyaml, and the interpreter the library starts loads numpy with one BLAS thread,
 leaving the host's environment as it was.
 """
@@ -32,7 +33,8 @@ CTYPES_HOST = Path(__file__).resolve().parent / "ctypes_host.py"
 
 #: modules the first call of a YAML turbine must not import (top-level names, and importlib.metadata)
 HEAVY = {"numba", "llvmlite", "scipy", "matplotlib", "pandas", "dask", "distributed", "tqdm", "openfast_io",
-         "rainflow", "mpi4py", "hypothesis", "importlib.metadata"}
+         "rainflow", "mpi4py", "hypothesis", "importlib.metadata", "discon_py.discon.build", "discon_py.sim",
+         "discon_py.study", "discon_py.openfast", "discon_py.tuning"}
 
 
 def script(*lines: str) -> str:
@@ -78,7 +80,8 @@ def test_a_yaml_first_call_imports_no_heavy_module(library, files, tmp_path):
     assert [f for f, _, _ in result["turbines"][0]] == [0, 0], result["turbines"][0]
     modules = set(result["modules"])
     assert "discon_py.discon.entry" in modules and "yaml" in modules  # the path the test stands for was taken
-    imported = sorted(m for m in modules if m in HEAVY or m.split(".")[0] in HEAVY - {"importlib.metadata"})
+    imported = sorted(m for m in modules if m in HEAVY or m.split(".")[0] in HEAVY
+                      or any(m.startswith(h + ".") for h in HEAVY))
     assert imported == [], imported
 
 

@@ -59,6 +59,8 @@ import sysconfig
 import tempfile
 from pathlib import Path
 
+from .tables import fault_and_input_tables, tables_digest  # noqa: F401  (re-exported: the header's tables)
+
 LIBRARY_NAME = "libdiscon_py.so"
 MODULE_NAME = "_discon_py_embedded"
 HEADER_NAME = "discon_py_tables.h"
@@ -220,22 +222,6 @@ def c_sources() -> dict[str, str]:
 
 def _c_string(text: str) -> str:
     return json.dumps(text)  # a JSON string literal is a valid C string literal for our texts
-
-
-def fault_and_input_tables() -> tuple[list[tuple[int, str, str]], list[tuple[str, str, int]]]:
-    """(code, name, text) of every fault and (name, unit, record) of every law input."""
-    from ..law.faults import DESCRIPTIONS, Fault
-    from ..law.signals import INPUTS
-    faults = [(int(f), f.name, DESCRIPTIONS[f]) for f in Fault]
-    inputs = [(s.name, s.unit, s.record) for s in INPUTS]
-    return faults, inputs
-
-
-def tables_digest() -> str:
-    """Digest of the tables compiled into the header; the shim refuses to run
-    with a package whose tables differ (a stale library)."""
-    faults, inputs = fault_and_input_tables()
-    return hashlib.sha256(json.dumps([faults, inputs]).encode()).hexdigest()[:16]
 
 
 def law_constants() -> list[str]:

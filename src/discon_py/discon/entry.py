@@ -252,7 +252,7 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
                        f"Numba could not compile the record map (discon_py.discon.record_map): {type(e).__name__}: {e}")
         return STARTUP_ERROR
     try:
-        from .build import tables_digest
+        from .tables import tables_digest
         tables = tables_digest()
     except BaseException as e:  # noqa: BLE001
         _write_message(ffi, message, message_size,
