@@ -183,8 +183,12 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
     pack_only = pack_library_path()
     rosco = rosco_input(work)
     startup_runs(host, library, work, ours, "compiled", "warm", 1, "prime")
-    forms = {"yaml": [], "pack": [], "pack_only": [], "rosco": []}
+    forms = {"yaml": [], "pack": [], "pack_only": [], "rosco": [], "before": []}
+    if args.before:
+        startup_runs(host, args.before, work, ours, "compiled", "warm", 1, "prime_before")
     for r in range(args.startup):
+        if args.before:  # another build's library (its own Python and sources) on the same YAML file
+            forms["before"] += startup_runs(host, args.before, work, ours, "compiled", "warm", 1, f"before{r}_")
         forms["yaml"] += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"yaml{r}_")
         forms["pack"] += startup_runs(host, library, work, ours_pack, "compiled", "warm", 1, f"pack{r}_")
         forms["pack_only"] += startup_runs(host, pack_only, work, ours_pack, "compiled", "warm", 1,
@@ -211,7 +215,7 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
         "(bench/bench_library.py --startup-only)",
         "",
         f"Command: `.venv/bin/python bench/bench_library.py --startup-only --startup {args.startup}"
-        f"{' --write' if args.write else ''}`",
+        f"{f' --before {args.before}' if args.before else ''}{' --write' if args.write else ''}`",
         f"Machine: {os.cpu_count()} cores, `lscpu`: {model}; {platform.system()} {platform.release()}, "
         f"Python {platform.python_version()}; load average {load_before} at the start, {load_after} at the end "
         f"(the machine is shared); {time.time() - started:.0f} s.",
@@ -221,6 +225,8 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
         "",
         "| parameter file | runs | dlopen | first call | total, median | min | max | target | met? |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        *([row(f"YAML, the library of `--before` ({args.before_label})", forms["before"], 0.05)]
+          if args.before else []),
         row("YAML (starts Python, linked compiled step)", forms["yaml"], 0.05),
         row("its pack (`discon-py pack`), full library", forms["pack"], 0.05),
         row("its pack, pack-only library, empty environment", forms["pack_only"], 0.05),
@@ -246,6 +252,10 @@ def main() -> int:
     ap.add_argument("--work-kb", type=int, default=1024,
                     help="the logging runs again with the host storing to this many KiB between calls (0: not)")
     ap.add_argument("--startup-only", action="store_true", help="only the start-up part")
+    ap.add_argument("--before", default=None,
+                    help="with --startup-only: also start the YAML file with this library (another build's "
+                         "libdiscon_py.so, which starts its own Python and sources), alternating")
+    ap.add_argument("--before-label", default="another build", help="how the report names --before")
     ap.add_argument("--write", action="store_true", help="append the summary to BENCHMARKS.md")
     args = ap.parse_args()
 
