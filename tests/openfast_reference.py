@@ -15,7 +15,9 @@ records them again::
     DISCON_PY_RECORD_OPENFAST_REFERENCE=1 OPENFAST=... TURBSIM=... \\
         .venv/bin/python -m pytest -p no:xdist -q tests/test_openfast.py
 
-(one process: the recording merges each case into the file), and commits the file with the reason.
+(one process: the recording merges each case into the file; tests/test_identify.py and
+tests/test_upgrade.py record theirs the same way, each case naming its file), and commits the file with
+the reason.
 """
 from __future__ import annotations
 
@@ -67,6 +69,12 @@ def _commit() -> str:
         return "unknown"
 
 
+def _record_command() -> str:
+    """The command that records the running test's cases: RECORD_COMMAND on the test's own file."""
+    test_file = os.environ.get("PYTEST_CURRENT_TEST", "").split("::")[0]
+    return RECORD_COMMAND.replace("tests/test_openfast.py", test_file) if test_file else RECORD_COMMAND
+
+
 def _record(case: str, figures: dict[str, tuple[float, str]]) -> None:
     from discon_py.openfast.discovery import find_openfast
     from discon_py.openfast.result_cache import executable_fingerprint
@@ -77,7 +85,7 @@ def _record(case: str, figures: dict[str, tuple[float, str]]) -> None:
     doc.setdefault("cases", {})[case] = {
         "figures": {k: {"value": v, "kind": kind} for k, (v, kind) in figures.items()},
         "recorded": {"utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
-                     "commit": _commit(), "command": RECORD_COMMAND,
+                     "commit": _commit(), "command": _record_command(),
                      "openfast": executable_fingerprint(find_openfast())["version"]},
     }
     REFERENCE.parent.mkdir(parents=True, exist_ok=True)

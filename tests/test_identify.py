@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import missing
+from openfast_reference import check as check_reference
 
 from discon_py.errors import ParameterError
 from discon_py.identify import deck_properties as dp, fits
@@ -214,6 +215,9 @@ def test_a_short_pitch_decay_of_the_model_gives_its_period_and_damping(tmp_path)
     # VolturnUS-S pitches with a period of about 28-29 s (its parked free decay), lightly damped
     assert 26.0 < d.period < 31.0
     assert np.all((d.damping_ratios > 0.005) & (d.damping_ratios < 0.1))
+    # and as recorded (tests/data/openfast_reference.json): the deterministic run's period within 0.5 %
+    check_reference("identify pitch free decay 4 deg 100 s, IEA 15 MW VolturnUS-S", {
+        "pitch_period": (float(d.period), "mean")})
 
 
 def test_a_steady_wind_run_with_the_models_own_rosco(tmp_path):
@@ -235,6 +239,10 @@ def test_a_steady_wind_run_with_the_models_own_rosco(tmp_path):
     assert means["RotSpeed"] == pytest.approx(0.7917, rel=0.05)
     assert math.radians(8.0) < means["BldPitch1"] < math.radians(16.0)
     assert 0.8e6 < means["RtFldFxh"] < 2.0e6 and means["LSSTipMys"] != 0.0
+    # and as recorded (tests/data/openfast_reference.json): each mean within 0.5 %
+    check_reference("identify steady 16 m/s shear 0.2 30 s, the model's ROSCO", {
+        "speed_mean": (float(means["RotSpeed"]), "mean"), "pitch_mean": (float(means["BldPitch1"]), "mean"),
+        "thrust_mean": (float(means["RtFldFxh"]), "mean")})
     assert steady_wind(runner, setup, 16.0, 0.2, 30.0, 20.0, for_case(model, 16.0))[1]["reused"]
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 from conftest import missing, openfast_executable, require_openfast_io
+from openfast_reference import check as check_reference
 
 from discon_py.openfast import upgrade as up
 from discon_py.openfast.upgrade import TextFile, UpgradeError, line_key
@@ -532,3 +533,6 @@ def test_iea22_flies_with_rosco_in_openfast(iea22_upgraded, tmp_path):
     assert rotor == pytest.approx(ROTOR_RPM, abs=0.25), rotor
     assert pitch == pytest.approx(PITCH_DEG, abs=1.0), pitch
     assert power == pytest.approx(22e6, abs=1.5e6), power
+    # and as recorded (tests/data/openfast_reference.json): each mean within 0.5 %
+    check_reference("IEA 22 MW semi steady 16 m/s 10 s, the model's ROSCO", {
+        "speed_mean": (rotor, "mean"), "pitch_mean": (pitch, "mean"), "power_mean": (power, "mean")})
