@@ -281,9 +281,10 @@ def test_sixteen_threads_start_and_step_at_once(library, host, case, tmp_path):
         np.testing.assert_array_equal(got, case["expected"], err_msg=f"thread {k}")
 
 
-def test_openfast_flies_the_pack_as_the_yaml_file(library, tmp_path):
+def test_openfast_flies_the_pack_as_the_yaml_file(library, pack_library, tmp_path):
     """OpenFAST (ServoDyn through dlopen) on the IEA 15 MW UMaine semi at a steady 14 m/s for 4 s, once with
-    the shipped parameter file and once with its pack as DLL_InFile: the same outputs, bit for bit."""
+    the shipped parameter file, once with its pack as DLL_InFile, and once with the pack through the
+    pack-only library (DLL_FileName libdiscon_py_pack.so): the same outputs, bit for bit."""
     import dataclasses
     require_openfast_io()
     from discon_py.openfast import rosco_files
@@ -298,15 +299,18 @@ def test_openfast_flies_the_pack_as_the_yaml_file(library, tmp_path):
     yaml_setup = discon_py_controller(params, tmp_path / "yaml")
     dpk = pack.write_pack(yaml_setup.input_file, tmp_path / "iea15mw.dpk")
     pack_setup = dataclasses.replace(yaml_setup, input_file=dpk)
+    pack_only_setup = dataclasses.replace(pack_setup, library=pack_library)
     wind = WindSpec("steady", 14.0)
     results = [run_case(model, setup, wind, 4.0, tmp_path / name, transient=2.0, progress=False,
                         openfast=openfast, name="discon_py")
-               for name, setup in (("yaml", yaml_setup), ("pack", pack_setup))]
+               for name, setup in (("yaml", yaml_setup), ("pack", pack_setup), ("pack_only", pack_only_setup))]
     assert results[1].info["controller_input"] == str(dpk)
+    assert results[2].info["library"] == str(pack_library)
     for channel in ("BldPitch1", "GenTq", "GenSpeed", "PtfmPitch"):
-        a, b = (r.output.si(channel) for r in results)
+        a, b, c = (r.output.si(channel) for r in results)
         assert a.size > 50 and np.isfinite(a).all()
         np.testing.assert_array_equal(a, b, err_msg=channel)
+        np.testing.assert_array_equal(a, c, err_msg=f"{channel}, pack-only library")
 
 
 def test_two_copies_of_the_library_start_packs_at_once(library, case, tmp_path):
