@@ -107,7 +107,8 @@ def test_parameter_files_are_parsed_by_libyaml_as_by_the_pure_python_parser():
 @pytest.mark.parametrize("host_setting", [None, "2"], ids=["unset", "host-set-2"])
 def test_the_started_interpreter_loads_numpy_with_one_blas_thread(library, host, files, tmp_path, host_setting):
     """The C host's YAML turbine (log off): the process has one thread after the first call (no BLAS pool)
-    and OPENBLAS_NUM_THREADS unset again; a host that sets it keeps its own setting and pool."""
+    and OPENBLAS_NUM_THREADS unset again; a host that sets it keeps its own setting and pool (a second
+    thread where the machine has two cores: the test can only tell the difference there)."""
     ps, yaml_path, _ = files
     seq = input_sequence(ps, 3, 0.02)
     env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS")}
@@ -121,5 +122,6 @@ def test_the_started_interpreter_loads_numpy_with_one_blas_thread(library, host,
     if host_setting is None:
         assert "S Threads 1" in lines and "G OPENBLAS_NUM_THREADS" in lines, lines[-2:]
     else:
-        assert "S Threads 2" in lines and "G OPENBLAS_NUM_THREADS 2" in lines, lines[-2:]
+        pool = min(2, len(os.sched_getaffinity(0)))  # OpenBLAS caps its pool at the cores it may use
+        assert f"S Threads {pool}" in lines and "G OPENBLAS_NUM_THREADS 2" in lines, lines[-2:]
     np.testing.assert_array_equal(np.isfinite([c.values for c in run.calls]).all(), True)
