@@ -246,6 +246,25 @@ def test_a_yaml_error_names_the_line_and_the_parsers_reason(tmp_path, text, reas
     assert str(e.value).startswith(f"{p}: <file>: expected ") and reason in str(e.value), str(e.value)
 
 
+def test_a_key_given_twice_in_a_section_is_refused_naming_both_lines(tmp_path):
+    """PyYAML keeps the last of two equal keys silently; a parameter file's second rotor_radius (or
+    second turbine section) would override the first unseen."""
+    text = (PARAMS / "usflowt.yaml").read_text()
+    lines = text.splitlines()
+    first = next(k for k, line in enumerate(lines) if line.startswith("turbine:"))
+    p = tmp_path / "twice.yaml"
+    p.write_text("\n".join(lines[:first + 1] + ["  rotor_radius: 1.0"] + lines[first + 1:]) + "\n")
+    radius = next(k for k, line in enumerate(lines) if line.strip().startswith("rotor_radius:"))
+    with pytest.raises(ParameterError) as e:
+        parameter_file.load(p)
+    assert str(e.value) == (f"{p}: rotor_radius: expected each key once in its section, found a second one at "
+                            f"line {radius + 2} (the first at line {first + 2})"), str(e.value)
+    p.write_text("turbine:\n  name: a\nturbine:\n  name: b\n")
+    with pytest.raises(ParameterError, match=r"turbine: expected each key once in its section, found a second "
+                                             r"one at line 3 \(the first at line 1\)"):
+        parameter_file.load(p)
+
+
 def test_yaml_12_floats_are_numbers():
     assert parameter_file.load(PARAMS / "usflowt.yaml")["rotor_inertia"] == 1.5635e8
 

@@ -31,9 +31,30 @@ from .provenance import SECTION as PROVENANCE, Provenance, parse as parse_proven
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
+class DuplicateKey(yaml.YAMLError):
+    """A mapping of the file names a key twice (PyYAML keeps the last one silently)."""
+
+    def __init__(self, key: str, first_line: int, line: int):
+        super().__init__(f"{key!r} at line {line}, first at line {first_line}")
+        self.key, self.first_line, self.line = key, first_line, line
+
+
 class _Loader(_SAFE_LOADER):
     """SafeLoader that reads YAML 1.2 floats such as ``1e8`` as numbers (PyYAML's
-    YAML 1.1 resolver would read them as strings)."""
+    YAML 1.1 resolver would read them as strings) and refuses a key given twice in
+    one mapping (:class:`DuplicateKey`), which PyYAML would let override the first."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[tuple[str, str], int] = {}
+            for key_node, _ in node.value:
+                if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key, line = (key_node.tag, key_node.value), key_node.start_mark.line + 1
+                if key in seen:
+                    raise DuplicateKey(key_node.value, seen[key], line)
+                seen[key] = line
+        return super().construct_mapping(node, deep=deep)
 
 
 _Loader.add_implicit_resolver(
@@ -356,6 +377,9 @@ def read_yaml(path: str | os.PathLike, what: str) -> Any:
     text = read_text(path, what)
     try:
         return yaml.load(text, Loader=_Loader)
+    except DuplicateKey as e:
+        raise ParameterError(str(path), e.key, "each key once in its section",
+                             f"a second one at line {e.line} (the first at line {e.first_line})") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
