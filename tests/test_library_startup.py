@@ -6,7 +6,7 @@ YAML file's first call starts CPython and numpy and cannot (BENCHMARKS.md): thes
 tests hold what was cut from it, so that a regression shows: no heavy module
 (Numba with the compiled step linked, SciPy, matplotlib, pandas, Dask, tqdm,
 openfast-io, importlib.metadata, the build machinery, the simulator, study,
-OpenFAST and tuning layers) is imported on the way, the YAML file is parsed by
+OpenFAST, tuning, identification and design layers) is imported on the way, the YAML file is parsed by
 libyaml, and the interpreter the library starts loads numpy with one BLAS thread,
 leaving the host's environment as it was.
 """
@@ -34,7 +34,7 @@ CTYPES_HOST = Path(__file__).resolve().parent / "ctypes_host.py"
 #: modules the first call of a YAML turbine must not import (top-level names, and importlib.metadata)
 HEAVY = {"numba", "llvmlite", "scipy", "matplotlib", "pandas", "dask", "distributed", "tqdm", "openfast_io",
          "rainflow", "mpi4py", "hypothesis", "importlib.metadata", "discon_py.discon.build", "discon_py.sim",
-         "discon_py.study", "discon_py.openfast", "discon_py.tuning"}
+         "discon_py.study", "discon_py.openfast", "discon_py.tuning", "discon_py.design", "discon_py.identify"}
 
 
 def script(*lines: str) -> str:
