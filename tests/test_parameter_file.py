@@ -228,6 +228,43 @@ def test_yaml_syntax_error(tmp_path):
         parameter_file.load(p)
 
 
+@pytest.mark.parametrize("text, reason", [
+    ("turbine: [1, 2\nb: 3\n", "found a syntax error at line 2, column 2 (while parsing a flow sequence, did not "
+                                "find expected ',' or ']')"),
+    ("--- a\n--- b\n", "found a syntax error at line 2, column 1 (expected a single document in the stream, but "
+                       "found another document)"),
+    ('!!python/object:os.system "ls"\n', "expected plain YAML values (no tags beyond YAML's own), found a value it "
+                                         "may not construct at line 1, column 1: could not determine a constructor "
+                                         "for the tag 'tag:yaml.org,2002:python/object:os.system'"),
+    ("turbine: " + "[" * 2000 + "]" * 2000 + "\n", "found a document nested too deeply to read"),
+])
+def test_a_yaml_error_names_the_line_and_the_parsers_reason(tmp_path, text, reason):
+    p = tmp_path / "x.yaml"
+    p.write_text(text)
+    with pytest.raises(ParameterError) as e:
+        parameter_file.load(p)
+    assert str(e.value).startswith(f"{p}: <file>: expected ") and reason in str(e.value), str(e.value)
+
+
+def test_a_key_given_twice_in_a_section_is_refused_naming_both_lines(tmp_path):
+    """PyYAML keeps the last of two equal keys silently; a parameter file's second rotor_radius (or
+    second turbine section) would override the first unseen."""
+    text = (PARAMS / "usflowt.yaml").read_text()
+    lines = text.splitlines()
+    first = next(k for k, line in enumerate(lines) if line.startswith("turbine:"))
+    p = tmp_path / "twice.yaml"
+    p.write_text("\n".join(lines[:first + 1] + ["  rotor_radius: 1.0"] + lines[first + 1:]) + "\n")
+    radius = next(k for k, line in enumerate(lines) if line.strip().startswith("rotor_radius:"))
+    with pytest.raises(ParameterError) as e:
+        parameter_file.load(p)
+    assert str(e.value) == (f"{p}: rotor_radius: expected each key once in its section, found a second one at "
+                            f"line {radius + 2} (the first at line {first + 2})"), str(e.value)
+    p.write_text("turbine:\n  name: a\nturbine:\n  name: b\n")
+    with pytest.raises(ParameterError, match=r"turbine: expected each key once in its section, found a second "
+                                             r"one at line 3 \(the first at line 1\)"):
+        parameter_file.load(p)
+
+
 def test_yaml_12_floats_are_numbers():
     assert parameter_file.load(PARAMS / "usflowt.yaml")["rotor_inertia"] == 1.5635e8
 

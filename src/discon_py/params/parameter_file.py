@@ -25,9 +25,36 @@ from .declarations import BY_KEY, PARAMETERS, REQUIRED, SECTIONS, Parameter
 from .provenance import SECTION as PROVENANCE, Provenance, parse as parse_provenance
 
 
-class _Loader(yaml.SafeLoader):
+#: libyaml's parser (PyYAML's CSafeLoader) where PyYAML was built with it, as its wheels are: it parses a
+#: parameter file about ten times faster than the pure-Python parser, which was most of the DISCON library's
+#: first call after the imports; the resolvers and constructors are the same Python ones either way
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class DuplicateKey(yaml.YAMLError):
+    """A mapping of the file names a key twice (PyYAML keeps the last one silently)."""
+
+    def __init__(self, key: str, first_line: int, line: int):
+        super().__init__(f"{key!r} at line {line}, first at line {first_line}")
+        self.key, self.first_line, self.line = key, first_line, line
+
+
+class _Loader(_SAFE_LOADER):
     """SafeLoader that reads YAML 1.2 floats such as ``1e8`` as numbers (PyYAML's
-    YAML 1.1 resolver would read them as strings)."""
+    YAML 1.1 resolver would read them as strings) and refuses a key given twice in
+    one mapping (:class:`DuplicateKey`), which PyYAML would let override the first."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[tuple[str, str], int] = {}
+            for key_node, _ in node.value:
+                if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key, line = (key_node.tag, key_node.value), key_node.start_mark.line + 1
+                if key in seen:
+                    raise DuplicateKey(key_node.value, seen[key], line)
+                seen[key] = line
+        return super().construct_mapping(node, deep=deep)
 
 
 _Loader.add_implicit_resolver(
@@ -54,7 +81,7 @@ def _construct_int(loader, node):
     if digits > MAX_INTEGER_DIGITS:
         return OversizedInteger(f"an integer of {digits} digits (line {node.start_mark.line + 1}; at most "
                                 f"{MAX_INTEGER_DIGITS})")
-    return yaml.SafeLoader.construct_yaml_int(loader, node)
+    return yaml.constructor.SafeConstructor.construct_yaml_int(loader, node)
 
 
 _Loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
@@ -354,10 +381,24 @@ def read_yaml(path: str | os.PathLike, what: str) -> Any:
     text = read_text(path, what)
     try:
         return yaml.load(text, Loader=_Loader)
+    except DuplicateKey as e:
+        raise ParameterError(str(path), e.key, "each key once in its section",
+                             f"a second one at line {e.line} (the first at line {e.first_line})") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
-        raise ParameterError(str(path), "<file>", "valid YAML", f"a syntax error at {where}") from None
+        if "maximum nesting depth" in str(getattr(e, "problem", "")):  # libyaml's limit (1000 levels)
+            raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",
+                                 f"a document nested too deeply to read (beyond libyaml's limit, at {where})") \
+                from None
+        problem = ", ".join(str(getattr(e, part, "") or "").strip() for part in ("context", "problem")
+                            if getattr(e, part, None))  # the parser's own words: "expected ..., but found ..."
+        if isinstance(e, yaml.constructor.ConstructorError):  # a tag (!!python/object, ...) no parameter file has
+            raise ParameterError(str(path), "<file>", "plain YAML values (no tags beyond YAML's own)",
+                                 f"a value it may not construct at {where}" + (f": {problem}" if problem else "")) \
+                from None
+        raise ParameterError(str(path), "<file>", "valid YAML",
+                             f"a syntax error at {where}" + (f" ({problem})" if problem else "")) from None
     except RecursionError:
         raise ParameterError(str(path), "<file>", "YAML nested a few levels deep (a parameter file has 3)",
                              "a document nested too deeply to read (beyond Python's recursion limit)") from None

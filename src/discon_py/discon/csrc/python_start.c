@@ -15,6 +15,9 @@
  * turbines that need Python: every later call of such a turbine answers
  * aviFAIL = -1 with g_startup_error (a pack's turbine still runs).
  */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
 #include "discon_py_internal.h"
 
 int g_python_mode;
@@ -156,7 +159,9 @@ static void unlock_python_start(int fd)
     }
 }
 
-int start_python(void)
+static void import_numpy_single_threaded(void);
+
+static int start_interpreter(void)
 {
     if (g_python_mode != PY_NONE)
         return 0;
@@ -206,9 +211,36 @@ int start_python(void)
         return -1;
     }
     g_python_mode = PY_EMBEDDED;
+    import_numpy_single_threaded();
     PyEval_SaveThread(); /* release the GIL: the hot path never takes it */
     unlock_python_start(lock);
     return 0;
+}
+
+/* under the GIL, in the interpreter this library started: numpy, imported with OpenBLAS's thread pool at one
+ * thread.  The first call's checks multiply a few 3x3 matrices; a pool of a thread per core with its buffers
+ * cost the start-up ~50 ms (BENCHMARKS.md) and left idle threads in the host.  OPENBLAS_NUM_THREADS is set
+ * only while numpy loads, and only when the host set neither it nor OMP_NUM_THREADS; a failed import is left to
+ * discon_py's own, which reports it. */
+static void import_numpy_single_threaded(void)
+{
+    int set = getenv("OPENBLAS_NUM_THREADS") == NULL && getenv("OMP_NUM_THREADS") == NULL
+              && setenv("OPENBLAS_NUM_THREADS", "1", 0) == 0;
+    PyObject *numpy = PyImport_ImportModule("numpy");
+    if (numpy == NULL)
+        PyErr_Clear();
+    Py_XDECREF(numpy);
+    if (set)
+        unsetenv("OPENBLAS_NUM_THREADS");
+}
+
+int start_python(const char *parameter_file, char *err, size_t err_size)
+{
+    (void)parameter_file; /* any file that is not a pack: the interpreter reads it */
+    if (start_interpreter() == 0)
+        return 0;
+    snprintf(err, err_size, "%s", g_startup_error);
+    return -1;
 }
 
 /* before the first call into cffi's embedded module (under g_lock, Python running): a Python of
