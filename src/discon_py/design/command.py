@@ -91,9 +91,10 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
         "optimizer": {"method": "CMA-ES (cma)", "seed": optimizer.SEED, "sigma0": optimizer.SIGMA0,
                       "evaluations": result.evaluations, "merit": result.best_merit},
         "reference": {"name": result.reference_name, "what": _REFERENCE[result.reference_name],
-                      "figures": result.reference.figures()},
+                      "figures": result.reference.figures(), "bins": result.reference.bins},
         "start_figures": result.start.figures(),
         "result_figures": result.best.figures(),
+        "result_bins": result.best.bins,
         "trace": result.trace,
     }
     data = final.to_dict()
