@@ -95,3 +95,19 @@ def test_tuning_writes_the_tables_only_when_the_file_uses_them(iea):
     tuned_off, result_off = tune_parameters(off)
     assert list(tuned_off["peak_shaving_pitch_min"]) == [0.0] and list(tuned_off["poles"]) == [-0.05]
     assert result_off.peak_shaving_thrust_limit is None
+
+
+def test_steady_curve_in_light_wind_beyond_the_tables_tip_speed_ratios():
+    """A wind so light that a rated rotor's tip-speed ratio is beyond the table is below rated (the
+    extrapolated surface must not make it look above rated and fail on the rated point)."""
+    from discon_py.aero.surfaces import RotorSurfaces
+    from discon_py.params.parameter_file import load
+    from discon_py.tuning.peak_shaving import steady_curve
+    from conftest import PARAMS
+    ps = load(PARAMS / "identified" / "iea22mw_semi.yaml")
+    surfaces = RotorSurfaces(ps.rotor_performance())
+    v = ps.values
+    light = 0.9 * v["rated_rotor_speed"] * v["rotor_radius"] / float(surfaces.tsr[-1])
+    curve = steady_curve(v, surfaces, [light, 8.0, 16.0])
+    assert not curve.above_rated[0] and not curve.above_rated[1] and curve.above_rated[2]
+    assert curve.pitch[0] == v["pitch_min"] and curve.rotor_speed[0] < v["rated_rotor_speed"]

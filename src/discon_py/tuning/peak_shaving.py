@@ -76,7 +76,10 @@ def steady_curve(values: Mapping[str, Any], surfaces: RotorSurfaces, wind_speeds
         def surplus(om, w=w):
             return float(aero.torque(om, w, beta_min)) - min(n_g * k * (n_g * om) ** 2, torque_rated)
 
-        if surplus(omega_rated) >= 0.0:  # fine pitch would accelerate a rated rotor: above rated
+        # fine pitch would accelerate a rated rotor: above rated (a rated rotor beyond the table's largest
+        # tip-speed ratio is in light wind, below rated, whatever the extrapolated surface says)
+        within = omega_rated * float(values["rotor_radius"]) / w <= float(surfaces.tsr[-1])
+        if within and surplus(omega_rated) >= 0.0:
             above[i] = True
             speed[i] = omega_rated
             pitch[i] = float(steady_pitch(aero, omega_rated, w, torque_rated, beta_min, values["pitch_max"])[0])
