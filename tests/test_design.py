@@ -3,6 +3,7 @@ compensation's wind ramp in the law, and a small deterministic design on the ide
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -229,7 +230,8 @@ def test_rosco_flies_the_built_in_simulator(plant):
     from discon_py.design import rosco_reference
     discon_in, library = _umaine_discon_in()
     training = obj.TrainingCases((16.0, 6.0), seeds=(5,), duration=220.0, discard=100.0)
-    cases = rosco_reference.evaluate(PLANT, discon_in, library, training)
+    # a plant path relative to the caller's folder (each case runs in a temporary one)
+    cases = rosco_reference.evaluate(Path(os.path.relpath(PLANT)), discon_in, library, training)
     above, below = cases
     assert above["failed"] == 0.0 and below["failed"] == 0.0, cases
     rated = plant.values["rated_power"]

@@ -30,13 +30,14 @@ TIMEOUT = 600.0
 def case(plant_path: str, discon_in: str, library: str, speed: float, seed: int,
          training: obj.TrainingCases) -> dict:
     """One training case flown with ROSCO, in a fresh subprocess; its :func:`.objective.case_figures`."""
-    request = {"plant": str(plant_path), "discon_in": str(discon_in), "library": str(library), "speed": speed,
+    request = {"plant": str(Path(plant_path).resolve()), "discon_in": str(Path(discon_in).resolve()),
+               "library": str(Path(library).resolve()), "speed": speed,
                "seed": seed, "training": training.to_dict()}
     with tempfile.TemporaryDirectory(prefix="discon_py-rosco-") as work:
         result = Path(work) / "result.json"
         request["result"] = str(result)
         # without ROSCO's debug files (LoggingLevel 2 writes some 40 MB per 100 s, most of a case's time)
-        request["discon_in"] = str(write_copy(discon_in, Path(work) / "DISCON.IN", {"LoggingLevel": "0"}))
+        request["discon_in"] = str(write_copy(request["discon_in"], Path(work) / "DISCON.IN", {"LoggingLevel": "0"}))
         proc = subprocess.run([sys.executable, "-m", __name__, json.dumps(request)], cwd=work,
                               capture_output=True, text=True, timeout=TIMEOUT)
         if proc.returncode != 0 or not result.is_file():
