@@ -297,7 +297,8 @@ def run_campaign(campaign: Campaign, engine: str = "process", jobs: int | None =
                 bar.update()
         tasks = [CaseTask(model, c, v, s, campaign.turbulence_class, winds[(v, s)], campaign.tmax, campaign.transient,
                           str(campaign.case_dir(c, v, s)), initial[v], campaign.reuse)
-                 for c in campaign.controllers for v, s in grid]
+                 for v, s in grid for c in campaign.controllers]  # case by case: a stopped campaign's done
+        # cases are complete comparisons (every controller on the same wind), and a rerun reuses them
         with tqdm(total=len(tasks), desc="dlc: OpenFAST cases", unit="case", disable=not progress,
                   file=sys.stderr) as bar:
             for t, f in _completed(executor, run_case_task, tasks, engine == "serial"):
