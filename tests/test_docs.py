@@ -119,3 +119,20 @@ def test_the_study_results_page_holds_the_commands_report():
     for image in re.findall(r"!\[[^]]*\]\(([^)]+)\)", report):
         assert (folder / image).stat().st_size > 10_000, image
     assert "```{include} study_usflowt/report.md" in (DOCS / "results" / "study.md").read_text()
+
+
+def test_dlc_results_page_is_the_commands_report():
+    """docs/results/dlc.md includes dlc.md as `discon-py dlc` wrote it; its sentences quote dlc.json."""
+    import json
+    import re
+    root = Path(__file__).resolve().parents[1] / "docs" / "results"
+    page = (root / "dlc.md").read_text()
+    report = (root / "dlc_iea15mw" / "dlc.md").read_text()
+    ratios = json.loads((root / "dlc_iea15mw" / "dlc.json").read_text())["summary"]["ratios"]["iea15mw_volturnus"]
+    assert "```{include} dlc_iea15mw/dlc.md" in page
+    row = re.search(r"^\| iea15mw_volturnus \| [\d.]+ \| ([\d.]+) \| [\d.]+ \| ([\d.]+) \|", report, re.M)
+    assert row and float(row.group(1)) == pytest.approx(ratios["energy"], abs=5e-4)
+    assert float(row.group(2)) == pytest.approx(ratios["del_tower"], abs=5e-4)
+    assert f"{100 * (ratios['energy'] - 1):.1f} % more energy" in page
+    assert f"{100 * (1 - ratios['del_tower']):.0f} % lower tower-base" in page
+    assert f"{ratios['del_shaft']:.1f}\ntimes ROSCO's" in page or f"{ratios['del_shaft']:.1f} times ROSCO's" in page
