@@ -31,7 +31,7 @@ ALLOWED = {
     "identify": {"aero", "openfast", "rosco", "sim", "plant", "params", "errors"},
     # the controller designed on the identified plant: tuning's rules, then the built-in simulator in the loop
     "design": {"aero", "identify", "openfast", "rosco", "harness", "law", "sim", "plant", "tuning", "params",
-               "errors"},
+               "dlc", "errors"},
     # the whole-range evaluation: OpenFAST cases on the study's executors
     "dlc": {"openfast", "study", "sim", "discon", "params", "errors", "cli_values"},
     "cli": {"params", "plant", "tuning", "discon", "sim", "study", "rosco", "openfast", "identify", "design", "dlc",

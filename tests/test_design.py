@@ -12,7 +12,8 @@ import yaml
 from conftest import PARAMS
 
 from discon_py.aero.surfaces import RotorAerodynamics, RotorSurfaces
-from discon_py.design import objective as obj, rules, site, space
+from discon_py.design import objective as obj, rules, space
+from discon_py.dlc import wind_distribution as wd
 from discon_py.design.command import design_file
 from discon_py.harness.controller import Controller
 from discon_py.law.blocks.parallel_compensation import ramp
@@ -29,23 +30,26 @@ def plant():
 
 
 # ------------------------------------------------------------------ site
-def test_rayleigh_bins_sum_to_the_production_share():
-    w = site.bin_weights([4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24], 10.0, 3.0, 25.0)
+def test_the_design_weighs_the_bins_as_the_dlc_does():
+    """init's objective and discon-py dlc weigh the same speeds the same way; 4:24:2 spans cut-in to cut-out."""
+    speeds = [4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0]
+    cases = [_case(v, 1e6 * v, 1e7 * v, 0.1 * v) for v in speeds]
+    ev = obj.aggregate(cases, speeds, obj.Objective(mean_wind=10.0))
     expected = math.exp(-math.pi / 4 * 0.3 ** 2) - math.exp(-math.pi / 4 * 2.5 ** 2)
-    assert w.sum() == pytest.approx(expected, rel=1e-12)
+    assert sum(ev.bins["weight"]) == pytest.approx(expected, rel=1e-12)
     # the bin of 10 m/s spans 9-11 m/s
-    assert w[3] == pytest.approx(math.exp(-math.pi / 4 * 0.81) - math.exp(-math.pi / 4 * 1.21), rel=1e-12)
-    assert np.argmax(w) in (2, 3)  # the mode of a Rayleigh with mean 10 m/s is 8 m/s
+    assert ev.bins["weight"][3] == pytest.approx(math.exp(-math.pi / 4 * 0.81) - math.exp(-math.pi / 4 * 1.21),
+                                                 rel=1e-12)
+    assert np.argmax(ev.bins["weight"]) in (2, 3)  # the mode of a Rayleigh with mean 10 m/s is 8 m/s
 
 
-def test_site_refuses_bad_grids_and_classes():
-    with pytest.raises(ValueError, match="increasing"):
-        site.bin_weights([6, 4], 10.0, 3.0, 25.0)
-    with pytest.raises(ValueError, match="within cut-in"):
-        site.bin_weights([2, 4], 10.0, 3.0, 25.0)
-    assert site.mean_wind_of("ii") == 8.5 and site.mean_wind_of("9.2") == 9.2
+def test_wind_class_option():
+    from discon_py.design.command import _mean_wind
+    assert _mean_wind("ii") == 8.5 and _mean_wind("9.2") == 9.2
     with pytest.raises(ValueError, match="I, II, III"):
-        site.mean_wind_of("IV")
+        _mean_wind("IV")
+    with pytest.raises(ValueError, match="I, II, III"):
+        _mean_wind("-3")
 
 
 # ------------------------------------------------------------------ rules
@@ -108,31 +112,28 @@ def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0, speed_s
 def test_aggregate_weights_bins_and_merit_counts_each_term():
     o = obj.Objective(mean_wind=10.0)
     speeds = [6.0, 12.0]
-    ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o, 3.0, 25.0)
-    w = site.bin_weights(speeds, 10.0, 3.0, 25.0)
+    ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
+    w = wd.bin_weights(speeds, wd.WindDistribution(10.0))
     assert ref.energy == pytest.approx(w[0] * 2e6 + w[1] * 1.5e7)
     assert ref.tower_del == pytest.approx(((w[0] * 4e7 ** 4 + w[1] * 6e7 ** 4) / w.sum()) ** 0.25)
     assert ref.pitch_travel_rate == pytest.approx((w[0] * 0.01 + w[1] * 0.03) / w.sum())
     assert obj.merit(ref, ref, o) == 0.0
-    richer = obj.aggregate([_case(6.0, 2.02e6, 4e7, 1.0), _case(12.0, 1.515e7, 6e7, 3.0)], speeds, o, 3.0, 25.0)
+    richer = obj.aggregate([_case(6.0, 2.02e6, 4e7, 1.0), _case(12.0, 1.515e7, 6e7, 3.0)], speeds, o)
     assert obj.merit(richer, ref, o) == pytest.approx(-1.0)  # 1 % more energy
-    calmer = obj.aggregate([_case(6.0, 2e6, 3.6e7, 1.0), _case(12.0, 1.5e7, 5.4e7, 3.0)], speeds, o, 3.0, 25.0)
+    calmer = obj.aggregate([_case(6.0, 2e6, 3.6e7, 1.0), _case(12.0, 1.5e7, 5.4e7, 3.0)], speeds, o)
     assert obj.merit(calmer, ref, o) == pytest.approx(-o.tower_del_weight * 10.0)  # 10 % less DEL
     assert obj.merit(calmer, ref, o) == pytest.approx(-2.0)
-    faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o,
-                           3.0, 25.0)
+    faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
     assert obj.merit(faster, ref, o) == pytest.approx(o.constraint_weight * 100 * (1.21 / 1.1 - 1))
     # a bin short of the reference's power costs steeply even when the range's energy is up
-    shifted = obj.aggregate([_case(6.0, 1.98e6, 4e7, 1.0), _case(12.0, 1.6e7, 6e7, 3.0)], speeds, o, 3.0, 25.0)
+    shifted = obj.aggregate([_case(6.0, 1.98e6, 4e7, 1.0), _case(12.0, 1.6e7, 6e7, 3.0)], speeds, o)
     energy = shifted.energy / ref.energy - 1.0
     assert energy > 0 and obj.merit(shifted, ref, o) == pytest.approx(-100 * energy + o.constraint_weight * 100 * 0.01)
     # the speed STD of a bin above the reference's and more pitch travel: soft penalties
-    busier = obj.aggregate([_case(6.0, 2e6, 4e7, 1.1, speed_std=0.06), _case(12.0, 1.5e7, 6e7, 3.3)], speeds, o,
-                           3.0, 25.0)
+    busier = obj.aggregate([_case(6.0, 2e6, 4e7, 1.1, speed_std=0.06), _case(12.0, 1.5e7, 6e7, 3.3)], speeds, o)
     assert obj.merit(busier, ref, o) == pytest.approx(
         o.pitch_travel_weight * 10.0 + o.soft_constraint_weight * 100 * (0.1 + 0.2 / 2))
-    broken = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, failed=1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o,
-                           3.0, 25.0)
+    broken = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, failed=1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
     assert broken.failed and obj.merit(broken, ref, o) == obj.FAILED
 
 

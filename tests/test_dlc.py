@@ -56,15 +56,6 @@ def test_class_i_weights_by_hand():
     assert w[1] == pytest.approx(f(7) - f(5), rel=1e-12)
 
 
-def test_the_dlc_weighs_the_bins_as_init_s_design_objective_does():
-    """discon-py init designs against the same site (discon_py.design.site): the same Rayleigh bins."""
-    site = pytest.importorskip("discon_py.design.site", reason="discon_py.design (discon-py init) is not here")
-    speeds = np.arange(4.0, 25.0, 2.0)
-    for wind_class in ("I", "II", "III"):
-        ours = wd.bin_weights(speeds, wd.WindDistribution.iec(wind_class))
-        assert ours == pytest.approx(site.bin_weights(speeds, site.mean_wind_of(wind_class), 3.0, 25.0), rel=1e-12)
-
-
 def test_a_weibull_of_another_shape_and_a_given_mean():
     dist = wd.WindDistribution.iec("I", mean=9.0, shape=3.0)
     assert dist.mean == 9.0 and dist.describe().startswith("Weibull k = 3, mean 9 m/s")

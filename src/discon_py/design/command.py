@@ -49,7 +49,6 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     ``rosco`` = (its DISCON.IN, its libdiscon.so): the reference the design is measured against (else the
     optimizer's start)."""
     from ..params import parameter_file
-    from ..params.parameter_file import PROVENANCE, from_dict
     from . import optimizer, space
     from .rules import RULES
     output = Path(output).resolve()
@@ -97,23 +96,10 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
         "result_bins": result.best.bins,
         "trace": result.trace,
     }
-    data = final.to_dict()
-    for key in ("turbine.performance_table", "platform.wave_excitation_file"):
-        section, name = key.split(".")
-        path = final.path_of(name)
-        if path is not None:
-            data[section][name] = str(path)
-    data[PROVENANCE] = _plain(provenance)
-    ps = from_dict(data, source=str(output), base_dir=output.parent)  # refused before anything is written
-    with tempfile.NamedTemporaryFile("w", dir=output.parent, prefix=output.name, suffix=".tmp", delete=False) as f:
-        tmp = Path(f.name)
-    try:
-        ps.write(tmp, header=f"Controller designed by `discon-py init` on the plant {provenance['plant']}\n"
-                             "(provenance.design: the objective, the training winds, every derived and chosen value, "
-                             "the optimizer's trace; do not edit by hand)")
-        os.replace(tmp, output)
-    finally:
-        tmp.unlink(missing_ok=True)
+    ps = final.with_provenance(_plain(provenance))  # refused before anything is written
+    ps.write(output, header=f"Controller designed by `discon-py init` on the plant {provenance['plant']}\n"
+                            "(provenance.design: the objective, the training winds, every derived and chosen value, "
+                            "the optimizer's trace; do not edit by hand)")
     return output, result
 
 
@@ -140,6 +126,19 @@ def _plain(x):
     return x
 
 
+def _mean_wind(wind_class: str) -> float:
+    """V_ave of ``--wind-class``: an IEC class (I, II, III) or a mean wind speed in m/s."""
+    from ..dlc.wind_distribution import IEC_CLASS_MEAN, WindDistribution
+    key = str(wind_class).strip().upper()
+    if key in IEC_CLASS_MEAN:
+        return IEC_CLASS_MEAN[key]
+    try:
+        return WindDistribution(float(key)).mean
+    except ValueError:
+        raise ValueError(f"--wind-class: a wind class must be I, II, III or a mean wind speed in m/s, found "
+                         f"{wind_class!r}") from None
+
+
 def _rosco_reference_inputs(args) -> tuple[str, str] | None:
     """(DISCON.IN, libdiscon.so) of the model's ROSCO, or None with a note when ROSCO or the file is missing."""
     from ..openfast import rosco_files
@@ -164,7 +163,6 @@ def cli_init(args: argparse.Namespace) -> int:
     from ..openfast.run import OpenFASTError
     from ..identify.experiments import IdentificationError
     from ..params import parameter_file
-    from . import site
     from .objective import Objective, TrainingCases
     started = time.perf_counter()
     try:
@@ -174,7 +172,7 @@ def cli_init(args: argparse.Namespace) -> int:
         seeds = tuple(int(s) for s in args.seeds) if args.seeds else (101, 102)
         training = TrainingCases.spanning(float(v["cut_in_wind_speed"]), float(v["cut_out_wind_speed"]),
                                           seeds=seeds, duration=float(args.duration))
-        objective = Objective(mean_wind=site.mean_wind_of(args.wind_class))
+        objective = Objective(mean_wind=_mean_wind(args.wind_class))
 
         def progress(done: int, total: int, best: float) -> None:
             if not args.no_progress:

@@ -4,9 +4,10 @@ cut-out.
 A candidate controller flies every training case (:class:`TrainingCases`: IEC NTM winds of the built-in
 generator, speeds every 2 m/s from cut-in to cut-out, its own seeds).  Per case, after the transient:
 mean electrical power, the tower-base fore-aft DEL (m = 4, 1 Hz equivalent), blade pitch travel, peak
-overspeed and peak platform pitch.  Over the range, weighted by the site's Rayleigh bins (:mod:`.site`):
+overspeed and peak platform pitch.  Over the range, weighted by the site's Rayleigh bins, the same weights,
+seed averaging and lifetime DEL as ``discon-py dlc`` (:mod:`discon_py.dlc.wind_distribution`):
 
-* energy E = sum_i w_i P_i (mean power in production; times 8766 h it is the AEP),
+* energy E = sum_i w_i P_i (mean power in production; times 8760 h it is the AEP),
 * lifetime tower DEL D = (sum_i w_i DEL_i^m / sum_i w_i)^(1/m),
 * pitch travel rate T = sum_i w_i travel_i / seconds_i / sum_i w_i,
 * peaks: the largest overspeed and the largest |platform pitch| over all cases.
@@ -35,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from . import site
+from ..dlc import wind_distribution as wd
 
 #: J of a candidate whose simulation failed (a fault, a non-finite state)
 FAILED = 1.0e6
@@ -73,7 +74,7 @@ class TrainingCases:
 class Objective:
     """The weights of J (module docstring) and the site."""
 
-    mean_wind: float = site.CLASS_MEAN_WIND["I"]
+    mean_wind: float = wd.IEC_CLASS_MEAN["I"]
     tower_del_weight: float = 0.2
     pitch_travel_weight: float = 0.02
     constraint_weight: float = 10.0
@@ -117,27 +118,25 @@ def case_figures(ts, rated_generator_speed: float, discard: float) -> dict[str, 
             "speed_std": m["speed_std"], "failed": 0.0 if ok and m["fault_steps"] == 0 else 1.0}
 
 
-def aggregate(cases: list[dict[str, float]], speeds: list[float], objective: Objective, cut_in: float,
-              cut_out: float) -> Evaluation:
+def aggregate(cases: list[dict[str, float]], speeds: list[float], objective: Objective) -> Evaluation:
     """Range figures from per-case figures (each case dict carries its ``wind_speed``)."""
     ev = Evaluation(cases=cases)
     if any(c["failed"] for c in cases):
         ev.failed = True
         return ev
     bins = sorted(set(float(s) for s in speeds))
-    w = site.bin_weights(bins, objective.mean_wind, cut_in, cut_out)
+    w = wd.bin_weights(bins, wd.WindDistribution(objective.mean_wind))
+    m = objective.woehler_exponent
     per_bin = {k: [] for k in ("power_mean", "tower_del", "travel_rate", "speed_std")}
     for v in bins:
         here = [c for c in cases if c["wind_speed"] == v]
         per_bin["power_mean"].append(float(np.mean([c["power_mean"] for c in here])))
-        m = objective.woehler_exponent
-        per_bin["tower_del"].append(float(np.mean([c["tower_del"] ** m for c in here]) ** (1.0 / m)))
+        per_bin["tower_del"].append(wd.seed_mean_del([c["tower_del"] for c in here], m))
         per_bin["travel_rate"].append(float(np.mean([c["pitch_travel"] / c["seconds"] for c in here])))
         per_bin["speed_std"].append(float(np.mean([c["speed_std"] for c in here])))
     p, d, t = (np.asarray(per_bin[k]) for k in ("power_mean", "tower_del", "travel_rate"))
-    m = objective.woehler_exponent
     ev.energy = float(np.sum(w * p))
-    ev.tower_del = float((np.sum(w * d ** m) / np.sum(w)) ** (1.0 / m))
+    ev.tower_del = wd.lifetime_del(w, d, m)
     ev.pitch_travel_rate = float(np.sum(w * t) / np.sum(w))
     ev.peak_overspeed = float(max(c["overspeed"] for c in cases))
     ev.peak_platform_pitch = float(max(c["platform_pitch_max"] for c in cases))

@@ -80,8 +80,6 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
     against ``reference_cases`` (ROSCO's per-case figures on the training cases) or the start."""
     import cma
     names = space.variables(ruled)
-    v = ruled.values
-    cut_in, cut_out = float(v["cut_in_wind_speed"]), float(v["cut_out_wind_speed"])
     start = np.array([var.unit(var.start) for var in names])
     workers = max(1, int(workers or os.cpu_count() or 1))
     trace: list[dict[str, Any]] = []
@@ -89,7 +87,7 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
                              initargs=(ruled_path, str(ruled.base_dir), training)) as pool:
         def evaluate(units_list):
             points = [space.point_of(names, u) for u in units_list]
-            return points, [obj.aggregate(cases, training.speeds, objective, cut_in, cut_out)
+            return points, [obj.aggregate(cases, training.speeds, objective)
                             for cases in pool.map(_evaluate_in_worker, points)]
         _, (first,) = evaluate([start])
         if first.failed:
@@ -98,7 +96,7 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
                                f"seed {bad[0]['seed']}: {bad[0].get('error', 'a fault or a non-finite state')}")
         reference, reference_name = first, "start"
         if reference_cases is not None:
-            reference = obj.aggregate(reference_cases, training.speeds, objective, cut_in, cut_out)
+            reference = obj.aggregate(reference_cases, training.speeds, objective)
             reference_name = "rosco"
             if reference.failed:
                 bad = [c for c in reference_cases if c.get("failed")]

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -463,18 +462,9 @@ def write(ident: Identified, controller, output: str | os.PathLike, merge_into: 
         ps = from_dict(data, source=str(output), base_dir=output.parent)
     parse_provenance(provenance, str(output))
     output.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", dir=output.parent, prefix=output.name, suffix=".tmp", delete=False) as f:
-        tmp = Path(f.name)
-    try:
-        ps.write(tmp, header=f"Turbine and platform identified by `discon-py identify` from "
-                             f"{_relative(ident.model, output.parent)}\n"
-                             "(provenance: where every identified number came from; do not edit by hand)")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # as an ordinary new file (the temporary one is private)
-        os.replace(tmp, output)
-    finally:
-        tmp.unlink(missing_ok=True)
+    ps.write(output, header=f"Turbine and platform identified by `discon-py identify` from "
+                            f"{_relative(ident.model, output.parent)}\n"
+                            "(provenance: where every identified number came from; do not edit by hand)")
     return output
 
 

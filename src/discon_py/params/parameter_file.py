@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -195,6 +196,12 @@ class ParameterSet:
         from .record import needs_rotor_table, pack
         return pack(self.values, self.rotor_performance() if needs_rotor_table(self.values) else None)
 
+    def with_provenance(self, raw: dict[str, Any]) -> "ParameterSet":
+        """A validated copy whose ``provenance`` section is ``raw`` (the parameters unchanged)."""
+        data = self.to_dict()
+        data[PROVENANCE] = raw
+        return from_dict(data, source=self.source, base_dir=self.base_dir)
+
     def replace(self, **changes: Any) -> "ParameterSet":
         """A validated copy with some parameters (by name) changed."""
         data = self.to_dict()
@@ -222,7 +229,8 @@ class ParameterSet:
 
     def write(self, path: str | os.PathLike, header: str = "") -> None:
         """Write a complete parameter file; its file paths (the performance table, the wave
-        excitation) are made relative to the new file's folder when possible."""
+        excitation) are made relative to the new file's folder when possible.  The text goes to a
+        temporary file beside ``path``, renamed over it when complete: a reader never sees half a file."""
         path = Path(path)
         data = self.to_dict()
         for p in PARAMETERS:
@@ -242,7 +250,22 @@ class ParameterSet:
         text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
         if header:
             text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
-        path.write_text(text)
+        _write_atomically(path, text)
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    """``text`` into ``path`` through a temporary file in its folder and a rename, with an ordinary new
+    file's permissions (the temporary one is private)."""
+    with tempfile.NamedTemporaryFile("w", dir=path.parent, prefix=path.name, suffix=".tmp", delete=False) as f:
+        tmp = Path(f.name)
+    try:
+        tmp.write_text(text)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def _flatten(data: Any, source: str) -> dict[str, Any]:

@@ -38,6 +38,6 @@ def uses_ramp(params):
 @per_step
 def ramp(params, wind_filtered):
     """The pitch compensation gain's factor in [0, 1] at the filtered estimated wind speed (1 without a ramp)."""
-    if params[P.compensation_ramp_end] <= 0.0:
+    if not uses_ramp(params):
         return 1.0
     return sigma(wind_filtered, params[P.compensation_ramp_start], params[P.compensation_ramp_end], 0.0, 1.0)
