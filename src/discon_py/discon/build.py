@@ -451,12 +451,8 @@ def build_pack_library(out: Path, texts: dict[str, str], header: str, step: dict
     digest = hashlib.sha256(json.dumps(
         [sorted(pack_texts.items()), runtime_source, header, c_compiler(), _compiler_options(), step]
     ).encode()).hexdigest()
-    if not force and out.exists() and stamp.exists():
-        try:
-            if json.loads(stamp.read_text()).get("digest") == digest:
-                return out
-        except (OSError, ValueError):
-            pass
+    if not force and _up_to_date(out, stamp, digest):
+        return out
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="discon_py_pack_build_"))
     try:
@@ -489,6 +485,16 @@ def build_pack_library(out: Path, texts: dict[str, str], header: str, step: dict
     return out
 
 
+def _up_to_date(out: Path, stamp: Path, digest: str) -> bool:
+    """Whether ``out`` exists and its build stamp records ``digest`` (an unreadable stamp: no)."""
+    if not (out.exists() and stamp.exists()):
+        return False
+    try:
+        return json.loads(stamp.read_text()).get("digest") == digest
+    except (OSError, ValueError):
+        return False
+
+
 def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: bool, cffi, step: dict | None,
            reason: str) -> Path:
     runtime_source = c_source_path(RUNTIME_NAME).read_text()
@@ -497,12 +503,8 @@ def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: 
         [sorted(texts.items()), runtime_source, header, EMBEDDING_API, init_code(python), _compiler_options(),
          cffi.__version__, sys.version, step]).encode()).hexdigest()
     stamp = out.with_name(out.name + ".build.json")
-    if not force and out.exists() and stamp.exists():
-        try:
-            if json.loads(stamp.read_text()).get("digest") == digest:
-                return out
-        except (OSError, ValueError):
-            pass
+    if not force and _up_to_date(out, stamp, digest):
+        return out
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="discon_py_build_"))
     try:
