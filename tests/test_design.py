@@ -103,38 +103,67 @@ def test_torque_pi_places_the_drivetrain_poles(plant):
 
 
 # -------------------------------------------------------------- objective
-def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0, speed_std=0.05):
+def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0, speed_std=0.05, shaft=2e6):
     return {"wind_speed": v, "seed": 1, "power_mean": power, "tower_del": tower, "pitch_travel": travel,
             "seconds": 100.0, "overspeed": overspeed, "platform_pitch_max": tilt, "failed": failed,
-            "speed_std": speed_std}
+            "speed_std": speed_std, "shaft_del": shaft}
 
 
 def test_aggregate_weights_bins_and_merit_counts_each_term():
-    o = obj.Objective(mean_wind=10.0)
+    o = obj.Objective(mean_wind=10.0, margin=0.0)
     speeds = [6.0, 12.0]
-    ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
+    ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0, shaft=1e6)], speeds, o)
     w = wd.bin_weights(speeds, wd.WindDistribution(10.0))
     assert ref.energy == pytest.approx(w[0] * 2e6 + w[1] * 1.5e7)
     assert ref.tower_del == pytest.approx(((w[0] * 4e7 ** 4 + w[1] * 6e7 ** 4) / w.sum()) ** 0.25)
+    assert ref.shaft_del == pytest.approx(((w[0] * 2e6 ** 4 + w[1] * 1e6 ** 4) / w.sum()) ** 0.25)
     assert ref.pitch_travel_rate == pytest.approx((w[0] * 0.01 + w[1] * 0.03) / w.sum())
     assert obj.merit(ref, ref, o) == 0.0
-    richer = obj.aggregate([_case(6.0, 2.02e6, 4e7, 1.0), _case(12.0, 1.515e7, 6e7, 3.0)], speeds, o)
+    richer = obj.aggregate([_case(6.0, 2.02e6, 4e7, 1.0), _case(12.0, 1.515e7, 6e7, 3.0, shaft=1e6)], speeds, o)
     assert obj.merit(richer, ref, o) == pytest.approx(-1.0)  # 1 % more energy
-    calmer = obj.aggregate([_case(6.0, 2e6, 3.6e7, 1.0), _case(12.0, 1.5e7, 5.4e7, 3.0)], speeds, o)
+    calmer = obj.aggregate([_case(6.0, 2e6, 3.6e7, 1.0), _case(12.0, 1.5e7, 5.4e7, 3.0, shaft=1e6)], speeds, o)
     assert obj.merit(calmer, ref, o) == pytest.approx(-o.tower_del_weight * 10.0)  # 10 % less DEL
     assert obj.merit(calmer, ref, o) == pytest.approx(-2.0)
-    faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
-    assert obj.merit(faster, ref, o) == pytest.approx(o.constraint_weight * 100 * (1.21 / 1.1 - 1))
+    smoother = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, shaft=1.8e6), _case(12.0, 1.5e7, 6e7, 3.0, shaft=0.9e6)],
+                             speeds, o)
+    assert obj.merit(smoother, ref, o) == pytest.approx(-o.shaft_del_weight * 10.0)  # 10 % less shaft DEL
+    rougher = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, shaft=2.2e6), _case(12.0, 1.5e7, 6e7, 3.0, shaft=1.1e6)],
+                            speeds, o)
+    assert obj.merit(rougher, ref, o) == pytest.approx((o.shaft_del_weight + o.constraint_weight) * 10.0)
+    # the peaks over the range are held steeply; each bin's peaks (and speed STD) mildly, averaged over the bins
+    faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0, shaft=1e6)],
+                           speeds, o)
+    assert obj.merit(faster, ref, o) == pytest.approx(
+        (o.constraint_weight + o.soft_constraint_weight / 2) * 100 * (1.21 / 1.1 - 1))
+    tilted = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0, tilt=0.0525, shaft=1e6)],
+                           speeds, o)
+    assert obj.merit(tilted, ref, o) == pytest.approx((o.constraint_weight + o.soft_constraint_weight / 2) * 100 * 0.05)
     # a bin short of the reference's power costs steeply even when the range's energy is up
-    shifted = obj.aggregate([_case(6.0, 1.98e6, 4e7, 1.0), _case(12.0, 1.6e7, 6e7, 3.0)], speeds, o)
+    shifted = obj.aggregate([_case(6.0, 1.98e6, 4e7, 1.0), _case(12.0, 1.6e7, 6e7, 3.0, shaft=1e6)], speeds, o)
     energy = shifted.energy / ref.energy - 1.0
     assert energy > 0 and obj.merit(shifted, ref, o) == pytest.approx(-100 * energy + o.constraint_weight * 100 * 0.01)
-    # the speed STD of a bin above the reference's and more pitch travel: soft penalties
-    busier = obj.aggregate([_case(6.0, 2e6, 4e7, 1.1, speed_std=0.06), _case(12.0, 1.5e7, 6e7, 3.3)], speeds, o)
+    # more pitch travel over the range (steep) and a bin's speed STD above the reference's (mild)
+    busier = obj.aggregate([_case(6.0, 2e6, 4e7, 1.1, speed_std=0.06), _case(12.0, 1.5e7, 6e7, 3.3, shaft=1e6)],
+                           speeds, o)
     assert obj.merit(busier, ref, o) == pytest.approx(
-        o.pitch_travel_weight * 10.0 + o.soft_constraint_weight * 100 * (0.1 + 0.2 / 2))
+        o.pitch_travel_weight * 10.0 + o.constraint_weight * 100 * 0.1 + o.soft_constraint_weight * 100 * 0.2 / 2)
     broken = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, failed=1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
     assert broken.failed and obj.merit(broken, ref, o) == obj.FAILED
+
+
+def test_the_bounds_are_held_a_margin_inside():
+    """With the default 2 % margin the reference itself pays for every bound on an average it only touches:
+    steeply the shaft DEL and the travel over the range, mildly each bin's speed STD; the peaks get none."""
+    o = obj.Objective(mean_wind=10.0)
+    assert o.margin == 0.02
+    speeds = [6.0, 12.0]
+    ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
+    assert obj.merit(ref, ref, o) == pytest.approx((o.constraint_weight * 2 + o.soft_constraint_weight) * 100 * 0.02)
+    inside = obj.aggregate([_case(6.0, 2e6, 4e7, 0.97, speed_std=0.049, shaft=1.96e6),
+                            _case(12.0, 1.5e7, 6e7, 2.91, speed_std=0.049, shaft=1.96e6)], speeds, o)
+    j = obj.merit(inside, ref, o)
+    assert j == pytest.approx(o.tower_del_weight * 0 + o.shaft_del_weight * 100 * (0.98 - 1)
+                              + o.pitch_travel_weight * 100 * (0.97 - 1))
 
 
 def test_training_cases_span_cut_in_to_cut_out():
@@ -199,6 +228,13 @@ def test_design_is_deterministic_and_records_its_provenance(tmp_path, plant):
     ps = load(tmp_path / "a" / "t.yaml")
     assert ps.values["compensation_ramp_end"] > ps.values["compensation_ramp_start"] > 0.0
     assert ps.provenance.is_training(14.0, 3) and not ps.provenance.is_training(14.0, 2001)
+    # the compensation mode: searched with pitch, the others flown at the best point, the lowest J kept
+    choice = design["compensation"]
+    flown = {a["compensation"]: a["merit"] for a in choice["alternatives"]}
+    assert set(flown) == {"torque", "dual"} and choice["chosen"] in space.COMPENSATION_ALTERNATIVES
+    assert design["optimizer"]["merit"] == min([design["optimizer"]["merit"], *flown.values()])
+    assert ps.values["compensation"] == choice["chosen"] == design["derived"]["compensation"]["value"]
+    assert ps.values["torque_compensation"] == (choice["chosen"] in ("torque", "dual"))
 
 
 # ------------------------------------------------------ ROSCO as the reference

@@ -313,8 +313,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--cache", default=None, help="identify's OpenFAST run cache (default: the result cache)")
     p.add_argument("--jobs", type=int, default=None,
                    help="OpenFAST runs and design simulations at once (default: the machine's cores)")
-    p.add_argument("--evaluations", type=int, default=150,
-                   help="candidate controllers the optimizer may fly (default 150)")
+    p.add_argument("--evaluations", type=int, default=300,
+                   help="candidate controllers the optimizer may fly (default 300)")
     p.add_argument("--seeds", nargs="+", default=None, metavar="SEED",
                    help="training seeds of the built-in wind at every speed (default 101 102)")
     p.add_argument("--duration", type=float, default=500.0, help="simulated seconds per training case (default 500; "

@@ -65,10 +65,11 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
                                                        workers=max(1, int(workers or os.cpu_count() or 1)))
         result = optimizer.optimise(ruled, str(ruled_path), training, objective, evaluations, workers, progress,
                                     reference_cases)
-    final = space.controller(ruled, result.best_point)
+    final = space.controller(ruled.replace(compensation=result.compensation), result.best_point)
     if "torque_transition_kp" in final.values and final.values["torque_law"] == "tsr_tracking":
         derived.update({k: final.values[k] for k in ("torque_transition_kp", "torque_transition_ki",
                                                      "tsr_reference_frequency")})
+    derived["compensation"] = result.compensation
     derived["compensation_ramp_start"] = final.values["compensation_ramp_start"]
     derived["compensation_ramp_end"] = final.values["compensation_ramp_end"]
     provenance = dict(base.provenance.raw)
@@ -78,9 +79,11 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     provenance["generated_by"] = "discon-py init"
     provenance["plant"] = os.path.relpath(Path(plant_path).resolve(), output.parent)
     provenance["design"] = {
-        "objective": {**objective.to_dict(), "definition": "J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) "
-                      "+ pitch_travel_weight 100 (T/T_R - 1) + constraint_weight 100 [per-bin power, peaks] "
-                      "+ soft_constraint_weight 100 [pitch travel, per-bin speed STD], R the reference "
+        "objective": {**result.objective.to_dict(), "definition": "J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) "
+                      "+ shaft_del_weight 100 (S/S_R - 1) + pitch_travel_weight 100 (T/T_R - 1) "
+                      "+ constraint_weight 100 [per-bin power, peaks, shaft DEL, pitch travel] "
+                      "+ soft_constraint_weight 100 mean over bins [peaks, speed STD], each bound held margin "
+                      "inside, R the reference "
                       "(discon_py.design.objective)"},
         "training": training.to_dict(),
         "derived": {k: {"value": v, "rule": RULES.get(k, _RAMP_RULES.get(k, "set by discon_py.design.space"))}
@@ -89,6 +92,10 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
                               "start": var.start, "meaning": var.meaning} for var in result.variables},
         "optimizer": {"method": "CMA-ES (cma)", "seed": optimizer.SEED, "sigma0": optimizer.SIGMA0,
                       "evaluations": result.evaluations, "merit": result.best_merit},
+        "compensation": {"chosen": result.compensation,
+                         "rule": "the mode of the lowest J at the best point (searched with pitch compensation); "
+                                 "the others flown on the training winds at the same point",
+                         "alternatives": result.alternatives},
         "reference": {"name": result.reference_name, "what": _REFERENCE[result.reference_name],
                       "figures": result.reference.figures(), "bins": result.reference.bins},
         "start_figures": result.start.figures(),
@@ -110,7 +117,8 @@ _REFERENCE = {"rosco": "the model's ROSCO DISCON.IN with ROSCO's libdiscon.so on
 _RAMP_RULES = {"compensation_ramp_start": "ramp_start_ratio x turbine.rated_wind_speed (chosen)",
                "compensation_ramp_end": "compensation_ramp_start + ramp_width_ratio x turbine.rated_wind_speed "
                                         "(chosen)",
-               "pi_mode": "one (omega_pi, zeta_pi): the optimizer's", "compensation": "pitch (platform damping)",
+               "pi_mode": "one (omega_pi, zeta_pi): the optimizer's",
+               "compensation": "searched with pitch, then the mode of the lowest J (provenance.design.compensation)",
                "m_beta_min": "the m_beta bound of the optimizer", "peak_shaving": "on: the thrust peak is shaved"}
 
 
@@ -188,6 +196,7 @@ def cli_init(args: argparse.Namespace) -> int:
     print(f"wrote {path}: J {result.best_merit:.3f} after {result.evaluations} candidates in "
           f"{time.perf_counter() - started:.0f} s; against the {result.reference_name}: energy "
           f"{best.energy / ref.energy:.4f}x, "
-          f"tower DEL {best.tower_del / ref.tower_del:.4f}x, pitch travel "
+          f"tower DEL {best.tower_del / ref.tower_del:.4f}x, shaft DEL {best.shaft_del / ref.shaft_del:.4f}x, "
+          f"pitch travel "
           f"{best.pitch_travel_rate / ref.pitch_travel_rate:.3f}x (built-in simulator, training winds)")
     return 0

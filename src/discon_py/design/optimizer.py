@@ -8,11 +8,18 @@ scaled to [0, 1] of their bounds, a fixed seed and a fixed budget, so the same c
 file.  (scipy's Nelder-Mead is serial and stalls on such surfaces; Bayesian optimisers (optuna) cost more
 per point than a simulation here.)
 
+The compensation mode (through blade pitch, through generator torque with the saturation rule, or dual,
+eq:m_tau) is a discrete choice made after the search: the best point is flown with each other mode
+(:data:`.space.COMPENSATION_ALTERNATIVES`) and the mode of the lowest J is kept (the point itself is
+searched with the base's mode, pitch).
+
 Each candidate is tuned and flown on every training case in a worker process; the reference for J is the
-model's ROSCO on the same cases (:mod:`.rosco_reference`) when given, otherwise the start point.
+model's ROSCO on the same cases (:mod:`.rosco_reference`) when given, otherwise the start point (then with
+no margin: the start's own figures are the bounds).
 """
 from __future__ import annotations
 
+import dataclasses
 import os
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
@@ -42,19 +49,21 @@ def _start_worker(ruled_path: str, base_dir: str, training: obj.TrainingCases) -
                         for v, s in training.cases()}
 
 
-def _evaluate_in_worker(point: dict[str, float]) -> list[dict[str, float]]:
+def _evaluate_in_worker(task: tuple[dict[str, float], dict[str, Any]]) -> list[dict[str, float]]:
+    """The per-case figures of the controller at ``point`` on the ruled base with ``overrides`` applied."""
     from ..errors import ParameterError, TuningError
     from ..sim.simulator import simulate
+    point, overrides = task
     ruled, training = _worker["ruled"], _worker["training"]
     try:
-        ps = space.controller(ruled, point)
+        ps = space.controller(ruled.replace(**overrides) if overrides else ruled, point)
     except (TuningError, ParameterError) as e:
         return [{"wind_speed": v, "seed": s, "failed": 1.0, "error": str(e)} for v, s in training.cases()]
     rated = float(ps.values["rated_rotor_speed"]) * float(ps.values["gearbox_ratio"])
     out = []
     for v, s in training.cases():
         ts = simulate(ps, _worker["winds"][(v, s)], training.duration)
-        figures = obj.case_figures(ts, rated, training.discard)
+        figures = obj.case_figures(ts, rated, training.discard, float(ps.values["gearbox_ratio"]))
         out.append({"wind_speed": v, "seed": s, **figures})
     return out
 
@@ -68,6 +77,9 @@ class Result:
     reference: obj.Evaluation
     start: obj.Evaluation
     reference_name: str = "start"
+    objective: obj.Objective | None = None
+    compensation: str = "pitch"
+    alternatives: list[dict[str, Any]] = field(default_factory=list)
     trace: list[dict[str, Any]] = field(default_factory=list)
     evaluations: int = 0
 
@@ -85,10 +97,10 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
     trace: list[dict[str, Any]] = []
     with ProcessPoolExecutor(workers, initializer=_start_worker,
                              initargs=(ruled_path, str(ruled.base_dir), training)) as pool:
-        def evaluate(units_list):
+        def evaluate(units_list, overrides=None):
             points = [space.point_of(names, u) for u in units_list]
             return points, [obj.aggregate(cases, training.speeds, objective)
-                            for cases in pool.map(_evaluate_in_worker, points)]
+                            for cases in pool.map(_evaluate_in_worker, [(p, overrides or {}) for p in points])]
         _, (first,) = evaluate([start])
         if first.failed:
             bad = [c for c in first.cases if c.get("failed")]
@@ -102,6 +114,8 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
                 bad = [c for c in reference_cases if c.get("failed")]
                 raise RuntimeError(f"the reference (ROSCO) fails on the built-in simulator at "
                                    f"{bad[0]['wind_speed']:g} m/s, seed {bad[0]['seed']}: {bad[0].get('error', '')}")
+        else:  # a bound held inside the start's own figures would only shift J: no margin against the start
+            objective = dataclasses.replace(objective, margin=0.0)
         best_merit, best_point, best = obj.merit(first, reference, objective), space.point_of(names, start), first
         es = cma.CMAEvolutionStrategy(start.tolist(), SIGMA0, {"bounds": [0.0, 1.0], "seed": SEED, "verbose": -9,
                                                                "maxfevals": evaluations})
@@ -120,4 +134,15 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
                           "best_so_far": float(best_merit)})
             if progress is not None:
                 progress(done, evaluations, best_merit)
-    return Result(names, best_point, best_merit, best, reference, first, reference_name, trace, done)
+        compensation, alternatives = ruled.values["compensation"], []
+        best_units = np.array([var.unit(best_point[var.name]) for var in names])
+        for mode in space.COMPENSATION_ALTERNATIVES:
+            if mode == compensation:
+                continue
+            _, (alt,) = evaluate([best_units], {"compensation": mode})
+            j = obj.merit(alt, reference, objective)
+            alternatives.append({"compensation": mode, "merit": j, "figures": alt.figures(), "bins": alt.bins})
+            if j < best_merit:
+                best_merit, best, compensation = j, alt, mode
+    return Result(names, best_point, best_merit, best, reference, first, reference_name, objective, compensation,
+                  alternatives, trace, done)

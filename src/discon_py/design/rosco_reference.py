@@ -91,7 +91,7 @@ def _run(request: dict) -> None:
         return outputs
     ts = simulate(plant, wind, training.duration, step_fn=step)
     rated = float(plant.values["rated_rotor_speed"]) * float(plant.values["gearbox_ratio"])
-    figures = obj.case_figures(ts, rated, training.discard)
+    figures = obj.case_figures(ts, rated, training.discard, float(plant.values["gearbox_ratio"]))
     Path(request["result"]).write_text(json.dumps({"wind_speed": request["speed"], "seed": request["seed"],
                                                    **figures}))
 

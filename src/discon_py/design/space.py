@@ -65,6 +65,10 @@ TORQUE_VARIABLES = (
 )
 
 
+#: the compensation modes init flies at the best point (discrete, after the search: :mod:`.optimizer`)
+COMPENSATION_ALTERNATIVES = ("pitch", "torque", "dual")
+
+
 def variables(base) -> tuple[Variable, ...]:
     """The variables for a base parameter set (the torque PI's only with TSR tracking)."""
     tsr = base.values["torque_law"] == "tsr_tracking"
