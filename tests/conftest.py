@@ -121,6 +121,23 @@ def result_cache_of_the_session(tmp_path_factory):
         os.environ.pop(CACHE_VARIABLE, None)
 
 
+@pytest.fixture(scope="session", autouse=True)
+def pack_cache_off():
+    """The DISCON library's pack cache (discon_py.discon.pack_cache) is off in the test session: a test that
+    opens a YAML file expects the Python path (Python started, its messages), whatever an earlier test or
+    run loaded.  tests/test_pack_cache.py turns it on, in a folder of its own, for the processes it starts."""
+    from discon_py.discon.pack_cache import CACHE_VARIABLE
+    before = os.environ.get(CACHE_VARIABLE)
+    os.environ[CACHE_VARIABLE] = "off"
+    try:
+        yield
+    finally:
+        if before is None:
+            os.environ.pop(CACHE_VARIABLE, None)
+        else:
+            os.environ[CACHE_VARIABLE] = before
+
+
 @pytest.fixture(scope="session")
 def usflowt():
     return load(PARAMS / "usflowt.yaml")

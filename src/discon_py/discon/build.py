@@ -94,6 +94,9 @@ int discon_py_open(const char *parameter_file, const char *root, struct discon_p
 int discon_py_close(const char *root);
 int discon_py_check_checkpoint(const char *root, const char *checkpoint, const double *params, int n_params,
                                const double *state, int n_state, char *message, int message_size);
+int discon_py_check_cached_checkpoint(const char *source, const char *checkpoint, const double *record,
+                                      int n_record, const double *params, int n_params, const double *state,
+                                      int n_state, char *message, int message_size);
 """
 
 #: run once, by cffi, the first time the shim calls into Python; {paths}: where the
@@ -157,6 +160,16 @@ def discon_py_check_checkpoint(root, checkpoint, params, n_params, state, n_stat
     if _entry is None:
         return -2
     return _entry.check_checkpoint(ffi, root, checkpoint, params, n_params, state, n_state, message, message_size)
+
+
+@ffi.def_extern()
+def discon_py_check_cached_checkpoint(source, checkpoint, record, n_record, params, n_params, state, n_state,
+                                      message, message_size):
+    if _entry is None:
+        _write(message, message_size, _startup_error)
+        return -2
+    return _entry.check_cached_checkpoint(ffi, source, checkpoint, record, n_record, params, n_params, state,
+                                          n_state, message, message_size)
 
 
 @ffi.def_extern()
@@ -234,11 +247,17 @@ def law_constants() -> list[str]:
     from ..params.record import RECORD_SIZE
     from ..law.state import layout_hash
     from .pack_format import FORMAT_VERSION, MAGIC, MAX_BYTES
+    from . import pack_cache
     return [
         f"#define DISCON_PY_LAYOUT_HASH {_c_string(layout_hash())}",
         f"#define DISCON_PY_PACK_MAGIC {_c_string(MAGIC.rstrip(bytes(1)).decode())}",
         f"#define DISCON_PY_PACK_VERSION {FORMAT_VERSION}",
         f"#define DISCON_PY_PACK_MAX_BYTES {MAX_BYTES}",
+        f"#define DISCON_PY_PACK_CACHE_MAGIC {_c_string(pack_cache.MAGIC.rstrip(bytes(1)).decode())}",
+        f"#define DISCON_PY_PACK_CACHE_VERSION {pack_cache.VERSION}",
+        f"#define DISCON_PY_PACK_CACHE_SUFFIX {_c_string(pack_cache.SUFFIX)}",
+        f"#define DISCON_PY_PACK_CACHE_VARIABLE {_c_string(pack_cache.CACHE_VARIABLE)}",
+        *[f"#define DISCON_PY_PACK_CACHE_{kind.name} {int(kind)}" for kind in pack_cache.Kind],
         f"#define DISCON_PY_RECORD_SIZE {RECORD_SIZE}",
         f"#define DISCON_PY_STATE_SIZE {STATE_SIZE}",
         f"#define DISCON_PY_STEP_COMPLETED {STEP_COMPLETED}",

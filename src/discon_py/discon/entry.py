@@ -22,6 +22,12 @@ loaded from Numba's cache).  The environment variable ``DISCON_PY_STEP``
 overrides the choice: ``jit`` always takes the JIT-compiled step,
 ``compiled`` requires the linked one (an error if it is missing or stale).
 
+After a successful load that chose the linked step, :func:`open_turbine` writes
+the file's pack cache entry (:mod:`discon_py.discon.pack_cache`): a later first
+call of the same, unchanged file starts from it in C, without Python.  A cached
+turbine's restart is checked here too (:func:`check_cached_checkpoint`), with
+the same checks and messages as :func:`check_checkpoint`.
+
 Return codes (the shim's contract): 1 ok; -1 this turbine cannot start (the
 message names the file, key and reason); -2 the library cannot start at all
 (Numba or the package failed; permanent).
@@ -75,6 +81,13 @@ def load_parameters(path: str | os.PathLike) -> ParameterSet:
     parse's quarter second.  Only successful loads are kept, the last
     :data:`LOADED_MAX` files.
     """
+    return loaded(path)[1]
+
+
+def loaded(path: str | os.PathLike) -> tuple[tuple, ParameterSet]:
+    """:func:`load_parameters`, with what the load looked at: (absolute path, identity) of every file it read
+    and of the companion file it looked for (identity None: absent), as the pack cache records them
+    (:mod:`discon_py.discon.pack_cache`)."""
     from ..errors import file_identity, recorded_reads
     from ..rosco.convert import default_companion_path
     from .controller_input import load_controller_input
@@ -82,7 +95,7 @@ def load_parameters(path: str | os.PathLike) -> ParameterSet:
     hit = _LOADED.get(key)
     if hit is not None and all(file_identity(p) == identity for p, identity in hit[0]):
         _LOADED.move_to_end(key)
-        return hit[1]
+        return hit
     with recorded_reads() as reads:
         ps = load_controller_input(path)
     companion = os.path.abspath(default_companion_path(key[1]))
@@ -93,7 +106,7 @@ def load_parameters(path: str | os.PathLike) -> ParameterSet:
     _LOADED.move_to_end(key)
     while len(_LOADED) > LOADED_MAX:
         _LOADED.popitem(last=False)
-    return ps
+    return _LOADED[key]
 
 
 def log_columns(ps: ParameterSet) -> list[tuple[int, str, str]]:
@@ -265,7 +278,7 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
         _write_message(ffi, message, message_size, refused)
         return TURBINE_ERROR
     try:
-        ps = load_parameters(path)
+        looked_at, ps = loaded(path)
         record = np.ascontiguousarray(ps.record(), dtype=np.float64)
         state = new_state()
         cols = log_columns(ps)
@@ -304,6 +317,13 @@ def open_turbine(ffi, parameter_file, root, info, message, message_size: int) ->
     info.log_columns = ffi.cast("int32_t *", columns.ctypes.data)
     for name, c in strings.items():
         setattr(info, name, c)
+    if use_linked:  # the step a pack runs: the next first call of this file may start from its pack
+        try:
+            from . import pack_cache
+            pack_cache.store(path, ps, record, looked_at,
+                             {"layout_hash": layout_hash(), "build_hash": linked, "tables_hash": tables})
+        except Exception:  # noqa: BLE001 - the cache never changes a start-up (store says why on stderr)
+            pass
     return OK
 
 
@@ -332,7 +352,6 @@ def check_checkpoint(ffi, root, checkpoint, params, n_params: int, state, n_stat
     restore is refused), and the state must pass :func:`discon_py.law.state.check_state`.
     1, or -1 with the message naming the checkpoint and the parameter's key or
     the state slot."""
-    from ..law.state import check_state
     key = os.fsdecode(ffi.string(root))
     path = os.fsdecode(ffi.string(checkpoint))
     try:
@@ -341,19 +360,50 @@ def check_checkpoint(ffi, root, checkpoint, params, n_params: int, state, n_stat
             raise RuntimeError("the turbine is not open")
         ck_params = np.frombuffer(ffi.buffer(params, 8 * n_params), dtype=np.float64).copy()
         ck_state = np.frombuffer(ffi.buffer(state, 8 * n_state), dtype=np.float64).copy()
-        diff = record_difference(ck_params, turbine.record)
-        if diff is not None:
-            _write_message(ffi, message, message_size,
-                           f"{path}: refused: the checkpoint's parameter {diff}: a restart takes the parameters "
-                           f"of {turbine.parameters.source}, validated, and they must be the checkpoint's (the "
-                           f"file changed since the checkpoint was written, or the checkpoint was altered)")
-            return TURBINE_ERROR
-        problem = check_state(ck_state, turbine.record)
+        problem = checkpoint_problem(path, ck_params, ck_state, turbine.record, turbine.parameters.source)
         if problem is not None:
-            _write_message(ffi, message, message_size, f"{path}: refused: {problem}")
+            _write_message(ffi, message, message_size, problem)
             return TURBINE_ERROR
     except Exception as e:  # noqa: BLE001 - every failure must reach avcMSG
         _write_message(ffi, message, message_size, f"{path}: refused: {type(e).__name__}: {e}")
+        return TURBINE_ERROR
+    return OK
+
+
+def checkpoint_problem(path: str, ck_params: np.ndarray, ck_state: np.ndarray, record: np.ndarray,
+                       source: str) -> str | None:
+    """Why a restart of a turbine whose validated record is ``record`` (read from ``source``) may not
+    restore a checkpoint's parameters and state (the message, naming the checkpoint ``path`` and the key
+    or slot), or None: the record must be the turbine's own, bit for bit (the checkpoint's parameters
+    are never used), and the state must pass :func:`discon_py.law.state.check_state`."""
+    from ..law.state import check_state
+    diff = record_difference(ck_params, record)
+    if diff is not None:
+        return (f"{path}: refused: the checkpoint's parameter {diff}: a restart takes the parameters "
+                f"of {source}, validated, and they must be the checkpoint's (the "
+                f"file changed since the checkpoint was written, or the checkpoint was altered)")
+    problem = check_state(ck_state, record)
+    if problem is not None:
+        return f"{path}: refused: {problem}"
+    return None
+
+
+def check_cached_checkpoint(ffi, source, checkpoint, record, n_record: int, params, n_params: int, state,
+                            n_state: int, message, message_size: int) -> int:
+    """:func:`check_checkpoint` for a turbine the library opened from the pack cache
+    (:mod:`discon_py.discon.pack_cache`), which this registry does not hold: its validated ``record`` and
+    the ``source`` its load named are given; the same checks and messages as for the YAML path's turbine."""
+    path = os.fsdecode(ffi.string(checkpoint))
+    try:
+        own = np.frombuffer(ffi.buffer(record, 8 * n_record), dtype=np.float64).copy()
+        ck_params = np.frombuffer(ffi.buffer(params, 8 * n_params), dtype=np.float64).copy()
+        ck_state = np.frombuffer(ffi.buffer(state, 8 * n_state), dtype=np.float64).copy()
+        problem = checkpoint_problem(path, ck_params, ck_state, own, ffi.string(source).decode("utf-8",
+                                                                                               "surrogateescape"))
+    except Exception as e:  # noqa: BLE001 - every failure must reach avcMSG
+        problem = f"{path}: refused: {type(e).__name__}: {e}"
+    if problem is not None:
+        _write_message(ffi, message, message_size, problem)
         return TURBINE_ERROR
     return OK
 

@@ -104,15 +104,20 @@ def library_hashes(library: str | os.PathLike | None = None) -> dict[str, str]:
 def pack_bytes(parameter_file: str | os.PathLike, hashes: dict[str, str]) -> bytes:
     """The pack of one parameter file (YAML or DISCON.IN), for a library with ``hashes``."""
     from .controller_input import load_controller_input
+    return pack_of(load_controller_input(parameter_file), Path(parameter_file).resolve(), hashes)
+
+
+def pack_of(ps, source: str | os.PathLike, hashes: dict[str, str], record: np.ndarray | None = None) -> bytes:
+    """The pack of the validated parameter set ``ps`` (its ``record()``, unless given) read from the file
+    ``source`` (a resolved path), for a library with ``hashes``."""
     from .entry import log_columns, log_header
     from ..law.state import S
-    ps = load_controller_input(parameter_file)
-    record = np.ascontiguousarray(ps.record(), dtype="<f8")
+    record = np.ascontiguousarray(ps.record() if record is None else record, dtype="<f8")
     cols = log_columns(ps)
     columns = np.array([c - int(S.inputs) for c, _, _ in cols], dtype="<i4")
     decimation = int(ps.values["log_decimation"]) if ps.values["log_enabled"] else 0
     name = str(ps.values.get("name", "")).encode("utf-8", "replace")
-    source = os.fsencode(str(Path(parameter_file).resolve()))
+    source = os.fsencode(str(source))
     header = log_header(cols).encode("utf-8", "replace")
     head = HEAD.pack(MAGIC, FORMAT_VERSION, record.size, decimation, columns.size, len(name), len(source),
                      len(header), 0, hashes["layout_hash"].encode(), hashes["build_hash"].encode(),

@@ -19,6 +19,8 @@
  *   checkpoint.c      writing and reading checkpoint files (iStatus -8, -9)
  *   log_writer.c      the log file of a turbine and its writer thread
  *   pack_reader.c     a turbine's parameters from a pack (`discon-py pack`), read and checked without Python
+ *   pack_cache.c      the pack cache: the entry of a parameter file loaded before, found and checked
+ *   sha256.c          SHA-256 (FIPS 180-4), the pack cache's key and file checks
  *   numba_runtime.c   (linked with the compiled step only) Numba runtime stand-ins
  *
  * Everything declared here is internal: the library exports DISCON and the
@@ -130,6 +132,7 @@ struct pack_memory {
     char *log_header;
     char *log_path;
     char *parameter_file;
+    char *source;       /* a cached turbine's: the parameter file as its load named it (restart messages) */
 };
 
 /* ------------------------------------------------------------------ state */
@@ -153,6 +156,7 @@ struct turbine {
     double *last_io;               /* the last call's io vector: io, or a row of log's ring */
     char *parameter_file;
     int from_pack;                 /* its parameters came from a pack: no Python serves it */
+    int from_cache;                /* that pack was the pack cache's entry of its parameter file (pack_cache.c) */
     struct pack_memory pack;
     /* written by the turbine's own calls */
     int64_t calls;
@@ -179,6 +183,7 @@ extern char g_python_program[4096];
 extern const char *g_python_source;
 extern char g_startup_error[STARTUP_ERROR_SIZE]; /* non-empty: permanent failure */
 extern _Atomic int g_startup_failed;    /* Python cannot serve a turbine: permanent (packs still run) */
+extern const int g_pack_cache_here;     /* 1: this library uses the pack cache (0: the pack-only library) */
 void startup_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* under g_lock, before the first call into Python for `parameter_file`: 0, or -1 with the reason in err
    (python_start.c: the permanent start-up error; python_absent.c: this library has no Python) */
@@ -257,7 +262,9 @@ void forget_failure(const char *root, size_t len);
 #define QUOTE_MAX 200
 #define QUOTED(s) QUOTE_MAX, (s), (strnlen((s), QUOTE_MAX + 1) > QUOTE_MAX ? "..." : "")
 #define QUOTED_N(s, n) (int)((n) < QUOTE_MAX ? (n) : QUOTE_MAX), (s), ((n) > QUOTE_MAX ? "..." : "")
-int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log);
+struct pack_cache_hit;
+int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log,
+                 const struct pack_cache_hit *hit);
 void release_turbine(struct turbine *t, char *err, size_t err_size);
 
 /* ------------------------------------------------------------------ packs (pack_reader.c) */
@@ -265,9 +272,42 @@ void release_turbine(struct turbine *t, char *err, size_t err_size);
 int is_pack_file(const char *path);
 int open_pack(const char *path, const char *root, struct discon_py_turbine *info, struct pack_memory *m,
               char *err, size_t err_size);
+/* a pack's bytes (`label` names them in messages) for the parameter file `parameter_file` (a resolved path) */
+int open_pack_data(const char *label, const char *data, long size, const char *root, const char *parameter_file,
+                   struct discon_py_turbine *info, struct pack_memory *m, char *err, size_t err_size);
 void free_pack(struct pack_memory *m);
 int check_pack_checkpoint(const struct turbine *t, const char *path, const double *params, int n_params,
                           const double *state, int n_state, char *err, size_t err_size);
+
+/* ------------------------------------------------------------------ the pack cache (pack_cache.c, sha256.c) */
+
+struct sha256 {
+    uint32_t h[8];
+    uint64_t length;
+    unsigned char block[64];
+    size_t used;
+};
+void sha256_init(struct sha256 *s);
+void sha256_update(struct sha256 *s, const void *data, size_t n);
+void sha256_final(struct sha256 *s, unsigned char digest[32]);
+void sha256(const void *data, size_t n, unsigned char digest[32]);
+
+/* the cache entry found for a parameter file: its bytes, the pack inside them, the source it records */
+struct pack_cache_hit {
+    char *entry;
+    long entry_size;
+    const char *pack;
+    long pack_size;
+    char *source;
+    char path[4096 + 200];
+};
+/* 1: `parameter_file` has a valid entry (hit filled; pack_cache_release it); 0: a miss (nothing to release) */
+int pack_cache_find(const char *parameter_file, struct pack_cache_hit *hit);
+void pack_cache_release(struct pack_cache_hit *hit);
+/* a restart of a cached turbine: its checkpoint checked by Python as the YAML path checks it
+   (registry.c); 1, or -1 with the reason in err */
+int check_cached_checkpoint(const struct turbine *t, const char *path, const double *params, int n_params,
+                            const double *state, int n_state, char *err, size_t err_size);
 
 /* ------------------------------------------------------------------ checkpoints (checkpoint.c) */
 
@@ -312,5 +352,10 @@ int discon_py_close(const char *root);
    -1 refused (message set, naming the checkpoint and the key or slot) */
 int discon_py_check_checkpoint(const char *root, const char *checkpoint, const double *params, int n_params,
                                const double *state, int n_state, char *message, int message_size);
+/* the same for a turbine opened from the pack cache, which Python does not hold: its record and the source its
+   load named are given; 1, -1 refused (message set), -2 the embedded start-up failed (message set) */
+int discon_py_check_cached_checkpoint(const char *source, const char *checkpoint, const double *record,
+                                      int n_record, const double *params, int n_params, const double *state,
+                                      int n_state, char *message, int message_size);
 
 #endif

@@ -14,7 +14,9 @@
  * @cfunc through a function pointer.  A turbine's first call opens it through
  * Python (registry.c), started then if it is not running yet (python_start.c),
  * or, when accINFILE is a pack (`discon-py pack`), from the pack alone, with
- * no Python at all (pack_reader.c).
+ * no Python at all (pack_reader.c); a parameter file loaded before (by any
+ * process) starts from its pack in the pack cache (pack_cache.c), looked up
+ * before the lock is taken.
  *
  * Hot path (this file).  Every iStatus = 1 call of an initialised turbine:
  * validate records 1, 49, 51 and 129, find the turbine by its avcOUTNAME
@@ -264,7 +266,9 @@ static void restart(struct call *c, struct turbine *t, int status, const char *i
     }
     /* the parameter file: accINFILE, unless it names the checkpoint (OpenFAST) */
     const char *parameter_file = ends_with(infile, ".chkp") ? ck.parameter_file : infile;
-    if (opened && open_turbine(t, parameter_file, avrSWAP, 1) != 0) {
+    /* a turbine opened by a restart is opened through Python, never from the pack cache: its checkpoint
+       is then checked by the YAML path's own checks */
+    if (opened && open_turbine(t, parameter_file, avrSWAP, 1, NULL) != 0) {
         char reason[sizeof t->failure];
         snprintf(reason, sizeof reason, "%s", t->failure);
         snprintf(t->failure, sizeof t->failure, "restart from %s: %s", path, reason);
@@ -283,7 +287,10 @@ static void restart(struct call *c, struct turbine *t, int status, const char *i
                  "state or parameter layout (%s, this one has %s)", path, ck.layout_hash, t->info.layout_hash);
         refused = 1;
     } else {
-        int rc = t->from_pack
+        int rc = t->from_cache
+            ? check_cached_checkpoint(t, path, ck.params, (int)ck.head.n_params, ck.state, (int)ck.head.n_state,
+                                      err, sizeof err)
+            : t->from_pack
             ? (check_pack_checkpoint(t, path, ck.params, (int)ck.head.n_params, ck.state, (int)ck.head.n_state,
                                      err, sizeof err) == 0 ? 1 : -1)
             : discon_py_check_checkpoint(t->root, path, ck.params, (int)ck.head.n_params, ck.state,
@@ -351,8 +358,11 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
         }
     }
 
-    /* a pack needs no Python: it opens even after Python failed to start */
+    /* a pack needs no Python: it opens even after Python failed to start; so does a parameter file whose
+       pack the pack cache holds (looked up here, outside the lock: it reads and hashes files) */
     int infile_is_pack = infile != NULL && (is_pack_file(infile) || ends_with(infile, ".dpk"));
+    struct pack_cache_hit hit;
+    int cached = istatus == STATUS_INIT && infile != NULL && !infile_is_pack && pack_cache_find(infile, &hit);
     pthread_mutex_lock(&g_lock);
     struct turbine *t = NULL;
     size_t root_len = root_length(outname, outname_len);
@@ -360,7 +370,7 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
         struct turbine *running = find_root(outname, root_len);
         int pack_turbine = running != NULL && running->from_pack
                            && atomic_load_explicit(&running->status, memory_order_acquire) == T_ACTIVE;
-        if (!pack_turbine && !(infile_is_pack && (istatus == STATUS_INIT || istatus == STATUS_RESTART))) {
+        if (!pack_turbine && !(infile_is_pack && (istatus == STATUS_INIT || istatus == STATUS_RESTART)) && !cached) {
             fail(c, "%s", g_startup_error);
             goto done;
         }
@@ -406,7 +416,7 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
             release_turbine(t, NULL, 0);
         }
         forget_failure(t->root, t->root_len);
-        if (open_turbine(t, infile, avrSWAP, 0) != 0) {
+        if (open_turbine(t, infile, avrSWAP, 0, cached ? &hit : NULL) != 0) {
             fail(c, "%s", t->failure);
             remember_failure(t->root, t->failure);
             c->root = NULL;
@@ -461,6 +471,8 @@ static void slow_path(struct call *c, int istatus, int32_t n_records, const char
     }
 done:
     pthread_mutex_unlock(&g_lock);
+    if (cached)
+        pack_cache_release(&hit);
     free(infile);
 }
 

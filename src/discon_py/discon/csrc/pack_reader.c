@@ -170,6 +170,7 @@ void free_pack(struct pack_memory *m)
     free(m->log_header);
     free(m->log_path);
     free(m->parameter_file);
+    free(m->source);
     memset(m, 0, sizeof *m);
 }
 
@@ -186,6 +187,7 @@ int open_pack(const char *path, const char *root, struct discon_py_turbine *info
 {
     memset(m, 0, sizeof *m);
     char *data = NULL;
+    char *resolved = NULL;
     char why[128];
     int fd = open_regular_file(path, O_RDONLY, why, sizeof why);
     if (fd < 0)
@@ -212,6 +214,36 @@ int open_pack(const char *path, const char *root, struct discon_py_turbine *info
         REFUSE("out of memory");
     if (got != (size_t)size)
         REFUSE("read %zu of its %ld bytes", got, size);
+    resolved = realpath(path, NULL);
+    int rc = open_pack_data(path, data, size, root, resolved != NULL ? resolved : path, info, m, err, err_size);
+    free(resolved);
+    free(data);
+    return rc;
+refused:
+    free(data);
+    free_pack(m);
+    return -1;
+}
+
+#undef REFUSE
+#define REFUSE(...)                                                                                               \
+    do {                                                                                                          \
+        int n_ = snprintf(err, err_size, "%s: refused: ", label);                                                \
+        if (n_ >= 0 && (size_t)n_ < err_size)                                                                     \
+            snprintf(err + n_, err_size - (size_t)n_, __VA_ARGS__);                                               \
+        goto refused;                                                                                             \
+    } while (0)
+
+/* the checks and the turbine's description of a pack's bytes (a pack file's, or a pack cache entry's, whose
+   parameter file is the YAML file or DISCON.IN it was made from): the same for both */
+int open_pack_data(const char *label, const char *data, long size, const char *root, const char *parameter_file,
+                   struct discon_py_turbine *info, struct pack_memory *m, char *err, size_t err_size)
+{
+    memset(m, 0, sizeof *m);
+    char why[128];
+    if (size < PACK_HEAD_SIZE + 8 || size > DISCON_PY_PACK_MAX_BYTES)
+        REFUSE("%ld bytes: a discon_py pack has between %d and %d bytes", size, PACK_HEAD_SIZE + 8,
+               DISCON_PY_PACK_MAX_BYTES);
     struct pack_head h;
     memcpy(&h, data, sizeof h);
     if (memcmp(h.magic, PACK_MAGIC, sizeof h.magic) != 0)
@@ -267,9 +299,7 @@ int open_pack(const char *path, const char *root, struct discon_py_turbine *info
     m->log_header = strndup(header, h.log_header_len);
     size_t root_len = strlen(root);
     m->log_path = malloc(root_len + sizeof ".discon_py.tsv");
-    m->parameter_file = realpath(path, NULL);
-    if (m->parameter_file == NULL)
-        m->parameter_file = strdup(path);
+    m->parameter_file = strdup(parameter_file);
     if (m->log_columns == NULL || m->params == NULL || m->state == NULL || m->log_header == NULL
         || m->log_path == NULL || m->parameter_file == NULL)
         REFUSE("out of memory");
@@ -283,7 +313,6 @@ int open_pack(const char *path, const char *root, struct discon_py_turbine *info
     if (check_record(m->params, why, sizeof why) != 0)
         REFUSE("the record's %s (the pack of %.*s)", why, (int)(h.source_len < 400 ? h.source_len : 400), source);
     snprintf(m->log_path, root_len + sizeof ".discon_py.tsv", "%s.discon_py.tsv", root);
-    free(data);
 
     info->use_compiled_step = 1;
     info->params = m->params;
@@ -307,7 +336,6 @@ int open_pack(const char *path, const char *root, struct discon_py_turbine *info
     info->parameter_file = m->parameter_file;
     return 0;
 refused:
-    free(data);
     free_pack(m);
     return -1;
 }

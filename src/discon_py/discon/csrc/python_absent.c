@@ -10,7 +10,8 @@
  * a turbine whose accINFILE is a YAML parameter file or a ROSCO DISCON.IN answers
  * aviFAIL = -1 with what to do: pack the file, or load the full library in a host where
  * its Python can start.  That refusal is the turbine's own (it names its file), not a
- * permanent start-up failure: g_startup_failed stays 0.
+ * permanent start-up failure: g_startup_failed stays 0.  It does not use the pack cache
+ * (pack_cache.c): a YAML file is refused here whether or not the full library cached its pack.
  */
 #include "discon_py_internal.h"
 
@@ -19,6 +20,7 @@ char g_python_program[4096];
 const char *g_python_source = "";
 char g_startup_error[STARTUP_ERROR_SIZE];
 _Atomic int g_startup_failed;
+const int g_pack_cache_here = 0;
 
 void startup_error(const char *fmt, ...)
 {
@@ -65,6 +67,18 @@ int discon_py_check_checkpoint(const char *root, const char *checkpoint, const d
                                const double *state, int n_state, char *message, int message_size)
 {
     (void)root; (void)params; (void)n_params; (void)state; (void)n_state;
+    if (message_size > 0)
+        snprintf(message, (size_t)message_size, "%s: this pack-only library checks only a pack's checkpoints",
+                 checkpoint);
+    return -1;
+}
+
+/* never reached: no turbine of this library comes from the pack cache */
+int discon_py_check_cached_checkpoint(const char *source, const char *checkpoint, const double *record, int n_record,
+                                      const double *params, int n_params, const double *state, int n_state,
+                                      char *message, int message_size)
+{
+    (void)source; (void)record; (void)n_record; (void)params; (void)n_params; (void)state; (void)n_state;
     if (message_size > 0)
         snprintf(message, (size_t)message_size, "%s: this pack-only library checks only a pack's checkpoints",
                  checkpoint);

@@ -25,6 +25,7 @@ char g_python_program[4096];
 const char *g_python_source = "";
 char g_startup_error[STARTUP_ERROR_SIZE]; /* non-empty: permanent failure */
 _Atomic int g_startup_failed;
+const int g_pack_cache_here = 1; /* a miss opens the turbine through Python, which writes the entry */
 
 /* ------------------------------------------------------------------ Python start-up */
 

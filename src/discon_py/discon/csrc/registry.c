@@ -23,7 +23,9 @@
  *
  * Opening a turbine calls discon_py.discon.entry.open_turbine through cffi's
  * embedding (discon_py_open), which loads the parameter file, allocates the
- * turbine's state and returns pointers to it and the address of the step.
+ * turbine's state and returns pointers to it and the address of the step;
+ * or, for a pack, or a parameter file the pack cache holds (pack_cache.c),
+ * reads the pack without Python (pack_reader.c).
  */
 #include "discon_py_internal.h"
 
@@ -230,6 +232,7 @@ void release_turbine(struct turbine *t, char *err, size_t err_size)
     else if (g_python_mode != PY_NONE && !atomic_load(&g_startup_failed))
         discon_py_close(t->root);
     t->from_pack = 0;
+    t->from_cache = 0;
     free(t->parameter_file);
     t->parameter_file = NULL;
     memset(&t->info, 0, sizeof t->info);
@@ -248,10 +251,46 @@ static void forget_opened(struct turbine *t)
     else
         discon_py_close(t->root);
     t->from_pack = 0;
+    t->from_cache = 0;
 }
 
-/* initialise a turbine from a parameter file or a pack; 0 or -1 with t->failure set */
-int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log)
+/* cffi's embedded start-up failed (a call into Python answered 0): the permanent start-up error */
+static void embedding_failed(void)
+{
+    startup_error("the embedded Python could not set up discon_py's cffi module (%s from %s; the "
+                  "reason is printed on stderr): install cffi and discon_py into that Python's environment "
+                  "(python -m pip install discon_py), or convert the parameter file to a pack with "
+                  "`discon-py pack FILE -o FILE.dpk` (the library reads a pack without Python)",
+                  g_python_program[0] ? g_python_program : "the host's Python",
+                  g_python_source[0] ? g_python_source : "the host process");
+}
+
+/* a parameter file's turbine from its pack cache entry, as the Python path would open it (the parameter file
+   named by its resolved path, as entry.open_turbine names it); 0, or -1 (then the Python path opens it) */
+static int open_cached(struct turbine *t, const char *parameter_file, const struct pack_cache_hit *hit,
+                       struct discon_py_turbine *info)
+{
+    char err[STARTUP_ERROR_SIZE];
+    char *resolved = realpath(parameter_file, NULL);
+    int rc = resolved == NULL ? -1 : open_pack_data(hit->path, hit->pack, hit->pack_size, t->root, resolved, info,
+                                                    &t->pack, err, sizeof err);
+    free(resolved);
+    if (rc != 0)
+        return -1;
+    t->pack.source = strdup(hit->source);
+    if (t->pack.source == NULL) {
+        free_pack(&t->pack);
+        return -1;
+    }
+    t->from_pack = 1;
+    t->from_cache = 1;
+    return 0;
+}
+
+/* initialise a turbine from a parameter file (from `hit`, its pack cache entry, if not NULL) or a pack; 0 or -1
+   with t->failure set */
+int open_turbine(struct turbine *t, const char *parameter_file, const float *owner, int append_log,
+                 const struct pack_cache_hit *hit)
 {
     t->failure[0] = '\0';
     struct discon_py_turbine info;
@@ -259,6 +298,11 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
     info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
     char message[sizeof t->failure];
     message[0] = '\0';
+    t->from_cache = 0;
+    if (hit != NULL && open_cached(t, parameter_file, hit, &info) == 0)
+        return start_turbine(t, &info, owner, append_log);
+    memset(&info, 0, sizeof info);
+    info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
     t->from_pack = is_pack_file(parameter_file) || ends_with(parameter_file, ".dpk");
     if (t->from_pack) { /* read and checked here: no Python */
         if (open_pack(parameter_file, t->root, &info, &t->pack, t->failure, sizeof t->failure) != 0) {
@@ -272,12 +316,7 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
     extend_python_path();
     int rc = discon_py_open(parameter_file, t->root, &info, message, (int)sizeof message);
     if (rc == 0) {
-        startup_error("the embedded Python could not set up discon_py's cffi module (%s from %s; the "
-                      "reason is printed on stderr): install cffi and discon_py into that Python's environment "
-                      "(python -m pip install discon_py), or convert the parameter file to a pack with "
-                      "`discon-py pack FILE -o FILE.dpk` (the library reads a pack without Python)",
-                      g_python_program[0] ? g_python_program : "the host's Python",
-                      g_python_source[0] ? g_python_source : "the host process");
+        embedding_failed();
         snprintf(t->failure, sizeof t->failure, "%s", g_startup_error);
         return -1;
     }
@@ -299,6 +338,27 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
         return -1;
     }
     return start_turbine(t, &info, owner, append_log);
+}
+
+/* a restart of a turbine opened from the pack cache: its checkpoint is checked by the law's own checks in
+   Python, as the YAML path checks it (discon_py.discon.entry.check_cached_checkpoint), Python started for it;
+   1, or -1 with the reason in err */
+int check_cached_checkpoint(const struct turbine *t, const char *path, const double *params, int n_params,
+                            const double *state, int n_state, char *err, size_t err_size)
+{
+    if (start_python(t->parameter_file, err, err_size) != 0)
+        return -1;
+    extend_python_path();
+    int rc = discon_py_check_cached_checkpoint(t->pack.source, path, t->info.params, t->info.n_params, params,
+                                               n_params, state, n_state, err, (int)err_size);
+    if (rc == 1 || rc == -1)
+        return rc;
+    if (rc == 0) /* cffi's embedded start-up failed: the same permanent error as a YAML file's first call */
+        embedding_failed();
+    else
+        startup_error("%s", err);
+    snprintf(err, err_size, "%s", g_startup_error);
+    return -1;
 }
 
 /* the checks and set-up common to a turbine opened through Python and one from a pack */
