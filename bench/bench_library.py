@@ -37,9 +37,12 @@ ServoDyn: dlopen by path, 3300-record avrSWAP, iStatus 0, then steps.
   (`discon-py pack`, read by the shim without starting Python), alternating
   with the YAML start-ups of the linked step.  ``--startup-only`` runs this
   part alone, with the pack also through the pack-only library
-  (libdiscon_py_pack.so, an empty environment) and ROSCO's library with its
+  (libdiscon_py_pack.so, an empty environment), the YAML file with the pack
+  cache warm (its entry there: no Python) and cold (a new empty cache folder
+  each run: the Python path, then the entry written), ROSCO's library with its
   DISCON.IN, and where the YAML file's start goes (its phases in a fresh
-  interpreter).
+  interpreter).  Every other YAML row runs with the pack cache off
+  (``DISCON_PY_PACK_CACHE=off``): they measure the Python path.
 
 ``--write`` appends the Markdown summary to BENCHMARKS.md.
 """
@@ -65,6 +68,7 @@ from library_support import full_features as all_features  # noqa: E402  (the te
 
 from discon_py.discon.build import build_library  # noqa: E402
 from discon_py.discon.entry import log_columns  # noqa: E402
+from discon_py.discon.pack_cache import CACHE_VARIABLE as PACK_CACHE_VARIABLE  # noqa: E402
 from discon_py.params.parameter_file import load  # noqa: E402
 
 ROSCO_LIB = ROOT / ".venv/lib/python3.11/site-packages/rosco/lib/libdiscon.so"
@@ -133,13 +137,17 @@ def load_average() -> str:
 
 
 def startup_runs(host, library, work: Path, infile: Path, step: str, cache: str, runs: int,
-                 name: str, kind: str = "ours", env: dict | None = None) -> list[tuple[float, float]]:
+                 name: str, kind: str = "ours", env: dict | None = None,
+                 pack_cache: str = "off") -> list[tuple[float, float]]:
     """(dlopen, first call) seconds of ``runs`` fresh host processes opening ``infile`` (``env``: the
-    host's whole environment instead of this process's)."""
+    host's whole environment instead of this process's; ``pack_cache``: the pack cache's folder, "empty"
+    for a new empty one each run, or "off")."""
     first = "\n".join(["load", *turbine_lines(0, infile, work / "start", kind)]) + "\n"
     out = []
     for r in range(runs):
         run_env = dict(os.environ if env is None else env, DISCON_PY_STEP=step)
+        run_env[PACK_CACHE_VARIABLE] = (tempfile.mkdtemp(prefix="pack_cache_", dir=work) if pack_cache == "empty"
+                                        else pack_cache)
         if cache == "empty":
             run_env["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba_cache_", dir=work)
         run = run_host(host, library, first, work, env=run_env, name=f"start_{name}{r}", timeout=600)
@@ -183,13 +191,19 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
     pack_only = pack_library_path()
     rosco = rosco_input(work)
     startup_runs(host, library, work, ours, "compiled", "warm", 1, "prime")
-    forms = {"yaml": [], "pack": [], "pack_only": [], "rosco": [], "before": []}
+    forms = {"yaml": [], "cached": [], "cache_cold": [], "pack": [], "pack_only": [], "rosco": [], "before": []}
+    warm_cache = str(work / "pack_cache")  # the pack cache entry of `ours`, written by the priming run
+    startup_runs(host, library, work, ours, "compiled", "warm", 1, "prime_cache", pack_cache=warm_cache)
     if args.before:
         startup_runs(host, args.before, work, ours, "compiled", "warm", 1, "prime_before")
     for r in range(args.startup):
         if args.before:  # another build's library (its own Python and sources) on the same YAML file
             forms["before"] += startup_runs(host, args.before, work, ours, "compiled", "warm", 1, f"before{r}_")
         forms["yaml"] += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"yaml{r}_")
+        forms["cached"] += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"cached{r}_",
+                                        pack_cache=warm_cache)
+        forms["cache_cold"] += startup_runs(host, library, work, ours, "compiled", "warm", 1, f"cold{r}_",
+                                            pack_cache="empty")
         forms["pack"] += startup_runs(host, library, work, ours_pack, "compiled", "warm", 1, f"pack{r}_")
         forms["pack_only"] += startup_runs(host, pack_only, work, ours_pack, "compiled", "warm", 1,
                                            f"packonly{r}_", env={})
@@ -227,7 +241,9 @@ def startup_only(args, host, library, work: Path, ours: Path, ours_pack: Path, l
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
         *([row(f"YAML, the library of `--before` ({args.before_label})", forms["before"], 0.05)]
           if args.before else []),
-        row("YAML (starts Python, linked compiled step)", forms["yaml"], 0.05),
+        row("YAML (starts Python, linked compiled step), pack cache off", forms["yaml"], 0.05),
+        row("YAML, pack cache cold (Python, then the entry written)", forms["cache_cold"], 0.05),
+        row("YAML, pack cache warm (its entry, no Python)", forms["cached"], 0.05),
         row("its pack (`discon-py pack`), full library", forms["pack"], 0.05),
         row("its pack, pack-only library, empty environment", forms["pack_only"], 0.05),
         row("ROSCO 2.10.6 `libdiscon.so`, NREL 5 MW DISCON.IN", forms["rosco"], None),
@@ -258,6 +274,8 @@ def main() -> int:
     ap.add_argument("--before-label", default="another build", help="how the report names --before")
     ap.add_argument("--write", action="store_true", help="append the summary to BENCHMARKS.md")
     args = ap.parse_args()
+    # the YAML rows measure the Python path: the pack cache is off unless a row names its folder
+    os.environ[PACK_CACHE_VARIABLE] = "off"
 
     work = Path(tempfile.mkdtemp(prefix="bench_library_"))
     library = build_library()

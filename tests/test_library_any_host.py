@@ -84,6 +84,7 @@ def ctypes_run(python: str, library: Path, case: dict, tmp_path: Path, files: di
                         for name, path in files.items()]}
     (tmp_path / "job.json").write_text(json.dumps(job))
     env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV", "DISCON_PY"))}
+    env["DISCON_PY_PACK_CACHE"] = "off"  # the YAML file through Python, in each host (tests/test_pack_cache.py)
     proc = subprocess.run([python, str(CTYPES_HOST), str(tmp_path / "job.json"), str(tmp_path / "result.json")],
                           capture_output=True, text=True, timeout=300, env=env, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-3000:]

@@ -247,7 +247,7 @@ def law_constants() -> list[str]:
     from ..params.record import RECORD_SIZE
     from ..law.state import layout_hash
     from .pack_format import FORMAT_VERSION, MAGIC, MAX_BYTES
-    from . import pack_cache
+    from . import pack_cache_format as pack_cache
     return [
         f"#define DISCON_PY_LAYOUT_HASH {_c_string(layout_hash())}",
         f"#define DISCON_PY_PACK_MAGIC {_c_string(MAGIC.rstrip(bytes(1)).decode())}",

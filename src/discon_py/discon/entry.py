@@ -46,9 +46,10 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..law.faults import STEP_COMPLETED
-from ..law.signals import INPUTS, IO_OUTPUTS, IO_SIZE, OUTPUTS, O
+from ..law.signals import IO_OUTPUTS, IO_SIZE, O
 from ..law.state import STATE_SIZE, S, layout_hash, new_state
 from ..params.parameter_file import ParameterSet
+from .log_layout import log_columns, log_header  # noqa: F401  (re-exported)
 
 OK, TURBINE_ERROR, STARTUP_ERROR = 1, -1, -2
 
@@ -107,30 +108,6 @@ def loaded(path: str | os.PathLike) -> tuple[tuple, ParameterSet]:
     while len(_LOADED) > LOADED_MAX:
         _LOADED.popitem(last=False)
     return _LOADED[key]
-
-
-def log_columns(ps: ParameterSet) -> list[tuple[int, str, str]]:
-    """(state slot, name, unit) of each logged column: every input, then the
-    outputs of the enabled features (unused actuator channels left out)."""
-    v = ps.values
-    cols = [(int(S.inputs) + k, s.name, s.unit) for k, s in enumerate(INPUTS)]
-    skip = set()
-    for i in range(len(OUTPUTS)):
-        name = OUTPUTS[i].name
-        if name.startswith("ballast_force_"):
-            if not v["ballast_control"] or int(name.rsplit("_", 1)[1]) > v["ballast_columns"]:
-                skip.add(i)
-        elif name.startswith("cable_delta_length"):
-            if not v["cable_control"] or int(name.rsplit("_", 1)[1]) > v["cable_count"]:
-                skip.add(i)
-    cols += [(int(S.outputs) + k, s.name, s.unit) for k, s in enumerate(OUTPUTS) if k not in skip]
-    return cols
-
-
-def log_header(columns: list[tuple[int, str, str]]) -> str:
-    """Two tab-separated header lines: names, then units (read with
-    ``pandas.read_csv(path, sep="\\t", header=[0, 1])``)."""
-    return "\t".join(n for _, n, _ in columns) + "\n" + "\t".join(u for _, _, u in columns) + "\n"
 
 
 @dataclass

@@ -110,7 +110,7 @@ def pack_bytes(parameter_file: str | os.PathLike, hashes: dict[str, str]) -> byt
 def pack_of(ps, source: str | os.PathLike, hashes: dict[str, str], record: np.ndarray | None = None) -> bytes:
     """The pack of the validated parameter set ``ps`` (its ``record()``, unless given) read from the file
     ``source`` (a resolved path), for a library with ``hashes``."""
-    from .entry import log_columns, log_header
+    from .log_layout import log_columns, log_header
     from ..law.state import S
     record = np.ascontiguousarray(ps.record() if record is None else record, dtype="<f8")
     cols = log_columns(ps)

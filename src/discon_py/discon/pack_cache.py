@@ -76,35 +76,23 @@ before it.
 """
 from __future__ import annotations
 
-import enum
 import hashlib
 import os
 import struct
 import sys
 from pathlib import Path
 
+from .pack_cache_format import (  # noqa: F401  (re-exported)
+    CACHE_VARIABLE,
+    DEPENDENCY,
+    HEAD,
+    MAGIC,
+    OFF,
+    SUFFIX,
+    VERSION,
+    Kind,
+)
 from .pack_format import FORMAT_VERSION
-
-#: the variable naming the cache's folder, or turning it off
-CACHE_VARIABLE = "DISCON_PY_PACK_CACHE"
-OFF = ("off", "0", "no", "false")
-#: the first 8 bytes of every entry
-MAGIC = b"DPYPKC1\0"
-#: the entry format's version (the only one the library reads)
-VERSION = 1
-SUFFIX = ".dpkc"
-HEAD = struct.Struct("<8s8I32s")
-DEPENDENCY = struct.Struct("<II48s")
-
-
-class Kind(enum.IntEnum):
-    """How a dependency is checked (the C side's DISCON_PY_PACK_CACHE_<NAME>)."""
-
-    CONTENT = 1   #: a file read: the SHA-256 of its bytes
-    ABSENT = 2    #: a file looked for and not there: still not there
-    REGULAR = 3   #: a file checked to be a regular file, not read: still one
-    IDENTITY = 4  #: a package source or folder: its stat identity
-
 
 def cache_folder(environ=os.environ) -> Path | None:
     """The cache's folder (module docstring), or None when ``$DISCON_PY_PACK_CACHE`` turns it off."""
