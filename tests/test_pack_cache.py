@@ -413,3 +413,49 @@ def test_the_pack_only_library_does_not_use_the_cache(library, pack_library, hos
     run = turbine_run(host, pack_library, yaml_path, tmp_path / "P", seq, watch, env, workdir=tmp_path)
     assert run.calls[0].fail == -1 and "not a pack, and this is discon_py's pack-only library" in \
         run.calls[0].message, run.calls[0].message
+
+
+def test_a_root_the_yaml_path_refuses_is_refused_alike(library, host, case, tmp_path):
+    """avcOUTNAME /dev/null.SrvD: its root names a device, which the Python path refuses; a warm cache
+    changes nothing (the same answer and message)."""
+    ps, yaml_path, _, cache = case
+    seq = input_sequence(ps, 3, DT)
+    watch, _ = watch_line(ps)
+    env = environment(cache)
+    turbine_run(host, library, yaml_path, tmp_path / "W", seq, watch, env, workdir=tmp_path)
+    assert len(entries(cache)) == 1
+    runs = [turbine_run(host, library, yaml_path, "/dev/null", seq, watch, environment(c), workdir=tmp_path)
+            for c in (cache, "off")]
+    answers = [[(c.fail, c.message) for c in run.calls] for run in runs]
+    assert answers[0] == answers[1]
+    assert answers[0][0][0] == -1 and "avcOUTNAME's root '/dev/null' is a character device" in answers[0][0][1]
+
+
+def test_a_rosco_discon_in_is_cached_too(library, host, tmp_path):
+    """A ROSCO DISCON.IN (its rotor table beside it, no companion file): the second process starts from the
+    cache, bit for bit; the companion file appearing is a miss."""
+    from conftest import rosco_root
+    from discon_py.rosco import convert
+    source = rosco_root() / "Examples" / "Test_Cases" / "NREL-5MW"
+    folder = tmp_path / "nrel"
+    shutil.copytree(source, folder)
+    discon_in = folder / "DISCON.IN"
+    ps = convert.read(discon_in)
+    seq = input_sequence(ps, 100, DT)
+    watch, names = watch_line(ps)
+    expected, _ = controller_commands(ps, seq, names)
+    cache = tmp_path / "cache"
+    env = environment(cache)
+    first = turbine_run(host, library, discon_in, tmp_path / "D1", seq, watch, env, workdir=tmp_path)
+    second = turbine_run(host, library, discon_in, tmp_path / "D2", seq, watch, env, workdir=tmp_path)
+    assert (pyinit(first), pyinit(second)) == ([1], [0])
+    assert all(c.fail == 0 for c in first.calls + second.calls)
+    np.testing.assert_array_equal(commands(first), expected)
+    assert commands(second).view(np.uint32).tolist() == commands(first).view(np.uint32).tolist()
+    [entry] = entries(cache)
+    kinds = {p: kind for kind, p, _ in read_entry(entry)["dependencies"]}
+    assert kinds[str(discon_in)] == Kind.CONTENT and kinds[str(discon_in) + ".discon_py.yaml"] == Kind.ABSENT
+    assert any(kind == Kind.CONTENT and p != str(discon_in) and p.startswith(str(folder)) for p, kind in kinds.items())
+    (folder / "DISCON.IN.discon_py.yaml").write_text("{}\n")
+    third = turbine_run(host, library, discon_in, tmp_path / "D3", seq, watch, env, workdir=tmp_path)
+    assert pyinit(third) == [1], "the companion file appeared: the load may differ, a miss"

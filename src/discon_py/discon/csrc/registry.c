@@ -271,6 +271,10 @@ static int open_cached(struct turbine *t, const char *parameter_file, const stru
                        struct discon_py_turbine *info)
 {
     char err[STARTUP_ERROR_SIZE];
+    struct stat st;
+    if (stat(t->root, &st) == 0 && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) || S_ISFIFO(st.st_mode)
+                                    || S_ISSOCK(st.st_mode)))
+        return -1; /* a root the Python path refuses (entry.root_problem): let it say so */
     char *resolved = realpath(parameter_file, NULL);
     int rc = resolved == NULL ? -1 : open_pack_data(hit->path, hit->pack, hit->pack_size, t->root, resolved, info,
                                                     &t->pack, err, sizeof err);
