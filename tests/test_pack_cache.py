@@ -459,3 +459,21 @@ def test_a_rosco_discon_in_is_cached_too(library, host, tmp_path):
     (folder / "DISCON.IN.discon_py.yaml").write_text("{}\n")
     third = turbine_run(host, library, discon_in, tmp_path / "D3", seq, watch, env, workdir=tmp_path)
     assert pyinit(third) == [1], "the companion file appeared: the load may differ, a miss"
+
+
+def test_a_relative_accinfile_is_keyed_on_its_absolute_spelling(library, host, case, tmp_path):
+    """accINFILE relative to the host's working folder: the same spelling from the same folder hits; the
+    same file spelt otherwise ("./case/...") has an entry of its own (a miss, then a hit)."""
+    ps, yaml_path, _, cache = case
+    seq = input_sequence(ps, 20, DT)
+    watch, names = watch_line(ps)
+    expected, _ = controller_commands(ps, seq, names)
+    env = environment(cache)
+    relative = yaml_path.relative_to(tmp_path)
+    runs = [turbine_run(host, library, spelling, tmp_path / f"R{k}", seq, watch, env, workdir=tmp_path)
+            for k, spelling in enumerate((relative, relative, f"./{relative}", f"./{relative}"))]
+    assert [pyinit(run) for run in runs] == [[1], [0], [1], [0]]
+    for run in runs:
+        np.testing.assert_array_equal(commands(run), expected)
+    assert sorted(read_entry(e)["location"] for e in entries(cache)) == \
+           sorted([f"{tmp_path}/{relative}", f"{tmp_path}/./{relative}"])
