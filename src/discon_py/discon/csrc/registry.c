@@ -286,6 +286,7 @@ static int open_cached(struct turbine *t, const char *parameter_file, const stru
         free_pack(&t->pack);
         return -1;
     }
+    info->compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES; /* as for a pack opened below */
     t->from_pack = 1;
     t->from_cache = 1;
     return 0;
@@ -299,13 +300,12 @@ int open_turbine(struct turbine *t, const char *parameter_file, const float *own
     t->failure[0] = '\0';
     struct discon_py_turbine info;
     memset(&info, 0, sizeof info);
-    info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
     char message[sizeof t->failure];
     message[0] = '\0';
     t->from_cache = 0;
     if (hit != NULL && open_cached(t, parameter_file, hit, &info) == 0)
         return start_turbine(t, &info, owner, append_log);
-    memset(&info, 0, sizeof info);
+    memset(&info, 0, sizeof info); /* open_cached may have filled part of it */
     info.compiled_step_sources = DISCON_PY_COMPILED_STEP_SOURCES;
     t->from_pack = is_pack_file(parameter_file) || ends_with(parameter_file, ".dpk");
     if (t->from_pack) { /* read and checked here: no Python */
