@@ -242,6 +242,23 @@ def glob_escape(name: str) -> str:
     return re.sub(r"([*?\[])", r"[\1]", name)
 
 
+def _located(value: str, home: Path) -> Any:
+    """A deck's string value that names no file, without where the model is.  openfast-io's reader
+    makes file settings absolute, placeholders too (ElastoDyn's ``FurlFile`` "unused" becomes
+    ``<model folder>/unused``, InflowWind's ``FileName_Uni`` "none" ``<shared folder>/none``): an absolute
+    value enters as its path relative to the deck's folder ``home`` (``{"path": "../shared/none"}``), the
+    same wherever the model tree is.  Such a value names a file that does not exist (OpenFAST reads
+    nothing there, or stops) or a folder: openfast-io's own bookkeeping (``InflowFile_path``), or where
+    OpenFAST looks for files the deck names, which enter by their bytes where they are named.  Other
+    values are returned as they are."""
+    if not value or len(value) > _MAX_NAME or "\n" in value or "\0" in value:
+        return value
+    name = value.strip().strip('"').strip("'")
+    if not name or not os.path.isabs(name):
+        return value
+    return {"path": os.path.relpath(name, home)}
+
+
 #: ServoDyn's controller settings: they enter the key through :func:`controller_inputs`
 CONTROLLER_SETTINGS = (("ServoDyn", "DLL_FileName"), ("ServoDyn", "DLL_InFile"))
 
@@ -274,7 +291,7 @@ def deck_inputs(deck, name: str) -> dict:
                     if p.parent not in bases:
                         bases.append(p.parent)  # a module file's own references are relative to it
                 return {"files": [[p.name, d] for p, d in zip(found, digests)]}
-            return value
+            return _located(value, bases[0])
         return canonical(value)
 
     settings = walk(deck.fst_vt, ())
