@@ -36,10 +36,13 @@ def _model(folder: Path) -> SimpleNamespace:
     (folder / "libcontroller.so").write_bytes(b"\x7fELF library")
     (folder / "cp.txt").write_text("Cp table\n")
     (folder / "DISCON.IN").write_text('"cp.txt"   PerfFileName\n1.0  VS_Rgn2K\n')
-    fst_vt = {"Fst": {"TMax": 20.0, "DT": 0.0125, "EDFile": '"ed.dat"'},
-              "ElastoDyn": {"BldFile1": "blade.dat", "BlPitch1": 9.7, "RotSpeed": 7.56, "PtfmPitch": 2.6},
+    # openfast-io makes file settings absolute, placeholders and folders too: they must not carry the location
+    fst_vt = {"Fst": {"TMax": 20.0, "DT": 0.0125, "EDFile": '"ed.dat"', "InflowFile_path": str(folder)},
+              "ElastoDyn": {"BldFile1": "blade.dat", "BlPitch1": 9.7, "RotSpeed": 7.56, "PtfmPitch": 2.6,
+                            "FurlFile": str(folder / "unused")},
               "HydroDyn": {"PotFile": str(folder / "wamit")},
-              "InflowWind": {"WindType": 3, "FileName_BTS": str(folder / "wind.bts")},
+              "InflowWind": {"WindType": 3, "FileName_BTS": str(folder / "wind.bts"),
+                             "FileName_Uni": str(folder.parent / "shared" / "none")},
               "ServoDyn": {"DLL_FileName": str(folder / "libcontroller.so"), "DLL_InFile": str(folder / "DISCON.IN")},
               "outlist": {"ElastoDyn": {"GenSpeed": True}}}
     deck = SimpleNamespace(fst_vt=fst_vt, source=folder / "model.fst")
@@ -76,6 +79,8 @@ MUTATIONS = {
     "controller input file byte": lambda m: _touch_byte(m.folder / "DISCON.IN"),
     "a file the controller input names": lambda m: _touch_byte(m.folder / "cp.txt"),
     "executable binary": lambda m: (m.exe.write_text(m.exe.read_text() + "# rebuilt\n")),
+    "a setting naming no file (another placeholder)": lambda m: m.deck.fst_vt["ElastoDyn"].__setitem__(
+        "FurlFile", str(m.folder / "Furl.dat")),
     "executable version string": lambda m: _exe(m.exe, "OpenFAST-v5.0.1"),
 }
 
@@ -97,6 +102,80 @@ def test_the_key_is_the_same_wherever_the_model_and_case_are(tmp_path):
     assert _key(a) != _key(b)
     assert rc.key_of(rc.openfast_inputs(a.deck, "case", a.controller, a.exe)) != \
         rc.key_of(rc.openfast_inputs(a.deck, "other_root", a.controller, a.exe))  # outputs are named after it
+
+
+def test_settings_naming_no_file_enter_relative_to_the_deck(tmp_path):
+    m = _model(tmp_path / "model")
+    settings = rc.deck_inputs(m.deck, "case")["settings"]
+    assert settings["ElastoDyn"]["FurlFile"] == {"path": "unused"}
+    assert settings["InflowWind"]["FileName_Uni"] == {"path": os.path.join("..", "shared", "none")}
+    assert settings["Fst"]["InflowFile_path"] == {"path": "."}
+    assert str(tmp_path) not in json.dumps(rc.canonical(rc.openfast_inputs(m.deck, "case", m.controller, m.exe)))
+
+
+def _rosco_tree(root: Path) -> Path:
+    """A copy of the installed ROSCO's VolturnUS-S model (its folder and the shared IEA-15-240-RWT one, without
+    the linearisation outputs) and library, laid out as its wheel (``rosco_files`` finds them under ``root``)."""
+    from discon_py.openfast import rosco_files
+    examples = rosco_files.umaine_semi_model().parents[1]
+    target = root / "Examples" / "Test_Cases" / examples.name
+    for folder in ("IEA-15-240-RWT", "IEA-15-240-RWT-UMaineSemi"):
+        shutil.copytree(examples / folder, target / folder, ignore=shutil.ignore_patterns("linearizations"))
+    (root / "rosco" / "lib").mkdir(parents=True)
+    shutil.copy2(rosco_files.library(), root / "rosco" / "lib" / "libdiscon.so")
+    return root
+
+
+def test_a_rosco_case_has_one_key_wherever_the_model_library_and_wind_are(tmp_path):
+    """discon_py issue 30: a dlc ROSCO case of the VolturnUS-S model, computed from two copies of ROSCO's model
+    and library (two checkouts' venvs) and of the wind at other absolute paths, has one key; a byte of a model
+    file, of the wind, of the DISCON.IN or of its Cp table, or TMax, changes it."""
+    from conftest import require_openfast_io, require_rosco
+    require_rosco(), require_openfast_io()
+    from discon_py.openfast import rosco_files
+    from discon_py.openfast.case import WindSpec, apply_wind
+    from discon_py.openfast.controllers import rosco_controller
+    from discon_py.openfast.deck import Deck
+    from discon_py.openfast.initial_conditions import from_model
+    exe = _exe(tmp_path / "openfast", "OpenFAST-v5.0.0")
+
+    def case(root: Path, wind: Path):
+        fst = rosco_files.umaine_semi_model(root)
+        deck = Deck.read(fst)
+        controller = rosco_controller(deck.model_discon_in, rosco_files.library(root))
+        deck.configure(controller, 400.0, from_model(fst, 4.0))
+        apply_wind(deck, WindSpec("turbulent", 4.0, 2001, "B", path=wind))
+        return SimpleNamespace(deck=deck, controller=controller, fst=fst, wind=wind,
+                               key=lambda: rc.key_of(rc.openfast_inputs(deck, "rosco", controller, exe)))
+
+    (tmp_path / "winds").mkdir()
+    (tmp_path / "winds" / "w.bts").write_bytes(bytes(range(256)) * 64)
+    (tmp_path / "other" / "turbsim").mkdir(parents=True)
+    shutil.copy2(tmp_path / "winds" / "w.bts", tmp_path / "other" / "turbsim" / "w.bts")
+    a = case(_rosco_tree(tmp_path / "c33" / ".venv"), tmp_path / "winds" / "w.bts")
+    b = case(_rosco_tree(tmp_path / "campaign" / "deeper" / ".venv"), tmp_path / "other" / "turbsim" / "w.bts")
+    assert a.controller.library != b.controller.library and a.fst != b.fst
+    text = json.dumps(rc.canonical(rc.openfast_inputs(b.deck, "rosco", b.controller, exe)))
+    assert str(tmp_path) not in text  # no location in the key
+    assert a.key() == b.key()
+
+    shared = b.fst.parents[1] / "IEA-15-240-RWT"
+    changes = {
+        "a byte of a model file": b.fst.with_name("IEA-15-240-RWT-UMaineSemi_ElastoDyn.dat"),
+        "a byte of a shared model file (a blade)": shared / "IEA-15-240-RWT_ElastoDyn_blade.dat",
+        "a byte of the wind": b.wind,
+        "a byte of the DISCON.IN": b.controller.input_file,
+        "a byte of its Cp table": shared / "Cp_Ct_Cq.IEA15MW.txt",
+        "a byte of ROSCO's library": b.controller.library,
+    }
+    for what, path in changes.items():
+        original = path.read_bytes()
+        _touch_byte(path)
+        assert b.key() != a.key(), what
+        path.write_bytes(original)
+        assert b.key() == a.key(), what
+    b.deck.fst_vt["Fst"]["TMax"] = 400.5
+    assert b.key() != a.key(), "TMax"
 
 
 def test_the_discon_py_controller_enters_as_the_library_reads_it(tmp_path, monkeypatch):
