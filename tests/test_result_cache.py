@@ -196,6 +196,73 @@ def test_the_discon_py_controller_enters_as_the_library_reads_it(tmp_path, monke
     assert key(ps) != base  # the Python the library runs
 
 
+def _fake_discon_py_build(folder: Path, step_object: str = "27b7") -> Path:
+    """A discon_py library and its build stamp in ``folder`` as :func:`discon_py.discon.build._build` writes
+    them for this environment: the library's bytes hold where it was built, the stamp records the digest of
+    the shipped sources built by ``sys.executable``."""
+    import sys
+
+    import cffi
+
+    from discon_py.discon import build
+    folder.mkdir(parents=True, exist_ok=True)
+    lib = folder / "libdiscon_py.so"
+    lib.write_bytes(b"\x7fELF" + repr(build.search_paths(sys.executable)).encode() + sys.executable.encode())
+    step = {"sources": "b4eb", "object_sha256": step_object, "machine": "x86_64", "numba": "0.68.1",
+            "path": str(folder / "discon_py_step.o")}
+    digest = build.build_digest(build.c_sources(), sys.executable, step, cffi.__version__)
+    stamp = lib.with_name(lib.name + ".build.json")
+    stamp.write_text(json.dumps({"digest": digest, "python": sys.executable, "cffi": cffi.__version__,
+                                 "compiled_step": step, "compiled_step_missing": ""}))
+    os.utime(stamp, ns=(lib.stat().st_atime_ns, lib.stat().st_mtime_ns + 1000))
+    return lib
+
+
+def test_the_discon_py_library_enters_by_what_it_is_built_from_not_where(tmp_path, monkeypatch):
+    """Two checkouts' discon_py libraries of the same sources differ in their bytes only by the checkout's
+    locations (the Python they start, where it finds discon_py): one key; another compiled step, other C
+    sources, a library replaced since its build or built by another Python: another key."""
+    import sys
+
+    from discon_py.discon import build
+    from discon_py.params.parameter_file import load
+    ps = load(ROOT / "params" / "iea15mw_volturnus.yaml")
+
+    def inputs(lib: Path) -> dict:
+        return rc.controller_inputs(ControllerSetup("discon_py", lib, lib.parent / "discon_py.yaml", 0.79, lib, ps))
+
+    def checkout(root: Path):
+        python = str(root / ".venv" / "bin" / "python")
+        monkeypatch.setattr(sys, "executable", python)
+        monkeypatch.setattr(build, "search_paths", lambda p: [str(root / "src"), str(root / ".venv" / "site")]
+                            if p == python else [])
+
+    checkout(tmp_path / "c33")
+    a_lib = _fake_discon_py_build(tmp_path / "c33" / "src" / "discon_py" / "lib")
+    a = inputs(a_lib)
+    assert "built_from" in a["library"] and "build_stamp" not in a
+    assert str(tmp_path) not in json.dumps(rc.canonical(a))
+    checkout(tmp_path / "elsewhere" / "campaign")
+    b_lib = _fake_discon_py_build(tmp_path / "elsewhere" / "campaign" / "src" / "discon_py" / "lib")
+    assert a_lib.read_bytes() != b_lib.read_bytes()
+    assert rc.key_of(inputs(b_lib)) == rc.key_of(a)
+
+    _fake_discon_py_build(b_lib.parent, step_object="another compiled step")
+    assert rc.key_of(inputs(b_lib)) != rc.key_of(a)
+    _fake_discon_py_build(b_lib.parent)
+    assert rc.key_of(inputs(b_lib)) == rc.key_of(a)
+    os.utime(b_lib, ns=(b_lib.stat().st_atime_ns, b_lib.stat().st_mtime_ns + 10**9))  # replaced since its build
+    assert "build_stamp" in inputs(b_lib) and rc.key_of(inputs(b_lib)) != rc.key_of(a)
+    _fake_discon_py_build(b_lib.parent)
+    shipped = build.c_sources()
+    monkeypatch.setattr(build, "c_sources", lambda: {**shipped, "discon_shim.c": shipped["discon_shim.c"] + "\n"})
+    assert "build_stamp" in inputs(b_lib)  # a stale library: its bytes tell
+    monkeypatch.setattr(build, "c_sources", lambda: shipped)
+    assert rc.key_of(inputs(b_lib)) == rc.key_of(a)
+    monkeypatch.setattr(sys, "executable", str(tmp_path / "another" / "python"))  # built by another Python
+    assert "build_stamp" in inputs(b_lib) and rc.key_of(inputs(b_lib)) != rc.key_of(a)
+
+
 def test_package_sources_digest_follows_the_sources():
     assert rc.package_sources_digest() == rc.package_sources_digest()
     assert len(rc.package_sources_digest()) == 64

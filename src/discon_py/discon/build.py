@@ -495,20 +495,62 @@ def _up_to_date(out: Path, stamp: Path, digest: str) -> bool:
         return False
 
 
+def build_digest(texts: dict[str, str], python: str, step: dict | None, cffi_version: str) -> str:
+    """The digest a full library's build stamp records: SHA-256 of everything :func:`_build` makes it
+    from (the C sources ``texts``, the runtime source, the generated header and the embedded start-up
+    code for ``python``, the compiler options, cffi's and Python's versions, the compiled ``step``)."""
+    header = header_text(python, step["sources"] if step else "")
+    return hashlib.sha256(json.dumps(
+        [sorted(texts.items()), c_source_path(RUNTIME_NAME).read_text(), header, EMBEDDING_API, init_code(python),
+         _compiler_options(), cffi_version, sys.version, step]).encode()).hexdigest()
+
+
+#: what stands for the building environment's interpreter in :func:`portable_digest`
+ANY_ENVIRONMENT = "<the environment that built the library>"
+
+
+def portable_digest(path: str | os.PathLike | None = None) -> str | None:
+    """SHA-256 of what the full library at ``path`` (default :func:`library_path`) is built from,
+    without where it was built: :func:`build_digest` of the shipped C sources with the interpreter and
+    the search paths of the building environment left out of the generated header and the start-up code,
+    and the compiled step without its object file's path (its SHA-256 stays).  Two checkouts' libraries of
+    the same sources differ in their bytes only by those locations (the Python they start and where it
+    finds discon_py, whose sources a caller accounts for by their bytes, e.g.
+    :func:`discon_py.openfast.result_cache.package_sources_digest`).
+
+    None unless the library's stamp, written after it, records the :func:`build_digest` of the shipped
+    sources built by this interpreter (``sys.executable``, or none recorded): a stale library, one
+    replaced since its build, one built by another environment or from other sources is told only by
+    its bytes."""
+    import cffi
+    lib = Path(path) if path is not None else library_path()
+    stamp_path = lib.with_name(lib.name + ".build.json")
+    try:
+        stamp = json.loads(stamp_path.read_text())
+        if lib.stat().st_mtime_ns > stamp_path.stat().st_mtime_ns:
+            return None  # the library was replaced after its build wrote the stamp
+    except (OSError, ValueError):
+        return None
+    python, step = stamp.get("python"), stamp.get("compiled_step")
+    if python not in (sys.executable, "") or not (step is None or isinstance(step, dict)):
+        return None
+    texts = c_sources()
+    if stamp.get("digest") != build_digest(texts, python, step, cffi.__version__):
+        return None
+    unplaced = {k: v for k, v in step.items() if k != "path"} if step is not None else None
+    return build_digest(texts, ANY_ENVIRONMENT, unplaced, cffi.__version__)
+
+
 def _build(out: Path, texts: dict[str, str], python: str, verbose: bool, force: bool, cffi, step: dict | None,
            reason: str) -> Path:
-    runtime_source = c_source_path(RUNTIME_NAME).read_text()
-    header = header_text(python, step["sources"] if step else "")
-    digest = hashlib.sha256(json.dumps(
-        [sorted(texts.items()), runtime_source, header, EMBEDDING_API, init_code(python), _compiler_options(),
-         cffi.__version__, sys.version, step]).encode()).hexdigest()
+    digest = build_digest(texts, python, step, cffi.__version__)
     stamp = out.with_name(out.name + ".build.json")
     if not force and _up_to_date(out, stamp, digest):
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="discon_py_build_"))
     try:
-        (work / HEADER_NAME).write_text(header)
+        (work / HEADER_NAME).write_text(header_text(python, step["sources"] if step else ""))
         for name, text in texts.items():
             (work / name).write_text(text)
         ffi = _ffi(texts, work, Path(step["path"]) if step else None, init_code(python))

@@ -19,15 +19,23 @@ What enters the key of an OpenFAST run (:func:`openfast_inputs`):
   outputs, initial conditions, wind), with every value that names an existing
   file (or a file prefix, such as HydroDyn's WAMIT ``PotFile``) replaced by the
   hash of that file's bytes, and the hash of every such file (blade and tower
-  files, airfoil polars, WAMIT tables, the ``.bts`` or uniform wind file);
+  files, airfoil polars, WAMIT tables, the ``.bts`` or uniform wind file); an
+  absolute value that names no file (openfast-io makes placeholders such as
+  ``unused`` absolute, and folders) enters as its path relative to the
+  deck's folder;
 * the output root name (OpenFAST names its outputs after it);
-* the controller (:func:`controller_inputs`): the library's bytes and, for
-  the discon_py library, the hash of every Python source of the installed
-  ``discon_py`` package (the library runs them) and what the library reads of
-  its parameter file (the packed record and the log settings; parameters only
-  the built-in simulator reads, such as the tower's modal mass, do not change
-  an OpenFAST run); for ROSCO, its DISCON.IN's bytes and those of every file
-  it names (the Cp/Ct/Cq table);
+* the controller (:func:`controller_inputs`): the library's bytes; for ROSCO,
+  its DISCON.IN's bytes and those of every file it names (the Cp/Ct/Cq
+  table); for the discon_py library, the hash of every Python source of the
+  installed ``discon_py`` package (the library runs them), what the library
+  reads of its parameter file (the packed record and the log settings;
+  parameters only the built-in simulator reads, such as the tower's modal
+  mass, do not change an OpenFAST run), and, in place of its bytes, which
+  hold the building checkout's locations (the Python it starts, where that
+  finds discon_py), what it is built from without them
+  (:func:`discon_py.discon.build.portable_digest`) with the versions of the
+  packages it runs, when its build stamp proves it (else its bytes and its
+  build stamp's);
 * the executable (:func:`executable_fingerprint`): its version string (what
   ``openfast -v`` prints, e.g. ``OpenFAST-v5.0.0``) and the SHA-256 of its
   binary;
@@ -193,6 +201,28 @@ def _named_files(text: str, base: Path) -> dict[str, Path]:
     return out
 
 
+def _portable_library_digest(library: Path) -> str | None:
+    """:func:`discon_py.discon.build.portable_digest` of the discon_py library (None: it enters by its bytes)."""
+    from ..discon.build import portable_digest
+    try:
+        return portable_digest(library)
+    except (OSError, ValueError, ImportError):
+        return None
+
+
+def _runtime_versions() -> dict[str, str]:
+    """The versions of what the discon_py library's Python runs besides discon_py (its environment is this
+    process's: :func:`discon_py.discon.build.portable_digest` checks that the library starts this one)."""
+    from importlib.metadata import PackageNotFoundError, version
+    out = {}
+    for name in ("numpy", "numba", "llvmlite", "cffi", "pyyaml"):
+        try:
+            out[name] = version(name)
+        except PackageNotFoundError:
+            out[name] = "absent"
+    return out
+
+
 def controller_inputs(controller) -> dict:
     """What of a :class:`~.controllers.ControllerSetup` changes an OpenFAST run (module docstring)."""
     from .controllers import DISCON_PY, controller_digest
@@ -203,8 +233,12 @@ def controller_inputs(controller) -> dict:
         out["record_sha256"] = controller_digest(ps)
         out["log"] = [bool(ps["log_enabled"]), int(ps["log_decimation"])]
         out["package_sources"] = package_sources_digest()
-        build = library.with_name(library.name + ".build.json")
-        out["build_stamp"] = build if build.is_file() else None
+        built_from = _portable_library_digest(library)
+        if built_from is not None:  # its bytes and stamp hold where it was built: what it is built from instead
+            out["library"] = {"built_from": built_from, "runs_with": _runtime_versions()}
+        else:
+            build = library.with_name(library.name + ".build.json")
+            out["build_stamp"] = build if build.is_file() else None
     else:
         path = Path(controller.input_file)
         out["input"] = path
