@@ -237,6 +237,22 @@ def test_design_is_deterministic_and_records_its_provenance(tmp_path, plant):
     assert ps.values["torque_compensation"] == (choice["chosen"] in ("torque", "dual"))
 
 
+def test_a_given_compensation_mode_is_searched_alone(tmp_path):
+    """--compensation dual: the search flies dual compensation (torque compensation on) and no other mode."""
+    training = obj.TrainingCases((14.0,), seeds=(3,), duration=120.0, discard=60.0)
+    path, result = design_file(PLANT, tmp_path / "t.yaml", training, obj.Objective(), evaluations=2, workers=1,
+                               compensation="dual")
+    design = yaml.safe_load(path.read_text())["provenance"]["design"]
+    assert result.compensation == "dual" and result.alternatives == []
+    assert design["compensation"]["chosen"] == "dual" and design["derived"]["compensation"]["rule"] == "--compensation"
+    ps = load(path)
+    assert ps.values["torque_compensation"] and ps.values["pitch_compensation"]
+    with pytest.raises(ValueError, match="--compensation: one of auto, pitch, torque, dual"):
+        design_file(PLANT, tmp_path / "u.yaml", training, obj.Objective(), evaluations=2, workers=1,
+                    compensation="ballast")
+    assert not (tmp_path / "u.yaml").exists()
+
+
 # ------------------------------------------------------ ROSCO as the reference
 def _umaine_discon_in():
     from conftest import missing, rosco_root

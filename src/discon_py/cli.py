@@ -322,6 +322,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--wind-class", default="I", metavar="CLASS",
                    help="the site's IEC class (I, II, III: Rayleigh mean 10, 8.5, 7.5 m/s) or its mean wind in m/s "
                         "(default I)")
+    p.add_argument("--compensation", default="auto", choices=("auto", "pitch", "torque", "dual"),
+                   help="platform compensation: auto (searched with pitch, then the mode of the lowest objective "
+                        "among pitch, torque and dual) or one mode, searched with it (default auto)")
     p.add_argument("--no-progress", action="store_true", help="no progress lines")
     p.set_defaults(func=_cmd_init)
 

@@ -44,10 +44,11 @@ def _identified_plant(args, started: float) -> Path:
 
 def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, training, objective,
                 evaluations: int, workers: int | None, progress=None,
-                rosco: tuple[str, str] | None = None) -> tuple[Path, Any]:
+                rosco: tuple[str, str] | None = None, compensation: str = "auto") -> tuple[Path, Any]:
     """Design from an identified plant file and write the controller file (validated, then renamed into place);
     ``rosco`` = (its DISCON.IN, its libdiscon.so): the reference the design is measured against (else the
-    optimizer's start)."""
+    optimizer's start); ``compensation`` ``auto`` searches with pitch compensation and keeps the mode of the
+    lowest J at the best point, a mode (pitch, torque, dual) searches with that mode alone."""
     from ..params import parameter_file
     from . import optimizer, space
     from .rules import RULES
@@ -55,6 +56,11 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     output.parent.mkdir(parents=True, exist_ok=True)
     base = parameter_file.load(plant_path)
     ruled, derived = space.with_rules(base)
+    if compensation != "auto":
+        if compensation not in space.COMPENSATION_ALTERNATIVES:
+            raise ValueError(f"--compensation: one of auto, {', '.join(space.COMPENSATION_ALTERNATIVES)}, found "
+                             f"{compensation!r}")
+        ruled = ruled.replace(compensation=compensation)
     with tempfile.TemporaryDirectory(dir=output.parent, prefix=".init-") as tmp:
         ruled_path = Path(tmp) / "ruled.yaml"
         ruled.write(ruled_path)
@@ -64,7 +70,7 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
             reference_cases = rosco_reference.evaluate(plant_path, rosco[0], rosco[1], training,
                                                        workers=max(1, int(workers or os.cpu_count() or 1)))
         result = optimizer.optimise(ruled, str(ruled_path), training, objective, evaluations, workers, progress,
-                                    reference_cases)
+                                    reference_cases, choose_compensation=compensation == "auto")
     final = space.controller(ruled.replace(compensation=result.compensation), result.best_point)
     if "torque_transition_kp" in final.values and final.values["torque_law"] == "tsr_tracking":
         derived.update({k: final.values[k] for k in ("torque_transition_kp", "torque_transition_ki",
@@ -86,15 +92,17 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
                       "inside, R the reference "
                       "(discon_py.design.objective)"},
         "training": training.to_dict(),
-        "derived": {k: {"value": v, "rule": RULES.get(k, _RAMP_RULES.get(k, "set by discon_py.design.space"))}
+        "derived": {k: {"value": v, "rule": ("--compensation" if k == "compensation" and compensation != "auto" else
+                                             RULES.get(k, _RAMP_RULES.get(k, "set by discon_py.design.space")))}
                     for k, v in derived.items()},
         "chosen": {var.name: {"value": result.best_point[var.name], "bounds": [var.lower, var.upper],
                               "start": var.start, "meaning": var.meaning} for var in result.variables},
         "optimizer": {"method": "CMA-ES (cma)", "seed": optimizer.SEED, "sigma0": optimizer.SIGMA0,
                       "evaluations": result.evaluations, "merit": result.best_merit},
         "compensation": {"chosen": result.compensation,
-                         "rule": "the mode of the lowest J at the best point (searched with pitch compensation); "
-                                 "the others flown on the training winds at the same point",
+                         "rule": ("the mode of the lowest J at the best point (searched with pitch compensation); "
+                                  "the others flown on the training winds at the same point"
+                                  if compensation == "auto" else "--compensation: searched with this mode alone"),
                          "alternatives": result.alternatives},
         "reference": {"name": result.reference_name, "what": _REFERENCE[result.reference_name],
                       "figures": result.reference.figures(), "bins": result.reference.bins},
@@ -187,7 +195,7 @@ def cli_init(args: argparse.Namespace) -> int:
                 print(f"  design: {done}/{total} candidates, best J {best:.3f} "
                       f"({time.perf_counter() - started:.0f} s)", file=sys.stderr, flush=True)
         path, result = design_file(plant, args.output, training, objective, int(args.evaluations), args.jobs,
-                                   progress, _rosco_reference_inputs(args))
+                                   progress, _rosco_reference_inputs(args), compensation=args.compensation)
     except (ParameterError, TuningError, DeckError, IdentificationError, OpenFASTError, OSError, ValueError,
             RuntimeError) as e:
         print(error_message("init", e), file=sys.stderr)

@@ -87,9 +87,10 @@ class Result:
 def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj.Objective,
              evaluations: int = 200, workers: int | None = None,
              progress: Callable[[int, int, float], None] | None = None,
-             reference_cases: list[dict] | None = None) -> Result:
+             reference_cases: list[dict] | None = None, choose_compensation: bool = True) -> Result:
     """Run CMA-ES from the variables' starts for ``evaluations`` candidates (whole generations), measured
-    against ``reference_cases`` (ROSCO's per-case figures on the training cases) or the start."""
+    against ``reference_cases`` (ROSCO's per-case figures on the training cases) or the start; with
+    ``choose_compensation`` the best point is then flown with the other compensation modes (module docstring)."""
     import cma
     names = space.variables(ruled)
     start = np.array([var.unit(var.start) for var in names])
@@ -136,7 +137,7 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
                 progress(done, evaluations, best_merit)
         compensation, alternatives = ruled.values["compensation"], []
         best_units = np.array([var.unit(best_point[var.name]) for var in names])
-        for mode in space.COMPENSATION_ALTERNATIVES:
+        for mode in space.COMPENSATION_ALTERNATIVES if choose_compensation else ():
             if mode == compensation:
                 continue
             _, (alt,) = evaluate([best_units], {"compensation": mode})
