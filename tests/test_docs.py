@@ -133,6 +133,8 @@ def test_dlc_results_page_is_the_commands_report():
     row = re.search(r"^\| iea15mw_volturnus \| [\d.]+ \| ([\d.]+) \| [\d.]+ \| ([\d.]+) \|", report, re.M)
     assert row and float(row.group(1)) == pytest.approx(ratios["energy"], abs=5e-4)
     assert float(row.group(2)) == pytest.approx(ratios["del_tower"], abs=5e-4)
-    assert f"{100 * (ratios['energy'] - 1):.1f} % more energy" in page
-    assert f"{100 * (1 - ratios['del_tower']):.0f} % lower tower-base" in page
-    assert f"{ratios['del_shaft']:.1f}\ntimes ROSCO's" in page or f"{ratios['del_shaft']:.1f} times ROSCO's" in page
+    assert f"{100 * abs(ratios['energy'] - 1):.1f} % {'more' if ratios['energy'] > 1 else 'less'} energy" in page
+    assert f"{100 * abs(1 - ratios['del_tower']):.0f} % {'lower' if ratios['del_tower'] < 1 else 'higher'} tower-base" in page
+    assert f"{100 * abs(ratios['del_blade_root'] - 1):.0f} % {'higher' if ratios['del_blade_root'] > 1 else 'lower'} blade-root" in page
+    assert f"{ratios['del_shaft']:.2f} times ROSCO's" in page
+    assert f"{100 * abs(1 - ratios['pitch_travel']):.0f} % {'less' if ratios['pitch_travel'] < 1 else 'more'} pitch" in page
