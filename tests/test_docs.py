@@ -138,3 +138,11 @@ def test_dlc_results_page_is_the_commands_report():
     assert f"{100 * abs(ratios['del_blade_root'] - 1):.0f} % {'higher' if ratios['del_blade_root'] > 1 else 'lower'} blade-root" in page
     assert f"{ratios['del_shaft']:.2f} times ROSCO's" in page
     assert f"{100 * abs(1 - ratios['pitch_travel']):.0f} % {'less' if ratios['pitch_travel'] < 1 else 'more'} pitch" in page
+    # the compensation comparison quotes its own report
+    both = json.loads((root / "dlc_iea15mw_compensation" / "dlc.json").read_text())["summary"]["ratios"]
+    dual, pitch = both["iea15mw_volturnus_dual"], both["iea15mw_volturnus"]
+    assert "```{include} dlc_iea15mw_compensation/dlc.md" in page
+    assert f"tower-base lifetime DEL {dual['del_tower']:.3f} of ROSCO's against the pitch\ndesign's {pitch['del_tower']:.3f}" in page
+    assert f"blade-root DEL {dual['del_blade_root']:.3f} against {pitch['del_blade_root']:.3f}" in page
+    assert f"pitch travel {dual['pitch_travel']:.3f} against {pitch['pitch_travel']:.3f}" in page
+    assert f"shaft DEL stays {dual['del_shaft']:.2f} times" in page
