@@ -85,7 +85,8 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
     provenance["generated_by"] = "discon-py init"
     provenance["plant"] = os.path.relpath(Path(plant_path).resolve(), output.parent)
     provenance["design"] = {
-        "objective": {**result.objective.to_dict(), "definition": "J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) "
+        "objective": {**result.objective.to_dict(),
+                      "definition": "J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) "
                       "+ shaft_del_weight 100 (S/S_R - 1) + pitch_travel_weight 100 (T/T_R - 1) "
                       "+ constraint_weight 100 [per-bin power, peaks, shaft DEL, pitch travel] "
                       "+ soft_constraint_weight 100 mean over bins [peaks, speed STD], each bound held margin "

@@ -37,7 +37,8 @@ each bin's peaks and speed STD, whose 300-second values from two seeds are noisy
 from OpenFAST's by a few per cent on held-out winds (``discon-py validate``), so a design that only touches
 such a bound on the simulator misses it in OpenFAST as often as not.  The peaks get no margin: a peak of
 one window is a matter of one gust and one wave group, and where the controller barely acts on it (the
-platform pitch in light wind is the waves' and the mean thrust's) a margin would only buy it with energy.  A case that faults or goes non-finite costs :data:`FAILED`.
+platform pitch in light wind is the waves' and the mean thrust's) a margin would only buy it with energy.
+A case that faults or goes non-finite costs :data:`FAILED`.
 """
 from __future__ import annotations
 
