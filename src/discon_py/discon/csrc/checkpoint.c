@@ -48,6 +48,20 @@ int open_regular_file(const char *path, int flags, char *why, size_t why_size)
     return fd;
 }
 
+size_t read_fully(int fd, void *buffer, size_t size)
+{
+    size_t got = 0;
+    while (got < size) {
+        ssize_t n = read(fd, (char *)buffer + got, size - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        got += (size_t)n;
+    }
+    return got;
+}
+
 int ends_with(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
@@ -139,15 +153,7 @@ int read_checkpoint(const char *path, struct checkpoint *ck, char *err, size_t e
         return -1;
     }
     ck->buffer = malloc((size_t)size);
-    size_t got = 0;
-    while (ck->buffer != NULL && got < (size_t)size) {
-        ssize_t n = read(fd, ck->buffer + got, (size_t)size - got);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            break;
-        got += (size_t)n;
-    }
+    size_t got = ck->buffer != NULL ? read_fully(fd, ck->buffer, (size_t)size) : 0;
     close(fd);
     if (ck->buffer == NULL || got != (size_t)size) {
         free(ck->buffer);

@@ -335,6 +335,7 @@ struct checkpoint {
 
 int open_regular_file(const char *path, int flags, char *why, size_t why_size);
 int ends_with(const char *s, const char *suffix);
+size_t read_fully(int fd, void *buffer, size_t size); /* bytes read: size, or fewer on an error or end of file */
 char *checkpoint_path(const struct turbine *t, const char *infile);
 int write_checkpoint(struct turbine *t, const char *path, char *err, size_t err_size);
 int read_checkpoint(const char *path, struct checkpoint *ck, char *err, size_t err_size);

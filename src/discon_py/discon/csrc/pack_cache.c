@@ -80,15 +80,7 @@ static int read_whole(const char *path, long max, char **data, long *size)
         return -1;
     }
     char *buf = malloc((size_t)st.st_size + 1);
-    size_t got = 0;
-    while (buf != NULL && got < (size_t)st.st_size) {
-        ssize_t n = read(fd, buf + got, (size_t)st.st_size - got);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            break;
-        got += (size_t)n;
-    }
+    size_t got = buf != NULL ? read_fully(fd, buf, (size_t)st.st_size) : 0;
     close(fd);
     if (buf == NULL || got != (size_t)st.st_size) {
         free(buf);

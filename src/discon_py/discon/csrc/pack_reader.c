@@ -200,15 +200,7 @@ int open_pack(const char *path, const char *root, struct discon_py_turbine *info
                DISCON_PY_PACK_MAX_BYTES);
     }
     data = malloc((size_t)size);
-    size_t got = 0;
-    while (data != NULL && got < (size_t)size) {
-        ssize_t n = read(fd, data + got, (size_t)size - got);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            break;
-        got += (size_t)n;
-    }
+    size_t got = data != NULL ? read_fully(fd, data, (size_t)size) : 0;
     close(fd);
     if (data == NULL)
         REFUSE("out of memory");
