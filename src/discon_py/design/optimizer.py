@@ -98,10 +98,13 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
     trace: list[dict[str, Any]] = []
     with ProcessPoolExecutor(workers, initializer=_start_worker,
                              initargs=(ruled_path, str(ruled.base_dir), training)) as pool:
-        def evaluate(units_list, overrides=None):
+        def evaluate_points(points, overrides=None):
+            return [obj.aggregate(cases, training.speeds, objective)
+                    for cases in pool.map(_evaluate_in_worker, [(p, overrides or {}) for p in points])]
+
+        def evaluate(units_list):
             points = [space.point_of(names, u) for u in units_list]
-            return points, [obj.aggregate(cases, training.speeds, objective)
-                            for cases in pool.map(_evaluate_in_worker, [(p, overrides or {}) for p in points])]
+            return points, evaluate_points(points)
         _, (first,) = evaluate([start])
         if first.failed:
             bad = [c for c in first.cases if c.get("failed")]
@@ -136,11 +139,10 @@ def optimise(ruled, ruled_path: str, training: obj.TrainingCases, objective: obj
             if progress is not None:
                 progress(done, evaluations, best_merit)
         compensation, alternatives = ruled.values["compensation"], []
-        best_units = np.array([var.unit(best_point[var.name]) for var in names])
         for mode in space.COMPENSATION_ALTERNATIVES if choose_compensation else ():
             if mode == compensation:
                 continue
-            _, (alt,) = evaluate([best_units], {"compensation": mode})
+            (alt,) = evaluate_points([best_point], {"compensation": mode})
             j = obj.merit(alt, reference, objective)
             alternatives.append({"compensation": mode, "merit": j, "figures": alt.figures(), "bins": alt.bins})
             if j < best_merit:
