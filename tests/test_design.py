@@ -103,10 +103,10 @@ def test_torque_pi_places_the_drivetrain_poles(plant):
 
 
 # -------------------------------------------------------------- objective
-def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0, speed_std=0.05, shaft=2e6):
+def _case(v, power, tower, travel, overspeed=0.1, tilt=0.05, failed=0.0, speed_std=0.05, shaft=2e6, thrust=5e5):
     return {"wind_speed": v, "seed": 1, "power_mean": power, "tower_del": tower, "pitch_travel": travel,
             "seconds": 100.0, "overspeed": overspeed, "platform_pitch_max": tilt, "failed": failed,
-            "speed_std": speed_std, "shaft_del": shaft}
+            "speed_std": speed_std, "shaft_del": shaft, "thrust_del": thrust}
 
 
 def test_aggregate_weights_bins_and_merit_counts_each_term():
@@ -130,6 +130,17 @@ def test_aggregate_weights_bins_and_merit_counts_each_term():
     rougher = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, shaft=2.2e6), _case(12.0, 1.5e7, 6e7, 3.0, shaft=1.1e6)],
                             speeds, o)
     assert obj.merit(rougher, ref, o) == pytest.approx((o.shaft_del_weight + o.constraint_weight) * 10.0)
+    # the thrust DEL (m = 10, the blade-root bound's stand-in) is a bound alone: below the reference's it buys
+    # nothing, above it costs steeply
+    assert ref.thrust_del == pytest.approx(5e5)
+    lighter = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, thrust=4e5),
+                             _case(12.0, 1.5e7, 6e7, 3.0, shaft=1e6, thrust=4e5)], speeds, o)
+    assert lighter.thrust_del == pytest.approx(4e5) and obj.merit(lighter, ref, o) == 0.0
+    heavier = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0, shaft=1e6, thrust=6e5)],
+                            speeds, o)
+    w10 = (w[0] * 5e5 ** 10 + w[1] * 6e5 ** 10) / w.sum()
+    assert heavier.thrust_del == pytest.approx(w10 ** 0.1)  # lifetime DEL with the blades' exponent
+    assert obj.merit(heavier, ref, o) == pytest.approx(o.constraint_weight * 100 * (w10 ** 0.1 / 5e5 - 1))
     # the peaks over the range are held steeply; each bin's peaks (and speed STD) mildly, averaged over the bins
     faster = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0, overspeed=0.21), _case(12.0, 1.5e7, 6e7, 3.0, shaft=1e6)],
                            speeds, o)
@@ -153,14 +164,15 @@ def test_aggregate_weights_bins_and_merit_counts_each_term():
 
 def test_the_bounds_are_held_a_margin_inside():
     """With the default 2 % margin the reference itself pays for every bound on an average it only touches:
-    steeply the shaft DEL and the travel over the range, mildly each bin's speed STD; the peaks get none."""
+    steeply the shaft and thrust DELs and the travel over the range, mildly each bin's speed STD; the peaks
+    get none."""
     o = obj.Objective(mean_wind=10.0)
     assert o.margin == 0.02
     speeds = [6.0, 12.0]
     ref = obj.aggregate([_case(6.0, 2e6, 4e7, 1.0), _case(12.0, 1.5e7, 6e7, 3.0)], speeds, o)
-    assert obj.merit(ref, ref, o) == pytest.approx((o.constraint_weight * 2 + o.soft_constraint_weight) * 100 * 0.02)
-    inside = obj.aggregate([_case(6.0, 2e6, 4e7, 0.97, speed_std=0.049, shaft=1.96e6),
-                            _case(12.0, 1.5e7, 6e7, 2.91, speed_std=0.049, shaft=1.96e6)], speeds, o)
+    assert obj.merit(ref, ref, o) == pytest.approx((o.constraint_weight * 3 + o.soft_constraint_weight) * 100 * 0.02)
+    inside = obj.aggregate([_case(6.0, 2e6, 4e7, 0.97, speed_std=0.049, shaft=1.96e6, thrust=4.9e5),
+                            _case(12.0, 1.5e7, 6e7, 2.91, speed_std=0.049, shaft=1.96e6, thrust=4.9e5)], speeds, o)
     j = obj.merit(inside, ref, o)
     assert j == pytest.approx(o.tower_del_weight * 0 + o.shaft_del_weight * 100 * (0.98 - 1)
                               + o.pitch_travel_weight * 100 * (0.97 - 1))

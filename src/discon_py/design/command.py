@@ -88,7 +88,7 @@ def design_file(plant_path: str | os.PathLike, output: str | os.PathLike, traini
         "objective": {**result.objective.to_dict(),
                       "definition": "J = -100 (E/E_R - 1) + tower_del_weight 100 (D/D_R - 1) "
                       "+ shaft_del_weight 100 (S/S_R - 1) + pitch_travel_weight 100 (T/T_R - 1) "
-                      "+ constraint_weight 100 [per-bin power, peaks, shaft DEL, pitch travel] "
+                      "+ constraint_weight 100 [per-bin power, peaks, shaft and thrust DELs, pitch travel] "
                       "+ soft_constraint_weight 100 mean over bins [peaks, speed STD], each bound held margin "
                       "inside, R the reference "
                       "(discon_py.design.objective)"},
