@@ -94,6 +94,11 @@ def _cmd_init(args: argparse.Namespace) -> int:
     return cli_init(args)
 
 
+def _cmd_select(args: argparse.Namespace) -> int:
+    from .design.selection import cli_select
+    return cli_select(args)
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from .openfast.validation import cli_validate
     return cli_validate(args)
@@ -327,6 +332,12 @@ def build_parser() -> argparse.ArgumentParser:
                         "among pitch, torque and dual) or one mode, searched with it (default auto)")
     p.add_argument("--no-progress", action="store_true", help="no progress lines")
     p.set_defaults(func=_cmd_init)
+
+    p = sub.add_parser("select", help="the designed controller of the lowest design objective in OpenFAST: from a "
+                                      "dlc report of candidates and the model's ROSCO on training winds")
+    p.add_argument("report", help="the dlc report (dlc.json of discon-py dlc ... --rosco) of the candidates")
+    p.add_argument("-o", "--output", required=True, help="the chosen controller's parameter file to write")
+    p.set_defaults(func=_cmd_select)
 
     p = sub.add_parser("convert", help="convert a ROSCO DISCON.IN into a discon_py parameter file")
     p.add_argument("discon_in", help="the ROSCO DISCON.IN to convert")
