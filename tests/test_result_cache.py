@@ -192,11 +192,11 @@ def test_the_discon_py_controller_enters_as_the_library_reads_it(tmp_path, monke
     assert key(ps.replace(pitch_max=float(ps["pitch_max"]) * 0.9)) != base  # a law parameter
     assert key(ps.replace(log_enabled=True)) != base  # the library then writes its log
     assert key(ps.replace(tower_modal_mass=0.0)) == base  # the built-in simulator's alone
-    monkeypatch.setattr(rc, "package_sources_digest", lambda: "another discon_py")
+    monkeypatch.setattr(rc, "library_sources_digest", lambda: "another discon_py")
     assert key(ps) != base  # the Python the library runs
 
 
-def _fake_discon_py_build(folder: Path, step_object: str = "27b7") -> Path:
+def _fake_discon_py_build(folder: Path, step_changes: dict | None = None) -> Path:
     """A discon_py library and its build stamp in ``folder`` as :func:`discon_py.discon.build._build` writes
     them for this environment: the library's bytes hold where it was built, the stamp records the digest of
     the shipped sources built by ``sys.executable``."""
@@ -208,8 +208,8 @@ def _fake_discon_py_build(folder: Path, step_object: str = "27b7") -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     lib = folder / "libdiscon_py.so"
     lib.write_bytes(b"\x7fELF" + repr(build.search_paths(sys.executable)).encode() + sys.executable.encode())
-    step = {"sources": "b4eb", "object_sha256": step_object, "machine": "x86_64", "numba": "0.68.1",
-            "path": str(folder / "discon_py_step.o")}
+    step = {"sources": "b4eb", "object_sha256": "27b7", "machine": "x86_64", "numba": "0.68.1",
+            "path": str(folder / "discon_py_step.o"), **(step_changes or {})}
     digest = build.build_digest(build.c_sources(), sys.executable, step, cffi.__version__)
     stamp = lib.with_name(lib.name + ".build.json")
     stamp.write_text(json.dumps({"digest": digest, "python": sys.executable, "cffi": cffi.__version__,
@@ -220,8 +220,9 @@ def _fake_discon_py_build(folder: Path, step_object: str = "27b7") -> Path:
 
 def test_the_discon_py_library_enters_by_what_it_is_built_from_not_where(tmp_path, monkeypatch):
     """Two checkouts' discon_py libraries of the same sources differ in their bytes only by the checkout's
-    locations (the Python they start, where it finds discon_py): one key; another compiled step, other C
-    sources, a library replaced since its build or built by another Python: another key."""
+    locations (the Python they start, where it finds discon_py): one key, and one whatever the bytes of its
+    compiled step; a step compiled by another Numba, other C sources, a library replaced since its build or
+    built by another Python: another key."""
     import sys
 
     from discon_py.discon import build
@@ -247,7 +248,11 @@ def test_the_discon_py_library_enters_by_what_it_is_built_from_not_where(tmp_pat
     assert a_lib.read_bytes() != b_lib.read_bytes()
     assert rc.key_of(inputs(b_lib)) == rc.key_of(a)
 
-    _fake_discon_py_build(b_lib.parent, step_object="another compiled step")
+    # the step's object of other bytes for the same sources (Numba names functions by a counter of the
+    # compilations before, which a cleared cache changes): the same key; a step by another Numba: another
+    _fake_discon_py_build(b_lib.parent, {"object_sha256": "other bytes", "sources": "another package hash"})
+    assert rc.key_of(inputs(b_lib)) == rc.key_of(a)
+    _fake_discon_py_build(b_lib.parent, {"numba": "0.69.0"})
     assert rc.key_of(inputs(b_lib)) != rc.key_of(a)
     _fake_discon_py_build(b_lib.parent)
     assert rc.key_of(inputs(b_lib)) == rc.key_of(a)
@@ -263,9 +268,10 @@ def test_the_discon_py_library_enters_by_what_it_is_built_from_not_where(tmp_pat
     assert "build_stamp" in inputs(b_lib) and rc.key_of(inputs(b_lib)) != rc.key_of(a)
 
 
-def test_package_sources_digest_follows_the_sources():
-    assert rc.package_sources_digest() == rc.package_sources_digest()
-    assert len(rc.package_sources_digest()) == 64
+def test_library_sources_digest_is_the_closure_of_the_entry():
+    from discon_py.discon.library_sources import library_sources_digest
+    assert rc.library_sources_digest() == rc.library_sources_digest() == library_sources_digest()
+    assert len(rc.library_sources_digest()) == 64
 
 
 # --------------------------------------------------------------------------------- the store

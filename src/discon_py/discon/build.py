@@ -532,10 +532,11 @@ def portable_digest(path: str | os.PathLike | None = None) -> str | None:
     """SHA-256 of what the full library at ``path`` (default :func:`library_path`) is built from,
     without where it was built: :func:`build_digest` of the shipped C sources with the interpreter and
     the search paths of the building environment left out of the generated header and the start-up code,
-    and the compiled step without its object file's path (its SHA-256 stays).  Two checkouts' libraries of
+    and the compiled step by what it is compiled for (machine, CPU, Numba and llvmlite), without its
+    object's path, bytes or source hash.  Two checkouts' libraries of
     the same sources differ in their bytes only by those locations (the Python they start and where it
     finds discon_py, whose sources a caller accounts for by their bytes, e.g.
-    :func:`discon_py.openfast.result_cache.package_sources_digest`).
+    :func:`discon_py.openfast.result_cache.library_sources_digest`).
 
     None unless the library's stamp, written after it, records the :func:`build_digest` of the shipped
     sources built by this interpreter (``sys.executable``, or none recorded): a stale library, one
@@ -556,7 +557,12 @@ def portable_digest(path: str | os.PathLike | None = None) -> str | None:
     texts = c_sources()
     if stamp.get("digest") != build_digest(texts, python, step, cffi.__version__):
         return None
-    unplaced = {k: v for k, v in step.items() if k != "path"} if step is not None else None
+    # the step by what it is compiled for, not its bytes: its Python sources enter through the caller (the
+    # library's, discon_py.discon.library_sources), and Numba's object names a function by a counter of
+    # the compilations before it in the emitting process, so the same sources give other bytes after an
+    # edit elsewhere in the package cleared Numba's cache
+    unplaced = ({**{k: v for k, v in step.items() if k not in ("path", "object_sha256")}, "sources": ""}
+                if step is not None else None)
     return build_digest(texts, ANY_ENVIRONMENT, unplaced, cffi.__version__)
 
 

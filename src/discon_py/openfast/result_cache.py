@@ -26,8 +26,10 @@ What enters the key of an OpenFAST run (:func:`openfast_inputs`):
 * the output root name (OpenFAST names its outputs after it);
 * the controller (:func:`controller_inputs`): the library's bytes; for ROSCO,
   its DISCON.IN's bytes and those of every file it names (the Cp/Ct/Cq
-  table); for the discon_py library, the hash of every Python source of the
-  installed ``discon_py`` package (the library runs them), what the library
+  table); for the discon_py library, the hash of the Python sources it runs
+  (:mod:`discon_py.discon.library_sources`: the import closure of its entry
+  module; an edit of the simulator, the design or the dlc leaves its runs
+  valid), what the library
   reads of its parameter file (the packed record and the log settings;
   parameters only the built-in simulator reads, such as the tower's modal
   mass, do not change an OpenFAST run), and, in place of its bytes, which
@@ -177,15 +179,23 @@ def executable_fingerprint(path: str | os.PathLike) -> dict:
     return value
 
 
-def package_sources_digest() -> str:
-    """SHA-256 of every Python source of the installed ``discon_py`` package (relative name and bytes):
-    the code the discon_py library runs in its embedded interpreter."""
+def library_sources_digest() -> str:
+    """:func:`discon_py.discon.library_sources.library_sources_digest`: the Python the discon_py library runs
+    (the import closure of its entry module), remembered while no source file of the package changes."""
+    from ..discon.library_sources import library_sources_digest as digest
     root = Path(__file__).resolve().parents[1]
-    h = hashlib.sha256()
+    stats = []
     for p in sorted(root.rglob("*.py")):
-        h.update(str(p.relative_to(root)).encode() + b"\0")
-        h.update(_memo_digest(p).encode())
-    return h.hexdigest()
+        st = p.stat()
+        stats.append((str(p), st.st_mtime_ns, st.st_size))
+    key = tuple(stats)
+    if key not in _LIBRARY_SOURCES_MEMO:
+        _LIBRARY_SOURCES_MEMO.clear()
+        _LIBRARY_SOURCES_MEMO[key] = digest(root)
+    return _LIBRARY_SOURCES_MEMO[key]
+
+
+_LIBRARY_SOURCES_MEMO: dict[tuple, str] = {}
 
 
 def _named_files(text: str, base: Path) -> dict[str, Path]:
@@ -232,7 +242,7 @@ def controller_inputs(controller) -> dict:
         ps = controller.parameters
         out["record_sha256"] = controller_digest(ps)
         out["log"] = [bool(ps["log_enabled"]), int(ps["log_decimation"])]
-        out["package_sources"] = package_sources_digest()
+        out["library_sources"] = library_sources_digest()
         built_from = _portable_library_digest(library)
         if built_from is not None:  # its bytes and stamp hold where it was built: what it is built from instead
             out["library"] = {"built_from": built_from, "runs_with": _runtime_versions()}
