@@ -94,6 +94,11 @@ def _cmd_init(args: argparse.Namespace) -> int:
     return cli_init(args)
 
 
+def _cmd_vary(args: argparse.Namespace) -> int:
+    from .design.variants import cli_vary
+    return cli_vary(args)
+
+
 def _cmd_select(args: argparse.Namespace) -> int:
     from .design.selection import cli_select
     return cli_select(args)
@@ -332,6 +337,14 @@ def build_parser() -> argparse.ArgumentParser:
                         "among pitch, torque and dual) or one mode, searched with it (default auto)")
     p.add_argument("--no-progress", action="store_true", help="no progress lines")
     p.set_defaults(func=_cmd_init)
+
+    p = sub.add_parser("vary", help="a file of discon-py init made again at its chosen point with design variables "
+                                    "moved (a candidate for select)")
+    p.add_argument("params", help="the designed controller (discon-py init's file)")
+    p.add_argument("changes", nargs="+", metavar="NAME=VALUE",
+                   help="design variables and their values, e.g. ramp_start_ratio=1.0")
+    p.add_argument("-o", "--output", required=True, help="the parameter file to write")
+    p.set_defaults(func=_cmd_vary)
 
     p = sub.add_parser("select", help="the designed controller of the lowest design objective in OpenFAST: from a "
                                       "dlc report of candidates and the model's ROSCO on training winds")
