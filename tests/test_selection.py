@@ -36,6 +36,7 @@ def _candidate(tmp_path: Path, name: str) -> Path:
 
 
 def _report(tmp_path: Path, metrics: dict[str, dict[float, dict]], failed: tuple = ()) -> Path:
+    tmp_path.mkdir(parents=True, exist_ok=True)
     """A dlc.json with ROSCO and the candidates ``metrics`` (label -> speed -> metrics) at seed 7."""
     controllers = [{"label": "ROSCO", "kind": "rosco", "path": "DISCON.IN", "training_cases": []}]
     controllers += [{"label": k, "kind": "discon_py", "path": str(_candidate(tmp_path, k)), "training_cases": []}
@@ -139,3 +140,20 @@ def test_select_command(tmp_path, capsys):
     assert main(["select", str(tmp_path / "absent.json"), "-o", str(tmp_path / "u.yaml")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("discon-py select: error:") and "absent.json" in err
+
+
+def test_select_pools_the_candidates_of_reports_on_the_same_runs(tmp_path):
+    rosco = _grid()
+    first = _report(tmp_path / "a", {"ROSCO": rosco, "same": rosco})
+    calmer = {v: {**m, "del_tower": 0.9 * m["del_tower"]} for v, m in rosco.items()}
+    second = _report(tmp_path / "b", {"ROSCO": rosco, "calmer": calmer})
+    _, record = selection.choose([first, second], tmp_path / "out.yaml")
+    assert record["chosen"] == "calmer" and [c["label"] for c in record["candidates"]] == ["same", "calmer"]
+    assert len(record["reports"]) == 2
+    other = {v: {**m, "power_mean": 1.01 * m["power_mean"]} for v, m in rosco.items()}
+    third = _report(tmp_path / "c", {"ROSCO": other, "calmer2": calmer})
+    with pytest.raises(selection.SelectionError, match="its cases or its reference's runs differ"):
+        selection.choose([first, third], tmp_path / "out2.yaml")
+    again = _report(tmp_path / "d", {"ROSCO": rosco, "same": calmer})
+    with pytest.raises(selection.SelectionError, match="a second candidate named 'same'"):
+        selection.choose([first, again], tmp_path / "out3.yaml")

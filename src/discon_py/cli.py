@@ -346,9 +346,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, help="the parameter file to write")
     p.set_defaults(func=_cmd_vary)
 
-    p = sub.add_parser("select", help="the designed controller of the lowest design objective in OpenFAST: from a "
-                                      "dlc report of candidates and the model's ROSCO on training winds")
-    p.add_argument("report", help="the dlc report (dlc.json of discon-py dlc ... --rosco) of the candidates")
+    p = sub.add_parser("select", help="the designed controller of the lowest design objective in OpenFAST: from dlc "
+                                      "reports of candidates and the model's ROSCO on training winds")
+    p.add_argument("reports", nargs="+", metavar="DLC.json",
+                   help="dlc reports (dlc.json of discon-py dlc ... --rosco) of the candidates, on the same winds")
     p.add_argument("-o", "--output", required=True, help="the chosen controller's parameter file to write")
     p.set_defaults(func=_cmd_select)
 

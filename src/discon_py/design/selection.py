@@ -83,32 +83,53 @@ def evaluate(report: dict, objective: obj.Objective) -> tuple[str, dict[str, obj
     return reference, out, cases
 
 
-def choose(report_path: str | os.PathLike, output: str | os.PathLike,
-           objective: obj.Objective | None = None) -> tuple[Path, dict[str, Any]]:
-    """Write the dlc report's discon_py candidate of the lowest J against its reference to ``output``;
-    returns (the written path, the selection record of its provenance)."""
-    from ..params import parameter_file
-    report_path = Path(report_path)
+def _read(report_path: Path, objective: obj.Objective | None):
+    """(the report, the objective, :func:`evaluate`'s result) of one dlc.json."""
     try:
         report = json.loads(report_path.read_text())
         if objective is None:
             mean = ((report.get("summary") or {}).get("distribution") or {}).get("mean", obj.Objective.mean_wind)
             objective = obj.Objective(mean_wind=float(mean))
-        reference, evaluations, cases = evaluate(report, objective)
+        return report, objective, evaluate(report, objective)
     except (KeyError, TypeError, AttributeError, json.JSONDecodeError) as e:
         raise SelectionError(f"{report_path}: not a discon-py dlc report (dlc.json): {type(e).__name__}: {e}") from None
     except SelectionError as e:
         raise SelectionError(f"{report_path}: {e}") from None
-    candidates = [c for c in report["controllers"] if c["label"] != reference and c["kind"] == "discon_py"]
-    if not candidates:
+
+
+def choose(report_paths, output: str | os.PathLike,
+           objective: obj.Objective | None = None) -> tuple[Path, dict[str, Any]]:
+    """Write the discon_py candidate of the lowest J against the reference, among the candidates of one or
+    more dlc reports (paths) of the same cases and reference runs, to ``output``; returns (the written
+    path, the selection record of its provenance)."""
+    from ..params import parameter_file
+    paths = [Path(report_paths)] if isinstance(report_paths, (str, os.PathLike)) else [Path(p) for p in report_paths]
+    if not paths:
+        raise SelectionError("no dlc report to choose from")
+    listed, labels = [], set()
+    reference = cases = reference_figures = None
+    for report_path in paths:
+        report, objective, (ref, evaluations, here) = _read(report_path, objective)
+        if reference is None:
+            reference, cases, reference_figures = ref, here, evaluations[ref].figures()
+            reference_evaluation = evaluations[ref]
+        elif (ref, here) != (reference, cases) or any(
+                not math.isclose(v, reference_figures[k], rel_tol=1e-9) for k, v in evaluations[ref].figures().items()):
+            raise SelectionError(f"{report_path}: its cases or its reference's runs differ from {paths[0]}'s: "
+                                 "the reports must fly the same winds with the same reference")
+        for c in report["controllers"]:
+            if c["label"] == ref or c["kind"] != "discon_py":
+                continue
+            if c["label"] in labels:
+                raise SelectionError(f"{report_path}: a second candidate named {c['label']!r}")
+            labels.add(c["label"])
+            ev = evaluations[c["label"]]
+            figures = {("blade_root_del" if k == "thrust_del" else k): v for k, v in ev.figures().items()}
+            listed.append({"label": c["label"], "file": c["path"], "report": report_path,
+                           "merit": obj.merit(ev, reference_evaluation, objective),
+                           "figures": figures if not ev.failed else {}})
+    if not listed:
         raise SelectionError("the dlc report has no discon_py candidate beside the reference")
-    listed = []
-    for c in candidates:
-        ev = evaluations[c["label"]]
-        figures = {("blade_root_del" if k == "thrust_del" else k): v for k, v in ev.figures().items()}
-        listed.append({"label": c["label"], "file": c["path"],
-                       "merit": obj.merit(ev, evaluations[reference], objective),
-                       "figures": figures if not ev.failed else {}})
     best = min(listed, key=lambda c: c["merit"])
     if best["merit"] >= obj.FAILED:
         raise SelectionError("every candidate failed a case of the report")
@@ -121,9 +142,10 @@ def choose(report_path: str | os.PathLike, output: str | os.PathLike,
         provenance["plant"] = os.path.relpath((Path(best["file"]).resolve().parent / plant).resolve(), output.parent)
     for c in listed:
         c["file"] = os.path.relpath(Path(c["file"]).resolve(), output.parent)
-    record = {"rule": "the candidate of the lowest J in OpenFAST against the reference, on the report's "
+        c["report"] = os.path.relpath(c["report"].resolve(), output.parent)
+    record = {"rule": "the candidate of the lowest J in OpenFAST against the reference, on the reports' "
                       "winds (discon_py.design.selection)",
-              "report": os.path.relpath(report_path.resolve(), output.parent), "reference": reference,
+              "reports": [os.path.relpath(p.resolve(), output.parent) for p in paths], "reference": reference,
               "objective": objective.to_dict(), "cases": [[v, s] for v, s in cases],
               "candidates": listed, "chosen": best["label"]}
     provenance["selection"] = record
@@ -131,16 +153,16 @@ def choose(report_path: str | os.PathLike, output: str | os.PathLike,
         {"wind_speed": v, "seed": s, "use": SELECTION_USE} for v, s in cases]
     from .command import _plain
     ps = chosen.with_provenance(_plain(provenance))
-    ps.write(output, header=f"Controller chosen by `discon-py select` from {record['report']}: {best['label']}, "
-                            f"the lowest J in OpenFAST\n(provenance.selection; provenance.design: how "
-                            "`discon-py init` designed it; do not edit by hand)")
+    ps.write(output, header=f"Controller chosen by `discon-py select` from {', '.join(record['reports'])}: "
+                            f"{best['label']}, the lowest J in OpenFAST\n(provenance.selection; provenance.design: "
+                            "how `discon-py init` designed it; do not edit by hand)")
     return output, record
 
 
 def cli_select(args: argparse.Namespace) -> int:
     from ..errors import ParameterError, error_message
     try:
-        path, record = choose(args.report, args.output)
+        path, record = choose(args.reports, args.output)
     except (SelectionError, ParameterError, OSError, ValueError, KeyError) as e:
         print(error_message("select", e), file=sys.stderr)
         return 2
