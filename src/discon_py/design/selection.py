@@ -77,9 +77,9 @@ def evaluate(report: dict, objective: obj.Objective) -> tuple[str, dict[str, obj
             raise SelectionError(f"controller {label!r} was not flown on every case of the report")
         out[label] = obj.aggregate(mine, speeds, objective)
     if out[reference].failed:
-        bad = next(r for r in records if r["controller"] == reference and r.get("status", "ok") != "ok")
-        raise SelectionError(f"the reference {reference} failed at {bad['wind_speed']:g} m/s, seed {bad['seed']}: "
-                             f"{bad.get('status')}")
+        bad = next(c for c in out[reference].cases if c["failed"])
+        raise SelectionError(f"the reference {reference} failed at {bad['wind_speed']:g} m/s, seed {bad['seed']} "
+                             "(a failed run or a non-finite statistic)")
     return reference, out, cases
 
 
