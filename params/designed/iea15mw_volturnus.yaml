@@ -1,5 +1,5 @@
-# Controller designed by `discon-py init` on the plant iea15mw_volturnus.plant.yaml
-# (provenance.design: the objective, the training winds, every derived and chosen value, the optimizer's trace; do not edit by hand)
+# Controller chosen by `discon-py select` from ../../docs/results/dlc_iea15mw_selection/dlc.json, ../../docs/results/dlc_iea15mw_selection_ramp/dlc.json: iea15mw_volturnus_pitch_ramp10, the lowest J in OpenFAST
+# (provenance.selection; provenance.design: how `discon-py init` designed it; do not edit by hand)
 turbine: {name: IEA-15-240-RWT-UMaineSemi, rotor_radius: 120.97, hub_height: 150.00008534861206, gearbox_ratio: 1.0,
   rotor_inertia: 352383195.64544725, generator_inertia: 1836784.0, generator_efficiency: 0.95756, rated_rotor_speed: 0.79168,
   min_rotor_speed: 0.5236, rated_generator_torque: 19786800.0, rated_power: 15000000.0, rated_wind_speed: 10.575344362052814,
@@ -98,8 +98,8 @@ controller:
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0]
-    compensation_ramp_start: 9.736151963390785
-    compensation_ramp_end: 11.137975605545206
+    compensation_ramp_start: 10.575344362052814
+    compensation_ramp_end: 11.977168004207234
     input_filter_frequency: 0.27563008652801885
     input_filter_order: 2
     input_filter_damping: 0.7
@@ -197,6 +197,17 @@ provenance:
   - {wind_speed: 22.0, seed: 102, use: design (built-in simulator wind)}
   - {wind_speed: 24.0, seed: 101, use: design (built-in simulator wind)}
   - {wind_speed: 24.0, seed: 102, use: design (built-in simulator wind)}
+  - {wind_speed: 4.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 6.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 8.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 10.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 12.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 14.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 16.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 18.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 20.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 22.0, seed: 3001, use: selection (OpenFAST)}
+  - {wind_speed: 24.0, seed: 3001, use: selection (OpenFAST)}
   not_identified: []
   runs:
   - {run: held_sp0_000_pp0_000, key: a6676bf3674818361a355aae7716b81e798919a6f8d008ef7c016ebe45665e80,
@@ -381,9 +392,9 @@ provenance:
       torque_transition_ki: {value: -2489996.696884225, rule: pole placement of the region-2 drivetrain
           at omega_vs (0.75 v_rated)}
       tsr_reference_frequency: {value: 0.08384223726573181, rule: 'omega_vs: the torque loop''s bandwidth'}
-      compensation_ramp_start: {value: 9.736151963390785, rule: ramp_start_ratio x turbine.rated_wind_speed
+      compensation_ramp_start: {value: 10.575344362052814, rule: ramp_start_ratio x turbine.rated_wind_speed
           (chosen)}
-      compensation_ramp_end: {value: 11.137975605545206, rule: compensation_ramp_start + ramp_width_ratio
+      compensation_ramp_end: {value: 11.977168004207234, rule: compensation_ramp_start + ramp_width_ratio
           x turbine.rated_wind_speed (chosen)}
     chosen:
       omega_pi:
@@ -407,7 +418,7 @@ provenance:
         start: 0.85
         meaning: thrust limit / the steady curve's peak thrust
       ramp_start_ratio:
-        value: 0.9206463288634574
+        value: 1.0
         bounds: [0.7, 1.1]
         start: 0.9
         meaning: pitch compensation ramp start / rated wind speed
@@ -613,3 +624,57 @@ provenance:
       sigma: 0.14407688397626903, best_so_far: 36.565950732641184}
     - {generation: 30, evaluations: 301, best_merit: 54.82620542918227, median_merit: 178.75790407115912,
       sigma: 0.1284678340842373, best_so_far: 36.565950732641184}
+    variant:
+      of: iea15mw_volturnus_pitch.yaml
+      changes:
+        ramp_start_ratio: {from: 0.9206463288634574, to: 1.0}
+      rule: the source's chosen point with these variables moved (discon_py.design.variants)
+  selection:
+    rule: the candidate of the lowest J in OpenFAST against the reference, on the reports' winds (discon_py.design.selection)
+    reports: [../../docs/results/dlc_iea15mw_selection/dlc.json, ../../docs/results/dlc_iea15mw_selection_ramp/dlc.json]
+    reference: ROSCO
+    objective: {mean_wind: 10.0, tower_del_weight: 0.2, shaft_del_weight: 0.05, pitch_travel_weight: 0.02,
+      constraint_weight: 10.0, soft_constraint_weight: 3.0, bin_power_ratio_min: 1.0, pitch_travel_ratio_max: 1.0,
+      margin: 0.02, woehler_exponent: 4.0}
+    cases:
+    - [4.0, 3001]
+    - [6.0, 3001]
+    - [8.0, 3001]
+    - [10.0, 3001]
+    - [12.0, 3001]
+    - [14.0, 3001]
+    - [16.0, 3001]
+    - [18.0, 3001]
+    - [20.0, 3001]
+    - [22.0, 3001]
+    - [24.0, 3001]
+    candidates:
+    - label: iea15mw_volturnus
+      file: iea15mw_volturnus.yaml
+      report: ../../docs/results/dlc_iea15mw_selection/dlc.json
+      merit: 188.03021381484393
+      figures: {energy: 8914078.696469035, tower_del: 72240874.16580088, shaft_del: 1383953.5710603585,
+        blade_root_del: 29320250.678091053, pitch_travel_rate: 0.0016023136555431367, peak_overspeed: 0.2132693331678166,
+        peak_platform_pitch: 0.0946967519110509}
+    - label: iea15mw_volturnus_dual
+      file: ../../docs/results/dlc_iea15mw_compensation/iea15mw_volturnus_dual.yaml
+      report: ../../docs/results/dlc_iea15mw_selection/dlc.json
+      merit: 204.78271576076963
+      figures: {energy: 8911858.55665755, tower_del: 70423259.82326311, shaft_del: 1381148.6056252443,
+        blade_root_del: 29240069.24642219, pitch_travel_rate: 0.0016956064358186898, peak_overspeed: 0.23446406356060656,
+        peak_platform_pitch: 0.08808633736689442}
+    - label: iea15mw_volturnus_pitch_ramp10
+      file: candidates/iea15mw_volturnus_pitch_ramp10.yaml
+      report: ../../docs/results/dlc_iea15mw_selection_ramp/dlc.json
+      merit: 112.2070613150057
+      figures: {energy: 8949679.562453507, tower_del: 73260251.23569866, shaft_del: 1322091.398709535,
+        blade_root_del: 29392918.40138363, pitch_travel_rate: 0.0014083262620878461, peak_overspeed: 0.2132693331678166,
+        peak_platform_pitch: 0.09368694042592496}
+    - label: iea15mw_volturnus_pitch_ramp11
+      file: candidates/iea15mw_volturnus_pitch_ramp11.yaml
+      report: ../../docs/results/dlc_iea15mw_selection_ramp/dlc.json
+      merit: 186.59256041488777
+      figures: {energy: 8919004.479485974, tower_del: 82705881.2914315, shaft_del: 1349242.8895738535,
+        blade_root_del: 29456731.32817981, pitch_travel_rate: 0.001654752525201052, peak_overspeed: 0.2132693331678166,
+        peak_platform_pitch: 0.09611065720804246}
+    chosen: iea15mw_volturnus_pitch_ramp10
