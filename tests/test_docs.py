@@ -146,3 +146,27 @@ def test_dlc_results_page_is_the_commands_report():
     assert f"blade-root DEL {dual['del_blade_root']:.3f} against {pitch['del_blade_root']:.3f}" in page
     assert f"pitch travel {dual['pitch_travel']:.3f} against {pitch['pitch_travel']:.3f}" in page
     assert f"shaft DEL stays {dual['del_shaft']:.2f} times" in page
+
+def test_dlc_results_page_quotes_the_selection():
+    """The selection table of docs/results/dlc.md: each candidate's J is the shipped file's
+    provenance.selection, its ratios the selection reports' (dlc.json)."""
+    import json
+    import re
+
+    from discon_py.params.parameter_file import load
+    root = Path(__file__).resolve().parents[1]
+    page = (root / "docs" / "results" / "dlc.md").read_text()
+    selection = load(root / "params" / "designed" / "iea15mw_volturnus.yaml").provenance.raw["selection"]
+    ratios = {}
+    for report in ("dlc_iea15mw_selection", "dlc_iea15mw_selection_ramp"):
+        assert f"```{{include}} {report}/dlc.md" in page
+        ratios.update(json.loads((root / "docs" / "results" / report / "dlc.json").read_text())["summary"]["ratios"])
+    assert selection["chosen"] == "iea15mw_volturnus_pitch_ramp10"
+    for c in selection["candidates"]:
+        row = re.search(rf"^\| {c['label']} \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \|$",
+                        page, re.M)
+        assert row, c["label"]
+        assert float(row.group(1)) == pytest.approx(c["merit"], abs=0.05)
+        r = ratios[c["label"]]
+        expected = [r["energy"], r["del_tower"], r["del_blade_root"], r["del_shaft"], r["pitch_travel"]]
+        assert [float(row.group(k)) for k in range(2, 7)] == pytest.approx(expected, abs=5e-4)
