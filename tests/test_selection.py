@@ -15,7 +15,8 @@ from discon_py.params import parameter_file
 from discon_py.params.declarations import PARAMETERS
 
 ROOT = Path(__file__).resolve().parents[1]
-DESIGNED = ROOT / "params" / "designed" / "iea15mw_volturnus.yaml"
+DESIGNED = ROOT / "params" / "designed" / "candidates" / "iea15mw_volturnus_pitch.yaml"
+PLANT = ROOT / "params" / "designed" / "iea15mw_volturnus.plant.yaml"
 RATED = 0.79168
 
 
@@ -94,9 +95,12 @@ def test_select_writes_the_candidate_of_the_lowest_j(tmp_path):
     assert prov["selection"]["chosen"] == "calmer" and prov["selection"]["reference"] == "ROSCO"
     assert prov["selection"]["cases"] == [[6.0, 7], [12.0, 7]]
     assert {"blade_root_del", "tower_del"} <= set(record["candidates"][0]["figures"])
-    added = [c for c in prov["training_cases"] if c.get("use") == selection.SELECTION_USE]
-    assert [(c["wind_speed"], c["seed"]) for c in added] == [(6.0, 7), (12.0, 7)]
-    assert (out.parent / prov["plant"]).resolve() == (DESIGNED.parent / "iea15mw_volturnus.plant.yaml").resolve()
+    source_cases = parameter_file.load(tmp_path / "calmer.yaml").provenance.raw["training_cases"]
+    assert prov["training_cases"][:len(source_cases)] == source_cases
+    added = prov["training_cases"][len(source_cases):]
+    assert [(c["wind_speed"], c["seed"], c["use"]) for c in added] == [(6.0, 7, selection.SELECTION_USE),
+                                                                       (12.0, 7, selection.SELECTION_USE)]
+    assert (out.parent / prov["plant"]).resolve() == PLANT.resolve()
     # the winds of the selection are training for the written file: a dlc of them does not count them
     assert (6.0, 7) in {(c.wind_speed, c.seed) for c in written.provenance.training_cases}
 
