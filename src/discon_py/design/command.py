@@ -131,6 +131,13 @@ _RAMP_RULES = {"compensation_ramp_start": "ramp_start_ratio x turbine.rated_wind
                "m_beta_min": "the m_beta bound of the optimizer", "peak_shaving": "on: the thrust peak is shaved"}
 
 
+def relocated_plant(plant: str, source: str | os.PathLike, output: str | os.PathLike) -> str:
+    """A designed file's ``provenance.plant`` (relative to the file ``source``'s folder) as the same plant
+    file seen from the folder of ``output``, the file written from it (``vary``, ``select``)."""
+    target = (Path(source).resolve().parent / plant).resolve()
+    return os.path.relpath(target, Path(output).resolve().parent)
+
+
 def _plain(x):
     """YAML-safe builtins (numpy scalars and tuples made plain)."""
     import numpy as np

@@ -1,9 +1,9 @@
 """``discon-py select DLC.json -o FILE``: the choice among designed controllers by the design objective
 evaluated in OpenFAST.
 
-``discon-py init`` searches on the built-in simulator, which is fast but ranks some trades wrongly: flown
-on one TurbSim wind in both, the IEA 15 MW design's blade pitch compensation near rated costs twice the
-pitch travel in OpenFAST that it costs on the simulator (docs/results/dlc.md).  A search in OpenFAST is
+``discon-py init`` searches on the built-in simulator, which is fast but ranks some trades wrongly: at
+10 m/s the IEA 15 MW design's blade pitch compensation made it pitch 1.03 times as much as ROSCO on the
+simulator and 1.60 times as much in OpenFAST (docs/results/dlc.md).  A search in OpenFAST is
 what WEIS does, at hours a candidate; ``select`` spends OpenFAST only on the last step: ``discon-py dlc``
 flies a few candidates (``init``'s files, e.g. one per compensation mode) and the model's ROSCO on
 *training* winds, and ``select`` computes each candidate's J (:func:`.objective.merit`, the same objective
@@ -103,18 +103,19 @@ def choose(report_paths, output: str | os.PathLike,
     more dlc reports (paths) of the same cases and reference runs, to ``output``; returns (the written
     path, the selection record of its provenance)."""
     from ..params import parameter_file
+    from .command import _plain, relocated_plant
     paths = [Path(report_paths)] if isinstance(report_paths, (str, os.PathLike)) else [Path(p) for p in report_paths]
     if not paths:
         raise SelectionError("no dlc report to choose from")
     listed, labels = [], set()
-    reference = cases = reference_figures = None
+    reference = cases = reference_evaluation = None
     for report_path in paths:
         report, objective, (ref, evaluations, here) = _read(report_path, objective)
         if reference is None:
-            reference, cases, reference_figures = ref, here, evaluations[ref].figures()
-            reference_evaluation = evaluations[ref]
+            reference, cases, reference_evaluation = ref, here, evaluations[ref]
         elif (ref, here) != (reference, cases) or any(
-                not math.isclose(v, reference_figures[k], rel_tol=1e-9) for k, v in evaluations[ref].figures().items()):
+                not math.isclose(v, reference_evaluation.figures()[k], rel_tol=1e-9)
+                for k, v in evaluations[ref].figures().items()):
             raise SelectionError(f"{report_path}: its cases or its reference's runs differ from {paths[0]}'s: "
                                  "the reports must fly the same winds with the same reference")
         for c in report["controllers"]:
@@ -137,9 +138,8 @@ def choose(report_paths, output: str | os.PathLike,
     output = Path(output).resolve()
     output.parent.mkdir(parents=True, exist_ok=True)
     provenance = dict(chosen.provenance.raw)
-    plant = provenance.get("plant")
-    if isinstance(plant, str):  # kept pointing at the same plant file from the new folder
-        provenance["plant"] = os.path.relpath((Path(best["file"]).resolve().parent / plant).resolve(), output.parent)
+    if isinstance(provenance.get("plant"), str):  # kept pointing at the same plant file from the new folder
+        provenance["plant"] = relocated_plant(provenance["plant"], best["file"], output)
     for c in listed:
         c["file"] = os.path.relpath(Path(c["file"]).resolve(), output.parent)
         c["report"] = os.path.relpath(c["report"].resolve(), output.parent)
@@ -151,7 +151,6 @@ def choose(report_paths, output: str | os.PathLike,
     provenance["selection"] = record
     provenance["training_cases"] = list(provenance.get("training_cases", [])) + [
         {"wind_speed": v, "seed": s, "use": SELECTION_USE} for v, s in cases]
-    from .command import _plain
     ps = chosen.with_provenance(_plain(provenance))
     ps.write(output, header=f"Controller chosen by `discon-py select` from {', '.join(record['reports'])}: "
                             f"{best['label']}, the lowest J in OpenFAST\n(provenance.selection; provenance.design: "

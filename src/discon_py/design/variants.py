@@ -24,7 +24,7 @@ def vary(source: str | os.PathLike, output: str | os.PathLike, changes: dict[str
     from ..errors import ParameterError
     from ..params import parameter_file
     from . import space
-    from .command import _plain
+    from .command import _plain, relocated_plant
     source = Path(source).resolve()
     designed = parameter_file.load(source)
     raw = dict(designed.provenance.raw)
@@ -62,7 +62,7 @@ def vary(source: str | os.PathLike, output: str | os.PathLike, changes: dict[str
     design["variant"] = {"of": os.path.relpath(source, output.parent), "changes": moved,
                          "rule": "the source's chosen point with these variables moved (discon_py.design.variants)"}
     raw["design"] = design
-    raw["plant"] = os.path.relpath(plant, output.parent)
+    raw["plant"] = relocated_plant(raw["plant"], source, output)
     ps = final.with_provenance(_plain(raw))
     what = ", ".join(f"{k} {v['to']:g}" for k, v in moved.items()) or "no change"
     ps.write(output, header=f"Controller designed by `discon-py init` on the plant {raw['plant']}, made again by "
