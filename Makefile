@@ -46,16 +46,20 @@ plants: lib
 
 # the floating controllers (params/designed/): the plant identified from the OpenFAST model alone (its runs reused
 # from the result cache); for the IEA 15 MW a design per compensation mode (discon-py init on the built-in
-# simulator, params/designed/candidates/), both and the model's ROSCO flown in OpenFAST on the training seed 3001
-# (discon-py dlc), and the lowest design objective there kept (discon-py select)
+# simulator, params/designed/candidates/) and the pitch design with its compensation ramp from 1.0 and 1.1 times
+# rated (discon-py vary: rated and the variable's upper bound), all four and the model's ROSCO flown in OpenFAST on
+# the training seed 3001 (discon-py dlc), and the lowest design objective there kept (discon-py select)
 IEA15_MODEL = $$($(BIN)/python -c 'from discon_py.openfast import rosco_files; print(rosco_files.umaine_semi_model())')
 IEA22_MODEL = $$($(BIN)/python -c 'from discon_py.openfast.iea22 import iea22_semi_model; print(iea22_semi_model("build/iea22"))')
 IEA15_PLANT = params/designed/iea15mw_volturnus.plant.yaml
-IEA15_CANDIDATES = params/designed/candidates/iea15mw_volturnus_pitch.yaml params/designed/candidates/iea15mw_volturnus_dual.yaml
+IEA15 = params/designed/candidates/iea15mw_volturnus
+IEA15_CANDIDATES = $(IEA15)_pitch.yaml $(IEA15)_dual.yaml $(IEA15)_pitch_ramp10.yaml $(IEA15)_pitch_ramp11.yaml
 controllers: lib
 	$(BIN)/discon-py identify "$(IEA15_MODEL)" -o $(IEA15_PLANT) --data-dir params/designed/data
-	$(BIN)/discon-py init "$(IEA15_MODEL)" --plant $(IEA15_PLANT) --compensation pitch -o params/designed/candidates/iea15mw_volturnus_pitch.yaml
-	$(BIN)/discon-py init "$(IEA15_MODEL)" --plant $(IEA15_PLANT) --compensation dual -o params/designed/candidates/iea15mw_volturnus_dual.yaml
+	$(BIN)/discon-py init "$(IEA15_MODEL)" --plant $(IEA15_PLANT) --compensation pitch -o $(IEA15)_pitch.yaml
+	$(BIN)/discon-py init "$(IEA15_MODEL)" --plant $(IEA15_PLANT) --compensation dual -o $(IEA15)_dual.yaml
+	$(BIN)/discon-py vary $(IEA15)_pitch.yaml ramp_start_ratio=1.0 -o $(IEA15)_pitch_ramp10.yaml
+	$(BIN)/discon-py vary $(IEA15)_pitch.yaml ramp_start_ratio=1.1 -o $(IEA15)_pitch_ramp11.yaml
 	$(BIN)/discon-py dlc "$(IEA15_MODEL)" $(IEA15_CANDIDATES) --rosco --speeds 4:24:2 --seeds 3001 --tmax 400 \
 		--transient 100 --initial-conditions params/iea15mw_volturnus.yaml -o build/select/iea15mw_volturnus
 	$(BIN)/discon-py select build/select/iea15mw_volturnus/dlc.json -o params/designed/iea15mw_volturnus.yaml
