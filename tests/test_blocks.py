@@ -288,3 +288,54 @@ def test_cable_lengths_and_rates_consistent_and_clamped(usflowt, pitches):
         assert np.all(np.abs(rate) <= rec[P.cable_length_rate_max] * (1 + 1e-9))
         np.testing.assert_allclose(rate, (length - prev) / dt, rtol=1e-12, atol=1e-12)
         prev = length.copy()
+
+
+# ------------------------------------------------------- tower damping, pitch faults
+def _tower_damping_record(usflowt, gain, corner, limit):
+    return usflowt.replace(tower_damping_mode="pitch", tower_damping_integral_gain=gain,
+                           tower_damping_highpass_frequency=corner, tower_damping_integral_limit=limit).record()
+
+
+def test_tower_damping_integrates_the_acceleration_to_the_velocity(usflowt):
+    """Without high-pass and limit, beta_td = k_i times the integral of the acceleration (forward
+    rectangles from the second call): a sine acceleration gives k_i (1 - cos(w t)) / w."""
+    from discon_py.law.blocks import tower_damping
+    from discon_py.law.signals import I, N_INPUTS
+    rec = _tower_damping_record(usflowt, 0.3, 0.0, 1.0)
+    state, inputs, dt, w = new_state(), np.zeros(N_INPUTS), 0.001, 2 * math.pi / 28.0
+    tower_damping.initialise(rec, state, dt)
+    out = []
+    for k in range(int(20.0 / dt)):
+        inputs[I.time] = k * dt
+        inputs[I.tower_top_acceleration] = 0.07 * math.sin(w * k * dt)
+        out.append(tower_damping.step(rec, state, dt, inputs, k == 0))
+    t = np.arange(len(out)) * dt
+    np.testing.assert_allclose(out, 0.3 * 0.07 * (1 - np.cos(w * t)) / w, atol=2e-5)
+
+
+@settings(max_examples=60, deadline=None)
+@given(acc=st.lists(st.floats(-100.0, 100.0), min_size=2, max_size=60), gain=st.floats(-1e4, 1e4),
+       corner=st.floats(0.0, 10.0), limit=st.floats(0.0, 1.6))
+def test_tower_damping_pitch_stays_within_its_limit(usflowt, acc, gain, corner, limit):
+    from discon_py.law.blocks import tower_damping
+    from discon_py.law.signals import I, N_INPUTS
+    rec = _tower_damping_record(usflowt, gain, corner, limit)
+    state, inputs = new_state(), np.zeros(N_INPUTS)
+    tower_damping.initialise(rec, state, 0.0125)
+    for k, a in enumerate(acc):
+        inputs[I.time], inputs[I.tower_top_acceleration] = k * 0.0125, a
+        beta = tower_damping.step(rec, state, 0.0125, inputs, k == 0)
+        assert math.isfinite(beta) and abs(beta) <= limit
+    assert tower_damping.step(rec, state, 0.0125, inputs, True) == 0.0     # a first call integrates nothing
+
+
+def test_pitch_fault_lists_cover_only_the_blades_they_name(usflowt):
+    """Blades past the end of the offsets or stuck times have no fault; a stuck time is passed strictly."""
+    from discon_py.law.blocks import pitch_faults
+    rec = usflowt.replace(pitch_fault_mode="offsets", pitch_fault_offsets=[0.01, -0.02]).record()
+    assert [pitch_faults.offset(rec, k) for k in range(3)] == [0.01, -0.02, 0.0]
+    assert not pitch_faults.stuck(rec, 0, 1e9)
+    rec = usflowt.replace(pitch_fault_mode="stuck", pitch_fault_stuck_times=[5.0]).record()
+    assert [pitch_faults.stuck(rec, k, 5.0) for k in range(3)] == [False] * 3
+    assert [pitch_faults.stuck(rec, k, 5.0 + 1e-9) for k in range(3)] == [True, False, False]
+    assert pitch_faults.offset(rec, 0) == 0.0

@@ -140,6 +140,21 @@ def test_relation_pitch_limits(tmp_path):
     assert e.key == "actuators.pitch_max"
 
 
+@pytest.mark.parametrize("section,mode", [("ipc", "1p"), ("tower_damping", "pitch"), ("pitch_faults", "stuck")])
+def test_relation_per_blade_features_refuse_the_collective_actuator_model(tmp_path, section, mode):
+    def m(d):
+        d["controller"].setdefault(section, {})["mode"] = mode
+        d["controller"].setdefault("pitch_actuator", {})["model"] = "first_order"
+    e = bad(tmp_path, m)
+    assert e.key == "controller.pitch_actuator.model" and f"none with controller.{section}.mode on" in str(e)
+
+
+@pytest.mark.parametrize("values", [[0.1, 0.2, 0.3, 0.4], [2.0]])
+def test_pitch_fault_offsets_are_three_at_most_and_physical(tmp_path, values):
+    e = bad(tmp_path, lambda d: d["controller"].setdefault("pitch_faults", {}).update(mode="offsets", offsets=values))
+    assert e.key.startswith("controller.pitch_faults.offsets")
+
+
 def test_relation_cable_tension_range(tmp_path):
     e = bad(tmp_path, lambda d: d["actuators"].update(cable_pretension=2.0e7, cable_tension_max=1.5e7))
     assert e.key == "actuators.cable_tension_max" and "above actuators.cable_pretension (2e+07 N)" in str(e)

@@ -562,3 +562,83 @@ def test_built_library_ipc_and_flaps_agree_with_rosco(blade_files, tmp_path, cas
     law = run_discon_py(ps, seq)
     np.testing.assert_allclose(ours["blade_pitch"], law["blade_pitch"], rtol=0, atol=2e-7)
     np.testing.assert_allclose(ours["flap"], law["flap"], rtol=0, atol=2e-7)
+
+
+# ------------------------------------------------- tower damping, pitch faults
+#: ROSCO's NREL 5 MW file on the common feature set with its tower damper or a pitch actuator fault switched
+#: on; PF_Offsets / PF_TimeStuck are not in the file (ROSCO reads them only with PF_Mode 1 / 2): appended
+PER_BLADE_CASES = {
+    "tower_damping": ({"TD_Mode": "1", "FA_KI": "0.1", "FA_HPFCornerFreq": "0.1", "FA_IntSat": "0.02"}, ""),
+    "pitch_offsets": ({"PF_Mode": "1"}, "0.0  0.0349  -0.0175   ! PF_Offsets - pitch offsets of blades 1-3 [rad]\n"),
+    "pitch_stuck": ({"PF_Mode": "2"}, "9999.0  30.0  70.0   ! PF_TimeStuck - time blades 1-3 stick [s]\n"),
+}
+
+
+@pytest.fixture(scope="module")
+def per_blade_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("per_blade")
+    files = {}
+    for name, (changes, extra) in PER_BLADE_CASES.items():
+        path = write_discon_in(NREL, folder / name / "DISCON.IN", {**COMMON, **changes})
+        path.write_text(path.read_text() + extra)
+        files[name] = path
+    return files
+
+
+def _blade_spread(result) -> float:
+    return float(np.ptp(result["blade_pitch"][:, 1] - result["blade_pitch"][:, 0]))
+
+
+@pytest.mark.parametrize("sequence", ["steps", "turbulence"])
+@pytest.mark.parametrize("case", list(PER_BLADE_CASES))
+def test_tower_damping_and_pitch_fault_agreement(per_blade_files, tmp_path, case, sequence):
+    """ROSCO's tower damper (TD_Mode 1) and pitch actuator faults (PF_Mode 1: offsets unseen by the
+    controller; PF_Mode 2: blades stuck from a time on): every blade's command and the torque agree with
+    libdiscon.so through region changes, and each feature moves the commands it should."""
+    path = per_blade_files[case]
+    ps = convert.read(path)
+    seq = SEQUENCES[sequence](ps)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"{case}/{sequence}")
+    blades = ours["blade_pitch"]
+    t = seq[:, C["time"]]
+    if case == "tower_damping":
+        plain = run_discon_py(ps.replace(tower_damping_mode="none"), seq)
+        assert np.abs(blades[:, 0] - plain["blade_pitch"][:, 0]).max() > 0.005   # the damper acts
+        assert _blade_spread(ours) < 1e-12                         # the same pitch on every blade
+    elif case == "pitch_offsets":
+        np.testing.assert_allclose(blades[:, 1] - blades[:, 0], 0.0349, atol=2e-6)
+        np.testing.assert_allclose(blades[:, 2] - blades[:, 0], -0.0175, atol=2e-6)
+    else:
+        late = t > 70.0 + DT
+        assert np.ptp(blades[t > 30.0 + DT, 1]) == 0.0 and np.ptp(blades[late, 2]) == 0.0
+        assert np.ptp(blades[late, 0]) > 0.01                        # blade 1 still moves
+
+
+@pytest.mark.parametrize("case,change", [("tower_damping", {"tower_damping_integral_gain": 1.01}),
+                                         ("pitch_offsets", {"pitch_fault_offsets": [0.0, 0.0349 * 1.01, -0.0175]}),
+                                         ("pitch_stuck", {"pitch_fault_stuck_times": [9999.0, 30.5, 70.0]})])
+def test_tower_damping_and_pitch_fault_agreement_fails_beyond_tolerance(per_blade_files, tmp_path, case, change):
+    """A 1 % change of the damper gain or of an offset, or a blade stuck half a second later, is far outside
+    the tolerances."""
+    path = per_blade_files[case]
+    ps = convert.read(path)
+    seq = turbulence_sequence(ps)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="pitch"):
+        assert_agree(ps, run_discon_py(ps.replace(**change), seq), theirs, f"changed {change}")
+
+
+def test_built_library_pitch_faults_agree_with_rosco(per_blade_files, tmp_path):
+    """The built library, given the DISCON.IN as accINFILE, sends the faulted blade commands (42-45)."""
+    library = built_library()
+    if library is None:
+        pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
+    path = per_blade_files["pitch_offsets"]
+    ps = convert.read(path)
+    seq = turbulence_sequence(ps)
+    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
+    assert np.all(ours["fail"] == 0), ours["message"]
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "library pitch offsets")

@@ -210,11 +210,12 @@ def test_all_unsupported_settings_are_listed(tmp_path):
 
 FLAG_VALUES = {"IPC_ControlMode": [0, 1, 2, 3], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],
                "SS_Mode": [0, 1, 2], "PS_Mode": [0, 1], "SD_Mode": [0, 1], "Fl_Mode": [0, 1, 2],
-               "TD_Mode": [0, 1], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 1, 2],
-               "PA_Mode": [0, 1, 2, 3]}
+               "TD_Mode": [0, 1, 2], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 1, 2],
+               "PA_Mode": [0, 1, 2, 3], "PF_Mode": [0, 1, 3]}
 SUPPORTED_VALUES = {"IPC_ControlMode": {0, 1, 2}, "VS_ControlMode": {0, 1, 2, 3}, "PC_ControlMode": {1},
-                    "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0},
-                    "F_LPFType": {1, 2}, "VS_ConstPower": {0, 1}, "WE_Mode": {0, 1, 2}, "PA_Mode": {0, 1, 2}}
+                    "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0, 1},
+                    "F_LPFType": {1, 2}, "VS_ConstPower": {0, 1}, "WE_Mode": {0, 1, 2}, "PA_Mode": {0, 1, 2},
+                    "PF_Mode": {0, 1, 2}}
 TORQUE_LAWS = {0: "none", 1: "k_omega2_pi_transitions", 2: "tsr_tracking", 3: "tsr_tracking"}
 
 
@@ -225,10 +226,11 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
     tmp = tmp_path_factory.mktemp("flags")
     changes = {k: str(v) for k, v in flags.items()}
     changes.update({"F_LPFDamping": "0.7", "F_FlCornerFreq": "0.2 1.0"})
-    path = write(tmp, changes)
+    path = write(tmp, changes, extra="0.0  0.02  0.0   ! PF_Offsets - pitch offsets of blades 1-3 [rad]\n")
     bad = {k for k, v in flags.items() if v not in SUPPORTED_VALUES[k]}
-    if not bad and flags["IPC_ControlMode"] in (1, 2) and flags["PA_Mode"] in (1, 2):
-        bad.add("PA_Mode")          # no per-blade actuator model with IPC (checked after the flags)
+    per_blade = flags["IPC_ControlMode"] in (1, 2) or flags["TD_Mode"] == 1 or flags["PF_Mode"] == 1
+    if not bad and per_blade and flags["PA_Mode"] in (1, 2):
+        bad.add("PA_Mode")          # no per-blade actuator model with IPC, TD or PF (checked after the flags)
     if not bad:
         ps = convert.read(path)
         assert ps["pitch_compensation"] == (flags["Fl_Mode"] > 0)
@@ -237,6 +239,8 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
         assert ps["wind_estimator"] == ("hub_wind", "immersion_invariance", "extended_kalman")[flags["WE_Mode"]]
         assert ps["peak_shaving"] == (flags["PS_Mode"] == 1)
         assert ps["ipc_mode"] == ("none", "1p", "1p_2p")[flags["IPC_ControlMode"]]
+        assert ps["tower_damping_mode"] == ("none", "pitch")[flags["TD_Mode"]]
+        assert ps["pitch_fault_mode"] == ("none", "offsets")[flags["PF_Mode"]]
     else:
         with pytest.raises(ParameterError) as e:
             convert.read(path)

@@ -96,6 +96,15 @@ def check_inputs(params, inputs, needs_pitch, rate_source):
 
 
 @per_step
+def check_tower_acceleration(inputs):
+    """(fault, input index) for the tower-top fore-aft acceleration, read by the tower damping."""
+    f = _bad(inputs[I.tower_top_acceleration], _ACC)
+    if f != 0:
+        return f, _IN_TOWER_TOP_ACCELERATION
+    return 0, -1
+
+
+@per_step
 def check_generator_power(params, inputs):
     """(fault, input index) for the measured generator power, read only by the setpoint smoother."""
     f = _bad(inputs[I.generator_power], POWER_LIMIT_RATIO * params[P.rated_power])

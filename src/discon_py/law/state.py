@@ -105,6 +105,8 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("flap_integral", 3, "flap control: integral of the (negated) filtered moment, per blade (rad)"),
     ("flap_return_integral", 3, "flap control: integral driving each flap back to zero (rad)"),
     ("flap_angle", 3, "flap control: flap command of the last call, per blade (rad)"),
+    ("tower_damping_hpf", BIQUAD_SIZE, "tower damping: high-pass on the tower-top fore-aft acceleration"),
+    ("tower_damping_integral", 1, "tower damping: integral of the high-passed acceleration, its pitch (rad)"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

@@ -48,8 +48,11 @@ Individual pitch control (:mod:`discon_py.law.blocks.ipc`) adds each blade's
 pitch to the saturated, rate-limited collective command; each blade is then
 limited (minimum pitch with the hard IPC saturation, rate limit, pitch floor,
 rate limit again, as ROSCO), and the mean of the three blade commands is the
-"last pitch command" the next call reads.  Trailing-edge flaps
-(:mod:`discon_py.law.blocks.flaps`) run after the pitch.
+"last pitch command" the next call reads.  The tower fore-aft damping
+(:mod:`discon_py.law.blocks.tower_damping`) adds its pitch to every blade
+before that chain, and pitch actuator faults
+(:mod:`discon_py.law.blocks.pitch_faults`) act on what it sends.
+Trailing-edge flaps (:mod:`discon_py.law.blocks.flaps`) run after the pitch.
 """
 from __future__ import annotations
 
@@ -63,9 +66,11 @@ from .blocks import (
     ipc,
     peak_shaving,
     pitch_actuator,
+    pitch_faults,
     platform_rate,
     setpoint_smoother,
     torque_transitions,
+    tower_damping,
     tsr_tracking,
     wind_estimator,
 )
@@ -75,7 +80,13 @@ from .blocks.parallel_compensation import pitch_compensation, ramp as compensati
 from .blocks.pi_control import pi_step
 from .blocks.torque_control import base_torque, update_region
 from .faults import Fault
-from .input_checks import check_blade_inputs, check_estimator_inputs, check_generator_power, check_inputs
+from .input_checks import (
+    check_blade_inputs,
+    check_estimator_inputs,
+    check_generator_power,
+    check_inputs,
+    check_tower_acceleration,
+)
 from .jit import per_step, per_step_inline
 from .record_arrays import array_item, array_length
 from .signals import N_OUTPUTS, I, O
@@ -97,6 +108,7 @@ _NO_ACTUATOR_MODEL = enum_index("pitch_actuator_model", "none")
 _FIRST_CALL_HOLD = enum_index("first_call", "hold")
 _IPC_OFF = enum_index("ipc_mode", "none")
 _FLAPS_OFF = enum_index("flap_mode", "none")
+_TOWER_DAMPING_OFF = enum_index("tower_damping_mode", "none")
 _IPC_HARD_MINIMUM = enum_index("ipc_saturation", "minimum_pitch")
 _Y1 = filters.Y1
 
@@ -127,8 +139,12 @@ def _rosco_features(params):
 
 @per_step
 def _blade_features(params):
-    """(individual pitch control, trailing-edge flap control)."""
-    return int(params[P.ipc_mode]) != _IPC_OFF, int(params[P.flap_mode]) != _FLAPS_OFF
+    """(individual pitch control, trailing-edge flap control, tower damping, per-blade pitch chain): IPC,
+    the tower damping and the pitch faults each need the blades' own limits and memories."""
+    use_ipc = int(params[P.ipc_mode]) != _IPC_OFF
+    use_tower_damping = int(params[P.tower_damping_mode]) != _TOWER_DAMPING_OFF
+    per_blade = use_ipc or use_tower_damping or int(params[P.pitch_fault_mode]) != pitch_faults.NONE
+    return use_ipc, int(params[P.flap_mode]) != _FLAPS_OFF, use_tower_damping, per_blade
 
 
 @per_step
@@ -185,6 +201,7 @@ def initialise(params, state, inputs):
         state[S.blade_pitch_sent + k] = pitch
     ipc.initialise(params, state, dt)
     flaps.initialise(params, state, dt)
+    tower_damping.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -257,10 +274,10 @@ def advance(params, state, inputs, outputs, last_outputs):
     fast as a single body); what one block hands the next is named."""
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
     use_estimator, use_peak_shaving, use_actuator, reads_power = _rosco_features(params)
-    use_ipc, use_flaps = _blade_features(params)
+    use_ipc, use_flaps, use_tower_damping, per_blade = _blade_features(params)
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
-                                use_estimator, use_ipc or use_flaps, use_ipc)
+                                use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -273,6 +290,7 @@ def advance(params, state, inputs, outputs, last_outputs):
     use_smoother = params[P.setpoint_smoother] != 0.0
 
     speed, rate, wind_filtered = _measurements(params, state, inputs, dt, rate_source, use_estimator, first_call)
+    beta_td = tower_damping.step(params, state, dt, inputs, first_call) if use_tower_damping else 0.0
     k, w, kp, ki = _scheduled_gains(params, state)
     pitch_min = state[S.min_pitch]  # the last call's (raised by peak shaving), as ROSCO's PI limits
     pitch_max = params[P.pitch_max]
@@ -284,9 +302,9 @@ def advance(params, state, inputs, outputs, last_outputs):
     beta_c = _pitch_compensation(params, k, w, rate, wind_filtered, pitch_comp and not shutdown and not hold)
     pitch_pi, pitch, lower = _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
                                                wind_filtered, pitch_min, pitch_max, use_peak_shaving,
-                                               use_actuator, use_ipc, shutdown, hold)
-    pitch = _blade_pitch(params, state, dt, inputs, outputs, pitch, lower, pitch_min, pitch_max, use_ipc,
-                         shutdown, hold, first_call)
+                                               use_actuator, per_blade, shutdown, hold)
+    pitch = _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max,
+                         use_ipc, per_blade, beta_td, shutdown, hold, first_call)
     state[S.pitch_command] = pitch
     _flap_commands(params, state, dt, inputs, outputs, use_flaps, first_call)
 
@@ -310,7 +328,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
 @per_step_inline
 def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power, use_estimator, reads_blades,
-                 use_ipc):
+                 use_ipc, reads_tower):
     """(fault, input) of the first input the step would read that is bad
     (:mod:`discon_py.law.input_checks`), or a time step that changed or a time
     that went back since the last call; (0, -1) when every input is valid."""
@@ -321,6 +339,8 @@ def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power
         fault, which = check_estimator_inputs(params, inputs)
     if fault == 0 and reads_blades:
         fault, which = check_blade_inputs(params, inputs, use_ipc)
+    if fault == 0 and reads_tower:
+        fault, which = check_tower_acceleration(inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
@@ -424,7 +444,7 @@ def _pitch_compensation(params, k, w, rate, wind_filtered, active):
 
 @per_step_inline
 def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c, wind_filtered, pitch_min,
-                      pitch_max, use_peak_shaving, use_actuator, use_ipc, shutdown, hold):
+                      pitch_max, use_peak_shaving, use_actuator, per_blade, shutdown, hold):
     """(PI output, collective pitch command, lower pitch limit): the PI on
     e = omega_ref - omega_f within [pitch_min, pitch_max], plus beta_c before
     the saturation at the lower limit (pitch_min, raised by peak shaving) and
@@ -443,7 +463,7 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
     if use_actuator:
         command = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
         pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command])
-    elif use_ipc:
+    elif per_blade:
         pitch = rate_limit(target, state[S.pitch_collective], params[P.pitch_rate_max], dt)
     else:
         pitch = rate_limit(target, state[S.pitch_command], params[P.pitch_rate_max], dt)
@@ -451,20 +471,25 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
 
 
 @per_step_inline
-def _blade_pitch(params, state, dt, inputs, outputs, pitch, lower, pitch_min, pitch_max, use_ipc, shutdown, hold,
-                 first_call):
+def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max, use_ipc,
+                 per_blade, beta_td, shutdown, hold, first_call):
     """Each blade's command, written to the outputs; returns the pitch command
-    the next call reads.  Without IPC every blade takes the collective command.
-    With IPC (:mod:`discon_py.law.blocks.ipc`) each blade is the collective
-    command plus its IPC pitch, limited per blade (minimum pitch with the hard
-    IPC saturation, rate limit, pitch floor, rate limit again, as ROSCO), and
-    the mean of the three is returned."""
-    if not use_ipc:
+    the next call reads.  Without a per-blade feature every blade takes the
+    collective command.  With IPC (:mod:`discon_py.law.blocks.ipc`), the tower
+    damping (:mod:`discon_py.law.blocks.tower_damping`) or pitch faults
+    (:mod:`discon_py.law.blocks.pitch_faults`) each blade is the collective
+    command plus the tower damping's pitch, saturated, plus its IPC pitch,
+    limited per blade (minimum pitch with the hard IPC saturation, rate limit,
+    pitch floor, rate limit again, as ROSCO), then faulted; the mean of the
+    three as the controller reads them back (without the fault offsets, with
+    a stuck blade's angle) is returned."""
+    if not per_blade:
         for blade_number in range(3):
             outputs[O.blade_pitch_command_1 + blade_number] = pitch
         return pitch
-    ipc.step(params, state, dt, inputs, state[S.rotor_speed_lpf + _Y1], state[S.wind_estimate],
-             state[S.pitch_command], pitch_min, first_call)
+    if use_ipc:
+        ipc.step(params, state, dt, inputs, state[S.rotor_speed_lpf + _Y1], state[S.wind_estimate],
+                 state[S.pitch_command], pitch_min, first_call)
     state[S.pitch_collective] = pitch
     total = 0.0
     for blade_number in range(3):
@@ -472,8 +497,8 @@ def _blade_pitch(params, state, dt, inputs, outputs, pitch, lower, pitch_min, pi
             blade = pitch
             state[S.blade_pitch_limited + blade_number] = blade
         else:
-            blade = saturate(pitch, lower, pitch_max)
-            if not shutdown:
+            blade = saturate(pitch if shutdown else pitch + beta_td, lower, pitch_max)
+            if use_ipc and not shutdown:
                 blade += state[S.ipc_pitch + blade_number]
             if int(params[P.ipc_saturation]) == _IPC_HARD_MINIMUM:
                 blade = saturate(blade, lower, pitch_max)
@@ -482,8 +507,11 @@ def _blade_pitch(params, state, dt, inputs, outputs, pitch, lower, pitch_min, pi
             blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
             blade = rate_limit(blade, state[S.blade_pitch_sent + blade_number], params[P.pitch_rate_max], dt)
         state[S.blade_pitch_sent + blade_number] = blade
-        outputs[O.blade_pitch_command_1 + blade_number] = blade
-        total += blade
+        read_back = blade
+        if pitch_faults.stuck(params, blade_number, inputs[I.time]):
+            read_back = pitch if first_call else last_outputs[O.blade_pitch_command_1 + blade_number]
+        outputs[O.blade_pitch_command_1 + blade_number] = read_back + pitch_faults.offset(params, blade_number)
+        total += read_back
     return total / 3.0  # the mean: what the schedule, the estimator and the regions read next call
 
 

@@ -558,6 +558,31 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("controller.flaps", "moment_notch", "bool", "-",
        "also pass the root moments through the generator speed notch (controller.speed_filter.notch_*), after "
        "the high-pass, as ROSCO 2.10 does with one generator speed notch", False, name_="flap_moment_notch"),
+    # --------------------------------------------------- tower fore-aft damping
+    _p("controller.tower_damping", "mode", "enum", "-",
+       "tower fore-aft damping: off, or the integral of the high-passed tower-top fore-aft acceleration added "
+       "to every blade's pitch (ROSCO TD_Mode 0, 1)", "none", choices=("none", "pitch"),
+       name_="tower_damping_mode"),
+    _p("controller.tower_damping", "integral_gain", "float", "rad s/m",
+       "gain on the integrated acceleration, pitch per tower-top fore-aft velocity (ROSCO FA_KI)", 0.0,
+       minimum=-PITCH_GAIN_MAX, maximum=PITCH_GAIN_MAX, name_="tower_damping_integral_gain"),
+    _nonneg("controller.tower_damping", "highpass_frequency", "rad/s",
+            "corner of the first-order high-pass on the acceleration (ROSCO FA_HPFCornerFreq; 0 = off)", 0.0,
+            name_="tower_damping_highpass_frequency"),
+    _nonneg("controller.tower_damping", "integral_limit", "rad",
+            "largest pitch the damping adds either way (ROSCO FA_IntSat)", 0.0, maximum=1.6,
+            name_="tower_damping_integral_limit"),
+    # ------------------------------------------------------ pitch actuator faults
+    _p("controller.pitch_faults", "mode", "enum", "-",
+       "pitch actuator faults injected into the sent commands: none, a constant offset on each blade, or "
+       "each blade stuck from a time on (ROSCO PF_Mode 0, 1, 2)", "none", choices=("none", "offsets", "stuck"),
+       name_="pitch_fault_mode"),
+    _p("controller.pitch_faults", "offsets", "array", "rad",
+       "offset added to blade 1, 2, 3's sent command, unseen by the controller (ROSCO PF_Offsets); blades "
+       "not listed have none", [], capacity=3, minimum=-1.6, maximum=1.6, name_="pitch_fault_offsets"),
+    _p("controller.pitch_faults", "stuck_times", "array", "s",
+       "time after which blade 1, 2, 3 stays at its last command (ROSCO PF_TimeStuck); blades not listed "
+       "never stick", [], capacity=3, minimum=0.0, maximum=1e9, name_="pitch_fault_stuck_times"),
     # -------------------------------------------------------- initialisation
     _p("controller.initialisation", "first_call", "enum", "-",
        "first call: initialise to steady state and run a full step, or hold: return the measured blade pitch "

@@ -364,10 +364,12 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
         raise ParameterError(source, "controller.schedule.compensation_ramp_end",
                              f"a value >= controller.schedule.compensation_ramp_start "
                              f"({v['compensation_ramp_start']})", v["compensation_ramp_end"])
-    if v["ipc_mode"] != "none" and v["pitch_actuator_model"] != "none":
-        raise ParameterError(source, "controller.pitch_actuator.model",
-                             "none with controller.ipc.mode on (the actuator model runs on the collective command; "
-                             "one per blade is not implemented)", v["pitch_actuator_model"])
+    for mode, key in (("ipc_mode", "controller.ipc.mode"), ("tower_damping_mode", "controller.tower_damping.mode"),
+                      ("pitch_fault_mode", "controller.pitch_faults.mode")):
+        if v[mode] != "none" and v["pitch_actuator_model"] != "none":
+            raise ParameterError(source, "controller.pitch_actuator.model",
+                                 f"none with {key} on (the actuator model runs on the collective command; "
+                                 "one per blade is not implemented)", v["pitch_actuator_model"])
     if v["torque_min"] >= v["rated_generator_torque"]:
         raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
                              v["torque_min"])

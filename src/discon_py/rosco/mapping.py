@@ -36,6 +36,10 @@ Mapping (ROSCO key -> discon_py parameter)
   ``Flp_MaxPit``, ``F_FlpCornerFreq`` and, with one generator speed notch,
   that notch on the moments (ROSCO's behaviour); ``Flp_Mode`` 1 / 3, a
   non-zero ``Flp_Angle`` and ``F_GenSpdNotch_N`` > 1 are refused;
+* ``TD_Mode`` 1 -> ``controller.tower_damping`` with ``FA_KI``,
+  ``FA_HPFCornerFreq``, ``FA_IntSat``; ``PF_Mode`` 1 / 2 ->
+  ``controller.pitch_faults`` with ``PF_Offsets`` / ``PF_TimeStuck``
+  (both refused with ``PA_Mode`` > 0, as IPC);
 * ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
   ``PerfFileName`` (relative to the DISCON.IN) -> rotor radius, gearbox
   ratio, rotor inertia (``WE_Jtot`` minus the generator's share), air density,
@@ -81,9 +85,7 @@ UNSUPPORTED_FLAGS = {
     "PRC_Mode": "power reference tracking",
     "SU_Mode": "the start-up procedure",
     "SD_Mode": "the shutdown procedure",
-    "TD_Mode": "tower fore-aft damping",
     "TRA_Mode": "tower resonance avoidance",
-    "PF_Mode": "pitch actuator faults",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
     "ZMQ_Mode": "the ZeroMQ interface: an outside program",
@@ -229,6 +231,8 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_floating_feedback(d, flags, mp, notches)
     _map_ipc(d, flags, mp)
     _map_flaps(d, flags, mp, notches)
+    _map_tower_damping(d, flags, mp)
+    _map_pitch_faults(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
     return mp
@@ -489,10 +493,7 @@ def _map_ipc(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
     ipc_mode = flags["IPC_ControlMode"]
     put("controller.ipc.mode", ("none", "1p", "1p_2p")[ipc_mode], "IPC_ControlMode")
     if ipc_mode > 0:
-        pa = flags["PA_Mode"]
-        if pa > 0:
-            raise d.error("PA_Mode", "0 with IPC_ControlMode > 0 (the pitch actuator model per blade is not "
-                          "implemented by discon_py)", pa)
+        _refuse_actuator_model(d, flags, "IPC_ControlMode")
         ramp = d.array("IPC_Vramp", 2)
         if ramp[1] < ramp[0]:
             raise d.error("IPC_Vramp", "an increasing pair of wind speeds (m/s)", ramp)
@@ -542,6 +543,40 @@ def _map_flaps(d: DisconIn, flags: dict[str, int], mp: Mapping, notches: _Notche
         corner = d.array("F_FlpCornerFreq", 2)
         put("controller.flaps.lowpass_frequency", corner[0], "F_FlpCornerFreq")
         put("controller.flaps.lowpass_damping", corner[1], "F_FlpCornerFreq")
+
+
+def _refuse_actuator_model(d: DisconIn, flags: dict[str, int], key: str) -> None:
+    """A per-blade pitch feature (IPC, the tower damper, the pitch faults) with a pitch actuator model:
+    ROSCO runs one model per blade, discon_py one on the collective command."""
+    if flags["PA_Mode"] > 0:
+        raise d.error("PA_Mode", f"0 with {key} > 0 (the pitch actuator model per blade is not "
+                      "implemented by discon_py)", flags["PA_Mode"])
+
+
+def _map_tower_damping(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """The tower fore-aft damper (TD_Mode 1: FA_KI, FA_HPFCornerFreq, FA_IntSat)."""
+    mode = flags["TD_Mode"]
+    mp.put("controller.tower_damping.mode", ("none", "pitch")[mode], "TD_Mode")
+    if mode > 0:
+        _refuse_actuator_model(d, flags, "TD_Mode")
+        mp.put("controller.tower_damping.integral_gain", d.number("FA_KI", expected="the damper gain (rad s/m)"),
+               "FA_KI")
+        mp.put("controller.tower_damping.highpass_frequency",
+               d.number("FA_HPFCornerFreq", expected="the high-pass corner (rad/s)"), "FA_HPFCornerFreq")
+        mp.put("controller.tower_damping.integral_limit", d.number("FA_IntSat", expected="the damper limit (rad)"),
+               "FA_IntSat")
+
+
+def _map_pitch_faults(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Pitch actuator faults (PF_Mode 1: PF_Offsets; 2: PF_TimeStuck; three values each)."""
+    mode = flags["PF_Mode"]
+    mp.put("controller.pitch_faults.mode", ("none", "offsets", "stuck")[mode], "PF_Mode")
+    if mode > 0:
+        _refuse_actuator_model(d, flags, "PF_Mode")
+    if mode == 1:
+        mp.put("controller.pitch_faults.offsets", d.array("PF_Offsets", 3), "PF_Offsets")
+    elif mode == 2:
+        mp.put("controller.pitch_faults.stuck_times", d.array("PF_TimeStuck", 3), "PF_TimeStuck")
 
 
 def _notch_indices(d: DisconIn, key: str, n: int, n_notch: int) -> list[int]:
@@ -687,6 +722,8 @@ _FLAG_CHOICES = {
     "Fl_Mode": ((0, 1, 2), "0, 1 or 2 (no floating feedback, nacelle velocity, nacelle pitch rate)"),
     "WE_Mode": ((0, 1, 2), "0, 1 or 2"),
     "IPC_ControlMode": ((0, 1, 2), "0, 1 or 2 (no individual pitch control, 1P, 1P and 2P)"),
+    "TD_Mode": ((0, 1), "0 or 1 (no tower damper, or the integrated fore-aft acceleration on pitch)"),
+    "PF_Mode": ((0, 1, 2), "0, 1 or 2 (no pitch faults, constant offsets, blades stuck from a time on)"),
     "Flp_Mode": ((0, 2), "0 or 2 (no flap control, or proportional-integral flap control on the root moments; "
                          "the steady (1) and cyclic (3) flap modes are not implemented by discon_py)"),
 }
