@@ -155,22 +155,22 @@ def test_constant_power_does_not_brake_a_slow_rotor(usflowt):
     at_rated = rec[P.rated_mechanical_power] / rated_speed  # = rated torque up to the file's rounding
     assert at_rated == pytest.approx(rated_torque, rel=1e-3)
     for ratio in (0.05, 0.3, 0.7, 0.95, 1.0):
-        assert torque_control.base_torque(rec, 1.0, ratio * rated_speed) == pytest.approx(at_rated, rel=1e-12)
-    assert torque_control.base_torque(rec, 1.0, 1.1 * rated_speed) == pytest.approx(
+        assert torque_control.base_torque(rec, 1.0, ratio * rated_speed, 1.0) == pytest.approx(at_rated, rel=1e-12)
+    assert torque_control.base_torque(rec, 1.0, 1.1 * rated_speed, 1.0) == pytest.approx(
         rec[P.rated_mechanical_power] / (1.1 * rated_speed))
 
 
 def test_torque_law_regions(usflowt):
     rec = usflowt.record()
     k = rec[P.k_omega2]
-    assert torque_control.base_torque(rec, 0.0, 30.0) == pytest.approx(k * 900.0)
-    assert torque_control.base_torque(rec, 0.0, 60.0) == rec[P.rated_generator_torque]   # k w^2 capped at rated
-    assert torque_control.base_torque(rec, 1.0, 40.0) == rec[P.rated_generator_torque]
+    assert torque_control.base_torque(rec, 0.0, 30.0, 1.0) == pytest.approx(k * 900.0)
+    assert torque_control.base_torque(rec, 0.0, 60.0, 1.0) == rec[P.rated_generator_torque]   # k w^2 capped at rated
+    assert torque_control.base_torque(rec, 1.0, 40.0, 1.0) == rec[P.rated_generator_torque]
     cp = usflowt.replace(region3_mode="constant_power").record()
     w_r = cp[P.rated_generator_speed]
-    assert torque_control.base_torque(cp, 1.0, 1.1 * w_r) == pytest.approx(cp[P.rated_mechanical_power] / (1.1 * w_r))
+    assert torque_control.base_torque(cp, 1.0, 1.1 * w_r, 1.0) == pytest.approx(cp[P.rated_mechanical_power] / (1.1 * w_r))
     # below rated speed constant power holds rated torque instead of braking harder (issue 14)
-    assert torque_control.base_torque(cp, 1.0, 0.8 * w_r) == pytest.approx(cp[P.rated_mechanical_power] / w_r)
+    assert torque_control.base_torque(cp, 1.0, 0.8 * w_r, 1.0) == pytest.approx(cp[P.rated_mechanical_power] / w_r)
 
 
 # --------------------------------------------------------------- ballast

@@ -138,14 +138,14 @@ def test_setpoint_smoother_shift_and_references(nrel):
     setpoint_smoother.initialise(rec, state, DT, 0.8 * ps["rated_power"])
     beta, power = 0.2, 0.8 * ps["rated_power"]
     for k in range(4000):                                # 50 s, many time constants
-        setpoint_smoother.update(rec, state, beta, rec[P.pitch_min], power, k == 0, 0.0)
+        setpoint_smoother.update(rec, state, beta, rec[P.pitch_min], power, k == 0, 0.0, 1.0)
     expected = rated(ps) * (beta / 0.524 * 1.0 - 0.2 * 0.05)
     assert state[S.smoother_shift] == pytest.approx(expected, rel=1e-9)
-    assert setpoint_smoother.torque_reference(rec, state) == pytest.approx(rated(ps) - expected)
-    assert setpoint_smoother.pitch_reference(rec, state) == rated(ps)
+    assert setpoint_smoother.torque_reference(rec, state, 1.0) == pytest.approx(rated(ps) - expected)
+    assert setpoint_smoother.pitch_reference(rec, state, 1.0) == rated(ps)
     state[S.smoother_shift] = -3.0
-    assert setpoint_smoother.pitch_reference(rec, state) == rated(ps) + 3.0
-    assert setpoint_smoother.torque_reference(rec, state) == rated(ps)
+    assert setpoint_smoother.pitch_reference(rec, state, 1.0) == rated(ps) + 3.0
+    assert setpoint_smoother.torque_reference(rec, state, 1.0) == rated(ps)
 
 
 def test_setpoint_smoother_first_call_power(nrel):
@@ -154,7 +154,7 @@ def test_setpoint_smoother_first_call_power(nrel):
         rec = ps.replace(setpoint_smoother_first_call_power=mode).record()
         state = new_state()
         setpoint_smoother.initialise(rec, state, DT, ps["rated_power"])
-        setpoint_smoother.update(rec, state, 0.0, rec[P.pitch_min], ps["rated_power"], True, 1234.0)
+        setpoint_smoother.update(rec, state, 0.0, rec[P.pitch_min], ps["rated_power"], True, 1234.0, 1.0)
         assert state[S.smoother_shift] == pytest.approx(shift, abs=1e-12)
         assert state[S.smoother_last_power] == (1234.0 if mode == "rosco" else ps["rated_power"])
 

@@ -643,6 +643,40 @@ def test_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_e
                         {**speed_figures(out["GenSpeed"], rated_rpm),
                          "pitch_std": (float(np.std(out["BldPitch1"])), "std")})
 
+def test_derated_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_exe, turbsim_exe, library,
+                                                               tmp_path):
+    """ROSCO's power reference (PRC_Mode 2, PRC_R_Torque 0.8: 80 % of rated torque above rated) on the
+    IEA-15-240-RWT-UMaineSemi's own DISCON.IN, flown by both libraries on the same 80 s of TurbSim turbulence
+    at 16 m/s: generator speed and pitch agree to 1e-3 relative RMS, the mean powers within 1 %, and after
+    the first 40 s the torque is 80 % of rated within 1 % (the file's constant torque above rated)."""
+    from rosco_reference import write_discon_in
+
+    from discon_py.openfast.case import WindSpec, compare
+    from discon_py.openfast.controllers import discon_py_controller, rosco_controller
+    source = umaine_model.parent / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+    discon_in = write_discon_in(source, tmp_path / "derated" / "DISCON.IN", {"PRC_Mode": "2", "PRC_R_Torque": "0.8"})
+    ours = discon_py_controller(discon_in, tmp_path / "discon_py")
+    theirs = rosco_controller(discon_in)
+    assert ours.parameters["power_reference_torque_rating"] == 0.8
+    results = compare(umaine_model, [ours, theirs], WindSpec("turbulent", 16.0, 1, "B"), 80.0, tmp_path,
+                      transient=0.0, progress=False, openfast=openfast_exe, turbsim_cache=tmp_path / "turbsim")
+    a, b = results[0].output, results[1].output
+    speed = relative_rms(a["GenSpeed"], b["GenSpeed"])
+    pitch = relative_rms(a["BldPitch1"], b["BldPitch1"])
+    assert speed <= 1e-3 and pitch <= 1e-3, (speed, pitch)
+    late = a["Time"] >= 40.0
+    rated_kw = ours.parameters["rated_power"] / 1e3
+    power_ours, power_rosco = float(a["GenPwr"][late].mean()), float(b["GenPwr"][late].mean())
+    assert abs(power_ours / power_rosco - 1.0) <= 0.01, (power_ours, power_rosco)
+    torque = float(a["GenTq"][late].mean()) * 1e3 / ours.parameters["rated_generator_torque"]
+    assert abs(torque / 0.8 - 1.0) <= 0.01, torque          # constant torque above rated: 80 % of it
+    assert 0.78 < power_ours / rated_kw < 0.86, power_ours    # at the speed the pitch loop holds
+    rated_rpm = theirs.rated_generator_speed * 60.0 / (2.0 * math.pi)
+    check_reference("turbulent 16 m/s seed 1 80 s, ROSCO's DISCON.IN derated (PRC_R_Torque 0.8), discon_py library",
+                    {**speed_figures(a["GenSpeed"], rated_rpm), "power_mean": (power_ours, "mean"),
+                     "pitch_std": (float(np.std(a["BldPitch1"])), "std")})
+
+
 # ------------------------------------------------------- the platform actuators
 BALLAST_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_ballast.yaml"
 CABLE_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_cable.yaml"

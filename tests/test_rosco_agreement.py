@@ -642,3 +642,76 @@ def test_built_library_pitch_faults_agree_with_rosco(per_blade_files, tmp_path):
     ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
     assert np.all(ours["fail"] == 0), ours["message"]
     assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "library pitch offsets")
+
+
+# ---------------------------------------------------------------- power reference
+#: ROSCO's PRC_Mode 2 with constant ratings (PRC_Comm 0): on the common feature set (k omega^2 with PI
+#: transitions, constant power or constant torque above rated) and on the NREL 5 MW's own file (TSR tracking
+#: on the Kalman filter's estimate, peak shaving, setpoint smoother), where the pitch rating moves the fine pitch
+POWER_REFERENCE_CASES = {
+    "derated_torque": (NREL, {**COMMON, "PRC_Mode": "2", "PRC_R_Torque": "0.8"}),
+    "derated_speed_constant_torque": (NREL, {**COMMON, "PRC_Mode": "2", "PRC_R_Speed": "0.9", "VS_ConstPower": "0"}),
+    "derated_shipped": (NREL, {"LoggingLevel": "0", "PRC_Mode": "2", "PRC_R_Speed": "0.95", "PRC_R_Torque": "0.85",
+                               "PRC_R_Pitch": "0.8"}),
+}
+
+
+@pytest.fixture(scope="module")
+def power_reference_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("power_reference")
+    return {name: write_discon_in(src, folder / name / "DISCON.IN", changes)
+            for name, (src, changes) in POWER_REFERENCE_CASES.items()}
+
+
+def _power_reference_sequences(case, ps):
+    if case == "derated_shipped":
+        return {"11.5 m/s": estimator_sequence(ps, 11.5), "14 m/s": estimator_sequence(ps, 14.0)}
+    return {"steps": steps_sequence(ps), "turbulence": turbulence_sequence(ps)}
+
+
+@pytest.mark.parametrize("case", list(POWER_REFERENCE_CASES))
+def test_power_reference_agreement(power_reference_files, tmp_path, case):
+    """Derated by torque, by speed, and by all three ratings with the fine pitch raised: the pitch and torque
+    agree with libdiscon.so, and the derating lowers the torque or the pitch reference it names."""
+    path = power_reference_files[case]
+    ps = convert.read(path)
+    assert ps["power_reference_mode"] == "ratings"
+    for label, seq in _power_reference_sequences(case, ps).items():
+        ours = run_discon_py(ps, seq)
+        assert set(ours["fault"]) == {0}
+        assert_agree(ps, ours, run_rosco(path, seq, tmp_path / label.replace(" ", "_")), f"{case}/{label}")
+        rated = run_discon_py(ps.replace(power_reference_mode="none"), seq)
+        if case == "derated_torque":           # constant power: 0.8 of it above rated speed
+            above = seq[:, C["generator_speed"]] > 1.02 * ps["rated_rotor_speed"] * ps["gearbox_ratio"]
+            ratio = ours["torque"][above].mean() / rated["torque"][above].mean()
+            assert 0.7 < ratio < 0.85, ratio
+        elif case == "derated_speed_constant_torque":
+            assert ours["pitch"].max() > rated["pitch"].max() + 0.01     # the lower speed reference pitches more
+        else:
+            assert ours["torque"].max() < rated["torque"].max() - 0.05 * ps["rated_generator_torque"]
+
+
+@pytest.mark.parametrize("change", [{"power_reference_torque_rating": 0.8 * 1.01},
+                                    {"power_reference_speed_rating": 0.99}])
+def test_power_reference_agreement_fails_beyond_tolerance(power_reference_files, tmp_path, change):
+    """A 1 % change of the torque or speed rating is far outside the tolerances."""
+    path = power_reference_files["derated_torque"]
+    ps = convert.read(path)
+    seq = turbulence_sequence(ps)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="differs"):
+        assert_agree(ps, run_discon_py(ps.replace(**change), seq), theirs, f"changed {change}")
+
+
+def test_built_library_power_reference_agrees_with_rosco(power_reference_files, tmp_path):
+    """The built library, given the derated DISCON.IN as accINFILE, writes ROSCO's pitch and torque."""
+    library = built_library()
+    if library is None:
+        pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
+    path = power_reference_files["derated_torque"]
+    ps = convert.read(path)
+    seq = turbulence_sequence(ps)
+    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
+    assert np.all(ours["fail"] == 0), ours["message"]
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "library derated torque")

@@ -67,6 +67,7 @@ from .blocks import (
     peak_shaving,
     pitch_actuator,
     pitch_faults,
+    power_reference,
     platform_rate,
     setpoint_smoother,
     torque_transitions,
@@ -183,7 +184,8 @@ def initialise(params, state, inputs):
     state[S.pitch_unlimited] = pitch
     region = update_region(params, 0.0, pitch, speed)
     state[S.region3] = region
-    state[S.torque_command] = saturate(base_torque(params, region, speed), params[P.torque_min],
+    torque_rating = power_reference.ratings(params)[1]
+    state[S.torque_command] = saturate(base_torque(params, region, speed, torque_rating), params[P.torque_min],
                                        params[P.torque_max])
     state[S.min_pitch] = params[P.pitch_min]
     if int(params[P.torque_law]) == _TORQUE_TSR:
@@ -296,13 +298,16 @@ def advance(params, state, inputs, outputs, last_outputs):
     pitch_max = params[P.pitch_max]
     shutdown, stalled = _protection(params, state, speed)
     hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
+    speed_rating, torque_rating, pitch_rating = power_reference.ratings(params)
     pitch_reference, transition_torque, transition_region, tsr_reference, tsr_region3 = _speed_references(
-        params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call)
+        params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call, speed_rating,
+        torque_rating, speed_rating * torque_rating * pitch_rating)
 
     beta_c = _pitch_compensation(params, k, w, rate, wind_filtered, pitch_comp and not shutdown and not hold)
     pitch_pi, pitch, lower = _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
                                                wind_filtered, pitch_min, pitch_max, use_peak_shaving,
-                                               use_actuator, per_blade, shutdown, hold)
+                                               use_actuator, per_blade, shutdown, hold,
+                                               power_reference.min_pitch(params, pitch_rating))
     pitch = _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max,
                          use_ipc, per_blade, beta_td, shutdown, hold, first_call)
     state[S.pitch_command] = pitch
@@ -310,7 +315,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
     region, region_code, torque_base = _torque_region(params, state, dt, speed, pitch, torque_law,
                                                       transition_torque, transition_region, tsr_reference,
-                                                      tsr_region3, first_call)
+                                                      tsr_region3, first_call, torque_rating)
     state[S.region3] = region
     tau_c = _torque_compensation(params, k, w, rate, torque_comp and not stalled and not shutdown)
     torque = _torque_command(params, state, dt, torque_base + tau_c, stalled, shutdown, hold)
@@ -398,22 +403,23 @@ def _protection(params, state, speed):
 
 
 @per_step_inline
-def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call):
+def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call,
+                      speed_rating, torque_rating, power_rating):
     """(omega_ref of the pitch PI, transition torque, transition region, TSR
     speed reference, TSR region 3): the setpoint smoother's references and the
     ROSCO torque laws' inputs, which read the previous pitch command (ROSCO's
     order of operations); then the smoother's update."""
-    pitch_reference = params[P.rated_generator_speed]
+    pitch_reference = params[P.rated_generator_speed] * speed_rating
     if use_smoother:
-        pitch_reference = setpoint_smoother.pitch_reference(params, state)
+        pitch_reference = setpoint_smoother.pitch_reference(params, state, speed_rating)
     transition_torque = 0.0
     transition_region = 0.0
     if torque_law == _TORQUE_TRANSITIONS:
-        reference = setpoint_smoother.torque_reference(params, state) if use_smoother \
-            else params[P.torque_reference_speed_value]
+        reference = setpoint_smoother.torque_reference(params, state, speed_rating) if use_smoother \
+            else setpoint_smoother.rated_torque_reference(params, speed_rating)
         transition_torque, transition_region = torque_transitions.step(
             params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], pitch_min,
-            first_call)
+            first_call, torque_rating)
     tsr_reference = 0.0
     tsr_region3 = False
     if torque_law == _TORQUE_TSR:
@@ -422,13 +428,13 @@ def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, u
         if first_call:
             power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed])
         tsr_reference = tsr_tracking.reference(params, state, state[S.wind_estimate], power,
-                                               state[S.torque_command], shift, first_call)
+                                               state[S.torque_command], shift, first_call, speed_rating)
         tsr_region3 = state[S.pitch_command] >= pitch_min + params[P.region3_pitch_margin]
     if use_smoother:
         initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed]) \
             if first_call else 0.0  # read by update() on the first call only
         setpoint_smoother.update(params, state, state[S.pitch_command], pitch_min, inputs[I.generator_power],
-                                 first_call, initial_power)
+                                 first_call, initial_power, power_rating)
     return pitch_reference, transition_torque, transition_region, tsr_reference, tsr_region3
 
 
@@ -444,7 +450,7 @@ def _pitch_compensation(params, k, w, rate, wind_filtered, active):
 
 @per_step_inline
 def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c, wind_filtered, pitch_min,
-                      pitch_max, use_peak_shaving, use_actuator, per_blade, shutdown, hold):
+                      pitch_max, use_peak_shaving, use_actuator, per_blade, shutdown, hold, rating_min_pitch):
     """(PI output, collective pitch command, lower pitch limit): the PI on
     e = omega_ref - omega_f within [pitch_min, pitch_max], plus beta_c before
     the saturation at the lower limit (pitch_min, raised by peak shaving) and
@@ -454,10 +460,12 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
     if hold:
         pitch_pi = state[S.pitch_command]
         state[S.pitch_unlimited] = pitch_pi
-        lower = peak_shaving.update(params, state, wind_filtered) if use_peak_shaving else params[P.pitch_min]
+        lower = peak_shaving.update(params, state, wind_filtered, rating_min_pitch) if use_peak_shaving \
+            else params[P.pitch_min]
         return pitch_pi, pitch_pi, lower
     pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
-    lower = peak_shaving.update(params, state, wind_filtered) if use_peak_shaving else params[P.pitch_min]
+    lower = peak_shaving.update(params, state, wind_filtered, rating_min_pitch) if use_peak_shaving \
+        else params[P.pitch_min]
     target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)
     state[S.pitch_unlimited] = target
     if use_actuator:
@@ -526,7 +534,7 @@ def _flap_commands(params, state, dt, inputs, outputs, use_flaps, first_call):
 
 @per_step_inline
 def _torque_region(params, state, dt, speed, pitch, torque_law, transition_torque, transition_region,
-                   tsr_reference, tsr_region3, first_call):
+                   tsr_reference, tsr_region3, first_call, torque_rating):
     """(region 3 flag, region code for the outputs, torque before compensation):
     k omega^2 / rated torque on the region logic
     (:mod:`discon_py.law.blocks.torque_control`), ROSCO's region 1.5 / 2.5 PI
@@ -538,10 +546,10 @@ def _torque_region(params, state, dt, speed, pitch, torque_law, transition_torqu
     if torque_law == _TORQUE_TSR:
         region = 1.0 if tsr_region3 else 0.0
         region_code = 3.0 if tsr_region3 else 2.0
-        return region, region_code, tsr_tracking.step(params, state, dt, speed, tsr_reference, first_call)
+        return region, region_code, tsr_tracking.step(params, state, dt, speed, tsr_reference, first_call, torque_rating)
     region = update_region(params, state[S.region3], pitch, speed)
     region_code = 3.0 if region > 0.5 else 2.0
-    torque_base = base_torque(params, region, speed) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
+    torque_base = base_torque(params, region, speed, torque_rating) if torque_law == _TORQUE_K_OMEGA2 else params[P.torque_min]
     return region, region_code, torque_base
 
 

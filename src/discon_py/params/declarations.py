@@ -583,6 +583,27 @@ PARAMETERS: tuple[Parameter, ...] = (
     _p("controller.pitch_faults", "stuck_times", "array", "s",
        "time after which blade 1, 2, 3 stays at its last command (ROSCO PF_TimeStuck); blades not listed "
        "never stick", [], capacity=3, minimum=0.0, maximum=1e9, name_="pitch_fault_stuck_times"),
+    # --------------------------------------------------------- power reference
+    _p("controller.power_reference", "mode", "enum", "-",
+       "power reference tracking: off, or constant speed, torque and pitch ratings that derate (below 1) or "
+       "up-rate the turbine (ROSCO PRC_Mode 0, 2 with PRC_Comm 0)", "none", choices=("none", "ratings"),
+       name_="power_reference_mode"),
+    _p("controller.power_reference", "speed_rating", "float", "-",
+       "rated generator speed as a fraction of turbine.rated_rotor_speed x gearbox_ratio (ROSCO PRC_R_Speed)",
+       1.0, minimum=0.0, maximum=2.0, name_="power_reference_speed_rating"),
+    _p("controller.power_reference", "torque_rating", "float", "-",
+       "rated generator torque (or power, in constant power) as a fraction of the turbine's (ROSCO PRC_R_Torque)",
+       1.0, minimum=0.0, maximum=2.0, name_="power_reference_torque_rating"),
+    _p("controller.power_reference", "pitch_rating", "float", "-",
+       "rating that sets the fine pitch from min_pitch_table, with peak shaving on (ROSCO PRC_R_Pitch)", 1.0,
+       minimum=0.0, maximum=2.0, name_="power_reference_pitch_rating"),
+    _p("controller.power_reference", "rating_table", "array", "-",
+       "ratings of the fine pitch table (ROSCO PRC_R_Table)", [1.0], capacity=_S, increasing=True,
+       minimum=0.0, maximum=2.0, name_="power_reference_rating_table"),
+    _p("controller.power_reference", "min_pitch_table", "array", "rad",
+       "fine pitch at each rating of rating_table (ROSCO PRC_Pitch_Table)", [0.0], capacity=_S,
+       same_length_as="controller.power_reference.rating_table", minimum=-0.35, maximum=1.6,
+       name_="power_reference_min_pitch_table"),
     # -------------------------------------------------------- initialisation
     _p("controller.initialisation", "first_call", "enum", "-",
        "first call: initialise to steady state and run a full step, or hold: return the measured blade pitch "

@@ -40,6 +40,10 @@ Mapping (ROSCO key -> discon_py parameter)
   ``FA_HPFCornerFreq``, ``FA_IntSat``; ``PF_Mode`` 1 / 2 ->
   ``controller.pitch_faults`` with ``PF_Offsets`` / ``PF_TimeStuck``
   (both refused with ``PA_Mode`` > 0, as IPC);
+* ``PRC_Mode`` 2 with ``PRC_Comm`` 0 -> ``controller.power_reference`` with
+  ``PRC_R_Speed``, ``PRC_R_Torque``, ``PRC_R_Pitch`` and (``PRC_R_Pitch`` not
+  1) ``PRC_R_Table`` / ``PRC_Pitch_Table``; ``PRC_Mode`` 1 and ``PRC_Comm`` 1 / 2
+  are refused;
 * ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
   ``PerfFileName`` (relative to the DISCON.IN) -> rotor radius, gearbox
   ratio, rotor inertia (``WE_Jtot`` minus the generator's share), air density,
@@ -82,7 +86,6 @@ from .discon_in import DisconIn
 UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
     "Y_ControlMode": "yaw control",
-    "PRC_Mode": "power reference tracking",
     "SU_Mode": "the start-up procedure",
     "SD_Mode": "the shutdown procedure",
     "TRA_Mode": "tower resonance avoidance",
@@ -233,6 +236,7 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_flaps(d, flags, mp, notches)
     _map_tower_damping(d, flags, mp)
     _map_pitch_faults(d, flags, mp)
+    _map_power_reference(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
     return mp
@@ -579,6 +583,26 @@ def _map_pitch_faults(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
         mp.put("controller.pitch_faults.stuck_times", d.array("PF_TimeStuck", 3), "PF_TimeStuck")
 
 
+def _map_power_reference(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Power reference tracking (PRC_Mode 2 with constant ratings, PRC_Comm 0: PRC_R_Speed, PRC_R_Torque,
+    PRC_R_Pitch and, when PRC_R_Pitch is not 1, the fine pitch table PRC_R_Table / PRC_Pitch_Table)."""
+    mode = flags["PRC_Mode"]
+    mp.put("controller.power_reference.mode", "ratings" if mode == 2 else "none", "PRC_Mode")
+    if mode != 2:
+        return
+    comm = d.integer("PRC_Comm", 0)
+    if comm != 0:
+        raise d.error("PRC_Comm", "0 with PRC_Mode 2 (constant ratings; ratings from open-loop input files (1) or "
+                      "ZeroMQ (2) are not implemented by discon_py)", comm)
+    for key, field in (("PRC_R_Speed", "speed_rating"), ("PRC_R_Torque", "torque_rating"),
+                       ("PRC_R_Pitch", "pitch_rating")):
+        mp.put(f"controller.power_reference.{field}", d.number(key, expected="a rating (-)"), key)
+    if d.number("PRC_R_Pitch") != 1.0:
+        n = d.integer("PRC_Table_n", None)
+        mp.put("controller.power_reference.rating_table", d.array("PRC_R_Table", n), "PRC_R_Table")
+        mp.put("controller.power_reference.min_pitch_table", d.array("PRC_Pitch_Table", n), "PRC_Pitch_Table")
+
+
 def _notch_indices(d: DisconIn, key: str, n: int, n_notch: int) -> list[int]:
     """The 0-based notch indices listed in ``key`` (1-based in the file)."""
     out = []
@@ -722,6 +746,8 @@ _FLAG_CHOICES = {
     "Fl_Mode": ((0, 1, 2), "0, 1 or 2 (no floating feedback, nacelle velocity, nacelle pitch rate)"),
     "WE_Mode": ((0, 1, 2), "0, 1 or 2"),
     "IPC_ControlMode": ((0, 1, 2), "0, 1 or 2 (no individual pitch control, 1P, 1P and 2P)"),
+    "PRC_Mode": ((0, 2), "0 or 2 (no power reference, or the speed, torque and pitch ratings; the wind speed "
+                         "to generator speed table of PRC_Mode 1 is not implemented by discon_py)"),
     "TD_Mode": ((0, 1), "0 or 1 (no tower damper, or the integrated fore-aft acceleration on pitch)"),
     "PF_Mode": ((0, 1, 2), "0, 1 or 2 (no pitch faults, constant offsets, blades stuck from a time on)"),
     "Flp_Mode": ((0, 2), "0 or 2 (no flap control, or proportional-integral flap control on the root moments; "

@@ -21,10 +21,14 @@ from .wind_estimator import lookup
 
 
 @per_step
-def update(params, state, wind_filtered):
-    """This call's minimum pitch (rad), remembered in ``state[S.min_pitch]``."""
+def update(params, state, wind_filtered, rating_min_pitch):
+    """This call's minimum pitch (rad), remembered in ``state[S.min_pitch]``; ``rating_min_pitch`` is the
+    power reference's fine pitch (:func:`discon_py.law.blocks.power_reference.min_pitch`), which the
+    table's value may not undercut."""
     floor = params[P.pitch_min]
     value = lookup(params, P.peak_shaving_wind_speeds, P.peak_shaving_pitch_min, wind_filtered)
+    if rating_min_pitch > value:
+        value = rating_min_pitch
     beta_min = value if value > floor else floor
     state[S.min_pitch] = beta_min
     return beta_min

@@ -64,32 +64,45 @@ def rosco_initial_power(params, generator_speed):
 
 
 @per_step_inline
-def pitch_reference(params, state):
-    """Speed reference of the pitch PI for this step (rad/s)."""
+def pitch_reference(params, state, speed_rating):
+    """Speed reference of the pitch PI for this step (rad/s): rated speed x ``speed_rating``, raised."""
     shift = state[S.smoother_shift]
-    rated = params[P.rated_generator_speed]
+    rated = params[P.rated_generator_speed] * speed_rating
     return rated - shift if shift < 0.0 else rated
 
 
 @per_step_inline
-def torque_reference(params, state):
-    """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit."""
+def torque_reference(params, state, speed_rating):
+    """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit:
+    :func:`rated_torque_reference`, lowered."""
     shift = state[S.smoother_shift]
-    rated = params[P.torque_reference_speed_value]
+    rated = rated_torque_reference(params, speed_rating)
     return rated - shift if shift > 0.0 else rated
 
 
+@per_step_inline
+def rated_torque_reference(params, speed_rating):
+    """The torque loops' speed reference before the shift: ``torque_reference_speed``, held at most at
+    that times ``speed_rating`` (ROSCO's VS_RefSpd saturated by PRC_R_Speed)."""
+    rated = params[P.torque_reference_speed_value]
+    derated = rated * speed_rating
+    return derated if derated < rated else rated
+
+
 @per_step
-def update(params, state, previous_pitch, min_pitch, measured_power, first_call, initial_power):
+def update(params, state, previous_pitch, min_pitch, measured_power, first_call, initial_power, power_rating):
     """Compute this step's filtered shift (used from the next step on) and remember the power.
 
     ``initial_power`` is the power remembered after the first call in the
     ROSCO start mode (initial torque x raw speed x efficiency); ``min_pitch`` the
-    last call's minimum pitch (pitch_min, or raised by peak shaving).
+    last call's minimum pitch (pitch_min, or raised by peak shaving);
+    ``power_rating`` scales the rated power the power is compared with
+    (:mod:`discon_py.law.blocks.power_reference`).
     """
     rated_power = params[P.rated_power]
+    reference_power = rated_power * power_rating
     shift = ((previous_pitch - min_pitch) / PITCH_NORMALISATION * params[P.setpoint_smoother_torque_gain]
-             - (rated_power - state[S.smoother_last_power]) / rated_power * params[P.setpoint_smoother_pitch_gain])
+             - (reference_power - state[S.smoother_last_power]) / rated_power * params[P.setpoint_smoother_pitch_gain])
     shift *= params[P.rated_generator_speed]
     if first_call:
         filtered = filters.reset(state, S.smoother_lpf, shift)

@@ -34,9 +34,10 @@ def update_region(params, in_region3, pitch_command, generator_speed):
 
 
 @per_step
-def base_torque(params, in_region3, generator_speed):
-    """Torque before compensation and limits (N m, high-speed shaft)."""
-    rated = params[P.rated_generator_torque]
+def base_torque(params, in_region3, generator_speed, torque_rating):
+    """Torque before compensation and limits (N m, high-speed shaft); ``torque_rating`` scales the
+    rated torque and power (:mod:`discon_py.law.blocks.power_reference`; 1 unless derated)."""
+    rated = params[P.rated_generator_torque] * torque_rating
     if in_region3 > 0.5:
         if int(params[P.region3_mode]) == CONSTANT_POWER:
             # constant power only at or above rated speed: below it P/omega would
@@ -44,7 +45,7 @@ def base_torque(params, in_region3, generator_speed):
             w = params[P.rated_generator_speed]
             if generator_speed > w:
                 w = generator_speed
-            return params[P.rated_mechanical_power] / w
+            return params[P.rated_mechanical_power] / w * torque_rating
         return rated
     t = params[P.k_omega2] * generator_speed * generator_speed
     if t > rated:

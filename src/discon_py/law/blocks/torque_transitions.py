@@ -72,9 +72,11 @@ def initialise(params, state):
 
 
 @per_step
-def step(params, state, dt, speed, reference, previous_pitch, previous_torque, min_pitch, first_call):
+def step(params, state, dt, speed, reference, previous_pitch, previous_torque, min_pitch, first_call,
+         torque_rating):
     """Return (torque before rate limit, region code) for this call; ``min_pitch`` is the last
-    call's minimum pitch (pitch_min, or raised by peak shaving)."""
+    call's minimum pitch (pitch_min, or raised by peak shaving); ``torque_rating`` scales the torque
+    above rated (:mod:`discon_py.law.blocks.power_reference`)."""
     k = params[P.k_omega2]
     rated_speed = params[P.torque_reference_speed_value]
     w_min = _min_generator_speed(params)
@@ -111,7 +113,7 @@ def step(params, state, dt, speed, reference, previous_pitch, previous_torque, m
     state[S.torque_pi_below_output] = below
 
     w = speed if speed > _MIN_SPEED else _MIN_SPEED
-    power_torque = params[P.rated_mechanical_power] / w
+    power_torque = params[P.rated_mechanical_power] / w * torque_rating
     if region == REGION_3:
         torque = power_torque if constant_power else params[P.rated_generator_torque]
     elif region == REGION_2_5:
@@ -125,6 +127,6 @@ def step(params, state, dt, speed, reference, previous_pitch, previous_torque, m
     if constant_power:
         upper = power_torque if power_torque < params[P.torque_max] else params[P.torque_max]
     else:
-        upper = params[P.rated_generator_torque]
+        upper = params[P.rated_generator_torque] * torque_rating
     state[S.torque_region] = region
     return saturate(torque, params[P.torque_min], upper), region

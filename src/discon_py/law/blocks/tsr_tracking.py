@@ -48,18 +48,18 @@ def initialise(params, state, dt, initial_torque):
 
 
 @per_step
-def upper_limit(params, speed):
-    """The torque PI's upper limit (N m)."""
+def upper_limit(params, speed, torque_rating):
+    """The torque PI's upper limit (N m), the rated torque or power scaled by ``torque_rating``."""
     if int(params[P.region3_mode]) == CONSTANT_POWER:
         w = speed if speed > _MIN_SPEED else _MIN_SPEED
-        power_torque = params[P.rated_mechanical_power] / w
+        power_torque = params[P.rated_mechanical_power] / w * torque_rating
         return power_torque if power_torque < params[P.torque_max] else params[P.torque_max]
-    return params[P.rated_generator_torque]
+    return params[P.rated_generator_torque] * torque_rating
 
 
 @per_step
-def reference(params, state, wind_estimate, power, last_torque, smoother_shift, first_call):
-    """This call's generator speed reference (rad/s)."""
+def reference(params, state, wind_estimate, power, last_torque, smoother_shift, first_call, speed_rating):
+    """This call's generator speed reference (rad/s), at most ``torque_reference_speed`` x ``speed_rating``."""
     kind = int(params[P.tsr_reference])
     k = params[P.k_omega2]
     if kind == WIND_ESTIMATE:
@@ -73,7 +73,7 @@ def reference(params, state, wind_estimate, power, last_torque, smoother_shift, 
     else:
         ref = filters.step(state, S.tsr_reference_lpf, raw)
     w_min = params[P.min_rotor_speed] * params[P.gearbox_ratio]
-    ref = saturate(ref, w_min, params[P.torque_reference_speed_value])
+    ref = saturate(ref, w_min, params[P.torque_reference_speed_value] * speed_rating)
     if smoother_shift > 0.0:
         ref = ref - smoother_shift
     if ref < w_min:
@@ -83,9 +83,9 @@ def reference(params, state, wind_estimate, power, last_torque, smoother_shift, 
 
 
 @per_step
-def step(params, state, dt, speed, ref, first_call):
+def step(params, state, dt, speed, ref, first_call, torque_rating):
     """Torque before the rate limit (N m)."""
-    upper = upper_limit(params, speed)
+    upper = upper_limit(params, speed, torque_rating)
     if first_call:
         torque = state[S.tsr_pi]
     else:
