@@ -35,7 +35,9 @@ def full_features(ps: ParameterSet, **overrides) -> ParameterSet:
         schedule_filter_frequency=1.0,
         schedule_pitch=[0.0, 0.1, 0.3], kp=[-0.02, -0.01, -0.005], ki=[-0.002, -0.001, -0.0005],
         kc_pitch=[2.0, 1.0, 0.5], kc_torque=[2e6, 1e6, 1e6],
-        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8)
+        ballast_integral_gain=1e6, cable_kp=5e9, cable_ki=1e8, cable_kd=5e9, cable_moment_max=1e8,
+        tower_damping_mode="pitch", tower_damping_integral_gain=0.05, tower_damping_highpass_frequency=0.1,
+        tower_damping_integral_limit=0.05, power_reference_mode="ratings", power_reference_torque_rating=0.95)
     changes.update(overrides)
     return ps.replace(**changes)
 
@@ -62,6 +64,7 @@ def input_sequence(ps: ParameterSet, n: int, dt: float = 0.02, seed: int = 0) ->
     # blade root moments with a 1P tilt moment on the azimuth (read by IPC and the flaps)
     psi = np.mod(np.cumsum(speed / gb) * dt, 2 * np.pi)
     seq["azimuth"] = psi
+    seq["nacelle_vane"] = 0.1 * np.sin(0.05 * t)   # a yaw error of about 6 deg (read by the shutdown procedure)
     for k in range(3):
         seq[f"blade_root_moment_{k + 1}"] = 1e7 * (1 + 0.3 * np.cos(psi + 2 * np.pi * k / 3)) \
             + 2e5 * rng.standard_normal(n)

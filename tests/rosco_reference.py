@@ -45,6 +45,7 @@ COLUMNS = (
     Column("blade_root_moment_2", 31),
     Column("blade_root_moment_3", 32),
     Column("azimuth", 60),
+    Column("nacelle_vane", 24),
 )
 C = {c.name: k for k, c in enumerate(COLUMNS)}
 N_RECORDS = 3300

@@ -715,3 +715,69 @@ def test_built_library_power_reference_agrees_with_rosco(power_reference_files, 
     ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
     assert np.all(ours["fail"] == 0), ours["message"]
     assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "library derated torque")
+
+
+# ---------------------------------------------------------------- shutdown procedure
+SHUTDOWN_CASES = {
+    # timed stages: a slow first stage, then a faster one, triggered at 60 s
+    "time_trigger": {"SD_EnableTime": "1", "SD_Time": "60.0", "SD_Method": "1", "SD_Stage_N": "2",
+                     "SD_StageTime": "8.0  1000.0", "SD_MaxPitchRate": "0.01  0.0218",
+                     "SD_MaxTorqueRate": "1000.0  4000.0"},
+    # stages by pitch, triggered by the filtered generator speed above 1.08 x rated
+    "speed_trigger_pitch_stages": {"SD_EnableGenSpeed": "1", "SD_MaxGenSpd": "131.0", "SD_Method": "2",
+                                   "SD_Stage_N": "2", "SD_StagePitch": "0.3  0.6", "SD_MaxPitchRate": "0.02  0.05",
+                                   "SD_MaxTorqueRate": "2000.0  6000.0"},
+    # the filtered pitch above 0.12 rad, from 20 s on
+    "pitch_trigger": {"SD_EnablePitch": "1", "SD_MaxPit": "0.12", "SD_TimeActivate": "20.0"},
+    # the yaw error (record 24) swinging past 30 deg
+    "yaw_error_trigger": {"SD_EnableYawError": "1", "SD_MaxYawError": "30.0"},
+}
+
+
+@pytest.fixture(scope="module")
+def shutdown_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("shutdown")
+    return {name: write_discon_in(NREL, folder / name / "DISCON.IN", {**COMMON, "SD_Mode": "1", **changes})
+            for name, changes in SHUTDOWN_CASES.items()}
+
+
+def _with_yaw_error(seq: np.ndarray) -> np.ndarray:
+    """A yaw error that swings +-45 deg over 100 s, crossing 30 deg after about 25 s."""
+    seq = seq.copy()
+    seq[:, C["nacelle_vane"]] = np.radians(45.0) * np.sin(2 * np.pi * seq[:, C["time"]] / 100.0)
+    return as_float32(seq)
+
+
+@pytest.mark.parametrize("sequence", ["steps", "turbulence"])
+@pytest.mark.parametrize("case", list(SHUTDOWN_CASES))
+def test_shutdown_procedure_agreement(shutdown_files, tmp_path, case, sequence):
+    """ROSCO's shutdown procedure (SD_Mode 1) by each trigger, with timed and pitch-angle stages: every blade's
+    pitch and the torque agree with libdiscon.so, and after the trigger the pitch only rises and the torque
+    only falls."""
+    path = shutdown_files[case]
+    ps = convert.read(path)
+    assert ps["shutdown_enabled"]
+    seq = SEQUENCES[sequence](ps)
+    if case == "yaw_error_trigger":
+        seq = _with_yaw_error(seq)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"{case}/{sequence}")
+    plain = run_discon_py(ps.replace(shutdown_enabled=False), seq)
+    moved = np.flatnonzero(np.abs(ours["pitch"] - plain["pitch"]) > 1e-9)
+    assert moved.size > 0, "the procedure never fired"
+    k = int(moved[0])
+    assert np.all(np.diff(ours["pitch"][k:]) >= -1e-12) and np.all(np.diff(ours["torque"][k:]) <= 1e-9)
+    assert ours["pitch"][-1] > plain["pitch"][-1] + 0.05
+
+
+def test_shutdown_procedure_agreement_fails_beyond_tolerance(shutdown_files, tmp_path):
+    """A stage's pitch rate 1 % off, or the trigger time half a second late, is far outside the tolerances."""
+    path = shutdown_files["time_trigger"]
+    ps = convert.read(path)
+    seq = turbulence_sequence(ps)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    for change in ({"shutdown_pitch_rates": [0.0101, 0.0218]}, {"shutdown_time": 60.5}):
+        with pytest.raises(AssertionError, match="differs"):
+            assert_agree(ps, run_discon_py(ps.replace(**change), seq), theirs, f"changed {change}")

@@ -203,9 +203,9 @@ def test_missing_required_key_is_named(tmp_path):
 
 
 def test_all_unsupported_settings_are_listed(tmp_path):
-    e = rejected(tmp_path, {"IPC_ControlMode": "3", "SD_Mode": "1", "VS_ControlMode": "5"})
+    e = rejected(tmp_path, {"IPC_ControlMode": "3", "TRA_Mode": "1", "VS_ControlMode": "5"})
     assert e.key == "IPC_ControlMode"                       # the first in file order
-    assert "also not supported: VS_ControlMode 5, SD_Mode 1" in str(e)
+    assert "also not supported: VS_ControlMode 5, TRA_Mode 1" in str(e)
 
 
 FLAG_VALUES = {"IPC_ControlMode": [0, 1, 2, 3], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],
@@ -213,7 +213,7 @@ FLAG_VALUES = {"IPC_ControlMode": [0, 1, 2, 3], "VS_ControlMode": [0, 1, 2, 3, 5
                "TD_Mode": [0, 1, 2], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 1, 2],
                "PA_Mode": [0, 1, 2, 3], "PF_Mode": [0, 1, 3]}
 SUPPORTED_VALUES = {"IPC_ControlMode": {0, 1, 2}, "VS_ControlMode": {0, 1, 2, 3}, "PC_ControlMode": {1},
-                    "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0, 1},
+                    "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0, 1}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0, 1},
                     "F_LPFType": {1, 2}, "VS_ConstPower": {0, 1}, "WE_Mode": {0, 1, 2}, "PA_Mode": {0, 1, 2},
                     "PF_Mode": {0, 1, 2}}
 TORQUE_LAWS = {0: "none", 1: "k_omega2_pi_transitions", 2: "tsr_tracking", 3: "tsr_tracking"}
@@ -241,6 +241,7 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
         assert ps["ipc_mode"] == ("none", "1p", "1p_2p")[flags["IPC_ControlMode"]]
         assert ps["tower_damping_mode"] == ("none", "pitch")[flags["TD_Mode"]]
         assert ps["pitch_fault_mode"] == ("none", "offsets")[flags["PF_Mode"]]
+        assert ps["shutdown_enabled"] == (flags["SD_Mode"] == 1)
     else:
         with pytest.raises(ParameterError) as e:
             convert.read(path)

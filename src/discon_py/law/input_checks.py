@@ -21,7 +21,7 @@ POWER_LIMIT_RATIO = 5.0
 LIMITS = {
     "time": 1e9, "dt": 10.0, "blade_pitch": 3.2, "platform_pitch": 1.0, "platform_pitch_rate": 2.0,
     "nacelle_pitch_acceleration": 100.0, "tower_top_acceleration": 100.0, "hub_wind_speed": 100.0,
-    "blade_root_moment": 1e10, "azimuth": 1e4,
+    "blade_root_moment": 1e10, "azimuth": 1e4, "nacelle_vane": 10.0,
 }
 _T, _DT, _PITCH = LIMITS["time"], LIMITS["dt"], LIMITS["blade_pitch"]
 _PHI, _PHI_DOT = LIMITS["platform_pitch"], LIMITS["platform_pitch_rate"]
@@ -43,6 +43,8 @@ _IN_TOWER_TOP_ACCELERATION = int(I.tower_top_acceleration)
 _IN_ROTOR_SPEED = int(I.rotor_speed)
 _IN_HUB_WIND_SPEED = int(I.hub_wind_speed)
 _WIND = LIMITS["hub_wind_speed"]
+_VANE = LIMITS["nacelle_vane"]
+_IN_NACELLE_VANE = int(I.nacelle_vane)
 
 
 @per_step_inline
@@ -101,6 +103,15 @@ def check_tower_acceleration(inputs):
     f = _bad(inputs[I.tower_top_acceleration], _ACC)
     if f != 0:
         return f, _IN_TOWER_TOP_ACCELERATION
+    return 0, -1
+
+
+@per_step
+def check_nacelle_vane(inputs):
+    """(fault, input index) for the yaw error (nacelle vane), read by the shutdown procedure's trigger."""
+    f = _bad(inputs[I.nacelle_vane], _VANE)
+    if f != 0:
+        return f, _IN_NACELLE_VANE
     return 0, -1
 
 

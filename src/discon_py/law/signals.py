@@ -37,6 +37,8 @@ INPUTS: tuple[Signal, ...] = (
     Signal("blade_root_moment_2", "N m", "blade 2 root out-of-plane bending moment", 31),
     Signal("blade_root_moment_3", "N m", "blade 3 root out-of-plane bending moment", 32),
     Signal("azimuth", "rad", "rotor azimuth of blade 1 (read by IPC)", 60),
+    Signal("nacelle_vane", "rad", "wind direction relative to the nacelle, the yaw error (read by the shutdown "
+                                  "procedure's yaw-error trigger)", 24),
 )
 
 _N = ACTUATOR_CAPACITY

@@ -107,6 +107,17 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("flap_angle", 3, "flap control: flap command of the last call, per blade (rad)"),
     ("tower_damping_hpf", BIQUAD_SIZE, "tower damping: high-pass on the tower-top fore-aft acceleration"),
     ("tower_damping_integral", 1, "tower damping: integral of the high-passed acceleration, its pitch (rad)"),
+    ("shutdown_pitch_lpf", BIQUAD_SIZE, "shutdown procedure: low-pass of the mean blade pitch"),
+    ("shutdown_speed_lpf", BIQUAD_SIZE, "shutdown procedure: low-pass of the measured generator speed"),
+    ("shutdown_vane_cos_lpf", BIQUAD_SIZE, "shutdown procedure: low-pass of the cosine of the yaw error"),
+    ("shutdown_vane_sin_lpf", BIQUAD_SIZE, "shutdown procedure: low-pass of the sine of the yaw error"),
+    ("shutdown_trigger", 1, "shutdown procedure: 0, or the trigger that fired (1 pitch, 2 yaw error, 3 speed, 4 time)"),
+    ("shutdown_stage", 1, "shutdown procedure: 0 before the trigger, then the stage (past the last: its count + 1)"),
+    ("shutdown_stage_start", 1, "shutdown procedure: time the current stage began, method timed (s)"),
+    ("shutdown_pitch_rate", 1, "shutdown procedure: pitch rate of this call's stage (rad/s)"),
+    ("shutdown_torque_rate", 1, "shutdown procedure: torque rate of this call's stage (N m/s)"),
+    ("shutdown_pitch", 3, "shutdown procedure: each blade's command as the procedure holds or moves it (rad)"),
+    ("shutdown_torque", 1, "shutdown procedure: the torque as the procedure holds or lowers it (N m)"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

@@ -70,6 +70,7 @@ from .blocks import (
     power_reference,
     platform_rate,
     setpoint_smoother,
+    shutdown_procedure,
     torque_transitions,
     tower_damping,
     tsr_tracking,
@@ -86,6 +87,7 @@ from .input_checks import (
     check_estimator_inputs,
     check_generator_power,
     check_inputs,
+    check_nacelle_vane,
     check_tower_acceleration,
 )
 from .jit import per_step, per_step_inline
@@ -140,12 +142,14 @@ def _rosco_features(params):
 
 @per_step
 def _blade_features(params):
-    """(individual pitch control, trailing-edge flap control, tower damping, per-blade pitch chain): IPC,
-    the tower damping and the pitch faults each need the blades' own limits and memories."""
+    """(individual pitch control, trailing-edge flap control, tower damping, shutdown procedure, per-blade
+    pitch chain): IPC, the tower damping, the shutdown procedure and the pitch faults each need the blades'
+    own limits and memories."""
     use_ipc = int(params[P.ipc_mode]) != _IPC_OFF
     use_tower_damping = int(params[P.tower_damping_mode]) != _TOWER_DAMPING_OFF
-    per_blade = use_ipc or use_tower_damping or int(params[P.pitch_fault_mode]) != pitch_faults.NONE
-    return use_ipc, int(params[P.flap_mode]) != _FLAPS_OFF, use_tower_damping, per_blade
+    use_shutdown = params[P.shutdown_enabled] != 0.0
+    per_blade = use_ipc or use_tower_damping or use_shutdown or int(params[P.pitch_fault_mode]) != pitch_faults.NONE
+    return use_ipc, int(params[P.flap_mode]) != _FLAPS_OFF, use_tower_damping, use_shutdown, per_blade
 
 
 @per_step
@@ -204,6 +208,7 @@ def initialise(params, state, inputs):
     ipc.initialise(params, state, dt)
     flaps.initialise(params, state, dt)
     tower_damping.initialise(params, state, dt)
+    shutdown_procedure.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -276,10 +281,11 @@ def advance(params, state, inputs, outputs, last_outputs):
     fast as a single body); what one block hands the next is named."""
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
     use_estimator, use_peak_shaving, use_actuator, reads_power = _rosco_features(params)
-    use_ipc, use_flaps, use_tower_damping, per_blade = _blade_features(params)
+    use_ipc, use_flaps, use_tower_damping, use_shutdown, per_blade = _blade_features(params)
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
-                                use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping)
+                                use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping,
+                                use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -293,6 +299,8 @@ def advance(params, state, inputs, outputs, last_outputs):
 
     speed, rate, wind_filtered = _measurements(params, state, inputs, dt, rate_source, use_estimator, first_call)
     beta_td = tower_damping.step(params, state, dt, inputs, first_call) if use_tower_damping else 0.0
+    shutting_down = shutdown_procedure.update(params, state, inputs, state[S.pitch_command], first_call) \
+        if use_shutdown else False
     k, w, kp, ki = _scheduled_gains(params, state)
     pitch_min = state[S.min_pitch]  # the last call's (raised by peak shaving), as ROSCO's PI limits
     pitch_max = params[P.pitch_max]
@@ -309,7 +317,7 @@ def advance(params, state, inputs, outputs, last_outputs):
                                                use_actuator, per_blade, shutdown, hold,
                                                power_reference.min_pitch(params, pitch_rating))
     pitch = _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max,
-                         use_ipc, per_blade, beta_td, shutdown, hold, first_call)
+                         use_ipc, per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call)
     state[S.pitch_command] = pitch
     _flap_commands(params, state, dt, inputs, outputs, use_flaps, first_call)
 
@@ -318,7 +326,8 @@ def advance(params, state, inputs, outputs, last_outputs):
                                                       tsr_region3, first_call, torque_rating)
     state[S.region3] = region
     tau_c = _torque_compensation(params, k, w, rate, torque_comp and not stalled and not shutdown)
-    torque = _torque_command(params, state, dt, torque_base + tau_c, stalled, shutdown, hold)
+    torque = _torque_command(params, state, dt, torque_base + tau_c, stalled, shutdown, hold, use_shutdown,
+                             shutting_down, torque_law, speed, torque_rating)
 
     moment_b, heel_avg, moment_c = _platform_actuators(params, state, dt, inputs, outputs, use_ballast, use_cable)
     return _write_outputs(state, outputs, pitch, torque, pitch_pi, beta_c, tau_c, speed, rate, region_code, kp, ki,
@@ -333,7 +342,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
 @per_step_inline
 def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power, use_estimator, reads_blades,
-                 use_ipc, reads_tower):
+                 use_ipc, reads_tower, reads_vane):
     """(fault, input) of the first input the step would read that is bad
     (:mod:`discon_py.law.input_checks`), or a time step that changed or a time
     that went back since the last call; (0, -1) when every input is valid."""
@@ -346,6 +355,8 @@ def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power
         fault, which = check_blade_inputs(params, inputs, use_ipc)
     if fault == 0 and reads_tower:
         fault, which = check_tower_acceleration(inputs)
+    if fault == 0 and reads_vane:
+        fault, which = check_nacelle_vane(inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
@@ -480,7 +491,7 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
 
 @per_step_inline
 def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max, use_ipc,
-                 per_blade, beta_td, shutdown, hold, first_call):
+                 per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call):
     """Each blade's command, written to the outputs; returns the pitch command
     the next call reads.  Without a per-blade feature every blade takes the
     collective command.  With IPC (:mod:`discon_py.law.blocks.ipc`), the tower
@@ -488,7 +499,9 @@ def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower,
     (:mod:`discon_py.law.blocks.pitch_faults`) each blade is the collective
     command plus the tower damping's pitch, saturated, plus its IPC pitch,
     limited per blade (minimum pitch with the hard IPC saturation, rate limit,
-    pitch floor, rate limit again, as ROSCO), then faulted; the mean of the
+    the shutdown procedure's command once it has fired
+    (:mod:`discon_py.law.blocks.shutdown_procedure`), pitch floor, rate limit
+    again, as ROSCO), then faulted; the mean of the
     three as the controller reads them back (without the fault offsets, with
     a stuck blade's angle) is returned."""
     if not per_blade:
@@ -504,6 +517,8 @@ def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower,
         if hold:
             blade = pitch
             state[S.blade_pitch_limited + blade_number] = blade
+            if use_shutdown:
+                blade = shutdown_procedure.pitch(state, blade_number, blade, shutting_down, dt)
         else:
             blade = saturate(pitch if shutdown else pitch + beta_td, lower, pitch_max)
             if use_ipc and not shutdown:
@@ -512,6 +527,8 @@ def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower,
                 blade = saturate(blade, lower, pitch_max)
             blade = rate_limit(blade, state[S.blade_pitch_limited + blade_number], params[P.pitch_rate_max], dt)
             state[S.blade_pitch_limited + blade_number] = blade
+            if use_shutdown:
+                blade = shutdown_procedure.pitch(state, blade_number, blade, shutting_down, dt)
             blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
             blade = rate_limit(blade, state[S.blade_pitch_sent + blade_number], params[P.pitch_rate_max], dt)
         state[S.blade_pitch_sent + blade_number] = blade
@@ -561,15 +578,23 @@ def _torque_compensation(params, k, w, rate, active):
 
 
 @per_step_inline
-def _torque_command(params, state, dt, torque_target, stalled, shutdown, hold):
+def _torque_command(params, state, dt, torque_target, stalled, shutdown, hold, use_shutdown, shutting_down,
+                    torque_law, speed, torque_rating):
     """The generator torque command: ``torque_target`` (the region's torque plus
     tau_g,c), torque_min while stalled (never brake or drive backwards a
-    stopped rotor), rated torque after a shutdown; saturated at [torque_min,
-    tau_g,max], then rate limited unless the first call holds."""
+    stopped rotor), rated torque after an overspeed shutdown, the shutdown
+    procedure's falling torque once it has fired (held under the ROSCO torque
+    laws' limit of the call, as ROSCO); saturated at [torque_min, tau_g,max],
+    then rate limited unless the first call holds."""
     if stalled:
         torque_target = params[P.torque_min]
     elif shutdown:
         torque_target = params[P.rated_generator_torque]
+    if use_shutdown:
+        torque_target = shutdown_procedure.torque(params, state, torque_target, shutting_down, dt)
+        if shutting_down and torque_law != _TORQUE_K_OMEGA2:
+            upper = torque_transitions.upper_limit(params, speed, torque_rating)
+            torque_target = upper if torque_target > upper else torque_target
     torque_target = saturate(torque_target, params[P.torque_min], params[P.torque_max])
     if hold:
         torque = torque_target

@@ -332,6 +332,33 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: str | os.PathLike | 
     return ps
 
 
+def _check_shutdown_stages(v: dict[str, Any], source: str) -> None:
+    """The shutdown procedure's stage tables: one pitch and one torque rate a stage, within the actuators'
+    rate limits, and the method's table of as many stages (pitches non-decreasing)."""
+    n = len(v["shutdown_pitch_rates"])
+    if n < 1:
+        raise ParameterError(source, "controller.shutdown.pitch_rates", "at least one stage", "none")
+    if len(v["shutdown_torque_rates"]) != n:
+        raise ParameterError(source, "controller.shutdown.torque_rates",
+                             f"{n} values (as many as controller.shutdown.pitch_rates)",
+                             f"{len(v['shutdown_torque_rates'])} values")
+    key, table = ("stage_times", "shutdown_stage_times") if v["shutdown_method"] == "timed" else \
+        ("stage_pitches", "shutdown_stage_pitches")
+    if len(v[table]) != n:
+        raise ParameterError(source, f"controller.shutdown.{key}", f"{n} values (one a stage, as "
+                             f"controller.shutdown.pitch_rates) with method {v['shutdown_method']}",
+                             f"{len(v[table])} values")
+    if any(b < a for a, b in zip(v["shutdown_stage_pitches"], v["shutdown_stage_pitches"][1:])) and \
+            v["shutdown_method"] == "pitch":
+        raise ParameterError(source, "controller.shutdown.stage_pitches", "non-decreasing angles",
+                             v["shutdown_stage_pitches"])
+    for key, rates, limit in (("pitch_rates", v["shutdown_pitch_rates"], "pitch_rate_max"),
+                              ("torque_rates", v["shutdown_torque_rates"], "torque_rate_max")):
+        if max(rates) > v[limit]:
+            raise ParameterError(source, f"controller.shutdown.{key}", f"rates <= actuators.{limit} ({v[limit]:g})",
+                                 max(rates))
+
+
 def _check_relations(v: dict[str, Any], source: str) -> None:
     for p in PARAMETERS:
         if p.kind == "array" and p.same_length_as:
@@ -370,6 +397,8 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
             raise ParameterError(source, "controller.pitch_actuator.model",
                                  f"none with {key} on (the actuator model runs on the collective command; "
                                  "one per blade is not implemented)", v["pitch_actuator_model"])
+    if v["shutdown_enabled"]:
+        _check_shutdown_stages(v, source)
     if v["torque_min"] >= v["rated_generator_torque"]:
         raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
                              v["torque_min"])

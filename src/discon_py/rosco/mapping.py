@@ -44,6 +44,8 @@ Mapping (ROSCO key -> discon_py parameter)
   ``PRC_R_Speed``, ``PRC_R_Torque``, ``PRC_R_Pitch`` and (``PRC_R_Pitch`` not
   1) ``PRC_R_Table`` / ``PRC_Pitch_Table``; ``PRC_Mode`` 1 and ``PRC_Comm`` 1 / 2
   are refused;
+* ``SD_Mode`` 1 -> ``controller.shutdown`` with the ``SD_*`` triggers,
+  filters, ``SD_Method``, stages and rates (``SD_MaxYawError`` from degrees);
 * ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
   ``PerfFileName`` (relative to the DISCON.IN) -> rotor radius, gearbox
   ratio, rotor inertia (``WE_Jtot`` minus the generator's share), air density,
@@ -52,7 +54,8 @@ Mapping (ROSCO key -> discon_py parameter)
 ROSCO behaviour reproduced by the mapping: ``first_call = hold``, the gain
 schedule, the torque state machine, the setpoint smoother's start-up
 (``first_call_power = rosco``), no region-3 hysteresis, and no overspeed
-shutdown (``SD_Mode 0``; a companion file may switch discon_py's on).
+shutdown (a companion file may switch discon_py's on; ROSCO's shutdown
+procedure, ``SD_Mode 1``, maps to ``controller.shutdown``).
 
 Companion file and defaults
 ---------------------------
@@ -87,7 +90,6 @@ UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
     "Y_ControlMode": "yaw control",
     "SU_Mode": "the start-up procedure",
-    "SD_Mode": "the shutdown procedure",
     "TRA_Mode": "tower resonance avoidance",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
@@ -237,6 +239,7 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_tower_damping(d, flags, mp)
     _map_pitch_faults(d, flags, mp)
     _map_power_reference(d, flags, mp)
+    _map_shutdown(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
     return mp
@@ -603,6 +606,46 @@ def _map_power_reference(d: DisconIn, flags: dict[str, int], mp: Mapping) -> Non
         mp.put("controller.power_reference.min_pitch_table", d.array("PRC_Pitch_Table", n), "PRC_Pitch_Table")
 
 
+def _map_shutdown(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """The shutdown procedure (SD_Mode 1: the SD_* triggers, filters, stages and rates)."""
+    put = mp.put
+    put("controller.shutdown.enabled", flags["SD_Mode"] == 1, "SD_Mode")
+    if flags["SD_Mode"] != 1:
+        return
+    put("controller.shutdown.activation_time", d.number("SD_TimeActivate", 0.0), "SD_TimeActivate")
+    for key, field in (("SD_EnablePitch", "pitch_trigger"), ("SD_EnableYawError", "yaw_error_trigger"),
+                       ("SD_EnableGenSpeed", "generator_speed_trigger"), ("SD_EnableTime", "time_trigger")):
+        flag = d.integer(key, 0)
+        if flag not in (0, 1):
+            raise d.error(key, "0 or 1", flag)
+        put(f"controller.shutdown.{field}", flag == 1, key)
+    put("controller.shutdown.max_pitch", d.number("SD_MaxPit", expected="the pitch threshold (rad)"), "SD_MaxPit")
+    put("controller.shutdown.pitch_filter_frequency", d.number("SD_PitchCornerFreq", expected="a corner (rad/s)"),
+        "SD_PitchCornerFreq")
+    put("controller.shutdown.max_yaw_error",
+        math.radians(d.number("SD_MaxYawError", expected="the yaw error threshold (deg)")), "SD_MaxYawError")
+    put("controller.shutdown.yaw_error_filter_frequency",
+        d.number("SD_YawErrorCornerFreq", expected="a corner (rad/s)"), "SD_YawErrorCornerFreq")
+    put("controller.shutdown.max_generator_speed", d.number("SD_MaxGenSpd", expected="the speed threshold (rad/s)"),
+        "SD_MaxGenSpd")
+    put("controller.shutdown.generator_speed_filter_frequency",
+        d.number("SD_GenSpdCornerFreq", expected="a corner (rad/s)"), "SD_GenSpdCornerFreq")
+    put("controller.shutdown.time", d.number("SD_Time", expected="the shutdown time (s)"), "SD_Time")
+    method = d.integer("SD_Method", 1)
+    if method not in (1, 2):
+        raise d.error("SD_Method", "1 or 2 (stages by time, or by pitch)", method)
+    put("controller.shutdown.method", ("timed", "pitch")[method - 1], "SD_Method")
+    n = d.integer("SD_Stage_N", 1)
+    if n < 1:
+        raise d.error("SD_Stage_N", "at least 1 stage", n)
+    if method == 1:
+        put("controller.shutdown.stage_times", d.array("SD_StageTime", n), "SD_StageTime")
+    else:
+        put("controller.shutdown.stage_pitches", d.array("SD_StagePitch", n), "SD_StagePitch")
+    put("controller.shutdown.pitch_rates", d.array("SD_MaxPitchRate", n), "SD_MaxPitchRate")
+    put("controller.shutdown.torque_rates", d.array("SD_MaxTorqueRate", n), "SD_MaxTorqueRate")
+
+
 def _notch_indices(d: DisconIn, key: str, n: int, n_notch: int) -> list[int]:
     """The 0-based notch indices listed in ``key`` (1-based in the file)."""
     out = []
@@ -748,6 +791,7 @@ _FLAG_CHOICES = {
     "IPC_ControlMode": ((0, 1, 2), "0, 1 or 2 (no individual pitch control, 1P, 1P and 2P)"),
     "PRC_Mode": ((0, 2), "0 or 2 (no power reference, or the speed, torque and pitch ratings; the wind speed "
                          "to generator speed table of PRC_Mode 1 is not implemented by discon_py)"),
+    "SD_Mode": ((0, 1), "0 or 1 (no shutdown procedure, or ROSCO's triggers and stages)"),
     "TD_Mode": ((0, 1), "0 or 1 (no tower damper, or the integrated fore-aft acceleration on pitch)"),
     "PF_Mode": ((0, 1, 2), "0, 1 or 2 (no pitch faults, constant offsets, blades stuck from a time on)"),
     "Flp_Mode": ((0, 2), "0 or 2 (no flap control, or proportional-integral flap control on the root moments; "

@@ -124,9 +124,16 @@ def step(params, state, dt, speed, reference, previous_pitch, previous_torque, m
         torque = below
     else:
         torque = previous_torque
-    if constant_power:
-        upper = power_torque if power_torque < params[P.torque_max] else params[P.torque_max]
-    else:
-        upper = params[P.rated_generator_torque] * torque_rating
     state[S.torque_region] = region
-    return saturate(torque, params[P.torque_min], upper), region
+    return saturate(torque, params[P.torque_min], upper_limit(params, speed, torque_rating)), region
+
+
+@per_step
+def upper_limit(params, speed, torque_rating):
+    """The torque's upper limit (N m): the constant-power torque (at most torque_max) or the rated torque,
+    scaled by ``torque_rating`` (ROSCO's VS_MaxTq of the call)."""
+    if int(params[P.region3_mode]) == CONSTANT_POWER:
+        w = speed if speed > _MIN_SPEED else _MIN_SPEED
+        power_torque = params[P.rated_mechanical_power] / w * torque_rating
+        return power_torque if power_torque < params[P.torque_max] else params[P.torque_max]
+    return params[P.rated_generator_torque] * torque_rating
