@@ -781,3 +781,42 @@ def test_shutdown_procedure_agreement_fails_beyond_tolerance(shutdown_files, tmp
     for change in ({"shutdown_pitch_rates": [0.0101, 0.0218]}, {"shutdown_time": 60.5}):
         with pytest.raises(AssertionError, match="differs"):
             assert_agree(ps, run_discon_py(ps.replace(**change), seq), theirs, f"changed {change}")
+
+
+# ---------------------------------------------------------------- tower resonance avoidance
+RESONANCE_CASES = {
+    # the NREL 5 MW's own file (TSR tracking on the Kalman filter's estimate): rotor speeds 1.0-1.1 rad/s
+    # avoided, which its reference crosses at 9 m/s
+    "tsr_tracking": (NREL, {"LoggingLevel": "0", "TRA_Mode": "1", "TRA_ExclSpeed": "1.05", "TRA_ExclBand": "0.1",
+                            "TRA_RateLimit": "0.01"}),
+    # k omega^2 with transitions: the band holds the region 2.5 reference below rated (1.2671 rad/s)
+    "transitions": (NREL, {**COMMON, "TRA_Mode": "1", "TRA_ExclSpeed": "1.29", "TRA_ExclBand": "0.06",
+                           "TRA_RateLimit": "0.01"}),
+}
+
+
+@pytest.mark.parametrize("case", list(RESONANCE_CASES))
+def test_resonance_avoidance_agreement(tmp_path, case):
+    """ROSCO's tower resonance avoidance (TRA_Mode 1) on TSR tracking and on the torque transitions: pitch and
+    torque agree with libdiscon.so, and the avoidance changes the torque."""
+    source, changes = RESONANCE_CASES[case]
+    path = write_discon_in(source, tmp_path / "DISCON.IN", changes)
+    ps = convert.read(path)
+    assert ps["resonance_avoidance"]
+    seq = estimator_sequence(ps, 9.0) if case == "tsr_tracking" else near_rated_sequence(ps)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), case)
+    plain = run_discon_py(ps.replace(resonance_avoidance=False), seq)
+    assert np.abs(ours["torque"] - plain["torque"]).max() > 0.01 * ps["rated_generator_torque"]
+
+
+def test_resonance_avoidance_agreement_fails_beyond_tolerance(tmp_path):
+    source, changes = RESONANCE_CASES["tsr_tracking"]
+    path = write_discon_in(source, tmp_path / "DISCON.IN", changes)
+    ps = convert.read(path)
+    seq = estimator_sequence(ps, 9.0)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="differs"):
+        assert_agree(ps, run_discon_py(ps.replace(resonance_rate_limit=0.0101), seq), theirs, "rate limit 1 % off")

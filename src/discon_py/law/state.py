@@ -118,6 +118,8 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("shutdown_torque_rate", 1, "shutdown procedure: torque rate of this call's stage (N m/s)"),
     ("shutdown_pitch", 3, "shutdown procedure: each blade's command as the procedure holds or moves it (rad)"),
     ("shutdown_torque", 1, "shutdown procedure: the torque as the procedure holds or lowers it (N m)"),
+    ("resonance_last_reference", 1, "resonance avoidance: the held low-speed shaft reference of the last call (rad/s)"),
+    ("resonance_rate_limited", 1, "resonance avoidance: the rate-limited low-speed shaft reference of the last call"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

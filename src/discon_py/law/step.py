@@ -69,6 +69,7 @@ from .blocks import (
     pitch_faults,
     power_reference,
     platform_rate,
+    resonance_avoidance,
     setpoint_smoother,
     shutdown_procedure,
     torque_transitions,
@@ -426,8 +427,11 @@ def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, u
     transition_torque = 0.0
     transition_region = 0.0
     if torque_law == _TORQUE_TRANSITIONS:
-        reference = setpoint_smoother.torque_reference(params, state, speed_rating) if use_smoother \
-            else setpoint_smoother.rated_torque_reference(params, speed_rating)
+        base = params[P.torque_reference_speed_value]
+        if params[P.resonance_avoidance] != 0.0:
+            base = resonance_avoidance.step(params, state, dt, base, first_call)
+        reference = setpoint_smoother.torque_reference(params, state, speed_rating, base) if use_smoother \
+            else setpoint_smoother.rated_torque_reference(params, speed_rating, base)
         transition_torque, transition_region = torque_transitions.step(
             params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], pitch_min,
             first_call, torque_rating)
@@ -438,7 +442,7 @@ def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, u
         power = inputs[I.generator_power]
         if first_call:
             power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed])
-        tsr_reference = tsr_tracking.reference(params, state, state[S.wind_estimate], power,
+        tsr_reference = tsr_tracking.reference(params, state, dt, state[S.wind_estimate], power,
                                                state[S.torque_command], shift, first_call, speed_rating)
         tsr_region3 = state[S.pitch_command] >= pitch_min + params[P.region3_pitch_margin]
     if use_smoother:

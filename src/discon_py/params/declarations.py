@@ -604,6 +604,18 @@ PARAMETERS: tuple[Parameter, ...] = (
        "fine pitch at each rating of rating_table (ROSCO PRC_Pitch_Table)", [0.0], capacity=_S,
        same_length_as="controller.power_reference.rating_table", minimum=-0.35, maximum=1.6,
        name_="power_reference_min_pitch_table"),
+    # ------------------------------------------------ tower resonance avoidance
+    _p("controller.resonance_avoidance", "enabled", "bool", "-",
+       "keep the speed reference of the ROSCO torque laws (transitions, TSR tracking) out of a band of rotor "
+       "speeds (ROSCO TRA_Mode 1)", False, name_="resonance_avoidance"),
+    _nonneg("controller.resonance_avoidance", "exclusion_speed", "rad/s",
+            "rotor speed at the band's centre (ROSCO TRA_ExclSpeed)", 0.0, maximum=10.0,
+            name_="resonance_exclusion_speed"),
+    _nonneg("controller.resonance_avoidance", "exclusion_band", "rad/s", "width of the band of rotor speeds "
+            "(ROSCO TRA_ExclBand)", 0.0, maximum=10.0, name_="resonance_exclusion_band"),
+    _nonneg("controller.resonance_avoidance", "rate_limit", "rad/s^2",
+            "rate limit of the rotor speed reference (ROSCO TRA_RateLimit)", 0.0, maximum=10.0,
+            name_="resonance_rate_limit"),
     # ---------------------------------------------------- shutdown procedure
     _p("controller.shutdown", "enabled", "bool", "-",
        "the shutdown procedure: once a trigger fires, every blade pitches towards feather and the torque falls at "

@@ -44,6 +44,8 @@ Mapping (ROSCO key -> discon_py parameter)
   ``PRC_R_Speed``, ``PRC_R_Torque``, ``PRC_R_Pitch`` and (``PRC_R_Pitch`` not
   1) ``PRC_R_Table`` / ``PRC_Pitch_Table``; ``PRC_Mode`` 1 and ``PRC_Comm`` 1 / 2
   are refused;
+* ``TRA_Mode`` 1 -> ``controller.resonance_avoidance`` with ``TRA_ExclSpeed``,
+  ``TRA_ExclBand``, ``TRA_RateLimit``;
 * ``SD_Mode`` 1 -> ``controller.shutdown`` with the ``SD_*`` triggers,
   filters, ``SD_Method``, stages and rates (``SD_MaxYawError`` from degrees);
 * ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
@@ -90,7 +92,6 @@ UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
     "Y_ControlMode": "yaw control",
     "SU_Mode": "the start-up procedure",
-    "TRA_Mode": "tower resonance avoidance",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
     "ZMQ_Mode": "the ZeroMQ interface: an outside program",
@@ -240,6 +241,7 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_pitch_faults(d, flags, mp)
     _map_power_reference(d, flags, mp)
     _map_shutdown(d, flags, mp)
+    _map_resonance_avoidance(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
     return mp
@@ -606,6 +608,16 @@ def _map_power_reference(d: DisconIn, flags: dict[str, int], mp: Mapping) -> Non
         mp.put("controller.power_reference.min_pitch_table", d.array("PRC_Pitch_Table", n), "PRC_Pitch_Table")
 
 
+def _map_resonance_avoidance(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Tower resonance avoidance (TRA_Mode 1: TRA_ExclSpeed, TRA_ExclBand, TRA_RateLimit)."""
+    mp.put("controller.resonance_avoidance.enabled", flags["TRA_Mode"] == 1, "TRA_Mode")
+    if flags["TRA_Mode"] == 1:
+        for key, field, what in (("TRA_ExclSpeed", "exclusion_speed", "the rotor speed to avoid (rad/s)"),
+                                 ("TRA_ExclBand", "exclusion_band", "the band's width (rad/s)"),
+                                 ("TRA_RateLimit", "rate_limit", "the reference's rate limit (rad/s^2)")):
+            mp.put(f"controller.resonance_avoidance.{field}", d.number(key, expected=what), key)
+
+
 def _map_shutdown(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
     """The shutdown procedure (SD_Mode 1: the SD_* triggers, filters, stages and rates)."""
     put = mp.put
@@ -792,6 +804,7 @@ _FLAG_CHOICES = {
     "PRC_Mode": ((0, 2), "0 or 2 (no power reference, or the speed, torque and pitch ratings; the wind speed "
                          "to generator speed table of PRC_Mode 1 is not implemented by discon_py)"),
     "SD_Mode": ((0, 1), "0 or 1 (no shutdown procedure, or ROSCO's triggers and stages)"),
+    "TRA_Mode": ((0, 1), "0 or 1 (no tower resonance avoidance, or the torque reference kept out of a band)"),
     "TD_Mode": ((0, 1), "0 or 1 (no tower damper, or the integrated fore-aft acceleration on pitch)"),
     "PF_Mode": ((0, 1, 2), "0, 1 or 2 (no pitch faults, constant offsets, blades stuck from a time on)"),
     "Flp_Mode": ((0, 2), "0 or 2 (no flap control, or proportional-integral flap control on the root moments; "

@@ -72,21 +72,24 @@ def pitch_reference(params, state, speed_rating):
 
 
 @per_step_inline
-def torque_reference(params, state, speed_rating):
+def torque_reference(params, state, speed_rating, base):
     """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit:
     :func:`rated_torque_reference`, lowered."""
     shift = state[S.smoother_shift]
-    rated = rated_torque_reference(params, speed_rating)
+    rated = rated_torque_reference(params, speed_rating, base)
     return rated - shift if shift > 0.0 else rated
 
 
 @per_step_inline
-def rated_torque_reference(params, speed_rating):
-    """The torque loops' speed reference before the shift: ``torque_reference_speed``, held at most at
-    that times ``speed_rating`` (ROSCO's VS_RefSpd saturated by PRC_R_Speed)."""
-    rated = params[P.torque_reference_speed_value]
-    derated = rated * speed_rating
-    return derated if derated < rated else rated
+def rated_torque_reference(params, speed_rating, base):
+    """The torque loops' speed reference before the shift: ``base`` (``torque_reference_speed``, or what
+    the resonance avoidance made of it) within [minimum speed, ``torque_reference_speed`` x
+    ``speed_rating``] (ROSCO's VS_RefSpd saturated by PRC_R_Speed)."""
+    upper = params[P.torque_reference_speed_value] * speed_rating
+    lower = params[P.min_rotor_speed] * params[P.gearbox_ratio]
+    if base < lower:
+        base = lower
+    return upper if base > upper else base
 
 
 @per_step

@@ -28,7 +28,7 @@ State: ``S.tsr_reference_lpf`` (biquad), ``S.tsr_pi`` (PI integral),
 from ...params.record import P, enum_index
 from ..jit import per_step
 from ..state import S
-from . import filters
+from . import filters, resonance_avoidance
 from .limits import saturate
 from .pi_control import pi_step
 from .torque_control import CONSTANT_POWER
@@ -58,8 +58,9 @@ def upper_limit(params, speed, torque_rating):
 
 
 @per_step
-def reference(params, state, wind_estimate, power, last_torque, smoother_shift, first_call, speed_rating):
-    """This call's generator speed reference (rad/s), at most ``torque_reference_speed`` x ``speed_rating``."""
+def reference(params, state, dt, wind_estimate, power, last_torque, smoother_shift, first_call, speed_rating):
+    """This call's generator speed reference (rad/s), at most ``torque_reference_speed`` x ``speed_rating``,
+    out of the resonance avoidance's band (:mod:`discon_py.law.blocks.resonance_avoidance`) when it is on."""
     kind = int(params[P.tsr_reference])
     k = params[P.k_omega2]
     if kind == WIND_ESTIMATE:
@@ -72,6 +73,8 @@ def reference(params, state, wind_estimate, power, last_torque, smoother_shift, 
         ref = filters.reset(state, S.tsr_reference_lpf, raw)
     else:
         ref = filters.step(state, S.tsr_reference_lpf, raw)
+    if params[P.resonance_avoidance] != 0.0:
+        ref = resonance_avoidance.step(params, state, dt, ref, first_call)
     w_min = params[P.min_rotor_speed] * params[P.gearbox_ratio]
     ref = saturate(ref, w_min, params[P.torque_reference_speed_value] * speed_rating)
     if smoother_shift > 0.0:
