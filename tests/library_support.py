@@ -64,7 +64,8 @@ def input_sequence(ps: ParameterSet, n: int, dt: float = 0.02, seed: int = 0) ->
     # blade root moments with a 1P tilt moment on the azimuth (read by IPC and the flaps)
     psi = np.mod(np.cumsum(speed / gb) * dt, 2 * np.pi)
     seq["azimuth"] = psi
-    seq["nacelle_vane"] = 0.1 * np.sin(0.05 * t)   # a yaw error of about 6 deg (read by the shutdown procedure)
+    seq["nacelle_vane"] = 0.1 * np.sin(0.05 * t)   # a yaw error of about 6 deg (the shutdown procedure, yaw control)
+    seq["nacelle_heading"] = 0.2 + 0.01 * t          # the nacelle yawing slowly (the yaw control)
     for k in range(3):
         seq[f"blade_root_moment_{k + 1}"] = 1e7 * (1 + 0.3 * np.cos(psi + 2 * np.pi * k / 3)) \
             + 2e5 * rng.standard_normal(n)

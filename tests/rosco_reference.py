@@ -46,6 +46,7 @@ COLUMNS = (
     Column("blade_root_moment_3", 32),
     Column("azimuth", 60),
     Column("nacelle_vane", 24),
+    Column("nacelle_heading", 37),
 )
 C = {c.name: k for k, c in enumerate(COLUMNS)}
 N_RECORDS = 3300
@@ -116,7 +117,7 @@ def _run_library(kind: str, library: Path, discon_in: Path, seq: np.ndarray, wor
     out = np.load(workdir / "outputs.npy")
     msg = (workdir / "message.txt").read_text() if (workdir / "message.txt").exists() else ""
     return {"pitch": out[:, 0], "torque": out[:, 1], "fail": out[:, 2], "blade_pitch": out[:, 3:6],
-            "flap": np.radians(out[:, 6:9]), "message": msg, "stdout": proc.stdout}
+            "flap": np.radians(out[:, 6:9]), "yaw_rate": out[:, 9], "message": msg, "stdout": proc.stdout}
 
 
 def _rosco_caller(lib_path: str):
@@ -153,7 +154,7 @@ def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inp
     swap[129 - 1] = int(n_records)
     swap[61 - 1] = 3              # number of blades
     swap[28 - 1] = 1              # individual pitch control available (ROSCO refuses IPC without it)
-    out = np.full((seq.shape[0], 9), np.nan)
+    out = np.full((seq.shape[0], 10), np.nan)
     first_message = ""
     for k in range(seq.shape[0]):
         for c, col in enumerate(COLUMNS):
@@ -164,6 +165,7 @@ def _subprocess_main(kind: str, lib_path: str, discon_in: str, outname: str, inp
         out[k, :3] = (swap[45 - 1], swap[47 - 1], fail)
         out[k, 3:6] = swap[42 - 1:45 - 1]
         out[k, 6:9] = swap[120 - 1:123 - 1]
+        out[k, 9] = swap[48 - 1]
         if fail != 0 and not first_message:
             first_message = msg
         if fail < 0:
@@ -183,7 +185,7 @@ def run_discon_py(params, seq: np.ndarray) -> dict[str, np.ndarray]:
     state, outputs, inputs = new_state(), np.zeros(N_OUTPUTS), np.zeros(N_INPUTS)
     n = seq.shape[0]
     res = {"pitch": np.zeros(n), "torque": np.zeros(n), "fault": np.zeros(n, dtype=int), "region": np.zeros(n),
-           "blade_pitch": np.zeros((n, 3)), "flap": np.zeros((n, 3))}
+           "blade_pitch": np.zeros((n, 3)), "flap": np.zeros((n, 3)), "yaw_rate": np.zeros(n)}
     idx = [int(I[c.name]) for c in COLUMNS]
     for k in range(n):
         inputs[idx] = seq[k]
@@ -193,6 +195,7 @@ def run_discon_py(params, seq: np.ndarray) -> dict[str, np.ndarray]:
         res["flap"][k] = outputs[O.flap_command_1:O.flap_command_1 + 3]
         res["torque"][k] = outputs[O.torque_command]
         res["region"][k] = outputs[O.region]
+        res["yaw_rate"][k] = outputs[O.yaw_rate_command]
     return res
 
 

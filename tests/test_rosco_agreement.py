@@ -220,6 +220,10 @@ def assert_agree(ps, ours: dict, theirs: dict, label: str) -> None:
     k, b = np.unravel_index(int(np.argmax(d_blades)), d_blades.shape)
     assert d_blades[k, b] <= TOL_PITCH, (f"{label}: pitch of blade {b + 1} differs by {d_blades[k, b]:.3g} rad at "
                                          f"step {k}")
+    if ps["yaw_mode"] != "none":
+        d_yaw = np.abs(ours["yaw_rate"] - theirs["yaw_rate"])
+        k = int(np.argmax(d_yaw))
+        assert d_yaw[k] <= TOL_PITCH, f"{label}: yaw rate differs by {d_yaw[k]:.3g} rad/s at step {k}"
     if ps["flap_mode"] != "none":
         d_flap = np.abs(ours["flap"] - theirs["flap"])
         k, b = np.unravel_index(int(np.argmax(d_flap)), d_flap.shape)
@@ -820,3 +824,57 @@ def test_resonance_avoidance_agreement_fails_beyond_tolerance(tmp_path):
     assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
     with pytest.raises(AssertionError, match="differs"):
         assert_agree(ps, run_discon_py(ps.replace(resonance_rate_limit=0.0101), seq), theirs, "rate limit 1 % off")
+
+
+# ---------------------------------------------------------------- yaw control
+def _with_wind_direction(seq: np.ndarray) -> np.ndarray:
+    """A wind direction that swings +-20 deg over 120 s, seen by a nacelle held at a heading of 0.3 rad: the
+    vane (record 24) is the direction minus the heading."""
+    seq = seq.copy()
+    t = seq[:, C["time"]]
+    direction = 0.3 + np.radians(20.0) * np.sin(2 * np.pi * t / 120.0)
+    seq[:, C["nacelle_heading"]] = 0.3
+    seq[:, C["nacelle_vane"]] = direction - 0.3
+    return as_float32(seq)
+
+
+@pytest.mark.parametrize("switch", ["0.0", "11.0"])
+def test_yaw_rate_control_agreement(tmp_path, switch):
+    """ROSCO's yaw rate control (Y_ControlMode 1) on the NREL 5 MW's own file (the filtered Kalman estimate
+    picks the deadband when Y_uSwitch is 11 m/s) with a misalignment setpoint: the yaw rate command
+    (record 48), the pitch and the torque agree with libdiscon.so, and it yaws both ways."""
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", {"LoggingLevel": "0", "Y_ControlMode": "1",
+                                                          "Y_uSwitch": switch, "Y_MErrSet": "-3.0"})
+    ps = convert.read(path)
+    assert ps["yaw_mode"] == "rate"
+    seq = _with_wind_direction(estimator_sequence(ps, 11.5))
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"yaw, Y_uSwitch {switch}")
+    assert set(np.unique(np.sign(ours["yaw_rate"]))) == {-1.0, 0.0, 1.0}
+    assert np.abs(ours["yaw_rate"]).max() == pytest.approx(ps["yaw_rate"])
+
+
+def test_yaw_rate_control_agreement_fails_beyond_tolerance(tmp_path):
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", {"LoggingLevel": "0", "Y_ControlMode": "1"})
+    ps = convert.read(path)
+    seq = _with_wind_direction(estimator_sequence(ps, 11.5))
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="yaw rate differs"):
+        assert_agree(ps, run_discon_py(ps.replace(yaw_deadband_high=1.05 * ps["yaw_deadband_high"]), seq), theirs,
+                     "deadband 5 % wider")
+
+
+def test_built_library_yaw_rate_agrees_with_rosco(tmp_path):
+    """The built library writes the yaw rate command to record 48 as ROSCO does."""
+    library = built_library()
+    if library is None:
+        pytest.skip("the discon_py DISCON library is not built (run `discon-py build`)")
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", {"LoggingLevel": "0", "Y_ControlMode": "1"})
+    ps = convert.read(path)
+    seq = _with_wind_direction(estimator_sequence(ps, 11.5))
+    ours = run_discon_py_library(library, path, seq, tmp_path / "discon_py")
+    assert np.all(ours["fail"] == 0), ours["message"]
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "library yaw")
+    assert np.abs(ours["yaw_rate"]).max() > 0.0

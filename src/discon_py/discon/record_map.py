@@ -35,7 +35,8 @@ logging copies nothing.  It
    pitch control is on), 45 (blade 1's command, as ROSCO), 47 (generator torque),
    120-122 (the flap commands, in degrees as ROSCO writes them, only with flap
    control on), the fixed
-   flags 35 = 1 (contactor on), 36 = 0 (brake off), 41 = 0, 46 = 0, 48 = 0,
+   flags 35 = 1 (contactor on), 36 = 0 (brake off), 41 = 0, 46 = 0, 48 = 0 (the
+   yaw rate command instead, with yaw control on),
    55 = 0, 56 = 0 (no overrides), 65 = 0 (no logging channels), 79 = 4
    (power-torque request mode); cable k's DeltaL and DeltaLdot to records
    2601 + 2(c - 1) and 2602 + 2(c - 1) with c = cable_first_channel + k - 1;
@@ -102,6 +103,10 @@ _O_PITCH = int(O.pitch_command)
 _O_BLADE_PITCH_1 = int(O.blade_pitch_command_1)
 _O_FLAP_1 = int(O.flap_command_1)
 _P_FLAP_MODE = int(P.flap_mode)
+_P_YAW_MODE = int(P.yaw_mode)
+_O_YAW_RATE = int(O.yaw_rate_command)
+#: the yaw rate command's record (written with yaw control on; 0 among the fixed records otherwise)
+YAW_RATE_RECORD = 48
 _FLAP_REC = np.array(FLAP_RECORDS, dtype=np.int64)
 _O_TORQUE = int(O.torque_command)
 _O_FAULT_INPUT = int(O.fault_input)
@@ -201,6 +206,8 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
     torque = outputs[_O_TORQUE]
     finite = abs(pitch) <= _F32_MAX and abs(torque) <= _F32_MAX
     use_flaps = params[_P_FLAP_MODE] != 0.0
+    use_yaw = params[_P_YAW_MODE] != 0.0
+    finite = finite and abs(outputs[_O_YAW_RATE]) <= _F32_MAX
     for j in range(_IPC_REC.size):
         finite = finite and abs(outputs[_O_BLADE_PITCH_1 + j]) <= _F32_MAX
         if use_flaps:
@@ -223,6 +230,8 @@ def record_map(swap_ptr, n_records, params_ptr, state_ptr, io_ptr, last_io_ptr):
     swap[_TORQUE_RECORD - 1] = torque
     for j in range(_FIXED_REC.size):
         swap[_FIXED_REC[j] - 1] = _FIXED_VAL[j]
+    if use_yaw:
+        swap[YAW_RATE_RECORD - 1] = outputs[_O_YAW_RATE]
     if use_cable:
         for k in range(n_cables):
             rec = CABLE_BLOCK_FIRST + 2 * (first_channel + k - 1)

@@ -22,6 +22,7 @@ LIMITS = {
     "time": 1e9, "dt": 10.0, "blade_pitch": 3.2, "platform_pitch": 1.0, "platform_pitch_rate": 2.0,
     "nacelle_pitch_acceleration": 100.0, "tower_top_acceleration": 100.0, "hub_wind_speed": 100.0,
     "blade_root_moment": 1e10, "azimuth": 1e4, "nacelle_vane": 10.0,
+    "nacelle_heading": 100.0,
 }
 _T, _DT, _PITCH = LIMITS["time"], LIMITS["dt"], LIMITS["blade_pitch"]
 _PHI, _PHI_DOT = LIMITS["platform_pitch"], LIMITS["platform_pitch_rate"]
@@ -45,6 +46,8 @@ _IN_HUB_WIND_SPEED = int(I.hub_wind_speed)
 _WIND = LIMITS["hub_wind_speed"]
 _VANE = LIMITS["nacelle_vane"]
 _IN_NACELLE_VANE = int(I.nacelle_vane)
+_HEADING = LIMITS["nacelle_heading"]
+_IN_NACELLE_HEADING = int(I.nacelle_heading)
 
 
 @per_step_inline
@@ -112,6 +115,18 @@ def check_nacelle_vane(inputs):
     f = _bad(inputs[I.nacelle_vane], _VANE)
     if f != 0:
         return f, _IN_NACELLE_VANE
+    return 0, -1
+
+
+@per_step
+def check_yaw_inputs(inputs):
+    """(fault, input index) for the nacelle vane and heading, read by the yaw control."""
+    f = _bad(inputs[I.nacelle_vane], _VANE)
+    if f != 0:
+        return f, _IN_NACELLE_VANE
+    f = _bad(inputs[I.nacelle_heading], _HEADING)
+    if f != 0:
+        return f, _IN_NACELLE_HEADING
     return 0, -1
 
 

@@ -38,7 +38,8 @@ INPUTS: tuple[Signal, ...] = (
     Signal("blade_root_moment_3", "N m", "blade 3 root out-of-plane bending moment", 32),
     Signal("azimuth", "rad", "rotor azimuth of blade 1 (read by IPC)", 60),
     Signal("nacelle_vane", "rad", "wind direction relative to the nacelle, the yaw error (read by the shutdown "
-                                  "procedure's yaw-error trigger)", 24),
+                                  "procedure's yaw-error trigger and the yaw control)", 24),
+    Signal("nacelle_heading", "rad", "nacelle yaw heading (read by the yaw control)", 37),
 )
 
 _N = ACTUATOR_CAPACITY
@@ -61,6 +62,8 @@ def _outputs() -> tuple[Signal, ...]:
         Signal("ballast_moment", "N m", "ballast restoring moment command"),
         Signal("heel_average", "rad", "moving-average heel angle"),
         Signal("cable_moment", "N m", "platform moment produced by the cable commands"),
+        Signal("yaw_rate_command", "rad/s", "nacelle yaw rate command, sent in record 48 with the yaw control on "
+                                            "(0 there otherwise)"),
     ]
     out += [Signal(f"blade_pitch_command_{k + 1}", "rad", f"pitch command of blade {k + 1} (the collective one "
                    "plus the IPC contribution)", 42 + k) for k in range(3)]

@@ -120,6 +120,9 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("shutdown_torque", 1, "shutdown procedure: the torque as the procedure holds or lowers it (N m)"),
     ("resonance_last_reference", 1, "resonance avoidance: the held low-speed shaft reference of the last call (rad/s)"),
     ("resonance_rate_limited", 1, "resonance avoidance: the rate-limited low-speed shaft reference of the last call"),
+    ("yaw_cos_lpf", BIQUAD_SIZE, "yaw control: low-pass of the cosine of the wind direction"),
+    ("yaw_sin_lpf", BIQUAD_SIZE, "yaw control: low-pass of the sine of the wind direction"),
+    ("yaw_state", 1, "yaw control: -1 yawing left, 1 yawing right, 0 stopped"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

@@ -76,6 +76,7 @@ from .blocks import (
     tower_damping,
     tsr_tracking,
     wind_estimator,
+    yaw_control,
 )
 from .blocks.gain_schedule import bracket, value
 from .blocks.limits import rate_limit, saturate
@@ -90,6 +91,7 @@ from .input_checks import (
     check_inputs,
     check_nacelle_vane,
     check_tower_acceleration,
+    check_yaw_inputs,
 )
 from .jit import per_step, per_step_inline
 from .record_arrays import array_item, array_length
@@ -113,6 +115,7 @@ _FIRST_CALL_HOLD = enum_index("first_call", "hold")
 _IPC_OFF = enum_index("ipc_mode", "none")
 _FLAPS_OFF = enum_index("flap_mode", "none")
 _TOWER_DAMPING_OFF = enum_index("tower_damping_mode", "none")
+_YAW_OFF = enum_index("yaw_mode", "none")
 _IPC_HARD_MINIMUM = enum_index("ipc_saturation", "minimum_pitch")
 _Y1 = filters.Y1
 
@@ -135,7 +138,8 @@ def _rosco_features(params):
     compensated = params[P.pitch_compensation] != 0.0
     use_estimator = use_peak_shaving or (tsr and reference == _TSR_FROM_WIND) or \
         int(params[P.ipc_mode]) != _IPC_OFF or \
-        (compensated and uses_ramp(params))  # IPC and the pitch compensation ramp their gains in with the estimate
+        (compensated and uses_ramp(params)) or \
+        int(params[P.yaw_mode]) != _YAW_OFF  # IPC, the compensation ramp and the yaw deadband read the estimate
     use_actuator = int(params[P.pitch_actuator_model]) != _NO_ACTUATOR_MODEL
     reads_power = params[P.setpoint_smoother] != 0.0 or (tsr and reference == _TSR_FROM_POWER)
     return use_estimator, use_peak_shaving, use_actuator, reads_power
@@ -210,6 +214,7 @@ def initialise(params, state, inputs):
     flaps.initialise(params, state, dt)
     tower_damping.initialise(params, state, dt)
     shutdown_procedure.initialise(params, state, dt)
+    yaw_control.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -283,10 +288,11 @@ def advance(params, state, inputs, outputs, last_outputs):
     pitch_comp, torque_comp, use_ballast, use_cable = _features(params)
     use_estimator, use_peak_shaving, use_actuator, reads_power = _rosco_features(params)
     use_ipc, use_flaps, use_tower_damping, use_shutdown, per_blade = _blade_features(params)
+    use_yaw = int(params[P.yaw_mode]) != _YAW_OFF
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
                                 use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping,
-                                use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0)
+                                use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0, use_yaw)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -302,6 +308,8 @@ def advance(params, state, inputs, outputs, last_outputs):
     beta_td = tower_damping.step(params, state, dt, inputs, first_call) if use_tower_damping else 0.0
     shutting_down = shutdown_procedure.update(params, state, inputs, state[S.pitch_command], first_call) \
         if use_shutdown else False
+    outputs[O.yaw_rate_command] = yaw_control.step(params, state, inputs, wind_filtered, first_call) \
+        if use_yaw else 0.0
     k, w, kp, ki = _scheduled_gains(params, state)
     pitch_min = state[S.min_pitch]  # the last call's (raised by peak shaving), as ROSCO's PI limits
     pitch_max = params[P.pitch_max]
@@ -343,7 +351,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
 @per_step_inline
 def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power, use_estimator, reads_blades,
-                 use_ipc, reads_tower, reads_vane):
+                 use_ipc, reads_tower, reads_vane, reads_yaw):
     """(fault, input) of the first input the step would read that is bad
     (:mod:`discon_py.law.input_checks`), or a time step that changed or a time
     that went back since the last call; (0, -1) when every input is valid."""
@@ -358,6 +366,8 @@ def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power
         fault, which = check_tower_acceleration(inputs)
     if fault == 0 and reads_vane:
         fault, which = check_nacelle_vane(inputs)
+    if fault == 0 and reads_yaw:
+        fault, which = check_yaw_inputs(inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:

@@ -604,6 +604,25 @@ PARAMETERS: tuple[Parameter, ...] = (
        "fine pitch at each rating of rating_table (ROSCO PRC_Pitch_Table)", [0.0], capacity=_S,
        same_length_as="controller.power_reference.rating_table", minimum=-0.35, maximum=1.6,
        name_="power_reference_min_pitch_table"),
+    # ------------------------------------------------------------ yaw control
+    _p("controller.yaw", "mode", "enum", "-",
+       "yaw control: off, or yaw at a fixed rate once the filtered yaw error leaves a deadband (ROSCO "
+       "Y_ControlMode 0, 1)", "none", choices=("none", "rate"), name_="yaw_mode"),
+    _nonneg("controller.yaw", "filter_frequency", "rad/s",
+            "corner of the low-pass on the wind direction's cosine and sine (ROSCO F_YawErr)", 0.17952,
+            name_="yaw_filter_frequency"),
+    _nonneg("controller.yaw", "switch_wind_speed", "m/s",
+            "filtered estimated wind speed at and below which deadband_low applies (ROSCO Y_uSwitch)", 0.0,
+            maximum=100.0, name_="yaw_switch_wind_speed"),
+    _pos("controller.yaw", "deadband_low", "rad", "yaw error that starts yawing in low winds (ROSCO "
+         "Y_ErrThresh(1), degrees there)", 0.0698, maximum=PI, name_="yaw_deadband_low"),
+    _pos("controller.yaw", "deadband_high", "rad", "yaw error that starts yawing above switch_wind_speed (ROSCO "
+         "Y_ErrThresh(2))", 0.1396, maximum=PI, name_="yaw_deadband_high"),
+    _pos("controller.yaw", "rate", "rad/s", "yaw rate while yawing (ROSCO Y_Rate)", 0.0087, maximum=1.0,
+         name_="yaw_rate"),
+    _p("controller.yaw", "misalignment", "float", "rad",
+       "yaw misalignment to hold: added to the measured wind direction (ROSCO Y_MErrSet, degrees there)", 0.0,
+       minimum=-PI, maximum=PI, name_="yaw_misalignment"),
     # ------------------------------------------------ tower resonance avoidance
     _p("controller.resonance_avoidance", "enabled", "bool", "-",
        "keep the speed reference of the ROSCO torque laws (transitions, TSR tracking) out of a band of rotor "

@@ -44,6 +44,8 @@ Mapping (ROSCO key -> discon_py parameter)
   ``PRC_R_Speed``, ``PRC_R_Torque``, ``PRC_R_Pitch`` and (``PRC_R_Pitch`` not
   1) ``PRC_R_Table`` / ``PRC_Pitch_Table``; ``PRC_Mode`` 1 and ``PRC_Comm`` 1 / 2
   are refused;
+* ``Y_ControlMode`` 1 -> ``controller.yaw`` with ``F_YawErr``, ``Y_uSwitch``,
+  ``Y_ErrThresh``, ``Y_Rate``, ``Y_MErrSet`` (degrees to rad); 2 is refused;
 * ``TRA_Mode`` 1 -> ``controller.resonance_avoidance`` with ``TRA_ExclSpeed``,
   ``TRA_ExclBand``, ``TRA_RateLimit``;
 * ``SD_Mode`` 1 -> ``controller.shutdown`` with the ``SD_*`` triggers,
@@ -90,7 +92,6 @@ from .discon_in import DisconIn
 #: mode flags that must be 0: key -> the ROSCO feature discon_py does not implement
 UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
-    "Y_ControlMode": "yaw control",
     "SU_Mode": "the start-up procedure",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
@@ -242,6 +243,7 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_power_reference(d, flags, mp)
     _map_shutdown(d, flags, mp)
     _map_resonance_avoidance(d, flags, mp)
+    _map_yaw(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
     return mp
@@ -608,6 +610,20 @@ def _map_power_reference(d: DisconIn, flags: dict[str, int], mp: Mapping) -> Non
         mp.put("controller.power_reference.min_pitch_table", d.array("PRC_Pitch_Table", n), "PRC_Pitch_Table")
 
 
+def _map_yaw(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Yaw rate control (Y_ControlMode 1: F_YawErr, Y_uSwitch, Y_ErrThresh and Y_MErrSet in degrees, Y_Rate)."""
+    mp.put("controller.yaw.mode", "rate" if flags["Y_ControlMode"] == 1 else "none", "Y_ControlMode")
+    if flags["Y_ControlMode"] != 1:
+        return
+    mp.put("controller.yaw.filter_frequency", d.number("F_YawErr", expected="a corner (rad/s)"), "F_YawErr")
+    mp.put("controller.yaw.switch_wind_speed", d.number("Y_uSwitch", expected="a wind speed (m/s)"), "Y_uSwitch")
+    low, high = d.array("Y_ErrThresh", 2)
+    mp.put("controller.yaw.deadband_low", math.radians(low), "Y_ErrThresh")
+    mp.put("controller.yaw.deadband_high", math.radians(high), "Y_ErrThresh")
+    mp.put("controller.yaw.rate", d.number("Y_Rate", expected="the yaw rate (rad/s)"), "Y_Rate")
+    mp.put("controller.yaw.misalignment", math.radians(d.number("Y_MErrSet", 0.0)), "Y_MErrSet")
+
+
 def _map_resonance_avoidance(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
     """Tower resonance avoidance (TRA_Mode 1: TRA_ExclSpeed, TRA_ExclBand, TRA_RateLimit)."""
     mp.put("controller.resonance_avoidance.enabled", flags["TRA_Mode"] == 1, "TRA_Mode")
@@ -804,6 +820,8 @@ _FLAG_CHOICES = {
     "PRC_Mode": ((0, 2), "0 or 2 (no power reference, or the speed, torque and pitch ratings; the wind speed "
                          "to generator speed table of PRC_Mode 1 is not implemented by discon_py)"),
     "SD_Mode": ((0, 1), "0 or 1 (no shutdown procedure, or ROSCO's triggers and stages)"),
+    "Y_ControlMode": ((0, 1), "0 or 1 (no yaw control, or yaw rate control; yaw-by-IPC (2) is not implemented "
+                              "by discon_py)"),
     "TRA_Mode": ((0, 1), "0 or 1 (no tower resonance avoidance, or the torque reference kept out of a band)"),
     "TD_Mode": ((0, 1), "0 or 1 (no tower damper, or the integrated fore-aft acceleration on pitch)"),
     "PF_Mode": ((0, 1, 2), "0, 1 or 2 (no pitch faults, constant offsets, blades stuck from a time on)"),
