@@ -12,7 +12,8 @@ of its copy (and named when they do not hold their defaults).  Cases: the full U
 PI-and-torque-only law (as ``bench_law.py``), and the ROSCO-compatible law read from ROSCO's NREL 5 MW
 and IEA 15 MW DISCON.IN files restricted to the common feature set (needs the ``rosco`` wheel; for the
 older copy when it reads ROSCO files).  Each case run by both prints the ratio of the medians and
-whether the final state after the whole sequence is the same bit for bit.
+whether the final state after the whole sequence is the same bit for bit (every named block of the state
+both layouts hold with the same size).
 """
 from __future__ import annotations
 
@@ -31,6 +32,20 @@ from numba import njit
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "bench"))
 sys.path.insert(0, str(ROOT / "tests"))
+
+
+def same_state(state_a, layout_a, state_b, layout_b) -> bool:
+    """Whether two final states agree bit for bit in every named block both layouts hold with the same size
+    (a newer law adds blocks; the io vector's blocks are left out when the signals differ)."""
+    sizes_a = {name: n for name, n, _ in layout_a.BLOCKS}
+    for name, n, _ in layout_b.BLOCKS:
+        if sizes_a.get(name) != n:
+            continue
+        a = state_a[layout_a.S[name]:layout_a.S[name] + n]
+        b = state_b[layout_b.S[name]:layout_b.S[name] + n]
+        if a.tobytes() != b.tobytes():
+            return False
+    return True
 
 
 def runner(law):
@@ -130,8 +145,8 @@ def main() -> None:
             for run_, rec_, m_, seq_ in (cases[("before", variant)], cases[("after", variant)]):
                 state = m_["state"].new_state()
                 run_(rec_, state, seq_, np.zeros(m_["signals"].N_OUTPUTS))
-                finals.append(state.tobytes())
-            identical[variant] = finals[0] == finals[1]
+                finals.append((state, m_["state"]))
+            identical[variant] = same_state(*finals[0], *finals[1])
     times = {k: [] for k in cases}
     for _ in range(args.repeats):
         for key, (run, rec, m, seq) in cases.items():

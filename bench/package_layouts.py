@@ -42,11 +42,14 @@ def known_keys_only(path: Path, package: str, ps) -> Path:
             continue
         if ps[p.name] != p.default:
             print(f"note: {key} = {ps[p.name]!r} (default {p.default!r}) is unknown to {package}: left out there")
-        node = data
         *parents, leaf = key.split(".")
+        chain = [data]
         for part in parents:
-            node = node.get(part, {})
-        node.pop(leaf, None)
+            chain.append(chain[-1].get(part, {}))
+        chain[-1].pop(leaf, None)
+        for parent, part in zip(reversed(chain[:-1]), reversed(parents)):  # sections left empty go too
+            if parent.get(part) == {}:
+                parent.pop(part)
     out = path.with_name(f"case_{package}.yaml")
     out.write_text(yaml.safe_dump(data, sort_keys=False))
     return out
