@@ -75,7 +75,7 @@ def write_discon_in(source: Path, dest: Path, changes: dict[str, str] | None = N
         if bang and value.strip() and words:
             key = words[0].upper()
             if key in pending:
-                line = f"{pending.pop(key):<20}!{comment}"
+                line = f"{pending.pop(key):<19} !{comment}"  # a space before the comment, whatever the length
             elif key == "PERFFILENAME":
                 table = (source.parent / value.strip().strip('"')).resolve()
                 line = f'"{table}"   !{comment}'

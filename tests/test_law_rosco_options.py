@@ -141,11 +141,12 @@ def test_setpoint_smoother_shift_and_references(nrel):
         setpoint_smoother.update(rec, state, beta, rec[P.pitch_min], power, k == 0, 0.0, 1.0)
     expected = rated(ps) * (beta / 0.524 * 1.0 - 0.2 * 0.05)
     assert state[S.smoother_shift] == pytest.approx(expected, rel=1e-9)
-    assert setpoint_smoother.torque_reference(rec, state, 1.0, rec[P.torque_reference_speed_value]) == pytest.approx(rated(ps) - expected)
-    assert setpoint_smoother.pitch_reference(rec, state, 1.0) == rated(ps)
+    reference = rec[P.torque_reference_speed_value]
+    assert setpoint_smoother.torque_reference(state, reference) == pytest.approx(rated(ps) - expected)
+    assert setpoint_smoother.pitch_reference(state, rec[P.rated_generator_speed]) == rated(ps)
     state[S.smoother_shift] = -3.0
-    assert setpoint_smoother.pitch_reference(rec, state, 1.0) == rated(ps) + 3.0
-    assert setpoint_smoother.torque_reference(rec, state, 1.0, rec[P.torque_reference_speed_value]) == rated(ps)
+    assert setpoint_smoother.pitch_reference(state, rec[P.rated_generator_speed]) == rated(ps) + 3.0
+    assert setpoint_smoother.torque_reference(state, rec[P.torque_reference_speed_value]) == rated(ps)
 
 
 def test_setpoint_smoother_first_call_power(nrel):

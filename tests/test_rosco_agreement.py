@@ -657,6 +657,10 @@ POWER_REFERENCE_CASES = {
     "derated_speed_constant_torque": (NREL, {**COMMON, "PRC_Mode": "2", "PRC_R_Speed": "0.9", "VS_ConstPower": "0"}),
     "derated_shipped": (NREL, {"LoggingLevel": "0", "PRC_Mode": "2", "PRC_R_Speed": "0.95", "PRC_R_Torque": "0.85",
                                "PRC_R_Pitch": "0.8"}),
+    # PRC_Mode 1: the generator speed scheduled on the filtered estimate, rated speed at 10 m/s falling to 90 %
+    # of it at 13 m/s (the file's own TSR tracking, smoother and peak shaving around it)
+    "speed_table": (NREL, {"LoggingLevel": "0", "PRC_Mode": "1", "PRC_n": "3", "PRC_WindSpeeds": "3.0  10.0  13.0",
+                           "PRC_GenSpeeds": "122.91  122.91  110.6", "PRC_LPF_Freq": "0.2"}),
 }
 
 
@@ -668,7 +672,7 @@ def power_reference_files(tmp_path_factory):
 
 
 def _power_reference_sequences(case, ps):
-    if case == "derated_shipped":
+    if case in ("derated_shipped", "speed_table"):
         return {"11.5 m/s": estimator_sequence(ps, 11.5), "14 m/s": estimator_sequence(ps, 14.0)}
     return {"steps": steps_sequence(ps), "turbulence": turbulence_sequence(ps)}
 
@@ -679,7 +683,7 @@ def test_power_reference_agreement(power_reference_files, tmp_path, case):
     agree with libdiscon.so, and the derating lowers the torque or the pitch reference it names."""
     path = power_reference_files[case]
     ps = convert.read(path)
-    assert ps["power_reference_mode"] == "ratings"
+    assert ps["power_reference_mode"] == ("speed_table" if case == "speed_table" else "ratings")
     for label, seq in _power_reference_sequences(case, ps).items():
         ours = run_discon_py(ps, seq)
         assert set(ours["fault"]) == {0}
@@ -689,6 +693,9 @@ def test_power_reference_agreement(power_reference_files, tmp_path, case):
             above = seq[:, C["generator_speed"]] > 1.02 * ps["rated_rotor_speed"] * ps["gearbox_ratio"]
             ratio = ours["torque"][above].mean() / rated["torque"][above].mean()
             assert 0.7 < ratio < 0.85, ratio
+        elif case == "speed_table":             # at 14 m/s the reference is 0.9 of rated: more pitch
+            if label == "14 m/s":
+                assert ours["pitch"][-2000:].mean() > rated["pitch"][-2000:].mean() + 0.01
         elif case == "derated_speed_constant_torque":
             assert ours["pitch"].max() > rated["pitch"].max() + 0.01     # the lower speed reference pitches more
         else:

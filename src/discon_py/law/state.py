@@ -123,6 +123,7 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("yaw_cos_lpf", BIQUAD_SIZE, "yaw control: low-pass of the cosine of the wind direction"),
     ("yaw_sin_lpf", BIQUAD_SIZE, "yaw control: low-pass of the sine of the wind direction"),
     ("yaw_state", 1, "yaw control: -1 yawing left, 1 yawing right, 0 stopped"),
+    ("power_reference_wind_lpf", BIQUAD_SIZE, "power reference: low-pass of the wind estimate its speed table reads"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

@@ -139,7 +139,8 @@ def _rosco_features(params):
     use_estimator = use_peak_shaving or (tsr and reference == _TSR_FROM_WIND) or \
         int(params[P.ipc_mode]) != _IPC_OFF or \
         (compensated and uses_ramp(params)) or \
-        int(params[P.yaw_mode]) != _YAW_OFF  # IPC, the compensation ramp and the yaw deadband read the estimate
+        int(params[P.yaw_mode]) != _YAW_OFF or \
+        int(params[P.power_reference_mode]) == power_reference.SPEED_TABLE  # they read the estimate
     use_actuator = int(params[P.pitch_actuator_model]) != _NO_ACTUATOR_MODEL
     reads_power = params[P.setpoint_smoother] != 0.0 or (tsr and reference == _TSR_FROM_POWER)
     return use_estimator, use_peak_shaving, use_actuator, reads_power
@@ -215,6 +216,7 @@ def initialise(params, state, inputs):
     tower_damping.initialise(params, state, dt)
     shutdown_procedure.initialise(params, state, dt)
     yaw_control.initialise(params, state, dt)
+    power_reference.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -431,17 +433,21 @@ def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, u
     speed reference, TSR region 3): the setpoint smoother's references and the
     ROSCO torque laws' inputs, which read the previous pitch command (ROSCO's
     order of operations); then the smoother's update."""
-    pitch_reference = params[P.rated_generator_speed] * speed_rating
+    use_table = int(params[P.power_reference_mode]) == power_reference.SPEED_TABLE
+    table_speed = power_reference.table_speed(params, state, state[S.wind_estimate], first_call) \
+        if use_table else 0.0
+    pitch_reference = table_speed if use_table else params[P.rated_generator_speed] * speed_rating
     if use_smoother:
-        pitch_reference = setpoint_smoother.pitch_reference(params, state, speed_rating)
+        pitch_reference = setpoint_smoother.pitch_reference(state, pitch_reference)
     transition_torque = 0.0
     transition_region = 0.0
     if torque_law == _TORQUE_TRANSITIONS:
         base = params[P.torque_reference_speed_value]
         if params[P.resonance_avoidance] != 0.0:
             base = resonance_avoidance.step(params, state, dt, base, first_call)
-        reference = setpoint_smoother.torque_reference(params, state, speed_rating, base) if use_smoother \
-            else setpoint_smoother.rated_torque_reference(params, speed_rating, base)
+        reference = table_speed if use_table else setpoint_smoother.rated_torque_reference(params, speed_rating, base)
+        if use_smoother:
+            reference = setpoint_smoother.torque_reference(state, reference)
         transition_torque, transition_region = torque_transitions.step(
             params, state, dt, speed, reference, state[S.pitch_command], state[S.torque_command], pitch_min,
             first_call, torque_rating)
@@ -453,7 +459,8 @@ def _speed_references(params, state, inputs, dt, speed, pitch_min, torque_law, u
         if first_call:
             power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed])
         tsr_reference = tsr_tracking.reference(params, state, dt, state[S.wind_estimate], power,
-                                               state[S.torque_command], shift, first_call, speed_rating)
+                                               state[S.torque_command], shift, first_call, speed_rating,
+                                               table_speed, use_table)
         tsr_region3 = state[S.pitch_command] >= pitch_min + params[P.region3_pitch_margin]
     if use_smoother:
         initial_power = setpoint_smoother.rosco_initial_power(params, inputs[I.generator_speed]) \

@@ -585,9 +585,19 @@ PARAMETERS: tuple[Parameter, ...] = (
        "never stick", [], capacity=3, minimum=0.0, maximum=1e9, name_="pitch_fault_stuck_times"),
     # --------------------------------------------------------- power reference
     _p("controller.power_reference", "mode", "enum", "-",
-       "power reference tracking: off, or constant speed, torque and pitch ratings that derate (below 1) or "
-       "up-rate the turbine (ROSCO PRC_Mode 0, 2 with PRC_Comm 0)", "none", choices=("none", "ratings"),
-       name_="power_reference_mode"),
+       "power reference tracking: off, constant speed, torque and pitch ratings that derate (below 1) or "
+       "up-rate the turbine, or the generator speed scheduled on the filtered estimated wind (ROSCO PRC_Mode 0, "
+       "2 with PRC_Comm 0, 1)", "none", choices=("none", "ratings", "speed_table"), name_="power_reference_mode"),
+    _p("controller.power_reference", "wind_speeds", "array", "m/s",
+       "estimated wind speeds of the generator speed table, mode speed_table (ROSCO PRC_WindSpeeds)", [10.0],
+       capacity=_S, increasing=True, minimum=0.0, maximum=100.0, name_="power_reference_wind_speeds"),
+    _p("controller.power_reference", "generator_speeds", "array", "rad/s",
+       "generator speed reference at each of wind_speeds, for the pitch and the torque loops (ROSCO "
+       "PRC_GenSpeeds)", [100.0], capacity=_S, same_length_as="controller.power_reference.wind_speeds",
+       minimum=0.0, exclusive_minimum=True, maximum=1e4, name_="power_reference_generator_speeds"),
+    _nonneg("controller.power_reference", "lowpass_frequency", "rad/s",
+            "corner of the first-order low-pass on the wind estimate the table reads (ROSCO PRC_LPF_Freq)",
+            0.07854, name_="power_reference_lowpass_frequency"),
     _p("controller.power_reference", "speed_rating", "float", "-",
        "rated generator speed as a fraction of turbine.rated_rotor_speed x gearbox_ratio (ROSCO PRC_R_Speed)",
        1.0, minimum=0.0, maximum=2.0, name_="power_reference_speed_rating"),

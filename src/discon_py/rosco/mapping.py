@@ -42,7 +42,8 @@ Mapping (ROSCO key -> discon_py parameter)
   (both refused with ``PA_Mode`` > 0, as IPC);
 * ``PRC_Mode`` 2 with ``PRC_Comm`` 0 -> ``controller.power_reference`` with
   ``PRC_R_Speed``, ``PRC_R_Torque``, ``PRC_R_Pitch`` and (``PRC_R_Pitch`` not
-  1) ``PRC_R_Table`` / ``PRC_Pitch_Table``; ``PRC_Mode`` 1 and ``PRC_Comm`` 1 / 2
+  1) ``PRC_R_Table`` / ``PRC_Pitch_Table``; ``PRC_Mode`` 1 -> the speed table
+  ``PRC_WindSpeeds`` / ``PRC_GenSpeeds`` with ``PRC_LPF_Freq``; ``PRC_Comm`` 1 / 2
   are refused;
 * ``Y_ControlMode`` 1 -> ``controller.yaw`` with ``F_YawErr``, ``Y_uSwitch``,
   ``Y_ErrThresh``, ``Y_Rate``, ``Y_MErrSet`` (degrees to rad); 2 is refused;
@@ -591,10 +592,17 @@ def _map_pitch_faults(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
 
 
 def _map_power_reference(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
-    """Power reference tracking (PRC_Mode 2 with constant ratings, PRC_Comm 0: PRC_R_Speed, PRC_R_Torque,
-    PRC_R_Pitch and, when PRC_R_Pitch is not 1, the fine pitch table PRC_R_Table / PRC_Pitch_Table)."""
+    """Power reference tracking: PRC_Mode 1, the generator speed table (PRC_n, PRC_WindSpeeds, PRC_GenSpeeds,
+    PRC_LPF_Freq); PRC_Mode 2 with constant ratings, PRC_Comm 0 (PRC_R_Speed, PRC_R_Torque, PRC_R_Pitch and,
+    when PRC_R_Pitch is not 1, the fine pitch table PRC_R_Table / PRC_Pitch_Table)."""
     mode = flags["PRC_Mode"]
-    mp.put("controller.power_reference.mode", "ratings" if mode == 2 else "none", "PRC_Mode")
+    mp.put("controller.power_reference.mode", ("none", "speed_table", "ratings")[mode], "PRC_Mode")
+    if mode == 1:
+        n = d.integer("PRC_n", None)
+        mp.put("controller.power_reference.wind_speeds", d.array("PRC_WindSpeeds", n), "PRC_WindSpeeds")
+        mp.put("controller.power_reference.generator_speeds", d.array("PRC_GenSpeeds", n), "PRC_GenSpeeds")
+        mp.put("controller.power_reference.lowpass_frequency",
+               d.number("PRC_LPF_Freq", expected="the corner of the wind estimate's low-pass (rad/s)"), "PRC_LPF_Freq")
     if mode != 2:
         return
     comm = d.integer("PRC_Comm", 0)
@@ -817,8 +825,8 @@ _FLAG_CHOICES = {
     "Fl_Mode": ((0, 1, 2), "0, 1 or 2 (no floating feedback, nacelle velocity, nacelle pitch rate)"),
     "WE_Mode": ((0, 1, 2), "0, 1 or 2"),
     "IPC_ControlMode": ((0, 1, 2), "0, 1 or 2 (no individual pitch control, 1P, 1P and 2P)"),
-    "PRC_Mode": ((0, 2), "0 or 2 (no power reference, or the speed, torque and pitch ratings; the wind speed "
-                         "to generator speed table of PRC_Mode 1 is not implemented by discon_py)"),
+    "PRC_Mode": ((0, 1, 2), "0, 1 or 2 (no power reference, the wind speed to generator speed table, or the "
+                            "speed, torque and pitch ratings)"),
     "SD_Mode": ((0, 1), "0 or 1 (no shutdown procedure, or ROSCO's triggers and stages)"),
     "Y_ControlMode": ((0, 1), "0 or 1 (no yaw control, or yaw rate control; yaw-by-IPC (2) is not implemented "
                               "by discon_py)"),

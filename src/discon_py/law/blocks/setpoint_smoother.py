@@ -64,20 +64,19 @@ def rosco_initial_power(params, generator_speed):
 
 
 @per_step_inline
-def pitch_reference(params, state, speed_rating):
-    """Speed reference of the pitch PI for this step (rad/s): rated speed x ``speed_rating``, raised."""
+def pitch_reference(state, reference):
+    """Speed reference of the pitch PI for this step (rad/s): ``reference`` (rated speed, derated or from the
+    power reference's table), raised."""
     shift = state[S.smoother_shift]
-    rated = params[P.rated_generator_speed] * speed_rating
-    return rated - shift if shift < 0.0 else rated
+    return reference - shift if shift < 0.0 else reference
 
 
 @per_step_inline
-def torque_reference(params, state, speed_rating, base):
+def torque_reference(state, reference):
     """Speed reference of the region 2.5 torque PI for this step (rad/s), before its lower limit:
-    :func:`rated_torque_reference`, lowered."""
+    ``reference`` (:func:`rated_torque_reference`, or the power reference's table), lowered."""
     shift = state[S.smoother_shift]
-    rated = rated_torque_reference(params, speed_rating, base)
-    return rated - shift if shift > 0.0 else rated
+    return reference - shift if shift > 0.0 else reference
 
 
 @per_step_inline

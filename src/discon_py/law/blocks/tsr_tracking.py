@@ -58,7 +58,8 @@ def upper_limit(params, speed, torque_rating):
 
 
 @per_step
-def reference(params, state, dt, wind_estimate, power, last_torque, smoother_shift, first_call, speed_rating):
+def reference(params, state, dt, wind_estimate, power, last_torque, smoother_shift, first_call, speed_rating,
+              table_speed, use_table):
     """This call's generator speed reference (rad/s), at most ``torque_reference_speed`` x ``speed_rating``,
     out of the resonance avoidance's band (:mod:`discon_py.law.blocks.resonance_avoidance`) when it is on."""
     kind = int(params[P.tsr_reference])
@@ -77,6 +78,8 @@ def reference(params, state, dt, wind_estimate, power, last_torque, smoother_shi
         ref = resonance_avoidance.step(params, state, dt, ref, first_call)
     w_min = params[P.min_rotor_speed] * params[P.gearbox_ratio]
     ref = saturate(ref, w_min, params[P.torque_reference_speed_value] * speed_rating)
+    if use_table:
+        ref = table_speed  # the power reference's speed table (ROSCO PRC_Mode 1) replaces it
     if smoother_shift > 0.0:
         ref = ref - smoother_shift
     if ref < w_min:
