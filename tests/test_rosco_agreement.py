@@ -885,3 +885,37 @@ def test_built_library_yaw_rate_agrees_with_rosco(tmp_path):
     assert np.all(ours["fail"] == 0), ours["message"]
     assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "library yaw")
     assert np.abs(ours["yaw_rate"]).max() > 0.0
+
+
+# ---------------------------------------------------------------- start-up procedure
+#: released at 10 s, freewheeling until the filtered rotor speed has stayed near 0.8 rad/s for 15 s, then two
+#: load stages (30 % then full torque) of 10 s ramps and 5 s holds
+STARTUP = {**COMMON, "SU_Mode": "1", "SU_StartTime": "10.0", "SU_FW_MinDuration": "15.0",
+           "SU_RotorSpeedThresh": "0.8", "SU_LoadStages_N": "2", "SU_LoadStages": "0.3  1.0",
+           "SU_LoadRampDuration": "10.0  10.0", "SU_LoadHoldDuration": "5.0  5.0"}
+
+
+@pytest.mark.parametrize("sequence", ["ramp", "steps"])
+def test_startup_procedure_agreement(tmp_path, sequence):
+    """ROSCO's start-up (SU_Mode 1): waiting with the pitch held, freewheeling without torque, two load stages;
+    pitch and torque agree with libdiscon.so, the torque is zero until loading, and full torque is reached."""
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", STARTUP)
+    ps = convert.read(path)
+    assert ps["startup_enabled"] and ps["startup_rotor_speed_threshold"] == 0.8
+    seq = SEQUENCES[sequence](ps)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"start-up/{sequence}")
+    t = seq[:, C["time"]]
+    assert np.all(ours["torque"][t < 25.0] <= ps["torque_min"] + 1e-9)
+    assert ours["torque"][t > 60.0].max() > 0.5 * ps["rated_generator_torque"]
+
+
+def test_startup_procedure_agreement_fails_beyond_tolerance(tmp_path):
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", STARTUP)
+    ps = convert.read(path)
+    seq = ramp_sequence(ps)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="differs"):
+        assert_agree(ps, run_discon_py(ps.replace(startup_load_stages=[0.303, 1.0]), seq), theirs, "first load 1 % up")

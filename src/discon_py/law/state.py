@@ -124,6 +124,9 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("yaw_sin_lpf", BIQUAD_SIZE, "yaw control: low-pass of the sine of the wind direction"),
     ("yaw_state", 1, "yaw control: -1 yawing left, 1 yawing right, 0 stopped"),
     ("power_reference_wind_lpf", BIQUAD_SIZE, "power reference: low-pass of the wind estimate its speed table reads"),
+    ("startup_rotor_lpf", BIQUAD_SIZE, "start-up: low-pass of the measured rotor speed"),
+    ("startup_stage", 1, "start-up: -1 waiting, 1 freewheeling, 2.. the load stages (from 2), 0 done"),
+    ("startup_stage_start", 1, "start-up: time the current stage began (s)"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

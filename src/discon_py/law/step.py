@@ -72,6 +72,7 @@ from .blocks import (
     resonance_avoidance,
     setpoint_smoother,
     shutdown_procedure,
+    startup,
     torque_transitions,
     tower_damping,
     tsr_tracking,
@@ -217,6 +218,7 @@ def initialise(params, state, inputs):
     shutdown_procedure.initialise(params, state, dt)
     yaw_control.initialise(params, state, dt)
     power_reference.initialise(params, state, dt)
+    startup.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
@@ -318,6 +320,10 @@ def advance(params, state, inputs, outputs, last_outputs):
     shutdown, stalled = _protection(params, state, speed)
     hold = first_call and int(params[P.first_call]) == _FIRST_CALL_HOLD and not shutdown
     speed_rating, torque_rating, pitch_rating = power_reference.ratings(params)
+    waiting = False
+    if params[P.startup_enabled] != 0.0:
+        speed_rating, torque_rating, waiting = startup.update(params, state, inputs, first_call, speed_rating,
+                                                              torque_rating)
     pitch_reference, transition_torque, transition_region, tsr_reference, tsr_region3 = _speed_references(
         params, state, inputs, dt, speed, pitch_min, torque_law, use_smoother, first_call, speed_rating,
         torque_rating, speed_rating * torque_rating * pitch_rating)
@@ -326,7 +332,7 @@ def advance(params, state, inputs, outputs, last_outputs):
     pitch_pi, pitch, lower = _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
                                                wind_filtered, pitch_min, pitch_max, use_peak_shaving,
                                                use_actuator, per_blade, shutdown, hold,
-                                               power_reference.min_pitch(params, pitch_rating))
+                                               power_reference.min_pitch(params, pitch_rating), waiting)
     pitch = _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max,
                          use_ipc, per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call)
     state[S.pitch_command] = pitch
@@ -482,7 +488,8 @@ def _pitch_compensation(params, k, w, rate, wind_filtered, active):
 
 @per_step_inline
 def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c, wind_filtered, pitch_min,
-                      pitch_max, use_peak_shaving, use_actuator, per_blade, shutdown, hold, rating_min_pitch):
+                      pitch_max, use_peak_shaving, use_actuator, per_blade, shutdown, hold, rating_min_pitch,
+                      waiting):
     """(PI output, collective pitch command, lower pitch limit): the PI on
     e = omega_ref - omega_f within [pitch_min, pitch_max], plus beta_c before
     the saturation at the lower limit (pitch_min, raised by peak shaving) and
@@ -495,7 +502,11 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
         lower = peak_shaving.update(params, state, wind_filtered, rating_min_pitch) if use_peak_shaving \
             else params[P.pitch_min]
         return pitch_pi, pitch_pi, lower
-    pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
+    if waiting:  # the start-up procedure before its release holds the PI at the pitch read back
+        pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, state[S.pitch_command],
+                           state[S.pitch_command])
+    else:
+        pitch_pi = pi_step(state, S.pi_integral, pitch_reference - speed, kp, ki, dt, pitch_min, pitch_max)
     lower = peak_shaving.update(params, state, wind_filtered, rating_min_pitch) if use_peak_shaving \
         else params[P.pitch_min]
     target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)

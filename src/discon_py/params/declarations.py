@@ -645,6 +645,31 @@ PARAMETERS: tuple[Parameter, ...] = (
     _nonneg("controller.resonance_avoidance", "rate_limit", "rad/s^2",
             "rate limit of the rotor speed reference (ROSCO TRA_RateLimit)", 0.0, maximum=10.0,
             name_="resonance_rate_limit"),
+    # ------------------------------------------------------- start-up procedure
+    _p("controller.startup", "enabled", "bool", "-",
+       "the start-up procedure: wait, freewheel, then load the generator in stages (ROSCO SU_Mode 1)", False,
+       name_="startup_enabled"),
+    _nonneg("controller.startup", "start_time", "s", "time the rotor is released to freewheel (ROSCO SU_StartTime)",
+            0.0, maximum=1e9, name_="startup_start_time"),
+    _nonneg("controller.startup", "freewheel_min_duration", "s",
+            "time the filtered rotor speed must stay near the threshold before loading (ROSCO SU_FW_MinDuration)",
+            0.0, maximum=1e9, name_="startup_freewheel_min_duration"),
+    _nonneg("controller.startup", "rotor_speed_threshold", "rad/s",
+            "rotor speed the freewheeling pitch loop regulates to and must reach, within 5 %, before loading "
+            "(ROSCO SU_RotorSpeedThresh)", 0.0, maximum=10.0,
+            name_="startup_rotor_speed_threshold"),
+    _nonneg("controller.startup", "rotor_speed_filter_frequency", "rad/s",
+            "corner of the first-order low-pass on the rotor speed (ROSCO SU_RotorSpeedCornerFreq)", 0.41888,
+            name_="startup_rotor_speed_filter_frequency"),
+    _p("controller.startup", "load_stages", "array", "-",
+       "generator torque rating reached in each load stage (ROSCO SU_LoadStages)", [1.0], capacity=8,
+       minimum=0.0, maximum=2.0, name_="startup_load_stages"),
+    _p("controller.startup", "ramp_durations", "array", "s", "duration of each load stage's ramp (ROSCO "
+       "SU_LoadRampDuration)", [60.0], capacity=8, same_length_as="controller.startup.load_stages", minimum=0.0,
+       maximum=1e9, name_="startup_ramp_durations"),
+    _p("controller.startup", "hold_durations", "array", "s", "time each load stage holds its load (ROSCO "
+       "SU_LoadHoldDuration)", [0.0], capacity=8, same_length_as="controller.startup.load_stages", minimum=0.0,
+       maximum=1e9, name_="startup_hold_durations"),
     # ---------------------------------------------------- shutdown procedure
     _p("controller.shutdown", "enabled", "bool", "-",
        "the shutdown procedure: once a trigger fires, every blade pitches towards feather and the torque falls at "

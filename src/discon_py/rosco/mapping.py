@@ -49,6 +49,8 @@ Mapping (ROSCO key -> discon_py parameter)
   ``Y_ErrThresh``, ``Y_Rate``, ``Y_MErrSet`` (degrees to rad); 2 is refused;
 * ``TRA_Mode`` 1 -> ``controller.resonance_avoidance`` with ``TRA_ExclSpeed``,
   ``TRA_ExclBand``, ``TRA_RateLimit``;
+* ``SU_Mode`` 1 -> ``controller.startup`` with the ``SU_*`` times, threshold,
+  filter and load stages;
 * ``SD_Mode`` 1 -> ``controller.shutdown`` with the ``SD_*`` triggers,
   filters, ``SD_Method``, stages and rates (``SD_MaxYawError`` from degrees);
 * ``WE_BladeRadius``, ``WE_GearboxRatio``, ``WE_Jtot``, ``WE_RhoAir``,
@@ -93,7 +95,6 @@ from .discon_in import DisconIn
 #: mode flags that must be 0: key -> the ROSCO feature discon_py does not implement
 UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
-    "SU_Mode": "the start-up procedure",
     "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
     "ZMQ_Mode": "the ZeroMQ interface: an outside program",
@@ -243,6 +244,7 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_pitch_faults(d, flags, mp)
     _map_power_reference(d, flags, mp)
     _map_shutdown(d, flags, mp)
+    _map_startup(d, flags, mp)
     _map_resonance_avoidance(d, flags, mp)
     _map_yaw(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
@@ -642,6 +644,28 @@ def _map_resonance_avoidance(d: DisconIn, flags: dict[str, int], mp: Mapping) ->
             mp.put(f"controller.resonance_avoidance.{field}", d.number(key, expected=what), key)
 
 
+def _map_startup(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """The start-up procedure (SU_Mode 1: SU_StartTime, SU_FW_MinDuration, SU_RotorSpeedThresh,
+    SU_RotorSpeedCornerFreq and the SU_LoadStages_N load stages)."""
+    put = mp.put
+    put("controller.startup.enabled", flags["SU_Mode"] == 1, "SU_Mode")
+    if flags["SU_Mode"] != 1:
+        return
+    put("controller.startup.start_time", d.number("SU_StartTime", expected="a time (s)"), "SU_StartTime")
+    put("controller.startup.freewheel_min_duration", d.number("SU_FW_MinDuration", expected="a duration (s)"),
+        "SU_FW_MinDuration")
+    put("controller.startup.rotor_speed_threshold", d.number("SU_RotorSpeedThresh", expected="a rotor speed (rad/s)"),
+        "SU_RotorSpeedThresh")
+    put("controller.startup.rotor_speed_filter_frequency",
+        d.number("SU_RotorSpeedCornerFreq", expected="a corner (rad/s)"), "SU_RotorSpeedCornerFreq")
+    n = d.integer("SU_LoadStages_N", None)
+    if n < 1:
+        raise d.error("SU_LoadStages_N", "at least 1 load stage", n)
+    put("controller.startup.load_stages", d.array("SU_LoadStages", n), "SU_LoadStages")
+    put("controller.startup.ramp_durations", d.array("SU_LoadRampDuration", n), "SU_LoadRampDuration")
+    put("controller.startup.hold_durations", d.array("SU_LoadHoldDuration", n), "SU_LoadHoldDuration")
+
+
 def _map_shutdown(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
     """The shutdown procedure (SD_Mode 1: the SD_* triggers, filters, stages and rates)."""
     put = mp.put
@@ -827,6 +851,7 @@ _FLAG_CHOICES = {
     "IPC_ControlMode": ((0, 1, 2), "0, 1 or 2 (no individual pitch control, 1P, 1P and 2P)"),
     "PRC_Mode": ((0, 1, 2), "0, 1 or 2 (no power reference, the wind speed to generator speed table, or the "
                             "speed, torque and pitch ratings)"),
+    "SU_Mode": ((0, 1), "0 or 1 (no start-up procedure, or ROSCO's freewheeling and load stages)"),
     "SD_Mode": ((0, 1), "0 or 1 (no shutdown procedure, or ROSCO's triggers and stages)"),
     "Y_ControlMode": ((0, 1), "0 or 1 (no yaw control, or yaw rate control; yaw-by-IPC (2) is not implemented "
                               "by discon_py)"),
