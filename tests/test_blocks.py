@@ -114,8 +114,8 @@ def test_saturation_and_rate_limit(x, lo, hi, prev, rate, dt):
     assert lo <= s <= hi and (s == x or s in (lo, hi))
     r = rate_limit(x, prev, rate, dt)
     assert abs(r - prev) <= rate * dt * (1 + 1e-12) + 1e-12
-    if abs(x - prev) <= rate * dt:
-        assert r == x
+    if prev - rate * dt <= x <= prev + rate * dt:   # within the step as the limit computes it (abs(x - prev)
+        assert r == x                                # rounds: x = -3e-127 from prev = 1 is a distance of 1)
 
 
 # ---------------------------------------------------------------- torque
