@@ -919,3 +919,34 @@ def test_startup_procedure_agreement_fails_beyond_tolerance(tmp_path):
     assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
     with pytest.raises(AssertionError, match="differs"):
         assert_agree(ps, run_discon_py(ps.replace(startup_load_stages=[0.303, 1.0]), seq), theirs, "first load 1 % up")
+
+
+# ---------------------------------------------------------------- active wake control
+#: the helix (n = 1) at 0.05 Hz and 2 deg, and a collective pulse (n = 0) at 0.02 Hz and 1 deg from 30 deg
+WAKE_CONTROL = {**COMMON, "AWC_Mode": "1", "AWC_NumModes": "2", "AWC_n": "1  0", "AWC_harmonic": "1  1",
+                "AWC_freq": "0.05  0.02", "AWC_amp": "2.0  1.0", "AWC_clockangle": "0.0  30.0"}
+
+
+def test_active_wake_control_agreement(tmp_path):
+    """ROSCO's active wake control (AWC_Mode 1, the complex number method) with a helix and a pulse: every
+    blade's pitch agrees with libdiscon.so, and the blades move apart by the helix's amplitude."""
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", WAKE_CONTROL)
+    ps = convert.read(path)
+    assert ps["wake_control_mode"] == "complex"
+    seq = with_blade_loads(turbulence_sequence(ps), 1.0e6)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "wake control")
+    spread = ours["blade_pitch"][:, 0] - ours["blade_pitch"][:, 1]
+    assert np.ptp(spread) > math.radians(4.0)                 # 2 deg of helix, 120 deg apart: up to 2 sqrt(3)
+
+
+def test_active_wake_control_agreement_fails_beyond_tolerance(tmp_path):
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", WAKE_CONTROL)
+    ps = convert.read(path)
+    seq = with_blade_loads(turbulence_sequence(ps), 1.0e6)
+    theirs = run_rosco(path, seq, tmp_path / "rosco")
+    assert_agree(ps, run_discon_py(ps, seq), theirs, "unchanged")
+    with pytest.raises(AssertionError, match="differs"):
+        assert_agree(ps, run_discon_py(ps.replace(wake_control_frequencies=[0.0505, 0.02]), seq), theirs,
+                     "helix frequency 1 % up")

@@ -203,9 +203,9 @@ def test_missing_required_key_is_named(tmp_path):
 
 
 def test_all_unsupported_settings_are_listed(tmp_path):
-    e = rejected(tmp_path, {"IPC_ControlMode": "3", "AWC_Mode": "1", "VS_ControlMode": "5"})
+    e = rejected(tmp_path, {"IPC_ControlMode": "3", "OL_Mode": "1", "VS_ControlMode": "5"})
     assert e.key == "IPC_ControlMode"                       # the first in file order
-    assert "also not supported: VS_ControlMode 5, AWC_Mode 1" in str(e)
+    assert "also not supported: VS_ControlMode 5, OL_Mode 1" in str(e)
 
 
 FLAG_VALUES = {"IPC_ControlMode": [0, 1, 2, 3], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],

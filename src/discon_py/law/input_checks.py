@@ -158,6 +158,15 @@ _IN_AZIMUTH = int(I.azimuth)
 
 
 @per_step
+def check_azimuth(inputs):
+    """(fault, input index) for the azimuth alone (the wake control)."""
+    f = _bad(inputs[_IN_AZIMUTH], _AZIMUTH)
+    if f != 0:
+        return f, _IN_AZIMUTH
+    return 0, -1
+
+
+@per_step
 def check_blade_inputs(params, inputs, needs_azimuth):
     """(fault, input index) for the blade root moments (IPC, flap control) and the azimuth (IPC)."""
     for k in range(3):

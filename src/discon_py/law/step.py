@@ -76,6 +76,7 @@ from .blocks import (
     torque_transitions,
     tower_damping,
     tsr_tracking,
+    wake_control,
     wind_estimator,
     yaw_control,
 )
@@ -86,6 +87,7 @@ from .blocks.pi_control import pi_step
 from .blocks.torque_control import base_torque, update_region
 from .faults import Fault
 from .input_checks import (
+    check_azimuth,
     check_blade_inputs,
     check_estimator_inputs,
     check_generator_power,
@@ -117,6 +119,7 @@ _IPC_OFF = enum_index("ipc_mode", "none")
 _FLAPS_OFF = enum_index("flap_mode", "none")
 _TOWER_DAMPING_OFF = enum_index("tower_damping_mode", "none")
 _YAW_OFF = enum_index("yaw_mode", "none")
+_WAKE_CONTROL_OFF = enum_index("wake_control_mode", "none")
 _IPC_HARD_MINIMUM = enum_index("ipc_saturation", "minimum_pitch")
 _Y1 = filters.Y1
 
@@ -155,7 +158,8 @@ def _blade_features(params):
     use_ipc = int(params[P.ipc_mode]) != _IPC_OFF
     use_tower_damping = int(params[P.tower_damping_mode]) != _TOWER_DAMPING_OFF
     use_shutdown = params[P.shutdown_enabled] != 0.0
-    per_blade = use_ipc or use_tower_damping or use_shutdown or int(params[P.pitch_fault_mode]) != pitch_faults.NONE
+    per_blade = use_ipc or use_tower_damping or use_shutdown or int(params[P.pitch_fault_mode]) != pitch_faults.NONE \
+        or int(params[P.wake_control_mode]) != _WAKE_CONTROL_OFF
     return use_ipc, int(params[P.flap_mode]) != _FLAPS_OFF, use_tower_damping, use_shutdown, per_blade
 
 
@@ -293,10 +297,12 @@ def advance(params, state, inputs, outputs, last_outputs):
     use_estimator, use_peak_shaving, use_actuator, reads_power = _rosco_features(params)
     use_ipc, use_flaps, use_tower_damping, use_shutdown, per_blade = _blade_features(params)
     use_yaw = int(params[P.yaw_mode]) != _YAW_OFF
+    use_wake_control = int(params[P.wake_control_mode]) != _WAKE_CONTROL_OFF
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
                                 use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping,
-                                use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0, use_yaw)
+                                use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0, use_yaw,
+                                use_wake_control)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -334,7 +340,8 @@ def advance(params, state, inputs, outputs, last_outputs):
                                                use_actuator, per_blade, shutdown, hold,
                                                power_reference.min_pitch(params, pitch_rating), waiting)
     pitch = _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max,
-                         use_ipc, per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call)
+                         use_ipc, per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call,
+                         use_wake_control)
     state[S.pitch_command] = pitch
     _flap_commands(params, state, dt, inputs, outputs, use_flaps, first_call)
 
@@ -359,7 +366,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
 @per_step_inline
 def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power, use_estimator, reads_blades,
-                 use_ipc, reads_tower, reads_vane, reads_yaw):
+                 use_ipc, reads_tower, reads_vane, reads_yaw, reads_azimuth):
     """(fault, input) of the first input the step would read that is bad
     (:mod:`discon_py.law.input_checks`), or a time step that changed or a time
     that went back since the last call; (0, -1) when every input is valid."""
@@ -376,6 +383,8 @@ def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power
         fault, which = check_nacelle_vane(inputs)
     if fault == 0 and reads_yaw:
         fault, which = check_yaw_inputs(inputs)
+    if fault == 0 and reads_azimuth:
+        fault, which = check_azimuth(inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
@@ -523,7 +532,7 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
 
 @per_step_inline
 def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max, use_ipc,
-                 per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call):
+                 per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call, use_wake_control):
     """Each blade's command, written to the outputs; returns the pitch command
     the next call reads.  Without a per-blade feature every blade takes the
     collective command.  With IPC (:mod:`discon_py.law.blocks.ipc`), the tower
@@ -559,6 +568,8 @@ def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower,
                 blade = saturate(blade, lower, pitch_max)
             blade = rate_limit(blade, state[S.blade_pitch_limited + blade_number], params[P.pitch_rate_max], dt)
             state[S.blade_pitch_limited + blade_number] = blade
+            if use_wake_control:
+                blade += wake_control.pitch(params, inputs, blade_number)
             if use_shutdown:
                 blade = shutdown_procedure.pitch(state, blade_number, blade, shutting_down, dt)
             blade = saturate(blade, params[P.pitch_floor_value], pitch_max)

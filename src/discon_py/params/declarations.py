@@ -614,6 +614,23 @@ PARAMETERS: tuple[Parameter, ...] = (
        "fine pitch at each rating of rating_table (ROSCO PRC_Pitch_Table)", [0.0], capacity=_S,
        same_length_as="controller.power_reference.rating_table", minimum=-0.35, maximum=1.6,
        name_="power_reference_min_pitch_table"),
+    # ------------------------------------------------------- active wake control
+    _p("controller.wake_control", "mode", "enum", "-",
+       "active wake control: off, or periodic individual pitch forcing modes (ROSCO AWC_Mode 0, 1)", "none",
+       choices=("none", "complex"), name_="wake_control_mode"),
+    _p("controller.wake_control", "modes", "array", "-",
+       "azimuthal mode number of each forcing mode: 0 pulses the collective pitch, +-1 a helix (ROSCO AWC_n)",
+       [0.0], capacity=8, minimum=-10.0, maximum=10.0, name_="wake_control_modes"),
+    _p("controller.wake_control", "frequencies", "array", "Hz", "frequency of each forcing mode (ROSCO AWC_freq)",
+       [0.0], capacity=8, same_length_as="controller.wake_control.modes", minimum=0.0, maximum=10.0,
+       name_="wake_control_frequencies"),
+    _p("controller.wake_control", "amplitudes", "array", "rad",
+       "pitch amplitude of each forcing mode (ROSCO AWC_amp, degrees there)", [0.0], capacity=8,
+       same_length_as="controller.wake_control.modes", minimum=0.0, maximum=0.5, name_="wake_control_amplitudes"),
+    _p("controller.wake_control", "clock_angles", "array", "rad",
+       "initial angle of each forcing mode (ROSCO AWC_clockangle, degrees there)", [0.0], capacity=8,
+       same_length_as="controller.wake_control.modes", minimum=0.0, maximum=2 * PI,
+       name_="wake_control_clock_angles"),
     # ------------------------------------------------------------ yaw control
     _p("controller.yaw", "mode", "enum", "-",
        "yaw control: off, or yaw at a fixed rate once the filtered yaw error leaves a deadband (ROSCO "

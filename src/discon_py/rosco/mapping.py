@@ -47,6 +47,8 @@ Mapping (ROSCO key -> discon_py parameter)
   are refused;
 * ``Y_ControlMode`` 1 -> ``controller.yaw`` with ``F_YawErr``, ``Y_uSwitch``,
   ``Y_ErrThresh``, ``Y_Rate``, ``Y_MErrSet`` (degrees to rad); 2 is refused;
+* ``AWC_Mode`` 1 -> ``controller.wake_control`` with ``AWC_n``, ``AWC_freq``,
+  ``AWC_amp`` and ``AWC_clockangle`` (degrees to rad); 2 is refused;
 * ``TRA_Mode`` 1 -> ``controller.resonance_avoidance`` with ``TRA_ExclSpeed``,
   ``TRA_ExclBand``, ``TRA_RateLimit``;
 * ``SU_Mode`` 1 -> ``controller.startup`` with the ``SU_*`` times, threshold,
@@ -95,7 +97,6 @@ from .discon_in import DisconIn
 #: mode flags that must be 0: key -> the ROSCO feature discon_py does not implement
 UNSUPPORTED_FLAGS = {
     "VS_FBP": "fixed-blade-pitch region-3 torque control",
-    "AWC_Mode": "active wake control",
     "Ext_Mode": "an external controller library: an outside program",
     "ZMQ_Mode": "the ZeroMQ interface: an outside program",
     "CC_Mode": "ROSCO cable control, user code built into ROSCO's library (1) or an open-loop input file (2) "
@@ -247,6 +248,7 @@ def map_settings(d: DisconIn) -> Mapping:
     _map_startup(d, flags, mp)
     _map_resonance_avoidance(d, flags, mp)
     _map_yaw(d, flags, mp)
+    _map_wake_control(d, flags, mp)
     mp.put("controller.initialisation.first_call", "hold", "ROSCO's first call")
     mp.mapped["_jtot"] = d.number("WE_Jtot", 0.0)
     return mp
@@ -620,6 +622,25 @@ def _map_power_reference(d: DisconIn, flags: dict[str, int], mp: Mapping) -> Non
         mp.put("controller.power_reference.min_pitch_table", d.array("PRC_Pitch_Table", n), "PRC_Pitch_Table")
 
 
+def _map_wake_control(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
+    """Active wake control (AWC_Mode 1: AWC_NumModes of AWC_n, AWC_freq, and AWC_amp, AWC_clockangle in degrees),
+    refused with IPC as ROSCO refuses it."""
+    mp.put("controller.wake_control.mode", "complex" if flags["AWC_Mode"] == 1 else "none", "AWC_Mode")
+    if flags["AWC_Mode"] != 1:
+        return
+    if flags["IPC_ControlMode"] > 0:
+        raise d.error("AWC_Mode", "0 with IPC_ControlMode > 0 (ROSCO refuses the combination)", flags["AWC_Mode"])
+    _refuse_actuator_model(d, flags, "AWC_Mode")
+    n = d.integer("AWC_NumModes", None)
+    if n < 1:
+        raise d.error("AWC_NumModes", "at least 1 forcing mode", n)
+    mp.put("controller.wake_control.modes", d.array("AWC_n", n), "AWC_n")
+    mp.put("controller.wake_control.frequencies", d.array("AWC_freq", n), "AWC_freq")
+    mp.put("controller.wake_control.amplitudes", [x * math.pi / 180.0 for x in d.array("AWC_amp", n)], "AWC_amp")
+    mp.put("controller.wake_control.clock_angles", [x * math.pi / 180.0 for x in d.array("AWC_clockangle", n)],
+           "AWC_clockangle")
+
+
 def _map_yaw(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None:
     """Yaw rate control (Y_ControlMode 1: F_YawErr, Y_uSwitch, Y_ErrThresh and Y_MErrSet in degrees, Y_Rate)."""
     mp.put("controller.yaw.mode", "rate" if flags["Y_ControlMode"] == 1 else "none", "Y_ControlMode")
@@ -853,6 +874,8 @@ _FLAG_CHOICES = {
                             "speed, torque and pitch ratings)"),
     "SU_Mode": ((0, 1), "0 or 1 (no start-up procedure, or ROSCO's freewheeling and load stages)"),
     "SD_Mode": ((0, 1), "0 or 1 (no shutdown procedure, or ROSCO's triggers and stages)"),
+    "AWC_Mode": ((0, 1), "0 or 1 (no active wake control, or the complex number method; the Coleman transform "
+                         "method (2) and closed-loop modes are not implemented by discon_py)"),
     "Y_ControlMode": ((0, 1), "0 or 1 (no yaw control, or yaw rate control; yaw-by-IPC (2) is not implemented "
                               "by discon_py)"),
     "TRA_Mode": ((0, 1), "0 or 1 (no tower resonance avoidance, or the torque reference kept out of a band)"),
