@@ -677,6 +677,36 @@ def test_derated_rosco_model_flies_the_same_with_either_library(umaine_model, op
                      "pitch_std": (float(np.std(a["BldPitch1"])), "std")})
 
 
+def test_shutdown_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_exe, turbsim_exe, library,
+                                                                tmp_path):
+    """ROSCO's shutdown procedure (SD_Mode 1, timed trigger at 30 s, pitch at 0.0349 rad/s and torque down at
+    1 MN m/s) on the IEA-15-240-RWT-UMaineSemi's own DISCON.IN, flown by both libraries on the same 70 s of
+    TurbSim turbulence at 14 m/s: generator speed and pitch agree to 1e-3 relative RMS, and by the end the
+    blades are past 40 deg and the rotor below 80 % of rated speed."""
+    from rosco_reference import write_discon_in
+
+    from discon_py.openfast.case import WindSpec, compare
+    from discon_py.openfast.controllers import discon_py_controller, rosco_controller
+    source = umaine_model.parent / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+    discon_in = write_discon_in(source, tmp_path / "shutdown" / "DISCON.IN", {
+        "SD_Mode": "1", "SD_EnableTime": "1", "SD_Time": "30.0", "SD_MaxPitchRate": "0.0349",
+        "SD_MaxTorqueRate": "1.0e6"})
+    ours = discon_py_controller(discon_in, tmp_path / "discon_py")
+    theirs = rosco_controller(discon_in)
+    assert ours.parameters["shutdown_enabled"] and ours.parameters["shutdown_time"] == 30.0
+    results = compare(umaine_model, [ours, theirs], WindSpec("turbulent", 14.0, 1, "B"), 70.0, tmp_path,
+                      transient=0.0, progress=False, openfast=openfast_exe, turbsim_cache=tmp_path / "turbsim")
+    a, b = results[0].output, results[1].output
+    speed = relative_rms(a["GenSpeed"], b["GenSpeed"])
+    pitch = relative_rms(a["BldPitch1"], b["BldPitch1"])
+    assert speed <= 1e-3 and pitch <= 1e-3, (speed, pitch)
+    rated_rpm = theirs.rated_generator_speed * 60.0 / (2.0 * math.pi)
+    assert a["BldPitch1"][-1] > 40.0 and a["GenSpeed"][-1] < 0.8 * rated_rpm, (a["BldPitch1"][-1], a["GenSpeed"][-1])
+    check_reference("turbulent 14 m/s seed 1 70 s, ROSCO's DISCON.IN with a timed shutdown at 30 s, discon_py library",
+                    {"speed_mean": (float(a["GenSpeed"].mean()), "mean"),
+                     "pitch_mean": (float(a["BldPitch1"].mean()), "mean")})
+
+
 # ------------------------------------------------------- the platform actuators
 BALLAST_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_ballast.yaml"
 CABLE_PARAMS = ROOT / "params" / "openfast" / "iea15mw_volturnus_cable.yaml"

@@ -950,3 +950,18 @@ def test_active_wake_control_agreement_fails_beyond_tolerance(tmp_path):
     with pytest.raises(AssertionError, match="differs"):
         assert_agree(ps, run_discon_py(ps.replace(wake_control_frequencies=[0.0505, 0.02]), seq), theirs,
                      "helix frequency 1 % up")
+
+
+def test_shutdown_procedure_with_the_pitch_actuator_model_agrees(tmp_path):
+    """The IEA 15 MW semi's own file (second-order pitch actuator model, PA_Mode 2, on the collective command)
+    with a timed shutdown: the procedure acts before the actuator model, as ROSCO's, and agrees."""
+    path = write_discon_in(IEA, tmp_path / "DISCON.IN", {"LoggingLevel": "0", "SD_Mode": "1", "SD_EnableTime": "1",
+                                                         "SD_Time": "40.0", "SD_MaxPitchRate": "0.0349",
+                                                         "SD_MaxTorqueRate": "1.0e6"})
+    ps = convert.read(path)
+    assert ps["shutdown_enabled"] and ps["pitch_actuator_model"] == "second_order"
+    seq = estimator_sequence(ps, 14.0)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "shutdown with PA_Mode 2")
+    assert ours["pitch"][-1] > 0.9

@@ -211,11 +211,13 @@ def test_all_unsupported_settings_are_listed(tmp_path):
 FLAG_VALUES = {"IPC_ControlMode": [0, 1, 2, 3], "VS_ControlMode": [0, 1, 2, 3, 5], "PC_ControlMode": [0, 1],
                "SS_Mode": [0, 1, 2], "PS_Mode": [0, 1], "SD_Mode": [0, 1], "Fl_Mode": [0, 1, 2],
                "TD_Mode": [0, 1, 2], "F_LPFType": [1, 2, 3], "VS_ConstPower": [0, 1], "WE_Mode": [0, 1, 2],
-               "PA_Mode": [0, 1, 2, 3], "PF_Mode": [0, 1, 3]}
+               "PA_Mode": [0, 1, 2, 3], "PF_Mode": [0, 1, 3], "SU_Mode": [0, 1, 2], "TRA_Mode": [0, 1, 3],
+               "Y_ControlMode": [0, 1, 2], "AWC_Mode": [0, 1, 2], "PRC_Mode": [0, 1, 2, 3], "OL_Mode": [0, 1]}
 SUPPORTED_VALUES = {"IPC_ControlMode": {0, 1, 2}, "VS_ControlMode": {0, 1, 2, 3}, "PC_ControlMode": {1},
                     "SS_Mode": {0, 1}, "PS_Mode": {0, 1}, "SD_Mode": {0, 1}, "Fl_Mode": {0, 1, 2}, "TD_Mode": {0, 1},
                     "F_LPFType": {1, 2}, "VS_ConstPower": {0, 1}, "WE_Mode": {0, 1, 2}, "PA_Mode": {0, 1, 2},
-                    "PF_Mode": {0, 1, 2}}
+                    "PF_Mode": {0, 1, 2}, "SU_Mode": {0, 1}, "TRA_Mode": {0, 1}, "Y_ControlMode": {0, 1},
+                    "AWC_Mode": {0, 1}, "PRC_Mode": {0, 1, 2}, "OL_Mode": {0}}
 TORQUE_LAWS = {0: "none", 1: "k_omega2_pi_transitions", 2: "tsr_tracking", 3: "tsr_tracking"}
 
 
@@ -228,9 +230,12 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
     changes.update({"F_LPFDamping": "0.7", "F_FlCornerFreq": "0.2 1.0"})
     path = write(tmp, changes, extra="0.0  0.02  0.0   ! PF_Offsets - pitch offsets of blades 1-3 [rad]\n")
     bad = {k for k, v in flags.items() if v not in SUPPORTED_VALUES[k]}
-    per_blade = flags["IPC_ControlMode"] in (1, 2) or flags["TD_Mode"] == 1 or flags["PF_Mode"] == 1
-    if not bad and per_blade and flags["PA_Mode"] in (1, 2):
-        bad.add("PA_Mode")          # no per-blade actuator model with IPC, TD or PF (checked after the flags)
+    per_blade = flags["IPC_ControlMode"] in (1, 2) or flags["TD_Mode"] == 1 or flags["PF_Mode"] == 1 or \
+        flags["AWC_Mode"] == 1
+    if not bad and flags["AWC_Mode"] == 1 and flags["IPC_ControlMode"] in (1, 2):
+        bad.add("AWC_Mode")         # ROSCO refuses wake control with IPC
+    elif not bad and per_blade and flags["PA_Mode"] in (1, 2):
+        bad.add("PA_Mode")          # no per-blade actuator model with IPC, TD, PF or AWC (checked after the flags)
     if not bad:
         ps = convert.read(path)
         assert ps["pitch_compensation"] == (flags["Fl_Mode"] > 0)
@@ -242,6 +247,11 @@ def test_any_flag_combination_is_read_or_rejected_by_key(tmp_path_factory, flags
         assert ps["tower_damping_mode"] == ("none", "pitch")[flags["TD_Mode"]]
         assert ps["pitch_fault_mode"] == ("none", "offsets")[flags["PF_Mode"]]
         assert ps["shutdown_enabled"] == (flags["SD_Mode"] == 1)
+        assert ps["startup_enabled"] == (flags["SU_Mode"] == 1)
+        assert ps["resonance_avoidance"] == (flags["TRA_Mode"] == 1)
+        assert ps["yaw_mode"] == ("none", "rate")[flags["Y_ControlMode"]]
+        assert ps["wake_control_mode"] == ("none", "complex")[flags["AWC_Mode"]]
+        assert ps["power_reference_mode"] == ("none", "speed_table", "ratings")[flags["PRC_Mode"]]
     else:
         with pytest.raises(ParameterError) as e:
             convert.read(path)

@@ -158,8 +158,9 @@ def _blade_features(params):
     use_ipc = int(params[P.ipc_mode]) != _IPC_OFF
     use_tower_damping = int(params[P.tower_damping_mode]) != _TOWER_DAMPING_OFF
     use_shutdown = params[P.shutdown_enabled] != 0.0
-    per_blade = use_ipc or use_tower_damping or use_shutdown or int(params[P.pitch_fault_mode]) != pitch_faults.NONE \
-        or int(params[P.wake_control_mode]) != _WAKE_CONTROL_OFF
+    collective_actuator = int(params[P.pitch_actuator_model]) != _NO_ACTUATOR_MODEL  # the shutdown acts before it
+    per_blade = use_ipc or use_tower_damping or (use_shutdown and not collective_actuator) or \
+        int(params[P.pitch_fault_mode]) != pitch_faults.NONE or int(params[P.wake_control_mode]) != _WAKE_CONTROL_OFF
     return use_ipc, int(params[P.flap_mode]) != _FLAPS_OFF, use_tower_damping, use_shutdown, per_blade
 
 
@@ -219,7 +220,7 @@ def initialise(params, state, inputs):
     ipc.initialise(params, state, dt)
     flaps.initialise(params, state, dt)
     tower_damping.initialise(params, state, dt)
-    shutdown_procedure.initialise(params, state, dt)
+    shutdown_procedure.initialise(params, state, dt, pitch)
     yaw_control.initialise(params, state, dt)
     power_reference.initialise(params, state, dt)
     startup.initialise(params, state, dt)
@@ -338,7 +339,8 @@ def advance(params, state, inputs, outputs, last_outputs):
     pitch_pi, pitch, lower = _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
                                                wind_filtered, pitch_min, pitch_max, use_peak_shaving,
                                                use_actuator, per_blade, shutdown, hold,
-                                               power_reference.min_pitch(params, pitch_rating), waiting)
+                                               power_reference.min_pitch(params, pitch_rating), waiting,
+                                               use_shutdown, shutting_down)
     pitch = _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower, pitch_min, pitch_max,
                          use_ipc, per_blade, beta_td, use_shutdown, shutting_down, shutdown, hold, first_call,
                          use_wake_control)
@@ -498,7 +500,7 @@ def _pitch_compensation(params, k, w, rate, wind_filtered, active):
 @per_step_inline
 def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c, wind_filtered, pitch_min,
                       pitch_max, use_peak_shaving, use_actuator, per_blade, shutdown, hold, rating_min_pitch,
-                      waiting):
+                      waiting, use_shutdown, shutting_down):
     """(PI output, collective pitch command, lower pitch limit): the PI on
     e = omega_ref - omega_f within [pitch_min, pitch_max], plus beta_c before
     the saturation at the lower limit (pitch_min, raised by peak shaving) and
@@ -520,9 +522,10 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
         else params[P.pitch_min]
     target = pitch_max if shutdown else saturate(pitch_pi + beta_c, lower, pitch_max)
     state[S.pitch_unlimited] = target
-    if use_actuator:
-        command = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
-        pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command])
+    if use_actuator:  # one actuator model on the collective command: the shutdown procedure acts before it
+        limited = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
+        command = shutdown_procedure.pitch(state, 0, limited, shutting_down, dt) if use_shutdown else limited
+        pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command], limited)
     elif per_blade:
         pitch = rate_limit(target, state[S.pitch_collective], params[P.pitch_rate_max], dt)
     else:

@@ -40,9 +40,10 @@ def initialise(params, state, dt, pitch):
 
 
 @per_step
-def step(params, state, dt, command, last_sent):
-    """The pitch sent (rad) for the rate-limited command ``command``."""
-    state[S.pitch_pre_actuator] = command
+def step(params, state, dt, command, last_sent, limited):
+    """The pitch sent (rad) for the command ``command``: ``limited``, the rate limit's output the next call
+    starts from, moved by the shutdown procedure where it has fired (the command itself otherwise)."""
+    state[S.pitch_pre_actuator] = limited
     actuated = filters.step(state, S.pitch_actuator_lpf, command)
     actuated = saturate(actuated, params[P.pitch_floor_value], params[P.pitch_max])
     return rate_limit(actuated, last_sent, params[P.pitch_rate_max], dt)

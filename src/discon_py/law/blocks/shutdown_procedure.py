@@ -33,7 +33,7 @@ PITCH_TRIGGER, YAW_ERROR_TRIGGER, SPEED_TRIGGER, TIME_TRIGGER = 1.0, 2.0, 3.0, 4
 
 
 @per_step
-def initialise(params, state, dt):
+def initialise(params, state, dt, pitch):
     filters.set_lowpass1(state, S.shutdown_pitch_lpf, params[P.shutdown_pitch_filter_frequency], dt)
     filters.set_lowpass1(state, S.shutdown_speed_lpf, params[P.shutdown_generator_speed_filter_frequency], dt)
     filters.set_lowpass1(state, S.shutdown_vane_cos_lpf, params[P.shutdown_yaw_error_filter_frequency], dt)
@@ -43,6 +43,8 @@ def initialise(params, state, dt):
     state[S.shutdown_stage_start] = 0.0
     state[S.shutdown_pitch_rate] = 0.0
     state[S.shutdown_torque_rate] = 0.0
+    for blade in range(3):
+        state[S.shutdown_pitch + blade] = pitch
 
 
 @per_step
