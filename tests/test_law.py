@@ -300,3 +300,33 @@ def test_both_compensations_read_the_gain_schedule_at_the_same_operating_point(u
     active = np.abs(beta_c) > 1e-6
     assert active.sum() > 1000
     np.testing.assert_allclose(tau_c[active] / beta_c[active], 1e6, rtol=1e-9)
+
+
+#: the inputs the ROSCO features added read, each with a file that reads it
+FEATURE_INPUTS = {
+    "nacelle_heading": {"yaw_mode": "rate"},
+    "nacelle_vane": {"shutdown_enabled": True, "shutdown_yaw_error_trigger": True},
+    "tower_top_acceleration": {"tower_damping_mode": "pitch", "tower_damping_integral_gain": 0.05,
+                               "tower_damping_integral_limit": 0.05},
+    "azimuth": {"wake_control_mode": "complex", "wake_control_modes": [1.0], "wake_control_frequencies": [0.05],
+                "wake_control_amplitudes": [0.02], "wake_control_clock_angles": [0.0]},
+}
+
+
+@pytest.mark.parametrize("signal", list(FEATURE_INPUTS))
+@pytest.mark.parametrize("bad,fault", BAD_VALUES)
+def test_a_feature_input_faults_only_when_its_feature_reads_it(usflowt, signal, bad, fault):
+    """The yaw control's heading, the shutdown's yaw error, the tower damper's acceleration and the wake
+    control's azimuth: a bad value is the named fault with the feature on, and is ignored with it off."""
+    rec_off = usflowt.record()
+    rec_on = usflowt.replace(**FEATURE_INPUTS[signal]).record()
+    seq = sequence(50, rec_off[P.rated_generator_speed])
+    for rec, expected in ((rec_on, fault), (rec_off, 0)):
+        _, _, state = run(rec, seq)
+        row = seq[-1].copy()
+        row[I.time] += DT
+        row[I[signal]] = bad
+        out = np.zeros(N_OUTPUTS)
+        assert law.step(rec, state, row, out) == expected
+        if expected:
+            assert out[O.fault_input] == I[signal]
