@@ -29,7 +29,7 @@ source_suffix = {".md": "markdown"}
 root_doc = "index"
 # pages included by results/validation.md and results/study.md, not pages of their own
 exclude_patterns = ["_build", "validation_iea15mw.md", "validation_iea15mw_identified.md", "results/study_usflowt/*.md", "results/dlc_iea15mw/*.md",
-                    "results/dlc_iea15mw_compensation/*.md"]
+                    "results/dlc_iea15mw_compensation/*.md", "results/dlc_iea15mw_fresh/*.md"]
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_heading_anchors = 3
 

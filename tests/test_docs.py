@@ -147,6 +147,24 @@ def test_dlc_results_page_is_the_commands_report():
     assert f"pitch travel {dual['pitch_travel']:.3f} against {pitch['pitch_travel']:.3f}" in page
     assert f"shaft DEL stays {dual['del_shaft']:.2f} times" in page
 
+def test_dlc_results_page_quotes_the_fresh_seeds_report():
+    """The table of the second verdict (seeds 2003, 2004) quotes its report's dlc.json, and the report is the
+    command's on those seeds."""
+    import json
+    import re
+    root = Path(__file__).resolve().parents[1] / "docs" / "results"
+    page = (root / "dlc.md").read_text()
+    data = json.loads((root / "dlc_iea15mw_fresh" / "dlc.json").read_text())
+    ratios = data["summary"]["ratios"]["iea15mw_volturnus"]
+    assert "```{include} dlc_iea15mw_fresh/dlc.md" in page
+    assert "seeds 2003, 2004" in (root / "dlc_iea15mw_fresh" / "dlc.md").read_text()
+    for label, key in (("energy", "energy"), ("tower-base DEL", "del_tower"), ("blade-root DEL", "del_blade_root"),
+                       ("LSS DEL", "del_shaft"), ("pitch travel", "pitch_travel")):
+        assert re.search(rf"^\| {label} \| [\d.]+ \| {ratios[key]:.3f} \|", page, re.M), label
+    verdict = data["summary"]["verdicts"]["iea15mw_volturnus"]
+    assert f"{verdict['bins_met']} of the {verdict['bins_judged']} bins meet every per-bin bound" in page
+
+
 def test_dlc_results_page_quotes_the_selection():
     """The selection table of docs/results/dlc.md: each candidate's J is the shipped file's
     provenance.selection, its ratios the selection reports' (dlc.json)."""

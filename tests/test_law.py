@@ -308,6 +308,7 @@ FEATURE_INPUTS = {
     "nacelle_vane": {"shutdown_enabled": True, "shutdown_yaw_error_trigger": True},
     "tower_top_acceleration": {"tower_damping_mode": "pitch", "tower_damping_integral_gain": 0.05,
                                "tower_damping_integral_limit": 0.05},
+    "rotor_speed": {"startup_enabled": True},
     "azimuth": {"wake_control_mode": "complex", "wake_control_modes": [1.0], "wake_control_frequencies": [0.05],
                 "wake_control_amplitudes": [0.02], "wake_control_clock_angles": [0.0]},
 }
@@ -330,3 +331,34 @@ def test_a_feature_input_faults_only_when_its_feature_reads_it(usflowt, signal, 
         assert law.step(rec, state, row, out) == expected
         if expected:
             assert out[O.fault_input] == I[signal]
+
+
+def test_a_held_call_stops_the_yaw(usflowt):
+    """With the yaw control yawing, a bad heading holds the pitch and torque but sends a yaw rate of 0."""
+    rec = usflowt.replace(yaw_mode="rate", yaw_deadband_low=0.02, yaw_deadband_high=0.02).record()
+    seq = sequence(400, rec[P.rated_generator_speed])
+    seq[:, I.nacelle_vane] = 0.3                     # a steady 17 deg yaw error
+    outs, faults, state = run(rec, seq)
+    assert set(faults) == {0} and outs[-1, O.yaw_rate_command] == rec[P.yaw_rate]
+    row = seq[-1].copy()
+    row[I.time] += DT
+    row[I.nacelle_heading] = math.nan
+    out = np.zeros(N_OUTPUTS)
+    assert law.step(rec, state, row, out) == Fault.NONFINITE_INPUT
+    assert out[O.yaw_rate_command] == 0.0 and out[O.pitch_command] == outs[-1, O.pitch_command]
+
+
+def test_the_laws_overspeed_shutdown_overrides_the_shutdown_procedure(usflowt):
+    """Once the law's own overspeed protection has latched, the blades feather at the pitch rate limit and the
+    torque goes to rated, even after ROSCO's slower shutdown procedure has fired."""
+    rec = usflowt.replace(shutdown_enabled=True, shutdown_time_trigger=True, shutdown_time=0.5,
+                          shutdown_pitch_rates=[0.001], shutdown_torque_rates=[10.0], overspeed_protection=True,
+                          overspeed_ratio=1.2).record()
+    seq = sequence(400, rec[P.rated_generator_speed])
+    seq[200:, I.generator_speed] = 1.5 * rec[P.rated_generator_speed]
+    outs, faults, _ = run(rec, seq)
+    assert faults[-1] == Fault.OVERSPEED
+    pitch = outs[:, O.pitch_command]
+    latched = int(np.argmax(np.array(faults) == Fault.OVERSPEED))
+    rate = np.diff(pitch[latched + 5:latched + 50]) / DT
+    np.testing.assert_allclose(rate, rec[P.pitch_rate_max], rtol=1e-9)     # not the procedure's 0.001 rad/s

@@ -158,6 +158,15 @@ _IN_AZIMUTH = int(I.azimuth)
 
 
 @per_step
+def check_rotor_speed(params, inputs):
+    """(fault, input index) for the measured rotor speed alone (the start-up procedure)."""
+    f = _bad(inputs[I.rotor_speed], SPEED_LIMIT_RATIO * params[P.rated_rotor_speed])
+    if f != 0:
+        return f, _IN_ROTOR_SPEED
+    return 0, -1
+
+
+@per_step
 def check_azimuth(inputs):
     """(fault, input index) for the azimuth alone (the wake control)."""
     f = _bad(inputs[_IN_AZIMUTH], _AZIMUTH)

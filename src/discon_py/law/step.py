@@ -93,6 +93,7 @@ from .input_checks import (
     check_generator_power,
     check_inputs,
     check_nacelle_vane,
+    check_rotor_speed,
     check_tower_acceleration,
     check_yaw_inputs,
 )
@@ -225,6 +226,7 @@ def initialise(params, state, inputs):
     power_reference.initialise(params, state, dt)
     startup.initialise(params, state, dt)
     torque_transitions.initialise(params, state)
+    state[S.shutdown_torque] = state[S.torque_command]
     if params[P.setpoint_smoother] != 0.0:
         setpoint_smoother.initialise(params, state, dt, inputs[I.generator_power])
     _, _, use_ballast, use_cable = _features(params)
@@ -241,7 +243,7 @@ def initialise(params, state, inputs):
 
 @per_step
 def _hold(params, state, inputs, outputs, last_outputs, fault, which):
-    """Fallback on a bad input: repeat the last call's commands (cables still).
+    """Fallback on a bad input: repeat the last call's commands (cables and yaw still).
 
     ``last_outputs`` holds the last call's outputs (it may be ``outputs``
     itself, and the copy is then a no-op); after a fallback they are the held
@@ -252,6 +254,7 @@ def _hold(params, state, inputs, outputs, last_outputs, fault, which):
             outputs[k] = last_outputs[k]
         for i in range(_N_ACT):
             outputs[O.cable_delta_length_rate_1 + i] = 0.0
+        outputs[O.yaw_rate_command] = 0.0  # a held call never keeps the nacelle yawing
     else:
         for k in range(N_OUTPUTS):
             outputs[k] = 0.0
@@ -303,7 +306,7 @@ def advance(params, state, inputs, outputs, last_outputs):
     fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
                                 use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping,
                                 use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0, use_yaw,
-                                use_wake_control)
+                                use_wake_control, params[P.startup_enabled] != 0.0)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)
         return fault
@@ -368,7 +371,7 @@ def advance(params, state, inputs, outputs, last_outputs):
 
 @per_step_inline
 def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power, use_estimator, reads_blades,
-                 use_ipc, reads_tower, reads_vane, reads_yaw, reads_azimuth):
+                 use_ipc, reads_tower, reads_vane, reads_yaw, reads_azimuth, reads_rotor_speed):
     """(fault, input) of the first input the step would read that is bad
     (:mod:`discon_py.law.input_checks`), or a time step that changed or a time
     that went back since the last call; (0, -1) when every input is valid."""
@@ -387,6 +390,8 @@ def _input_fault(params, state, inputs, rate_source, reads_platform, reads_power
         fault, which = check_yaw_inputs(inputs)
     if fault == 0 and reads_azimuth:
         fault, which = check_azimuth(inputs)
+    if fault == 0 and reads_rotor_speed:
+        fault, which = check_rotor_speed(params, inputs)
     if fault == 0 and state[S.initialised] != 0.0 and abs(inputs[I.dt] - state[S.dt]) > 1e-6 * state[S.dt]:
         fault, which = _DT_CHANGED, _IN_DT
     if fault == 0 and state[S.initialised] != 0.0 and inputs[I.time] < state[S.previous_time]:
@@ -524,7 +529,8 @@ def _collective_pitch(params, state, dt, speed, pitch_reference, kp, ki, beta_c,
     state[S.pitch_unlimited] = target
     if use_actuator:  # one actuator model on the collective command: the shutdown procedure acts before it
         limited = rate_limit(target, state[S.pitch_pre_actuator], params[P.pitch_rate_max], dt)
-        command = shutdown_procedure.pitch(state, 0, limited, shutting_down, dt) if use_shutdown else limited
+        command = shutdown_procedure.pitch(state, 0, limited, shutting_down, dt) if use_shutdown and not shutdown \
+            else limited
         pitch = pitch_actuator.step(params, state, dt, command, state[S.pitch_command], limited)
     elif per_blade:
         pitch = rate_limit(target, state[S.pitch_collective], params[P.pitch_rate_max], dt)
@@ -573,14 +579,15 @@ def _blade_pitch(params, state, dt, inputs, outputs, last_outputs, pitch, lower,
             state[S.blade_pitch_limited + blade_number] = blade
             if use_wake_control:
                 blade += wake_control.pitch(params, inputs, blade_number)
-            if use_shutdown:
+            if use_shutdown and not shutdown:  # the law's own overspeed shutdown feathers at the rate limit
                 blade = shutdown_procedure.pitch(state, blade_number, blade, shutting_down, dt)
             blade = saturate(blade, params[P.pitch_floor_value], pitch_max)
             blade = rate_limit(blade, state[S.blade_pitch_sent + blade_number], params[P.pitch_rate_max], dt)
         state[S.blade_pitch_sent + blade_number] = blade
         read_back = blade
         if pitch_faults.stuck(params, blade_number, inputs[I.time]):
-            read_back = pitch if first_call else last_outputs[O.blade_pitch_command_1 + blade_number]
+            read_back = saturate(inputs[I.blade_pitch], params[P.pitch_min], pitch_max) if first_call \
+                else last_outputs[O.blade_pitch_command_1 + blade_number]  # records 33/34 unread: blade 1's
         outputs[O.blade_pitch_command_1 + blade_number] = read_back + pitch_faults.offset(params, blade_number)
         total += read_back
     return total / 3.0  # the mean: what the schedule, the estimator and the regions read next call
@@ -636,7 +643,7 @@ def _torque_command(params, state, dt, torque_target, stalled, shutdown, hold, u
         torque_target = params[P.torque_min]
     elif shutdown:
         torque_target = params[P.rated_generator_torque]
-    if use_shutdown:
+    if use_shutdown and not stalled and not shutdown:  # the law's own stall and overspeed protection first
         torque_target = shutdown_procedure.torque(params, state, torque_target, shutting_down, dt)
         if shutting_down and torque_law != _TORQUE_K_OMEGA2:
             upper = torque_transitions.upper_limit(params, speed, torque_rating)

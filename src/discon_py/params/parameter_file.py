@@ -392,13 +392,24 @@ def _check_relations(v: dict[str, Any], source: str) -> None:
                              f"a value >= controller.schedule.compensation_ramp_start "
                              f"({v['compensation_ramp_start']})", v["compensation_ramp_end"])
     for mode, key in (("ipc_mode", "controller.ipc.mode"), ("tower_damping_mode", "controller.tower_damping.mode"),
-                      ("pitch_fault_mode", "controller.pitch_faults.mode")):
+                      ("pitch_fault_mode", "controller.pitch_faults.mode"),
+                      ("wake_control_mode", "controller.wake_control.mode")):
         if v[mode] != "none" and v["pitch_actuator_model"] != "none":
             raise ParameterError(source, "controller.pitch_actuator.model",
                                  f"none with {key} on (the actuator model runs on the collective command; "
                                  "one per blade is not implemented)", v["pitch_actuator_model"])
     if v["shutdown_enabled"]:
         _check_shutdown_stages(v, source)
+    if v["wake_control_mode"] != "none" and v["ipc_mode"] != "none":
+        raise ParameterError(source, "controller.wake_control.mode", "none with controller.ipc.mode on (both "
+                             "drive the blades' individual pitch; ROSCO refuses the combination)",
+                             v["wake_control_mode"])
+    if v["resonance_avoidance"]:
+        for key in ("exclusion_band", "rate_limit"):
+            if not v[f"resonance_{key}"] > 0.0:
+                raise ParameterError(source, f"controller.resonance_avoidance.{key}",
+                                     "a value > 0 with controller.resonance_avoidance.enabled (a band to avoid, "
+                                     "and a rate to cross it at)", v[f"resonance_{key}"])
     if v["torque_min"] >= v["rated_generator_torque"]:
         raise ParameterError(source, "actuators.torque_min", "a value below turbine.rated_generator_torque",
                              v["torque_min"])
