@@ -308,7 +308,7 @@ def test_wind_files_set_the_inflow_type(copied_model, tmp_path):
     deck.set_wind_file(bts)
     assert deck.fst_vt["InflowWind"]["WindType"] == 3 and deck.fst_vt["InflowWind"]["FileName_BTS"] == str(bts)
     deck.set_wind_file(uni)
-    assert deck.fst_vt["InflowWind"]["WindType"] == 2 and deck.fst_vt["InflowWind"]["Filename_Uni"] == str(uni)
+    assert deck.fst_vt["InflowWind"]["WindType"] == 2 and deck.fst_vt["InflowWind"]["FileName_Uni"] == str(uni)
     with pytest.raises(DeckError, match="does not exist"):
         deck.set_wind_file(tmp_path / "none.bts")
 
@@ -705,6 +705,36 @@ def test_shutdown_rosco_model_flies_the_same_with_either_library(umaine_model, o
     check_reference("turbulent 14 m/s seed 1 70 s, ROSCO's DISCON.IN with a timed shutdown at 30 s, discon_py library",
                     {"speed_mean": (float(a["GenSpeed"].mean()), "mean"),
                      "pitch_mean": (float(a["BldPitch1"].mean()), "mean")})
+
+
+def test_yawing_rosco_model_flies_the_same_with_either_library(umaine_model, openfast_exe, library, tmp_path):
+    """ROSCO's yaw rate control (Y_ControlMode 1) on the IEA-15-240-RWT-UMaineSemi's own DISCON.IN, a steady
+    10 m/s wind from 20 deg off the nacelle (a uniform wind file), 90 s: the runner frees the nacelle
+    (YawDOF, ServoDyn YCMode 5); both libraries yaw it the same way (nacelle yaw within 1e-3 of its swing,
+    generator speed within 1e-3 relative RMS) and it ends within the deadband of the wind."""
+    from rosco_reference import write_discon_in
+
+    from discon_py.openfast.case import WindSpec, compare
+    from discon_py.openfast.controllers import discon_py_controller, rosco_controller
+    source = umaine_model.parent / "IEA-15-240-RWT-UMaineSemi_DISCON.IN"
+    discon_in = write_discon_in(source, tmp_path / "yaw" / "DISCON.IN", {"Y_ControlMode": "1"})
+    wind = tmp_path / "misaligned.wnd"
+    wind.write_text("! time, speed, direction (deg), vertical speed, shears, exponent, gust\n"
+                    "0.0 10.0 20.0 0.0 0.0 0.0 0.0 0.0\n1000.0 10.0 20.0 0.0 0.0 0.0 0.0 0.0\n")
+    ours = discon_py_controller(discon_in, tmp_path / "discon_py")
+    theirs = rosco_controller(discon_in)
+    assert ours.parameters["yaw_mode"] == "rate"
+    results = compare(umaine_model, [ours, theirs], WindSpec("file", 10.0, path=wind), 90.0, tmp_path,
+                      transient=0.0, progress=False, openfast=openfast_exe)
+    a, b = results[0].output, results[1].output
+    yaw_a, yaw_b = np.asarray(a["NacYaw"]), np.asarray(b["NacYaw"])
+    swing = np.ptp(yaw_b)
+    assert swing > 8.0, swing                                 # it yawed beyond the 8 deg deadband
+    assert np.sqrt(np.mean((yaw_a - yaw_b) ** 2)) <= 1e-3 * swing
+    assert relative_rms(a["GenSpeed"], b["GenSpeed"]) <= 1e-3
+    assert abs(abs(yaw_a[-1]) - 20.0) < 8.0, yaw_a[-1]         # facing the wind within the deadband
+    check_reference("steady 10 m/s from 20 deg, 90 s, ROSCO's DISCON.IN with Y_ControlMode 1, discon_py library",
+                    {"yaw_final": (float(yaw_a[-1]), "mean"), "speed_mean": (float(np.mean(a["GenSpeed"])), "mean")})
 
 
 # ------------------------------------------------------- the platform actuators

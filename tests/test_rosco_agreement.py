@@ -965,3 +965,21 @@ def test_shutdown_procedure_with_the_pitch_actuator_model_agrees(tmp_path):
     assert set(ours["fault"]) == {0}
     assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), "shutdown with PA_Mode 2")
     assert ours["pitch"][-1] > 0.9
+
+
+@pytest.mark.parametrize("yaw_control", ["0", "1"])
+def test_the_estimators_hub_wind_is_projected_by_the_vane_as_rosco(tmp_path, yaw_control):
+    """ROSCO multiplies the filtered hub-height wind by cos of the filtered vane angle (record 24), its low-pass
+    at F_YawErr with yaw control on and holding the first sample without (F_YawErr unread): with a vane
+    angle swinging around 15 deg, the NREL 5 MW's own file (Kalman filter, TSR tracking) agrees either way."""
+    path = write_discon_in(NREL, tmp_path / "DISCON.IN", {"LoggingLevel": "0", "Y_ControlMode": yaw_control})
+    ps = convert.read(path)
+    assert ps["wind_estimator_vane_projection"]
+    seq = estimator_sequence(ps, 9.0)
+    seq[:, C["nacelle_vane"]] = np.radians(15.0 + 10.0 * np.sin(2 * np.pi * seq[:, C["time"]] / 50.0))
+    seq = as_float32(seq)
+    ours = run_discon_py(ps, seq)
+    assert set(ours["fault"]) == {0}
+    assert_agree(ps, ours, run_rosco(path, seq, tmp_path / "rosco"), f"vane projection, Y_ControlMode {yaw_control}")
+    unprojected = run_discon_py(ps.replace(wind_estimator_vane_projection=False), seq)
+    assert np.abs(unprojected["torque"] - ours["torque"]).max() > 1e-3 * ps["rated_generator_torque"]

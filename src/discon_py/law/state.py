@@ -127,6 +127,8 @@ BLOCKS: tuple[tuple[str, int, str], ...] = (
     ("startup_rotor_lpf", BIQUAD_SIZE, "start-up: low-pass of the measured rotor speed"),
     ("startup_stage", 1, "start-up: -1 waiting, 1 freewheeling, 2.. the load stages (from 2), 0 done"),
     ("startup_stage_start", 1, "start-up: time the current stage began (s)"),
+    ("estimator_vane_cos_lpf", BIQUAD_SIZE, "wind speed estimator: low-pass of the cosine of the nacelle vane"),
+    ("estimator_vane_sin_lpf", BIQUAD_SIZE, "wind speed estimator: low-pass of the sine of the nacelle vane"),
     ("previous_time", 1, "time (record 2) of the last call stepped: a later call's may not be earlier (s)"),
 )
 

@@ -305,7 +305,8 @@ def advance(params, state, inputs, outputs, last_outputs):
     rate_source = int(params[P.platform_rate_source]) if (pitch_comp or torque_comp) else -1
     fault, which = _input_fault(params, state, inputs, rate_source, use_ballast or use_cable, reads_power,
                                 use_estimator, use_ipc or use_flaps, use_ipc, use_tower_damping,
-                                use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0, use_yaw,
+                                (use_shutdown and params[P.shutdown_yaw_error_trigger] != 0.0) or
+                                (use_estimator and params[P.wind_estimator_vane_projection] != 0.0), use_yaw,
                                 use_wake_control, params[P.startup_enabled] != 0.0)
     if fault != 0:
         _hold(params, state, inputs, outputs, last_outputs, fault, which)

@@ -26,6 +26,8 @@ Settings made (:meth:`Deck.configure`):
 * InflowWind: steady wind (``WindType`` 1 at ``RefHt``), a TurbSim ``.bts``
   (``WindType`` 3) or a uniform wind file (``WindType`` 2);
 * ElastoDyn initial conditions (:class:`~.initial_conditions.InitialConditions`);
+* a controller that yaws (:func:`commands_yaw`): ServoDyn ``YCMode`` 5 from ``TYCOn`` 0, ElastoDyn's
+  ``YawDOF`` on and its ``NacYaw`` output;
 * the platform actuators a discon_py parameter file switches on: ballast
   columns as ServoDyn substructure StCs, cables as MoorDyn line control
   (:mod:`.actuators`).
@@ -58,6 +60,15 @@ INVALID_MOORDYN_OUTPUTS = ("fx", "fy", "fz")
 
 class DeckError(ValueError):
     """A model cannot be read or does not have what a case needs."""
+
+
+def commands_yaw(controller: ControllerSetup) -> bool:
+    """Whether the controller sends a yaw rate: a discon_py file's ``controller.yaw.mode``, or a ROSCO
+    DISCON.IN's ``Y_ControlMode`` 1 (for either library)."""
+    if controller.parameters is not None:
+        return controller.parameters["yaw_mode"] != "none"
+    from ..rosco.discon_in import parse
+    return parse(Path(controller.input_file)).integer("Y_ControlMode", 0) == 1
 
 
 def _openfast_io():
@@ -127,6 +138,11 @@ class Deck:
         sd["DLL_ProcName"] = "DISCON"
         sd["PCMode"] = 5
         sd["VSContrl"] = 5
+        if commands_yaw(controller):  # the library's yaw rate (record 48) turns a free nacelle from the start
+            sd["YCMode"] = 5
+            sd["TYCOn"] = 0.0
+            vt["ElastoDyn"]["YawDOF"] = True
+            vt["outlist"]["ElastoDyn"]["NacYaw"] = True
         fst = vt["Fst"]
         fst["TMax"] = float(tmax)
         fst["OutFileFmt"] = 2
@@ -192,7 +208,7 @@ class Deck:
             iw["FileName_BTS"] = str(path)
         else:
             iw["WindType"] = 2
-            iw["Filename_Uni"] = str(path)
+            iw["FileName_Uni"] = str(path)
             iw["RefHt_Uni"] = self.hub_height
             iw["RefLength"] = self.rotor_diameter
 

@@ -456,6 +456,12 @@ PARAMETERS: tuple[Parameter, ...] = (
             "(ROSCO F_WECornerFreq)", 0.20944, name_="wind_estimate_frequency"),
     _nonneg("controller.wind_estimator", "hub_wind_frequency", "rad/s",
             "corner of the first-order low-pass on the hub-height wind (ROSCO F_WECornerFreq / 10)", 0.020944),
+    _p("controller.wind_estimator", "vane_projection", "bool", "-",
+       "the hub-height wind the estimator reads times the cosine of the filtered nacelle vane angle (record 24), "
+       "as ROSCO", False, name_="wind_estimator_vane_projection"),
+    _nonneg("controller.wind_estimator", "vane_filter_frequency", "rad/s",
+            "corner of the first-order low-pass on the vane's cosine and sine; 0 holds the first call's vane, as "
+            "ROSCO does when yaw control is off (ROSCO F_YawErr)", 0.0, name_="wind_estimator_vane_filter_frequency"),
     _p("controller.wind_estimator", "gamma", "float", "m/rad",
        "adaptation gain of the immersion and invariance estimator (ROSCO WE_Gamma)", 0.0,
        name_="wind_estimator_gamma"),

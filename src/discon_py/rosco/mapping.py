@@ -421,6 +421,10 @@ def _map_wind_estimator(d: DisconIn, flags: dict[str, int], mp: Mapping) -> None
     we_corner = d.number("F_WECornerFreq", 0.20944)
     put("controller.wind_estimator.frequency", we_corner, "F_WECornerFreq")
     put("controller.wind_estimator.hub_wind_frequency", we_corner / 10.0, "F_WECornerFreq / 10")
+    put("controller.wind_estimator.vane_projection", True, "ROSCO's cos(NacVaneF) on the hub wind")
+    yaw_on = d.integer("Y_ControlMode", 0) != 0  # ROSCO reads F_YawErr only then; unread it is 0
+    put("controller.wind_estimator.vane_filter_frequency", d.number("F_YawErr", 0.0) if yaw_on else 0.0,
+        "F_YawErr (0 unless Y_ControlMode > 0)")
     if we == 1:
         put("controller.wind_estimator.gamma", d.number("WE_Gamma", expected="the estimator's adaptation gain"),
             "WE_Gamma")

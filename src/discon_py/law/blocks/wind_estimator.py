@@ -130,6 +130,11 @@ def initialise(params, state, dt, inputs):
     filters.set_lowpass2(state, S.estimator_torque_lpf, omega, _TORQUE_FILTER_DAMPING, dt)
     filters.set_lowpass1(state, S.hub_wind_lpf, params[P.hub_wind_frequency], dt)
     filters.set_lowpass1(state, S.wind_estimate_lpf, params[P.wind_estimate_frequency], dt)
+    for base in (S.estimator_vane_cos_lpf, S.estimator_vane_sin_lpf):
+        if params[P.wind_estimator_vane_filter_frequency] > 0.0:
+            filters.set_lowpass1(state, base, params[P.wind_estimator_vane_filter_frequency], dt)
+        else:  # ROSCO's low-pass at a zero corner: y[k] = y[k-1], the first sample held
+            filters.set_coefficients(state, base, 0.0, 0.0, 0.0, -1.0, 0.0)
     wind = inputs[I.hub_wind_speed]
     state[S.wind_estimate] = wind
     state[S.wind_estimate_filtered] = wind
@@ -266,6 +271,16 @@ def _kalman_update(params, state, dt, speed_in, pitch_in, torque_in, hub_wind):
 
 
 @per_step
+def _vane(state, vane, first_call):
+    """The filtered nacelle vane angle (rad): atan2 of the low-passed sine and cosine."""
+    c, s = math.cos(vane), math.sin(vane)
+    if first_call:
+        filters.restart(state, S.estimator_vane_cos_lpf, c)
+        filters.restart(state, S.estimator_vane_sin_lpf, s)
+    return math.atan2(filters.step(state, S.estimator_vane_sin_lpf, s), filters.step(state, S.estimator_vane_cos_lpf, c))
+
+
+@per_step
 def step(params, state, dt, inputs, last_torque, last_pitch, first_call):
     """Update the estimate (``state[S.wind_estimate]``) and return v_hat_f, the low-passed
     estimate of the previous call, for this call's peak shaving.
@@ -302,6 +317,8 @@ def step(params, state, dt, inputs, last_torque, last_pitch, first_call):
     if restart:
         filters.reset(state, S.hub_wind_lpf, state[S.wind_estimate])
     hub_f = filters.step(state, S.hub_wind_lpf, inputs[I.hub_wind_speed])
+    if params[P.wind_estimator_vane_projection] != 0.0:
+        hub_f *= math.cos(_vane(state, inputs[I.nacelle_vane], first_call))
 
     if mode == IMMERSION_INVARIANCE and operating != 0.0:
         gamma = params[P.wind_estimator_gamma]
