@@ -39,7 +39,7 @@ import os
 from pathlib import Path
 
 from . import actuators
-from .controllers import ControllerSetup
+from .controllers import ROSCO, ControllerSetup
 from .initial_conditions import InitialConditions
 
 #: HydroDyn's first-order wave excitation of the platform (body 1, global axes, about the reference point
@@ -67,6 +67,8 @@ def commands_yaw(controller: ControllerSetup) -> bool:
     DISCON.IN's ``Y_ControlMode`` 1 (for either library)."""
     if controller.parameters is not None:
         return controller.parameters["yaw_mode"] != "none"
+    if controller.kind != ROSCO:  # a discon_py setup without its parameters (a hand-made one): no yaw
+        return False
     from ..rosco.discon_in import parse
     return parse(Path(controller.input_file)).integer("Y_ControlMode", 0) == 1
 
